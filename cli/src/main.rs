@@ -1,0 +1,2 @@
+//! `babble`: the native command line on the `babble` core.
+fn main() {}

@@ -1,0 +1,1 @@
+//! Environments f : M → S (Section V).

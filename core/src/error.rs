@@ -1,0 +1,45 @@
+use alloc::string::String;
+use core::fmt;
+
+/// The crate's one error type. Each message says what to change.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// A configuration field or argument has a value that is not allowed.
+    /// `field` names it, `message` says what is allowed.
+    InvalidParameter {
+        /// The field or argument.
+        field: &'static str,
+        /// What is wrong and what is allowed.
+        message: String,
+    },
+    /// The data cannot be used as given (empty, wrong row length, non-finite).
+    InvalidData(String),
+    /// A covariance matrix stayed non-positive-definite after regularisation.
+    IllDefinedCovariance {
+        /// The index of the offending mixture component.
+        component: usize,
+    },
+}
+
+impl Error {
+    /// Shorthand for [`Error::InvalidParameter`].
+    pub fn param(field: &'static str, message: impl Into<String>) -> Self {
+        Error::InvalidParameter { field, message: message.into() }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::InvalidParameter { field, message } => write!(f, "invalid `{field}`: {message}"),
+            Error::InvalidData(m) => write!(f, "invalid data: {m}"),
+            Error::IllDefinedCovariance { component } => write!(
+                f,
+                "component {component} has an ill-defined empirical covariance (not positive definite after regularisation): decrease the number of components, increase reg_covar, or scale the input data"
+            ),
+        }
+    }
+}
+
+impl core::error::Error for Error {}

@@ -1,0 +1,1 @@
+//! Evaluation and displays (Figs. 2, 4, 5).

@@ -1,0 +1,1 @@
+//! Algorithm 1 and the strategies of Table I (Sections III–IV).

@@ -1,0 +1,1 @@
+//! Gaussian mixtures (Section IV of the paper).
