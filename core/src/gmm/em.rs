@@ -1,0 +1,458 @@
+//! Batch EM for a full-covariance Gaussian mixture, following scikit-learn's
+//! `GaussianMixture` exactly (numerics.md, "Batch EM"): the paper's
+//! "classical EM" used for the interest model (Section IV).
+
+use alloc::format;
+use alloc::vec;
+use alloc::vec::Vec;
+
+use super::Gmm;
+use super::kmeans;
+use super::linalg;
+use super::mixture::check_data;
+use crate::{Error, Prng};
+
+/// scikit-learn adds `10 ε` to every `n_k` so that an empty component
+/// divides by a tiny positive number instead of 0.
+pub(crate) const NK_EPS: f64 = 10.0 * f64::EPSILON;
+
+/// Batch EM settings. [`Default`] is scikit-learn's: `tol = 1e-3`,
+/// `max_iter = 100`, `reg_covar = 1e-6`, `n_init = 1` (and 1 component).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct EmConfig {
+    /// The number of components `K` (≥ 1, ≤ the number of points).
+    pub n_components: usize,
+    /// Stop when the lower bound changes by less than `tol` (> 0) between
+    /// two iterations.
+    pub tol: f64,
+    /// The maximum number of E/M iterations per initialisation (≥ 1).
+    pub max_iter: usize,
+    /// Added to the diagonal of every covariance at every M-step (≥ 0).
+    pub reg_covar: f64,
+    /// The number of initialisations; the one with the highest final lower
+    /// bound is kept (≥ 1).
+    pub n_init: usize,
+}
+
+impl Default for EmConfig {
+    fn default() -> Self {
+        EmConfig {
+            n_components: 1,
+            tol: 1e-3,
+            max_iter: 100,
+            reg_covar: 1e-6,
+            n_init: 1,
+        }
+    }
+}
+
+/// How EM starts.
+#[derive(Clone, Copy, Debug)]
+pub enum Init<'a> {
+    /// scikit-learn's `init_params = "kmeans"`: k-means++ seeding
+    /// (`2 + ⌊ln K⌋` local trials, candidates drawn ∝ D², D the distance to
+    /// the closest chosen centre), Lloyd's k-means to convergence, then one
+    /// M-step from the hard labels (responsibilities 0/1).
+    KMeans,
+    /// Start from these parameters (scikit-learn's `weights_init`,
+    /// `means_init`, `precisions_init` all given): the first E-step uses this
+    /// mixture. Also the warm start from a previous fit (unlike
+    /// scikit-learn's `warm_start`, the convergence test of the first
+    /// iteration starts from `−∞`, so at least two iterations run unless
+    /// `max_iter = 1`).
+    Given(&'a Gmm),
+}
+
+/// What EM did (for the kept initialisation).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct EmReport {
+    /// The number of E/M iterations run.
+    pub n_iter: usize,
+    /// Whether the lower bound changed by less than `tol` before `max_iter`.
+    pub converged: bool,
+    /// The lower bound of each iteration: the mean log-likelihood
+    /// `(1/N) Σ_i log p(x_i)` from that iteration's E-step, i.e. of the
+    /// parameters *before* its M-step (scikit-learn's convention).
+    pub lower_bounds: Vec<f64>,
+}
+
+/// Scratch for E-steps on `n` points and `k` components.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Estep {
+    /// Responsibilities, component-major: `r[c * n + i]`.
+    pub(crate) resp: Vec<f64>,
+    diff: Vec<f64>,
+    row: Vec<f64>,
+}
+
+impl Estep {
+    /// E-step in the log domain: `ℓ_ik = ln π_k + log N(x_i | k)`,
+    /// `log p(x_i) = logsumexp_k ℓ_ik`, `r_ik = exp(ℓ_ik − log p(x_i))`.
+    /// Fills `self.resp` and returns the mean of `log p(x_i)`.
+    pub(crate) fn run(&mut self, g: &Gmm, data: &[f64], n: usize) -> f64 {
+        let d = g.dim;
+        let d2 = d * d;
+        let k = g.n_components();
+        self.resp.resize(k * n, 0.0);
+        self.diff.resize(d, 0.0);
+        self.row.resize(k, 0.0);
+        for c in 0..k {
+            let mean = &g.means[c * d..(c + 1) * d];
+            let l = &g.chol[c * d2..(c + 1) * d2];
+            let base = libm::log(g.weights[c]) + g.log_norm[c];
+            let out = &mut self.resp[c * n..(c + 1) * n];
+            for (i, o) in out.iter_mut().enumerate() {
+                let x = &data[i * d..(i + 1) * d];
+                for ((z, xi), mi) in self.diff.iter_mut().zip(x).zip(mean) {
+                    *z = xi - mi;
+                }
+                linalg::forward_sub(d, l, &mut self.diff);
+                let q: f64 = self.diff.iter().map(|z| z * z).sum();
+                *o = base - 0.5 * q;
+            }
+        }
+        let mut total = 0.0;
+        for i in 0..n {
+            let mut m = f64::NEG_INFINITY;
+            for c in 0..k {
+                m = m.max(self.resp[c * n + i]);
+            }
+            let mut s = 0.0;
+            for c in 0..k {
+                let e = libm::exp(self.resp[c * n + i] - m);
+                self.row[c] = e;
+                s += e;
+            }
+            total += m + libm::log(s);
+            for c in 0..k {
+                self.resp[c * n + i] = self.row[c] / s;
+            }
+        }
+        total / n as f64
+    }
+}
+
+/// Weighted statistics of one component from responsibilities `r` (length
+/// `n`): returns `n_k = Σ r_i + 10ε` and writes `mean = Σ r_i x_i / n_k` and
+/// the centred scatter `cov = Σ r_i (x_i − mean)(x_i − mean)ᵀ / n_k`
+/// (no regularisation), like scikit-learn's `_estimate_gaussian_covariances_full`.
+pub(crate) fn component_stats(
+    data: &[f64],
+    d: usize,
+    r: &[f64],
+    mean: &mut [f64],
+    cov: &mut [f64],
+) -> f64 {
+    let nk = r.iter().sum::<f64>() + NK_EPS;
+    mean.fill(0.0);
+    for (i, &ri) in r.iter().enumerate() {
+        if ri == 0.0 {
+            continue;
+        }
+        for (m, x) in mean.iter_mut().zip(&data[i * d..(i + 1) * d]) {
+            *m += ri * x;
+        }
+    }
+    for m in mean.iter_mut() {
+        *m /= nk;
+    }
+    cov.fill(0.0);
+    let mut diff = [0.0f64; 32];
+    let mut dv;
+    let diff: &mut [f64] = if d <= 32 {
+        &mut diff[..d]
+    } else {
+        dv = vec![0.0; d];
+        &mut dv
+    };
+    for (i, &ri) in r.iter().enumerate() {
+        if ri == 0.0 {
+            continue;
+        }
+        for ((z, x), m) in diff
+            .iter_mut()
+            .zip(&data[i * d..(i + 1) * d])
+            .zip(mean.iter())
+        {
+            *z = x - m;
+        }
+        for a in 0..d {
+            let ra = ri * diff[a];
+            let row = &mut cov[a * d..a * d + a + 1];
+            for (cab, zb) in row.iter_mut().zip(&diff[..=a]) {
+                *cab += ra * zb;
+            }
+        }
+    }
+    for a in 0..d {
+        for b in 0..=a {
+            let v = cov[a * d + b] / nk;
+            cov[a * d + b] = v;
+            cov[b * d + a] = v;
+        }
+    }
+    nk
+}
+
+/// M-step from responsibilities (component-major `k × n`):
+/// `n_k = Σ_i r_ik + 10ε`, `μ_k = Σ r_ik x_i / n_k`,
+/// `Σ_k = Σ r_ik (x_i − μ_k)(x_i − μ_k)ᵀ / n_k + reg·I`, `π_k = n_k / Σ_j n_j`.
+pub(crate) fn m_step(
+    data: &[f64],
+    n: usize,
+    d: usize,
+    k: usize,
+    resp: &[f64],
+    reg: f64,
+) -> Result<Gmm, Error> {
+    let d2 = d * d;
+    let mut weights = vec![0.0; k];
+    let mut means = vec![0.0; k * d];
+    let mut chol = vec![0.0; k * d2];
+    let mut cov = vec![0.0; d2];
+    for c in 0..k {
+        let nk = component_stats(
+            data,
+            d,
+            &resp[c * n..(c + 1) * n],
+            &mut means[c * d..(c + 1) * d],
+            &mut cov,
+        );
+        for a in 0..d {
+            cov[a * d + a] += reg;
+        }
+        if !linalg::cholesky(d, &cov, &mut chol[c * d2..(c + 1) * d2]) {
+            return Err(Error::IllDefinedCovariance { component: c });
+        }
+        weights[c] = nk;
+    }
+    let s: f64 = weights.iter().sum();
+    for w in &mut weights {
+        *w /= s;
+    }
+    Ok(Gmm::from_parts(d, weights, means, chol))
+}
+
+pub(crate) fn check_reg(reg: f64) -> Result<(), Error> {
+    if !(reg.is_finite() && reg >= 0.0) {
+        return Err(Error::param(
+            "reg_covar",
+            format!("is {reg}: use a finite value ≥ 0 (scikit-learn's default is 1e-6)"),
+        ));
+    }
+    Ok(())
+}
+
+fn check_config(c: &EmConfig, n: usize) -> Result<(), Error> {
+    if c.n_components == 0 {
+        return Err(Error::param(
+            "n_components",
+            "is 0: use at least 1 component",
+        ));
+    }
+    if c.n_components > n {
+        return Err(Error::param(
+            "n_components",
+            format!(
+                "is {} but there are only {n} data points: use at most {n} components or give more data",
+                c.n_components
+            ),
+        ));
+    }
+    if !(c.tol.is_finite() && c.tol > 0.0) {
+        return Err(Error::param(
+            "tol",
+            format!("is {}: use a finite value > 0 (default 1e-3)", c.tol),
+        ));
+    }
+    if c.max_iter == 0 {
+        return Err(Error::param(
+            "max_iter",
+            "is 0: use at least 1 iteration (default 100)",
+        ));
+    }
+    if c.n_init == 0 {
+        return Err(Error::param(
+            "n_init",
+            "is 0: use at least 1 initialisation (default 1)",
+        ));
+    }
+    check_reg(c.reg_covar)
+}
+
+/// Fits a full-covariance Gaussian mixture to `data` (`n × dim`, row-major)
+/// by EM, exactly as scikit-learn's `GaussianMixture(covariance_type="full")`:
+///
+/// for each of `n_init` initialisations, iterate (E-step, M-step) at most
+/// `max_iter` times; the lower bound of an iteration is the mean
+/// log-likelihood from its E-step (parameters before the M-step); stop when
+/// it changes by less than `tol`. Keep the initialisation with the highest
+/// final lower bound; the returned mixture is the one after its last M-step.
+///
+/// Batch EM works in the data's own coordinates (no standardisation), so that
+/// `reg_covar` means what it means in scikit-learn and the results match it
+/// to rounding; scale the data yourself if the dimensions have very
+/// different units.
+///
+/// `rng` is used only by [`Init::KMeans`].
+///
+/// # Errors
+/// `InvalidData` for empty data, a length not a multiple of `dim`, or
+/// non-finite values; `InvalidParameter` for `dim = 0`, `K = 0`, `K > n`,
+/// `tol ≤ 0`, `max_iter = 0`, `n_init = 0`, a negative `reg_covar`, or a
+/// given mixture whose dimension or number of components differs;
+/// `IllDefinedCovariance { component }` when a covariance is not positive
+/// definite after adding `reg_covar` (decrease `n_components`, increase
+/// `reg_covar`, or scale the data).
+pub fn fit_em(
+    data: &[f64],
+    dim: usize,
+    config: &EmConfig,
+    init: Init<'_>,
+    rng: &mut Prng,
+) -> Result<(Gmm, EmReport), Error> {
+    let n = check_data(data, dim)?;
+    check_config(config, n)?;
+    let k = config.n_components;
+    if let Init::Given(g) = init {
+        if g.dim() != dim {
+            return Err(Error::param(
+                "init",
+                format!(
+                    "the initial mixture has dim {} but the data has {dim}",
+                    g.dim()
+                ),
+            ));
+        }
+        if g.n_components() != k {
+            return Err(Error::param(
+                "init",
+                format!(
+                    "the initial mixture has {} components but n_components = {k}: make them agree",
+                    g.n_components()
+                ),
+            ));
+        }
+    }
+    let mut es = Estep::default();
+    let mut best: Option<(Gmm, EmReport, f64)> = None;
+    for _ in 0..config.n_init {
+        let mut g = match init {
+            Init::Given(g) => g.clone(),
+            Init::KMeans => {
+                let labels = kmeans::kmeans(data, n, dim, k, rng);
+                let mut resp = vec![0.0; k * n];
+                for (i, &l) in labels.iter().enumerate() {
+                    resp[l * n + i] = 1.0;
+                }
+                m_step(data, n, dim, k, &resp, config.reg_covar)?
+            }
+        };
+        let mut lb = f64::NEG_INFINITY;
+        let mut bounds = Vec::with_capacity(config.max_iter.min(1000));
+        let mut converged = false;
+        for _ in 0..config.max_iter {
+            let prev = lb;
+            lb = es.run(&g, data, n);
+            g = m_step(data, n, dim, k, &es.resp, config.reg_covar)?;
+            bounds.push(lb);
+            if libm::fabs(lb - prev) < config.tol {
+                converged = true;
+                break;
+            }
+        }
+        let better = match &best {
+            None => true,
+            Some((_, _, b)) => lb > *b,
+        };
+        if better {
+            let report = EmReport {
+                n_iter: bounds.len(),
+                converged,
+                lower_bounds: bounds,
+            };
+            best = Some((g, report, lb));
+        }
+    }
+    let (g, report, _) = best.expect("n_init ≥ 1");
+    Ok((g, report))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn config_errors() {
+        let data = [0.0, 1.0, 2.0];
+        let mut rng = crate::prng(1);
+        let bad = |c: EmConfig| fit_em(&data, 1, &c, Init::KMeans, &mut crate::prng(1)).is_err();
+        assert!(bad(EmConfig {
+            n_components: 0,
+            ..EmConfig::default()
+        }));
+        assert!(bad(EmConfig {
+            n_components: 4,
+            ..EmConfig::default()
+        }));
+        assert!(bad(EmConfig {
+            tol: 0.0,
+            ..EmConfig::default()
+        }));
+        assert!(bad(EmConfig {
+            tol: f64::NAN,
+            ..EmConfig::default()
+        }));
+        assert!(bad(EmConfig {
+            max_iter: 0,
+            ..EmConfig::default()
+        }));
+        assert!(bad(EmConfig {
+            n_init: 0,
+            ..EmConfig::default()
+        }));
+        assert!(bad(EmConfig {
+            reg_covar: -1.0,
+            ..EmConfig::default()
+        }));
+        assert!(fit_em(&[], 1, &EmConfig::default(), Init::KMeans, &mut rng).is_err());
+        assert!(fit_em(&data, 2, &EmConfig::default(), Init::KMeans, &mut rng).is_err());
+        assert!(
+            fit_em(
+                &[0.0, f64::INFINITY],
+                1,
+                &EmConfig::default(),
+                Init::KMeans,
+                &mut rng
+            )
+            .is_err()
+        );
+        // one component on 3 points fits
+        let (g, r) = fit_em(&data, 1, &EmConfig::default(), Init::KMeans, &mut rng).unwrap();
+        assert!(libm::fabs(g.mean(0)[0] - 1.0) < 1e-12);
+        assert!(libm::fabs(g.covariance(0)[0] - (2.0 / 3.0 + 1e-6)) < 1e-12);
+        assert!(r.converged);
+    }
+
+    #[test]
+    fn all_ones_responsibilities_give_the_empirical_covariance() {
+        let data = [0.0, 1.0, 2.0, 0.5, -1.0, 3.0, 4.0, 1.0];
+        let g = m_step(&data, 4, 2, 1, &[1.0; 4], 0.0).unwrap();
+        let m = [1.25, 1.375];
+        let mut c = [0.0; 4];
+        for i in 0..4 {
+            let z = [data[2 * i] - m[0], data[2 * i + 1] - m[1]];
+            for a in 0..2 {
+                for b in 0..2 {
+                    c[a * 2 + b] += z[a] * z[b] / 4.0;
+                }
+            }
+        }
+        let s = g.covariance(0);
+        for (x, y) in s.iter().zip(&c) {
+            assert!(libm::fabs(x - y) < 1e-14);
+        }
+    }
+}

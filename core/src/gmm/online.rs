@@ -1,0 +1,380 @@
+//! Incremental (stepwise) EM on lots with a learning rate: the paper's
+//! sensorimotor model (Section IV, "an online version of EM proposed by
+//! [Calinon] where incoming data are considered in lots in an incremental
+//! manner … a learning rate parameter α").
+
+use alloc::format;
+use alloc::vec;
+use alloc::vec::Vec;
+
+use rand::RngExt;
+
+use super::Gmm;
+use super::em::{Estep, check_reg, component_stats};
+use super::linalg;
+use super::mixture::check_data;
+use crate::{Error, Prng};
+
+/// Settings of [`OnlineEm`].
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct OnlineEmConfig {
+    /// Added to the diagonal of the lot's part of each covariance at every
+    /// M-step (≥ 0; default 1e-6, scikit-learn's). Because the old
+    /// statistics already carry it, the steady-state regularisation is
+    /// `reg_covar`, not `reg_covar / α`.
+    pub reg_covar: f64,
+    /// E/M passes over each lot (≥ 1; default 3), the old statistics frozen
+    /// at weight `1 − α` (Calinon's "direct update").
+    pub passes: usize,
+    /// Stop the passes early when the lot's mean log-likelihood changes by
+    /// less than `tol` (> 0; default 1e-4).
+    pub tol: f64,
+    /// A component whose weight falls below `weight_floor` (in `[0, 1)`,
+    /// default 1e-4) after an update is re-seeded.
+    pub weight_floor: f64,
+}
+
+impl Default for OnlineEmConfig {
+    fn default() -> Self {
+        OnlineEmConfig {
+            reg_covar: 1e-6,
+            passes: 3,
+            tol: 1e-4,
+            weight_floor: 1e-4,
+        }
+    }
+}
+
+/// Stepwise incremental EM (numerics.md, "Incremental EM with a learning
+/// rate").
+///
+/// The state is per component a weight statistic `s0_k`, a mean `m_k` and a
+/// covariance `C_k` (the *centred* second moment, regularisation included),
+/// i.e. `s1 = s0 m`, `S2 = s0 (C + m mᵀ)` of the textbook form, kept centred
+/// so that `S2/s0 − μμᵀ` never cancels when `|μ| ≫ σ`. For a lot `B` of `n`
+/// points and step size `α`, each pass does an E-step on `B` with the
+/// current parameters, the lot statistics
+/// `b0 = n_k/n`, `b̄ = Σ r_ik x_i / n_k`, `B_k = Σ r_ik (x_i − b̄)(x_i − b̄)ᵀ / n_k + reg·I`
+/// (`n_k = Σ r_ik + 10ε` as in batch EM), and the M-step
+///
+/// `s0' = (1−α) s0 + α b0`, `a = (1−α) s0 / s0'`, `b = α b0 / s0'`,
+/// `m' = a m + b b̄`, `C' = a C + b B + a b (m − b̄)(m − b̄)ᵀ`,
+/// `π = s0'/Σ s0'`, `μ = m'`, `Σ = C'`,
+///
+/// which is exactly `s ← (1−α) s + α·(lot statistics)` followed by the
+/// M-step, written with centred moments. The passes recompute the
+/// responsibilities with the old statistics frozen; the last pass is kept.
+/// With `α = 1` and one pass this is one batch EM iteration.
+///
+/// Re-seeding (documented choice; the paper is silent): after an update, a
+/// component whose weight is below `weight_floor`, or whose covariance is
+/// not positive definite, is moved onto a point of the lot drawn uniformly,
+/// with the lot's covariance (+ `reg·I`; the component's old covariance if
+/// the lot's is singular) and weight `1/K` (the others renormalised).
+/// [`reseeded`](OnlineEm::reseeded) counts these events.
+#[derive(Clone, Debug)]
+pub struct OnlineEm {
+    config: OnlineEmConfig,
+    gmm: Gmm,
+    s0: Vec<f64>,
+    means: Vec<f64>,
+    covs: Vec<f64>,
+    reseeded: usize,
+    updates: usize,
+    last_ll: f64,
+    es: Estep,
+}
+
+impl OnlineEm {
+    /// Starts from `gmm`: `s0 = π`, `m = μ`, `C = Σ`.
+    ///
+    /// # Errors
+    /// `InvalidParameter` for `reg_covar < 0`, `passes = 0`, `tol ≤ 0`, or
+    /// `weight_floor` outside `[0, 1)`.
+    pub fn new(gmm: Gmm, config: OnlineEmConfig) -> Result<OnlineEm, Error> {
+        check_reg(config.reg_covar)?;
+        if config.passes == 0 {
+            return Err(Error::param(
+                "passes",
+                "is 0: use at least 1 E/M pass per lot",
+            ));
+        }
+        if !(config.tol.is_finite() && config.tol > 0.0) {
+            return Err(Error::param(
+                "tol",
+                format!("is {}: use a finite value > 0", config.tol),
+            ));
+        }
+        if !(config.weight_floor >= 0.0 && config.weight_floor < 1.0) {
+            return Err(Error::param(
+                "weight_floor",
+                format!("is {}: use a value in [0, 1)", config.weight_floor),
+            ));
+        }
+        let k = gmm.n_components();
+        let d = gmm.dim();
+        let mut covs = vec![0.0; k * d * d];
+        for c in 0..k {
+            covs[c * d * d..(c + 1) * d * d].copy_from_slice(&gmm.covariance(c));
+        }
+        Ok(OnlineEm {
+            config,
+            s0: gmm.weights.clone(),
+            means: gmm.means.clone(),
+            covs,
+            gmm,
+            reseeded: 0,
+            updates: 0,
+            last_ll: f64::NEG_INFINITY,
+            es: Estep::default(),
+        })
+    }
+
+    /// The current mixture.
+    #[must_use]
+    pub fn gmm(&self) -> &Gmm {
+        &self.gmm
+    }
+
+    /// How many components have been re-seeded so far.
+    #[must_use]
+    pub fn reseeded(&self) -> usize {
+        self.reseeded
+    }
+
+    /// How many updates have been applied.
+    #[must_use]
+    pub fn updates(&self) -> usize {
+        self.updates
+    }
+
+    /// The mean log-likelihood of the last lot in the last pass's E-step
+    /// (`−∞` before the first update).
+    #[must_use]
+    pub fn last_log_likelihood(&self) -> f64 {
+        self.last_ll
+    }
+
+    /// The settings.
+    #[must_use]
+    pub fn config(&self) -> &OnlineEmConfig {
+        &self.config
+    }
+
+    /// One stepwise-EM update on the lot `batch` (`n × d` row-major) with
+    /// step size `alpha ∈ (0, 1]` (see the type's documentation).
+    ///
+    /// # Errors
+    /// `InvalidData` for an empty lot, a length not a multiple of `d`, or
+    /// non-finite values; `InvalidParameter` for `alpha` outside `(0, 1]`;
+    /// `IllDefinedCovariance` if a component cannot be re-seeded with a
+    /// positive-definite covariance (the state is then left unchanged).
+    pub fn update(&mut self, batch: &[f64], alpha: f64, rng: &mut Prng) -> Result<(), Error> {
+        let d = self.gmm.dim;
+        let n = check_data(batch, d)?;
+        if !(alpha > 0.0 && alpha <= 1.0) {
+            return Err(Error::param(
+                "alpha",
+                format!("is {alpha}: the learning rate must be in (0, 1]"),
+            ));
+        }
+        let k = self.gmm.n_components();
+        let d2 = d * d;
+        let reg = self.config.reg_covar;
+        let mut s0 = vec![0.0; k];
+        let mut means = vec![0.0; k * d];
+        let mut covs = vec![0.0; k * d2];
+        let mut chol = vec![0.0; k * d2];
+        let mut ok = vec![true; k];
+        let mut bm = vec![0.0; d];
+        let mut bc = vec![0.0; d2];
+        let mut dm = vec![0.0; d];
+        let mut g = self.gmm.clone();
+        let mut prev = f64::NEG_INFINITY;
+        let mut ll = prev;
+        for _ in 0..self.config.passes {
+            ll = self.es.run(&g, batch, n);
+            for c in 0..k {
+                let nk = component_stats(
+                    batch,
+                    d,
+                    &self.es.resp[c * n..(c + 1) * n],
+                    &mut bm,
+                    &mut bc,
+                );
+                for a in 0..d {
+                    bc[a * d + a] += reg;
+                }
+                let b0 = nk / n as f64;
+                let old = (1.0 - alpha) * self.s0[c];
+                let s = old + alpha * b0;
+                let wa = old / s;
+                let wb = alpha * b0 / s;
+                s0[c] = s;
+                let m_old = &self.means[c * d..(c + 1) * d];
+                for a in 0..d {
+                    dm[a] = m_old[a] - bm[a];
+                    means[c * d + a] = wa * m_old[a] + wb * bm[a];
+                }
+                let c_old = &self.covs[c * d2..(c + 1) * d2];
+                let cn = &mut covs[c * d2..(c + 1) * d2];
+                let ab = wa * wb;
+                for a in 0..d {
+                    for b in 0..d {
+                        cn[a * d + b] =
+                            wa * c_old[a * d + b] + wb * bc[a * d + b] + ab * dm[a] * dm[b];
+                    }
+                }
+                ok[c] = linalg::cholesky(d, cn, &mut chol[c * d2..(c + 1) * d2]);
+            }
+            let tot: f64 = s0.iter().sum();
+            let weights: Vec<f64> = s0.iter().map(|s| s / tot).collect();
+            // A component that failed to factorise keeps its previous factor for
+            // the next pass; it is re-seeded below if it still fails.
+            for c in 0..k {
+                if !ok[c] {
+                    chol[c * d2..(c + 1) * d2].copy_from_slice(&g.chol[c * d2..(c + 1) * d2]);
+                }
+            }
+            g = Gmm::from_parts(d, weights, means.clone(), chol.clone());
+            let change = ll - prev;
+            prev = ll;
+            if libm::fabs(change) < self.config.tol {
+                break;
+            }
+        }
+        // Re-seed collapsed or non-positive-definite components.
+        let tot: f64 = s0.iter().sum();
+        let floor = self.config.weight_floor;
+        let mut count = 0;
+        for c in 0..k {
+            if ok[c] && s0[c] / tot >= floor {
+                continue;
+            }
+            let j = rng.random_range(0..n);
+            means[c * d..(c + 1) * d].copy_from_slice(&batch[j * d..(j + 1) * d]);
+            let ones = vec![1.0; n];
+            component_stats(batch, d, &ones, &mut bm, &mut bc);
+            for a in 0..d {
+                bc[a * d + a] += reg;
+            }
+            let cs = &mut chol[c * d2..(c + 1) * d2];
+            if linalg::cholesky(d, &bc, cs) {
+                covs[c * d2..(c + 1) * d2].copy_from_slice(&bc);
+            } else if linalg::cholesky(d, &self.covs[c * d2..(c + 1) * d2], cs) {
+                let old = self.covs[c * d2..(c + 1) * d2].to_vec();
+                covs[c * d2..(c + 1) * d2].copy_from_slice(&old);
+            } else {
+                return Err(Error::IllDefinedCovariance { component: c });
+            }
+            s0[c] = tot / k as f64;
+            count += 1;
+        }
+        let tot: f64 = s0.iter().sum();
+        let weights: Vec<f64> = s0.iter().map(|s| s / tot).collect();
+        self.gmm = Gmm::from_parts(d, weights, means.clone(), chol);
+        self.s0 = s0;
+        self.means = means;
+        self.covs = covs;
+        self.reseeded += count;
+        self.updates += 1;
+        self.last_ll = ll;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gmm::{EmConfig, Init, fit_em};
+
+    fn start() -> Gmm {
+        Gmm::new(
+            2,
+            &[0.5, 0.5],
+            &[0.5, 0.5, 1.5, -0.5],
+            &[1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0],
+        )
+        .unwrap()
+    }
+
+    fn data() -> Vec<f64> {
+        let g = Gmm::new(
+            2,
+            &[0.4, 0.6],
+            &[0.0, 1.0, 2.0, -1.0],
+            &[0.5, -0.4, -0.4, 2.0, 2.0, 0.3, 0.3, 0.5],
+        )
+        .unwrap();
+        let mut rng = crate::prng(5);
+        let mut out = vec![0.0; 400];
+        for r in out.chunks_mut(2) {
+            g.sample(&mut rng, r);
+        }
+        out
+    }
+
+    #[test]
+    fn alpha_one_is_one_batch_iteration() {
+        let data = data();
+        let cfg = OnlineEmConfig {
+            passes: 1,
+            ..OnlineEmConfig::default()
+        };
+        let mut on = OnlineEm::new(start(), cfg).unwrap();
+        on.update(&data, 1.0, &mut crate::prng(0)).unwrap();
+        let ec = EmConfig {
+            n_components: 2,
+            max_iter: 1,
+            ..EmConfig::default()
+        };
+        let (b, _) = fit_em(&data, 2, &ec, Init::Given(&start()), &mut crate::prng(0)).unwrap();
+        let o = on.gmm();
+        for c in 0..2 {
+            assert!(libm::fabs(o.weights()[c] - b.weights()[c]) < 1e-15);
+            for (x, y) in o.mean(c).iter().zip(b.mean(c)) {
+                assert!(libm::fabs(x - y) < 1e-14);
+            }
+            for (x, y) in o.covariance(c).iter().zip(b.covariance(c)) {
+                assert!(libm::fabs(x - y) < 1e-14);
+            }
+        }
+        assert_eq!(on.reseeded(), 0);
+    }
+
+    #[test]
+    fn far_offset_does_not_cancel() {
+        // Data centred at 1e8 with unit spread: centred statistics keep the
+        // covariance accurate.
+        let mut data = super::super::tests_support::line(200);
+        for v in data.iter_mut() {
+            *v += 1e8;
+        }
+        let g = Gmm::new(1, &[1.0], &[1e8], &[1.0]).unwrap();
+        let mut on = OnlineEm::new(g, OnlineEmConfig::default()).unwrap();
+        for _ in 0..5 {
+            on.update(&data, 0.1, &mut crate::prng(1)).unwrap();
+        }
+        let v = on.gmm().covariance(0)[0];
+        assert!(v.is_finite() && v > 0.5 && v < 1.5, "variance {v}");
+    }
+
+    #[test]
+    fn collapsed_component_is_reseeded() {
+        let g = Gmm::new(1, &[0.5, 0.5], &[0.0, 1e6], &[1.0, 1.0]).unwrap();
+        let cfg = OnlineEmConfig {
+            weight_floor: 0.01,
+            ..OnlineEmConfig::default()
+        };
+        let mut on = OnlineEm::new(g, cfg).unwrap();
+        let data = super::super::tests_support::line(50);
+        on.update(&data, 1.0, &mut crate::prng(2)).unwrap();
+        assert_eq!(on.reseeded(), 1);
+        assert!(libm::fabs(on.gmm().mean(1)[0]) < 3.0);
+        assert!(on.gmm().weights().iter().all(|w| w.is_finite() && *w > 0.0));
+        assert!(on.update(&data, 0.0, &mut crate::prng(2)).is_err());
+        assert!(on.update(&data, 1.5, &mut crate::prng(2)).is_err());
+        assert!(on.update(&[], 0.5, &mut crate::prng(2)).is_err());
+    }
+}
