@@ -1,1 +1,0 @@
-//! Evaluation and displays (Figs. 2, 4, 5).

@@ -1,0 +1,114 @@
+//! Evaluation and displays (Figs. 1, 2, 4, 5).
+//!
+//! | measure | formula | paper |
+//! |---|---|---|
+//! | reachable set | cells of a `bins`-per-dimension grid over the sensory bounds hit by 100,000 noiseless uniform motor commands ([`Reachable`]) | Fig. 1: "100,000 motor configurations uniformly sampled" |
+//! | test set | 30 distinct reachable cells drawn uniformly (fixed seed), one babbled point per cell ([`Reachable::test_set`]) | Fig. 4: "30 test points uniformly distributed in the reachable area of S" |
+//! | control error | e_g = mean over 10 m ~ p(M \| s_g ω_SM) of ‖f(m) − s_g‖₂ (noiseless), E = mean_g e_g ([`control_error`]) | Fig. 4 caption |
+//! | coverage | reachable cells containing a reached s / reachable cells ([`Coverage`]) | Fig. 5: "the auditory area reached by the agent" |
+//! | interest heatmap | histogram of the chosen x in the interest window, 100 bins per dimension, Gaussian filter σ = 5 bins, normalised ([`interest_histogram`]) | Fig. 2 caption |
+//! | model ellipses | mean and 1-σ ellipse of each component's marginal on S ([`ellipses`]) | Fig. 5 caption |
+use alloc::vec::Vec;
+
+use crate::env::Environment;
+use crate::explore::Explorer;
+use crate::{Error, Prng, prng};
+
+mod control;
+mod coverage;
+mod ellipse;
+mod grid;
+mod histogram;
+mod reachable;
+
+pub use control::{ControlError, control_error, distance};
+pub use coverage::Coverage;
+pub use ellipse::{Ellipse, ellipse_of, ellipses};
+pub use grid::{Grid, MAX_CELLS};
+pub use histogram::{
+    Histogram2, gaussian_filter, gaussian_kernel, histogram2d, interest_histogram,
+};
+pub use reachable::{Reachable, ReachableConfig, TestSet};
+
+/// Motor commands drawn per test goal (Fig. 4: "the agent infers 10 motor commands").
+pub const DRAWS_PER_GOAL: usize = 10;
+
+/// One point of a learning curve (Fig. 4).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Evaluation {
+    /// Sensorimotor updates done when measured.
+    pub updates: usize,
+    /// Mean control error over the test goals ([`ControlError::mean`]).
+    pub mean_error: f64,
+    /// Control error per test goal ([`ControlError::per_goal`]).
+    pub per_goal: Vec<f64>,
+    /// [`Coverage::fraction`] of the reachable area reached so far.
+    pub coverage: f64,
+}
+
+/// Measures an explorer along its run: control error on a fixed test set and
+/// coverage of the reachable area. Holds its own generator (seeded at
+/// construction) so evaluating never changes the explorer's run.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    test: TestSet,
+    coverage: Coverage,
+    seen: usize,
+    draws: usize,
+    rng: Prng,
+}
+
+impl Evaluator {
+    /// An evaluator on `reachable`'s grid and the goals `test`, drawing
+    /// [`DRAWS_PER_GOAL`] commands per goal, its generator seeded with `seed`.
+    #[must_use]
+    pub fn new(reachable: &Reachable, test: TestSet, seed: u64) -> Self {
+        Evaluator {
+            coverage: Coverage::new(reachable),
+            test,
+            seen: 0,
+            draws: DRAWS_PER_GOAL,
+            rng: prng(seed),
+        }
+    }
+
+    /// The test goals.
+    #[must_use]
+    pub fn test_set(&self) -> &TestSet {
+        &self.test
+    }
+
+    /// The coverage so far (updated by [`evaluate`](Self::evaluate)).
+    #[must_use]
+    pub fn coverage(&self) -> &Coverage {
+        &self.coverage
+    }
+
+    /// The control error and coverage of `explorer` now. An explorer with no
+    /// sensorimotor model yet (before its first update) is an error.
+    pub fn evaluate<E: Environment>(
+        &mut self,
+        explorer: &Explorer<E>,
+    ) -> Result<Evaluation, Error> {
+        let reached = explorer.reached();
+        self.coverage.add(&reached[self.seen.min(reached.len())..]);
+        self.seen = reached.len();
+        let gmm = explorer.sensorimotor().ok_or_else(|| {
+            Error::InvalidData(
+                "the explorer has no sensorimotor model yet: evaluate after its first update"
+                    .into(),
+            )
+        })?;
+        let e = control_error(explorer.env(), gmm, &self.test, self.draws, &mut self.rng)?;
+        Ok(Evaluation {
+            updates: explorer.updates(),
+            mean_error: e.mean,
+            per_goal: e.per_goal,
+            coverage: self.coverage.fraction(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,172 @@
+//! Unit tests of the evaluation on small environments written here.
+use alloc::vec;
+use alloc::vec::Vec;
+
+use super::*;
+use crate::Prng;
+use crate::env::Environment;
+use crate::explore::tests::TinyArm;
+use crate::explore::{Config, Explorer, Strategy};
+
+/// s = (m₁³, m₂³) on [−1, 1]²: motor babbling piles up near 0, every cell is reachable.
+struct Cube {
+    b: Vec<(f64, f64)>,
+}
+
+impl Environment for Cube {
+    fn motor_dim(&self) -> usize {
+        2
+    }
+    fn sensory_dim(&self) -> usize {
+        2
+    }
+    fn motor_bounds(&self) -> &[(f64, f64)] {
+        &self.b
+    }
+    fn sensory_bounds(&self) -> &[(f64, f64)] {
+        &self.b
+    }
+    fn execute(&self, m: &[f64], s: &mut [f64], _noise: Option<&mut Prng>) {
+        s[0] = m[0] * m[0] * m[0];
+        s[1] = m[1] * m[1] * m[1];
+    }
+}
+
+#[test]
+fn test_goals_are_uniform_over_reachable_cells_not_over_babbling() {
+    let env = Cube {
+        b: vec![(-1.0, 1.0); 2],
+    };
+    let cfg = ReachableConfig {
+        samples: 100_000,
+        bins: 10,
+        n_goals: 30,
+        seed: 1,
+    };
+    let r = Reachable::sample(&env, &cfg).unwrap();
+    assert_eq!(r.occupied().len(), 100);
+    // Babbling is far from uniform: the 4 central cells hold > 30 % of the samples
+    // (P(|m³| < 0.2) = 0.2^(1/3) ≈ 0.585 per axis → 0.34).
+    let central: u32 = [44, 45, 54, 55].iter().map(|&c| r.counts()[c]).sum();
+    assert!(central > 30_000, "{central}");
+    // Goals: count how often each cell is drawn over 300 test sets of 30 (9,000 draws).
+    let mut hits = vec![0u32; 100];
+    for seed in 0..300 {
+        let t = r.test_set(30, seed).unwrap();
+        let mut cells = t.cells.clone();
+        cells.sort_unstable();
+        cells.dedup();
+        assert_eq!(cells.len(), 30, "distinct cells");
+        for (i, &c) in t.cells.iter().enumerate() {
+            assert_eq!(
+                r.grid().cell(t.goal(i)),
+                Some(c),
+                "each goal lies in its cell"
+            );
+            hits[c] += 1;
+        }
+    }
+    // χ² against uniform (expected 90 per cell, 99 degrees of freedom): the 0.1 % critical value is 148.2.
+    let chi2: f64 = hits
+        .iter()
+        .map(|&h| (f64::from(h) - 90.0).powi(2) / 90.0)
+        .sum();
+    assert!(chi2 < 148.2, "χ² = {chi2}");
+    let central_hits: u32 = [44, 45, 54, 55].iter().map(|&c| hits[c]).sum();
+    assert!(
+        central_hits < 600,
+        "the central cells are not favoured: {central_hits} of 9000"
+    );
+    // Fixed seed, fixed set.
+    assert_eq!(r.test_set(30, 7).unwrap(), r.test_set(30, 7).unwrap());
+    assert!(r.test_set(101, 7).is_err() && r.test_set(0, 7).is_err());
+}
+
+#[test]
+fn coverage_counts_reachable_cells_only() {
+    let env = Cube {
+        b: vec![(-1.0, 1.0); 2],
+    };
+    let r = Reachable::sample(
+        &env,
+        &ReachableConfig {
+            samples: 20_000,
+            bins: 4,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(r.occupied().len(), 16);
+    let mut c = Coverage::new(&r);
+    assert_eq!(c.fraction(), 0.0);
+    c.add(&[0.1, 0.1, 0.15, 0.12, -0.9, 0.9, 5.0, 5.0]);
+    assert_eq!(c.fraction(), 2.0 / 16.0);
+}
+
+#[test]
+fn control_error_by_hand_and_learning_lowers_it() {
+    let env = TinyArm::new(0.0);
+    let cfg = ReachableConfig {
+        samples: 20_000,
+        bins: 20,
+        n_goals: 10,
+        seed: 3,
+    };
+    let (r, t) = Reachable::paper_test_set(&env, &cfg).unwrap();
+    assert_eq!(t.len(), 10);
+    let config = Config {
+        k_sm: 8,
+        sm_step: 200,
+        planned_updates: 20,
+        ..Config::paper(Strategy::SaggRandom)
+    };
+    let mut e = Explorer::new(TinyArm::new(0.0), config, 9).unwrap();
+    let mut ev = Evaluator::new(&r, t.clone(), 5);
+    assert!(ev.evaluate(&e).is_err(), "no model before the first update");
+    e.run_update().unwrap();
+    let first = ev.evaluate(&e).unwrap();
+    for _ in 0..19 {
+        e.run_update().unwrap();
+    }
+    let last = ev.evaluate(&e).unwrap();
+    assert_eq!((first.updates, last.updates), (1, 20));
+    assert_eq!(last.per_goal.len(), 10);
+    let mean = last.per_goal.iter().sum::<f64>() / 10.0;
+    assert!((last.mean_error - mean).abs() < 1e-15);
+    assert!(
+        last.mean_error < first.mean_error,
+        "{} → {}",
+        first.mean_error,
+        last.mean_error
+    );
+    assert!(last.coverage >= first.coverage && last.coverage > 0.0 && last.coverage <= 1.0);
+
+    // By hand: a one-component model whose conditional p(M | s) is a point mass at m = 0
+    // (arm stretched along x, s = (1, 0)): every draw reaches (1, 0), e_g = ‖(1, 0) − s_g‖.
+    let g = crate::gmm::Gmm::new(
+        5,
+        &[1.0],
+        &[0.0, 0.0, 0.0, 1.0, 0.0],
+        &diag(&[1e-12, 1e-12, 1e-12, 1.0, 1.0]),
+    )
+    .unwrap();
+    let mut rng = crate::prng(0);
+    let ce = control_error(&env, &g, &t, 10, &mut rng).unwrap();
+    for i in 0..t.len() {
+        let expect = distance(&[1.0, 0.0], t.goal(i));
+        assert!(
+            (ce.per_goal[i] - expect).abs() < 1e-4,
+            "{} vs {expect}",
+            ce.per_goal[i]
+        );
+    }
+}
+
+fn diag(v: &[f64]) -> Vec<f64> {
+    let d = v.len();
+    let mut m = vec![0.0; d * d];
+    for i in 0..d {
+        m[i * d + i] = v[i];
+    }
+    m
+}

@@ -1,1 +1,0 @@
-//! Algorithm 1 and the strategies of Table I (Sections III–IV).

@@ -1,0 +1,296 @@
+//! The interest model ω_I of the active strategies: competence progress as the
+//! covariance of time and competence (Section IV).
+//!
+//! Paper, Section IV: "each episode is associated with a tuple (t, x, c),
+//! where t is the (normalized) time index of the iteration. We then consider
+//! the competence progress as a correlation between time and competence …
+//! we learn the joint distribution p(T X C | ω_TXC) … using a classical
+//! version of EM on a GMM of K_I (=12) components using the last
+//! sm_step · im_step tuples (t, x, c) … After convergence of the EM algorithm,
+//! we bias the result by setting the a priori distributions of the model
+//! ω_TXC (i.e. the weight of each Gaussian) to the resulting value of the
+//! covariance between t and c (normalized to sum up to 1 and considering only
+//! the positive correlations). Finally, the interest model p(X | ω_I)
+//! corresponds to the Bayesian inference p(X | [T = t⁺] ω_TXC), where t⁺ is
+//! the time index of the future update of the sensorimotor model (e.g. if the
+//! t values of the learning set are {1, …, n}, then t⁺ = n + 1)."
+//!
+//! # Time index and its normalisation (our choices, the paper is silent)
+//! - The time of the iteration with global index i (0-based, bootstrap
+//!   included) is measured in sensorimotor updates: t_i = (i + 1) / sm_step.
+//!   The lot collected after u updates has t ∈ (u, u + 1], the update that
+//!   closes it happens at t = u + 1. After the U-th update the window holds
+//!   t ≤ U and the next update happens at t⁺ = U + 1: the paper's
+//!   "{1, …, n} → n + 1" with n = U counted in updates.
+//! - For the fit, t is centred on the current update and scaled by the
+//!   window length: τ = (t − U) / im_step ∈ (−1, 0], τ⁺ = 1 / im_step. The
+//!   window then spans a unit interval, like x (the environments' coordinates
+//!   are ≈ [−1, 1]) and c ∈ (0, 1], so k-means and `reg_covar` act on
+//!   comparable scales. The normalised weights are invariant to this choice:
+//!   scaling t by a scales every Σ_tc by a.
+//! - Layout of a tuple: (τ, x₁ … x_d, c): τ first, c last.
+//! - Bootstrap iterations (no sensorimotor model, no prediction or goal,
+//!   hence no competence) are not put in the window.
+//!
+//! # Fitting
+//! After each sensorimotor update the mixture is fitted by batch EM to
+//! convergence (`im_tol`, at most `im_max_iter` iterations), warm-started from
+//! the previous fit with its time means shifted by −1/im_step (the same
+//! instants expressed in the new τ), k-means the first time or when the warm
+//! start fails. A window with fewer than K_I · (dim + 1) tuples is not fitted
+//! (the interest stays uniform). If EM fails even from k-means (an
+//! ill-defined covariance), the interest is uniform until the next update and
+//! the failure is counted. When no component has Σ_tc > 0 the interest is
+//! uniform (counted as a *uniform fallback*).
+use alloc::vec::Vec;
+
+use super::window::Window;
+use crate::Error;
+use crate::Prng;
+use crate::gmm::{EmConfig, Gmm, Init, fit_em};
+
+/// τ = (t − U) / im_step: the normalised time of a tuple with time `t`
+/// (in sensorimotor updates) at the fit that follows the `current_update`-th
+/// (U-th) update. The next update is at τ⁺ = `normalised_time(U + 1, U, im_step)` = 1 / im_step.
+#[must_use]
+pub fn normalised_time(t: f64, current_update: usize, im_step: usize) -> f64 {
+    (t - current_update as f64) / im_step as f64
+}
+
+/// The competence-progress weights of a fitted p(T X C): component k gets
+/// max(Σ_k[t, c], 0) / Σ_j max(Σ_j[t, c], 0), with t the first and c the
+/// last dimension. All zeros when no component has a positive covariance.
+#[must_use]
+pub fn progress_weights(fit: &Gmm) -> Vec<f64> {
+    let d = fit.dim();
+    let mut w: Vec<f64> = (0..fit.n_components())
+        .map(|k| {
+            let c = fit.covariance(k)[d - 1]; // row 0 (t), column d − 1 (c)
+            if c > 0.0 && c.is_finite() { c } else { 0.0 }
+        })
+        .collect();
+    let sum: f64 = w.iter().sum();
+    if sum > 0.0 {
+        for v in &mut w {
+            *v /= sum;
+        }
+    }
+    w
+}
+
+/// p(X | [T = τ⁺] ω_TXC) from a fitted mixture over (τ, x, c) whose weights
+/// are replaced by [`progress_weights`]: the components with a positive
+/// Σ_tc, restricted to (τ, x) (marginalising c), conditioned on τ = `t_plus`.
+/// `Ok(None)` when no component has a positive covariance (uniform fallback).
+pub fn interest_from_fit(fit: &Gmm, t_plus: f64) -> Result<Option<Gmm>, Error> {
+    let d = fit.dim();
+    if d < 3 {
+        return Err(Error::InvalidData(alloc::format!(
+            "an interest mixture is over (t, x, c): dimension {d} < 3"
+        )));
+    }
+    let w = progress_weights(fit);
+    let e = d - 1; // dimensions (t, x) kept
+    let mut weights = Vec::new();
+    let mut means = Vec::new();
+    let mut covs = Vec::new();
+    for (k, &wk) in w.iter().enumerate() {
+        if wk <= 0.0 {
+            continue;
+        }
+        weights.push(wk);
+        means.extend_from_slice(&fit.mean(k)[..e]);
+        let c = fit.covariance(k);
+        for i in 0..e {
+            covs.extend_from_slice(&c[i * d..i * d + e]);
+        }
+    }
+    if weights.is_empty() {
+        return Ok(None);
+    }
+    let tx = Gmm::new(e, &weights, &means, &covs)?;
+    Ok(Some(tx.condition(&[0], &[t_plus])?))
+}
+
+/// Counters of the interest model (reported by the explorer).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct InterestCounters {
+    /// Fits done.
+    pub fits: usize,
+    /// Fits after which no component had Σ_tc > 0, so the interest fell back to uniform.
+    pub uniform_fallbacks: usize,
+    /// Fits where EM failed even from k-means (interest uniform until the next update).
+    pub fit_failures: usize,
+    /// Draws of p(X | ω_I) that stayed outside the choice-space bounds after
+    /// `interest_max_draws` attempts and were clipped.
+    pub clipped_draws: usize,
+    /// Draws of p(X | ω_I) that fell outside the bounds and were redrawn.
+    pub redraws: usize,
+}
+
+/// The state of the interest model: the window of tuples and the current fit.
+#[derive(Debug, Clone)]
+pub(crate) struct InterestModel {
+    /// (t, x, c) rows with t in sensorimotor updates (not normalised).
+    pub window: Window,
+    /// The last raw EM fit over (τ, x, c), in the τ of its own update.
+    pub fit: Option<Gmm>,
+    /// p(X | τ⁺) with the competence-progress weights, `None` = uniform.
+    pub interest: Option<Gmm>,
+    pub counters: InterestCounters,
+    scratch: Vec<f64>,
+}
+
+impl InterestModel {
+    pub fn new(choice_dim: usize, capacity: usize) -> Self {
+        InterestModel {
+            window: Window::new(choice_dim + 2, capacity),
+            fit: None,
+            interest: None,
+            counters: InterestCounters::default(),
+            scratch: Vec::new(),
+        }
+    }
+
+    /// Refits after the `update`-th sensorimotor update.
+    pub fn refit(
+        &mut self,
+        update: usize,
+        k_i: usize,
+        im_step: usize,
+        em: &EmConfig,
+        rng: &mut Prng,
+    ) -> Result<(), Error> {
+        let d = self.window.width();
+        if self.window.len() < k_i * (d + 1) {
+            self.interest = None;
+            return Ok(());
+        }
+        self.window.copy_chronological(&mut self.scratch);
+        for row in self.scratch.chunks_exact_mut(d) {
+            row[0] = normalised_time(row[0], update, im_step);
+        }
+        // Warm start: the previous fit, its time means moved to the new τ.
+        let warm = match &self.fit {
+            Some(prev) if prev.n_components() == k_i => {
+                shift_time(prev, -1.0 / im_step as f64).ok()
+            }
+            _ => None,
+        };
+        let fitted = match &warm {
+            Some(w) => fit_em(&self.scratch, d, em, Init::Given(w), rng)
+                .or_else(|_| fit_em(&self.scratch, d, em, Init::KMeans, rng)),
+            None => fit_em(&self.scratch, d, em, Init::KMeans, rng),
+        };
+        self.counters.fits += 1;
+        match fitted {
+            Ok((g, _report)) => {
+                let t_plus = normalised_time((update + 1) as f64, update, im_step);
+                self.interest = interest_from_fit(&g, t_plus)?;
+                if self.interest.is_none() {
+                    self.counters.uniform_fallbacks += 1;
+                }
+                self.fit = Some(g);
+            }
+            Err(_) => {
+                self.counters.fit_failures += 1;
+                self.interest = None;
+                self.fit = None;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The same mixture with every mean's first coordinate moved by `dt`.
+fn shift_time(g: &Gmm, dt: f64) -> Result<Gmm, Error> {
+    let d = g.dim();
+    let k = g.n_components();
+    let mut means = Vec::with_capacity(k * d);
+    let mut covs = Vec::with_capacity(k * d * d);
+    for j in 0..k {
+        let start = means.len();
+        means.extend_from_slice(g.mean(j));
+        means[start] += dt;
+        covs.extend_from_slice(&g.covariance(j));
+    }
+    Gmm::new(d, g.weights(), &means, &covs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::vec;
+
+    /// A mixture over (t, x, c) with known covariances: Σ_tc = 0.3, −0.2, 0.1.
+    fn known() -> Gmm {
+        let means = [0.0, 0.5, 0.5, -0.5, -0.5, 0.2, 0.2, 0.0, 0.8];
+        #[rustfmt::skip]
+        let covs = [
+            1.0, 0.2, 0.3,   0.2, 1.0, 0.0,   0.3, 0.0, 1.0,
+            1.0, 0.0, -0.2,  0.0, 1.0, 0.0,   -0.2, 0.0, 1.0,
+            0.5, 0.1, 0.1,   0.1, 0.4, 0.0,   0.1, 0.0, 0.3,
+        ];
+        Gmm::new(3, &[0.2, 0.5, 0.3], &means, &covs).unwrap()
+    }
+
+    fn normal(x: f64, mu: f64, var: f64) -> f64 {
+        libm::exp(-0.5 * (x - mu) * (x - mu) / var) / libm::sqrt(2.0 * core::f64::consts::PI * var)
+    }
+
+    #[test]
+    fn weights_are_the_positive_covariances_normalised() {
+        let w = progress_weights(&known());
+        // 0.3 / 0.4, 0 (negative), 0.1 / 0.4 — the fitted weights 0.2, 0.5, 0.3 are ignored.
+        assert!(
+            (w[0] - 0.75).abs() < 1e-12 && w[1] == 0.0 && (w[2] - 0.25).abs() < 1e-12,
+            "{w:?}"
+        );
+    }
+
+    #[test]
+    fn interest_is_the_conditional_at_t_plus() {
+        let g = interest_from_fit(&known(), 0.5).unwrap().unwrap();
+        assert_eq!((g.dim(), g.n_components()), (1, 2));
+        // By hand: w_k ∝ π_k N(t⁺ | μ_t, σ_tt); μ_x|t = μ_x + Σ_xt/σ_tt (t⁺ − μ_t); σ_x|t = σ_xx − Σ_xt²/σ_tt.
+        let a = 0.75 * normal(0.5, 0.0, 1.0);
+        let b = 0.25 * normal(0.5, 0.2, 0.5);
+        let (wa, wb) = (a / (a + b), b / (a + b));
+        assert!((g.weights()[0] - wa).abs() < 1e-12 && (g.weights()[1] - wb).abs() < 1e-12);
+        assert!((g.mean(0)[0] - 0.6).abs() < 1e-12);
+        assert!((g.mean(1)[0] - 0.06).abs() < 1e-12);
+        assert!((g.covariance(0)[0] - 0.96).abs() < 1e-12);
+        assert!((g.covariance(1)[0] - 0.38).abs() < 1e-12);
+    }
+
+    #[test]
+    fn no_positive_covariance_means_uniform() {
+        let means = [0.0; 6];
+        let covs = [
+            1.0, 0.0, -0.1, 0.0, 1.0, 0.0, -0.1, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
+            1.0,
+        ];
+        let g = Gmm::new(3, &[0.5, 0.5], &means, &covs).unwrap();
+        assert_eq!(progress_weights(&g), vec![0.0, 0.0]);
+        assert!(interest_from_fit(&g, 0.1).unwrap().is_none());
+    }
+
+    #[test]
+    fn time_normalisation() {
+        // After update U = 20 with im_step 12: the window's t ∈ (8, 20] maps to (−1, 0], t⁺ = 21 to 1/12.
+        assert_eq!(normalised_time(20.0, 20, 12), 0.0);
+        assert_eq!(normalised_time(8.0, 20, 12), -1.0);
+        assert!((normalised_time(21.0, 20, 12) - 1.0 / 12.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn warm_start_shift_moves_only_time_means() {
+        let g = known();
+        let s = shift_time(&g, -0.25).unwrap();
+        for k in 0..3 {
+            assert_eq!(s.mean(k)[0], g.mean(k)[0] - 0.25);
+            assert_eq!(&s.mean(k)[1..], &g.mean(k)[1..]);
+        }
+    }
+}
