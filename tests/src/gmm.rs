@@ -1,0 +1,832 @@
+//! `babble::gmm` against the reference libraries (scikit-learn 1.9.1, gmr
+//! 2.0.3; fixtures written by `tests/oracles/gen.py`), exact identities,
+//! properties and degenerate cases (issue 2).
+
+use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
+use babble::{Error, prng};
+use proptest::prelude::*;
+use serde::Deserialize;
+
+// ---------------------------------------------------------------- fixtures
+
+#[derive(Deserialize)]
+struct Params {
+    weights: Vec<f64>,
+    means: Vec<f64>,
+    covariances: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct Run {
+    max_iter: usize,
+    tol: f64,
+    n_iter: usize,
+    converged: bool,
+    lower_bound: f64,
+    lower_bounds: Vec<f64>,
+    weights: Vec<f64>,
+    means: Vec<f64>,
+    covariances: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct EmFixture {
+    dim: usize,
+    data: Vec<f64>,
+    init: Params,
+    reg_covar: f64,
+    runs: Vec<Run>,
+    score_samples: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct CondCase {
+    x: Vec<f64>,
+    weights: Vec<f64>,
+    means: Vec<f64>,
+    covariances: Vec<f64>,
+    predict: Vec<f64>,
+    total_covariance: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct CondMixture {
+    name: String,
+    dim: usize,
+    weights: Vec<f64>,
+    means: Vec<f64>,
+    covariances: Vec<f64>,
+    given: Vec<usize>,
+    cases: Vec<CondCase>,
+    density_points: Vec<f64>,
+    density: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct CondFixture {
+    mixtures: Vec<CondMixture>,
+}
+
+fn em_fixture(name: &str) -> EmFixture {
+    let text = match name {
+        "2d" => include_str!("../fixtures/gmm_em_2d.json"),
+        "4d" => include_str!("../fixtures/gmm_em_4d.json"),
+        _ => unreachable!(),
+    };
+    serde_json::from_str(text).expect("fixture parses")
+}
+
+fn cond_fixture() -> CondFixture {
+    serde_json::from_str(include_str!("../fixtures/gmm_condition.json")).expect("fixture parses")
+}
+
+#[track_caller]
+fn close(what: &str, got: &[f64], want: &[f64], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{what}: lengths differ");
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        let err = (g - w).abs() / w.abs().max(1.0);
+        assert!(
+            err <= tol,
+            "{what}[{i}]: got {g}, want {w} (error {err:e} > {tol:e})"
+        );
+    }
+}
+
+fn all_covariances(g: &Gmm) -> Vec<f64> {
+    (0..g.n_components())
+        .flat_map(|k| g.covariance(k))
+        .collect()
+}
+
+fn params_gmm(dim: usize, p: &Params) -> Gmm {
+    Gmm::new(dim, &p.weights, &p.means, &p.covariances).unwrap()
+}
+
+fn check_gmm(what: &str, g: &Gmm, weights: &[f64], means: &[f64], covs: &[f64], tol: f64) {
+    close(&format!("{what} weights"), g.weights(), weights, tol);
+    close(&format!("{what} means"), g.means(), means, tol);
+    close(
+        &format!("{what} covariances"),
+        &all_covariances(g),
+        covs,
+        tol,
+    );
+}
+
+// ------------------------------------------------------- batch EM oracle
+
+fn em_against_sklearn(name: &str) {
+    let f = em_fixture(name);
+    let init = params_gmm(f.dim, &f.init);
+    let k = init.n_components();
+    for run in &f.runs {
+        // scikit-learn's tol = 0 ("never stop early") is tol = f64::MIN_POSITIVE here (tol must be > 0).
+        let tol = if run.tol == 0.0 {
+            f64::MIN_POSITIVE
+        } else {
+            run.tol
+        };
+        let config = EmConfig {
+            n_components: k,
+            tol,
+            max_iter: run.max_iter,
+            reg_covar: f.reg_covar,
+            n_init: 1,
+        };
+        let (g, report) =
+            fit_em(&f.data, f.dim, &config, Init::Given(&init), &mut prng(0)).unwrap();
+        let what = format!("{name} max_iter={} tol={}", run.max_iter, run.tol);
+        assert_eq!(report.n_iter, run.n_iter, "{what}: n_iter");
+        assert_eq!(report.converged, run.converged, "{what}: converged");
+        close(
+            &format!("{what} lower bounds"),
+            &report.lower_bounds,
+            &run.lower_bounds,
+            1e-12,
+        );
+        close(
+            &format!("{what} lower bound"),
+            &[*report.lower_bounds.last().unwrap()],
+            &[run.lower_bound],
+            1e-12,
+        );
+        check_gmm(&what, &g, &run.weights, &run.means, &run.covariances, 1e-10);
+        if run.converged {
+            let ss = g.score_samples(&f.data).unwrap();
+            close(
+                &format!("{what} score_samples"),
+                &ss,
+                &f.score_samples,
+                1e-10,
+            );
+        }
+    }
+}
+
+#[test]
+fn em_matches_sklearn_on_the_numerics_data_set() {
+    em_against_sklearn("2d");
+}
+
+#[test]
+fn em_matches_sklearn_in_4d() {
+    em_against_sklearn("4d");
+}
+
+#[test]
+fn numerics_md_hand_values() {
+    let f = em_fixture("2d");
+    let init = params_gmm(2, &f.init);
+    let one = EmConfig {
+        n_components: 2,
+        tol: 1e-3,
+        max_iter: 1,
+        ..EmConfig::default()
+    };
+    let (g, r) = fit_em(&f.data, 2, &one, Init::Given(&init), &mut prng(0)).unwrap();
+    close("lb", &r.lower_bounds, &[-5.080_886_500_672_159], 1e-13);
+    close(
+        "w",
+        g.weights(),
+        &[0.447_455_713_263, 0.552_544_286_737],
+        1e-11,
+    );
+    close(
+        "m",
+        g.means(),
+        &[
+            -0.133_933_166_052,
+            1.074_850_680_208,
+            2.186_462_191_147,
+            -1.029_902_855_424,
+        ],
+        1e-11,
+    );
+    let conv = EmConfig {
+        n_components: 2,
+        ..EmConfig::default()
+    };
+    let (g, r) = fit_em(&f.data, 2, &conv, Init::Given(&init), &mut prng(0)).unwrap();
+    assert_eq!(r.n_iter, 6);
+    assert!(r.converged);
+    close(
+        "lb",
+        &[*r.lower_bounds.last().unwrap()],
+        &[-3.508_371_300_974_330_7],
+        1e-13,
+    );
+    close(
+        "w",
+        g.weights(),
+        &[0.484_547_148_399, 0.515_452_851_601],
+        1e-11,
+    );
+    close(
+        "m",
+        g.means(),
+        &[
+            0.029_936_570_284,
+            0.884_642_633_306,
+            2.199_390_978_734,
+            -1.002_555_179_604,
+        ],
+        1e-11,
+    );
+    let ss = g.score_samples(&f.data[..6]).unwrap();
+    close(
+        "ss",
+        &ss,
+        &[-4.455_948_468_507, -5.974_776_938_08, -5.045_150_725_499],
+        1e-11,
+    );
+}
+
+// ------------------------------------------------------ conditioning oracle
+
+#[test]
+fn conditioning_matches_gmr() {
+    for m in cond_fixture().mixtures {
+        let g = Gmm::new(m.dim, &m.weights, &m.means, &m.covariances).unwrap();
+        let mut cond: Conditioner = g.conditioner(&m.given).unwrap();
+        let dy = m.dim - m.given.len();
+        let inferred: Vec<usize> = (0..m.dim).filter(|i| !m.given.contains(i)).collect();
+        assert_eq!(cond.inferred(), &inferred[..]);
+        assert_eq!(cond.given(), &m.given[..]);
+        for c in &m.cases {
+            let what = format!("{} at x = {:?}", m.name, c.x);
+            let cg = g.condition(&m.given, &c.x).unwrap();
+            check_gmm(&what, &cg, &c.weights, &c.means, &c.covariances, 1e-10);
+            close(
+                &format!("{what} conditioner weights"),
+                cond.weights(&c.x),
+                &c.weights,
+                1e-10,
+            );
+            let mut y = vec![0.0; dy];
+            cond.predict(&c.x, &mut y);
+            close(&format!("{what} predict"), &y, &c.predict, 1e-10);
+            close(
+                &format!("{what} mixture_mean"),
+                &cg.mixture_mean(),
+                &c.predict,
+                1e-10,
+            );
+            let mut cov = vec![0.0; dy * dy];
+            cond.covariance(&c.x, &mut cov);
+            close(
+                &format!("{what} total covariance"),
+                &cov,
+                &c.total_covariance,
+                1e-10,
+            );
+            close(
+                &format!("{what} mixture_covariance"),
+                &cg.mixture_covariance(),
+                &c.total_covariance,
+                1e-10,
+            );
+        }
+        let n = m.density.len();
+        let dens: Vec<f64> = (0..n)
+            .map(|i| g.density(&m.density_points[i * m.dim..(i + 1) * m.dim]))
+            .collect();
+        close(&format!("{} density", m.name), &dens, &m.density, 1e-10);
+    }
+}
+
+// ------------------------------------------------------- exact identities
+
+#[test]
+fn online_alpha_one_is_one_batch_iteration() {
+    for name in ["2d", "4d"] {
+        let f = em_fixture(name);
+        let init = params_gmm(f.dim, &f.init);
+        let k = init.n_components();
+        let config = OnlineEmConfig {
+            passes: 1,
+            reg_covar: f.reg_covar,
+            ..OnlineEmConfig::default()
+        };
+        let mut on = OnlineEm::new(init.clone(), config).unwrap();
+        on.update(&f.data, 1.0, &mut prng(0)).unwrap();
+        assert_eq!(on.reseeded(), 0);
+        // against our batch EM: rounding level
+        let one = EmConfig {
+            n_components: k,
+            max_iter: 1,
+            reg_covar: f.reg_covar,
+            ..EmConfig::default()
+        };
+        let (b, _) = fit_em(&f.data, f.dim, &one, Init::Given(&init), &mut prng(0)).unwrap();
+        check_gmm(
+            name,
+            on.gmm(),
+            b.weights(),
+            b.means(),
+            &all_covariances(&b),
+            1e-14,
+        );
+        // and against scikit-learn's one iteration
+        let r = &f.runs[0];
+        assert_eq!(r.max_iter, 1);
+        check_gmm(name, on.gmm(), &r.weights, &r.means, &r.covariances, 1e-10);
+        close(
+            "lot log-likelihood",
+            &[on.last_log_likelihood()],
+            &[r.lower_bound],
+            1e-12,
+        );
+    }
+}
+
+fn block_diagonal() -> Gmm {
+    // dims {0, 2} and {1, 3} independent
+    let s = [
+        2.0, 0.0, 0.6, 0.0, 0.0, 1.5, 0.0, -0.4, 0.6, 0.0, 1.0, 0.0, 0.0, -0.4, 0.0, 0.8,
+    ];
+    Gmm::new(4, &[1.0], &[1.0, -2.0, 0.5, 3.0], &s).unwrap()
+}
+
+#[test]
+fn conditioning_a_block_diagonal_gaussian_gives_the_marginal() {
+    let g = block_diagonal();
+    let marg = g.marginal(&[1, 3]).unwrap();
+    for x in [[0.0, 0.0], [5.0, -3.0], [1.0, 0.5]] {
+        let c = g.condition(&[0, 2], &x).unwrap();
+        check_gmm(
+            "block",
+            &c,
+            marg.weights(),
+            marg.means(),
+            &all_covariances(&marg),
+            1e-14,
+        );
+    }
+}
+
+fn mixture_4d() -> Gmm {
+    let f = cond_fixture();
+    let m = f.mixtures.iter().find(|m| m.dim == 5).unwrap();
+    Gmm::new(m.dim, &m.weights, &m.means, &m.covariances).unwrap()
+}
+
+#[test]
+fn joint_is_marginal_times_conditional() {
+    let g = mixture_4d();
+    let given = [3, 0];
+    let inferred = [1, 2, 4];
+    let marg = g.marginal(&given).unwrap();
+    let mut rng = prng(11);
+    let mut p = vec![0.0; 5];
+    for _ in 0..20 {
+        g.sample(&mut rng, &mut p);
+        let x: Vec<f64> = given.iter().map(|&i| p[i]).collect();
+        let y: Vec<f64> = inferred.iter().map(|&i| p[i]).collect();
+        let c = g.condition(&given, &x).unwrap();
+        let lhs = g.log_density(&p);
+        let rhs = marg.log_density(&x) + c.log_density(&y);
+        assert!(
+            (lhs - rhs).abs() < 1e-11 * lhs.abs().max(1.0),
+            "{lhs} vs {rhs}"
+        );
+    }
+}
+
+#[test]
+fn log_density_matches_a_naive_computation() {
+    let g = mixture_4d();
+    let d = g.dim();
+    let x = [0.3, -1.0, 2.0, 0.5, 0.0];
+    // naive: Σ π_k (2π)^{-d/2} det(Σ)^{-1/2} exp(-½ (x-μ)ᵀ Σ⁻¹ (x-μ)) with Σ⁻¹ via Gauss-Jordan
+    let mut p = 0.0;
+    for k in 0..g.n_components() {
+        let s = g.covariance(k);
+        let (inv, det) = invert(d, &s);
+        let z: Vec<f64> = (0..d).map(|i| x[i] - g.mean(k)[i]).collect();
+        let q: f64 = (0..d)
+            .map(|i| (0..d).map(|j| z[i] * inv[i * d + j] * z[j]).sum::<f64>())
+            .sum();
+        p += g.weights()[k] * (2.0 * std::f64::consts::PI).powf(-(d as f64) / 2.0) / det.sqrt()
+            * (-0.5 * q).exp();
+    }
+    assert!((g.density(&x) / p - 1.0).abs() < 1e-12);
+}
+
+fn invert(d: usize, a: &[f64]) -> (Vec<f64>, f64) {
+    let mut m = a.to_vec();
+    let mut inv: Vec<f64> = (0..d * d)
+        .map(|i| if i / d == i % d { 1.0 } else { 0.0 })
+        .collect();
+    let mut det = 1.0;
+    for c in 0..d {
+        let piv = (c..d)
+            .max_by(|&i, &j| m[i * d + c].abs().total_cmp(&m[j * d + c].abs()))
+            .unwrap();
+        if piv != c {
+            for j in 0..d {
+                m.swap(piv * d + j, c * d + j);
+                inv.swap(piv * d + j, c * d + j);
+            }
+            det = -det;
+        }
+        let v = m[c * d + c];
+        det *= v;
+        for j in 0..d {
+            m[c * d + j] /= v;
+            inv[c * d + j] /= v;
+        }
+        for i in 0..d {
+            if i != c {
+                let f = m[i * d + c];
+                for j in 0..d {
+                    m[i * d + j] -= f * m[c * d + j];
+                    inv[i * d + j] -= f * inv[c * d + j];
+                }
+            }
+        }
+    }
+    (inv, det)
+}
+
+// ------------------------------------------------------------- properties
+
+fn spd(dim: usize, a: &[f64], ridge: f64) -> Vec<f64> {
+    let mut s = vec![0.0; dim * dim];
+    for i in 0..dim {
+        for j in 0..dim {
+            s[i * dim + j] = (0..dim)
+                .map(|k| a[i * dim + k] * a[j * dim + k])
+                .sum::<f64>()
+                / dim as f64;
+        }
+        s[i * dim + i] += ridge;
+    }
+    s
+}
+
+fn random_gmm(dim: usize, k: usize, seed: u64) -> Gmm {
+    use rand::RngExt;
+    let mut rng = prng(seed);
+    let weights: Vec<f64> = (0..k).map(|_| 0.2 + rng.random::<f64>()).collect();
+    let means: Vec<f64> = (0..k * dim)
+        .map(|_| 4.0 * (rng.random::<f64>() - 0.5))
+        .collect();
+    let mut covs = Vec::new();
+    for _ in 0..k {
+        let a: Vec<f64> = (0..dim * dim)
+            .map(|_| 2.0 * rng.random::<f64>() - 1.0)
+            .collect();
+        covs.extend(spd(dim, &a, 0.1));
+    }
+    Gmm::new(dim, &weights, &means, &covs).unwrap()
+}
+
+fn draw(g: &Gmm, n: usize, seed: u64) -> Vec<f64> {
+    let mut rng = prng(seed);
+    let mut out = vec![0.0; n * g.dim()];
+    for row in out.chunks_mut(g.dim()) {
+        g.sample(&mut rng, row);
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+    #[test]
+    fn cholesky_reproduces_the_covariance(dim in 1usize..8, a in prop::collection::vec(-2.0f64..2.0, 64), ridge in 1e-3f64..1.0) {
+        let s = spd(dim, &a[..dim * dim], ridge);
+        let g = Gmm::new(dim, &[1.0], &vec![0.0; dim], &s).unwrap();
+        let l = g.cholesky(0);
+        for i in 0..dim {
+            for j in i + 1..dim {
+                prop_assert_eq!(l[i * dim + j], 0.0);
+            }
+        }
+        let back = g.covariance(0);
+        let scale = s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (x, y) in back.iter().zip(&s) {
+            prop_assert!((x - y).abs() <= 1e-13 * scale);
+        }
+    }
+
+    #[test]
+    fn conditional_weights_sum_to_one(seed in 0u64..1000, split in 0usize..4, x in prop::collection::vec(-5.0f64..5.0, 3)) {
+        let g = random_gmm(5, 4, seed);
+        let given: &[usize] = [&[0usize][..], &[4, 1], &[2, 0, 3], &[1, 3]][split];
+        let mut c = g.conditioner(given).unwrap();
+        let w = c.weights(&x[..given.len()]);
+        prop_assert!(w.iter().all(|v| v.is_finite() && *v >= 0.0));
+        prop_assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn em_lower_bound_never_decreases_without_regularisation(seed in 0u64..1000) {
+        let truth = random_gmm(2, 3, seed);
+        let data = draw(&truth, 300, seed + 1);
+        let config = EmConfig { n_components: 3, reg_covar: 0.0, tol: 1e-9, max_iter: 60, n_init: 1 };
+        let (_, r) = fit_em(&data, 2, &config, Init::KMeans, &mut prng(seed)).unwrap();
+        for w in r.lower_bounds.windows(2) {
+            prop_assert!(w[1] >= w[0] - 1e-12 * w[0].abs(), "lower bound decreased: {:?}", r.lower_bounds);
+        }
+    }
+}
+
+#[test]
+fn two_d_density_integrates_to_one() {
+    for seed in [1, 2, 3] {
+        let g = random_gmm(2, 3, seed);
+        let (lo, hi, n) = (-12.0, 12.0, 600);
+        let h = (hi - lo) / n as f64;
+        let mut s = 0.0;
+        for i in 0..n {
+            for j in 0..n {
+                let x = [lo + (i as f64 + 0.5) * h, lo + (j as f64 + 0.5) * h];
+                s += g.density(&x) * h * h;
+            }
+        }
+        assert!((s - 1.0).abs() < 1e-4, "integral {s}");
+    }
+}
+
+#[test]
+fn sample_moments_of_20k_draws() {
+    let g = random_gmm(3, 3, 42);
+    let n = 20_000;
+    let data = draw(&g, n, 43);
+    let d = 3;
+    let mut m = [0.0; 3];
+    for row in data.chunks(d) {
+        for i in 0..d {
+            m[i] += row[i] / n as f64;
+        }
+    }
+    let mut c = [0.0; 9];
+    for row in data.chunks(d) {
+        for i in 0..d {
+            for j in 0..d {
+                c[i * d + j] += (row[i] - m[i]) * (row[j] - m[j]) / n as f64;
+            }
+        }
+    }
+    let (tm, tc) = (g.mixture_mean(), g.mixture_covariance());
+    for i in 0..d {
+        assert!(
+            (m[i] - tm[i]).abs() < 0.05,
+            "mean {i}: {} vs {}",
+            m[i],
+            tm[i]
+        );
+    }
+    for i in 0..d * d {
+        assert!((c[i] - tc[i]).abs() < 0.1, "cov {i}: {} vs {}", c[i], tc[i]);
+    }
+    // conditional sampling: moments of p(y | x) from the conditioner
+    let mut cond = g.conditioner(&[1]).unwrap();
+    let cg = g.condition(&[1], &[0.3]).unwrap();
+    let mut rng = prng(44);
+    let mut y = [0.0; 2];
+    let mut my = [0.0; 2];
+    for _ in 0..n {
+        cond.sample(&[0.3], &mut rng, &mut y);
+        my[0] += y[0] / n as f64;
+        my[1] += y[1] / n as f64;
+    }
+    let want = cg.mixture_mean();
+    assert!(
+        (my[0] - want[0]).abs() < 0.05 && (my[1] - want[1]).abs() < 0.05,
+        "{my:?} vs {want:?}"
+    );
+}
+
+// ------------------------------------------------------- recovery, online
+
+/// Matches each true component to the closest fitted mean.
+fn check_recovery(truth: &Gmm, fit: &Gmm, rtol: f64) {
+    let d = truth.dim();
+    for k in 0..truth.n_components() {
+        let dist = |j: usize| -> f64 {
+            (0..d)
+                .map(|i| (truth.mean(k)[i] - fit.mean(j)[i]).powi(2))
+                .sum()
+        };
+        let j = (0..fit.n_components())
+            .min_by(|&a, &b| dist(a).total_cmp(&dist(b)))
+            .unwrap();
+        assert!(
+            (fit.weights()[j] - truth.weights()[k]).abs() <= rtol * truth.weights()[k],
+            "weight {k}"
+        );
+        for i in 0..d {
+            assert!(
+                (fit.mean(j)[i] - truth.mean(k)[i]).abs() <= rtol * truth.mean(k)[i].abs().max(1.0),
+                "mean {k}"
+            );
+        }
+    }
+}
+
+fn separated() -> Gmm {
+    Gmm::new(
+        2,
+        &[0.2, 0.3, 0.5],
+        &[0.0, 0.0, 8.0, 1.0, 2.0, 9.0],
+        &[1.0, 0.3, 0.3, 0.5, 0.6, 0.0, 0.0, 1.0, 1.0, -0.5, -0.5, 2.0],
+    )
+    .unwrap()
+}
+
+#[test]
+fn em_recovers_known_weights_and_means() {
+    let truth = separated();
+    let data = draw(&truth, 3000, 5);
+    let config = EmConfig {
+        n_components: 3,
+        n_init: 3,
+        ..EmConfig::default()
+    };
+    let (fit, r) = fit_em(&data, 2, &config, Init::KMeans, &mut prng(6)).unwrap();
+    assert!(r.converged);
+    check_recovery(&truth, &fit, 0.1);
+}
+
+#[test]
+fn online_em_tracks_the_data() {
+    let truth = separated();
+    // start from a poor guess, then lots of 100 points at a decreasing rate
+    let start = Gmm::new(
+        2,
+        &[1.0, 1.0, 1.0],
+        &[1.0, 1.0, 6.0, 3.0, 3.0, 6.0],
+        &[4.0, 0.0, 0.0, 4.0].repeat(3),
+    )
+    .unwrap();
+    let mut on = OnlineEm::new(start, OnlineEmConfig::default()).unwrap();
+    let mut rng = prng(8);
+    for t in 0..200 {
+        let lot = draw(&truth, 100, 1000 + t);
+        let alpha = 0.1 * (0.1f64).powf(t as f64 / 199.0); // 0.1 → 0.01, logarithmic (the paper's schedule)
+        on.update(&lot, alpha, &mut rng).unwrap();
+    }
+    check_recovery(&truth, on.gmm(), 0.15);
+    let test = draw(&truth, 2000, 9);
+    let ll = |g: &Gmm| g.score_samples(&test).unwrap().iter().sum::<f64>() / 2000.0;
+    assert!(
+        ll(on.gmm()) > ll(&truth) - 0.05,
+        "{} vs {}",
+        ll(on.gmm()),
+        ll(&truth)
+    );
+}
+
+// ------------------------------------------------------------- degenerate
+
+#[test]
+fn ten_points_five_dims_ten_components() {
+    // scikit-learn's test_regularisation: 5 rows of ones, 5 rows of zeros.
+    let mut data = vec![1.0; 25];
+    data.extend(vec![0.0; 25]);
+    let config = EmConfig {
+        n_components: 10,
+        reg_covar: 0.0,
+        ..EmConfig::default()
+    };
+    let err = fit_em(&data, 5, &config, Init::KMeans, &mut prng(0)).unwrap_err();
+    assert!(matches!(err, Error::IllDefinedCovariance { .. }), "{err:?}");
+    assert!(err.to_string().contains("increase reg_covar"));
+    let config = EmConfig {
+        reg_covar: 1e-6,
+        ..config
+    };
+    let (g, _) = fit_em(&data, 5, &config, Init::KMeans, &mut prng(0)).unwrap();
+    assert!(
+        g.score_samples(&data)
+            .unwrap()
+            .iter()
+            .all(|v| v.is_finite())
+    );
+}
+
+#[test]
+fn one_coordinate_scaled_by_1e4_gives_no_nan() {
+    let f = em_fixture("2d");
+    let mut data = f.data.clone();
+    for row in data.chunks_mut(2) {
+        row[1] *= 1e4;
+    }
+    let config = EmConfig {
+        n_components: 2,
+        ..EmConfig::default()
+    };
+    let (g, r) = fit_em(&data, 2, &config, Init::KMeans, &mut prng(3)).unwrap();
+    assert!(r.lower_bounds.iter().all(|v| v.is_finite()));
+    assert!(
+        g.weights()
+            .iter()
+            .chain(g.means())
+            .chain(&all_covariances(&g))
+            .all(|v| v.is_finite())
+    );
+    assert!(
+        g.score_samples(&data)
+            .unwrap()
+            .iter()
+            .all(|v| v.is_finite())
+    );
+    let mut c = g.conditioner(&[1]).unwrap();
+    let mut y = [0.0];
+    c.predict(&[2e4], &mut y);
+    assert!(y[0].is_finite());
+    let mut on = OnlineEm::new(g, OnlineEmConfig::default()).unwrap();
+    for lot in data.chunks(80) {
+        on.update(lot, 0.05, &mut prng(4)).unwrap();
+    }
+    assert!(
+        on.gmm()
+            .weights()
+            .iter()
+            .chain(on.gmm().means())
+            .all(|v| v.is_finite())
+    );
+}
+
+#[test]
+fn one_component_on_three_points() {
+    let data = [0.0, 1.0, 1.0, 0.0, 2.0, 2.0];
+    let config = EmConfig {
+        n_components: 1,
+        ..EmConfig::default()
+    };
+    let (g, r) = fit_em(&data, 2, &config, Init::KMeans, &mut prng(0)).unwrap();
+    assert!(r.converged);
+    close("mean", g.mean(0), &[1.0, 1.0], 1e-14);
+}
+
+#[test]
+fn bad_input_is_an_error_naming_what_to_change() {
+    let data = [0.0, 1.0, 2.0, 3.0];
+    let cfg = |k| EmConfig {
+        n_components: k,
+        ..EmConfig::default()
+    };
+    let field = |r: Result<(Gmm, babble::gmm::EmReport), Error>| match r {
+        Err(Error::InvalidParameter { field, .. }) => field.to_string(),
+        Err(Error::InvalidData(m)) => format!("data: {m}"),
+        other => panic!("expected an error, got {other:?}"),
+    };
+    let mut rng = prng(0);
+    assert!(field(fit_em(&[], 2, &cfg(1), Init::KMeans, &mut rng)).contains("empty"));
+    assert!(field(fit_em(&data[..3], 2, &cfg(1), Init::KMeans, &mut rng)).contains("multiple"));
+    assert_eq!(
+        field(fit_em(&data, 2, &cfg(0), Init::KMeans, &mut rng)),
+        "n_components"
+    );
+    assert_eq!(
+        field(fit_em(&data, 2, &cfg(3), Init::KMeans, &mut rng)),
+        "n_components"
+    );
+    assert!(
+        field(fit_em(&[0.0, f64::NAN], 1, &cfg(1), Init::KMeans, &mut rng)).contains("non-finite")
+    );
+    let tol0 = EmConfig { tol: 0.0, ..cfg(1) };
+    assert_eq!(
+        field(fit_em(&data, 2, &tol0, Init::KMeans, &mut rng)),
+        "tol"
+    );
+    let g3 = random_gmm(2, 3, 0);
+    assert_eq!(
+        field(fit_em(&data, 2, &cfg(2), Init::Given(&g3), &mut rng)),
+        "init"
+    );
+    let on = OnlineEm::new(
+        g3.clone(),
+        OnlineEmConfig {
+            passes: 0,
+            ..OnlineEmConfig::default()
+        },
+    );
+    assert!(matches!(
+        on,
+        Err(Error::InvalidParameter {
+            field: "passes",
+            ..
+        })
+    ));
+    let mut on = OnlineEm::new(g3.clone(), OnlineEmConfig::default()).unwrap();
+    assert!(matches!(
+        on.update(&data, 0.0, &mut rng),
+        Err(Error::InvalidParameter { field: "alpha", .. })
+    ));
+    assert!(matches!(
+        on.update(&data[..3], 0.5, &mut rng),
+        Err(Error::InvalidData(_))
+    ));
+    assert!(matches!(
+        g3.condition(&[5], &[0.0]),
+        Err(Error::InvalidParameter { field: "given", .. })
+    ));
+    assert!(matches!(
+        g3.condition(&[0], &[f64::INFINITY]),
+        Err(Error::InvalidData(_))
+    ));
+}
