@@ -1,1 +1,0 @@
-//! Environments f : M → S (Section V).
