@@ -1,0 +1,82 @@
+//! `babble run`: one simulation, its learning curve as JSON.
+use babble::explore::Strategy;
+use clap::Args;
+
+use super::common::{
+    CliError, EnvName, ModelArgs, TestArgs, check_run_args, progress, simulate, write_out,
+};
+
+/// Arguments of `babble run`.
+#[derive(Args, Debug, Clone)]
+pub struct RunArgs {
+    /// Environment
+    #[arg(long, value_enum)]
+    pub env: EnvName,
+    /// Exploration strategy (Table I)
+    #[arg(long, value_parser = parse_strategy)]
+    pub strategy: Strategy,
+    /// Seed of the run
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Sensorimotor updates to run (the paper: 500)
+    #[arg(long, default_value_t = 500)]
+    pub updates: usize,
+    /// Evaluate every E updates (and after the first and the last)
+    #[arg(long, default_value_t = 10)]
+    pub eval_every: usize,
+    /// Output JSON file (`-` = stdout)
+    #[arg(long, default_value = "-")]
+    pub out: String,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub test: TestArgs,
+}
+
+/// Parses a strategy name (for clap).
+pub fn parse_strategy(s: &str) -> Result<Strategy, String> {
+    s.parse::<Strategy>().map_err(|_| {
+        format!(
+            "unknown strategy `{s}`: use actuator-random, actuator-riac, sagg-random or sagg-riac"
+        )
+    })
+}
+
+/// Runs `babble run`.
+pub fn run(args: &RunArgs) -> Result<(), CliError> {
+    check_run_args(args.updates, args.eval_every)?;
+    let config = args.model.config(args.strategy, args.updates);
+    config.validate().map_err(CliError::config)?;
+    let env = args.env.make()?;
+    let (reachable, test) = args.test.build(&env)?;
+    let bar = progress(args.updates as u64, args.strategy.name());
+    let record = simulate(
+        args.env,
+        env,
+        config,
+        args.seed,
+        args.updates,
+        args.eval_every,
+        &reachable,
+        &test,
+        &args.test.config(),
+        |u| bar.set_position(u as u64),
+    )?;
+    bar.finish_and_clear();
+    let json = serde_json::to_string_pretty(&record).map_err(CliError::failed)?;
+    write_out(&args.out, &json)?;
+    if let (Some(e), Some(c)) = (
+        record.curves.mean_error.last(),
+        record.curves.coverage.last(),
+    ) {
+        eprintln!(
+            "{} {} seed {}: {} updates in {:.1} s, final mean error {e:.4}, coverage {c:.3}",
+            args.env.name(),
+            args.strategy,
+            args.seed,
+            args.updates,
+            record.seconds
+        );
+    }
+    Ok(())
+}
