@@ -1,3 +1,5 @@
 //! The workspace's integration tests: one binary, one module per concern.
 
+mod explore;
 mod gmm;
+mod paper;
