@@ -78,117 +78,199 @@ pub struct EmReport {
     pub lower_bounds: Vec<f64>,
 }
 
+/// Points per block in the E-step (the block's `d × B` scratch stays in L1).
+const BLOCK: usize = 256;
+
+/// Transposes row-major `n × d` data into dimension-major `d × n`
+/// (`xt[j * n + i] = x_ij`), the layout of the E- and M-step kernels: every
+/// inner loop then runs over points, contiguous and vectorisable.
+pub(crate) fn transpose(data: &[f64], n: usize, d: usize) -> Vec<f64> {
+    let mut xt = vec![0.0; n * d];
+    for (i, row) in data.chunks_exact(d).enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            xt[j * n + i] = *v;
+        }
+    }
+    xt
+}
+
+/// `Σ a_i b_i` with four partial sums (so that it vectorises).
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut s = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        s[0] += x[0] * y[0];
+        s[1] += x[1] * y[1];
+        s[2] += x[2] * y[2];
+        s[3] += x[3] * y[3];
+    }
+    let mut t = 0.0;
+    for (x, y) in ra.iter().zip(rb) {
+        t += x * y;
+    }
+    (s[0] + s[1]) + (s[2] + s[3]) + t
+}
+
+/// `Σ a_i` with four partial sums.
+#[inline]
+fn sum(a: &[f64]) -> f64 {
+    let mut s = [0.0f64; 4];
+    let c = a.chunks_exact(4);
+    let r = c.remainder();
+    for x in c {
+        s[0] += x[0];
+        s[1] += x[1];
+        s[2] += x[2];
+        s[3] += x[3];
+    }
+    (s[0] + s[1]) + (s[2] + s[3]) + r.iter().sum::<f64>()
+}
+
 /// Scratch for E-steps on `n` points and `k` components.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Estep {
     /// Responsibilities, component-major: `r[c * n + i]`.
     pub(crate) resp: Vec<f64>,
-    diff: Vec<f64>,
-    row: Vec<f64>,
+    /// `log p(x_i)` of the last run.
+    pub(crate) logp: Vec<f64>,
+    z: Vec<f64>,
+    q: Vec<f64>,
+    m: Vec<f64>,
+    s: Vec<f64>,
 }
 
 impl Estep {
-    /// E-step in the log domain: `ℓ_ik = ln π_k + log N(x_i | k)`,
+    /// E-step in the log domain on dimension-major data `xt` (`d × n`):
+    /// `ℓ_ik = ln π_k + log N(x_i | k)` with
+    /// `log N = −½(d ln 2π + ‖L_k⁻¹(x_i − μ_k)‖²) − Σ ln diag L_k`,
     /// `log p(x_i) = logsumexp_k ℓ_ik`, `r_ik = exp(ℓ_ik − log p(x_i))`.
     /// Fills `self.resp` and returns the mean of `log p(x_i)`.
-    pub(crate) fn run(&mut self, g: &Gmm, data: &[f64], n: usize) -> f64 {
+    ///
+    /// The forward substitution runs row by row over a block of points at
+    /// once (`z_j = (x_j − μ_j − Σ_{l<j} L_jl z_l) / L_jj` as vector
+    /// operations), which is what makes it fast for small `d`.
+    pub(crate) fn run(&mut self, g: &Gmm, xt: &[f64], n: usize) -> f64 {
         let d = g.dim;
         let d2 = d * d;
         let k = g.n_components();
         self.resp.resize(k * n, 0.0);
-        self.diff.resize(d, 0.0);
-        self.row.resize(k, 0.0);
-        for c in 0..k {
-            let mean = &g.means[c * d..(c + 1) * d];
-            let l = &g.chol[c * d2..(c + 1) * d2];
-            let base = libm::log(g.weights[c]) + g.log_norm[c];
-            let out = &mut self.resp[c * n..(c + 1) * n];
-            for (i, o) in out.iter_mut().enumerate() {
-                let x = &data[i * d..(i + 1) * d];
-                for ((z, xi), mi) in self.diff.iter_mut().zip(x).zip(mean) {
-                    *z = xi - mi;
-                }
-                linalg::forward_sub(d, l, &mut self.diff);
-                let q: f64 = self.diff.iter().map(|z| z * z).sum();
-                *o = base - 0.5 * q;
-            }
-        }
+        self.logp.resize(n, 0.0);
+        self.z.resize(d * BLOCK, 0.0);
+        self.q.resize(BLOCK, 0.0);
+        self.m.resize(BLOCK, 0.0);
+        self.s.resize(BLOCK, 0.0);
         let mut total = 0.0;
-        for i in 0..n {
-            let mut m = f64::NEG_INFINITY;
+        let mut i0 = 0;
+        while i0 < n {
+            let b = BLOCK.min(n - i0);
             for c in 0..k {
-                m = m.max(self.resp[c * n + i]);
+                let mean = &g.means[c * d..(c + 1) * d];
+                let l = &g.chol[c * d2..(c + 1) * d2];
+                let q = &mut self.q[..b];
+                q.fill(0.0);
+                for j in 0..d {
+                    let (done, rest) = self.z.split_at_mut(j * BLOCK);
+                    let zj = &mut rest[..b];
+                    let xj = &xt[j * n + i0..j * n + i0 + b];
+                    let mu = mean[j];
+                    for (z, x) in zj.iter_mut().zip(xj) {
+                        *z = x - mu;
+                    }
+                    for t in 0..j {
+                        let ljt = l[j * d + t];
+                        for (z, zt) in zj.iter_mut().zip(&done[t * BLOCK..t * BLOCK + b]) {
+                            *z -= ljt * zt;
+                        }
+                    }
+                    let inv = 1.0 / l[j * d + j];
+                    for (z, qi) in zj.iter_mut().zip(q.iter_mut()) {
+                        *z *= inv;
+                        *qi += *z * *z;
+                    }
+                }
+                let base = libm::log(g.weights[c]) + g.log_norm[c];
+                for (o, qi) in self.resp[c * n + i0..c * n + i0 + b]
+                    .iter_mut()
+                    .zip(q.iter())
+                {
+                    *o = base - 0.5 * qi;
+                }
             }
-            let mut s = 0.0;
+            // log-sum-exp over the components, per point
+            let m = &mut self.m[..b];
+            m.fill(f64::NEG_INFINITY);
             for c in 0..k {
-                let e = libm::exp(self.resp[c * n + i] - m);
-                self.row[c] = e;
-                s += e;
+                for (mi, l) in m.iter_mut().zip(&self.resp[c * n + i0..c * n + i0 + b]) {
+                    *mi = mi.max(*l);
+                }
             }
-            total += m + libm::log(s);
+            let s = &mut self.s[..b];
+            s.fill(0.0);
             for c in 0..k {
-                self.resp[c * n + i] = self.row[c] / s;
+                for ((si, l), mi) in s
+                    .iter_mut()
+                    .zip(&mut self.resp[c * n + i0..c * n + i0 + b])
+                    .zip(m.iter())
+                {
+                    let e = linalg::exp_nonpos(*l - mi);
+                    *l = e;
+                    *si += e;
+                }
             }
+            for ((si, mi), lp) in s.iter_mut().zip(m.iter()).zip(&mut self.logp[i0..i0 + b]) {
+                *lp = mi + libm::log(*si);
+                total += *lp;
+                *si = 1.0 / *si;
+            }
+            for c in 0..k {
+                for (r, si) in self.resp[c * n + i0..c * n + i0 + b]
+                    .iter_mut()
+                    .zip(s.iter())
+                {
+                    *r *= si;
+                }
+            }
+            i0 += b;
         }
         total / n as f64
     }
 }
 
 /// Weighted statistics of one component from responsibilities `r` (length
-/// `n`): returns `n_k = Σ r_i + 10ε` and writes `mean = Σ r_i x_i / n_k` and
-/// the centred scatter `cov = Σ r_i (x_i − mean)(x_i − mean)ᵀ / n_k`
-/// (no regularisation), like scikit-learn's `_estimate_gaussian_covariances_full`.
+/// `n`) on dimension-major data `xt`: returns `n_k = Σ r_i + 10ε` and writes
+/// `mean = Σ r_i x_i / n_k` and the centred scatter
+/// `cov = Σ r_i (x_i − mean)(x_i − mean)ᵀ / n_k` (no regularisation), like
+/// scikit-learn's `_estimate_gaussian_covariances_full`. `w` is scratch of
+/// length `(d + 1) n`.
 pub(crate) fn component_stats(
-    data: &[f64],
+    xt: &[f64],
+    n: usize,
     d: usize,
     r: &[f64],
     mean: &mut [f64],
     cov: &mut [f64],
+    w: &mut Vec<f64>,
 ) -> f64 {
-    let nk = r.iter().sum::<f64>() + NK_EPS;
-    mean.fill(0.0);
-    for (i, &ri) in r.iter().enumerate() {
-        if ri == 0.0 {
-            continue;
-        }
-        for (m, x) in mean.iter_mut().zip(&data[i * d..(i + 1) * d]) {
-            *m += ri * x;
-        }
-    }
-    for m in mean.iter_mut() {
-        *m /= nk;
-    }
-    cov.fill(0.0);
-    let mut diff = [0.0f64; 32];
-    let mut dv;
-    let diff: &mut [f64] = if d <= 32 {
-        &mut diff[..d]
-    } else {
-        dv = vec![0.0; d];
-        &mut dv
-    };
-    for (i, &ri) in r.iter().enumerate() {
-        if ri == 0.0 {
-            continue;
-        }
-        for ((z, x), m) in diff
-            .iter_mut()
-            .zip(&data[i * d..(i + 1) * d])
-            .zip(mean.iter())
-        {
-            *z = x - m;
-        }
-        for a in 0..d {
-            let ra = ri * diff[a];
-            let row = &mut cov[a * d..a * d + a + 1];
-            for (cab, zb) in row.iter_mut().zip(&diff[..=a]) {
-                *cab += ra * zb;
-            }
+    let nk = sum(r) + NK_EPS;
+    w.resize((d + 1) * n, 0.0);
+    let (centred, rw) = w.split_at_mut(d * n);
+    for j in 0..d {
+        let xj = &xt[j * n..(j + 1) * n];
+        let mu = dot(r, xj) / nk;
+        mean[j] = mu;
+        for (c, x) in centred[j * n..(j + 1) * n].iter_mut().zip(xj) {
+            *c = x - mu;
         }
     }
     for a in 0..d {
+        let ca = &centred[a * n..(a + 1) * n];
+        for ((o, ri), ci) in rw.iter_mut().zip(r).zip(ca) {
+            *o = ri * ci;
+        }
         for b in 0..=a {
-            let v = cov[a * d + b] / nk;
+            let v = dot(rw, &centred[b * n..(b + 1) * n]) / nk;
             cov[a * d + b] = v;
             cov[b * d + a] = v;
         }
@@ -196,11 +278,11 @@ pub(crate) fn component_stats(
     nk
 }
 
-/// M-step from responsibilities (component-major `k × n`):
-/// `n_k = Σ_i r_ik + 10ε`, `μ_k = Σ r_ik x_i / n_k`,
+/// M-step from responsibilities (component-major `k × n`) on dimension-major
+/// data `xt`: `n_k = Σ_i r_ik + 10ε`, `μ_k = Σ r_ik x_i / n_k`,
 /// `Σ_k = Σ r_ik (x_i − μ_k)(x_i − μ_k)ᵀ / n_k + reg·I`, `π_k = n_k / Σ_j n_j`.
 pub(crate) fn m_step(
-    data: &[f64],
+    xt: &[f64],
     n: usize,
     d: usize,
     k: usize,
@@ -212,13 +294,16 @@ pub(crate) fn m_step(
     let mut means = vec![0.0; k * d];
     let mut chol = vec![0.0; k * d2];
     let mut cov = vec![0.0; d2];
+    let mut w = Vec::new();
     for c in 0..k {
         let nk = component_stats(
-            data,
+            xt,
+            n,
             d,
             &resp[c * n..(c + 1) * n],
             &mut means[c * d..(c + 1) * d],
             &mut cov,
+            &mut w,
         );
         for a in 0..d {
             cov[a * d + a] += reg;
@@ -336,6 +421,7 @@ pub fn fit_em(
             ));
         }
     }
+    let xt = transpose(data, n, dim);
     let mut es = Estep::default();
     let mut best: Option<(Gmm, EmReport, f64)> = None;
     for _ in 0..config.n_init {
@@ -347,7 +433,7 @@ pub fn fit_em(
                 for (i, &l) in labels.iter().enumerate() {
                     resp[l * n + i] = 1.0;
                 }
-                m_step(data, n, dim, k, &resp, config.reg_covar)?
+                m_step(&xt, n, dim, k, &resp, config.reg_covar)?
             }
         };
         let mut lb = f64::NEG_INFINITY;
@@ -355,8 +441,8 @@ pub fn fit_em(
         let mut converged = false;
         for _ in 0..config.max_iter {
             let prev = lb;
-            lb = es.run(&g, data, n);
-            g = m_step(data, n, dim, k, &es.resp, config.reg_covar)?;
+            lb = es.run(&g, &xt, n);
+            g = m_step(&xt, n, dim, k, &es.resp, config.reg_covar)?;
             bounds.push(lb);
             if libm::fabs(lb - prev) < config.tol {
                 converged = true;
@@ -439,7 +525,7 @@ mod tests {
     #[test]
     fn all_ones_responsibilities_give_the_empirical_covariance() {
         let data = [0.0, 1.0, 2.0, 0.5, -1.0, 3.0, 4.0, 1.0];
-        let g = m_step(&data, 4, 2, 1, &[1.0; 4], 0.0).unwrap();
+        let g = m_step(&transpose(&data, 4, 2), 4, 2, 1, &[1.0; 4], 0.0).unwrap();
         let m = [1.25, 1.375];
         let mut c = [0.0; 4];
         for i in 0..4 {

@@ -87,6 +87,50 @@ pub(crate) fn llt(d: usize, l: &[f64]) -> Vec<f64> {
     s
 }
 
+/// `exp(x)` for `x ≤ 0` (as in the E-step, `x = ℓ_ik − max_k ℓ_ik`),
+/// branch-free so that the E-step's loop vectorises: `x = k ln 2 + r` with
+/// `k = round(x / ln 2)` (by the 1.5·2⁵² trick), `|r| ≤ ½ ln 2`,
+/// `exp(r)` by its Taylor polynomial to degree 13 (truncation < 1e-17
+/// relative), then `2^k` built from the exponent bits in two halves so that
+/// subnormal results come out right. Relative error ≤ a few ulp (tested
+/// against `libm::exp`); `x < −745.2` (including `−∞`) gives 0.
+/// The benchmark (`cargo bench -p babble --bench gmm`) shows it roughly
+/// halves the E-step against `libm::exp`.
+#[inline(always)]
+pub(crate) fn exp_nonpos(x: f64) -> f64 {
+    const LOG2E: f64 = core::f64::consts::LOG2_E;
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000); // ln 2, high 32 bits
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76); // ln 2 − LN2_HI
+    const MAGIC: f64 = 6_755_399_441_055_744.0; // 1.5 · 2⁵²
+    let xc = if x < -745.2 { -745.2 } else { x };
+    let t = xc * LOG2E + MAGIC;
+    let kf = t - MAGIC;
+    let r = (xc - kf * LN2_HI) - kf * LN2_LO;
+    // exp(r), Horner, 1/n! for n = 13 … 0
+    let mut p = 1.0 / 6_227_020_800.0;
+    p = p * r + 1.0 / 479_001_600.0;
+    p = p * r + 1.0 / 39_916_800.0;
+    p = p * r + 1.0 / 3_628_800.0;
+    p = p * r + 1.0 / 362_880.0;
+    p = p * r + 1.0 / 40_320.0;
+    p = p * r + 1.0 / 5_040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    // t = 2⁵² + 2⁵¹ + k exactly, so its mantissa field is 2⁵¹ + k; split k = k1 + k2.
+    let k = (t.to_bits() & 0x000f_ffff_ffff_ffff) as i64 - (1i64 << 51);
+    let k1 = k >> 1;
+    let k2 = k - k1;
+    let s1 = f64::from_bits(((k1 + 1023) as u64) << 52);
+    let s2 = f64::from_bits(((k2 + 1023) as u64) << 52);
+    let v = p * s1 * s2;
+    if x < -745.2 { 0.0 } else { v }
+}
+
 /// `log Σ exp(v_k)`, stable; `-∞` for an empty slice or all `-∞`.
 pub(crate) fn logsumexp(v: &[f64]) -> f64 {
     let m = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -133,6 +177,39 @@ mod tests {
         let mut l = [0.0; 4];
         assert!(!cholesky(2, &a, &mut l));
         assert!(!cholesky(2, &[0.0; 4], &mut l));
+    }
+
+    #[test]
+    fn fast_exp_matches_libm() {
+        let mut worst = 0.0f64;
+        let mut x = 0.0;
+        while x > -760.0 {
+            let (a, b) = (exp_nonpos(x), libm::exp(x));
+            if b > 1e-300 {
+                worst = worst.max(libm::fabs(a / b - 1.0));
+            } else {
+                assert!(libm::fabs(a - b) <= 1e-307, "{x}: {a} vs {b}");
+            }
+            x -= 0.013_7;
+        }
+        assert!(worst < 1e-15, "worst relative error {worst:e}");
+        assert_eq!(exp_nonpos(0.0), 1.0);
+        assert_eq!(exp_nonpos(f64::NEG_INFINITY), 0.0);
+        assert_eq!(exp_nonpos(-800.0), 0.0);
+        for x in [
+            -1e-300,
+            -1e-10,
+            -0.5,
+            -0.346_573_590_279_972_65,
+            -708.5,
+            -740.0,
+        ] {
+            let (a, b) = (exp_nonpos(x), libm::exp(x));
+            assert!(
+                libm::fabs(a - b) <= 4.0 * f64::EPSILON * b + 1e-320,
+                "{x}: {a} vs {b}"
+            );
+        }
     }
 
     #[test]

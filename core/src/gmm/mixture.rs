@@ -316,18 +316,10 @@ impl Gmm {
     /// or non-finite values.
     pub fn score_samples(&self, data: &[f64]) -> Result<Vec<f64>, Error> {
         let n = check_data(data, self.dim)?;
-        let mut diff = vec![0.0; self.dim];
-        let mut l = vec![0.0; self.weights.len()];
-        Ok((0..n)
-            .map(|i| {
-                self.component_log_densities(
-                    &data[i * self.dim..(i + 1) * self.dim],
-                    &mut diff,
-                    &mut l,
-                );
-                linalg::logsumexp(&l)
-            })
-            .collect())
+        let xt = super::em::transpose(data, n, self.dim);
+        let mut es = super::em::Estep::default();
+        es.run(self, &xt, n);
+        Ok(es.logp)
     }
 
     /// Draws a component index from the weights (one uniform draw).

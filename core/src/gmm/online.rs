@@ -10,7 +10,7 @@ use alloc::vec::Vec;
 use rand::RngExt;
 
 use super::Gmm;
-use super::em::{Estep, check_reg, component_stats};
+use super::em::{Estep, check_reg, component_stats, transpose};
 use super::linalg;
 use super::mixture::check_data;
 use crate::{Error, Prng};
@@ -190,18 +190,22 @@ impl OnlineEm {
         let mut bm = vec![0.0; d];
         let mut bc = vec![0.0; d2];
         let mut dm = vec![0.0; d];
+        let xt = transpose(batch, n, d);
+        let mut scratch = Vec::new();
         let mut g = self.gmm.clone();
         let mut prev = f64::NEG_INFINITY;
         let mut ll = prev;
         for _ in 0..self.config.passes {
-            ll = self.es.run(&g, batch, n);
+            ll = self.es.run(&g, &xt, n);
             for c in 0..k {
                 let nk = component_stats(
-                    batch,
+                    &xt,
+                    n,
                     d,
                     &self.es.resp[c * n..(c + 1) * n],
                     &mut bm,
                     &mut bc,
+                    &mut scratch,
                 );
                 for a in 0..d {
                     bc[a * d + a] += reg;
@@ -248,20 +252,25 @@ impl OnlineEm {
         let tot: f64 = s0.iter().sum();
         let floor = self.config.weight_floor;
         let mut count = 0;
+        let mut lot_cov: Vec<f64> = Vec::new();
         for c in 0..k {
             if ok[c] && s0[c] / tot >= floor {
                 continue;
             }
             let j = rng.random_range(0..n);
             means[c * d..(c + 1) * d].copy_from_slice(&batch[j * d..(j + 1) * d]);
-            let ones = vec![1.0; n];
-            component_stats(batch, d, &ones, &mut bm, &mut bc);
-            for a in 0..d {
-                bc[a * d + a] += reg;
+            if lot_cov.is_empty() {
+                let ones = vec![1.0; n];
+                lot_cov = vec![0.0; d2];
+                component_stats(&xt, n, d, &ones, &mut bm, &mut lot_cov, &mut scratch);
+                for a in 0..d {
+                    lot_cov[a * d + a] += reg;
+                }
             }
+            let bc = &lot_cov;
             let cs = &mut chol[c * d2..(c + 1) * d2];
-            if linalg::cholesky(d, &bc, cs) {
-                covs[c * d2..(c + 1) * d2].copy_from_slice(&bc);
+            if linalg::cholesky(d, bc, cs) {
+                covs[c * d2..(c + 1) * d2].copy_from_slice(bc);
             } else if linalg::cholesky(d, &self.covs[c * d2..(c + 1) * d2], cs) {
                 let old = self.covs[c * d2..(c + 1) * d2].to_vec();
                 covs[c * d2..(c + 1) * d2].copy_from_slice(&old);
