@@ -64,6 +64,12 @@ def em_case(X, w, m, cov, iters, tol_conv=1e-3):
     return g, runs
 
 
+def kmeans_bound(X, k):
+    """Final lower bound of scikit-learn's default fit (k-means init), for a
+    same-basin check of our k-means++ initialisation (random streams differ)."""
+    return float(GaussianMixture(n_components=k, random_state=0).fit(X).lower_bound_)
+
+
 # ---------------------------------------------------------------------------
 # 1. numerics.md's 2-D data set, EM from a given start.
 rs = np.random.RandomState(0)
@@ -88,7 +94,7 @@ assert np.allclose(ss2[:3], [-4.455948468507, -5.97477693808, -5.045150725499], 
 write("gmm_em_2d.json", dict(
     source="numerics.md data set: RandomState(0), 200 of N([0,1],[[.5,-1],[-1,5]]) then 200 of N([2,-1],[[5,1],[1,.5]])",
     dim=2, data=flat(X2), init=dict(weights=flat(w0), means=flat(m0), covariances=flat(c0)),
-    reg_covar=1e-6, runs=runs2, score_samples=flat(ss2)))
+    reg_covar=1e-6, runs=runs2, score_samples=flat(ss2), kmeans_lower_bound=kmeans_bound(X2, 2)))
 
 # ---------------------------------------------------------------------------
 # 2. A 4-D, 3-component data set with a non-identity initial covariance.
@@ -106,7 +112,7 @@ ss4 = g4.score_samples(X4)
 write("gmm_em_4d.json", dict(
     source="RandomState(1): 3 components in 4-D, 150/100/50 points",
     dim=4, data=flat(X4), init=dict(weights=flat(w4), means=flat(m4), covariances=flat(c4)),
-    reg_covar=1e-6, runs=runs4, score_samples=flat(ss4)))
+    reg_covar=1e-6, runs=runs4, score_samples=flat(ss4), kmeans_lower_bound=kmeans_bound(X4, 3)))
 
 # ---------------------------------------------------------------------------
 # 3. gmr conditioning and regression.

@@ -37,6 +37,7 @@ struct EmFixture {
     reg_covar: f64,
     runs: Vec<Run>,
     score_samples: Vec<f64>,
+    kmeans_lower_bound: f64,
 }
 
 #[derive(Deserialize)]
@@ -161,6 +162,60 @@ fn em_against_sklearn(name: &str) {
             );
         }
     }
+}
+
+#[test]
+fn kmeans_init_reaches_sklearns_optimum() {
+    // The random streams differ, so only the basin can be compared: the final
+    // lower bound of scikit-learn's default (k-means) fit, to EM's tolerance.
+    for (name, k) in [("2d", 2), ("4d", 3)] {
+        let f = em_fixture(name);
+        let config = EmConfig {
+            n_components: k,
+            ..EmConfig::default()
+        };
+        for seed in 0..3 {
+            let (_, r) = fit_em(&f.data, f.dim, &config, Init::KMeans, &mut prng(seed)).unwrap();
+            let lb = *r.lower_bounds.last().unwrap();
+            assert!(
+                (lb - f.kmeans_lower_bound).abs() < 5e-3,
+                "{name} seed {seed}: {lb} vs {}",
+                f.kmeans_lower_bound
+            );
+        }
+    }
+}
+
+#[test]
+fn gmr_piecewise_linear_regression() {
+    // gmr's test: y = 3x + 1 on [0, 1), −3x + 7 on [1, 2], 2 components, MSE < 0.01.
+    let n = 200;
+    let mut data = Vec::with_capacity(2 * n);
+    for i in 0..n {
+        let x = 2.0 * i as f64 / (n - 1) as f64;
+        data.extend_from_slice(&[
+            x,
+            if x < 1.0 {
+                3.0 * x + 1.0
+            } else {
+                -3.0 * x + 7.0
+            },
+        ]);
+    }
+    let config = EmConfig {
+        n_components: 2,
+        n_init: 3,
+        ..EmConfig::default()
+    };
+    let (g, _) = fit_em(&data, 2, &config, Init::KMeans, &mut prng(0)).unwrap();
+    let mut c = g.conditioner(&[0]).unwrap();
+    let mut y = [0.0];
+    let mut mse = 0.0;
+    for row in data.chunks(2) {
+        c.predict(&row[..1], &mut y);
+        mse += (y[0] - row[1]).powi(2) / n as f64;
+    }
+    assert!(mse < 0.01, "MSE {mse}");
 }
 
 #[test]
