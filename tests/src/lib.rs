@@ -1,1 +1,3 @@
 //! The workspace's integration tests: one binary, one module per concern.
+
+mod env;

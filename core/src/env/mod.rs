@@ -16,6 +16,9 @@ pub use arm::{Arm, ArmConfig, MAX_JOINTS};
 pub use vocal::acoustics;
 pub use vocal::{VocalConfig, VocalTract};
 
+/// The planar vector type of the arm's geometry (re-exported from `glam`).
+pub use glam::DVec2;
+
 use crate::Prng;
 
 /// A sensorimotor environment `s = f(m)` (Algorithm 1, line 6: "the agent

@@ -10,37 +10,53 @@
 //! neutral area function deformed by a few smooth modes).
 //!
 //! **Geometry.** The tract runs from the glottis (`x = 0`) to the lips:
-//! pharynx `L_ph = 8.6 − 0.9·larynx` cm (the larynx moves ±0.9 cm), oral
-//! cavity 7.9 cm, lip tube `1.0 + 0.55·protrusion` cm; 17.5 cm at rest,
-//! 16.05–18.95 cm in all. It is cut into `N` equal sections; each section's
-//! area is `A = π/4 · d²` at its centre, with `d` an equivalent diameter (cm)
-//! built from the terms below, clamped to `[0.05 cm², 10.2 cm²]` (a closure
-//! leaves a small leak instead of a negative area).
+//! pharynx `L_ph = 8.0 − 0.9·larynx` cm (the larynx moves ±0.9 cm), oral
+//! cavity 7.9 cm, lip tube `1.6 + 0.6·protrusion` cm (1.0–2.2 cm); 17.5 cm at
+//! rest, 16.0–19.0 cm in all. It is cut into `N` equal sections. At each
+//! section centre an equivalent diameter `d(x)` (cm) is built from the terms
+//! below; `d` is smoothed along the tract by the binomial kernel
+//! `[1, 4, 6, 4, 1]/16` (no feature narrower than ≈ 3 sections ≈ 1.5 cm, so
+//! that the formants do not hang on the grid — brief test 5), and the area is
+//! `A = 0.05 + π/4·max(d, 0)²` cm², capped at 10.2 cm²: a closure leaves the
+//! brief's 0.05 cm² leak and the area joins that floor smoothly.
 //!
-//! **Terms of `d(x)`** (`b(u) = (1 − u²)²` on `|u| < 1`, a smooth bump;
-//! `S` a smoothstep):
-//! - neutral: `d = 2.0` (A ≈ 3.1 cm²) with a narrower epilarynx near the
-//!   glottis (`d = 1.5` over the first ≈ 1.5 cm) — close to a uniform,
-//!   schwa-like tube.
-//! - tongue body, a mass that moves front ↔ back (`p`, parameter 2) and up ↔
-//!   down (`h`, parameter 3) and rides on the jaw (`j`, parameter 1): a
-//!   constriction `−c_t·b((x − x_c)/3.4)` centred at `x_c = L_ph + 1.2 − 3.8 p`
-//!   (prepalatal for `p = −1`, velar near `p = 0`, mid-pharynx for `p = +1`),
-//!   of depth `c_t = 0.55 + 0.75 h − 0.3 j`; plus the displaced volume: a
-//!   front–back mode `−0.6·p·φ(x)` with `φ = +1` in the pharynx and `−1` in the
-//!   front oral cavity (a front tongue widens the pharynx, a back tongue the
-//!   mouth — the two-tube picture of /i/ and /ɑ/).
-//! - jaw: widens the front oral cavity (`+0.35 j`), pushes the tongue root back
-//!   into the pharynx (`−0.15 j`), lowers the tongue body and tip, opens the lips.
-//! - tongue tip (`t`, parameter 4): a short constriction behind the incisors,
-//!   depth `1.6·((t + 1)/2)² − 0.25 j` (quadratic: nothing when lowered, a
-//!   near-closure when raised).
-//! - lips (`a`, parameter 5, and the jaw): lip-tube diameter
-//!   `1.7 + 0.9 a + 0.5 j − 0.35 max(r, 0)` (protrusion also rounds a little).
+//! **Terms of `d(x)`** (`B(u) = (1 − u⁴)²` on `|u| < 1`, a flat-topped bump;
+//! `S` a cubic smoothstep). Parameters `m = (j, p, h, t, a, r, y)`, in order:
+//! jaw opening, tongue-body position (front −1 ↔ back +1), tongue-body height,
+//! tongue tip (raised +1), lip aperture (open +1), lip protrusion, larynx
+//! height (raised +1).
+//! - neutral: `d = 2.0` (A ≈ 3.2 cm²) with a narrower epilarynx near the
+//!   glottis (`d = 1.5` tapering to 2.0 over 1.5 cm): a near-uniform,
+//!   schwa-like tube (F1 ≈ 470, F2 ≈ 1430 Hz).
+//! - tongue body, a mass that moves front ↔ back and up ↔ down and rides on
+//!   the jaw: a constriction `−c_t·B((x − x_c)/3.4)` centred at
+//!   `x_c = L_ph + 0.9 − 3.2 p` (prepalatal for `p = −1`, velar near `p = 0`,
+//!   upper pharynx for `p = +1`), of depth
+//!   `c_t = (0.55 + 0.75 h − 0.3 j)·(1 − 0.3 max(p, 0))` (a tongue pulled into
+//!   the pharynx cannot also be raised high); plus the displaced volume, a
+//!   front–back mode `−0.6·p·φ(x)` with `φ = +1` in the pharynx and `−1` in
+//!   the oral cavity (a front tongue widens the pharynx, a back tongue the
+//!   mouth: the two-tube picture of /i/ and /ɑ/).
+//! - jaw: widens the oral cavity (`+0.35 j`), pushes the tongue root into the
+//!   pharynx (`−0.15 j`), lowers the tongue body and the tip, opens the lips.
+//! - tongue tip/blade: `−c_tip·B((x − x_tip)/2.8)` centred 1.3 cm behind the
+//!   lip tube, depth `c_tip = 1.6·((t + 1)/2)² − 0.25 j` (quadratic: nothing
+//!   when lowered, a closure when raised with the jaw up).
+//! - lips: the oral cavity blends (smoothstep from 1.4 cm behind the lip tube
+//!   to 35 % into it) into a lip tube of diameter
+//!   `d_lip = 1.6 + 1.1 a + 0.5 j − 0.35 max(r, 0)` (protrusion also rounds a
+//!   little); jaw and lips both shut (`a = j = −1`) close the lips.
 //!
 //! The jaw enters the tongue, the tip and the lips: several articulations
-//! reach the same formants (redundancy), and the closures, the clamp and the
+//! reach the same formants (redundancy), and the closures, the floor and the
 //! moving constriction make the map strongly non-linear — as in a real tract.
+//! The smoothing kernel is in sections, so the default N = 36 is the
+//! calibrated one (other N within 32–44 move the neutral F1 by < 2 %).
+//!
+//! Measured (tests in `tests/src/env.rs`): under uniform babbling F1 spans
+//! ≈ 190–790 Hz and F2 ≈ 650–2600 Hz; /i/ (270, 2290), /ɑ/ (730, 1090) and
+//! /u/ (300, 870) are all reachable; each monotonic effect of the brief holds
+//! at ≥ 97 % of random base articulations.
 
 /// Number of articulatory parameters.
 pub const N_PARAMS: usize = 7;
@@ -49,11 +65,11 @@ pub const MIN_AREA_CM2: f64 = 0.05;
 /// Largest area of a section (cm²).
 pub const MAX_AREA_CM2: f64 = 10.2;
 
-const PHARYNX_CM: f64 = 8.6;
+const PHARYNX_CM: f64 = 8.0;
 const LARYNX_SHIFT_CM: f64 = 0.9;
 const ORAL_CM: f64 = 7.9;
-const LIP_CM: f64 = 1.0;
-const PROTRUSION_CM: f64 = 0.55;
+const LIP_CM: f64 = 1.6;
+const PROTRUSION_CM: f64 = 0.6;
 
 const D_NEUTRAL: f64 = 2.0;
 const D_EPILARYNX: f64 = 1.5;
@@ -74,12 +90,16 @@ const JAW_ORAL: f64 = 0.35;
 const JAW_PHARYNX: f64 = 0.15;
 
 const TIP_BEHIND_INCISORS_CM: f64 = 1.3;
-const TIP_HALF_WIDTH: f64 = 1.4;
+const TIP_HALF_WIDTH: f64 = 2.8;
 const TIP_DEPTH: f64 = 1.6;
 const TIP_DEPTH_JAW: f64 = 0.25;
 
-const LIP_D0: f64 = 1.7;
-const LIP_D_APERTURE: f64 = 0.9;
+/// The oral cavity blends into the lip tube from this far behind the lips…
+const LIP_BLEND_BEHIND_CM: f64 = 1.4;
+/// …to this fraction of the lip tube's length.
+const LIP_BLEND_INTO: f64 = 0.35;
+const LIP_D0: f64 = 1.6;
+const LIP_D_APERTURE: f64 = 1.1;
 const LIP_D_JAW: f64 = 0.5;
 const LIP_D_PROTRUSION: f64 = 0.35;
 
@@ -93,18 +113,7 @@ pub fn lengths(m: &[f64; N_PARAMS]) -> (f64, f64, f64) {
     )
 }
 
-#[inline]
-fn bump(u: f64) -> f64 {
-    if u > -1.0 && u < 1.0 {
-        let v = 1.0 - u * u;
-        v * v
-    } else {
-        0.0
-    }
-}
-
-/// 0 below `a`, 1 above `b`, a cubic smoothstep between.
-/// A flat-topped bump `(1 − u⁴)²` on `|u| < 1`: the tongue body's long contact.
+/// A flat-topped bump `(1 − u⁴)²` on `|u| < 1` (a long, even contact).
 #[inline]
 fn flat_bump(u: f64) -> f64 {
     if u > -1.0 && u < 1.0 {
@@ -116,6 +125,7 @@ fn flat_bump(u: f64) -> f64 {
     }
 }
 
+/// 0 below `a`, 1 above `b`, a cubic smoothstep between.
 #[inline]
 fn smoothstep(x: f64, a: f64, b: f64) -> f64 {
     if x <= a {
@@ -154,27 +164,42 @@ pub fn area_function(m: &[f64; N_PARAMS], areas: &mut [f64]) -> f64 {
     let mode_hi = l_ph + 0.5 * MODE_TRANSITION_CM;
     let d_lip = LIP_D0 + LIP_D_APERTURE * aperture + LIP_D_JAW * jaw
         - LIP_D_PROTRUSION * protrusion.max(0.0);
+    let lip_blend_lo = lips_start - LIP_BLEND_BEHIND_CM;
+    let lip_blend_hi = lips_start + LIP_BLEND_INTO * l_lip;
     let quarter_pi = core::f64::consts::FRAC_PI_4;
 
     for (i, a) in areas.iter_mut().enumerate() {
         let x = (i as f64 + 0.5) * l;
-        let d = if x >= lips_start {
-            // Blend the oral cavity into the lip tube over its first 0.4 cm.
-            d_lip
-        } else {
-            let mut d =
-                D_NEUTRAL - (D_NEUTRAL - D_EPILARYNX) * (1.0 - smoothstep(x, 0.0, EPILARYNX_CM));
-            // φ: +1 in the pharynx, −1 in the front oral cavity.
-            let phi = 1.0 - 2.0 * smoothstep(x, mode_lo, mode_hi);
-            d += mode_amp * phi;
-            let oral = smoothstep(x, l_ph, l_ph + 2.5);
-            d += JAW_ORAL * jaw * oral - JAW_PHARYNX * jaw * (1.0 - oral);
-            d -= c_t * flat_bump((x - x_c) * inv_wt);
-            d -= c_tip * bump((x - x_tip) * inv_wtip);
-            d
-        };
-        let area = if d > 0.0 { quarter_pi * d * d } else { 0.0 };
-        *a = area.clamp(MIN_AREA_CM2, MAX_AREA_CM2);
+        let mut d =
+            D_NEUTRAL - (D_NEUTRAL - D_EPILARYNX) * (1.0 - smoothstep(x, 0.0, EPILARYNX_CM));
+        // φ: +1 in the pharynx, −1 in the front oral cavity.
+        let phi = 1.0 - 2.0 * smoothstep(x, mode_lo, mode_hi);
+        d += mode_amp * phi;
+        let oral = smoothstep(x, l_ph, l_ph + 2.5);
+        d += JAW_ORAL * jaw * oral - JAW_PHARYNX * jaw * (1.0 - oral);
+        d -= c_t * flat_bump((x - x_c) * inv_wt);
+        d -= c_tip * flat_bump((x - x_tip) * inv_wtip);
+        if x > lip_blend_lo {
+            // The lips: a smooth horn from the oral cavity into the lip tube.
+            let w = smoothstep(x, lip_blend_lo, lip_blend_hi);
+            d += (d_lip - d) * w;
+        }
+        *a = d;
+    }
+    // Smooth the diameters with the binomial kernel [1, 4, 6, 4, 1]/16
+    // (ends repeated), so that no feature is narrower than ≈ 3 sections.
+    let (mut p2, mut p1) = (areas[0], areas[0]);
+    for i in 0..n {
+        let cur = areas[i];
+        let n1 = areas[(i + 1).min(n - 1)];
+        let n2 = areas[(i + 2).min(n - 1)];
+        let d = (p2 + n2 + 4.0 * (p1 + n1) + 6.0 * cur) * (1.0 / 16.0);
+        p2 = p1;
+        p1 = cur;
+        // A = A_min + π/4·max(d, 0)²: a closure leaks A_min and the area
+        // joins the floor smoothly (C¹), not with a kink.
+        let dp = d.max(0.0);
+        areas[i] = (MIN_AREA_CM2 + quarter_pi * dp * dp).min(MAX_AREA_CM2);
     }
     l
 }
