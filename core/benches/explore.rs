@@ -1,0 +1,105 @@
+//! Speed of Algorithm 1: iterations per second of each strategy on each
+//! environment, and the time of a full 500-update run.
+//!
+//! ```text
+//! cargo bench -p babble --bench explore            # 60 updates per (env, strategy)
+//! cargo bench -p babble --bench explore -- full    # + full 500-update SAGG-RIAC vocal run
+//! cargo bench -p babble --bench explore -- 200     # 200 updates per (env, strategy)
+//! ```
+//! Each line splits the time into the iterations proper (lines 3–6 of
+//! Algorithm 1: interest draw, conditional sample, execution) and the
+//! updates (incremental EM on the lot, conditioner, interest EM).
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use babble::env::{AnyEnv, Arm, ArmConfig, VocalConfig, VocalTract};
+use babble::explore::{Config, Explorer, Strategy};
+
+/// Counts heap allocations, to check that an iteration allocates nothing.
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards to the system allocator unchanged; only counts calls.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn envs() -> [(&'static str, AnyEnv); 2] {
+    [
+        ("arm", AnyEnv::from(Arm::new(ArmConfig::default()).unwrap())),
+        ("vocal", AnyEnv::from(VocalTract::new(VocalConfig::default()).unwrap())),
+    ]
+}
+
+/// Runs `updates` updates; returns (time in plain iterations, time in update steps, iterations,
+/// heap allocations during the plain iterations).
+fn timed(env: &AnyEnv, strategy: Strategy, updates: usize, planned: usize) -> (Duration, Duration, usize, usize) {
+    let config = Config { planned_updates: planned, ..Config::paper(strategy) };
+    let sm = config.sm_step;
+    let mut e = Explorer::new(env.clone(), config, 1).unwrap();
+    let (mut it, mut up, mut allocs) = (Duration::ZERO, Duration::ZERO, 0);
+    for _ in 0..updates {
+        let a0 = ALLOCS.load(Ordering::Relaxed);
+        let t0 = Instant::now();
+        e.run(sm - 1).unwrap();
+        let t1 = Instant::now();
+        allocs += ALLOCS.load(Ordering::Relaxed) - a0;
+        e.step().unwrap();
+        let t2 = Instant::now();
+        it += t1 - t0;
+        up += t2 - t1;
+    }
+    black_box(e.last());
+    (it, up, e.iteration(), allocs)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let full = args.iter().any(|a| a == "full");
+    let updates = args.iter().find_map(|a| a.parse::<usize>().ok()).unwrap_or(60);
+    println!("{updates} updates (400 iterations each) per run; planned_updates = 500 (the paper's α schedule)");
+    println!(
+        "{:<6} {:<16} {:>10} {:>13} {:>10} {:>9} {:>12}",
+        "env", "strategy", "iter/s", "µs/iteration", "ms/update", "total s", "allocs/iter"
+    );
+    for (name, env) in envs() {
+        for strategy in Strategy::ALL {
+            let (it, up, n, allocs) = timed(&env, strategy, updates, 500);
+            let total = (it + up).as_secs_f64();
+            println!(
+                "{name:<6} {:<16} {:>10.0} {:>13.2} {:>10.2} {:>9.2} {:>12.4}",
+                strategy.paper_name(),
+                n as f64 / total,
+                it.as_secs_f64() * 1e6 / (n - updates) as f64,
+                up.as_secs_f64() * 1e3 / updates as f64,
+                total,
+                allocs as f64 / (n - updates) as f64
+            );
+        }
+    }
+    if full {
+        for (name, env) in envs() {
+            let t = Instant::now();
+            let (_, _, n, _) = timed(&env, Strategy::SaggRiac, 500, 500);
+            println!("full run: {name} SAGG-RIAC, 500 updates ({n} iterations): {:.2} s", t.elapsed().as_secs_f64());
+        }
+    }
+}
