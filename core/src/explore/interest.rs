@@ -37,12 +37,28 @@
 //! convergence (`im_tol`, at most `im_max_iter` iterations), warm-started from
 //! the previous fit with its time means shifted by −1/im_step (the same
 //! instants expressed in the new τ), k-means the first time or when the warm
-//! start fails. A window with fewer than K_I · (dim + 1) tuples is not fitted
-//! (the interest stays uniform). If EM fails even from k-means (an
-//! ill-defined covariance), the interest is uniform until the next update and
-//! the failure is counted. When no component has Σ_tc > 0 the interest is
-//! uniform (counted as a *uniform fallback*).
+//! start fails. Our choices where the paper is silent:
+//! - **At least two lots.** The sensorimotor model is frozen during a lot, so
+//!   within one lot competence does not depend on t and Σ_tc is noise: the
+//!   window is fitted only once it holds tuples from ≥ 2 lots
+//!   (≥ `sm_step + 1` tuples, and ≥ K_I · (dim + 1)); before that the interest
+//!   is uniform.
+//! - **Dead components are re-seeded.** Warm-starting on a sliding window lets
+//!   components that fitted one old lot lose all their points when that lot
+//!   leaves the window (their weight goes to ≈ 0 and they never recover; seen
+//!   in practice: 11 of 12 components dead after 20 updates). After a fit,
+//!   a component supported by fewer than dim + 1 tuples (π_k · n < dim + 1)
+//!   is re-seeded — mean on a window tuple drawn uniformly, covariance the
+//!   window's covariance, weight 1/K_I, the others renormalised — and EM is run
+//!   once more from there (counted in [`InterestCounters::reseeds`]).
+//! - If EM fails even from k-means (an ill-defined covariance), the interest
+//!   is uniform until the next update and the failure is counted. When no
+//!   component has Σ_tc > 0 the interest is uniform (counted as a *uniform
+//!   fallback*).
+use alloc::vec;
 use alloc::vec::Vec;
+
+use rand::RngExt;
 
 use super::window::Window;
 use crate::Error;
@@ -127,6 +143,8 @@ pub struct InterestCounters {
     pub clipped_draws: usize,
     /// Draws of p(X | ω_I) that fell outside the bounds and were redrawn.
     pub redraws: usize,
+    /// Interest components re-seeded because fewer than dim + 1 tuples supported them.
+    pub reseeds: usize,
 }
 
 /// The state of the interest model: the window of tuples and the current fit.
@@ -153,17 +171,19 @@ impl InterestModel {
         }
     }
 
-    /// Refits after the `update`-th sensorimotor update.
+    /// Refits after the `update`-th sensorimotor update (`sm_step` iterations per lot).
     pub fn refit(
         &mut self,
         update: usize,
+        sm_step: usize,
         k_i: usize,
         im_step: usize,
         em: &EmConfig,
         rng: &mut Prng,
     ) -> Result<(), Error> {
         let d = self.window.width();
-        if self.window.len() < k_i * (d + 1) {
+        let n = self.window.len();
+        if n <= sm_step || n < k_i * (d + 1) {
             self.interest = None;
             return Ok(());
         }
@@ -178,14 +198,24 @@ impl InterestModel {
             }
             _ => None,
         };
-        let fitted = match &warm {
-            Some(w) => fit_em(&self.scratch, d, em, Init::Given(w), rng)
-                .or_else(|_| fit_em(&self.scratch, d, em, Init::KMeans, rng)),
-            None => fit_em(&self.scratch, d, em, Init::KMeans, rng),
-        };
+        let data = &self.scratch;
+        let mut fitted = match &warm {
+            Some(w) => fit_em(data, d, em, Init::Given(w), rng)
+                .or_else(|_| fit_em(data, d, em, Init::KMeans, rng)),
+            None => fit_em(data, d, em, Init::KMeans, rng),
+        }
+        .map(|(g, _)| g);
+        if let Ok(g) = &fitted {
+            if let Some((init, dead)) = reseed_dead(g, data, rng)? {
+                self.counters.reseeds += dead;
+                if let Ok((g2, _)) = fit_em(data, d, em, Init::Given(&init), rng) {
+                    fitted = Ok(g2);
+                }
+            }
+        }
         self.counters.fits += 1;
         match fitted {
-            Ok((g, _report)) => {
+            Ok(g) => {
                 let t_plus = normalised_time((update + 1) as f64, update, im_step);
                 self.interest = interest_from_fit(&g, t_plus)?;
                 if self.interest.is_none() {
@@ -201,6 +231,65 @@ impl InterestModel {
         }
         Ok(())
     }
+}
+
+/// If some components of `g` are supported by fewer than dim + 1 points of
+/// `data` (π_k · n < d + 1), a new initial mixture with those components
+/// moved onto uniformly drawn points of `data`, with the data's covariance and
+/// weight 1/K (the others renormalised), and the number moved.
+fn reseed_dead(g: &Gmm, data: &[f64], rng: &mut Prng) -> Result<Option<(Gmm, usize)>, Error> {
+    let d = g.dim();
+    let k = g.n_components();
+    let n = data.len() / d;
+    let dead: Vec<bool> = g
+        .weights()
+        .iter()
+        .map(|w| w * (n as f64) < (d + 1) as f64)
+        .collect();
+    let n_dead = dead.iter().filter(|&&x| x).count();
+    if n_dead == 0 || n == 0 {
+        return Ok(None);
+    }
+    // The data's mean and covariance.
+    let mut mean = vec![0.0; d];
+    for row in data.chunks_exact(d) {
+        for (m, v) in mean.iter_mut().zip(row) {
+            *m += v;
+        }
+    }
+    for m in &mut mean {
+        *m /= n as f64;
+    }
+    let mut cov = vec![0.0; d * d];
+    for row in data.chunks_exact(d) {
+        for i in 0..d {
+            for j in 0..d {
+                cov[i * d + j] += (row[i] - mean[i]) * (row[j] - mean[j]);
+            }
+        }
+    }
+    for c in &mut cov {
+        *c /= n as f64;
+    }
+    for i in 0..d {
+        cov[i * d + i] += 1e-6;
+    }
+    let mut weights = Vec::with_capacity(k);
+    let mut means = Vec::with_capacity(k * d);
+    let mut covs = Vec::with_capacity(k * d * d);
+    for j in 0..k {
+        if dead[j] {
+            let pick = rng.random_range(0..n as u64) as usize;
+            means.extend_from_slice(&data[pick * d..(pick + 1) * d]);
+            covs.extend_from_slice(&cov);
+            weights.push(1.0 / k as f64);
+        } else {
+            means.extend_from_slice(g.mean(j));
+            covs.extend_from_slice(&g.covariance(j));
+            weights.push(g.weights()[j]);
+        }
+    }
+    Ok(Some((Gmm::new(d, &weights, &means, &covs)?, n_dead)))
 }
 
 /// The same mixture with every mean's first coordinate moved by `dt`.

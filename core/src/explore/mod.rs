@@ -393,6 +393,7 @@ impl<E: Environment> Explorer<E> {
             };
             self.interest.refit(
                 u,
+                self.config.sm_step,
                 self.config.k_i,
                 self.config.im_step,
                 &em,

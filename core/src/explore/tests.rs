@@ -134,8 +134,8 @@ fn active_strategy_fits_its_interest_model() {
     e.run(600).unwrap();
     let c = e.counters();
     assert_eq!(c.updates, 6);
-    // Fits after updates 2..6 (the window is empty at update 1).
-    assert_eq!(c.interest.fits, 5);
+    // Fits after updates 3..6 (empty window at update 1, one lot only at update 2).
+    assert_eq!(c.interest.fits, 4);
     assert!(e.interest_fit().is_some());
     assert_eq!(e.interest_fit().unwrap().dim(), 4, "(t, x₁, x₂, c)");
     // The window holds the last sm_step · im_step = 300 non-bootstrap tuples.
