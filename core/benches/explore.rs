@@ -45,14 +45,25 @@ static GLOBAL: Counting = Counting;
 fn envs() -> [(&'static str, AnyEnv); 2] {
     [
         ("arm", AnyEnv::from(Arm::new(ArmConfig::default()).unwrap())),
-        ("vocal", AnyEnv::from(VocalTract::new(VocalConfig::default()).unwrap())),
+        (
+            "vocal",
+            AnyEnv::from(VocalTract::new(VocalConfig::default()).unwrap()),
+        ),
     ]
 }
 
 /// Runs `updates` updates; returns (time in plain iterations, time in update steps, iterations,
 /// heap allocations during the plain iterations).
-fn timed(env: &AnyEnv, strategy: Strategy, updates: usize, planned: usize) -> (Duration, Duration, usize, usize) {
-    let config = Config { planned_updates: planned, ..Config::paper(strategy) };
+fn timed(
+    env: &AnyEnv,
+    strategy: Strategy,
+    updates: usize,
+    planned: usize,
+) -> (Duration, Duration, usize, usize) {
+    let config = Config {
+        planned_updates: planned,
+        ..Config::paper(strategy)
+    };
     let sm = config.sm_step;
     let mut e = Explorer::new(env.clone(), config, 1).unwrap();
     let (mut it, mut up, mut allocs) = (Duration::ZERO, Duration::ZERO, 0);
@@ -74,8 +85,13 @@ fn timed(env: &AnyEnv, strategy: Strategy, updates: usize, planned: usize) -> (D
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let full = args.iter().any(|a| a == "full");
-    let updates = args.iter().find_map(|a| a.parse::<usize>().ok()).unwrap_or(60);
-    println!("{updates} updates (400 iterations each) per run; planned_updates = 500 (the paper's α schedule)");
+    let updates = args
+        .iter()
+        .find_map(|a| a.parse::<usize>().ok())
+        .unwrap_or(60);
+    println!(
+        "{updates} updates (400 iterations each) per run; planned_updates = 500 (the paper's α schedule)"
+    );
     println!(
         "{:<6} {:<16} {:>10} {:>13} {:>10} {:>9} {:>12}",
         "env", "strategy", "iter/s", "µs/iteration", "ms/update", "total s", "allocs/iter"
@@ -99,7 +115,10 @@ fn main() {
         for (name, env) in envs() {
             let t = Instant::now();
             let (_, _, n, _) = timed(&env, Strategy::SaggRiac, 500, 500);
-            println!("full run: {name} SAGG-RIAC, 500 updates ({n} iterations): {:.2} s", t.elapsed().as_secs_f64());
+            println!(
+                "full run: {name} SAGG-RIAC, 500 updates ({n} iterations): {:.2} s",
+                t.elapsed().as_secs_f64()
+            );
         }
     }
 }

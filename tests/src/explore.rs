@@ -70,8 +70,8 @@ fn presets_use_the_papers_spaces_and_models() {
             let c = e.counters();
             if strategy.is_active() {
                 assert_eq!(
-                    c.interest.fits, 5,
-                    "{strategy}: one fit per update after the first"
+                    c.interest.fits, 4,
+                    "{strategy}: one fit per update once the window holds two lots"
                 );
                 assert_eq!(e.interest_fit().unwrap().n_components(), 4);
             } else {
