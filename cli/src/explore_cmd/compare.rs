@@ -304,16 +304,14 @@ pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
         }
         for r in rec.runs {
             let key = (r.strategy, r.seed);
-            if let Some(old) = all.get(&key) {
-                if old.curves != r.curves {
-                    return Err(CliError::arg(
-                        "INPUTS",
-                        format!(
-                            "{} seed {} appears twice with different results",
-                            r.strategy, r.seed
-                        ),
-                    ));
-                }
+            if all.get(&key).is_some_and(|old| old.curves != r.curves) {
+                return Err(CliError::arg(
+                    "INPUTS",
+                    format!(
+                        "{} seed {} appears twice with different results",
+                        r.strategy, r.seed
+                    ),
+                ));
             }
             all.insert(key, r);
         }

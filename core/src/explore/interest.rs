@@ -277,8 +277,8 @@ fn reseed_dead(g: &Gmm, data: &[f64], rng: &mut Prng) -> Result<Option<(Gmm, usi
     let mut weights = Vec::with_capacity(k);
     let mut means = Vec::with_capacity(k * d);
     let mut covs = Vec::with_capacity(k * d * d);
-    for j in 0..k {
-        if dead[j] {
+    for (j, &is_dead) in dead.iter().enumerate() {
+        if is_dead {
             let pick = rng.random_range(0..n as u64) as usize;
             means.extend_from_slice(&data[pick * d..(pick + 1) * d]);
             covs.extend_from_slice(&cov);

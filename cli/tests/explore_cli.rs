@@ -1,0 +1,205 @@
+//! The exploration subcommands end to end: exit codes, determinism, shards + merge.
+use std::process::Command;
+
+const TINY: &[&str] = &[
+    "--updates",
+    "3",
+    "--sm-step",
+    "50",
+    "--k-sm",
+    "4",
+    "--k-i",
+    "3",
+    "--im-step",
+    "2",
+    "--test-samples",
+    "3000",
+    "--test-bins",
+    "10",
+    "--eval-every",
+    "1",
+];
+
+fn babble(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn tmp(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("babble-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name).to_string_lossy().into_owned()
+}
+
+#[test]
+fn bad_arguments_exit_2_with_one_line_naming_the_argument() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["run", "--env", "vocal", "--strategy", "sagg"],
+            "--strategy",
+        ),
+        (
+            &["run", "--env", "moon", "--strategy", "sagg-riac"],
+            "--env",
+        ),
+        (
+            &[
+                "run",
+                "--env",
+                "vocal",
+                "--strategy",
+                "sagg-riac",
+                "--updates",
+                "0",
+            ],
+            "--updates",
+        ),
+        (
+            &[
+                "run",
+                "--env",
+                "vocal",
+                "--strategy",
+                "sagg-riac",
+                "--k-sm",
+                "0",
+            ],
+            "--k-sm",
+        ),
+        (
+            &[
+                "run",
+                "--env",
+                "vocal",
+                "--strategy",
+                "sagg-riac",
+                "--alpha-end",
+                "1.5",
+            ],
+            "--alpha-end",
+        ),
+        (
+            &[
+                "run",
+                "--env",
+                "arm",
+                "--strategy",
+                "sagg-riac",
+                "--choice-space",
+                "0,99",
+            ],
+            "--choice-space",
+        ),
+        (
+            &[
+                "run",
+                "--env",
+                "arm",
+                "--strategy",
+                "sagg-riac",
+                "--seed",
+                "x",
+            ],
+            "--seed",
+        ),
+        (&["compare", "--env", "arm", "--shard", "2/2"], "--shard"),
+        (&["compare", "--env", "arm", "--jobs", "0"], "--jobs"),
+        (
+            &["figure", "nonsense", "--env", "arm", "--out", "x.svg"],
+            "nonsense",
+        ),
+    ];
+    for (args, name) in cases {
+        let out = babble(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(
+            err.trim_end().lines().count(),
+            1,
+            "{args:?}: one line, got {err}"
+        );
+        assert!(err.contains(name), "{args:?}: `{err}` should name {name}");
+    }
+}
+
+fn curves(path: &str) -> serde_json::Value {
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    v["curves"].clone()
+}
+
+#[test]
+fn a_run_is_reproducible_and_complete() {
+    let (a, b) = (tmp("a.json"), tmp("b.json"));
+    for p in [&a, &b] {
+        let mut args = vec![
+            "run",
+            "--env",
+            "arm",
+            "--strategy",
+            "sagg-riac",
+            "--seed",
+            "4",
+            "--out",
+            p,
+        ];
+        args.extend_from_slice(TINY);
+        let out = babble(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let c = curves(&a);
+    assert_eq!(c, curves(&b));
+    assert_eq!(c["updates"], serde_json::json!([1, 2, 3]));
+    assert_eq!(c["per_goal"][2].as_array().unwrap().len(), 30);
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&a).unwrap()).unwrap();
+    assert_eq!(v["config"]["k_sm"], 4);
+    assert_eq!(v["seed"], 4);
+}
+
+#[test]
+fn shards_merge_into_the_full_comparison() {
+    let (full, s0, s1, merged, svg) = (
+        tmp("full.json"),
+        tmp("s0.json"),
+        tmp("s1.json"),
+        tmp("m.json"),
+        tmp("f.svg"),
+    );
+    let run = |extra: &[&str], out: &str| {
+        let mut args = vec![
+            "compare", "--env", "vocal", "--seeds", "2", "--jobs", "2", "--out", out,
+        ];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(TINY);
+        let o = babble(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    run(&["--svg", &svg], &full);
+    run(&["--shard", "0/2"], &s0);
+    run(&["--shard", "1/2"], &s1);
+    let o = babble(&["merge", &s1, &s0, "--out", &merged]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let read = |p: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let (f, m) = (read(&full), read(&merged));
+    let runs = |v: &serde_json::Value| -> Vec<serde_json::Value> {
+        v["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| serde_json::json!([r["strategy"], r["seed"], r["curves"]]))
+            .collect()
+    };
+    assert_eq!(runs(&f).len(), 8);
+    assert_eq!(runs(&f), runs(&m));
+    assert_eq!(f["summary"].as_array().unwrap().len(), 4);
+    assert_eq!(f["summary"][3]["error_mean"], m["summary"][3]["error_mean"]);
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+}
