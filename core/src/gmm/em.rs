@@ -1,6 +1,8 @@
 //! Batch EM for a full-covariance Gaussian mixture, following scikit-learn's
 //! `GaussianMixture` exactly (numerics.md, "Batch EM"): the paper's
-//! "classical EM" used for the interest model (Section IV).
+//! "classical version of EM" (Dempster, Laird & Rubin 1977) used for the
+//! interest model `p(T X C | ω_TXC)` of Section IV (`K_I = 12` components on
+//! the last `sm_step · im_step = 400 · 12 = 4800` tuples).
 
 use alloc::format;
 use alloc::vec;

@@ -47,7 +47,10 @@ impl Default for OnlineEmConfig {
 }
 
 /// Stepwise incremental EM (numerics.md, "Incremental EM with a learning
-/// rate").
+/// rate"): the paper's sensorimotor model `p(M S | ω_SM)` (Section IV:
+/// `K_SM = 28` components, one update per lot of `sm_step = 400` pairs, `α`
+/// from 0.1 to 0.01, decreasing logarithmically; the schedule is the
+/// caller's).
 ///
 /// The state is per component a weight statistic `s0_k`, a mean `m_k` and a
 /// covariance `C_k` (the *centred* second moment, regularisation included),
