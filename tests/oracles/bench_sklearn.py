@@ -65,10 +65,14 @@ def write():
 
 
 def rust_estimate(name):
-    p = os.path.join(CRIT, "gmm", name, "new", "estimates.json")
-    if not os.path.exists(p):
+    """(median, fastest sample) of a criterion benchmark, in seconds."""
+    p = os.path.join(CRIT, "gmm", name, "new")
+    if not os.path.exists(os.path.join(p, "estimates.json")):
         return None
-    return json.load(open(p))["median"]["point_estimate"] * 1e-9  # ns → s
+    med = json.load(open(os.path.join(p, "estimates.json")))["median"]["point_estimate"] * 1e-9  # ns → s
+    smp = json.load(open(os.path.join(p, "sample.json")))
+    fastest = min(t / i for t, i in zip(smp["times"], smp["iters"])) * 1e-9
+    return med, fastest
 
 
 def main():
@@ -106,19 +110,20 @@ def main():
             t = time.perf_counter()
             g9.fit(L)
             t9.append(time.perf_counter() - t)
-    sk = float(np.median(times))
+    sk, sk_min = float(np.median(times)), float(np.min(times))
     print(f"scikit-learn {sklearn.__version__} (1 thread): EM K={k}, n={len(X)}, d={d}: "
-          f"median {sk * 1e3:.2f} ms, n_iter {g.n_iter_}, lower bound {g.lower_bound_:.12f}")
+          f"median {sk * 1e3:.2f} ms (fastest {sk_min * 1e3:.2f} ms), n_iter {g.n_iter_}, lower bound {g.lower_bound_:.12f}")
     print(f"scikit-learn: one EM iteration K=28, n=400, d=9 (max_iter=1): median {np.median(t9) * 1e3:.2f} ms")
     ours = rust_estimate("em_k12_n4800_d4")
     if ours is None:
         print("no criterion result under target/criterion/gmm/em_k12_n4800_d4: run `cargo bench -p babble --bench gmm` first")
         return
-    print(f"babble (criterion median): {ours * 1e3:.2f} ms  →  babble is {sk / ours:.1f}× faster than scikit-learn")
-    for name in ["online_update_k28_n400_d9", "conditional_sample_k28_2to7"]:
+    print(f"babble: median {ours[0] * 1e3:.2f} ms (fastest {ours[1] * 1e3:.2f} ms)  →  babble is "
+          f"{sk / ours[0]:.1f}× faster than scikit-learn by medians, {sk_min / ours[1]:.1f}× by fastest runs")
+    for name in ["online_update_k28_n400_d9", "conditional_sample_k28_2to7", "conditioner_build_k28_2to7"]:
         v = rust_estimate(name)
         if v is not None:
-            print(f"babble {name}: {v * 1e6:.3f} µs")
+            print(f"babble {name}: median {v[0] * 1e6:.3f} µs (fastest {v[1] * 1e6:.3f} µs)")
 
 
 if __name__ == "__main__":

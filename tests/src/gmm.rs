@@ -5,6 +5,7 @@
 use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
 use babble::{Error, prng};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use serde::Deserialize;
 
 // ---------------------------------------------------------------- fixtures
@@ -546,7 +547,8 @@ fn draw(g: &Gmm, n: usize, seed: u64) -> Vec<f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+    // A fixed seed: the same cases on every run (CI is deterministic).
+    #![proptest_config(ProptestConfig { cases: 16, rng_seed: RngSeed::Fixed(2013), ..ProptestConfig::default() })]
 
     #[test]
     fn cholesky_reproduces_the_covariance(dim in 1usize..8, a in prop::collection::vec(-2.0f64..2.0, 64), ridge in 1e-3f64..1.0) {
@@ -884,4 +886,59 @@ fn bad_input_is_an_error_naming_what_to_change() {
         g3.condition(&[0], &[f64::INFINITY]),
         Err(Error::InvalidData(_))
     ));
+}
+
+// ------------------------------------------------- allocation-free inference
+
+/// Counts heap allocations made by the current thread (tests run on several
+/// threads; each reads only its own counter).
+struct CountingAlloc;
+
+std::thread_local! {
+    static ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+// SAFETY: forwards every call unchanged to the system allocator; the counter
+// is a const-initialised thread-local `Cell`, which does not allocate.
+unsafe impl std::alloc::GlobalAlloc for CountingAlloc {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { std::alloc::System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { std::alloc::System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { std::alloc::System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAlloc = CountingAlloc;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}
+
+#[test]
+fn conditioner_inference_allocates_nothing() {
+    let g = random_gmm(9, 28, 5);
+    let mut c = g.conditioner(&[7, 8]).unwrap();
+    let mut rng = prng(1);
+    let (x, mut y, mut cov) = ([0.2, -0.1], [0.0; 7], [0.0; 49]);
+    let before = allocations();
+    for _ in 0..100 {
+        c.sample(&x, &mut rng, &mut y);
+        c.predict(&x, &mut y);
+        let _ = c.weights(&x);
+        c.covariance(&x, &mut cov);
+    }
+    assert_eq!(allocations() - before, 0, "Conditioner inference allocated");
+    // the counter works
+    let v = vec![1.0f64; 3];
+    assert!(allocations() > before, "{v:?}");
 }
