@@ -942,3 +942,115 @@ fn conditioner_inference_allocates_nothing() {
     let v = vec![1.0f64; 3];
     assert!(allocations() > before, "{v:?}");
 }
+
+// ------------------------------------------------------------------ serde
+
+#[test]
+fn serde_round_trip_validates() {
+    let g = mixture_4d();
+    let json = serde_json::to_string(&g).unwrap();
+    assert!(json.contains("\"covariances\""));
+    let back: Gmm = serde_json::from_str(&json).unwrap();
+    close("weights", back.weights(), g.weights(), 1e-15);
+    close("means", back.means(), g.means(), 0.0);
+    close(
+        "covariances",
+        &all_covariances(&back),
+        &all_covariances(&g),
+        1e-14,
+    );
+    let bad = r#"{"dim":1,"weights":[1.0],"means":[0.0],"covariances":[-1.0]}"#;
+    assert!(serde_json::from_str::<Gmm>(bad).is_err());
+}
+
+// ------------------------------------------- the sensorimotor model's use
+
+#[test]
+fn online_em_at_the_paper_scale_stays_finite_and_learns() {
+    // A 7-joint planar arm (lengths ∝ (2/3)^i, joint range ±π/3): m ∈ R⁷,
+    // s = hand position ∈ R²; the model is over (m, s) ∈ R⁹, K = 28, lots of
+    // 400, α from 0.1 to 0.01 logarithmically (Section IV).
+    use rand::RngExt;
+    let mut rng = prng(21);
+    let lengths: Vec<f64> = (0..7).map(|i| (2.0f64 / 3.0).powi(i)).collect();
+    let total: f64 = lengths.iter().sum();
+    let lot = |rng: &mut babble::Prng| -> Vec<f64> {
+        let mut out = Vec::with_capacity(400 * 9);
+        for _ in 0..400 {
+            let m: Vec<f64> = (0..7)
+                .map(|_| (rng.random::<f64>() - 0.5) * 2.0 * std::f64::consts::FRAC_PI_3)
+                .collect();
+            let (mut a, mut x, mut y) = (0.0, 0.0, 0.0);
+            for (mi, li) in m.iter().zip(&lengths) {
+                a += mi;
+                x += li * a.cos() / total;
+                y += li * a.sin() / total;
+            }
+            out.extend_from_slice(&m);
+            out.extend_from_slice(&[x, y]);
+        }
+        out
+    };
+    let first = lot(&mut rng);
+    let config = EmConfig {
+        n_components: 28,
+        ..EmConfig::default()
+    };
+    let (g0, _) = fit_em(&first, 9, &config, Init::KMeans, &mut rng).unwrap();
+    let test = lot(&mut rng);
+    let score = |g: &Gmm| g.score_samples(&test).unwrap().iter().sum::<f64>() / 400.0;
+    let s0 = score(&g0);
+    let g_start = g0.clone();
+    let mut on = OnlineEm::new(g0, OnlineEmConfig::default()).unwrap();
+    let n = 40;
+    for t in 0..n {
+        let alpha = 0.1 * 0.1f64.powf(t as f64 / (n - 1) as f64);
+        let b = lot(&mut rng);
+        on.update(&b, alpha, &mut rng).unwrap();
+        let g = on.gmm();
+        assert!(
+            g.weights().iter().chain(g.means()).all(|v| v.is_finite()),
+            "update {t}"
+        );
+    }
+    let s1 = score(on.gmm());
+    assert!(
+        s1.is_finite() && s1 > s0,
+        "held-out log-likelihood {s0} → {s1}"
+    );
+    // Inverse model: infer m from s with a precomputed conditioner (GMR
+    // mean); the arm must land 3× closer to the goal than the constant
+    // guess m = 0 (the goal set's spread).
+    let hand = |m: &[f64]| {
+        let (mut a, mut x, mut y) = (0.0, 0.0, 0.0);
+        for (mi, li) in m.iter().zip(&lengths) {
+            a += mi;
+            x += li * a.cos() / total;
+            y += li * a.sin() / total;
+        }
+        (x, y)
+    };
+    let reach_error = |g: &Gmm| {
+        let mut c = g.conditioner(&[7, 8]).unwrap();
+        let mut m = [0.0; 7];
+        let mut err = 0.0;
+        for row in test.chunks(9) {
+            c.predict(&row[7..], &mut m);
+            let (x, y) = hand(&m);
+            err += ((x - row[7]).powi(2) + (y - row[8]).powi(2)).sqrt() / 400.0;
+        }
+        err
+    };
+    let (hx, hy) = hand(&[0.0; 7]);
+    let baseline: f64 = test
+        .chunks(9)
+        .map(|r| ((hx - r[7]).powi(2) + (hy - r[8]).powi(2)).sqrt())
+        .sum::<f64>()
+        / 400.0;
+    let err = reach_error(on.gmm());
+    assert!(
+        err < 0.3 * baseline,
+        "mean reaching error {err} (constant guess {baseline}, batch start {})",
+        reach_error(&g_start)
+    );
+}

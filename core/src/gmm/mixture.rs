@@ -22,8 +22,17 @@ use crate::{Error, Prng};
 ///
 /// Layout: means are `k × d` row-major, Cholesky factors `k × d × d`
 /// row-major lower-triangular.
+///
+/// With the `serde` feature a mixture (de)serialises as
+/// `{dim, weights, means, covariances}` (covariances `K × d × d`
+/// row-major, the form other tools expect), and deserialising validates it
+/// through [`Gmm::new`].
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "GmmRepr", into = "GmmRepr")
+)]
 pub struct Gmm {
     pub(crate) dim: usize,
     pub(crate) weights: Vec<f64>,
@@ -31,6 +40,32 @@ pub struct Gmm {
     pub(crate) chol: Vec<f64>,
     /// `−½ d ln 2π − Σ ln diag L_k` per component.
     pub(crate) log_norm: Vec<f64>,
+}
+
+/// The serialised form of a [`Gmm`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct GmmRepr {
+    dim: usize,
+    weights: Vec<f64>,
+    means: Vec<f64>,
+    covariances: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<GmmRepr> for Gmm {
+    type Error = Error;
+    fn try_from(r: GmmRepr) -> Result<Gmm, Error> {
+        Gmm::new(r.dim, &r.weights, &r.means, &r.covariances)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Gmm> for GmmRepr {
+    fn from(g: Gmm) -> GmmRepr {
+        let covariances = (0..g.n_components()).flat_map(|k| g.covariance(k)).collect();
+        GmmRepr { dim: g.dim, weights: g.weights, means: g.means, covariances }
+    }
 }
 
 pub(crate) fn check_finite(what: &str, v: &[f64]) -> Result<(), Error> {
