@@ -63,8 +63,15 @@ impl TryFrom<GmmRepr> for Gmm {
 #[cfg(feature = "serde")]
 impl From<Gmm> for GmmRepr {
     fn from(g: Gmm) -> GmmRepr {
-        let covariances = (0..g.n_components()).flat_map(|k| g.covariance(k)).collect();
-        GmmRepr { dim: g.dim, weights: g.weights, means: g.means, covariances }
+        let covariances = (0..g.n_components())
+            .flat_map(|k| g.covariance(k))
+            .collect();
+        GmmRepr {
+            dim: g.dim,
+            weights: g.weights,
+            means: g.means,
+            covariances,
+        }
     }
 }
 
