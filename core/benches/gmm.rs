@@ -4,6 +4,7 @@
 //! (written by `bench_sklearn.py --write`).
 
 use babble::gmm::{EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use serde_json::Value;
 use std::hint::black_box;
@@ -146,5 +147,87 @@ fn nalgebra_score(g: &Gmm, data: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The calling thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`): on a machine
+/// shared with other jobs, wall time also counts the time spent waiting for
+/// a core, CPU time does not. `bench_sklearn.py` measures scikit-learn the
+/// same way (`time.thread_time`, one BLAS thread).
+struct ThreadCpu(WallTime);
+
+fn thread_cpu_ns() -> u64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec; the clock id is a constant.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}
+
+impl Measurement for ThreadCpu {
+    type Intermediate = u64;
+    type Value = u64;
+    fn start(&self) -> u64 {
+        thread_cpu_ns()
+    }
+    fn end(&self, i: u64) -> u64 {
+        thread_cpu_ns() - i
+    }
+    fn add(&self, a: &u64, b: &u64) -> u64 {
+        a + b
+    }
+    fn zero(&self) -> u64 {
+        0
+    }
+    fn to_f64(&self, v: &u64) -> f64 {
+        *v as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        self.0.formatter()
+    }
+}
+
+/// Batch EM and the online update again, timed in thread CPU time.
+fn cpu_benches(c: &mut Criterion<ThreadCpu>) {
+    let f = fixture();
+    let data = floats(&f["em"]["data"]);
+    let init = gmm(&f["em"]["init"], 4);
+    let config = EmConfig {
+        n_components: 12,
+        ..EmConfig::default()
+    };
+    let mut g = c.benchmark_group("gmm_cpu");
+    g.sample_size(20);
+    g.bench_function("em_k12_n4800_d4", |b| {
+        b.iter(|| {
+            fit_em(
+                black_box(&data),
+                4,
+                &config,
+                Init::Given(&init),
+                &mut babble::prng(0),
+            )
+            .unwrap()
+        })
+    });
+    let lot = floats(&f["online"]["lot"]);
+    let alpha = f["online"]["alpha"].as_f64().unwrap();
+    let online = OnlineEm::new(gmm(&f["online"]["init"], 9), OnlineEmConfig::default()).unwrap();
+    g.sample_size(30);
+    g.bench_function("online_update_k28_n400_d9", |b| {
+        b.iter_batched_ref(
+            || (online.clone(), babble::prng(1)),
+            |(on, rng)| on.update(black_box(&lot), alpha, rng).unwrap(),
+            BatchSize::SmallInput,
+        )
+    });
+    g.finish();
+}
+
 criterion_group!(gmm_benches, benches);
-criterion_main!(gmm_benches);
+criterion_group! {
+    name = gmm_cpu_benches;
+    config = Criterion::default().with_measurement(ThreadCpu(WallTime));
+    targets = cpu_benches
+}
+criterion_main!(gmm_benches, gmm_cpu_benches);

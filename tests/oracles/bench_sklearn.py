@@ -64,9 +64,9 @@ def write():
     print("wrote", os.path.relpath(FIX))
 
 
-def rust_estimate(name):
+def rust_estimate(name, group="gmm"):
     """(median, fastest sample) of a criterion benchmark, in seconds."""
-    p = os.path.join(CRIT, "gmm", name, "new")
+    p = os.path.join(CRIT, group, name, "new")
     if not os.path.exists(os.path.join(p, "estimates.json")):
         return None
     med = json.load(open(os.path.join(p, "estimates.json")))["median"]["point_estimate"] * 1e-9  # ns → s
@@ -90,13 +90,14 @@ def main():
     kw = dict(n_components=k, covariance_type="full", tol=1e-3, max_iter=100, reg_covar=1e-6,
               weights_init=np.array(e["init"]["weights"]), means_init=np.array(e["init"]["means"]).reshape(k, d),
               precisions_init=prec, init_params="random", random_state=0)
-    times = []
+    times, cpu = [], []
     with threadpool_limits(limits=1):
         for _ in range(15):
             g = GaussianMixture(**kw)
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.thread_time()
             g.fit(X)
             times.append(time.perf_counter() - t)
+            cpu.append(time.thread_time() - c)
         # One EM iteration of the sensorimotor model's size, for reference.
         o = f["online"]
         L = np.array(o["lot"]).reshape(-1, 9)
@@ -120,6 +121,11 @@ def main():
         return
     print(f"babble: median {ours[0] * 1e3:.2f} ms (fastest {ours[1] * 1e3:.2f} ms)  →  babble is "
           f"{sk / ours[0]:.1f}× faster than scikit-learn by medians, {sk_min / ours[1]:.1f}× by fastest runs")
+    sk_cpu = float(np.median(cpu))
+    ours_cpu = rust_estimate("em_k12_n4800_d4", "gmm_cpu")
+    if ours_cpu is not None:
+        print(f"thread CPU time: scikit-learn median {sk_cpu * 1e3:.2f} ms, babble median {ours_cpu[0] * 1e3:.2f} ms"
+              f"  →  babble is {sk_cpu / ours_cpu[0]:.1f}× faster (CPU time, unaffected by waiting for a core)")
     for name in ["online_update_k28_n400_d9", "conditional_sample_k28_2to7", "conditioner_build_k28_2to7"]:
         v = rust_estimate(name)
         if v is not None:
