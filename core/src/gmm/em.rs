@@ -33,7 +33,8 @@ pub struct EmConfig {
     /// Added to the diagonal of every covariance at every M-step (≥ 0).
     pub reg_covar: f64,
     /// The number of initialisations; the one with the highest final lower
-    /// bound is kept (≥ 1).
+    /// bound is kept (≥ 1). With [`Init::Given`] all initialisations would be
+    /// the same run, so it runs once.
     pub n_init: usize,
 }
 
@@ -426,7 +427,13 @@ pub fn fit_em(
     let xt = transpose(data, n, dim);
     let mut es = Estep::default();
     let mut best: Option<(Gmm, EmReport, f64)> = None;
-    for _ in 0..config.n_init {
+    // From given parameters every initialisation is the same deterministic
+    // run (scikit-learn repeats it n_init times): run it once.
+    let n_init = match init {
+        Init::Given(_) => 1,
+        Init::KMeans => config.n_init,
+    };
+    for _ in 0..n_init {
         let mut g = match init {
             Init::Given(g) => g.clone(),
             Init::KMeans => {
