@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """scikit-learn's side of the Gaussian-mixture benchmark (core/benches/gmm.rs).
 
-    pip install scikit-learn==1.9.1          # numpy 2.4.6, scipy 1.17.1
+    pip install -r tests/oracles/requirements.txt   # scikit-learn 1.9.1, numpy 2.4.6, scipy 1.17.1, threadpoolctl 3.8.0
     python3 tests/oracles/bench_sklearn.py --write   # (re)writes tests/fixtures/gmm_bench.json
     cargo bench -p babble --bench gmm              # the Rust side (criterion)
     python3 tests/oracles/bench_sklearn.py         # times scikit-learn, prints the ratio

@@ -2,7 +2,7 @@
 """Writes the Gaussian-mixture oracle fixtures under tests/fixtures/.
 
 Reference libraries (BSD-3), pinned:
-    pip install scikit-learn==1.9.1 gmr==2.0.3   # with numpy 2.4.6, scipy 1.17.1
+    pip install -r tests/oracles/requirements.txt   # scikit-learn==1.9.1 gmr==2.0.3 numpy==2.4.6 scipy==1.17.1
 
 Run from the repository root:  python3 tests/oracles/gen.py
 The Rust tests (tests/src/gmm.rs) read the committed JSON and need no Python.
