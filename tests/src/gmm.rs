@@ -1,5 +1,6 @@
 //! `babble::gmm` against the reference libraries (scikit-learn 1.9.1, gmr
-//! 2.0.3; fixtures written by `tests/oracles/gen.py`), exact identities,
+//! 2.0.3; fixtures written by `tests/oracles/gen.py`; agreement to 1e-12
+//! relative, measured ≤ 1e-13), exact identities,
 //! properties and degenerate cases (issue 2).
 
 use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
@@ -152,7 +153,7 @@ fn em_against_sklearn(name: &str) {
             &[run.lower_bound],
             1e-12,
         );
-        check_gmm(&what, &g, &run.weights, &run.means, &run.covariances, 1e-10);
+        check_gmm(&what, &g, &run.weights, &run.means, &run.covariances, 1e-12);
         if run.converged {
             let ss = g.score_samples(&f.data).unwrap();
             close(
@@ -311,7 +312,7 @@ fn conditioning_matches_gmr() {
         for c in &m.cases {
             let what = format!("{} at x = {:?}", m.name, c.x);
             let cg = g.condition(&m.given, &c.x).unwrap();
-            check_gmm(&what, &cg, &c.weights, &c.means, &c.covariances, 1e-10);
+            check_gmm(&what, &cg, &c.weights, &c.means, &c.covariances, 1e-12);
             close(
                 &format!("{what} conditioner weights"),
                 cond.weights(&c.x),
@@ -320,7 +321,7 @@ fn conditioning_matches_gmr() {
             );
             let mut y = vec![0.0; dy];
             cond.predict(&c.x, &mut y);
-            close(&format!("{what} predict"), &y, &c.predict, 1e-10);
+            close(&format!("{what} predict"), &y, &c.predict, 1e-12);
             close(
                 &format!("{what} mixture_mean"),
                 &cg.mixture_mean(),
@@ -346,7 +347,7 @@ fn conditioning_matches_gmr() {
         let dens: Vec<f64> = (0..n)
             .map(|i| g.density(&m.density_points[i * m.dim..(i + 1) * m.dim]))
             .collect();
-        close(&format!("{} density", m.name), &dens, &m.density, 1e-10);
+        close(&format!("{} density", m.name), &dens, &m.density, 1e-12);
     }
 }
 
@@ -385,7 +386,7 @@ fn online_alpha_one_is_one_batch_iteration() {
         // and against scikit-learn's one iteration
         let r = &f.runs[0];
         assert_eq!(r.max_iter, 1);
-        check_gmm(name, on.gmm(), &r.weights, &r.means, &r.covariances, 1e-10);
+        check_gmm(name, on.gmm(), &r.weights, &r.means, &r.covariances, 1e-12);
         close(
             "lot log-likelihood",
             &[on.last_log_likelihood()],
