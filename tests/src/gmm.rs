@@ -160,7 +160,7 @@ fn em_against_sklearn(name: &str) {
                 &format!("{what} score_samples"),
                 &ss,
                 &f.score_samples,
-                1e-10,
+                1e-12,
             );
         }
     }
@@ -317,7 +317,7 @@ fn conditioning_matches_gmr() {
                 &format!("{what} conditioner weights"),
                 cond.weights(&c.x),
                 &c.weights,
-                1e-10,
+                1e-12,
             );
             let mut y = vec![0.0; dy];
             cond.predict(&c.x, &mut y);
@@ -326,7 +326,7 @@ fn conditioning_matches_gmr() {
                 &format!("{what} mixture_mean"),
                 &cg.mixture_mean(),
                 &c.predict,
-                1e-10,
+                1e-12,
             );
             let mut cov = vec![0.0; dy * dy];
             cond.covariance(&c.x, &mut cov);
@@ -334,13 +334,13 @@ fn conditioning_matches_gmr() {
                 &format!("{what} total covariance"),
                 &cov,
                 &c.total_covariance,
-                1e-10,
+                1e-12,
             );
             close(
                 &format!("{what} mixture_covariance"),
                 &cg.mixture_covariance(),
                 &c.total_covariance,
-                1e-10,
+                1e-12,
             );
         }
         let n = m.density.len();
