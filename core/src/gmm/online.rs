@@ -285,8 +285,10 @@ impl OnlineEm {
         }
         let tot: f64 = s0.iter().sum();
         let weights: Vec<f64> = s0.iter().map(|s| s / tot).collect();
-        self.gmm = Gmm::from_parts(d, weights, means.clone(), chol);
-        self.s0 = s0;
+        // s0 is kept normalised (Σ s0 = 1), so that α is exactly the new lot's
+        // share of the statistics at every update, re-seeding or not.
+        self.gmm = Gmm::from_parts(d, weights.clone(), means.clone(), chol);
+        self.s0 = weights;
         self.means = means;
         self.covs = covs;
         self.reseeded += count;
