@@ -1055,3 +1055,78 @@ fn online_em_at_the_paper_scale_stays_finite_and_learns() {
         reach_error(&g_start)
     );
 }
+
+#[test]
+fn online_update_equals_the_textbook_stepwise_formulas() {
+    // One pass at α = 0.3 against s ← (1−α) s + α·(lot statistics) in the
+    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (numerics.md),
+    // followed by π = s0/Σ s0, μ = s1/s0, Σ = S2/s0 − μμᵀ.
+    let start = random_gmm(3, 3, 9);
+    let lot = draw(&random_gmm(3, 3, 10), 150, 11);
+    let (alpha, reg, d, k, n) = (0.3, 1e-6, 3, 3, 150);
+    let config = OnlineEmConfig {
+        passes: 1,
+        reg_covar: reg,
+        weight_floor: 0.0,
+        ..OnlineEmConfig::default()
+    };
+    let mut on = OnlineEm::new(start.clone(), config).unwrap();
+    on.update(&lot, alpha, &mut prng(0)).unwrap();
+    // responsibilities from single-component mixtures
+    let comps: Vec<Gmm> = (0..k)
+        .map(|c| Gmm::new(d, &[1.0], start.mean(c), &start.covariance(c)).unwrap())
+        .collect();
+    let mut s0 = vec![0.0; k];
+    let mut s1 = vec![0.0; k * d];
+    let mut s2 = vec![0.0; k * d * d];
+    for c in 0..k {
+        let (w, m, cv) = (start.weights()[c], start.mean(c), start.covariance(c));
+        s0[c] = (1.0 - alpha) * w;
+        for a in 0..d {
+            s1[c * d + a] = (1.0 - alpha) * w * m[a];
+            for b in 0..d {
+                s2[(c * d + a) * d + b] = (1.0 - alpha) * w * (cv[a * d + b] + m[a] * m[b]);
+            }
+        }
+    }
+    let mut nk = vec![10.0 * f64::EPSILON; k];
+    let mut sx = vec![0.0; k * d];
+    let mut sxx = vec![0.0; k * d * d];
+    for x in lot.chunks(d) {
+        let l: Vec<f64> = (0..k)
+            .map(|c| start.weights()[c].ln() + comps[c].log_density(x))
+            .collect();
+        let lp = start.log_density(x);
+        for c in 0..k {
+            let r = (l[c] - lp).exp();
+            nk[c] += r;
+            for a in 0..d {
+                sx[c * d + a] += r * x[a];
+                for b in 0..d {
+                    sxx[(c * d + a) * d + b] += r * x[a] * x[b];
+                }
+            }
+        }
+    }
+    for c in 0..k {
+        s0[c] += alpha * nk[c] / n as f64;
+        for a in 0..d {
+            s1[c * d + a] += alpha * sx[c * d + a] / n as f64;
+            for b in 0..d {
+                let regb = if a == b { reg * nk[c] } else { 0.0 };
+                s2[(c * d + a) * d + b] += alpha * (sxx[(c * d + a) * d + b] + regb) / n as f64;
+            }
+        }
+    }
+    let tot: f64 = s0.iter().sum();
+    let g = on.gmm();
+    for c in 0..k {
+        close("π", &[g.weights()[c]], &[s0[c] / tot], 1e-12);
+        let mu: Vec<f64> = (0..d).map(|a| s1[c * d + a] / s0[c]).collect();
+        close("μ", g.mean(c), &mu, 1e-12);
+        let cov: Vec<f64> = (0..d * d)
+            .map(|ab| s2[c * d * d + ab] / s0[c] - mu[ab / d] * mu[ab % d])
+            .collect();
+        close("Σ", &g.covariance(c), &cov, 1e-11);
+    }
+}
