@@ -187,7 +187,8 @@ impl Measurement for ThreadCpu {
     }
 }
 
-/// Batch EM and the online update again, timed in thread CPU time.
+/// Batch EM, the online update and the conditional sample again, timed in
+/// thread CPU time.
 fn cpu_benches(c: &mut Criterion<ThreadCpu>) {
     let f = fixture();
     let data = floats(&f["em"]["data"]);
@@ -220,6 +221,24 @@ fn cpu_benches(c: &mut Criterion<ThreadCpu>) {
             |(on, rng)| on.update(black_box(&lot), alpha, rng).unwrap(),
             BatchSize::SmallInput,
         )
+    });
+    let cg = gmm(&f["condition"]["gmm"], 9);
+    let given: Vec<usize> = f["condition"]["given"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_u64().unwrap() as usize)
+        .collect();
+    let x = floats(&f["condition"]["x"]);
+    let mut cond = cg.conditioner(&given).unwrap();
+    let mut rng = babble::prng(2);
+    let mut y = [0.0; 7];
+    g.sample_size(50);
+    g.bench_function("conditional_sample_k28_2to7", |b| {
+        b.iter(|| {
+            cond.sample(black_box(&x), &mut rng, &mut y);
+            black_box(y[0])
+        })
     });
     g.finish();
 }

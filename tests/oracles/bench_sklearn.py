@@ -128,8 +128,10 @@ def main():
               f"  →  babble is {sk_cpu / ours_cpu[0]:.1f}× faster (CPU time, unaffected by waiting for a core)")
     for name in ["online_update_k28_n400_d9", "conditional_sample_k28_2to7", "conditioner_build_k28_2to7"]:
         v = rust_estimate(name)
+        c = rust_estimate(name, "gmm_cpu")
         if v is not None:
-            print(f"babble {name}: median {v[0] * 1e6:.3f} µs (fastest {v[1] * 1e6:.3f} µs)")
+            cpu_txt = f", CPU time median {c[0] * 1e6:.3f} µs" if c is not None else ""
+            print(f"babble {name}: median {v[0] * 1e6:.3f} µs (fastest {v[1] * 1e6:.3f} µs){cpu_txt}")
 
 
 if __name__ == "__main__":

@@ -178,9 +178,17 @@ impl Conditioner {
             let q: f64 = self.diff.iter().map(|z| z * z).sum();
             self.logw[c] = self.log_c[c] - 0.5 * q;
         }
-        let lse = linalg::logsumexp(&self.logw);
+        // w_k = exp(ℓ_k − max ℓ) / Σ_j exp(ℓ_j − max ℓ): one exponential per component.
+        let m = self.logw.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let mut sum = 0.0;
         for (w, l) in self.w.iter_mut().zip(&self.logw) {
-            *w = libm::exp(l - lse);
+            let e = linalg::exp_nonpos(l - m);
+            *w = e;
+            sum += e;
+        }
+        let inv = 1.0 / sum;
+        for w in &mut self.w {
+            *w *= inv;
         }
     }
 
