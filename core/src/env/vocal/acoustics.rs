@@ -28,7 +28,11 @@
 //! grid (`SCAN_STEP_HZ`), split any grid interval that holds more than one
 //! root by bisection on the count, and refine each single-root interval (a
 //! sign change of `D`) by the Illinois variant of regula falsi to
-//! `TOLERANCE_HZ`. This is exact in the sense the brief's 25 Hz scan is
+//! `TOLERANCE_HZ`. For speed, the scan evaluates two grid points per pass
+//! over the sections and the brackets are refined in lockstep (F1, F2, F3
+//! evaluated in one pass): independent recurrences overlap in the processor,
+//! where one alone waits on its multiply–add chain (measured by the `env`
+//! benchmark: −35 % per call). This is exact in the sense the brief's 25 Hz scan is
 //! not: two close formants are never merged, whatever the grid. Sections with
 //! `N < 8` are split into equal sub-sections (acoustically identical) so that
 //! F1…F3 all lie below `c/(4l)`, where the count is provably ≥ N/2.
@@ -120,77 +124,104 @@ impl<'a> Chain<'a> {
     /// `(D(f), number of zeros of D in (0, f))`, with `D(0) = 1`.
     #[inline]
     pub(crate) fn eval(&self, f: f64) -> (f64, u32) {
-        let k = 2.0 * PI * f / SPEED_OF_SOUND_CM_S;
-        let (s, c) = libm::sincos(k * self.sub_len);
-        let mut p = 1.0_f64;
-        let mut v = 0.0_f64;
-        let mut count = 0u32;
-        let mut neg = false;
-        if self.rep == 1 {
-            for (&a, &ia) in self.areas.iter().zip(self.inv) {
-                let p2 = c * p + (s * ia) * v;
-                v = c * v - (s * a) * p;
-                p = p2;
-                let n = p < 0.0;
-                count += u32::from(n != neg);
-                neg = n;
-            }
-        } else {
-            for (&a, &ia) in self.areas.iter().zip(self.inv) {
-                for _ in 0..self.rep {
-                    let p2 = c * p + (s * ia) * v;
-                    v = c * v - (s * a) * p;
-                    p = p2;
-                    let n = p < 0.0;
-                    count += u32::from(n != neg);
-                    neg = n;
+        self.eval_lanes([f])[0]
+    }
+
+    /// [`Chain::eval`] at `L` frequencies in one pass over the sections: the
+    /// `L` recurrences are independent, so the processor overlaps them (one
+    /// recurrence alone is bound by the latency of its multiply–add chain).
+    #[inline(always)]
+    fn eval_lanes<const L: usize>(&self, f: [f64; L]) -> [(f64, u32); L] {
+        let mut sn = [0.0; L];
+        let mut cs = [0.0; L];
+        let mut k = [0.0; L];
+        for j in 0..L {
+            k[j] = 2.0 * PI * f[j] / SPEED_OF_SOUND_CM_S;
+            (sn[j], cs[j]) = libm::sincos(k[j] * self.sub_len);
+        }
+        let mut p = [1.0_f64; L];
+        let mut v = [0.0_f64; L];
+        let mut count = [0u32; L];
+        let mut neg = [false; L];
+        for (&a, &ia) in self.areas.iter().zip(self.inv) {
+            for _ in 0..self.rep {
+                for j in 0..L {
+                    let p2 = cs[j] * p[j] + (sn[j] * ia) * v[j];
+                    v[j] = cs[j] * v[j] - (sn[j] * a) * p[j];
+                    p[j] = p2;
+                    let n = p2 < 0.0;
+                    count[j] += u32::from(n != neg[j]);
+                    neg[j] = n;
                 }
             }
         }
-        let d = p + (k * self.dl_over_a) * v;
-        count += u32::from((d < 0.0) != neg);
-        (d, count)
+        let mut out = [(0.0, 0u32); L];
+        for j in 0..L {
+            let d = p[j] + (k[j] * self.dl_over_a) * v[j];
+            out[j] = (d, count[j] + u32::from((d < 0.0) != neg[j]));
+        }
+        out
     }
 
     /// The first `out.len()` zeros of `D` (rigid walls), increasing.
     pub(crate) fn roots(&self, out: &mut [f64]) -> Result<(), Error> {
         let want = out.len();
+        if want == 0 {
+            return Ok(());
+        }
+        // 1. Brackets: the coarse grid, two points per pass.
+        let mut brackets = [Bracket::default(); MAX_ROOTS_PER_CALL];
+        let mut brackets_vec;
+        let brackets: &mut [Bracket] = if want <= MAX_ROOTS_PER_CALL {
+            &mut brackets[..want]
+        } else {
+            brackets_vec = alloc::vec![Bracket::default(); want];
+            &mut brackets_vec
+        };
         let f_max = self.f_max();
         let step = SCAN_STEP_HZ.min(f_max / 16.0);
         let mut found = 0usize;
-        let (mut f0, mut d0, mut n0) = (0.0, 1.0, 0u32);
+        let mut prev = (0.0, 1.0, 0u32);
         let mut j = 0u32;
         while found < want {
-            j += 1;
-            let f1 = step * f64::from(j);
+            let (f1, f2) = (step * f64::from(j + 1), step * f64::from(j + 2));
+            j += 2;
             if f1 > f_max {
                 return Err(Error::InvalidData(alloc::format!(
                     "found only {found} resonances below {f_max:.0} Hz: check the area function"
                 )));
             }
-            let (d1, n1) = self.eval(f1);
-            self.split((f0, d0, n0), (f1, d1, n1), out, &mut found, 0);
-            (f0, d0, n0) = (f1, d1, n1);
+            let [(d1, n1), (d2, n2)] = self.eval_lanes([f1, f2]);
+            let p1 = (f1, d1, n1);
+            self.split(prev, p1, brackets, &mut found, 0);
+            prev = p1;
+            if found < want && f2 <= f_max {
+                let p2 = (f2, d2, n2);
+                self.split(prev, p2, brackets, &mut found, 0);
+                prev = p2;
+            }
         }
+        // 2. Refinement: Illinois on every bracket in lockstep.
+        self.refine_all(brackets, out);
         Ok(())
     }
 
-    /// Assigns the roots in `(a, b]` (counts `na < nb`) to `out[found..]`.
+    /// Records the brackets of the roots in `(a, b]` (counts `na < nb`).
     fn split(
         &self,
         a: (f64, f64, u32),
         b: (f64, f64, u32),
-        out: &mut [f64],
+        brackets: &mut [Bracket],
         found: &mut usize,
         depth: u32,
     ) {
         let (fa, da, na) = a;
         let (fb, db, nb) = b;
-        if nb <= na || *found >= out.len() {
+        if nb <= na || *found >= brackets.len() {
             return;
         }
         if nb == na + 1 {
-            out[*found] = self.refine(fa, da, fb, db);
+            brackets[*found] = Bracket::new(fa, da, fb, db);
             *found += 1;
             return;
         }
@@ -198,8 +229,8 @@ impl<'a> Chain<'a> {
             // Numerically coincident roots (not reachable with positive areas).
             let mid = 0.5 * (fa + fb);
             for _ in na..nb {
-                if *found < out.len() {
-                    out[*found] = mid;
+                if *found < brackets.len() {
+                    brackets[*found] = Bracket::point(mid);
                     *found += 1;
                 }
             }
@@ -208,49 +239,141 @@ impl<'a> Chain<'a> {
         let fm = 0.5 * (fa + fb);
         let (dm, nm) = self.eval(fm);
         let m = (fm, dm, nm);
-        self.split(a, m, out, found, depth + 1);
-        self.split(m, b, out, found, depth + 1);
+        self.split(a, m, brackets, found, depth + 1);
+        self.split(m, b, brackets, found, depth + 1);
     }
 
-    /// Illinois (modified regula falsi) on a bracket with one sign change;
-    /// stops when the bracket is narrower than [`TOLERANCE_HZ`] and returns
-    /// the secant point of the final bracket (true end values).
-    fn refine(&self, mut a: f64, mut fa: f64, mut b: f64, mut fb: f64) -> f64 {
-        // (ta, tb): the true values at a and b; (fa, fb) carry Illinois' halving.
-        let (mut ta, mut tb) = (fa, fb);
-        let mut side = 0i8;
-        for _ in 0..200 {
-            let mut x = (a * fb - b * fa) / (fb - fa);
-            if !(x > a && x < b) {
-                x = 0.5 * (a + b);
-            }
-            let (fx, _) = self.eval(x);
-            if fx == 0.0 {
-                return x;
-            }
-            if (fx < 0.0) == (tb < 0.0) {
-                b = x;
-                fb = fx;
-                tb = fx;
-                if side == 1 {
-                    fa *= 0.5;
+    /// Illinois (modified regula falsi) on each bracket, up to three
+    /// evaluated per pass; each stops when its bracket is narrower than
+    /// [`TOLERANCE_HZ`] and yields the secant point of its final bracket.
+    fn refine_all(&self, brackets: &mut [Bracket], out: &mut [f64]) {
+        for chunk in brackets.chunks_mut(3) {
+            for _ in 0..200 {
+                let mut idx = [0usize; 3];
+                let mut xs = [0.0; 3];
+                let mut n = 0;
+                for (i, b) in chunk.iter().enumerate() {
+                    if !b.done {
+                        idx[n] = i;
+                        xs[n] = b.next();
+                        n += 1;
+                    }
                 }
-                side = 1;
-            } else {
-                a = x;
-                fa = fx;
-                ta = fx;
-                if side == -1 {
-                    fb *= 0.5;
+                match n {
+                    0 => break,
+                    1 => chunk[idx[0]].update(xs[0], self.eval(xs[0]).0),
+                    2 => {
+                        let r = self.eval_lanes([xs[0], xs[1]]);
+                        chunk[idx[0]].update(xs[0], r[0].0);
+                        chunk[idx[1]].update(xs[1], r[1].0);
+                    }
+                    _ => {
+                        let r = self.eval_lanes(xs);
+                        for j in 0..3 {
+                            chunk[idx[j]].update(xs[j], r[j].0);
+                        }
+                    }
                 }
-                side = -1;
-            }
-            if b - a < TOLERANCE_HZ {
-                break;
             }
         }
-        let x = (a * tb - b * ta) / (tb - ta);
-        if x > a && x < b { x } else { 0.5 * (a + b) }
+        for (o, b) in out.iter_mut().zip(brackets.iter()) {
+            *o = b.estimate();
+        }
+    }
+}
+
+/// Roots found without allocation (F1…F3 in practice).
+const MAX_ROOTS_PER_CALL: usize = 8;
+
+/// One root's Illinois state: the bracket `[a, b]`, the true values
+/// `(ta, tb)` and the values `(fa, fb)` carrying Illinois' halving.
+#[derive(Debug, Clone, Copy, Default)]
+struct Bracket {
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    ta: f64,
+    tb: f64,
+    side: i8,
+    done: bool,
+    root: Option<f64>,
+}
+
+impl Bracket {
+    fn new(a: f64, fa: f64, b: f64, fb: f64) -> Self {
+        Bracket {
+            a,
+            b,
+            fa,
+            fb,
+            ta: fa,
+            tb: fb,
+            side: 0,
+            done: b - a < TOLERANCE_HZ,
+            root: None,
+        }
+    }
+
+    fn point(x: f64) -> Self {
+        Bracket {
+            a: x,
+            b: x,
+            done: true,
+            root: Some(x),
+            ..Bracket::default()
+        }
+    }
+
+    /// The next secant point (the midpoint if rounding puts it outside).
+    fn next(&self) -> f64 {
+        let x = (self.a * self.fb - self.b * self.fa) / (self.fb - self.fa);
+        if x > self.a && x < self.b {
+            x
+        } else {
+            0.5 * (self.a + self.b)
+        }
+    }
+
+    fn update(&mut self, x: f64, fx: f64) {
+        if fx == 0.0 {
+            self.root = Some(x);
+            self.done = true;
+            return;
+        }
+        if (fx < 0.0) == (self.tb < 0.0) {
+            self.b = x;
+            self.fb = fx;
+            self.tb = fx;
+            if self.side == 1 {
+                self.fa *= 0.5;
+            }
+            self.side = 1;
+        } else {
+            self.a = x;
+            self.fa = fx;
+            self.ta = fx;
+            if self.side == -1 {
+                self.fb *= 0.5;
+            }
+            self.side = -1;
+        }
+        if self.b - self.a < TOLERANCE_HZ {
+            self.done = true;
+        }
+    }
+
+    /// The root: exact if hit, else the secant point of the final bracket.
+    fn estimate(&self) -> f64 {
+        if let Some(r) = self.root {
+            return r;
+        }
+        let x = (self.a * self.tb - self.b * self.ta) / (self.tb - self.ta);
+        if x > self.a && x < self.b {
+            x
+        } else {
+            0.5 * (self.a + self.b)
+        }
     }
 }
 
