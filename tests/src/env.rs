@@ -774,6 +774,27 @@ fn vt12_determinism() {
         );
         assert_eq!(s1, VocalTract::normalise(f[0], f[1]));
     }
+    // Recorded natively (x86_64). The core uses only IEEE arithmetic and the
+    // pure-Rust libm, without fused multiply–adds, so every target (wasm32 in
+    // the browser included) must give these exact bits. If the model is
+    // changed on purpose, record them again.
+    let recorded: [([f64; 7], [f64; 3]); 3] = [
+        (
+            [0.0; 7],
+            [470.43938482885176, 1430.0743794958414, 2563.7997315603325],
+        ),
+        (
+            [0.5, -0.5, 0.25, -0.25, 0.75, -0.75, 1.0],
+            [473.41052637557107, 1896.383512476372, 2645.958786528866],
+        ),
+        (
+            [-1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0],
+            [211.13354028306418, 1255.727906119882, 2874.1756875281385],
+        ),
+    ];
+    for (m, f) in recorded {
+        assert_eq!(a.formants_hz(&m), f, "{m:?}");
+    }
 }
 
 #[test]
