@@ -140,12 +140,15 @@ fn smoothstep(x: f64, a: f64, b: f64) -> f64 {
 
 /// Writes the area function (cm², glottis → lips) of the clamped articulation
 /// `m ∈ [−1, 1]⁷` into `areas` (`areas.len()` = the number of sections) and
-/// returns the section length (cm).
+/// returns the section length (cm) (the total length if `areas` is empty).
 pub fn area_function(m: &[f64; N_PARAMS], areas: &mut [f64]) -> f64 {
     let [jaw, pos, height, tip, aperture, protrusion, _larynx] = *m;
     let (l_ph, l_or, l_lip) = lengths(m);
     let total = l_ph + l_or + l_lip;
     let n = areas.len();
+    if n == 0 {
+        return total;
+    }
     let l = total / n as f64;
 
     let lips_start = l_ph + l_or;
