@@ -424,8 +424,10 @@ fn vt05_resampling_changes_formants_little() {
 
 /// Kelly–Lochbaum cross-check (Rabiner & Schafer 1978, ch. 3): the lattice
 /// polynomial `D(z)` at `fs = c/(2l)` (step-up recursion over the reflection
-/// coefficients `rₖ = (Aₖ₊₁ − Aₖ)/(Aₖ₊₁ + Aₖ)`, glottis → lips, `r_N = 1` for
-/// the ideal lips) has its roots on the unit circle at the formants.
+/// coefficients `rₖ = (Aₖ₊₁ − Aₖ)/(Aₖ₊₁ + Aₖ)`, sections numbered glottis →
+/// lips — the brief's `(Aₖ − Aₖ₊₁)/(Aₖ + Aₖ₊₁)` with the numbering from the
+/// lips — and `r_N = 1` for the ideal lips) has its roots on the unit circle
+/// at the formants. An independent, time-domain derivation of the same tube.
 #[test]
 fn vt_kelly_lochbaum_cross_check() {
     fn kl_formants(areas: &[f64], l: f64) -> Vec<f64> {
