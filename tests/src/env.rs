@@ -847,3 +847,43 @@ fn vocal_noise_and_config() {
     let [f1, f2] = VocalTract::denormalise(0.5, -0.5);
     assert_eq!(VocalTract::normalise(f1, f2), [0.5, -0.5]);
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+
+    /// Any positive area function: finite, strictly increasing formants;
+    /// `D(Fₙ) ≈ 0`; the end correction lowers every formant (it adds phase
+    /// at every frequency) and the walls raise them.
+    #[test]
+    fn any_area_function_gives_ordered_formants(
+        areas in proptest::collection::vec(0.01f64..20.0, 1..60),
+        len in 5.0f64..25.0,
+    ) {
+        let l = len / areas.len() as f64;
+        let ideal = acoustics::formants(&areas, l, Acoustic::Ideal).unwrap();
+        let rad = acoustics::formants(&areas, l, Acoustic::Radiation).unwrap();
+        let full = acoustics::formants(&areas, l, Acoustic::Full).unwrap();
+        for f in [ideal, rad, full] {
+            proptest::prop_assert!(f.iter().all(|v| v.is_finite() && *v > 0.0), "{:?}", f);
+            proptest::prop_assert!(f[0] < f[1] && f[1] < f[2], "{:?}", f);
+        }
+        for i in 0..3 {
+            proptest::prop_assert!(rad[i] < ideal[i] + 0.1, "F{}: {} vs {}", i + 1, rad[i], ideal[i]);
+            proptest::prop_assert!(full[i] > rad[i]);
+            // A root: D changes sign within ±0.1 Hz (the tolerance).
+            let lo = acoustics::lip_function(&areas, l, false, ideal[i] - 0.1).unwrap();
+            let hi = acoustics::lip_function(&areas, l, false, ideal[i] + 0.1).unwrap();
+            proptest::prop_assert!(lo * hi <= 0.0, "F{} = {} is not a root", i + 1, ideal[i]);
+        }
+    }
+
+    /// Any command, in bounds or not: finite sensory values for both environments.
+    #[test]
+    fn any_command_gives_finite_output(m in proptest::collection::vec(-3.0f64..3.0, 7)) {
+        let mut s = [0.0; 2];
+        vt().execute(&m, &mut s, None);
+        proptest::prop_assert!(s.iter().all(|v| v.is_finite()));
+        arm().execute(&m, &mut s, Some(&mut babble::prng(0)));
+        proptest::prop_assert!(s.iter().all(|v| v.is_finite()));
+    }
+}

@@ -62,6 +62,11 @@ pub const TOLERANCE_HZ: f64 = 0.1;
 /// exact); this one is a speed compromise measured by the `env` benchmark.
 pub const SCAN_STEP_HZ: f64 = 300.0;
 
+/// Areas accepted by [`check`]: any physical value, and a range in which the
+/// rescaled state cannot overflow (a junction scales it by ≤ 10¹²⁰).
+const MIN_AREA: f64 = 1e-60;
+const MAX_AREA: f64 = 1e60;
+
 /// Sub-sections below which sections are split (see the module doc).
 const MIN_SECTIONS: usize = 8;
 
@@ -88,6 +93,8 @@ pub(crate) struct Chain<'a> {
     sub_len: f64,
     /// `Δl / A_N` (0 for the ideal end): `X/(ρc) = k · dl_over_a`.
     dl_over_a: f64,
+    /// The state's norm can exceed f64's range (extreme area ratios): rescale.
+    rescale: bool,
 }
 
 impl<'a> Chain<'a> {
@@ -106,12 +113,19 @@ impl<'a> Chain<'a> {
         } else {
             0.0
         };
+        // A section keeps the norm of (p, Zᵢ v); a junction scales it by at
+        // most max(A)/min(A); so |state| ≤ (max/min)^(N+1).
+        let (lo, hi) = areas.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &a| {
+            (lo.min(a), hi.max(a))
+        });
+        let rescale = (n as f64 + 1.0) * libm::log(hi / lo) > 600.0;
         Chain {
             areas,
             inv,
             rep,
             sub_len: section_length_cm / rep as f64,
             dl_over_a,
+            rescale,
         }
     }
 
@@ -152,6 +166,20 @@ impl<'a> Chain<'a> {
                     let n = p2 < 0.0;
                     count[j] += u32::from(n != neg[j]);
                     neg[j] = n;
+                }
+            }
+            if self.rescale {
+                // D is homogeneous in (p, v): a common positive factor keeps
+                // every sign and every root.
+                for j in 0..L {
+                    let m = p[j].abs().max(v[j].abs());
+                    if m > 1e100 {
+                        p[j] *= 1e-100;
+                        v[j] *= 1e-100;
+                    } else if m < 1e-100 {
+                        p[j] *= 1e100;
+                        v[j] *= 1e100;
+                    }
                 }
             }
         }
@@ -226,11 +254,12 @@ impl<'a> Chain<'a> {
             return;
         }
         if depth > 60 || fb - fa < 1e-9 {
-            // Numerically coincident roots (not reachable with positive areas).
-            let mid = 0.5 * (fa + fb);
-            for _ in na..nb {
+            // Roots closer than 1e-9 Hz (only for absurd area ratios): spread
+            // them evenly in the interval so that the order stays strict.
+            let k = f64::from(nb - na + 1);
+            for r in na..nb {
                 if *found < brackets.len() {
-                    brackets[*found] = Bracket::point(mid);
+                    brackets[*found] = Bracket::point(fa + (fb - fa) * f64::from(r - na + 1) / k);
                     *found += 1;
                 }
             }
@@ -380,8 +409,16 @@ impl Bracket {
 /// `Fₙ ← √(Fₙ² + F_w²)` for every formant (see the module doc).
 #[inline]
 pub(crate) fn wall_correct(out: &mut [f64]) {
+    let mut prev = 0.0f64;
     for f in out {
-        *f = libm::sqrt(*f * *f + WALL_FREQUENCY_HZ * WALL_FREQUENCY_HZ);
+        let mut w = libm::sqrt(*f * *f + WALL_FREQUENCY_HZ * WALL_FREQUENCY_HZ);
+        // Rigid roots closer than F_w's rounding (absurd inputs only) would
+        // merge: keep the order strict with the next representable value.
+        if w <= prev {
+            w = f64::from_bits(prev.to_bits() + 1);
+        }
+        *f = w;
+        prev = w;
     }
 }
 
@@ -398,7 +435,16 @@ pub fn check(areas: &[f64], section_length_cm: f64) -> Result<(), Error> {
             return Err(Error::param(
                 "areas",
                 alloc::format!(
-                    "area {} is {a}: every area must be a finite number > 0 (cm²)",
+                    "area {} is {a:?}: every area must be a finite number > 0 (cm²)",
+                    i + 1
+                ),
+            ));
+        }
+        if !(MIN_AREA..=MAX_AREA).contains(&a) {
+            return Err(Error::param(
+                "areas",
+                alloc::format!(
+                    "area {} is {a:?}: use areas within [1e-60, 1e60] cm²",
                     i + 1
                 ),
             ));
@@ -523,6 +569,40 @@ mod tests {
         }
         for &f in &r {
             assert!(chain.eval(f).0.abs() < 1e-3);
+        }
+    }
+
+    #[test]
+    fn extreme_area_ratios_stay_finite() {
+        let cases: [Vec<f64>; 4] = [
+            (0..128)
+                .map(|i| if i % 2 == 0 { 1e-6 } else { 1e6 })
+                .collect(),
+            (0..128)
+                .map(|i| if i % 2 == 0 { 1e-60 } else { 1e60 })
+                .collect(),
+            (0..64)
+                .map(|i| 1e-60 * libm::pow(10.0, 120.0 * i as f64 / 63.0).min(1e120))
+                .collect(),
+            (0..64)
+                .map(|i| 1e60 / libm::pow(10.0, 120.0 * i as f64 / 63.0).min(1e120))
+                .collect(),
+        ];
+        for areas in &cases {
+            for f in [10.0, 100.0, 1000.0, 5000.0] {
+                assert!(lip_function(areas, 0.15, true, f).unwrap().is_finite());
+            }
+            for model in [Acoustic::Ideal, Acoustic::Radiation, Acoustic::Full] {
+                let f = formants(areas, 0.15, model).unwrap();
+                assert!(f.iter().all(|v| v.is_finite() && *v > 0.0), "{f:?}");
+                assert!(f[0] < f[1] && f[1] < f[2], "{f:?}");
+            }
+            let f = formants(areas, 0.15, Acoustic::Ideal).unwrap();
+            for x in f {
+                let lo = lip_function(areas, 0.15, false, (x - 0.1).max(0.0)).unwrap();
+                let hi = lip_function(areas, 0.15, false, x + 0.1).unwrap();
+                assert!(lo * hi <= 0.0, "{x} is a root");
+            }
         }
     }
 
