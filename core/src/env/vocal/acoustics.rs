@@ -146,6 +146,15 @@ impl<'a> Chain<'a> {
     /// recurrence alone is bound by the latency of its multiply–add chain).
     #[inline(always)]
     fn eval_lanes<const L: usize>(&self, f: [f64; L]) -> [(f64, u32); L] {
+        if self.rescale {
+            self.eval_lanes_impl::<L, true>(f)
+        } else {
+            self.eval_lanes_impl::<L, false>(f)
+        }
+    }
+
+    #[inline(always)]
+    fn eval_lanes_impl<const L: usize, const RESCALE: bool>(&self, f: [f64; L]) -> [(f64, u32); L] {
         let mut sn = [0.0; L];
         let mut cs = [0.0; L];
         let mut k = [0.0; L];
@@ -168,7 +177,7 @@ impl<'a> Chain<'a> {
                     neg[j] = n;
                 }
             }
-            if self.rescale {
+            if RESCALE {
                 // D is homogeneous in (p, v): a common positive factor keeps
                 // every sign and every root.
                 for j in 0..L {
