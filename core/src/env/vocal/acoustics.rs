@@ -28,14 +28,17 @@
 //! grid (`SCAN_STEP_HZ`), split any grid interval that holds more than one
 //! root by bisection on the count, and refine each single-root interval (a
 //! sign change of `D`) by the Illinois variant of regula falsi to
-//! `TOLERANCE_HZ`. For speed, the scan evaluates two grid points per pass
-//! over the sections and the brackets are refined in lockstep (F1, F2, F3
-//! evaluated in one pass): independent recurrences overlap in the processor,
-//! where one alone waits on its multiply–add chain (measured by the `env`
-//! benchmark: −35 % per call). This is exact in the sense the brief's 25 Hz scan is
-//! not: two close formants are never merged, whatever the grid. Sections with
-//! `N < 8` are split into equal sub-sections (acoustically identical) so that
-//! F1…F3 all lie below `c/(4l)`, where the count is provably ≥ N/2.
+//! `TOLERANCE_HZ`. This is exact in the sense the brief's 25 Hz scan is
+//! not: two close formants are never merged, whatever the grid. For speed,
+//! the scan evaluates two grid points per pass over the sections and the
+//! brackets are refined in lockstep (F1, F2, F3 in one pass): independent
+//! recurrences overlap in the processor, where one alone waits on its
+//! multiply–add chain (measured: −35 % per call, identical results).
+//! Sections with `N < 8` are split into equal sub-sections (acoustically
+//! identical) so that F1…F3 all lie below `c/(4l)`, where the count is
+//! provably ≥ N/2. For extreme area ratios (areas are accepted within
+//! [1e-60, 1e60] cm²) the state is rescaled along the chain (`D` is
+//! homogeneous in `(p, v)`), so nothing overflows.
 //!
 //! **Wall vibration** (Fant 1972; Stevens 1998): a yielding wall adds a
 //! mass–compliance branch; for a uniform tract `Fₙ² = Fₙ,rigid² + F_w²` with
