@@ -1,45 +1,80 @@
 //! `babble`: the native command line on the `babble` core.
-mod explore_cmd;
+//!
+//! Each environment subcommand prints one JSON object on stdout; the
+//! exploration subcommands (`run`, `compare`, `merge`, `figure`) write JSON or
+//! SVG to `--out`. Bad input prints one line on stderr naming the argument,
+//! nothing on stdout, and exits with code 2.
+
+use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-/// babble: curiosity-driven exploration (Moulin-Frier & Oudeyer 2013).
-#[derive(Parser, Debug)]
-#[command(name = "babble", version)]
+mod env_cmds;
+mod explore_cmd;
+
+/// Curiosity-driven exploration (Moulin-Frier & Oudeyer 2013): environments,
+/// exploration runs and figures.
+#[derive(Debug, Parser)]
+#[command(name = "babble", version, about)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
 }
 
-#[derive(Subcommand, Debug)]
+#[derive(Debug, Subcommand)]
 enum Command {
-    /// One exploration run and its learning curve (JSON)
+    /// Vocal tract: articulation → formants, normalised sound, area function.
+    Synth(env_cmds::SynthArgs),
+    /// Formants of an area function given glottis → lips in equal sections.
+    Formants(env_cmds::FormantsArgs),
+    /// Planar 7-joint arm: joint angles → hand and joint positions.
+    Arm(env_cmds::ArmArgs),
+    /// One exploration run (Algorithm 1) and its learning curve, as JSON.
     Run(explore_cmd::RunArgs),
-    /// The four strategies × seeds (Fig. 4), in parallel, optionally sharded
+    /// The four strategies × seeds (Fig. 4), in parallel, optionally sharded.
     Compare(explore_cmd::CompareArgs),
-    /// Join `compare --shard` files
+    /// Join `compare --shard` files.
     Merge(explore_cmd::MergeArgs),
-    /// Figs. 1, 2, 5 as SVG
+    /// Figs. 1, 2 and 5 as SVG.
     Figure(explore_cmd::FigureArgs),
 }
 
-fn main() {
+fn main() -> ExitCode {
+    // clap's own errors (unknown or malformed arguments) on one line too.
     let cli = match Cli::try_parse() {
-        Ok(c) => c,
+        Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
             let text = e.to_string();
             eprintln!("{}", text.lines().next().unwrap_or("error: bad arguments"));
-            std::process::exit(2);
+            return ExitCode::from(2);
         }
         Err(e) => e.exit(),
     };
-    let r = match &cli.command {
-        Command::Run(a) => explore_cmd::run(a),
-        Command::Compare(a) => explore_cmd::compare(a),
-        Command::Merge(a) => explore_cmd::merge(a),
-        Command::Figure(a) => explore_cmd::figure(a),
+    let result = match &cli.command {
+        Command::Synth(a) => env_cmds::synth(a),
+        Command::Formants(a) => env_cmds::formants(a),
+        Command::Arm(a) => env_cmds::arm(a),
+        Command::Run(a) => return explore(explore_cmd::run(a)),
+        Command::Compare(a) => return explore(explore_cmd::compare(a)),
+        Command::Merge(a) => return explore(explore_cmd::merge(a)),
+        Command::Figure(a) => return explore(explore_cmd::figure(a)),
     };
-    if let Err(e) = r {
-        std::process::exit(explore_cmd::report(&e));
+    match result {
+        Ok(json) => {
+            println!("{json}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("babble: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Exit status of an exploration subcommand (its output is already written).
+fn explore(r: Result<(), explore_cmd::common::CliError>) -> ExitCode {
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => ExitCode::from(explore_cmd::report(&e) as u8),
     }
 }
