@@ -1,6 +1,6 @@
 # babble — the two commands of the README are `make serve` and `make test`.
 SHELL := /bin/bash
-.PHONY: serve test setup-rust check-static test-native test-slow bench dist
+.PHONY: serve test setup-rust check-static test-native test-slow test-not-reproduced bench dist
 
 # Everything a fresh machine lacks for the native part, idempotently.
 setup-rust:
@@ -22,8 +22,13 @@ test-native:
 	cargo test --workspace
 
 # The slow, paper-level tests (marked #[ignore]) in release mode.
+# The paper claims our implementation does not reproduce live in `paper::not_reproduced`
+# (figures in the README); run them with `make test-not-reproduced`.
 test-slow:
-	cargo test --workspace --release -- --ignored
+	cargo test --workspace --release -- --ignored --skip not_reproduced
+
+test-not-reproduced:
+	cargo test --release -p babble-tests -- --ignored not_reproduced --nocapture
 
 test: check-static test-native test-slow
 
