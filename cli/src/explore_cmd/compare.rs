@@ -46,6 +46,9 @@ pub struct CompareArgs {
     /// Also write Fig. 4 (mean ± standard deviation of the error) as SVG
     #[arg(long)]
     pub svg: Option<String>,
+    /// Also write the per-strategy summary alone (no per-run curves) as JSON
+    #[arg(long)]
+    pub summary: Option<String>,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
@@ -64,6 +67,9 @@ pub struct MergeArgs {
     /// Also write Fig. 4 as SVG
     #[arg(long)]
     pub svg: Option<String>,
+    /// Also write the per-strategy summary alone as JSON
+    #[arg(long)]
+    pub summary: Option<String>,
 }
 
 /// Mean and standard deviation across seeds for one strategy.
@@ -247,12 +253,42 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         summary: summarise(&runs),
         runs,
     };
-    finish(&record, &args.out, args.svg.as_deref())
+    finish(
+        &record,
+        &args.out,
+        args.svg.as_deref(),
+        args.summary.as_deref(),
+    )
 }
 
-fn finish(record: &CompareRecord, out: &str, svg: Option<&str>) -> Result<(), CliError> {
+fn finish(
+    record: &CompareRecord,
+    out: &str,
+    svg: Option<&str>,
+    summary: Option<&str>,
+) -> Result<(), CliError> {
     let json = serde_json::to_string_pretty(record).map_err(CliError::failed)?;
     write_out(out, &json)?;
+    if let Some(path) = summary {
+        let first = record.runs.first().map(|r| r.strategy);
+        let seeds: Vec<u64> = record
+            .runs
+            .iter()
+            .filter(|r| Some(r.strategy) == first)
+            .map(|r| r.seed)
+            .collect();
+        let short = serde_json::json!({
+            "env": record.env,
+            "updates": record.updates,
+            "eval_every": record.eval_every,
+            "seeds": seeds,
+            "config": record.runs.first().map(|r| &r.config),
+            "summary": record.summary,
+        });
+        let text = serde_json::to_string_pretty(&short).map_err(CliError::failed)?;
+        std::fs::write(path, text)
+            .map_err(|e| CliError::arg("--summary", format!("cannot write {path}: {e}")))?;
+    }
     if let Some(path) = svg {
         std::fs::write(path, fig4(record))
             .map_err(|e| CliError::arg("--svg", format!("cannot write {path}: {e}")))?;
@@ -326,7 +362,12 @@ pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
         summary: summarise(&runs),
         runs,
     };
-    finish(&record, &args.out, args.svg.as_deref())
+    finish(
+        &record,
+        &args.out,
+        args.svg.as_deref(),
+        args.summary.as_deref(),
+    )
 }
 
 /// Fig. 4: mean ± standard deviation of the control error against updates, one colour per strategy.
