@@ -145,6 +145,8 @@ pub struct InterestCounters {
     pub redraws: usize,
     /// Interest components re-seeded because fewer than dim + 1 tuples supported them.
     pub reseeds: usize,
+    /// EM iterations run by all the fits (the cost of the interest model).
+    pub em_iterations: usize,
 }
 
 /// The state of the interest model: the window of tuples and the current fit.
@@ -199,20 +201,26 @@ impl InterestModel {
             _ => None,
         };
         let data = &self.scratch;
+        let mut iters = 0;
+        let mut run = |init: Init<'_>, rng: &mut Prng| {
+            fit_em(data, d, em, init, rng).map(|(g, report)| {
+                iters += report.n_iter;
+                g
+            })
+        };
         let mut fitted = match &warm {
-            Some(w) => fit_em(data, d, em, Init::Given(w), rng)
-                .or_else(|_| fit_em(data, d, em, Init::KMeans, rng)),
-            None => fit_em(data, d, em, Init::KMeans, rng),
-        }
-        .map(|(g, _)| g);
+            Some(w) => run(Init::Given(w), rng).or_else(|_| run(Init::KMeans, rng)),
+            None => run(Init::KMeans, rng),
+        };
         if let Ok(g) = &fitted {
             if let Some((init, dead)) = reseed_dead(g, data, rng)? {
                 self.counters.reseeds += dead;
-                if let Ok((g2, _)) = fit_em(data, d, em, Init::Given(&init), rng) {
+                if let Ok(g2) = run(Init::Given(&init), rng) {
                     fitted = Ok(g2);
                 }
             }
         }
+        self.counters.em_iterations += iters;
         self.counters.fits += 1;
         match fitted {
             Ok(g) => {
