@@ -131,6 +131,7 @@ pub fn interest_from_fit(fit: &Gmm, t_plus: f64) -> Result<Option<Gmm>, Error> {
 /// Counters of the interest model (reported by the explorer).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default))]
 pub struct InterestCounters {
     /// Fits done.
     pub fits: usize,
