@@ -144,6 +144,9 @@ pub struct ModelArgs {
     /// Draws of p(X | ω_I) before clipping to the bounds [100]
     #[arg(long, value_name = "N")]
     pub interest_max_draws: Option<usize>,
+    /// Share of uniform choices mixed into the active strategies (not in the paper) [0]
+    #[arg(long, value_name = "P")]
+    pub interest_uniform_mix: Option<f64>,
     /// Choice space override: comma-separated dimensions of M × S (motor first), e.g. 0,8
     #[arg(long, value_name = "DIMS", value_delimiter = ',')]
     pub choice_space: Option<Vec<usize>>,
@@ -169,6 +172,7 @@ impl ModelArgs {
             im_max_iter: self.im_max_iter.unwrap_or(d.im_max_iter),
             im_reg_covar: self.im_reg_covar.unwrap_or(d.im_reg_covar),
             interest_max_draws: self.interest_max_draws.unwrap_or(d.interest_max_draws),
+            interest_uniform_mix: self.interest_uniform_mix.unwrap_or(d.interest_uniform_mix),
         }
     }
 }

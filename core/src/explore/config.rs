@@ -153,6 +153,11 @@ pub struct Config {
     /// this many times in total; if all draws fall outside, the last one is
     /// clipped to the bounds (and counted). Default 100. Must be ≥ 1.
     pub interest_max_draws: usize,
+    /// **Not in the paper** (default 0 = the paper): for the active strategies,
+    /// the probability that x is drawn uniformly in the bounds of X instead of
+    /// from p(X | ω_I) — the random-exploration share that SAGG-RIAC
+    /// implementations (Baranes & Oudeyer) mix in. Must lie in [0, 1].
+    pub interest_uniform_mix: f64,
 }
 
 impl Default for Config {
@@ -173,6 +178,7 @@ impl Default for Config {
             im_max_iter: 1000,
             im_reg_covar: 1e-6,
             interest_max_draws: 100,
+            interest_uniform_mix: 0.0,
         }
     }
 }
@@ -203,6 +209,15 @@ impl Config {
         non_negative("sm_reg_covar", self.sm_reg_covar)?;
         non_negative("im_reg_covar", self.im_reg_covar)?;
         non_negative("im_tol", self.im_tol)?;
+        if !(0.0..=1.0).contains(&self.interest_uniform_mix) {
+            return Err(Error::param(
+                "interest_uniform_mix",
+                format!(
+                    "is {}: a probability must lie in [0, 1]",
+                    self.interest_uniform_mix
+                ),
+            ));
+        }
         if self.sm_step.checked_mul(self.im_step).is_none() {
             return Err(Error::param(
                 "im_step",

@@ -25,6 +25,8 @@
 //!   mixture p(X | ω_I) (see [`interest`]). A draw outside the bounds of X is
 //!   redrawn, at most [`Config::interest_max_draws`] times in total, then the
 //!   last draw is clipped (both counted in [`InterestCounters`]).
+//!   [`Config::interest_uniform_mix`] (default 0, not in the paper) replaces
+//!   that share of the active strategies' draws by uniform ones.
 //! - Line 4: y is *sampled* (not the regression mean) from the conditional
 //!   mixture p(Y | x, ω_SM), through a [`Conditioner`] precomputed once per
 //!   sensorimotor update (no allocation per iteration).
@@ -313,7 +315,10 @@ impl<E: Environment> Explorer<E> {
 
     /// Line 3: x ~ p(X | ω_I), kept inside the bounds of X.
     fn draw_choice(&mut self) {
-        match (self.active, &self.interest.interest) {
+        let mix = self.config.interest_uniform_mix;
+        // No draw at all when the mix is 0, so the paper's runs keep their random stream.
+        let uniform_now = mix > 0.0 && self.rng.random::<f64>() < mix;
+        match (self.active && !uniform_now, &self.interest.interest) {
             (true, Some(g)) => {
                 let max = self.config.interest_max_draws;
                 for attempt in 1..=max {

@@ -237,3 +237,26 @@ fn run_update_stops_after_the_next_update() {
     e.run_update().unwrap();
     assert_eq!((e.iteration(), e.updates()), (200, 2));
 }
+
+#[test]
+fn uniform_mix_of_one_never_uses_the_interest_model() {
+    let config = Config {
+        interest_uniform_mix: 1.0,
+        ..small(Strategy::SaggRiac)
+    };
+    let mut e = Explorer::new(TinyArm::new(0.01), config, 4).unwrap();
+    e.run(800).unwrap();
+    let c = e.counters().interest;
+    assert!(c.fits > 0, "the interest model is still fitted");
+    assert_eq!((c.redraws, c.clipped_draws), (0, 0), "but never drawn from");
+    // The default (0) draws nothing extra: the same run as before the option existed.
+    let a = Config {
+        interest_uniform_mix: 0.0,
+        ..small(Strategy::SaggRiac)
+    };
+    let mut x = Explorer::new(TinyArm::new(0.01), a, 4).unwrap();
+    let mut y = Explorer::new(TinyArm::new(0.01), small(Strategy::SaggRiac), 4).unwrap();
+    x.run(800).unwrap();
+    y.run(800).unwrap();
+    assert_eq!(fingerprint(&x), fingerprint(&y));
+}
