@@ -46,11 +46,13 @@
 //! - **Dead components are re-seeded.** Warm-starting on a sliding window lets
 //!   components that fitted one old lot lose all their points when that lot
 //!   leaves the window (their weight goes to ≈ 0 and they never recover; seen
-//!   in practice: 11 of 12 components dead after 20 updates). After a fit,
-//!   a component supported by fewer than dim + 1 tuples (π_k · n < dim + 1)
-//!   is re-seeded — mean on a window tuple drawn uniformly, covariance the
-//!   window's covariance, weight 1/K_I, the others renormalised — and EM is run
-//!   once more from there (counted in [`InterestCounters::reseeds`]).
+//!   in practice: 11 of 12 components dead after 20 updates on the arm).
+//!   Before each warm start, a component of the previous fit supported by
+//!   fewer than dim + 1 tuples (π_k · n < dim + 1) is re-seeded — mean on a
+//!   window tuple drawn uniformly, covariance the window's covariance, weight
+//!   1/K_I, the others renormalised (counted in [`InterestCounters::reseeds`]).
+//!   A component that dies during a fit has ≈ 0 weight and Σ_tc ≈ 0, so it
+//!   plays no part in the interest until it is re-seeded at the next update.
 //! - If EM fails even from k-means (an ill-defined covariance), the interest
 //!   is uniform until the next update and the failure is counted. When no
 //!   component has Σ_tc > 0 the interest is uniform (counted as a *uniform
@@ -194,14 +196,21 @@ impl InterestModel {
         for row in self.scratch.chunks_exact_mut(d) {
             row[0] = normalised_time(row[0], update, im_step);
         }
-        // Warm start: the previous fit, its time means moved to the new τ.
-        let warm = match &self.fit {
+        let data = &self.scratch;
+        // Warm start: the previous fit, its time means moved to the new τ, its
+        // dead components re-seeded on this window.
+        let mut warm = match &self.fit {
             Some(prev) if prev.n_components() == k_i => {
                 shift_time(prev, -1.0 / im_step as f64).ok()
             }
             _ => None,
         };
-        let data = &self.scratch;
+        if let Some(w) = &warm {
+            if let Some((init, dead)) = reseed_dead(w, data, rng)? {
+                self.counters.reseeds += dead;
+                warm = Some(init);
+            }
+        }
         let mut iters = 0;
         let mut run = |init: Init<'_>, rng: &mut Prng| {
             fit_em(data, d, em, init, rng).map(|(g, report)| {
@@ -209,18 +218,10 @@ impl InterestModel {
                 g
             })
         };
-        let mut fitted = match &warm {
+        let fitted = match &warm {
             Some(w) => run(Init::Given(w), rng).or_else(|_| run(Init::KMeans, rng)),
             None => run(Init::KMeans, rng),
         };
-        if let Ok(g) = &fitted {
-            if let Some((init, dead)) = reseed_dead(g, data, rng)? {
-                self.counters.reseeds += dead;
-                if let Ok(g2) = run(Init::Given(&init), rng) {
-                    fitted = Ok(g2);
-                }
-            }
-        }
         self.counters.em_iterations += iters;
         self.counters.fits += 1;
         match fitted {
