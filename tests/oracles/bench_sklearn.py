@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """scikit-learn's side of the Gaussian-mixture benchmark (core/benches/gmm.rs).
 
-    pip install scikit-learn==1.9.1          # numpy 2.4.6, scipy 1.17.1
+    pip install -r tests/oracles/requirements.txt   # scikit-learn 1.9.1, numpy 2.4.6, scipy 1.17.1, threadpoolctl 3.8.0
     python3 tests/oracles/bench_sklearn.py --write   # (re)writes tests/fixtures/gmm_bench.json
     cargo bench -p babble --bench gmm              # the Rust side (criterion)
     python3 tests/oracles/bench_sklearn.py         # times scikit-learn, prints the ratio
@@ -128,8 +128,10 @@ def main():
               f"  →  babble is {sk_cpu / ours_cpu[0]:.1f}× faster (CPU time, unaffected by waiting for a core)")
     for name in ["online_update_k28_n400_d9", "conditional_sample_k28_2to7", "conditioner_build_k28_2to7"]:
         v = rust_estimate(name)
+        c = rust_estimate(name, "gmm_cpu")
         if v is not None:
-            print(f"babble {name}: median {v[0] * 1e6:.3f} µs (fastest {v[1] * 1e6:.3f} µs)")
+            cpu_txt = f", CPU time median {c[0] * 1e6:.3f} µs" if c is not None else ""
+            print(f"babble {name}: median {v[0] * 1e6:.3f} µs (fastest {v[1] * 1e6:.3f} µs){cpu_txt}")
 
 
 if __name__ == "__main__":
