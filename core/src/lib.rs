@@ -6,7 +6,7 @@
 //!
 //! - [`gmm`]: Gaussian mixtures: batch EM, incremental EM with a learning
 //!   rate, conditioning on any split of the dimensions, sampling (Section IV).
-//! - [`env`]: the environments `f : M → S`: a planar arm and a vocal tract.
+//! - [`env`](mod@env): the environments `f : M → S`: a planar arm and a vocal tract.
 //! - [`explore`]: Algorithm 1, the choice space, the sensorimotor and interest
 //!   models, the four strategies of Table I.
 //! - [`eval`]: test goals, control error, coverage, displays (Figs. 2, 4, 5).
