@@ -35,9 +35,84 @@ pub use error::Error;
 /// natively and in the browser. Seed it with [`prng`].
 pub type Prng = rand_pcg::Pcg64Mcg;
 
+/// Fills `out` with independent standard normal draws N(0, 1) from `rng`.
+///
+/// Box–Muller on pairs of uniforms, all transcendental functions from `libm`:
+/// for `u₁ ∈ (0, 1]`, `u₂ ∈ [0, 1)` (53-bit), `r = √(−2 ln u₁)`, `θ = 2π u₂`,
+/// the pair is `(r cos θ, r sin θ)`; an odd last value uses the cosine only.
+///
+/// Why not `rand_distr::StandardNormal`: its ziggurat evaluates `exp`/`ln`
+/// through `num-traits`, which switches to the platform's libm as soon as any
+/// crate in the build (proptest, criterion) enables `num-traits/std`; glibc and
+/// `libm` differ in the last bit for a few inputs in a million, and one such
+/// draw changes the rest of a run. This draw is bit-identical on every target
+/// and in every build (tests, benchmarks, the CLI, the browser).
+pub fn fill_standard_normal(rng: &mut Prng, out: &mut [f64]) {
+    use rand::Rng;
+    const SCALE: f64 = 1.0 / (1u64 << 53) as f64;
+    let pair = |rng: &mut Prng| {
+        let u1 = 1.0 - (rng.next_u64() >> 11) as f64 * SCALE;
+        let u2 = (rng.next_u64() >> 11) as f64 * SCALE;
+        let r = libm::sqrt(-2.0 * libm::log(u1));
+        let (s, c) = libm::sincos(core::f64::consts::TAU * u2);
+        (r * c, r * s)
+    };
+    let mut chunks = out.chunks_exact_mut(2);
+    for c in &mut chunks {
+        let (a, b) = pair(rng);
+        c[0] = a;
+        c[1] = b;
+    }
+    if let [last] = chunks.into_remainder() {
+        *last = pair(rng).0;
+    }
+}
+
+/// One standard normal draw N(0, 1); see [`fill_standard_normal`].
+#[must_use]
+pub fn standard_normal(rng: &mut Prng) -> f64 {
+    let mut z = [0.0];
+    fill_standard_normal(rng, &mut z);
+    z[0]
+}
+
 /// A [`Prng`] seeded from a `u64`.
 #[must_use]
 pub fn prng(seed: u64) -> Prng {
     use rand::SeedableRng;
     Prng::seed_from_u64(seed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn standard_normal_moments_and_tails() {
+        let mut rng = prng(11);
+        let n = 200_001; // odd: exercises the remainder path too
+        let mut z = alloc::vec![0.0; n];
+        fill_standard_normal(&mut rng, &mut z);
+        let nf = n as f64;
+        let mean = z.iter().sum::<f64>() / nf;
+        let var = z.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / nf;
+        let kurt = z.iter().map(|v| libm::pow(v - mean, 4.0)).sum::<f64>() / nf / (var * var);
+        assert!(mean.abs() < 0.01, "mean {mean}");
+        assert!((var - 1.0).abs() < 0.01, "variance {var}");
+        assert!((kurt - 3.0).abs() < 0.05, "kurtosis {kurt}");
+        let beyond2 = z.iter().filter(|v| v.abs() > 2.0).count() as f64 / nf;
+        assert!((beyond2 - 0.0455).abs() < 0.002, "P(|z|>2) = {beyond2}");
+        assert!(z.iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn standard_normal_is_a_function_of_the_seed() {
+        let (mut a, mut b) = (prng(3), prng(3));
+        let (mut za, mut zb) = ([0.0; 7], [0.0; 7]);
+        fill_standard_normal(&mut a, &mut za);
+        fill_standard_normal(&mut b, &mut zb);
+        assert_eq!(za.map(f64::to_bits), zb.map(f64::to_bits));
+        assert_ne!(za[0], za[1]);
+        assert_eq!(standard_normal(&mut a), standard_normal(&mut b));
+    }
 }

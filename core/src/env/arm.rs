@@ -21,7 +21,6 @@ use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 use glam::DVec2;
-use rand_distr::{Distribution, StandardNormal};
 
 use super::Environment;
 use crate::{Error, Prng};
@@ -252,9 +251,9 @@ impl Environment for Arm {
         }
         if let Some(rng) = noise {
             if self.config.noise_sd > 0.0 {
-                let zx: f64 = StandardNormal.sample(rng);
-                let zy: f64 = StandardNormal.sample(rng);
-                p += self.config.noise_sd * DVec2::new(zx, zy);
+                let mut z = [0.0; 2];
+                crate::fill_standard_normal(rng, &mut z);
+                p += self.config.noise_sd * DVec2::new(z[0], z[1]);
             }
         }
         s[0] = p.x;

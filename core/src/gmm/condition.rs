@@ -6,8 +6,6 @@ use alloc::format;
 use alloc::vec;
 use alloc::vec::Vec;
 
-use rand_distr::{Distribution, StandardNormal};
-
 use super::Gmm;
 use super::linalg::{self, LN_2PI};
 use super::mixture::{check_dims, check_finite};
@@ -259,9 +257,7 @@ impl Conditioner {
         let c = Gmm::draw_component(&self.w, rng);
         let dy = self.inferred.len();
         self.component_mean(c, x, y);
-        for zi in self.z.iter_mut() {
-            *zi = StandardNormal.sample(rng);
-        }
+        crate::fill_standard_normal(rng, &mut self.z);
         let l = &self.chol_y[c * dy * dy..(c + 1) * dy * dy];
         for a in 0..dy {
             let mut acc = 0.0;

@@ -5,7 +5,6 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use rand::RngExt;
-use rand_distr::{Distribution, StandardNormal};
 
 use super::linalg::{self, LN_2PI};
 use crate::{Error, Prng};
@@ -379,7 +378,7 @@ impl Gmm {
     }
 
     /// One draw `x ~ p`: a component `k` with probability `π_k`, then
-    /// `x = μ_k + L_k z` with `z ~ N(0, I)` (`rand_distr::StandardNormal`).
+    /// `x = μ_k + L_k z` with `z ~ N(0, I)` ([`crate::fill_standard_normal`], bit-identical on every target).
     ///
     /// # Panics
     /// If `out.len() != d`.
@@ -400,9 +399,7 @@ impl Gmm {
             zv = vec![0.0; d];
             &mut zv
         };
-        for zi in z.iter_mut() {
-            *zi = StandardNormal.sample(rng);
-        }
+        crate::fill_standard_normal(rng, z);
         let l = self.cholesky(k);
         let m = self.mean(k);
         for i in 0..d {

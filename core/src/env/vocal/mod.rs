@@ -15,8 +15,6 @@ pub mod articulatory;
 use alloc::vec;
 use alloc::vec::Vec;
 
-use rand_distr::{Distribution, StandardNormal};
-
 use self::acoustics::{Acoustic, Chain};
 use self::articulatory::N_PARAMS;
 use super::{Environment, clamp_or_mid};
@@ -262,10 +260,10 @@ impl Environment for VocalTract {
         s[1] = s2;
         if let Some(rng) = noise {
             if self.config.noise_sd > 0.0 {
-                let z1: f64 = StandardNormal.sample(rng);
-                let z2: f64 = StandardNormal.sample(rng);
-                s[0] += self.config.noise_sd * z1;
-                s[1] += self.config.noise_sd * z2;
+                let mut z = [0.0; 2];
+                crate::fill_standard_normal(rng, &mut z);
+                s[0] += self.config.noise_sd * z[0];
+                s[1] += self.config.noise_sd * z[1];
             }
         }
     }
