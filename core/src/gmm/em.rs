@@ -333,13 +333,45 @@ pub(crate) fn check_reg(reg: f64) -> Result<(), Error> {
     Ok(())
 }
 
-fn check_config(c: &EmConfig, n: usize) -> Result<(), Error> {
-    if c.n_components == 0 {
-        return Err(Error::param(
-            "n_components",
-            "is 0: use at least 1 component",
-        ));
+impl EmConfig {
+    /// Checks the settings that do not depend on the data: `n_components ≥ 1`,
+    /// `tol` finite and `> 0`, `max_iter ≥ 1`, `n_init ≥ 1`, `reg_covar`
+    /// finite and `≥ 0`. ([`fit_em`] calls it, then also checks
+    /// `n_components ≤` the number of points.)
+    ///
+    /// # Errors
+    /// `InvalidParameter` naming the first offending field.
+    pub fn validate(&self) -> Result<(), Error> {
+        if self.n_components == 0 {
+            return Err(Error::param(
+                "n_components",
+                "is 0: use at least 1 component",
+            ));
+        }
+        if !(self.tol.is_finite() && self.tol > 0.0) {
+            return Err(Error::param(
+                "tol",
+                format!("is {}: use a finite value > 0 (default 1e-3)", self.tol),
+            ));
+        }
+        if self.max_iter == 0 {
+            return Err(Error::param(
+                "max_iter",
+                "is 0: use at least 1 iteration (default 100)",
+            ));
+        }
+        if self.n_init == 0 {
+            return Err(Error::param(
+                "n_init",
+                "is 0: use at least 1 initialisation (default 1)",
+            ));
+        }
+        check_reg(self.reg_covar)
     }
+}
+
+fn check_config(c: &EmConfig, n: usize) -> Result<(), Error> {
+    c.validate()?;
     if c.n_components > n {
         return Err(Error::param(
             "n_components",
@@ -349,25 +381,7 @@ fn check_config(c: &EmConfig, n: usize) -> Result<(), Error> {
             ),
         ));
     }
-    if !(c.tol.is_finite() && c.tol > 0.0) {
-        return Err(Error::param(
-            "tol",
-            format!("is {}: use a finite value > 0 (default 1e-3)", c.tol),
-        ));
-    }
-    if c.max_iter == 0 {
-        return Err(Error::param(
-            "max_iter",
-            "is 0: use at least 1 iteration (default 100)",
-        ));
-    }
-    if c.n_init == 0 {
-        return Err(Error::param(
-            "n_init",
-            "is 0: use at least 1 initialisation (default 1)",
-        ));
-    }
-    check_reg(c.reg_covar)
+    Ok(())
 }
 
 /// Fits a full-covariance Gaussian mixture to `data` (`n × dim`, row-major)
@@ -529,6 +543,66 @@ mod tests {
         assert!(libm::fabs(g.mean(0)[0] - 1.0) < 1e-12);
         assert!(libm::fabs(g.covariance(0)[0] - (2.0 / 3.0 + 1e-6)) < 1e-12);
         assert!(r.converged);
+    }
+
+    fn field(r: Result<(), Error>) -> &'static str {
+        match r {
+            Err(Error::InvalidParameter { field, .. }) => field,
+            other => panic!("expected InvalidParameter, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        assert_eq!(EmConfig::default().validate(), Ok(()));
+        let d = EmConfig::default;
+        let cases: [(EmConfig, &str); 7] = [
+            (
+                EmConfig {
+                    n_components: 0,
+                    ..d()
+                },
+                "n_components",
+            ),
+            (EmConfig { tol: 0.0, ..d() }, "tol"),
+            (
+                EmConfig {
+                    tol: f64::INFINITY,
+                    ..d()
+                },
+                "tol",
+            ),
+            (EmConfig { max_iter: 0, ..d() }, "max_iter"),
+            (EmConfig { n_init: 0, ..d() }, "n_init"),
+            (
+                EmConfig {
+                    reg_covar: -1e-9,
+                    ..d()
+                },
+                "reg_covar",
+            ),
+            (
+                EmConfig {
+                    reg_covar: f64::NAN,
+                    ..d()
+                },
+                "reg_covar",
+            ),
+        ];
+        for (c, f) in cases {
+            assert_eq!(field(c.validate()), f, "{c:?}");
+            // fit_em reports the same field
+            let r = fit_em(&[0.0, 1.0, 2.0], 1, &c, Init::KMeans, &mut crate::prng(0));
+            assert_eq!(field(r.map(|_| ())), f);
+        }
+        // the data-dependent check stays in fit_em
+        let c = EmConfig {
+            n_components: 4,
+            ..d()
+        };
+        assert_eq!(c.validate(), Ok(()));
+        let r = fit_em(&[0.0, 1.0, 2.0], 1, &c, Init::KMeans, &mut crate::prng(0));
+        assert_eq!(field(r.map(|_| ())), "n_components");
     }
 
     #[test]

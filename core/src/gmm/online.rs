@@ -46,6 +46,36 @@ impl Default for OnlineEmConfig {
     }
 }
 
+impl OnlineEmConfig {
+    /// Checks the settings: `reg_covar` finite and `≥ 0`, `passes ≥ 1`, `tol`
+    /// finite and `> 0`, `weight_floor` in `[0, 1)`. [`OnlineEm::new`] calls it.
+    ///
+    /// # Errors
+    /// `InvalidParameter` naming the first offending field.
+    pub fn validate(&self) -> Result<(), Error> {
+        check_reg(self.reg_covar)?;
+        if self.passes == 0 {
+            return Err(Error::param(
+                "passes",
+                "is 0: use at least 1 E/M pass per lot",
+            ));
+        }
+        if !(self.tol.is_finite() && self.tol > 0.0) {
+            return Err(Error::param(
+                "tol",
+                format!("is {}: use a finite value > 0", self.tol),
+            ));
+        }
+        if !(self.weight_floor >= 0.0 && self.weight_floor < 1.0) {
+            return Err(Error::param(
+                "weight_floor",
+                format!("is {}: use a value in [0, 1)", self.weight_floor),
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// Stepwise incremental EM (numerics.md, "Incremental EM with a learning
 /// rate"): the paper's sensorimotor model `p(M S | ω_SM)` (Section IV:
 /// `K_SM = 28` components, one update per lot of `sm_step = 400` pairs, `α`
@@ -96,25 +126,7 @@ impl OnlineEm {
     /// `InvalidParameter` for `reg_covar < 0`, `passes = 0`, `tol ≤ 0`, or
     /// `weight_floor` outside `[0, 1)`.
     pub fn new(gmm: Gmm, config: OnlineEmConfig) -> Result<OnlineEm, Error> {
-        check_reg(config.reg_covar)?;
-        if config.passes == 0 {
-            return Err(Error::param(
-                "passes",
-                "is 0: use at least 1 E/M pass per lot",
-            ));
-        }
-        if !(config.tol.is_finite() && config.tol > 0.0) {
-            return Err(Error::param(
-                "tol",
-                format!("is {}: use a finite value > 0", config.tol),
-            ));
-        }
-        if !(config.weight_floor >= 0.0 && config.weight_floor < 1.0) {
-            return Err(Error::param(
-                "weight_floor",
-                format!("is {}: use a value in [0, 1)", config.weight_floor),
-            ));
-        }
+        config.validate()?;
         let k = gmm.n_components();
         let d = gmm.dim();
         let mut covs = vec![0.0; k * d * d];
@@ -327,6 +339,62 @@ mod tests {
             g.sample(&mut rng, r);
         }
         out
+    }
+
+    fn field(r: Result<(), Error>) -> &'static str {
+        match r {
+            Err(Error::InvalidParameter { field, .. }) => field,
+            other => panic!("expected InvalidParameter, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        assert_eq!(OnlineEmConfig::default().validate(), Ok(()));
+        let d = OnlineEmConfig::default;
+        let cases: [(OnlineEmConfig, &str); 7] = [
+            (
+                OnlineEmConfig {
+                    reg_covar: -1.0,
+                    ..d()
+                },
+                "reg_covar",
+            ),
+            (
+                OnlineEmConfig {
+                    reg_covar: f64::INFINITY,
+                    ..d()
+                },
+                "reg_covar",
+            ),
+            (OnlineEmConfig { passes: 0, ..d() }, "passes"),
+            (OnlineEmConfig { tol: 0.0, ..d() }, "tol"),
+            (
+                OnlineEmConfig {
+                    tol: f64::NAN,
+                    ..d()
+                },
+                "tol",
+            ),
+            (
+                OnlineEmConfig {
+                    weight_floor: 1.0,
+                    ..d()
+                },
+                "weight_floor",
+            ),
+            (
+                OnlineEmConfig {
+                    weight_floor: -0.1,
+                    ..d()
+                },
+                "weight_floor",
+            ),
+        ];
+        for (c, f) in cases {
+            assert_eq!(field(c.validate()), f, "{c:?}");
+            assert_eq!(field(OnlineEm::new(start(), c).map(|_| ())), f);
+        }
     }
 
     #[test]
