@@ -12,6 +12,12 @@ fn dist2(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
 }
 
+/// The number of local trials per centre, `2 + ⌊ln K⌋` (scikit-learn's
+/// `n_local_trials`).
+fn local_trials(k: usize) -> usize {
+    2 + libm::floor(libm::log(k as f64)) as usize
+}
+
 /// k-means++ seeding (Arthur & Vassilvitskii 2007, scikit-learn's greedy
 /// variant): the first centre is a uniformly drawn point; each further centre
 /// is the best of `2 + ⌊ln K⌋` candidates drawn with probability ∝ `D(x)²`,
@@ -19,7 +25,7 @@ fn dist2(a: &[f64], b: &[f64]) -> f64 {
 /// candidate that lowers the potential `Σ_x D(x)²` most.
 pub(crate) fn plusplus(data: &[f64], n: usize, d: usize, k: usize, rng: &mut Prng) -> Vec<f64> {
     let mut centres = vec![0.0; k * d];
-    let trials = 2 + libm::floor(libm::log(k as f64)) as usize;
+    let trials = local_trials(k);
     let first = rng.random_range(0..n);
     centres[..d].copy_from_slice(&data[first * d..(first + 1) * d]);
     let mut closest: Vec<f64> = (0..n)
@@ -161,6 +167,142 @@ pub(crate) fn kmeans(data: &[f64], n: usize, d: usize, k: usize, rng: &mut Prng)
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn local_trial_count_is_two_plus_floor_ln_k() {
+        // ln 2 = 0.69, ln 3 = 1.10, ln 7 = 1.95, ln 8 = 2.08, ln 20 = 3.00 − 0.004, ln 21 = 3.04
+        for (k, t) in [
+            (1, 2),
+            (2, 2),
+            (3, 3),
+            (7, 3),
+            (8, 4),
+            (20, 4),
+            (21, 5),
+            (28, 5),
+        ] {
+            assert_eq!(local_trials(k), t, "K = {k}");
+        }
+        // and plusplus draws exactly 1 index + (K − 1)·trials uniforms
+        let data: Vec<f64> = (0..40).map(|i| libm::sin(i as f64 * 1.3)).collect();
+        for k in [2, 3, 8, 12] {
+            let mut a = crate::prng(7);
+            let mut b = a.clone();
+            plusplus(&data, 20, 2, k, &mut a);
+            let _ = b.random_range(0..20usize);
+            for _ in 0..(k - 1) * local_trials(k) {
+                let _ = b.random::<f64>();
+            }
+            assert_eq!(a.random::<u64>(), b.random::<u64>(), "K = {k}");
+        }
+    }
+
+    /// A from-scratch transcription of the rule (no incremental `closest`
+    /// array): `rule` gives the squared distance of point `x` to the chosen
+    /// centres.
+    fn reference(
+        data: &[f64],
+        n: usize,
+        d: usize,
+        k: usize,
+        rng: &mut Prng,
+        rule: fn(&[f64], &[Vec<f64>]) -> f64,
+    ) -> Vec<usize> {
+        let row = |i: usize| &data[i * d..(i + 1) * d];
+        let first = rng.random_range(0..n);
+        let mut ids = vec![first];
+        let mut chosen = vec![row(first).to_vec()];
+        for _ in 1..k {
+            let dd: Vec<f64> = (0..n).map(|i| rule(row(i), &chosen)).collect();
+            let pot: f64 = dd.iter().sum();
+            let mut best = (f64::INFINITY, 0);
+            for _ in 0..local_trials(k) {
+                let u = rng.random::<f64>() * pot;
+                let mut acc = 0.0;
+                let mut id = n - 1;
+                for (i, v) in dd.iter().enumerate() {
+                    acc += v;
+                    if acc >= u {
+                        id = i;
+                        break;
+                    }
+                }
+                let mut with = chosen.clone();
+                with.push(row(id).to_vec());
+                let p: f64 = (0..n).map(|i| rule(row(i), &with)).sum();
+                if p < best.0 {
+                    best = (p, id);
+                }
+            }
+            ids.push(best.1);
+            chosen.push(row(best.1).to_vec());
+        }
+        ids
+    }
+
+    fn closest(x: &[f64], c: &[Vec<f64>]) -> f64 {
+        c.iter().map(|c| dist2(x, c)).fold(f64::INFINITY, f64::min)
+    }
+
+    fn last(x: &[f64], c: &[Vec<f64>]) -> f64 {
+        dist2(x, c.last().unwrap())
+    }
+
+    #[test]
+    fn seeding_follows_the_closest_centre_rule() {
+        // Three clusters on a line at 0, 10 and 11 (the last two close), 30
+        // points each, jittered deterministically.
+        let mut data = Vec::new();
+        for i in 0..30 {
+            let j = 0.05 * libm::sin(i as f64);
+            data.extend_from_slice(&[j, 10.0 + j, 11.0 + j]);
+        }
+        let (n, d, k) = (90, 1, 3);
+        let mut differs = 0;
+        for seed in 0..40 {
+            let got = plusplus(&data, n, d, k, &mut crate::prng(seed));
+            let want = reference(&data, n, d, k, &mut crate::prng(seed), closest);
+            let centres: Vec<f64> = want.iter().map(|&i| data[i]).collect();
+            assert_eq!(got, centres, "seed {seed}");
+            let other = reference(&data, n, d, k, &mut crate::prng(seed), last);
+            differs += usize::from(other != want);
+        }
+        // the data set discriminates the closest-centre rule from
+        // "distance to the last centre"
+        assert!(differs > 0, "the test data cannot tell the rules apart");
+    }
+
+    #[test]
+    fn seeds_land_in_distinct_well_separated_clusters() {
+        // 4 clusters of unequal size (10, 20, 40, 80 points) 100 apart: the
+        // D² rule puts the K = 4 seeds in 4 distinct clusters almost always,
+        // uniform seeding only with probability 4!·(10·20·40·80)/150⁴ ≈ 0.015.
+        let sizes = [10usize, 20, 40, 80];
+        let mut data = Vec::new();
+        let mut label = Vec::new();
+        for (c, &m) in sizes.iter().enumerate() {
+            for i in 0..m {
+                let t = i as f64 * 0.7;
+                data.extend_from_slice(&[100.0 * c as f64 + libm::sin(t), libm::cos(t)]);
+                label.push(c);
+            }
+        }
+        let n = label.len();
+        let mut distinct = 0;
+        let runs = 200;
+        for seed in 0..runs {
+            let cs = plusplus(&data, n, 2, 4, &mut crate::prng(seed));
+            let mut seen = [false; 4];
+            for c in cs.chunks(2) {
+                seen[libm::round(c[0] / 100.0) as usize] = true;
+            }
+            distinct += usize::from(seen.iter().all(|&s| s));
+        }
+        assert!(
+            distinct >= runs as usize * 99 / 100,
+            "{distinct}/{runs} runs"
+        );
+    }
 
     #[test]
     fn separates_clusters() {
