@@ -397,6 +397,140 @@ mod tests {
         }
     }
 
+    /// Two clusters 100 apart: 20 collinear points (y = 0) near the origin,
+    /// 20 points on a circle around (100, 0).
+    fn collinear_lot() -> Vec<f64> {
+        let mut lot = Vec::new();
+        for i in 0..20 {
+            lot.extend_from_slice(&[-1.0 + 0.1 * i as f64, 0.0]);
+            let t = i as f64 * 0.3;
+            lot.extend_from_slice(&[100.0 + libm::cos(t), libm::sin(t)]);
+        }
+        lot
+    }
+
+    fn all_finite(g: &Gmm) -> bool {
+        (0..g.n_components()).all(|c| g.covariance(c).iter().all(|v| v.is_finite()))
+            && g.weights().iter().chain(&g.means).all(|v| v.is_finite())
+    }
+
+    #[test]
+    fn non_positive_definite_component_is_reseeded_with_the_lot_covariance() {
+        // reg_covar = 0, α = 1: component 0 sees only the collinear points,
+        // so its new covariance is singular; it is re-seeded on a lot point
+        // with the lot's covariance. weight_floor = 0 isolates the PD test.
+        let g = Gmm::new(
+            2,
+            &[0.5, 0.5],
+            &[0.0, 0.0, 100.0, 0.0],
+            &[1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0],
+        )
+        .unwrap();
+        let lot = collinear_lot();
+        // the lot's covariance, computed here
+        let n = 40.0;
+        let m: Vec<f64> = (0..2)
+            .map(|a| lot.chunks(2).map(|r| r[a]).sum::<f64>() / n)
+            .collect();
+        let mut want = [0.0; 4];
+        for r in lot.chunks(2) {
+            for a in 0..2 {
+                for b in 0..2 {
+                    want[a * 2 + b] += (r[a] - m[a]) * (r[b] - m[b]) / n;
+                }
+            }
+        }
+        for passes in [1, 3] {
+            let cfg = OnlineEmConfig {
+                reg_covar: 0.0,
+                passes,
+                weight_floor: 0.0,
+                ..OnlineEmConfig::default()
+            };
+            let mut on = OnlineEm::new(g.clone(), cfg).unwrap();
+            on.update(&lot, 1.0, &mut crate::prng(4)).unwrap();
+            assert_eq!(on.reseeded(), 1, "passes {passes}");
+            let o = on.gmm();
+            assert!(all_finite(o));
+            let c0 = o.covariance(0);
+            for (x, y) in c0.iter().zip(&want) {
+                assert!(
+                    libm::fabs(x - y) < 1e-9 * (1.0 + libm::fabs(*y)),
+                    "{c0:?} vs {want:?}"
+                );
+            }
+            assert!(
+                lot.chunks(2).any(|r| r == o.mean(0)),
+                "mean {:?}",
+                o.mean(0)
+            );
+            // the healthy component is the circle's fit
+            assert!(libm::fabs(o.mean(1)[0] - 100.0) < 0.2);
+            // s0 = (1/K re-seeded, ½ kept) renormalised
+            assert!(libm::fabs(o.weights()[0] - 0.5) < 1e-12);
+            // the next update works from the re-seeded state
+            on.update(&lot, 0.5, &mut crate::prng(5)).unwrap();
+            assert!(all_finite(on.gmm()));
+        }
+    }
+
+    /// 30 copies of 0 in 1-D: with reg_covar = 0 every lot covariance is 0.
+    fn identical_lot() -> (Gmm, OnlineEmConfig, Vec<f64>) {
+        let g = Gmm::new(1, &[0.5, 0.5], &[0.0, 50.0], &[1.0, 4.0]).unwrap();
+        let cfg = OnlineEmConfig {
+            reg_covar: 0.0,
+            passes: 2,
+            ..OnlineEmConfig::default()
+        };
+        (g, cfg, vec![0.0; 30])
+    }
+
+    #[test]
+    fn reseeding_falls_back_to_the_old_covariance_when_the_lot_is_singular() {
+        let (g, cfg, lot) = identical_lot();
+        let mut on = OnlineEm::new(g, cfg).unwrap();
+        on.update(&lot, 1.0, &mut crate::prng(1)).unwrap();
+        // both components get a zero covariance from the lot (exact zeros),
+        // the lot's own covariance is 0 too: both keep their old covariance
+        assert_eq!(on.reseeded(), 2);
+        let o = on.gmm();
+        assert!(all_finite(o));
+        assert_eq!(o.covariance(0), vec![1.0]);
+        assert_eq!(o.covariance(1), vec![4.0]);
+        assert_eq!(o.means, vec![0.0, 0.0]);
+        assert_eq!(o.weights(), &[0.5, 0.5]);
+        on.update(&lot, 1.0, &mut crate::prng(2)).unwrap();
+        assert_eq!(on.reseeded(), 4);
+        assert_eq!(on.updates(), 2);
+    }
+
+    #[test]
+    fn failed_reseeding_is_an_err_and_leaves_the_state_unchanged() {
+        // The old statistics are positive definite by construction, so the
+        // Err path needs a forced state: zero the old covariance of
+        // component 1, then a lot whose own covariance is singular.
+        let (g, cfg, lot) = identical_lot();
+        let mut on = OnlineEm::new(g, cfg).unwrap();
+        on.update(&[0.3, -0.2, 0.1], 0.2, &mut crate::prng(0))
+            .unwrap();
+        on.covs[1] = 0.0;
+        let before = on.clone();
+        let err = on.update(&lot, 1.0, &mut crate::prng(1)).unwrap_err();
+        assert_eq!(err, Error::IllDefinedCovariance { component: 1 });
+        assert_eq!(on.s0, before.s0);
+        assert_eq!(on.means, before.means);
+        assert_eq!(on.covs, before.covs);
+        assert_eq!(on.gmm.weights, before.gmm.weights);
+        assert_eq!(on.gmm.means, before.gmm.means);
+        assert_eq!(on.gmm.chol, before.gmm.chol);
+        assert_eq!(on.reseeded(), before.reseeded());
+        assert_eq!(on.updates(), before.updates());
+        assert_eq!(
+            on.last_log_likelihood().to_bits(),
+            before.last_log_likelihood().to_bits()
+        );
+    }
+
     #[test]
     fn alpha_one_is_one_batch_iteration() {
         let data = data();
