@@ -1056,31 +1056,23 @@ fn online_em_at_the_paper_scale_stays_finite_and_learns() {
     );
 }
 
-#[test]
-fn online_update_equals_the_textbook_stepwise_formulas() {
-    // One pass at α = 0.3 against s ← (1−α) s + α·(lot statistics) in the
-    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (numerics.md),
-    // followed by π = s0/Σ s0, μ = s1/s0, Σ = S2/s0 − μμᵀ.
-    let start = random_gmm(3, 3, 9);
-    let lot = draw(&random_gmm(3, 3, 10), 150, 11);
-    let (alpha, reg, d, k, n) = (0.3, 1e-6, 3, 3, 150);
-    let config = OnlineEmConfig {
-        passes: 1,
-        reg_covar: reg,
-        weight_floor: 0.0,
-        ..OnlineEmConfig::default()
-    };
-    let mut on = OnlineEm::new(start.clone(), config).unwrap();
-    on.update(&lot, alpha, &mut prng(0)).unwrap();
-    // responsibilities from single-component mixtures
+/// One textbook stepwise-EM M-step, uncentred (numerics.md): the
+/// responsibilities come from `resp`, the old statistics from `old`
+/// (`s0 = π`, `s1 = π μ`, `S2 = π (Σ + μμᵀ)`), then
+/// `s ← (1−α) s + α·(lot statistics)`, `π = s0/Σ s0`, `μ = s1/s0`,
+/// `Σ = S2/s0 − μμᵀ`. The lot's covariance part carries `reg·n_k/n` on the
+/// diagonal (so that `Σ` carries `reg` when α = 1).
+fn textbook_step(resp: &Gmm, old: &Gmm, lot: &[f64], alpha: f64, reg: f64) -> Gmm {
+    let (d, k) = (old.dim(), old.n_components());
+    let n = lot.len() / d;
     let comps: Vec<Gmm> = (0..k)
-        .map(|c| Gmm::new(d, &[1.0], start.mean(c), &start.covariance(c)).unwrap())
+        .map(|c| Gmm::new(d, &[1.0], resp.mean(c), &resp.covariance(c)).unwrap())
         .collect();
     let mut s0 = vec![0.0; k];
     let mut s1 = vec![0.0; k * d];
     let mut s2 = vec![0.0; k * d * d];
     for c in 0..k {
-        let (w, m, cv) = (start.weights()[c], start.mean(c), start.covariance(c));
+        let (w, m, cv) = (old.weights()[c], old.mean(c), old.covariance(c));
         s0[c] = (1.0 - alpha) * w;
         for a in 0..d {
             s1[c * d + a] = (1.0 - alpha) * w * m[a];
@@ -1094,9 +1086,9 @@ fn online_update_equals_the_textbook_stepwise_formulas() {
     let mut sxx = vec![0.0; k * d * d];
     for x in lot.chunks(d) {
         let l: Vec<f64> = (0..k)
-            .map(|c| start.weights()[c].ln() + comps[c].log_density(x))
+            .map(|c| resp.weights()[c].ln() + comps[c].log_density(x))
             .collect();
-        let lp = start.log_density(x);
+        let lp = resp.log_density(x);
         for c in 0..k {
             let r = (l[c] - lp).exp();
             nk[c] += r;
@@ -1119,14 +1111,101 @@ fn online_update_equals_the_textbook_stepwise_formulas() {
         }
     }
     let tot: f64 = s0.iter().sum();
-    let g = on.gmm();
+    let weights: Vec<f64> = s0.iter().map(|s| s / tot).collect();
+    let mut means = vec![0.0; k * d];
+    let mut covs = vec![0.0; k * d * d];
     for c in 0..k {
-        close("π", &[g.weights()[c]], &[s0[c] / tot], 1e-12);
-        let mu: Vec<f64> = (0..d).map(|a| s1[c * d + a] / s0[c]).collect();
-        close("μ", g.mean(c), &mu, 1e-12);
-        let cov: Vec<f64> = (0..d * d)
-            .map(|ab| s2[c * d * d + ab] / s0[c] - mu[ab / d] * mu[ab % d])
-            .collect();
-        close("Σ", &g.covariance(c), &cov, 1e-11);
+        for a in 0..d {
+            means[c * d + a] = s1[c * d + a] / s0[c];
+        }
+        for a in 0..d {
+            for b in 0..d {
+                covs[(c * d + a) * d + b] =
+                    s2[(c * d + a) * d + b] / s0[c] - means[c * d + a] * means[c * d + b];
+            }
+        }
     }
+    Gmm::new(d, &weights, &means, &covs).unwrap()
+}
+
+fn online_after(start: &Gmm, lot: &[f64], alpha: f64, passes: usize) -> Gmm {
+    let config = OnlineEmConfig {
+        passes,
+        reg_covar: 1e-6,
+        weight_floor: 0.0,
+        ..OnlineEmConfig::default()
+    };
+    let mut on = OnlineEm::new(start.clone(), config).unwrap();
+    on.update(lot, alpha, &mut prng(0)).unwrap();
+    assert_eq!(on.reseeded(), 0);
+    on.gmm().clone()
+}
+
+fn check_same(what: &str, got: &Gmm, want: &Gmm, tol: f64) {
+    check_gmm(
+        what,
+        got,
+        want.weights(),
+        want.means(),
+        &all_covariances(want),
+        tol,
+    );
+}
+
+fn max_param_diff(a: &Gmm, b: &Gmm) -> f64 {
+    a.weights()
+        .iter()
+        .chain(a.means())
+        .chain(&all_covariances(a))
+        .zip(
+            b.weights()
+                .iter()
+                .chain(b.means())
+                .chain(&all_covariances(b)),
+        )
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn online_update_equals_the_textbook_stepwise_formulas() {
+    // One pass at α = 0.3 against s ← (1−α) s + α·(lot statistics) in the
+    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (numerics.md),
+    // followed by π = s0/Σ s0, μ = s1/s0, Σ = S2/s0 − μμᵀ.
+    let start = random_gmm(3, 3, 9);
+    let lot = draw(&random_gmm(3, 3, 10), 150, 11);
+    let want = textbook_step(&start, &start, &lot, 0.3, 1e-6);
+    check_same(
+        "one pass",
+        &online_after(&start, &lot, 0.3, 1),
+        &want,
+        1e-11,
+    );
+}
+
+#[test]
+fn second_pass_reuses_the_original_old_statistics() {
+    // passes = 2: the E-step of pass 2 uses the parameters after pass 1,
+    // but the old statistics stay those from before the update (frozen at
+    // weight 1 − α), not pass 1's result.
+    let start = random_gmm(3, 3, 9);
+    let lot = draw(&random_gmm(3, 3, 10), 150, 11);
+    let alpha = 0.3;
+    let after1 = textbook_step(&start, &start, &lot, alpha, 1e-6);
+    let want = textbook_step(&after1, &start, &lot, alpha, 1e-6);
+    let got = online_after(&start, &lot, alpha, 2);
+    check_same("two passes", &got, &want, 1e-10);
+    // the test discriminates: pass 2 changes the result, and compounding
+    // (old statistics = pass 1's result) would give something else
+    assert!(max_param_diff(&want, &after1) > 1e-3);
+    let compounded = textbook_step(&after1, &after1, &lot, alpha, 1e-6);
+    assert!(max_param_diff(&want, &compounded) > 1e-3);
+    // and three passes is pass 3 from the same original statistics
+    let want3 = textbook_step(&want, &start, &lot, alpha, 1e-6);
+    check_same(
+        "three passes",
+        &online_after(&start, &lot, alpha, 3),
+        &want3,
+        1e-9,
+    );
 }
