@@ -1209,3 +1209,54 @@ fn second_pass_reuses_the_original_old_statistics() {
         1e-9,
     );
 }
+
+// ------------------------------------------------------------------ n_init
+
+#[test]
+fn n_init_keeps_the_run_with_the_best_lower_bound() {
+    // The generator is used only by the k-means initialisations, one after
+    // the other, so n_init = 5 sees the same seeds as five successive
+    // n_init = 1 fits on one generator.
+    let data = draw(&random_gmm(2, 7, 31), 300, 32);
+    let single = EmConfig {
+        n_components: 5,
+        max_iter: 30,
+        ..EmConfig::default()
+    };
+    let mut bests = Vec::new();
+    for seed in [1u64, 2, 3] {
+        let mut rng = prng(seed);
+        let runs: Vec<(Gmm, babble::gmm::EmReport)> = (0..5)
+            .map(|_| fit_em(&data, 2, &single, Init::KMeans, &mut rng).unwrap())
+            .collect();
+        let finals: Vec<f64> = runs
+            .iter()
+            .map(|(_, r)| *r.lower_bounds.last().unwrap())
+            .collect();
+        let best = finals
+            .iter()
+            .enumerate()
+            .fold(0, |b, (i, v)| if *v > finals[b] { i } else { b });
+        let many = EmConfig {
+            n_init: 5,
+            ..single.clone()
+        };
+        let (g, report) = fit_em(&data, 2, &many, Init::KMeans, &mut prng(seed)).unwrap();
+        let lb = *report.lower_bounds.last().unwrap();
+        assert!(finals.iter().all(|f| lb >= *f), "{lb} vs {finals:?}");
+        assert_eq!(
+            report, runs[best].1,
+            "seed {seed}: not run {best} of {finals:?}"
+        );
+        assert_eq!(g.weights(), runs[best].0.weights());
+        assert_eq!(g.means(), runs[best].0.means());
+        assert_eq!(all_covariances(&g), all_covariances(&runs[best].0));
+        // the runs really differ
+        let spread = finals.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b))
+            - finals.iter().fold(f64::INFINITY, |a, b| a.min(*b));
+        assert!(spread > 1e-3, "seed {seed}: all runs alike {finals:?}");
+        bests.push(best);
+    }
+    // neither "keep the first" nor "keep the last" would pass
+    assert!(bests.iter().any(|&b| b != 0) && bests.iter().any(|&b| b != 4));
+}
