@@ -30,6 +30,17 @@ use crate::{Error, Prng};
 /// [`sample`](Conditioner::sample), [`predict`](Conditioner::predict) and
 /// [`weights`](Conditioner::weights) allocate nothing (scratch lives here,
 /// hence `&mut self`).
+///
+/// Bad input (documented choice): each inference has a `try_` form
+/// ([`try_sample`](Conditioner::try_sample),
+/// [`try_predict`](Conditioner::try_predict),
+/// [`try_weights`](Conditioner::try_weights),
+/// [`try_covariance`](Conditioner::try_covariance)) that returns `Err` for an
+/// `x` or output of the wrong length, a non-finite `x`, or an `x` so far from
+/// every component that the weights are undefined (every squared Mahalanobis
+/// distance overflows) or the result overflows; the plain forms panic with
+/// the same message. Neither ever hands back a NaN. The checks cost `O(d)`
+/// next to the `O(K d²)` inference and allocate only on `Err`.
 #[derive(Clone, Debug)]
 pub struct Conditioner {
     given: Vec<usize>,
@@ -144,20 +155,46 @@ impl Conditioner {
         &self.inferred
     }
 
-    fn check_x(&self, x: &[f64]) {
-        assert_eq!(
-            x.len(),
-            self.given.len(),
-            "Conditioner: x must have one value per given dimension"
-        );
-        assert!(
-            x.iter().all(|v| v.is_finite()),
-            "Conditioner: x must be finite"
-        );
+    /// `x` has one finite value per given dimension.
+    fn check_x(&self, x: &[f64]) -> Result<(), Error> {
+        if x.len() != self.given.len() {
+            return Err(Error::param(
+                "x",
+                format!(
+                    "expected {} values (one per given dimension), got {}",
+                    self.given.len(),
+                    x.len()
+                ),
+            ));
+        }
+        check_finite("x", x)
     }
 
-    /// Fills `self.w` with `w_k(x)` (log domain, log-sum-exp).
-    fn compute_weights(&mut self, x: &[f64]) {
+    /// `y` has one value per inferred dimension (`n` = 1) or `d_Y²` (`n` = 2).
+    fn check_out(&self, field: &'static str, y: &[f64], n: u32) -> Result<(), Error> {
+        let want = self.inferred.len().pow(n);
+        if y.len() != want {
+            return Err(Error::param(
+                field,
+                format!("expected {want} values, got {}", y.len()),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The error for an `x` so far from every component that all the
+    /// squared Mahalanobis distances overflow (or a result overflows).
+    fn too_far(x: &[f64]) -> Error {
+        Error::InvalidData(format!(
+            "x = {x:?} is so far from every component that p(y | x) overflows: give an x within the data's range"
+        ))
+    }
+
+    /// Fills `self.w` with `w_k(x)` (log domain, log-sum-exp). Returns
+    /// `false` when no component has a finite log-weight (every
+    /// `‖L_XX⁻¹(x − μ_X)‖²` overflowed), where the weights are undefined.
+    #[must_use]
+    fn compute_weights(&mut self, x: &[f64]) -> bool {
         let dx = self.given.len();
         for c in 0..self.k {
             for ((z, xi), mi) in self
@@ -178,6 +215,9 @@ impl Conditioner {
         }
         // w_k = exp(ℓ_k − max ℓ) / Σ_j exp(ℓ_j − max ℓ): one exponential per component.
         let m = self.logw.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if !m.is_finite() {
+            return false;
+        }
         let mut sum = 0.0;
         for (w, l) in self.w.iter_mut().zip(&self.logw) {
             let e = linalg::exp_nonpos(l - m);
@@ -188,6 +228,7 @@ impl Conditioner {
         for w in &mut self.w {
             *w *= inv;
         }
+        true
     }
 
     /// `μ_{Y|x,k} = μ_kY + K_k (x − μ_kX)` written into `y`.
@@ -206,26 +247,46 @@ impl Conditioner {
 
     /// The conditional weights `w_k(x) = π_k N(x | μ_kX, Σ_kXX) / Σ_j π_j N(x | μ_jX, Σ_jXX)`.
     ///
+    /// # Errors
+    /// `InvalidParameter` (`x`) if `x.len()` differs from the number of given
+    /// dimensions; `InvalidData` if `x` is not finite, or so far from every
+    /// component that every density underflows (the weights are then
+    /// undefined). On `Ok` the weights are finite, `≥ 0`, and sum to 1.
+    pub fn try_weights(&mut self, x: &[f64]) -> Result<&[f64], Error> {
+        self.check_x(x)?;
+        if !self.compute_weights(x) {
+            return Err(Self::too_far(x));
+        }
+        Ok(&self.w)
+    }
+
+    /// As [`try_weights`](Conditioner::try_weights), panicking instead of
+    /// returning `Err`.
+    ///
     /// # Panics
-    /// If `x.len()` differs from the number of given dimensions or `x` is not finite.
+    /// Where `try_weights` returns `Err` (wrong length, non-finite `x`, or an
+    /// `x` too far from every component): it never returns NaN.
     pub fn weights(&mut self, x: &[f64]) -> &[f64] {
-        self.check_x(x);
-        self.compute_weights(x);
+        if let Err(e) = self.try_weights(x) {
+            panic!("Conditioner::weights: {e}");
+        }
         &self.w
     }
 
     /// The GMR prediction `E[y | x] = Σ_k w_k(x) μ_{Y|x,k}` written into `y`.
+    /// Allocates nothing on success.
     ///
-    /// # Panics
-    /// If `x` or `y` has the wrong length, or `x` is not finite.
-    pub fn predict(&mut self, x: &[f64], y: &mut [f64]) {
-        self.check_x(x);
-        assert_eq!(
-            y.len(),
-            self.inferred.len(),
-            "Conditioner::predict: y must have one value per inferred dimension"
-        );
-        self.compute_weights(x);
+    /// # Errors
+    /// As [`try_weights`](Conditioner::try_weights), plus `InvalidParameter`
+    /// (`y`) for a `y` of the wrong length, and `InvalidData` if the
+    /// prediction overflows (an `x` absurdly far out). On `Err`, `y` holds
+    /// unspecified values.
+    pub fn try_predict(&mut self, x: &[f64], y: &mut [f64]) -> Result<(), Error> {
+        self.check_x(x)?;
+        self.check_out("y", y, 1)?;
+        if !self.compute_weights(x) {
+            return Err(Self::too_far(x));
+        }
         y.fill(0.0);
         let mut my = core::mem::take(&mut self.ybuf);
         for c in 0..self.k {
@@ -239,21 +300,37 @@ impl Conditioner {
             }
         }
         self.ybuf = my;
+        if y.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(Self::too_far(x))
+        }
+    }
+
+    /// As [`try_predict`](Conditioner::try_predict), panicking instead of
+    /// returning `Err`.
+    ///
+    /// # Panics
+    /// Where `try_predict` returns `Err`: it never writes NaN silently.
+    pub fn predict(&mut self, x: &[f64], y: &mut [f64]) {
+        if let Err(e) = self.try_predict(x, y) {
+            panic!("Conditioner::predict: {e}");
+        }
     }
 
     /// One draw `y ~ p(y | x)`: `k` with probability `w_k(x)`, then
-    /// `y = μ_{Y|x,k} + L_{Y|X,k} z`, `z ~ N(0, I)`.
+    /// `y = μ_{Y|x,k} + L_{Y|X,k} z`, `z ~ N(0, I)`. Allocates nothing on
+    /// success.
     ///
-    /// # Panics
-    /// If `x` or `y` has the wrong length, or `x` is not finite.
-    pub fn sample(&mut self, x: &[f64], rng: &mut Prng, y: &mut [f64]) {
-        self.check_x(x);
-        assert_eq!(
-            y.len(),
-            self.inferred.len(),
-            "Conditioner::sample: y must have one value per inferred dimension"
-        );
-        self.compute_weights(x);
+    /// # Errors
+    /// As [`try_predict`](Conditioner::try_predict) (field `y`). On `Err`,
+    /// `y` holds unspecified values and the generator may have advanced.
+    pub fn try_sample(&mut self, x: &[f64], rng: &mut Prng, y: &mut [f64]) -> Result<(), Error> {
+        self.check_x(x)?;
+        self.check_out("y", y, 1)?;
+        if !self.compute_weights(x) {
+            return Err(Self::too_far(x));
+        }
         let c = Gmm::draw_component(&self.w, rng);
         let dy = self.inferred.len();
         self.component_mean(c, x, y);
@@ -266,25 +343,42 @@ impl Conditioner {
             }
             y[a] += acc;
         }
+        if y.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(Self::too_far(x))
+        }
+    }
+
+    /// As [`try_sample`](Conditioner::try_sample), panicking instead of
+    /// returning `Err`.
+    ///
+    /// # Panics
+    /// Where `try_sample` returns `Err`: it never writes NaN silently.
+    pub fn sample(&mut self, x: &[f64], rng: &mut Prng, y: &mut [f64]) {
+        if let Err(e) = self.try_sample(x, rng, y) {
+            panic!("Conditioner::sample: {e}");
+        }
     }
 
     /// The total conditional covariance
     /// `Cov[y | x] = Σ_k w_k (Σ_Y|X,k + (μ_{Y|x,k} − ŷ)(μ_{Y|x,k} − ŷ)ᵀ)`, `ŷ = E[y | x]`
     /// (numerics.md's `Σ w_k(Σ_k + μ̂_k μ̂_kᵀ) − ŷŷᵀ`, written centred), into
-    /// `out` (`d_Y × d_Y` row-major). Allocates nothing.
+    /// `out` (`d_Y × d_Y` row-major). Allocates nothing on success.
     ///
-    /// # Panics
-    /// If `x` or `out` has the wrong length, or `x` is not finite.
-    pub fn covariance(&mut self, x: &[f64], out: &mut [f64]) {
+    /// # Errors
+    /// As [`try_predict`](Conditioner::try_predict), with field `out` for an
+    /// `out` of the wrong length.
+    pub fn try_covariance(&mut self, x: &[f64], out: &mut [f64]) -> Result<(), Error> {
         let dy = self.inferred.len();
-        assert_eq!(
-            out.len(),
-            dy * dy,
-            "Conditioner::covariance: out must have d_Y × d_Y values"
-        );
-        // ŷ goes into the scratch `z`; component means are formed entry by entry.
+        self.check_out("out", out, 2)?;
+        // ŷ goes into the scratch `yhat`; component means are formed entry by entry.
         let mut yhat = core::mem::take(&mut self.yhat);
-        self.predict(x, &mut yhat);
+        let r = self.try_predict(x, &mut yhat);
+        if r.is_err() {
+            self.yhat = yhat;
+            return r;
+        }
         out.fill(0.0);
         for c in 0..self.k {
             let w = self.w[c];
@@ -310,6 +404,22 @@ impl Conditioner {
             }
         }
         self.yhat = yhat;
+        if out.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(Self::too_far(x))
+        }
+    }
+
+    /// As [`try_covariance`](Conditioner::try_covariance), panicking instead
+    /// of returning `Err`.
+    ///
+    /// # Panics
+    /// Where `try_covariance` returns `Err`: it never writes NaN silently.
+    pub fn covariance(&mut self, x: &[f64], out: &mut [f64]) {
+        if let Err(e) = self.try_covariance(x, out) {
+            panic!("Conditioner::covariance: {e}");
+        }
     }
 
     fn component_mean_entry(&self, c: usize, x: &[f64], a: usize) -> f64 {
@@ -341,7 +451,9 @@ impl Conditioner {
             ));
         }
         check_finite("x", x)?;
-        self.compute_weights(x);
+        if !self.compute_weights(x) {
+            return Err(Self::too_far(x));
+        }
         let dy = self.inferred.len();
         let mut means = vec![0.0; self.k * dy];
         for c in 0..self.k {
@@ -349,6 +461,9 @@ impl Conditioner {
             let mut m = vec![0.0; dy];
             self.component_mean(c, x, &mut m);
             means[lo..hi].copy_from_slice(&m);
+        }
+        if !means.iter().all(|v| v.is_finite()) {
+            return Err(Self::too_far(x));
         }
         Ok(Gmm::from_parts(
             dy,
@@ -389,6 +504,93 @@ impl Gmm {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn one_d_pair() -> Gmm {
+        Gmm::new(
+            2,
+            &[0.5, 0.5],
+            &[0.0, 1.0, 1.0, 2.0],
+            &[1.0, 0.3, 0.3, 1.0, 1.0, -0.2, -0.2, 2.0],
+        )
+        .unwrap()
+    }
+
+    fn field<T: core::fmt::Debug>(r: Result<T, Error>) -> &'static str {
+        match r {
+            Err(Error::InvalidParameter { field, .. }) => field,
+            other => panic!("expected InvalidParameter, got {other:?}"),
+        }
+    }
+
+    fn is_data_err<T: core::fmt::Debug>(r: Result<T, Error>) -> bool {
+        matches!(r, Err(Error::InvalidData(_)))
+    }
+
+    #[test]
+    fn try_variants_reject_bad_input() {
+        let mut c = one_d_pair().conditioner(&[0]).unwrap();
+        let mut rng = crate::prng(0);
+        let (mut y, mut y2, mut cov, mut cov2) = ([0.0], [0.0; 2], [0.0], [0.0; 2]);
+        assert_eq!(field(c.try_weights(&[0.0, 1.0])), "x");
+        assert_eq!(field(c.try_predict(&[], &mut y)), "x");
+        assert_eq!(field(c.try_predict(&[0.0], &mut y2)), "y");
+        assert_eq!(field(c.try_sample(&[0.0], &mut rng, &mut y2)), "y");
+        assert_eq!(field(c.try_covariance(&[0.0], &mut cov2)), "out");
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(is_data_err(c.try_weights(&[bad])));
+            assert!(is_data_err(c.try_predict(&[bad], &mut y)));
+            assert!(is_data_err(c.try_sample(&[bad], &mut rng, &mut y)));
+            assert!(is_data_err(c.try_covariance(&[bad], &mut cov)));
+            assert!(is_data_err(c.conditional(&[bad])));
+        }
+        // finite but so far out that every ‖L⁻¹(x − μ)‖² overflows: the
+        // weights were 0/0 = NaN before; now an Err
+        for far in [1e200, -1e300, f64::MAX] {
+            assert!(is_data_err(c.try_weights(&[far])), "{far}");
+            assert!(is_data_err(c.try_predict(&[far], &mut y)));
+            assert!(is_data_err(c.try_sample(&[far], &mut rng, &mut y)));
+            assert!(is_data_err(c.try_covariance(&[far], &mut cov)));
+            assert!(is_data_err(c.conditional(&[far])));
+            assert!(one_d_pair().condition(&[0], &[far]).is_err());
+        }
+        // far but representable: finite answers, the nearer-mean component wins
+        let w = c.try_weights(&[1e100]).unwrap().to_vec();
+        assert!(w.iter().all(|v| v.is_finite()) && libm::fabs(w.iter().sum::<f64>() - 1.0) < 1e-15);
+        c.try_predict(&[1e100], &mut y).unwrap();
+        assert!(y[0].is_finite());
+        // the plain forms agree with the try_ forms on good input
+        let (mut a, mut b) = ([0.0], [0.0]);
+        c.try_predict(&[0.4], &mut a).unwrap();
+        c.predict(&[0.4], &mut b);
+        assert_eq!(a, b);
+        let mut r1 = crate::prng(3);
+        let mut r2 = r1.clone();
+        c.try_sample(&[0.4], &mut r1, &mut a).unwrap();
+        c.sample(&[0.4], &mut r2, &mut b);
+        assert_eq!(a, b);
+        let w1 = c.try_weights(&[0.4]).unwrap().to_vec();
+        assert_eq!(w1, c.weights(&[0.4]));
+        c.try_covariance(&[0.4], &mut cov).unwrap();
+        let mut cov_b = [0.0];
+        c.covariance(&[0.4], &mut cov_b);
+        assert_eq!(cov, cov_b);
+    }
+
+    #[test]
+    #[should_panic(expected = "Conditioner::predict")]
+    fn plain_predict_panics_rather_than_return_nan() {
+        let mut c = one_d_pair().conditioner(&[0]).unwrap();
+        let mut y = [0.0];
+        c.predict(&[1e200], &mut y);
+    }
+
+    #[test]
+    #[should_panic(expected = "Conditioner::sample")]
+    fn plain_sample_panics_on_a_non_finite_x() {
+        let mut c = one_d_pair().conditioner(&[0]).unwrap();
+        let mut y = [0.0];
+        c.sample(&[f64::NAN], &mut crate::prng(0), &mut y);
+    }
 
     fn close(a: f64, b: f64, tol: f64) -> bool {
         libm::fabs(a - b) <= tol
