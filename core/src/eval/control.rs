@@ -64,7 +64,7 @@ pub fn control_error<E: Environment>(
         let goal = test.goal(g);
         let mut sum = 0.0;
         for _ in 0..draws {
-            cond.sample(goal, rng, &mut m);
+            cond.try_sample(goal, rng, &mut m)?;
             for (v, &(lo, hi)) in m.iter_mut().zip(env.motor_bounds()) {
                 *v = if v.is_nan() {
                     0.5 * (lo + hi)

@@ -234,7 +234,7 @@ impl<E: Environment> Explorer<E> {
         } else {
             self.draw_choice();
             let cond = self.conditioner.as_mut().expect("checked above");
-            cond.sample(&self.step.x, &mut self.rng, &mut self.step.y);
+            cond.try_sample(&self.step.x, &mut self.rng, &mut self.step.y)?;
             for (i, &d) in self.x_dims.iter().enumerate() {
                 self.joint[d] = self.step.x[i];
             }
