@@ -208,14 +208,14 @@ fn interest(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
         let max = h.values.iter().copied().fold(0.0, f64::max);
         panel.raster(&mut svg, 100, 100, &h.values, |v| {
             Some(heat(if max > 0.0 {
-                (v / max * 32.0).round() / 32.0
+                (v / max * 16.0).round() / 16.0
             } else {
                 0.0
             }))
         });
         let reached: Vec<f64> = agent.reached().to_vec();
         debug_assert_eq!(reached.len() % 2, 0);
-        panel.raster(&mut svg, 160, 160, &occupancy(&reached, &panel, 160), |v| {
+        panel.raster(&mut svg, 120, 120, &occupancy(&reached, &panel, 120), |v| {
             (v > 0.0).then(|| "#ffffff".into())
         });
         let start = k * args.every;
