@@ -1,0 +1,60 @@
+// Writes the single self-contained page: `node web/bundle.mjs www dist/babble.html`.
+// Inlines style.css, the wasm glue (classic script), the wasm itself (base64),
+// the worker's source (for a Blob worker) and the page's ES modules, joined in
+// dependency order with their `import` lines dropped and `export` keywords
+// stripped (the modules are written for that: named imports of unique
+// top-level names, one module per file, no default exports). Opens from file://.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join, dirname } from 'node:path';
+
+const [www, out] = process.argv.slice(2);
+if (!www || !out) {
+  console.error('usage: node web/bundle.mjs <www dir> <out.html>');
+  process.exit(2);
+}
+const read = (p) => readFileSync(join(www, p), 'utf8');
+
+// The modules in dependency order, starting from js/main.js.
+function collect(path, seen, order) {
+  if (seen.has(path)) return;
+  seen.add(path);
+  const src = read(path);
+  for (const m of src.matchAll(/^import\s+\{[^}]*\}\s+from\s+'(\.\/[^']+)';\s*$/gm)) {
+    collect(join(dirname(path), m[1]), seen, order);
+  }
+  if (/^import\s/m.test(src.replace(/^import\s+\{[^}]*\}\s+from\s+'\.\/[^']+';\s*$/gm, ''))) {
+    throw new Error(`${path}: only "import { … } from './x.js';" lines can be bundled`);
+  }
+  if (/^export\s+default/m.test(src)) throw new Error(`${path}: no default exports`);
+  order.push(path);
+}
+const order = [];
+collect('js/main.js', new Set(), order);
+const modules = order
+  .map((p) => `// ---- ${p}\n` + read(p)
+    .replace(/^import\s+\{[^}]*\}\s+from\s+'[^']+';\s*$/gm, '')
+    .replace(/^export\s+(?=(async\s+)?function|const|let|class)/gm, ''))
+  .join('\n');
+
+const safe = (s, what) => {
+  if (/<\/script/i.test(s)) throw new Error(`${what} contains "</script": cannot inline`);
+  return s;
+};
+const glue = safe(read('pkg/babble_web.js'), 'the glue');
+const worker = safe(read('js/worker.js'), 'the worker');
+const wasm = readFileSync(join(www, 'pkg/babble_web_bg.wasm')).toString('base64');
+const css = read('style.css');
+
+let html = read('index.html');
+const replace = (from, to) => {
+  if (!html.includes(from)) throw new Error(`index.html has no ${from}`);
+  html = html.replace(from, () => to);
+};
+replace('<link rel="stylesheet" href="style.css">', `<style>\n${css}</style>`);
+replace('<script src="pkg/babble_web.js"></script>',
+  `<script id="glue-src">\n${glue}\n</script>\n` +
+  `<script>globalThis.BABBLE_WASM_B64 = "${wasm}";</script>\n` +
+  `<script type="text/plain" id="worker-src">\n${worker}\n</script>`);
+replace('<script type="module" src="js/main.js"></script>', `<script type="module">\n${safe(modules, 'the modules')}\n</script>`);
+writeFileSync(out, html);
+console.log(`${out}: ${(html.length / 1024).toFixed(0)} KiB (wasm ${(wasm.length * 0.75 / 1024).toFixed(0)} KiB, modules ${order.join(', ')})`);

@@ -1,0 +1,482 @@
+// The page: owns the clock (requestAnimationFrame), calls Lab.step(n) and draws.
+import { loadBabble, makeWorker } from './wasm.js';
+import { readUrlState, writeUrlState, PARAM_FIELDS, STRATEGIES } from './state.js';
+import { drawView, drawAreaFunction, drawCurves, STRATEGY_COLORS, STRATEGY_LABELS } from './draw.js';
+
+const $ = (id) => document.getElementById(id);
+const EVAL_EVERY = 10; // updates between two evaluations of the learning curve
+const MAX_AREA_CM2 = 10; // the widest section the area-function view shows at full width
+
+const app = {
+  Lab: null,
+  module: null,
+  defaults: null,
+  lab: null,
+  state: null,
+  playing: false,
+  curve: { updates: [], errors: [] },
+  compare: null, // { runs, summary } after a comparison
+  worker: null,
+  cache: { iteration: -1, updates: -1 },
+  perf: { t0: 0, iters0: 0, frames: 0, ips: 0, fps: 0 },
+  nextEval: EVAL_EVERY,
+  failed: false,
+};
+
+function showError(id, message) {
+  const el = $(id);
+  if (el) el.textContent = message || '';
+}
+
+function errorMessage(e) {
+  return String(e && e.message ? e.message : e);
+}
+
+/** The field named in a core error ("invalid `k_sm`: …"), if any. */
+function fieldOf(message) {
+  const m = /`([a-z_0-9]+)`/.exec(message);
+  return m ? m[1] : null;
+}
+
+function configFromForm() {
+  const params = {};
+  const errors = {};
+  for (const f of PARAM_FIELDS) {
+    const input = $(`p-${f}`);
+    const raw = input.value.trim();
+    if (raw === '' || !Number.isFinite(Number(raw))) errors[f] = 'enter a number';
+    else params[f] = Number(raw);
+  }
+  return { params, errors };
+}
+
+function markFields(errors) {
+  for (const f of PARAM_FIELDS) {
+    const input = $(`p-${f}`);
+    const msg = errors[f] || '';
+    showError(`e-${f}`, msg);
+    input.setAttribute('aria-invalid', msg ? 'true' : 'false');
+    if (msg) input.setAttribute('aria-describedby', `e-${f}`); else input.removeAttribute('aria-describedby');
+  }
+}
+
+/** Tries the configuration in the core (the core validates); returns a Lab or shows the messages. */
+function tryLab(state) {
+  const config = Object.assign({}, state.params, { strategy: state.strategy });
+  try {
+    const lab = new app.Lab(state.env, config, state.seed);
+    markFields({});
+    showError('e-config', '');
+    return lab;
+  } catch (e) {
+    const message = errorMessage(e);
+    const field = fieldOf(message);
+    if (field && PARAM_FIELDS.includes(field)) markFields({ [field]: message });
+    else showError('e-config', message);
+    if (field === 'seed') showError('bar-error', message);
+    return null;
+  }
+}
+
+function readSeed() {
+  const raw = $('seed').value.trim();
+  if (!/^\d+$/.test(raw) || Number(raw) > Number.MAX_SAFE_INTEGER) {
+    showError('bar-error', 'Seed: enter a whole number ≥ 0.');
+    $('seed').setAttribute('aria-invalid', 'true');
+    return null;
+  }
+  $('seed').setAttribute('aria-invalid', 'false');
+  showError('bar-error', '');
+  return Number(raw);
+}
+
+function readSpeed() {
+  const v = Math.round(Number($('speed').value));
+  if (!(v >= 1 && v <= 5000)) {
+    showError('bar-error', 'Speed: between 1 and 5000 iterations per frame.');
+    $('speed').setAttribute('aria-invalid', 'true');
+    return null;
+  }
+  $('speed').setAttribute('aria-invalid', 'false');
+  return v;
+}
+
+/** Rebuilds the run from the controls (Reset). Returns false when a value is refused. */
+function reset() {
+  const { params, errors } = configFromForm();
+  if (Object.keys(errors).length) {
+    markFields(errors);
+    return false;
+  }
+  const seed = readSeed();
+  const speed = readSpeed();
+  if (seed === null || speed === null) return false;
+  const state = Object.assign({}, app.state, { strategy: $('strategy').value, seed, speed, params });
+  const lab = tryLab(state);
+  if (!lab) return false;
+  if (app.lab) app.lab.free();
+  app.lab = lab;
+  app.state = state;
+  app.curve = { updates: [], errors: [] };
+  app.cache = { iteration: -1, updates: -1 };
+  app.nextEval = EVAL_EVERY;
+  app.failed = false;
+  showError('bar-error', '');
+  writeUrlState(app.state, app.defaults);
+  document.body.dataset.env = state.env;
+  $('view-caption').textContent = state.env === 'arm'
+    ? 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross) and arm.'
+    : 'Vowel chart: formants reached (white), reachable area (grey), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue).';
+  draw(true);
+  return true;
+}
+
+function setPlaying(on) {
+  app.playing = on;
+  $('play').textContent = on ? 'Pause' : 'Play';
+  $('play').setAttribute('aria-pressed', on ? 'true' : 'false');
+  app.perf = { t0: performance.now(), iters0: app.lab ? app.lab.snapshot().iteration : 0, frames: 0, ips: app.perf.ips, fps: app.perf.fps };
+}
+
+function fmt(v, digits = 3) {
+  return v === null || v === undefined ? '–' : Number(v).toFixed(digits);
+}
+
+function step(n) {
+  try {
+    app.lab.step(n);
+    const snap = app.lab.snapshot();
+    while (snap.updates >= app.nextEval) {
+      const error = app.lab.evaluate();
+      app.curve.updates.push(snap.updates);
+      app.curve.errors.push(error);
+      app.nextEval = (Math.floor(snap.updates / EVAL_EVERY) + 1) * EVAL_EVERY;
+    }
+  } catch (e) {
+    app.failed = true;
+    setPlaying(false);
+    showError('bar-error', `The run stopped: ${errorMessage(e)}`);
+  }
+}
+
+function draw(force) {
+  const lab = app.lab;
+  if (!lab) return;
+  const snap = lab.snapshot();
+  const c = app.cache;
+  if (force || snap.iteration !== c.iteration) {
+    c.density = { rgba: lab.densityRgba(), w: lab.densityWidth(), h: lab.densityHeight() };
+    c.joints = lab.joints();
+    c.area = lab.areaFunction();
+  }
+  if (force || snap.updates !== c.updates) {
+    const interest = lab.interestRgba();
+    c.interest = interest.length ? { rgba: interest, w: lab.interestWidth(), h: lab.interestHeight() } : null;
+    c.ellipses = lab.ellipses();
+    if (!c.reachable || force) {
+      const r = lab.reachableRgba();
+      c.reachable = r.length ? { rgba: r, w: lab.densityWidth(), h: lab.densityHeight() } : null;
+    }
+    c.bounds = lab.sensoryBounds();
+    c.axes = lab.sensoryAxes();
+  }
+  c.iteration = snap.iteration;
+  c.updates = snap.updates;
+  const sagg = snap.strategy.startsWith('sagg');
+  drawView($('view'), {
+    env: snap.env,
+    bounds: c.bounds,
+    axes: c.axes,
+    density: c.density,
+    interest: c.interest,
+    reachable: snap.env === 'vocal' ? c.reachable : null,
+    ellipses: snap.env === 'vocal' ? c.ellipses : null,
+    joints: snap.env === 'arm' ? c.joints : null,
+    goal: snap.goal && sagg ? snap.goal : null,
+    goalLabel: 'current goal',
+    reached: snap.reached,
+  });
+  if (snap.env === 'vocal') drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
+  $('s-iteration').textContent = String(snap.iteration);
+  $('s-updates').textContent = String(snap.updates);
+  $('s-competence').textContent = fmt(snap.competence);
+  $('s-coverage').textContent = `${(100 * snap.coverage).toFixed(1)} %`;
+  $('s-coverage').dataset.value = String(snap.coverage);
+  $('s-error').textContent = fmt(snap.error);
+  document.body.dataset.iteration = String(snap.iteration);
+  drawCurves($('curve'), [{ label: STRATEGY_LABELS[snap.strategy], color: STRATEGY_COLORS[snap.strategy], x: app.curve.updates, y: app.curve.errors }], { xmax: Math.max(EVAL_EVERY, snap.updates) });
+}
+
+function frame(now) {
+  if (app.playing && app.lab && !app.failed) {
+    step(app.state.speed);
+    const p = app.perf;
+    p.frames++;
+    const dt = now - p.t0;
+    if (dt >= 1000) {
+      const it = app.lab.snapshot().iteration;
+      p.ips = ((it - p.iters0) * 1000) / dt;
+      p.fps = (p.frames * 1000) / dt;
+      p.t0 = now;
+      p.iters0 = it;
+      p.frames = 0;
+      $('s-ips').textContent = `${Math.round(p.ips).toLocaleString('en')} it/s · ${Math.round(p.fps)} fps`;
+      document.body.dataset.ips = String(p.ips);
+      document.body.dataset.fps = String(p.fps);
+    }
+  }
+  if (app.playing) draw(false);
+  requestAnimationFrame(frame);
+}
+
+function setEnv(env) {
+  app.state.env = env;
+  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-selected', b.dataset.env === env ? 'true' : 'false');
+  reset();
+}
+
+// ---- comparison in a worker ------------------------------------------------
+
+function compareSummary(runs) {
+  const series = [];
+  for (const strategy of STRATEGIES) {
+    const mine = runs.filter((r) => r.strategy === strategy);
+    if (!mine.length) continue;
+    const x = mine[0].updates;
+    const y = [];
+    const sd = [];
+    for (let i = 0; i < x.length; i++) {
+      const ms = app.Lab.meanStd(Float64Array.from(mine.map((r) => r.errors[i])));
+      y.push(ms[0]);
+      sd.push(ms[1]);
+    }
+    series.push({ strategy, label: STRATEGY_LABELS[strategy], color: STRATEGY_COLORS[strategy], x, y, sd });
+  }
+  return series;
+}
+
+function stopWorker() {
+  if (app.worker) app.worker.terminate();
+  app.worker = null;
+  $('compare').disabled = false;
+  $('cancel').disabled = true;
+}
+
+function startCompare() {
+  showError('e-compare', '');
+  const seeds = Math.round(Number($('c-seeds').value));
+  const updates = Math.round(Number($('c-updates').value));
+  const every = Math.round(Number($('c-every').value));
+  if (!(seeds >= 1 && seeds <= 20)) return showError('e-compare', 'Seeds: between 1 and 20.');
+  if (!(updates >= 1 && updates <= 2000)) return showError('e-compare', 'Updates: between 1 and 2000.');
+  if (!(every >= 1 && every <= updates)) return showError('e-compare', 'Evaluate every: between 1 and the number of updates.');
+  const { params, errors } = configFromForm();
+  if (Object.keys(errors).length) return markFields(errors);
+  stopWorker();
+  const seed0 = app.state.seed;
+  const job = {
+    module: app.module,
+    env: app.state.env,
+    config: params,
+    strategies: STRATEGIES,
+    seeds: Array.from({ length: seeds }, (_, i) => seed0 + i),
+    updates,
+    every,
+  };
+  const worker = makeWorker();
+  app.worker = worker;
+  $('compare').disabled = true;
+  $('cancel').disabled = false;
+  $('c-progress').value = 0;
+  $('c-status').textContent = 'starting…';
+  document.body.dataset.compare = 'running';
+  const partial = [];
+  worker.onmessage = (event) => {
+    const m = event.data;
+    if (m.type === 'progress') {
+      $('c-progress').value = m.done / m.total;
+      $('c-status').textContent = `${m.done} / ${m.total} evaluations (${STRATEGY_LABELS[m.strategy]}, seed ${m.seed}, ${m.updates} updates)`;
+      partial.push(m);
+    } else if (m.type === 'result') {
+      stopWorker();
+      const series = compareSummary(m.runs);
+      app.compare = { job: { env: job.env, config: params, seeds: job.seeds, updates, every }, runs: m.runs, series };
+      drawCurves($('compare-plot'), series, { xmax: updates });
+      $('c-progress').value = 1;
+      $('c-status').textContent = `done: ${job.strategies.length} strategies × ${seeds} seeds`;
+      document.body.dataset.compare = 'done';
+      document.body.dataset.compareCurves = String(series.length);
+    } else if (m.type === 'error') {
+      stopWorker();
+      showError('e-compare', m.message);
+      document.body.dataset.compare = 'error';
+    }
+  };
+  worker.onerror = (e) => {
+    stopWorker();
+    showError('e-compare', `The worker failed: ${e.message}`);
+    document.body.dataset.compare = 'error';
+  };
+  worker.postMessage(job);
+}
+
+function cancelCompare() {
+  stopWorker();
+  $('c-status').textContent = 'cancelled';
+  document.body.dataset.compare = 'cancelled';
+}
+
+// ---- export ------------------------------------------------------------------
+
+function download(name, blob) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  $('export-status').textContent = `saved ${name}`;
+}
+
+function baseName() {
+  const s = app.state;
+  return `babble-${s.env}-${s.strategy}-seed${s.seed}`;
+}
+
+function results() {
+  return {
+    paper: 'Moulin-Frier & Oudeyer, ICDL-Epirob 2013',
+    env: app.state.env,
+    strategy: app.state.strategy,
+    seed: app.state.seed,
+    config: app.lab.config(),
+    snapshot: app.lab.snapshot(),
+    learning_curve: app.curve.updates.map((u, i) => ({ updates: u, control_error: app.curve.errors[i] })),
+    comparison: app.compare ? { job: app.compare.job, runs: app.compare.runs } : null,
+    url: location.href,
+  };
+}
+
+function exportCsv() {
+  const rows = ['kind,env,strategy,seed,updates,control_error'];
+  for (let i = 0; i < app.curve.updates.length; i++) {
+    rows.push(`run,${app.state.env},${app.state.strategy},${app.state.seed},${app.curve.updates[i]},${app.curve.errors[i]}`);
+  }
+  if (app.compare) {
+    for (const r of app.compare.runs) {
+      for (let i = 0; i < r.updates.length; i++) rows.push(`compare,${app.compare.job.env},${r.strategy},${r.seed},${r.updates[i]},${r.errors[i]}`);
+    }
+  }
+  download(`${baseName()}.csv`, new Blob([rows.join('\n') + '\n'], { type: 'text/csv' }));
+}
+
+// ---- start -------------------------------------------------------------------
+
+function wire() {
+  $('play').addEventListener('click', () => setPlaying(!app.playing));
+  $('step').addEventListener('click', () => { setPlaying(false); step(app.state.speed); draw(false); });
+  $('reset').addEventListener('click', () => { reset(); });
+  $('strategy').addEventListener('change', () => reset());
+  $('seed').addEventListener('change', () => reset());
+  $('speed').addEventListener('change', () => {
+    const v = readSpeed();
+    if (v !== null) { app.state.speed = v; writeUrlState(app.state, app.defaults); }
+  });
+  for (const b of document.querySelectorAll('.tabs button')) b.addEventListener('click', () => setEnv(b.dataset.env));
+  $('params').addEventListener('submit', (e) => { e.preventDefault(); reset(); });
+  for (const f of PARAM_FIELDS) {
+    $(`p-${f}`).addEventListener('input', () => {
+      // Validate as the user types: the core says what is wrong with which field.
+      const { params, errors } = configFromForm();
+      if (Object.keys(errors).length) return markFields(errors);
+      const lab = tryLab(Object.assign({}, app.state, { params }));
+      if (lab) lab.free();
+    });
+  }
+  $('params-default').addEventListener('click', () => {
+    for (const f of PARAM_FIELDS) $(`p-${f}`).value = app.defaults[f];
+    reset();
+  });
+  $('compare').addEventListener('click', startCompare);
+  $('cancel').addEventListener('click', cancelCompare);
+  $('export-png').addEventListener('click', () => $('view').toBlob((b) => download(`${baseName()}.png`, b), 'image/png'));
+  $('export-csv').addEventListener('click', exportCsv);
+  $('export-json').addEventListener('click', () => download(`${baseName()}.json`, new Blob([JSON.stringify(results(), null, 2)], { type: 'application/json' })));
+  $('copy-link').addEventListener('click', async () => {
+    const url = writeUrlState(app.state, app.defaults);
+    try {
+      await navigator.clipboard.writeText(new URL(url, location.href).href);
+      $('export-status').textContent = 'link copied';
+    } catch (_) {
+      $('export-status').textContent = `link: ${location.href}`;
+    }
+  });
+  document.addEventListener('keydown', (e) => {
+    const t = e.target;
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA')) return;
+    if (e.code === 'Space' && !(t && t.tagName === 'BUTTON')) {
+      e.preventDefault();
+      setPlaying(!app.playing);
+    } else if (e.code === 'ArrowRight') {
+      e.preventDefault();
+      setPlaying(false);
+      step(app.state.speed);
+      draw(false);
+    }
+  });
+  let resizeTimer = 0;
+  addEventListener('resize', () => {
+    clearTimeout(resizeTimer);
+    resizeTimer = setTimeout(() => {
+      draw(true);
+      if (app.compare) drawCurves($('compare-plot'), app.compare.series, { xmax: app.compare.job.updates });
+    }, 50);
+  });
+}
+
+async function main() {
+  const { Lab, module } = await loadBabble();
+  app.Lab = Lab;
+  app.module = module;
+  app.defaults = Lab.defaultConfig();
+  const url = readUrlState(location.search);
+  if (url.embed) document.body.classList.add('embed');
+  const params = {};
+  for (const f of PARAM_FIELDS) params[f] = url.params[f] !== undefined ? url.params[f] : app.defaults[f];
+  app.state = {
+    env: url.env || 'arm',
+    strategy: url.strategy || 'sagg-riac',
+    seed: url.seed !== null ? url.seed : Lab.randomSeed(),
+    speed: url.speed || 400,
+    params,
+    embed: url.embed,
+  };
+  $('strategy').value = app.state.strategy;
+  $('seed').value = String(app.state.seed);
+  $('speed').value = String(app.state.speed);
+  for (const f of PARAM_FIELDS) $(`p-${f}`).value = String(params[f]);
+  $('eval-every').textContent = String(EVAL_EVERY);
+  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-selected', b.dataset.env === app.state.env ? 'true' : 'false');
+  wire();
+  if (!reset()) {
+    // A link with a refused parameter: show the messages, start from the paper's values.
+    $('advanced').open = true;
+  }
+  if (!app.lab) {
+    for (const f of PARAM_FIELDS) app.state.params[f] = app.defaults[f];
+    app.lab = tryLab(app.state);
+    document.body.dataset.env = app.state.env;
+    draw(true);
+  }
+  drawCurves($('compare-plot'), [], { xmax: 100 });
+  requestAnimationFrame(frame);
+  setPlaying(url.play || url.embed);
+  document.body.dataset.ready = '1';
+}
+
+main().catch((e) => {
+  document.body.dataset.ready = 'error';
+  showError('bar-error', `The lab could not start: ${errorMessage(e)}`);
+  console.error(e);
+});

@@ -1,0 +1,40 @@
+// Loading the wasm module, served (fetch) or inlined (the single-file build sets
+// globalThis.BABBLE_WASM_B64). The glue (`pkg/babble_web.js`, wasm-bindgen's
+// no-modules target) is a classic script that defines globalThis.wasm_bindgen.
+
+function base64Bytes(b64) {
+  const bin = atob(b64);
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
+}
+
+async function compileWasm() {
+  if (globalThis.BABBLE_WASM_B64) return WebAssembly.compile(base64Bytes(globalThis.BABBLE_WASM_B64));
+  const url = new URL('pkg/babble_web_bg.wasm', document.baseURI);
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`cannot load ${url}: HTTP ${response.status}`);
+  return WebAssembly.compile(await response.arrayBuffer());
+}
+
+/** Loads the module once; returns { Lab, module } (module: a WebAssembly.Module, for the worker). */
+export async function loadBabble() {
+  // The no-modules glue declares `let wasm_bindgen` at the top level of a classic
+  // script: visible to modules as a global binding, not as a property of globalThis.
+  const wb = typeof wasm_bindgen !== 'undefined' ? wasm_bindgen : globalThis.wasm_bindgen; // eslint-disable-line no-undef
+  if (!wb) throw new Error('the wasm glue (pkg/babble_web.js) is missing: run `make serve` or `make dist`');
+  const module = await compileWasm();
+  await wb({ module_or_path: module });
+  return { Lab: wb.Lab, module };
+}
+
+/** A worker running js/worker.js: from its file when served, from the inlined sources in the single-file build. */
+export function makeWorker() {
+  const inlined = document.getElementById('worker-src');
+  if (inlined) {
+    const glue = document.getElementById('glue-src').textContent;
+    const blob = new Blob([glue, '\n', inlined.textContent], { type: 'text/javascript' });
+    return new Worker(URL.createObjectURL(blob));
+  }
+  return new Worker(new URL('js/worker.js', document.baseURI));
+}
