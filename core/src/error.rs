@@ -25,7 +25,10 @@ pub enum Error {
 impl Error {
     /// Shorthand for [`Error::InvalidParameter`].
     pub fn param(field: &'static str, message: impl Into<String>) -> Self {
-        Error::InvalidParameter { field, message: message.into() }
+        Error::InvalidParameter {
+            field,
+            message: message.into(),
+        }
     }
 }
 

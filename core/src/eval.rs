@@ -1,1 +1,3 @@
 //! Evaluation and displays (Figs. 2, 4, 5).
+
+pub mod raster;

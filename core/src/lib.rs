@@ -22,8 +22,8 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
-mod error;
 pub mod env;
+mod error;
 pub mod eval;
 pub mod explore;
 pub mod gmm;
