@@ -1,3 +1,0 @@
-//! Evaluation and displays (Figs. 2, 4, 5).
-
-pub mod raster;
