@@ -21,6 +21,7 @@ mod grid;
 mod histogram;
 mod reachable;
 pub mod raster;
+mod summary;
 
 pub use control::{ControlError, control_error, distance};
 pub use coverage::Coverage;
@@ -30,6 +31,7 @@ pub use histogram::{
     Histogram2, gaussian_filter, gaussian_kernel, histogram2d, interest_histogram,
 };
 pub use reachable::{Reachable, ReachableConfig, TestSet};
+pub use summary::mean_std;
 
 /// Motor commands drawn per test goal (Fig. 4: "the agent infers 10 motor commands").
 pub const DRAWS_PER_GOAL: usize = 10;

@@ -12,6 +12,7 @@
 use alloc::vec;
 use alloc::vec::Vec;
 
+use super::Histogram2;
 use crate::Error;
 
 /// A rectangle of a 2-D space divided into `width × height` cells.
@@ -142,6 +143,13 @@ impl Density {
         &self.counts
     }
 
+    /// Which cells hold at least one point (row-major, row 0 at the top), for
+    /// [`region_rgba`].
+    #[must_use]
+    pub fn occupied(&self) -> Vec<bool> {
+        self.counts.iter().map(|&n| n > 0).collect()
+    }
+
     /// The points that fell outside the bounds.
     #[must_use]
     pub fn outside(&self) -> usize {
@@ -199,6 +207,18 @@ pub fn heat_rgba(values: &[f64]) -> Vec<u8> {
         ]);
     }
     out
+}
+
+/// A [`Histogram2`] (row 0 = the lowest second coordinate) as [`heat_rgba`]
+/// in this module's orientation (row 0 at the top): the rows are reversed.
+#[must_use]
+pub fn histogram_rgba(h: &Histogram2) -> Vec<u8> {
+    let n = h.bins;
+    let mut flipped = Vec::with_capacity(h.values.len());
+    for row in h.values.chunks_exact(n.max(1)).rev() {
+        flipped.extend_from_slice(row);
+    }
+    heat_rgba(&flipped)
 }
 
 /// A region mask (row-major `width × height`, row 0 at the top) as RGBA: the
@@ -293,6 +313,18 @@ mod tests {
         assert!(h[5] > 100 && h[5] < 155); // green half-way
         assert_eq!(&h[12..16], &[0, 0, 0, 0]);
         assert!(heat_rgba(&[0.0; 3]).iter().all(|&b| b == 0));
+    }
+
+    #[test]
+    fn histograms_are_drawn_with_high_values_of_the_second_coordinate_on_top() {
+        // values[j * bins + i]: j = 0 is the lowest s1, which must be the bottom row.
+        let h = Histogram2 { bins: 2, bounds: [(0.0, 1.0), (0.0, 1.0)], values: vec![1.0, 0.0, 0.0, 0.0] };
+        let px = histogram_rgba(&h);
+        assert_eq!(px[3], 0); // top-left: empty
+        assert_eq!(&px[8..12], &[255, 255, 255, 216]); // bottom-left: the maximum
+        let mut d = Density::new(&B, 2, 2).unwrap();
+        d.add(&[0.5, 1.5], 2);
+        assert_eq!(d.occupied(), vec![false, true, false, false]);
     }
 
     #[test]

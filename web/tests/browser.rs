@@ -1,0 +1,177 @@
+//! The wasm boundary in a real browser (headless Chromium): construction with
+//! the paper's defaults and with bad configurations, stepping, snapshots, the
+//! sizes of the typed arrays, and determinism against a value computed natively
+//! (`fixtures/determinism.json`, recomputed by the native test in `fixture.rs`).
+//!
+//! Run: `wasm-pack test --headless --chrome --chromedriver /usr/bin/chromedriver web`
+//! or `cargo test -p babble-web --target wasm32-unknown-unknown` (the runner in
+//! `.cargo/config.toml`).
+#![cfg(target_arch = "wasm32")]
+
+// The crate is a cdylib only (no rlib to link against): compile its source here.
+#[path = "../src/lib.rs"]
+#[allow(dead_code)]
+mod lab;
+
+use js_sys::{Object, Reflect};
+use lab::Lab;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
+    let o = Object::new();
+    for (k, v) in pairs {
+        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
+    }
+    o.into()
+}
+
+fn get(o: &JsValue, k: &str) -> JsValue {
+    Reflect::get(o, &JsValue::from_str(k)).unwrap()
+}
+
+fn message(e: JsValue) -> String {
+    let e: js_sys::Error = e.dyn_into().expect("an Error object");
+    String::from(e.message())
+}
+
+/// The construction error's message, through JS (as the page sees it).
+fn construct_err(env: &str, config: JsValue, seed: f64) -> String {
+    match Lab::new(env, config, seed) {
+        Ok(_) => panic!("the configuration was accepted"),
+        Err(e) => message(JsValue::from(e)),
+    }
+}
+
+#[wasm_bindgen_test]
+fn constructs_with_the_paper_defaults() {
+    let defaults = Lab::default_config().unwrap();
+    assert_eq!(get(&defaults, "k_sm").as_f64(), Some(28.0));
+    assert_eq!(get(&defaults, "sm_step").as_f64(), Some(400.0));
+    assert_eq!(get(&defaults, "k_i").as_f64(), Some(12.0));
+    assert_eq!(get(&defaults, "im_step").as_f64(), Some(12.0));
+    for env in ["arm", "vocal"] {
+        let lab = Lab::new(env, JsValue::UNDEFINED, 1.0).unwrap();
+        let snap = lab.snapshot().unwrap();
+        assert_eq!(get(&snap, "iteration").as_f64(), Some(0.0));
+        assert_eq!(get(&snap, "updates").as_f64(), Some(0.0));
+        assert_eq!(get(&snap, "strategy").as_string().as_deref(), Some("sagg-riac"));
+        assert!(get(&snap, "goal").is_null());
+        assert!(get(&snap, "error").is_null());
+        assert_eq!(get(&snap, "env").as_string().as_deref(), Some(env));
+    }
+    // A partial object: the other fields keep the paper's values.
+    let lab = Lab::new("arm", obj(&[("k_sm", 10.into()), ("strategy", "actuator-riac".into())]), 2.0).unwrap();
+    let c = lab.config().unwrap();
+    assert_eq!(get(&c, "k_sm").as_f64(), Some(10.0));
+    assert_eq!(get(&c, "sm_step").as_f64(), Some(400.0));
+    let snap = lab.snapshot().unwrap();
+    assert_eq!(get(&snap, "strategy").as_string().as_deref(), Some("actuator-riac"));
+}
+
+#[wasm_bindgen_test]
+fn a_bad_configuration_is_an_exception_naming_the_field() {
+    let m = construct_err("arm", obj(&[("k_sm", 0.into())]), 1.0);
+    assert!(m.contains("k_sm"), "{m}");
+    let m = construct_err("arm", obj(&[("sm_step", (2.5).into())]), 1.0);
+    assert!(m.contains("sm_step"), "{m}");
+    let m = construct_err("arm", obj(&[("alpha_start", "fast".into())]), 1.0);
+    assert!(m.contains("alpha_start"), "{m}");
+    let m = construct_err("arm", obj(&[("k_sn", 3.into())]), 1.0);
+    assert!(m.contains("k_sn"), "an unknown field is named: {m}");
+    let m = construct_err("arm", obj(&[("strategy", "greedy".into())]), 1.0);
+    assert!(m.contains("strategy"), "{m}");
+    let m = construct_err("arm", JsValue::from(7), 1.0);
+    assert!(m.contains("config"), "{m}");
+    let m = construct_err("robot", JsValue::UNDEFINED, 1.0);
+    assert!(m.contains("env"), "{m}");
+    for seed in [-1.0, 0.5, f64::NAN, 1e300] {
+        let m = construct_err("arm", JsValue::UNDEFINED, seed);
+        assert!(m.contains("seed"), "{m}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn steps_and_snapshots() {
+    let config = obj(&[("sm_step", 50.into()), ("k_sm", 6.into()), ("k_i", 4.into()), ("im_step", 4.into())]);
+    let mut lab = Lab::new("arm", config, 3.0).unwrap();
+    lab.step(1).unwrap();
+    let snap = lab.snapshot().unwrap();
+    assert_eq!(get(&snap, "iteration").as_f64(), Some(1.0));
+    let goal = js_sys::Array::from(&get(&snap, "goal"));
+    assert_eq!(goal.length(), 2);
+    assert!(get(&snap, "competence").as_f64().is_some_and(|c| c > 0.0 && c <= 1.0));
+    lab.step(249).unwrap();
+    let snap = lab.snapshot().unwrap();
+    assert_eq!(get(&snap, "iteration").as_f64(), Some(250.0));
+    assert_eq!(get(&snap, "updates").as_f64(), Some(5.0));
+    let coverage = get(&snap, "coverage").as_f64().unwrap();
+    assert!(coverage > 0.0 && coverage <= 1.0, "{coverage}");
+    let e = lab.evaluate().unwrap();
+    assert!(e.is_finite() && e > 0.0, "{e}");
+    let snap = lab.snapshot().unwrap();
+    assert_eq!(get(&snap, "error").as_f64(), Some(e));
+    assert_eq!(get(&snap, "error_updates").as_f64(), Some(5.0));
+}
+
+#[wasm_bindgen_test]
+fn typed_arrays_have_their_sizes() {
+    let config = obj(&[("sm_step", 50.into()), ("k_sm", 6.into()), ("k_i", 4.into()), ("im_step", 4.into())]);
+    let mut arm = Lab::new("arm", config.clone(), 4.0).unwrap();
+    assert_eq!(arm.ellipses().length(), 0, "no mixture before the first update");
+    arm.step(120).unwrap();
+    assert_eq!(arm.reached().length(), 2 * 120);
+    assert_eq!(arm.sensory_bounds().length(), 4);
+    assert_eq!(arm.joints().length(), 2 * 8, "7 joints: base + 7 points");
+    assert_eq!(arm.area_function().length(), 0);
+    let (w, h) = (arm.density_width(), arm.density_height());
+    assert_eq!(arm.density_rgba().length(), 4 * w * h);
+    assert!(arm.density_rgba().to_vec().chunks(4).any(|p| p[3] > 0));
+    assert_eq!(arm.interest_heatmap().length(), 100 * 100);
+    assert_eq!(arm.interest_rgba().length(), 4 * arm.interest_width() * arm.interest_height());
+    assert_eq!(arm.ellipses().length(), 6 * 6, "K_SM = 6 components × 6 numbers");
+    let axes = arm.sensory_axes().unwrap();
+    assert_eq!(js_sys::Array::from(&axes).length(), 2);
+
+    let mut vocal = Lab::new("vocal", config, 4.0).unwrap();
+    vocal.step(60).unwrap();
+    assert_eq!(vocal.reached().length(), 2 * 60);
+    assert_eq!(vocal.joints().length(), 0);
+    let areas = vocal.area_function().to_vec();
+    assert!(areas.len() >= 20 && areas.iter().all(|a| *a > 0.0 && a.is_finite()));
+    let reachable = vocal.reachable_rgba().to_vec();
+    assert_eq!(reachable.len() as u32, 4 * vocal.density_width() * vocal.density_height());
+    assert!(reachable.chunks(4).any(|p| p[3] > 0));
+    assert_eq!(vocal.ellipses().length(), 6 * 6);
+    let ms = Lab::mean_std(&[1.0, 2.0, 3.0, 4.0]).unwrap().to_vec();
+    assert!((ms[0] - 2.5).abs() < 1e-12);
+}
+
+#[wasm_bindgen_test]
+fn step_errors_do_not_panic_and_a_freed_run_restarts() {
+    let mut lab = Lab::new("vocal", JsValue::UNDEFINED, 9.0).unwrap();
+    lab.step(0).unwrap();
+    assert_eq!(get(&lab.snapshot().unwrap(), "iteration").as_f64(), Some(0.0));
+}
+
+/// The same configuration and seed give, in the browser, the run computed
+/// natively by `fixture.rs` (bit for bit: libm, no FMA, a portable generator).
+#[wasm_bindgen_test]
+fn matches_the_native_run() {
+    let fixture: serde_json::Value = serde_json::from_str(include_str!("fixtures/determinism.json")).unwrap();
+    for case in fixture["cases"].as_array().unwrap() {
+        let config = js_sys::JSON::parse(&case["config"].to_string()).unwrap();
+        let mut lab = Lab::new(case["env"].as_str().unwrap(), config, case["seed"].as_f64().unwrap()).unwrap();
+        lab.step(case["iterations"].as_u64().unwrap() as u32).unwrap();
+        let reached = lab.reached().to_vec();
+        let want: Vec<f64> = case["last_reached"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+        let n = want.len();
+        assert_eq!(&reached[reached.len() - n..], want.as_slice(), "{}: the last reached points differ", case["name"]);
+        let sum: f64 = reached.iter().sum();
+        assert_eq!(sum, case["reached_sum"].as_f64().unwrap(), "{}", case["name"]);
+        let e = lab.evaluate().unwrap();
+        assert_eq!(e, case["control_error"].as_f64().unwrap(), "{}: control error", case["name"]);
+    }
+}

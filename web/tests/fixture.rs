@@ -1,0 +1,69 @@
+//! The determinism fixture: runs computed natively with the core, committed as
+//! `fixtures/determinism.json`, which the browser suite (`browser.rs`) compares
+//! the wasm build against bit for bit. This test recomputes every case, so the
+//! fixture cannot go stale: it fails when the core's numbers change, and
+//! `BLESS=1 cargo test -p babble-web --test fixture` rewrites it.
+#![cfg(not(target_arch = "wasm32"))]
+
+use babble::env::vocal::{VocalConfig, VocalTract};
+use babble::env::{AnyEnv, Arm, ArmConfig};
+use babble::eval::{Evaluator, Reachable, ReachableConfig};
+use babble::explore::{Config, Explorer};
+use serde_json::{Value, json};
+
+const PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/determinism.json");
+/// Reached points stored per case (the last ones of the run).
+const LAST: usize = 8;
+
+fn cases() -> Vec<Value> {
+    let small = json!({"sm_step": 50, "k_sm": 6, "k_i": 4, "im_step": 4, "planned_updates": 20});
+    let mut cases = Vec::new();
+    for (name, env, strategy, seed, iterations) in [
+        ("arm-sagg-riac", "arm", "sagg-riac", 7u64, 600u32),
+        ("arm-actuator-riac", "arm", "actuator-riac", 8, 400),
+        ("vocal-sagg-random", "vocal", "sagg-random", 9, 300),
+    ] {
+        let mut config = small.clone();
+        config["strategy"] = json!(strategy);
+        cases.push(json!({"name": name, "env": env, "seed": seed, "iterations": iterations, "config": config}));
+    }
+    cases
+}
+
+/// What `Lab` does, with the core directly: the environment with its default
+/// configuration, `Explorer::new(env, config, seed)`, `run(iterations)`, then the
+/// paper's evaluation with an `Evaluator` seeded with the run's seed.
+fn compute(case: &Value) -> Value {
+    let env = match case["env"].as_str().unwrap() {
+        "arm" => AnyEnv::Arm(Arm::new(ArmConfig::default()).unwrap()),
+        _ => AnyEnv::Vocal(VocalTract::new(VocalConfig::default()).unwrap()),
+    };
+    let seed = case["seed"].as_u64().unwrap();
+    let config: Config = serde_json::from_value(case["config"].clone()).unwrap();
+    let (reachable, test) = Reachable::paper_test_set(&env, &ReachableConfig::default()).unwrap();
+    let mut explorer = Explorer::new(env, config, seed).unwrap();
+    explorer.run(case["iterations"].as_u64().unwrap() as usize).unwrap();
+    let reached = explorer.reached();
+    let last: Vec<f64> = reached[reached.len() - 2 * LAST..].to_vec();
+    let sum: f64 = reached.iter().sum();
+    let error = Evaluator::new(&reachable, test, seed).evaluate(&explorer).unwrap().mean_error;
+    let mut out = case.clone();
+    out["last_reached"] = json!(last);
+    out["reached_sum"] = json!(sum);
+    out["control_error"] = json!(error);
+    out
+}
+
+#[test]
+fn the_determinism_fixture_is_current() {
+    let computed = json!({
+        "about": "Runs computed natively by web/tests/fixture.rs; web/tests/browser.rs checks that the wasm build gives the same bits. Regenerate with BLESS=1 cargo test -p babble-web --test fixture.",
+        "cases": cases().iter().map(compute).collect::<Vec<_>>(),
+    });
+    if std::env::var_os("BLESS").is_some() {
+        std::fs::write(PATH, serde_json::to_string_pretty(&computed).unwrap() + "\n").unwrap();
+        return;
+    }
+    let stored: Value = serde_json::from_str(&std::fs::read_to_string(PATH).expect("the fixture exists")).unwrap();
+    assert_eq!(stored, computed, "the core's numbers changed: check why, then BLESS=1 cargo test -p babble-web --test fixture");
+}
