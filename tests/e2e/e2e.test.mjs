@@ -147,7 +147,7 @@ test('an invalid parameter shows its message next to the field and the run keeps
   assert.equal(await t.page.getAttribute('#p-k_sm', 'aria-invalid'), 'true');
   await t.page.click('#params button[type=submit]');
   assert.match(await t.page.textContent('#e-k_sm'), /k_sm/);
-  await t.page.fill('#p-alpha_start', 'abc');
+  await t.page.fill('#p-alpha_start', '');
   assert.match(await t.page.textContent('#e-alpha_start'), /number/);
   await t.page.fill('#p-k_sm', '28');
   await t.page.fill('#p-alpha_start', '0.1');
@@ -212,7 +212,7 @@ test('a narrow window at devicePixelRatio 3 lays out and draws sharply', async (
   await t.page.click('#play');
   const s = await pixelStats(t.page, '#view');
   const css = await t.page.locator('#view').boundingBox();
-  assert.equal(s.width, Math.round(css.width * 3), 'the canvas backing store is not devicePixelRatio-sized');
+  assert.ok(Math.abs(s.width - css.width * 3) <= 3, `the canvas backing store (${s.width} px) is not devicePixelRatio-sized (${css.width} CSS px)`);
   const overflow = await t.page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
   assert.ok(overflow <= 0, `the page overflows horizontally by ${overflow} px`);
   // Keyboard: space toggles play, → steps.

@@ -102,8 +102,12 @@ fn steps_and_snapshots() {
     assert_eq!(get(&snap, "iteration").as_f64(), Some(1.0));
     let goal = js_sys::Array::from(&get(&snap, "goal"));
     assert_eq!(goal.length(), 2);
+    assert!(get(&snap, "competence").is_null(), "the first sm_step iterations are motor babbling");
+    assert!(lab.evaluate().is_err(), "no sensorimotor model to evaluate yet");
+    lab.step(50).unwrap();
+    let snap = lab.snapshot().unwrap();
     assert!(get(&snap, "competence").as_f64().is_some_and(|c| c > 0.0 && c <= 1.0));
-    lab.step(249).unwrap();
+    lab.step(199).unwrap();
     let snap = lab.snapshot().unwrap();
     assert_eq!(get(&snap, "iteration").as_f64(), Some(250.0));
     assert_eq!(get(&snap, "updates").as_f64(), Some(5.0));
@@ -120,31 +124,31 @@ fn steps_and_snapshots() {
 fn typed_arrays_have_their_sizes() {
     let config = obj(&[("sm_step", 50.into()), ("k_sm", 6.into()), ("k_i", 4.into()), ("im_step", 4.into())]);
     let mut arm = Lab::new("arm", config.clone(), 4.0).unwrap();
-    assert_eq!(arm.ellipses().length(), 0, "no mixture before the first update");
+    assert_eq!(arm.ellipses().unwrap().length(), 0, "no mixture before the first update");
     arm.step(120).unwrap();
     assert_eq!(arm.reached().length(), 2 * 120);
     assert_eq!(arm.sensory_bounds().length(), 4);
-    assert_eq!(arm.joints().length(), 2 * 8, "7 joints: base + 7 points");
+    assert_eq!(arm.joints().unwrap().length(), 2 * 8, "7 joints: base + 7 points");
     assert_eq!(arm.area_function().length(), 0);
     let (w, h) = (arm.density_width(), arm.density_height());
     assert_eq!(arm.density_rgba().length(), 4 * w * h);
     assert!(arm.density_rgba().to_vec().chunks(4).any(|p| p[3] > 0));
-    assert_eq!(arm.interest_heatmap().length(), 100 * 100);
-    assert_eq!(arm.interest_rgba().length(), 4 * arm.interest_width() * arm.interest_height());
-    assert_eq!(arm.ellipses().length(), 6 * 6, "K_SM = 6 components × 6 numbers");
+    assert_eq!(arm.interest_heatmap().unwrap().length(), 100 * 100);
+    assert_eq!(arm.interest_rgba().unwrap().length(), 4 * arm.interest_width() * arm.interest_height());
+    assert_eq!(arm.ellipses().unwrap().length(), 6 * 6, "K_SM = 6 components × 6 numbers");
     let axes = arm.sensory_axes().unwrap();
     assert_eq!(js_sys::Array::from(&axes).length(), 2);
 
     let mut vocal = Lab::new("vocal", config, 4.0).unwrap();
     vocal.step(60).unwrap();
     assert_eq!(vocal.reached().length(), 2 * 60);
-    assert_eq!(vocal.joints().length(), 0);
+    assert_eq!(vocal.joints().unwrap().length(), 0);
     let areas = vocal.area_function().to_vec();
     assert!(areas.len() >= 20 && areas.iter().all(|a| *a > 0.0 && a.is_finite()));
     let reachable = vocal.reachable_rgba().to_vec();
-    assert_eq!(reachable.len() as u32, 4 * vocal.density_width() * vocal.density_height());
+    assert_eq!(reachable.len() as u32, 4 * vocal.reachable_width() * vocal.reachable_width());
     assert!(reachable.chunks(4).any(|p| p[3] > 0));
-    assert_eq!(vocal.ellipses().length(), 6 * 6);
+    assert_eq!(vocal.ellipses().unwrap().length(), 6 * 6);
     let ms = Lab::mean_std(&[1.0, 2.0, 3.0, 4.0]).unwrap().to_vec();
     assert!((ms[0] - 2.5).abs() < 1e-12);
 }

@@ -72,9 +72,12 @@ export function viewGeometry(env, bounds, w, h, axes) {
     const sy = box.h / (hi0 - lo0);
     return { box, axes, m: [0, sy, -sx, 0, box.x + hi1 * sx, box.y - lo0 * sy] };
   }
-  const sx = box.w / (hi0 - lo0);
-  const sy = box.h / (hi1 - lo1);
-  return { box, axes, m: [sx, 0, 0, -sy, box.x - lo0 * sx, box.y + hi1 * sy] };
+  // The arm's plane: one scale for both axes (a metric space), the box centred.
+  const k = Math.min((w - pad.l - pad.r) / (hi0 - lo0), (h - pad.t - pad.b) / (hi1 - lo1));
+  const abox = { w: k * (hi0 - lo0), h: k * (hi1 - lo1) };
+  abox.x = pad.l + ((w - pad.l - pad.r) - abox.w) / 2;
+  abox.y = pad.t + ((h - pad.t - pad.b) - abox.h) / 2;
+  return { box: abox, axes, m: [k, 0, 0, -k, abox.x - lo0 * k, abox.y + hi1 * k] };
 }
 
 function apply(m, s0, s1) {

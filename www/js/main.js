@@ -175,7 +175,7 @@ function draw(force) {
     c.ellipses = lab.ellipses();
     if (!c.reachable || force) {
       const r = lab.reachableRgba();
-      c.reachable = r.length ? { rgba: r, w: lab.densityWidth(), h: lab.densityHeight() } : null;
+      c.reachable = r.length ? { rgba: r, w: lab.reachableWidth(), h: lab.reachableWidth() } : null;
     }
     c.bounds = lab.sensoryBounds();
     c.axes = lab.sensoryAxes();
