@@ -70,10 +70,16 @@ async function open(path, { viewport = { width: 1280, height: 1000 }, dpr = 1, u
   return { page, context, problems };
 }
 
-async function finish({ page, context, problems }, name) {
-  await page.screenshot({ path: join(shots, `${name}.png`), fullPage: true });
-  await context.close();
-  assert.deepEqual(problems, [], 'console errors, page errors or foreign requests');
+/** Opens a page, runs `body`, always saves a screenshot, then fails on any recorded problem. */
+async function withPage(name, path, opts, body) {
+  const t = await open(path, opts);
+  try {
+    await body(t);
+  } finally {
+    await t.page.screenshot({ path: join(shots, `${name}.png`), fullPage: true }).catch(() => {});
+    await t.context.close();
+  }
+  assert.deepEqual(t.problems, [], 'console errors, page errors or foreign requests');
 }
 
 /** Pixel statistics of a canvas: distinct colours, share of non-background pixels, and counts near given colours. */
@@ -84,17 +90,19 @@ async function pixelStats(page, selector, colours = {}) {
     const bg = [d[0], d[1], d[2]];
     const distinct = new Set();
     let differing = 0;
+    let neutral = 0; // light, colourless pixels: the reached-point density
     const near = Object.fromEntries(Object.keys(cols).map((k) => [k, 0]));
     const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
     const targets = Object.entries(cols).map(([k, h]) => [k, hex(h)]);
     for (let i = 0; i < d.length; i += 4) {
       distinct.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      if (d[i] > 110 && Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) < 12) neutral++;
       if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 30) differing++;
       for (const [k, t] of targets) {
         if (Math.abs(d[i] - t[0]) + Math.abs(d[i + 1] - t[1]) + Math.abs(d[i + 2] - t[2]) < 40) near[k]++;
       }
     }
-    return { distinct: distinct.size, differing: differing / (d.length / 4), near, width: c.width, height: c.height };
+    return { neutral, distinct: distinct.size, differing: differing / (d.length / 4), near, width: c.width, height: c.height };
   }, [selector, colours]);
 }
 
@@ -104,168 +112,169 @@ const snapshotOf = (page) => page.evaluate(() => ({
 }));
 
 test('the arm view loads with no console error and draws the arm, the points and the heatmap', async () => {
-  const t = await open('/?env=arm&strategy=sagg-riac&seed=3&speed=400');
-  await t.page.click('#play');
-  await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 12, null, { timeout: 60000 });
-  await t.page.click('#play');
-  const s = await pixelStats(t.page, '#view', { arm: '#ff5c5c', goal: '#3cff8f' });
-  assert.ok(s.distinct > 50, `the view has only ${s.distinct} colours`);
-  assert.ok(s.differing > 0.2, `only ${(100 * s.differing).toFixed(1)} % of the view differs from the background`);
-  assert.ok(s.near.arm > 100, `the arm is not drawn (${s.near.arm} red pixels)`);
-  assert.ok(s.near.goal > 10, `the goal is not drawn (${s.near.goal} green pixels)`);
-  await finish(t, 'arm');
+  await withPage('arm', '/?env=arm&strategy=sagg-riac&seed=3&speed=400', {}, async (t) => {
+    await t.page.click('#play');
+    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 12, null, { timeout: 60000 });
+    await t.page.click('#play');
+    const s = await pixelStats(t.page, '#view', { arm: '#ff5c5c', goal: '#3cff8f' });
+    assert.ok(s.distinct > 50, `the view has only ${s.distinct} colours`);
+    assert.ok(s.differing > 0.2, `only ${(100 * s.differing).toFixed(1)} % of the view differs from the background`);
+    assert.ok(s.near.arm > 100, `the arm is not drawn (${s.near.arm} red pixels)`);
+    assert.ok(s.near.goal > 10, `the goal is not drawn (${s.near.goal} green pixels)`);
+  });
 });
 
 test('the vocal view shows reached points, ellipses, vowels and the area function; coverage grows', async () => {
-  const t = await open('/?env=arm&strategy=sagg-riac&seed=5&speed=400');
-  await t.page.click('#tab-vocal');
-  assert.equal(await t.page.evaluate(() => document.body.dataset.env), 'vocal');
-  await t.page.click('#play');
-  await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 2, null, { timeout: 60000 });
-  const first = await snapshotOf(t.page);
-  await t.page.waitForFunction((it) => Number(document.body.dataset.iteration) >= it + 400 * 4, first.iteration, { timeout: 60000 });
-  await t.page.click('#play');
-  const later = await snapshotOf(t.page);
-  assert.ok(first.coverage > 0, 'coverage is 0 after 800 iterations');
-  assert.ok(later.coverage > first.coverage, `coverage did not grow: ${first.coverage} → ${later.coverage}`);
-  const s = await pixelStats(t.page, '#view', { ellipse: '#ffd23f', vowel: '#6fd3ff', point: '#ffffff' });
-  assert.ok(s.near.ellipse > 200, `no ellipses (${s.near.ellipse} yellow pixels)`);
-  assert.ok(s.near.vowel > 30, `no reference vowels (${s.near.vowel} blue pixels)`);
-  assert.ok(s.near.point > 200, `no reached points (${s.near.point} white pixels)`);
-  const side = await pixelStats(t.page, '#side', { tube: '#e9a6a6' });
-  assert.ok(side.near.tube > 200, `no area function (${side.near.tube} pixels)`);
-  await finish(t, 'vocal');
+  await withPage('vocal', '/?env=arm&strategy=sagg-riac&seed=5&speed=400', {}, async (t) => {
+    await t.page.click('#tab-vocal');
+    assert.equal(await t.page.evaluate(() => document.body.dataset.env), 'vocal');
+    await t.page.click('#play');
+    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 2, null, { timeout: 60000 });
+    const first = await snapshotOf(t.page);
+    await t.page.waitForFunction((it) => Number(document.body.dataset.iteration) >= it + 400 * 4, first.iteration, { timeout: 60000 });
+    await t.page.click('#play');
+    const later = await snapshotOf(t.page);
+    assert.ok(first.coverage > 0, 'coverage is 0 after 800 iterations');
+    assert.ok(later.coverage > first.coverage, `coverage did not grow: ${first.coverage} → ${later.coverage}`);
+    const s = await pixelStats(t.page, '#view', { ellipse: '#ffd23f', vowel: '#6fd3ff', outline: '#96b4e6' });
+    assert.ok(s.near.ellipse > 200, `no ellipses (${s.near.ellipse} yellow pixels)`);
+    assert.ok(s.near.vowel > 30, `no reference vowels (${s.near.vowel} blue pixels)`);
+    assert.ok(s.neutral > 500, `no reached points (${s.neutral} grey-white pixels)`);
+    assert.ok(s.near.outline > 100, `no reachable-area outline (${s.near.outline} pixels)`);
+    const side = await pixelStats(t.page, '#side', { tube: '#e9a6a6' });
+    assert.ok(side.near.tube > 200, `no area function (${side.near.tube} pixels)`);
+  });
 });
 
 test('an invalid parameter shows its message next to the field and the run keeps going', async () => {
-  const t = await open('/?env=arm&seed=1');
-  await t.page.click('#advanced summary');
-  await t.page.fill('#p-k_sm', '0');
-  await t.page.waitForFunction(() => document.querySelector('#e-k_sm').textContent.length > 0);
-  const msg = await t.page.textContent('#e-k_sm');
-  assert.match(msg, /k_sm/);
-  assert.equal(await t.page.getAttribute('#p-k_sm', 'aria-invalid'), 'true');
-  await t.page.click('#params button[type=submit]');
-  assert.match(await t.page.textContent('#e-k_sm'), /k_sm/);
-  await t.page.fill('#p-alpha_start', '');
-  assert.match(await t.page.textContent('#e-alpha_start'), /number/);
-  await t.page.fill('#p-k_sm', '28');
-  await t.page.fill('#p-alpha_start', '0.1');
-  assert.equal(await t.page.textContent('#e-k_sm'), '');
-  // A link with a refused parameter opens with the message visible.
-  const u = await open('/?env=arm&seed=1&sm_step=0');
-  assert.match(await u.page.textContent('#e-sm_step'), /sm_step/);
-  assert.ok(await u.page.isVisible('#e-sm_step'));
-  await u.page.screenshot({ path: join(shots, 'invalid-link.png') });
-  await u.context.close();
-  await t.page.locator('#advanced').scrollIntoViewIfNeeded();
-  await finish(t, 'invalid-parameter');
+  await withPage('invalid-parameter', '/?env=arm&seed=1', {}, async (t) => {
+    await t.page.click('#advanced summary');
+    await t.page.fill('#p-k_sm', '0');
+    await t.page.waitForFunction(() => document.querySelector('#e-k_sm').textContent.length > 0);
+    const msg = await t.page.textContent('#e-k_sm');
+    assert.match(msg, /k_sm/);
+    assert.equal(await t.page.getAttribute('#p-k_sm', 'aria-invalid'), 'true');
+    await t.page.click('#params button[type=submit]');
+    assert.match(await t.page.textContent('#e-k_sm'), /k_sm/);
+    await t.page.fill('#p-alpha_start', '');
+    assert.match(await t.page.textContent('#e-alpha_start'), /number/);
+    await t.page.fill('#p-k_sm', '28');
+    await t.page.fill('#p-alpha_start', '0.1');
+    assert.equal(await t.page.textContent('#e-k_sm'), '');
+    // A link with a refused parameter opens with the message visible.
+    const u = await open('/?env=arm&seed=1&sm_step=0');
+    assert.match(await u.page.textContent('#e-sm_step'), /sm_step/);
+    assert.ok(await u.page.isVisible('#e-sm_step'));
+    await u.page.screenshot({ path: join(shots, 'invalid-link.png') });
+    await u.context.close();
+    await t.page.locator('#advanced').scrollIntoViewIfNeeded();
+  });
 });
 
 test('the comparison runs in a worker, can be cancelled, and draws four mean ± std curves', async () => {
-  const t = await open('/?env=arm&seed=2&sm_step=40&k_sm=6&k_i=4&im_step=4');
-  await t.page.fill('#c-seeds', '2');
-  await t.page.fill('#c-updates', '400');
-  await t.page.fill('#c-every', '10');
-  await t.page.click('#compare');
-  await t.page.waitForFunction(() => document.querySelector('#c-progress').value > 0, null, { timeout: 30000 });
-  // The page stays responsive while the worker runs.
-  const ticks = await t.page.evaluate(() => new Promise((ok) => { let n = 0; const f = () => (++n < 10 ? requestAnimationFrame(f) : ok(n)); requestAnimationFrame(f); }));
-  assert.equal(ticks, 10);
-  await t.page.click('#cancel');
-  assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'cancelled');
-  await t.page.fill('#c-updates', '20');
-  await t.page.fill('#c-every', '5');
-  await t.page.click('#compare');
-  await t.page.waitForFunction(() => document.body.dataset.compare === 'done' || document.body.dataset.compare === 'error', null, { timeout: 120000 });
-  assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'done', await t.page.textContent('#e-compare'));
-  assert.equal(await t.page.evaluate(() => document.body.dataset.compareCurves), '4');
-  const s = await pixelStats(t.page, '#compare-plot', { ar: '#e69f00', ariac: '#56b4e9', sr: '#009e73', sriac: '#d55e00' });
-  for (const [k, n] of Object.entries(s.near)) assert.ok(n > 30, `curve ${k} not drawn (${n} pixels)`);
-  const [download] = await Promise.all([t.page.waitForEvent('download'), t.page.click('#export-csv')]);
-  const csv = await readFile(await download.path(), 'utf8');
-  assert.match(csv, /^kind,env,strategy,seed,updates,control_error\n/);
-  assert.equal(csv.split('\n').filter((l) => l.startsWith('compare,')).length, 4 * 2 * 4);
-  await t.page.locator('#compare-plot').scrollIntoViewIfNeeded();
-  await finish(t, 'compare');
+  await withPage('compare', '/?env=arm&seed=2&sm_step=40&k_sm=6&k_i=4&im_step=4', {}, async (t) => {
+    await t.page.fill('#c-seeds', '2');
+    await t.page.fill('#c-updates', '400');
+    await t.page.fill('#c-every', '10');
+    await t.page.click('#compare');
+    await t.page.waitForFunction(() => document.querySelector('#c-progress').value > 0, null, { timeout: 30000 });
+    // The page stays responsive while the worker runs.
+    const ticks = await t.page.evaluate(() => new Promise((ok) => { let n = 0; const f = () => (++n < 10 ? requestAnimationFrame(f) : ok(n)); requestAnimationFrame(f); }));
+    assert.equal(ticks, 10);
+    await t.page.click('#cancel');
+    assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'cancelled');
+    await t.page.fill('#c-updates', '20');
+    await t.page.fill('#c-every', '5');
+    await t.page.click('#compare');
+    await t.page.waitForFunction(() => document.body.dataset.compare === 'done' || document.body.dataset.compare === 'error', null, { timeout: 120000 });
+    assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'done', await t.page.textContent('#e-compare'));
+    assert.equal(await t.page.evaluate(() => document.body.dataset.compareCurves), '4');
+    const s = await pixelStats(t.page, '#compare-plot', { ar: '#e69f00', ariac: '#56b4e9', sr: '#009e73', sriac: '#d55e00' });
+    for (const [k, n] of Object.entries(s.near)) assert.ok(n > 30, `curve ${k} not drawn (${n} pixels)`);
+    const [download] = await Promise.all([t.page.waitForEvent('download'), t.page.click('#export-csv')]);
+    const csv = await readFile(await download.path(), 'utf8');
+    assert.match(csv, /^kind,env,strategy,seed,updates,control_error\n/);
+    assert.equal(csv.split('\n').filter((l) => l.startsWith('compare,')).length, 4 * 2 * 4);
+    await t.page.locator('#compare-plot').scrollIntoViewIfNeeded();
+  });
 });
 
 test('embed mode shows only the canvas and a minimal control bar', async () => {
-  const t = await open('/?embed=1&env=vocal&seed=4', { viewport: { width: 480, height: 420 } });
-  assert.equal(await t.page.isVisible('header'), false);
-  assert.equal(await t.page.isVisible('#advanced'), false);
-  assert.equal(await t.page.isVisible('#compare'), false);
-  assert.equal(await t.page.isVisible('#strategy'), false);
-  assert.ok(await t.page.isVisible('#view'));
-  assert.ok(await t.page.isVisible('#play'));
-  const box = await t.page.locator('#view').boundingBox();
-  assert.ok(box.height > 250 && box.height <= 420 && box.width <= 480, `canvas ${box.width}×${box.height} does not fill the frame`);
-  const scroll = await t.page.evaluate(() => document.documentElement.scrollHeight);
-  assert.ok(scroll <= 421, `embed page scrolls (${scroll} px)`);
-  await finish(t, 'embed');
+  await withPage('embed', '/?embed=1&env=vocal&seed=4', { viewport: { width: 480, height: 420 } }, async (t) => {
+    assert.equal(await t.page.isVisible('header'), false);
+    assert.equal(await t.page.isVisible('#advanced'), false);
+    assert.equal(await t.page.isVisible('#compare'), false);
+    assert.equal(await t.page.isVisible('#strategy'), false);
+    assert.ok(await t.page.isVisible('#view'));
+    assert.ok(await t.page.isVisible('#play'));
+    const box = await t.page.locator('#view').boundingBox();
+    assert.ok(box.height > 250 && box.height <= 420 && box.width <= 480, `canvas ${box.width}×${box.height} does not fill the frame`);
+    const scroll = await t.page.evaluate(() => document.documentElement.scrollHeight);
+    assert.ok(scroll <= 421, `embed page scrolls (${scroll} px)`);
+  });
 });
 
 test('a narrow window at devicePixelRatio 3 lays out and draws sharply', async () => {
-  const t = await open('/?env=vocal&seed=4&speed=400', { viewport: { width: 390, height: 844 }, dpr: 3 });
-  await t.page.click('#play');
-  await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 1200, null, { timeout: 60000 });
-  await t.page.click('#play');
-  const s = await pixelStats(t.page, '#view');
-  const css = await t.page.locator('#view').boundingBox();
-  assert.ok(Math.abs(s.width - css.width * 3) <= 3, `the canvas backing store (${s.width} px) is not devicePixelRatio-sized (${css.width} CSS px)`);
-  const overflow = await t.page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
-  assert.ok(overflow <= 0, `the page overflows horizontally by ${overflow} px`);
-  // Keyboard: space toggles play, → steps.
-  const it0 = Number(await t.page.evaluate(() => document.body.dataset.iteration));
-  await t.page.keyboard.press('ArrowRight');
-  assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), it0 + 400);
-  await finish(t, 'narrow');
+  await withPage('narrow', '/?env=vocal&seed=4&speed=400', { viewport: { width: 390, height: 844 }, dpr: 3 }, async (t) => {
+    await t.page.click('#play');
+    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 1200, null, { timeout: 60000 });
+    await t.page.click('#play');
+    const s = await pixelStats(t.page, '#view');
+    const css = await t.page.locator('#view').boundingBox();
+    assert.ok(Math.abs(s.width - css.width * 3) <= 3, `the canvas backing store (${s.width} px) is not devicePixelRatio-sized (${css.width} CSS px)`);
+    const overflow = await t.page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert.ok(overflow <= 0, `the page overflows horizontally by ${overflow} px`);
+    // Keyboard: space toggles play, → steps.
+    const it0 = Number(await t.page.evaluate(() => document.body.dataset.iteration));
+    await t.page.keyboard.press('ArrowRight');
+    assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), it0 + 400);
+  });
 });
 
 test('the state lives in the URL: a link reproduces the run', async () => {
-  const t = await open('/?env=arm&strategy=sagg-random&seed=11&speed=50&k_sm=10');
-  await t.page.selectOption('#strategy', 'actuator-riac');
-  const href = await t.page.evaluate(() => location.search);
-  assert.match(href, /strategy=actuator-riac/);
-  assert.match(href, /seed=11/);
-  assert.match(href, /k_sm=10/);
-  assert.equal(await t.page.inputValue('#p-k_sm'), '10');
-  for (let i = 0; i < 3; i++) await t.page.click('#step');
-  const a = await t.page.textContent('#s-competence');
-  const u = await open(href);
-  for (let i = 0; i < 3; i++) await u.page.click('#step');
-  assert.equal(await u.page.textContent('#s-competence'), a);
-  await u.context.close();
-  await finish(t, 'url-state');
+  await withPage('url-state', '/?env=arm&strategy=sagg-random&seed=11&speed=50&k_sm=10', {}, async (t) => {
+    await t.page.selectOption('#strategy', 'actuator-riac');
+    const href = await t.page.evaluate(() => location.search);
+    assert.match(href, /strategy=actuator-riac/);
+    assert.match(href, /seed=11/);
+    assert.match(href, /k_sm=10/);
+    assert.equal(await t.page.inputValue('#p-k_sm'), '10');
+    for (let i = 0; i < 3; i++) await t.page.click('#step');
+    const a = await t.page.textContent('#s-competence');
+    const u = await open(href);
+    for (let i = 0; i < 3; i++) await u.page.click('#step');
+    assert.equal(await u.page.textContent('#s-competence'), a);
+    await u.context.close();
+  });
 });
 
 test('the single-file build dist/babble.html loads from file:// and runs the comparison', async () => {
   const file = join(root, 'dist/babble.html');
   await stat(file).catch(() => { throw new Error('dist/babble.html is missing: run `make dist`'); });
-  const t = await open('', { url: `${pathToFileURL(file).href}?env=vocal&seed=6&speed=400&sm_step=40&k_sm=6&k_i=4&im_step=4` });
-  await t.page.click('#play');
-  await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 3, null, { timeout: 60000 });
-  await t.page.click('#play');
-  const s = await pixelStats(t.page, '#view', { ellipse: '#ffd23f' });
-  assert.ok(s.differing > 0.2 && s.near.ellipse > 100, 'the single file does not draw');
-  await t.page.fill('#c-seeds', '1');
-  await t.page.fill('#c-updates', '10');
-  await t.page.fill('#c-every', '5');
-  await t.page.click('#compare');
-  await t.page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.compare), null, { timeout: 120000 });
-  assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'done', await t.page.textContent('#e-compare'));
-  await finish(t, 'single-file');
+  await withPage('single-file', '', { url: `${pathToFileURL(file).href}?env=vocal&seed=6&speed=400&sm_step=40&k_sm=6&k_i=4&im_step=4` }, async (t) => {
+    await t.page.click('#play');
+    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 3, null, { timeout: 60000 });
+    await t.page.click('#play');
+    const s = await pixelStats(t.page, '#view', { ellipse: '#ffd23f' });
+    assert.ok(s.differing > 0.2 && s.near.ellipse > 100, 'the single file does not draw');
+    await t.page.fill('#c-seeds', '1');
+    await t.page.fill('#c-updates', '10');
+    await t.page.fill('#c-every', '5');
+    await t.page.click('#compare');
+    await t.page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.compare), null, { timeout: 120000 });
+    assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'done', await t.page.textContent('#e-compare'));
+  });
 });
 
 test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
-  const t = await open('/?env=arm&strategy=sagg-riac&seed=1&speed=400');
-  await t.page.click('#play');
-  await t.page.waitForTimeout(8000);
-  const m = await t.page.evaluate(() => ({ ips: Number(document.body.dataset.ips), fps: Number(document.body.dataset.fps), iteration: Number(document.body.dataset.iteration) }));
-  await t.page.click('#play');
-  const report = `arm SAGG-RIAC in the page, 400 iterations per frame: ${Math.round(m.ips)} iterations/s at ${m.fps.toFixed(1)} frames/s (${m.iteration} iterations in ~8 s, headless Chromium)`;
-  console.log(report);
-  await writeFile(join(shots, 'speed.txt'), `${report}\n`);
-  assert.ok(m.ips > 0 && m.fps > 0, 'no speed measured');
-  await finish(t, 'speed');
+  await withPage('speed', '/?env=arm&strategy=sagg-riac&seed=1&speed=400', {}, async (t) => {
+    await t.page.click('#play');
+    await t.page.waitForTimeout(8000);
+    const m = await t.page.evaluate(() => ({ ips: Number(document.body.dataset.ips), fps: Number(document.body.dataset.fps), iteration: Number(document.body.dataset.iteration) }));
+    await t.page.click('#play');
+    const report = `arm SAGG-RIAC in the page, 400 iterations per frame: ${Math.round(m.ips)} iterations/s at ${m.fps.toFixed(1)} frames/s (${m.iteration} iterations in ~8 s, headless Chromium)`;
+    console.log(report);
+    await writeFile(join(shots, 'speed.txt'), `${report}\n`);
+    assert.ok(m.ips > 0 && m.fps > 0, 'no speed measured');
+  });
 });

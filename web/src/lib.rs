@@ -50,7 +50,9 @@ fn init_panic_hook() {
 fn make_env(name: &str) -> Result<AnyEnv, JsError> {
     match name {
         "arm" => Ok(AnyEnv::Arm(Arm::new(ArmConfig::default()).map_err(js_err)?)),
-        "vocal" => Ok(AnyEnv::Vocal(VocalTract::new(VocalConfig::default()).map_err(js_err)?)),
+        "vocal" => Ok(AnyEnv::Vocal(
+            VocalTract::new(VocalConfig::default()).map_err(js_err)?,
+        )),
         _ => Err(JsError::new(&format!(
             "invalid `env`: unknown environment {name:?}: use \"arm\" or \"vocal\""
         ))),
@@ -71,14 +73,26 @@ thread_local! {
 }
 
 fn env_data(name: &str, env: &AnyEnv) -> Result<Rc<EnvData>, JsError> {
-    if let Some(d) = ENV_DATA.with(|c| c.borrow().iter().find(|(n, _)| n == name).map(|(_, d)| d.clone())) {
+    if let Some(d) = ENV_DATA.with(|c| {
+        c.borrow()
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, d)| d.clone())
+    }) {
         return Ok(d);
     }
-    let (reachable, test) = Reachable::paper_test_set(env, &ReachableConfig::default()).map_err(js_err)?;
-    let mut area = Density::new(env.sensory_bounds(), REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
+    let (reachable, test) =
+        Reachable::paper_test_set(env, &ReachableConfig::default()).map_err(js_err)?;
+    let mut area =
+        Density::new(env.sensory_bounds(), REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
     area.add(reachable.points(), env.sensory_dim());
-    let region = raster::region_rgba(&area.occupied(), REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
-    let d = Rc::new(EnvData { reachable, test, region });
+    let region =
+        raster::region_rgba(&area.occupied(), REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
+    let d = Rc::new(EnvData {
+        reachable,
+        test,
+        region,
+    });
     ENV_DATA.with(|c| c.borrow_mut().push((name.to_owned(), d.clone())));
     Ok(d)
 }
@@ -103,8 +117,14 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
         ));
     }
     let defaults = to_js(&Config::default())?;
-    let known: Vec<String> = Object::keys(defaults.unchecked_ref::<Object>()).iter().filter_map(|k| k.as_string()).collect();
-    for key in Object::keys(value.unchecked_ref::<Object>()).iter().filter_map(|k| k.as_string()) {
+    let known: Vec<String> = Object::keys(defaults.unchecked_ref::<Object>())
+        .iter()
+        .filter_map(|k| k.as_string())
+        .collect();
+    for key in Object::keys(value.unchecked_ref::<Object>())
+        .iter()
+        .filter_map(|k| k.as_string())
+    {
         if !known.contains(&key) {
             return Err(JsError::new(&format!(
                 "invalid `{key}`: not a configuration field; the fields are {}",
@@ -112,16 +132,23 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
             )));
         }
     }
-    let strategy = Reflect::get(value, &JsValue::from_str("strategy")).unwrap_or(JsValue::UNDEFINED);
+    let strategy =
+        Reflect::get(value, &JsValue::from_str("strategy")).unwrap_or(JsValue::UNDEFINED);
     let strategy = match strategy.as_string() {
         Some(name) => Some(name.parse::<Strategy>().map_err(js_err)?),
         None if strategy.is_undefined() || strategy.is_null() => None,
-        None => return Err(JsError::new("invalid `strategy`: give a name such as \"sagg-riac\"")),
+        None => {
+            return Err(JsError::new(
+                "invalid `strategy`: give a name such as \"sagg-riac\"",
+            ));
+        }
     };
     let merged = Object::assign(&Object::new(), value.unchecked_ref::<Object>());
     Reflect::delete_property(&merged, &JsValue::from_str("strategy")).ok();
-    let mut config: Config = serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(JsValue::from(merged)))
-        .map_err(|e| JsError::new(&format!("invalid `{}`: {}", e.path(), e.inner())))?;
+    let mut config: Config = serde_path_to_error::deserialize(
+        serde_wasm_bindgen::Deserializer::from(JsValue::from(merged)),
+    )
+    .map_err(|e| JsError::new(&format!("invalid `{}`: {}", e.path(), e.inner())))?;
     if let Some(s) = strategy {
         config.strategy = s;
     }
@@ -135,7 +162,9 @@ fn read_seed(seed: f64) -> Result<u64, JsError> {
     if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed < 9_007_199_254_740_992.0 {
         Ok(seed as u64)
     } else {
-        Err(JsError::new("invalid `seed`: use a whole number between 0 and 2^53 - 1"))
+        Err(JsError::new(
+            "invalid `seed`: use a whole number between 0 and 2^53 - 1",
+        ))
     }
 }
 
@@ -193,9 +222,19 @@ impl Lab {
         let data = env_data(env, &environment)?;
         let evaluator = Evaluator::new(&data.reachable, data.test.clone(), seed);
         let coverage = Coverage::new(&data.reachable);
-        let density = Density::new(environment.sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS).map_err(js_err)?;
+        let density = Density::new(environment.sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS)
+            .map_err(js_err)?;
         let explorer = Explorer::new(environment, config, seed).map_err(js_err)?;
-        Ok(Lab { env_name: env.to_owned(), explorer, seed, data, evaluator, coverage, density, error: None })
+        Ok(Lab {
+            env_name: env.to_owned(),
+            explorer,
+            seed,
+            data,
+            evaluator,
+            coverage,
+            density,
+            error: None,
+        })
     }
 
     /// The paper's configuration as a plain object (the page's defaults).
@@ -213,12 +252,16 @@ impl Lab {
     /// page's default seed only: a run itself is a function of its seed).
     #[wasm_bindgen(js_name = randomSeed)]
     pub fn random_seed() -> u32 {
-        let mut b = [0u8; 4];
         #[cfg(target_arch = "wasm32")]
-        if getrandom::fill(&mut b).is_err() {
-            return 1;
+        {
+            let mut b = [0u8; 4];
+            if getrandom::fill(&mut b).is_err() {
+                return 1;
+            }
+            u32::from_le_bytes(b) & 0x7fff_ffff
         }
-        u32::from_le_bytes(b) & 0x7fff_ffff
+        #[cfg(not(target_arch = "wasm32"))]
+        1
     }
 
     /// `[mean, standard deviation]` of the values (the sample standard
@@ -294,7 +337,13 @@ impl Lab {
     /// The sensory bounds `[lo₀, hi₀, lo₁, hi₁]`.
     #[wasm_bindgen(js_name = sensoryBounds)]
     pub fn sensory_bounds(&self) -> Float64Array {
-        let b: Vec<f64> = self.explorer.env().sensory_bounds().iter().flat_map(|&(l, h)| [l, h]).collect();
+        let b: Vec<f64> = self
+            .explorer
+            .env()
+            .sensory_bounds()
+            .iter()
+            .flat_map(|&(l, h)| [l, h])
+            .collect();
         Float64Array::from(b.as_slice())
     }
 
@@ -308,13 +357,33 @@ impl Lab {
                 let c = VocalTract::denormalise(0.0, 0.0);
                 let one = VocalTract::denormalise(1.0, 1.0);
                 [
-                    Axis { label: "F1", unit: "Hz", center: c[0], scale: one[0] - c[0] },
-                    Axis { label: "F2", unit: "Hz", center: c[1], scale: one[1] - c[1] },
+                    Axis {
+                        label: "F1",
+                        unit: "Hz",
+                        center: c[0],
+                        scale: one[0] - c[0],
+                    },
+                    Axis {
+                        label: "F2",
+                        unit: "Hz",
+                        center: c[1],
+                        scale: one[1] - c[1],
+                    },
                 ]
             }
             _ => [
-                Axis { label: "x", unit: "", center: 0.0, scale: 1.0 },
-                Axis { label: "y", unit: "", center: 0.0, scale: 1.0 },
+                Axis {
+                    label: "x",
+                    unit: "",
+                    center: 0.0,
+                    scale: 1.0,
+                },
+                Axis {
+                    label: "y",
+                    unit: "",
+                    center: 0.0,
+                    scale: 1.0,
+                },
             ],
         };
         to_js(&axes)
@@ -387,7 +456,13 @@ impl Lab {
     #[wasm_bindgen(js_name = interestHeatmap)]
     pub fn interest_heatmap(&self) -> Result<Float32Array, JsError> {
         Ok(match self.interest_histogram()? {
-            Some(h) => Float32Array::from(h.values.iter().map(|&v| v as f32).collect::<Vec<_>>().as_slice()),
+            Some(h) => Float32Array::from(
+                h.values
+                    .iter()
+                    .map(|&v| v as f32)
+                    .collect::<Vec<_>>()
+                    .as_slice(),
+            ),
             None => Float32Array::new_with_length(0),
         })
     }
@@ -425,7 +500,16 @@ impl Lab {
         let es = babble::eval::ellipses(gmm, [md, md + 1]).map_err(js_err)?;
         let v: Vec<f64> = es
             .iter()
-            .flat_map(|e| [e.centre[0], e.centre[1], e.semi_axes[0], e.semi_axes[1], e.angle, e.weight])
+            .flat_map(|e| {
+                [
+                    e.centre[0],
+                    e.centre[1],
+                    e.semi_axes[0],
+                    e.semi_axes[1],
+                    e.angle,
+                    e.weight,
+                ]
+            })
             .collect();
         Ok(Float64Array::from(v.as_slice()))
     }
@@ -438,7 +522,10 @@ impl Lab {
             return Ok(Float64Array::new_with_length(0));
         };
         let rest = vec![0.0; arm.motor_dim()];
-        let m = self.explorer.last().map_or(rest.as_slice(), |l| l.m.as_slice());
+        let m = self
+            .explorer
+            .last()
+            .map_or(rest.as_slice(), |l| l.m.as_slice());
         let joints = arm.try_forward(m).map_err(js_err)?;
         let v: Vec<f64> = joints.iter().flat_map(|p| [p.x, p.y]).collect();
         Ok(Float64Array::from(v.as_slice()))
@@ -452,7 +539,10 @@ impl Lab {
             return Float64Array::new_with_length(0);
         };
         let neutral = vec![0.0; v.motor_dim()];
-        let m = self.explorer.last().map_or(neutral.as_slice(), |l| l.m.as_slice());
+        let m = self
+            .explorer
+            .last()
+            .map_or(neutral.as_slice(), |l| l.m.as_slice());
         let mut areas = vec![0.0; v.n_sections()];
         v.area_function(m, &mut areas);
         Float64Array::from(areas.as_slice())

@@ -57,18 +57,29 @@ fn constructs_with_the_paper_defaults() {
         let snap = lab.snapshot().unwrap();
         assert_eq!(get(&snap, "iteration").as_f64(), Some(0.0));
         assert_eq!(get(&snap, "updates").as_f64(), Some(0.0));
-        assert_eq!(get(&snap, "strategy").as_string().as_deref(), Some("sagg-riac"));
+        assert_eq!(
+            get(&snap, "strategy").as_string().as_deref(),
+            Some("sagg-riac")
+        );
         assert!(get(&snap, "goal").is_null());
         assert!(get(&snap, "error").is_null());
         assert_eq!(get(&snap, "env").as_string().as_deref(), Some(env));
     }
     // A partial object: the other fields keep the paper's values.
-    let lab = Lab::new("arm", obj(&[("k_sm", 10.into()), ("strategy", "actuator-riac".into())]), 2.0).unwrap();
+    let lab = Lab::new(
+        "arm",
+        obj(&[("k_sm", 10.into()), ("strategy", "actuator-riac".into())]),
+        2.0,
+    )
+    .unwrap();
     let c = lab.config().unwrap();
     assert_eq!(get(&c, "k_sm").as_f64(), Some(10.0));
     assert_eq!(get(&c, "sm_step").as_f64(), Some(400.0));
     let snap = lab.snapshot().unwrap();
-    assert_eq!(get(&snap, "strategy").as_string().as_deref(), Some("actuator-riac"));
+    assert_eq!(
+        get(&snap, "strategy").as_string().as_deref(),
+        Some("actuator-riac")
+    );
 }
 
 #[wasm_bindgen_test]
@@ -95,18 +106,33 @@ fn a_bad_configuration_is_an_exception_naming_the_field() {
 
 #[wasm_bindgen_test]
 fn steps_and_snapshots() {
-    let config = obj(&[("sm_step", 50.into()), ("k_sm", 6.into()), ("k_i", 4.into()), ("im_step", 4.into())]);
+    let config = obj(&[
+        ("sm_step", 50.into()),
+        ("k_sm", 6.into()),
+        ("k_i", 4.into()),
+        ("im_step", 4.into()),
+    ]);
     let mut lab = Lab::new("arm", config, 3.0).unwrap();
     lab.step(1).unwrap();
     let snap = lab.snapshot().unwrap();
     assert_eq!(get(&snap, "iteration").as_f64(), Some(1.0));
     let goal = js_sys::Array::from(&get(&snap, "goal"));
     assert_eq!(goal.length(), 2);
-    assert!(get(&snap, "competence").is_null(), "the first sm_step iterations are motor babbling");
-    assert!(lab.evaluate().is_err(), "no sensorimotor model to evaluate yet");
+    assert!(
+        get(&snap, "competence").is_null(),
+        "the first sm_step iterations are motor babbling"
+    );
+    assert!(
+        lab.evaluate().is_err(),
+        "no sensorimotor model to evaluate yet"
+    );
     lab.step(50).unwrap();
     let snap = lab.snapshot().unwrap();
-    assert!(get(&snap, "competence").as_f64().is_some_and(|c| c > 0.0 && c <= 1.0));
+    assert!(
+        get(&snap, "competence")
+            .as_f64()
+            .is_some_and(|c| c > 0.0 && c <= 1.0)
+    );
     lab.step(199).unwrap();
     let snap = lab.snapshot().unwrap();
     assert_eq!(get(&snap, "iteration").as_f64(), Some(250.0));
@@ -122,20 +148,40 @@ fn steps_and_snapshots() {
 
 #[wasm_bindgen_test]
 fn typed_arrays_have_their_sizes() {
-    let config = obj(&[("sm_step", 50.into()), ("k_sm", 6.into()), ("k_i", 4.into()), ("im_step", 4.into())]);
+    let config = obj(&[
+        ("sm_step", 50.into()),
+        ("k_sm", 6.into()),
+        ("k_i", 4.into()),
+        ("im_step", 4.into()),
+    ]);
     let mut arm = Lab::new("arm", config.clone(), 4.0).unwrap();
-    assert_eq!(arm.ellipses().unwrap().length(), 0, "no mixture before the first update");
+    assert_eq!(
+        arm.ellipses().unwrap().length(),
+        0,
+        "no mixture before the first update"
+    );
     arm.step(120).unwrap();
     assert_eq!(arm.reached().length(), 2 * 120);
     assert_eq!(arm.sensory_bounds().length(), 4);
-    assert_eq!(arm.joints().unwrap().length(), 2 * 8, "7 joints: base + 7 points");
+    assert_eq!(
+        arm.joints().unwrap().length(),
+        2 * 8,
+        "7 joints: base + 7 points"
+    );
     assert_eq!(arm.area_function().length(), 0);
     let (w, h) = (arm.density_width(), arm.density_height());
     assert_eq!(arm.density_rgba().length(), 4 * w * h);
     assert!(arm.density_rgba().to_vec().chunks(4).any(|p| p[3] > 0));
     assert_eq!(arm.interest_heatmap().unwrap().length(), 100 * 100);
-    assert_eq!(arm.interest_rgba().unwrap().length(), 4 * arm.interest_width() * arm.interest_height());
-    assert_eq!(arm.ellipses().unwrap().length(), 6 * 6, "K_SM = 6 components × 6 numbers");
+    assert_eq!(
+        arm.interest_rgba().unwrap().length(),
+        4 * arm.interest_width() * arm.interest_height()
+    );
+    assert_eq!(
+        arm.ellipses().unwrap().length(),
+        6 * 6,
+        "K_SM = 6 components × 6 numbers"
+    );
     let axes = arm.sensory_axes().unwrap();
     assert_eq!(js_sys::Array::from(&axes).length(), 2);
 
@@ -146,7 +192,10 @@ fn typed_arrays_have_their_sizes() {
     let areas = vocal.area_function().to_vec();
     assert!(areas.len() >= 20 && areas.iter().all(|a| *a > 0.0 && a.is_finite()));
     let reachable = vocal.reachable_rgba().to_vec();
-    assert_eq!(reachable.len() as u32, 4 * vocal.reachable_width() * vocal.reachable_width());
+    assert_eq!(
+        reachable.len() as u32,
+        4 * vocal.reachable_width() * vocal.reachable_width()
+    );
     assert!(reachable.chunks(4).any(|p| p[3] > 0));
     assert_eq!(vocal.ellipses().unwrap().length(), 6 * 6);
     let ms = Lab::mean_std(&[1.0, 2.0, 3.0, 4.0]).unwrap().to_vec();
@@ -157,25 +206,55 @@ fn typed_arrays_have_their_sizes() {
 fn step_errors_do_not_panic_and_a_freed_run_restarts() {
     let mut lab = Lab::new("vocal", JsValue::UNDEFINED, 9.0).unwrap();
     lab.step(0).unwrap();
-    assert_eq!(get(&lab.snapshot().unwrap(), "iteration").as_f64(), Some(0.0));
+    assert_eq!(
+        get(&lab.snapshot().unwrap(), "iteration").as_f64(),
+        Some(0.0)
+    );
 }
 
 /// The same configuration and seed give, in the browser, the run computed
 /// natively by `fixture.rs` (bit for bit: libm, no FMA, a portable generator).
 #[wasm_bindgen_test]
 fn matches_the_native_run() {
-    let fixture: serde_json::Value = serde_json::from_str(include_str!("fixtures/determinism.json")).unwrap();
+    let fixture: serde_json::Value =
+        serde_json::from_str(include_str!("fixtures/determinism.json")).unwrap();
     for case in fixture["cases"].as_array().unwrap() {
         let config = js_sys::JSON::parse(&case["config"].to_string()).unwrap();
-        let mut lab = Lab::new(case["env"].as_str().unwrap(), config, case["seed"].as_f64().unwrap()).unwrap();
-        lab.step(case["iterations"].as_u64().unwrap() as u32).unwrap();
+        let mut lab = Lab::new(
+            case["env"].as_str().unwrap(),
+            config,
+            case["seed"].as_f64().unwrap(),
+        )
+        .unwrap();
+        lab.step(case["iterations"].as_u64().unwrap() as u32)
+            .unwrap();
         let reached = lab.reached().to_vec();
-        let want: Vec<f64> = case["last_reached"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+        let want: Vec<f64> = case["last_reached"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
         let n = want.len();
-        assert_eq!(&reached[reached.len() - n..], want.as_slice(), "{}: the last reached points differ", case["name"]);
+        assert_eq!(
+            &reached[reached.len() - n..],
+            want.as_slice(),
+            "{}: the last reached points differ",
+            case["name"]
+        );
         let sum: f64 = reached.iter().sum();
-        assert_eq!(sum, case["reached_sum"].as_f64().unwrap(), "{}", case["name"]);
+        assert_eq!(
+            sum,
+            case["reached_sum"].as_f64().unwrap(),
+            "{}",
+            case["name"]
+        );
         let e = lab.evaluate().unwrap();
-        assert_eq!(e, case["control_error"].as_f64().unwrap(), "{}: control error", case["name"]);
+        assert_eq!(
+            e,
+            case["control_error"].as_f64().unwrap(),
+            "{}: control error",
+            case["name"]
+        );
     }
 }

@@ -11,7 +11,10 @@ use babble::eval::{Evaluator, Reachable, ReachableConfig};
 use babble::explore::{Config, Explorer};
 use serde_json::{Value, json};
 
-const PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/determinism.json");
+const PATH: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/fixtures/determinism.json"
+);
 /// Reached points stored per case (the last ones of the run).
 const LAST: usize = 8;
 
@@ -42,11 +45,16 @@ fn compute(case: &Value) -> Value {
     let config: Config = serde_json::from_value(case["config"].clone()).unwrap();
     let (reachable, test) = Reachable::paper_test_set(&env, &ReachableConfig::default()).unwrap();
     let mut explorer = Explorer::new(env, config, seed).unwrap();
-    explorer.run(case["iterations"].as_u64().unwrap() as usize).unwrap();
+    explorer
+        .run(case["iterations"].as_u64().unwrap() as usize)
+        .unwrap();
     let reached = explorer.reached();
     let last: Vec<f64> = reached[reached.len() - 2 * LAST..].to_vec();
     let sum: f64 = reached.iter().sum();
-    let error = Evaluator::new(&reachable, test, seed).evaluate(&explorer).unwrap().mean_error;
+    let error = Evaluator::new(&reachable, test, seed)
+        .evaluate(&explorer)
+        .unwrap()
+        .mean_error;
     let mut out = case.clone();
     out["last_reached"] = json!(last);
     out["reached_sum"] = json!(sum);
@@ -61,9 +69,17 @@ fn the_determinism_fixture_is_current() {
         "cases": cases().iter().map(compute).collect::<Vec<_>>(),
     });
     if std::env::var_os("BLESS").is_some() {
-        std::fs::write(PATH, serde_json::to_string_pretty(&computed).unwrap() + "\n").unwrap();
+        std::fs::write(
+            PATH,
+            serde_json::to_string_pretty(&computed).unwrap() + "\n",
+        )
+        .unwrap();
         return;
     }
-    let stored: Value = serde_json::from_str(&std::fs::read_to_string(PATH).expect("the fixture exists")).unwrap();
-    assert_eq!(stored, computed, "the core's numbers changed: check why, then BLESS=1 cargo test -p babble-web --test fixture");
+    let stored: Value =
+        serde_json::from_str(&std::fs::read_to_string(PATH).expect("the fixture exists")).unwrap();
+    assert_eq!(
+        stored, computed,
+        "the core's numbers changed: check why, then BLESS=1 cargo test -p babble-web --test fixture"
+    );
 }

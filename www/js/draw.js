@@ -188,8 +188,8 @@ export function drawView(canvas, d) {
   ctx.fillRect(g.box.x, g.box.y, g.box.w, g.box.h);
   ctx.imageSmoothingEnabled = true;
   if (d.interest) drawRaster(ctx, g, rgbaLayer('interest', d.interest.rgba, d.interest.w, d.interest.h), d.bounds);
-  if (d.reachable) drawRaster(ctx, g, rgbaLayer('reachable', d.reachable.rgba, d.reachable.w, d.reachable.h), d.bounds);
   ctx.imageSmoothingEnabled = false;
+  if (d.reachable) drawRaster(ctx, g, rgbaLayer('reachable', d.reachable.rgba, d.reachable.w, d.reachable.h), d.bounds);
   if (d.density) drawRaster(ctx, g, rgbaLayer('density', d.density.rgba, d.density.w, d.density.h), d.bounds);
   ctx.imageSmoothingEnabled = true;
 
@@ -353,16 +353,16 @@ export function drawCurves(canvas, series, opts = {}) {
   ctx.lineWidth = 1;
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
-  for (let k = 0; k <= 4; k++) {
-    const v = (ymax * k) / 4;
+  const yticks = niceMax(ymax / 5);
+  for (let v = 0; v <= ymax + 1e-12; v += yticks) {
     ctx.beginPath(); ctx.moveTo(box.x, Y(v) + 0.5); ctx.lineTo(box.x + box.w, Y(v) + 0.5); ctx.stroke();
-    ctx.fillText(v.toPrecision(2), box.x - 6, Y(v));
+    ctx.fillText(String(Number(v.toPrecision(3))), box.x - 6, Y(v));
   }
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
-  for (let k = 0; k <= 5; k++) {
-    const v = (xmax * k) / 5;
-    ctx.fillText(String(Math.round(v)), X(v), box.y + box.h + 4);
+  const xticks = niceMax(xmax / 5);
+  for (let v = 0; v <= xmax + 1e-9; v += xticks) {
+    ctx.fillText(String(Number(v.toPrecision(4))), X(v), box.y + box.h + 4);
   }
   ctx.fillText(opts.xlabel || 'updates of the sensorimotor model', box.x + box.w / 2, box.y + box.h + 20);
   ctx.save();

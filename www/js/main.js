@@ -126,7 +126,7 @@ function reset() {
   document.body.dataset.env = state.env;
   $('view-caption').textContent = state.env === 'arm'
     ? 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross) and arm.'
-    : 'Vowel chart: formants reached (white), reachable area (grey), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue).';
+    : 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue).';
   draw(true);
   return true;
 }
@@ -464,8 +464,9 @@ async function main() {
     $('advanced').open = true;
   }
   if (!app.lab) {
+    // Keep the refused values and their messages in the form; run the paper's values meanwhile.
     for (const f of PARAM_FIELDS) app.state.params[f] = app.defaults[f];
-    app.lab = tryLab(app.state);
+    app.lab = new Lab(app.state.env, { strategy: app.state.strategy }, app.state.seed);
     document.body.dataset.env = app.state.env;
     draw(true);
   }

@@ -19,8 +19,8 @@ mod coverage;
 mod ellipse;
 mod grid;
 mod histogram;
-mod reachable;
 pub mod raster;
+mod reachable;
 mod summary;
 
 pub use control::{ControlError, control_error, distance};

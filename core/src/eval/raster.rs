@@ -221,9 +221,14 @@ pub fn histogram_rgba(h: &Histogram2) -> Vec<u8> {
     heat_rgba(&flipped)
 }
 
+/// The fill of [`region_rgba`]: a faint blue-grey (distinct from the white density).
+pub const FILL: [u8; 4] = [70, 95, 140, 90];
+/// The outline of [`region_rgba`]: a light blue-grey.
+pub const EDGE: [u8; 4] = [150, 180, 230, 230];
+
 /// A region mask (row-major `width × height`, row 0 at the top) as RGBA: the
-/// region filled with a faint grey and its outline (cells of the region with a
-/// 4-neighbour outside it or on the border) in a light grey; outside transparent.
+/// region filled with [`FILL`] and its outline (cells of the region with a
+/// 4-neighbour outside it or on the border) in [`EDGE`]; outside transparent.
 /// Errors if `mask.len() != width · height`.
 pub fn region_rgba(mask: &[bool], width: usize, height: usize) -> Result<Vec<u8>, Error> {
     if mask.len() != width * height {
@@ -250,11 +255,7 @@ pub fn region_rgba(mask: &[bool], width: usize, height: usize) -> Result<Vec<u8>
                 && inside(ci, ri - 1)
                 && inside(ci, ri + 1));
             let px = &mut out[(r * width + c) * 4..][..4];
-            px.copy_from_slice(if edge {
-                &[200, 200, 200, 230]
-            } else {
-                &[120, 120, 120, 70]
-            });
+            px.copy_from_slice(if edge { &EDGE } else { &FILL });
         }
     }
     Ok(out)
@@ -318,7 +319,11 @@ mod tests {
     #[test]
     fn histograms_are_drawn_with_high_values_of_the_second_coordinate_on_top() {
         // values[j * bins + i]: j = 0 is the lowest s1, which must be the bottom row.
-        let h = Histogram2 { bins: 2, bounds: [(0.0, 1.0), (0.0, 1.0)], values: vec![1.0, 0.0, 0.0, 0.0] };
+        let h = Histogram2 {
+            bins: 2,
+            bounds: [(0.0, 1.0), (0.0, 1.0)],
+            values: vec![1.0, 0.0, 0.0, 0.0],
+        };
         let px = histogram_rgba(&h);
         assert_eq!(px[3], 0); // top-left: empty
         assert_eq!(&px[8..12], &[255, 255, 255, 216]); // bottom-left: the maximum
@@ -336,8 +341,8 @@ mod tests {
             }
         }
         let px = region_rgba(&mask, 5, 5).unwrap();
-        assert_eq!(px[(2 * 5 + 2) * 4 + 3], 70); // centre: fill
-        assert_eq!(px[(5 + 1) * 4 + 3], 230); // corner: outline
+        assert_eq!(&px[(2 * 5 + 2) * 4..][..4], &FILL); // centre: fill
+        assert_eq!(&px[(5 + 1) * 4..][..4], &EDGE); // corner: outline
         assert_eq!(px[3], 0); // outside
         assert!(region_rgba(&mask, 4, 5).is_err());
     }

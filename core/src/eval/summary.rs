@@ -7,10 +7,14 @@ use crate::Error;
 /// non-finite value.
 pub fn mean_std(values: &[f64]) -> Result<(f64, f64), Error> {
     if values.is_empty() {
-        return Err(Error::InvalidData("mean_std of no values: give at least one".into()));
+        return Err(Error::InvalidData(
+            "mean_std of no values: give at least one".into(),
+        ));
     }
     if values.iter().any(|v| !v.is_finite()) {
-        return Err(Error::InvalidData("mean_std: every value must be finite".into()));
+        return Err(Error::InvalidData(
+            "mean_std: every value must be finite".into(),
+        ));
     }
     let n = values.len() as f64;
     let mean = values.iter().sum::<f64>() / n;
