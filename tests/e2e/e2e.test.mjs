@@ -121,6 +121,15 @@ test('the arm view loads with no console error and draws the arm, the points and
     assert.ok(s.differing > 0.2, `only ${(100 * s.differing).toFixed(1)} % of the view differs from the background`);
     assert.ok(s.near.arm > 100, `the arm is not drawn (${s.near.arm} red pixels)`);
     assert.ok(s.near.goal > 10, `the goal is not drawn (${s.near.goal} green pixels)`);
+    await t.page.locator('.stage').screenshot({ path: join(shots, 'stage-arm.png') });
+    const [png] = await Promise.all([t.page.waitForEvent('download'), t.page.click('#export-png')]);
+    const bytes = await readFile(await png.path());
+    assert.deepEqual([...bytes.subarray(1, 4)], [0x50, 0x4e, 0x47], 'the figure export is not a PNG');
+    const [json] = await Promise.all([t.page.waitForEvent('download'), t.page.click('#export-json')]);
+    const results = JSON.parse(await readFile(await json.path(), 'utf8'));
+    assert.equal(results.strategy, 'sagg-riac');
+    assert.equal(results.seed, 3);
+    assert.ok(results.learning_curve.length >= 1, 'the JSON export has no learning curve');
   });
 });
 
@@ -141,6 +150,7 @@ test('the vocal view shows reached points, ellipses, vowels and the area functio
     assert.ok(s.near.vowel > 30, `no reference vowels (${s.near.vowel} blue pixels)`);
     assert.ok(s.neutral > 500, `no reached points (${s.neutral} grey-white pixels)`);
     assert.ok(s.near.outline > 100, `no reachable-area outline (${s.near.outline} pixels)`);
+    await t.page.locator('.stage').screenshot({ path: join(shots, 'stage-vocal.png') });
     const side = await pixelStats(t.page, '#side', { tube: '#e9a6a6' });
     assert.ok(side.near.tube > 200, `no area function (${side.near.tube} pixels)`);
   });

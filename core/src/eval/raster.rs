@@ -224,7 +224,7 @@ pub fn histogram_rgba(h: &Histogram2) -> Vec<u8> {
 /// The fill of [`region_rgba`]: a faint blue-grey (distinct from the white density).
 pub const FILL: [u8; 4] = [70, 95, 140, 90];
 /// The outline of [`region_rgba`]: a light blue-grey.
-pub const EDGE: [u8; 4] = [150, 180, 230, 230];
+pub const EDGE: [u8; 4] = [150, 180, 230, 255];
 
 /// A region mask (row-major `width × height`, row 0 at the top) as RGBA: the
 /// region filled with [`FILL`] and its outline (cells of the region with a
