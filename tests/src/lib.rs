@@ -1,4 +1,6 @@
 //! The workspace's integration tests: one binary, one module per concern.
 
 mod env;
+mod explore;
 mod gmm;
+mod paper;
