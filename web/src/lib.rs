@@ -25,6 +25,9 @@ use js_sys::{Array, Float32Array, Float64Array, Object, Reflect, Uint8ClampedArr
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+/// The display shows the sensory bounds widened by this fraction on each side
+/// (reachable values may fall a little outside the nominal bounds).
+const DISPLAY_PADDING: f64 = 0.08;
 /// Cells per side of the reached-point density layer.
 const DENSITY_CELLS: usize = 200;
 /// Cells per side of the reachable-area layer (coarser: it is drawn from a
@@ -347,6 +350,18 @@ impl Lab {
         Float64Array::from(b.as_slice())
     }
 
+    /// The bounds of the displayed part of S, `[lo₀, hi₀, lo₁, hi₁]`: the sensory
+    /// bounds widened by 8 % on each side; the density and reachable layers
+    /// cover exactly this rectangle (the interest layer covers the sensory bounds).
+    #[wasm_bindgen(js_name = displayBounds)]
+    pub fn display_bounds(&self) -> Float64Array {
+        let b: Vec<f64> = raster::padded(self.explorer.env().sensory_bounds(), DISPLAY_PADDING)
+            .iter()
+            .flat_map(|&(l, h)| [l, h])
+            .collect();
+        Float64Array::from(b.as_slice())
+    }
+
     /// The display axes of the sensory dimensions: `[{label, unit, center,
     /// scale}, …]` with displayed value = `center + scale · s` (formants in Hz
     /// for the vocal tract; the hand's coordinates for the arm).
@@ -395,7 +410,7 @@ impl Lab {
     }
 
     /// The reached-point density as RGBA, [`Lab::density_width`] ×
-    /// [`Lab::density_height`] cells over the sensory bounds, row 0 at the top
+    /// [`Lab::density_height`] cells over [`Lab::display_bounds`], row 0 at the top
     /// (s₀ to the right, s₁ upwards).
     #[wasm_bindgen(js_name = densityRgba)]
     pub fn density_rgba(&self) -> Uint8ClampedArray {

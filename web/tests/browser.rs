@@ -163,6 +163,11 @@ fn typed_arrays_have_their_sizes() {
     arm.step(120).unwrap();
     assert_eq!(arm.reached().length(), 2 * 120);
     assert_eq!(arm.sensory_bounds().length(), 4);
+    let (s, d) = (arm.sensory_bounds().to_vec(), arm.display_bounds().to_vec());
+    assert!(
+        d[0] < s[0] && d[1] > s[1] && d[2] < s[2] && d[3] > s[3],
+        "the display shows a margin around S"
+    );
     assert_eq!(
         arm.joints().unwrap().length(),
         2 * 8,

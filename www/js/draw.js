@@ -187,7 +187,7 @@ export function drawView(canvas, d) {
   ctx.fillStyle = '#000';
   ctx.fillRect(g.box.x, g.box.y, g.box.w, g.box.h);
   ctx.imageSmoothingEnabled = true;
-  if (d.interest) drawRaster(ctx, g, rgbaLayer('interest', d.interest.rgba, d.interest.w, d.interest.h), d.bounds);
+  if (d.interest) drawRaster(ctx, g, rgbaLayer('interest', d.interest.rgba, d.interest.w, d.interest.h), d.sensoryBounds || d.bounds);
   ctx.imageSmoothingEnabled = false;
   if (d.reachable) drawRaster(ctx, g, rgbaLayer('reachable', d.reachable.rgba, d.reachable.w, d.reachable.h), d.bounds);
   if (d.density) drawRaster(ctx, g, rgbaLayer('density', d.density.rgba, d.density.w, d.density.h), d.bounds);

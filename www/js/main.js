@@ -177,7 +177,8 @@ function draw(force) {
       const r = lab.reachableRgba();
       c.reachable = r.length ? { rgba: r, w: lab.reachableWidth(), h: lab.reachableWidth() } : null;
     }
-    c.bounds = lab.sensoryBounds();
+    c.bounds = lab.displayBounds();
+    c.sensoryBounds = lab.sensoryBounds();
     c.axes = lab.sensoryAxes();
   }
   c.iteration = snap.iteration;
@@ -186,6 +187,7 @@ function draw(force) {
   drawView($('view'), {
     env: snap.env,
     bounds: c.bounds,
+    sensoryBounds: c.sensoryBounds,
     axes: c.axes,
     density: c.density,
     interest: c.interest,

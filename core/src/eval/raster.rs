@@ -81,6 +81,26 @@ impl Grid {
     }
 }
 
+/// The bounds widened by `fraction` of their width on each side, for displays
+/// of a space whose reachable values "may fall a little outside" its nominal
+/// bounds (the vocal tract's normalised formants). A non-finite or negative
+/// `fraction` leaves the bounds as they are.
+#[must_use]
+pub fn padded(bounds: &[(f64, f64)], fraction: f64) -> Vec<(f64, f64)> {
+    let f = if fraction.is_finite() && fraction > 0.0 {
+        fraction
+    } else {
+        0.0
+    };
+    bounds
+        .iter()
+        .map(|&(l, h)| {
+            let d = f * (h - l);
+            (l - d, h + d)
+        })
+        .collect()
+}
+
 /// The reached-point density layer: a count per cell, updated incrementally.
 #[derive(Debug, Clone)]
 pub struct Density {
@@ -330,6 +350,12 @@ mod tests {
         let mut d = Density::new(&B, 2, 2).unwrap();
         d.add(&[0.5, 1.5], 2);
         assert_eq!(d.occupied(), vec![false, true, false, false]);
+    }
+
+    #[test]
+    fn padding() {
+        assert_eq!(padded(&B, 0.25), vec![(-1.5, 1.5), (-0.5, 2.5)]);
+        assert_eq!(padded(&B, f64::NAN), B.to_vec());
     }
 
     #[test]
