@@ -194,8 +194,10 @@ function draw(force) {
     reachable: snap.env === 'vocal' ? c.reachable : null,
     ellipses: snap.env === 'vocal' ? c.ellipses : null,
     joints: snap.env === 'arm' ? c.joints : null,
-    goal: snap.goal && sagg ? snap.goal : null,
-    goalLabel: 'current goal',
+    // S((x, y)) of the last iteration: the goal (SAGG) or the forward prediction (ACTUATOR-RIAC);
+    // nothing during the bootstrap (competence null) or for ACTUATOR-RANDOM, which predicts nothing.
+    goal: snap.goal && snap.competence !== null && snap.strategy !== 'actuator-random' ? snap.goal : null,
+    goalLabel: sagg ? 'current goal' : 'prediction of s',
     reached: snap.reached,
   });
   if (snap.env === 'vocal') drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
