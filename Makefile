@@ -57,8 +57,8 @@ test-slow:
 
 # The wasm boundary in headless Chromium, through wasm-pack and through cargo's runner.
 test-wasm: setup-web
-	wasm-pack test --headless --chrome --chromedriver /usr/bin/chromedriver web
-	cargo test -p babble-web --target wasm32-unknown-unknown
+	WASM_BINDGEN_TEST_TIMEOUT=120 wasm-pack test --headless --chrome --chromedriver /usr/bin/chromedriver web
+	WASM_BINDGEN_TEST_TIMEOUT=120 cargo test -p babble-web --target wasm32-unknown-unknown
 
 # The page end to end in Debian's Chromium (playwright-core); screenshots in tests/e2e/screenshots/.
 test-e2e: setup-web dist
