@@ -122,6 +122,14 @@ test('the arm view loads with no console error and draws the arm, the points and
     assert.ok(s.near.arm > 100, `the arm is not drawn (${s.near.arm} red pixels)`);
     assert.ok(s.near.goal > 10, `the goal is not drawn (${s.near.goal} green pixels)`);
     await t.page.locator('.stage').screenshot({ path: join(shots, 'stage-arm.png') });
+    // Every control has an accessible name, and keyboard focus is visible.
+    const unnamed = await t.page.$$eval('input, select, button', (els) => els
+      .filter((e) => !(e.labels && e.labels.length) && !e.getAttribute('aria-label') && !e.textContent.trim())
+      .map((e) => e.id || e.outerHTML.slice(0, 60)));
+    assert.deepEqual(unnamed, [], 'controls without a label');
+    await t.page.keyboard.press('Tab');
+    const outline = await t.page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
+    assert.notEqual(outline, 'none', 'keyboard focus is not visible');
     const [png] = await Promise.all([t.page.waitForEvent('download'), t.page.click('#export-png')]);
     const bytes = await readFile(await png.path());
     assert.deepEqual([...bytes.subarray(1, 4)], [0x50, 0x4e, 0x47], 'the figure export is not a PNG');
@@ -159,6 +167,8 @@ test('the vocal view shows reached points, ellipses, vowels and the area functio
 test('an invalid parameter shows its message next to the field and the run keeps going', async () => {
   await withPage('invalid-parameter', '/?env=arm&seed=1', {}, async (t) => {
     await t.page.click('#advanced summary');
+    const xs = await t.page.$$eval('#params .grid input', (els) => els.map((e) => Math.round(e.getBoundingClientRect().x)));
+    assert.equal(new Set(xs).size, 1, `the parameter inputs are not in one column: ${xs}`);
     await t.page.fill('#p-k_sm', '0');
     await t.page.waitForFunction(() => document.querySelector('#e-k_sm').textContent.length > 0);
     const msg = await t.page.textContent('#e-k_sm');

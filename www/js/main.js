@@ -190,7 +190,7 @@ function draw(force) {
     sensoryBounds: c.sensoryBounds,
     axes: c.axes,
     density: c.density,
-    interest: c.interest,
+    interest: snap.updates > 0 ? c.interest : null,
     reachable: snap.env === 'vocal' ? c.reachable : null,
     ellipses: snap.env === 'vocal' ? c.ellipses : null,
     joints: snap.env === 'arm' ? c.joints : null,
