@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """scikit-learn's side of the Gaussian-mixture benchmark (core/benches/gmm.rs).
 
-    pip install scikit-learn==1.9.1          # numpy 2.4.6, scipy 1.17.1
+    pip install -r tests/oracles/requirements.txt   # scikit-learn 1.9.1, numpy 2.4.6, scipy 1.17.1, threadpoolctl 3.8.0
     python3 tests/oracles/bench_sklearn.py --write   # (re)writes tests/fixtures/gmm_bench.json
     cargo bench -p babble --bench gmm              # the Rust side (criterion)
     python3 tests/oracles/bench_sklearn.py         # times scikit-learn, prints the ratio
@@ -64,11 +64,15 @@ def write():
     print("wrote", os.path.relpath(FIX))
 
 
-def rust_estimate(name):
-    p = os.path.join(CRIT, "gmm", name, "new", "estimates.json")
-    if not os.path.exists(p):
+def rust_estimate(name, group="gmm"):
+    """(median, fastest sample) of a criterion benchmark, in seconds."""
+    p = os.path.join(CRIT, group, name, "new")
+    if not os.path.exists(os.path.join(p, "estimates.json")):
         return None
-    return json.load(open(p))["median"]["point_estimate"] * 1e-9  # ns → s
+    med = json.load(open(os.path.join(p, "estimates.json")))["median"]["point_estimate"] * 1e-9  # ns → s
+    smp = json.load(open(os.path.join(p, "sample.json")))
+    fastest = min(t / i for t, i in zip(smp["times"], smp["iters"])) * 1e-9
+    return med, fastest
 
 
 def main():
@@ -86,13 +90,14 @@ def main():
     kw = dict(n_components=k, covariance_type="full", tol=1e-3, max_iter=100, reg_covar=1e-6,
               weights_init=np.array(e["init"]["weights"]), means_init=np.array(e["init"]["means"]).reshape(k, d),
               precisions_init=prec, init_params="random", random_state=0)
-    times = []
+    times, cpu = [], []
     with threadpool_limits(limits=1):
         for _ in range(15):
             g = GaussianMixture(**kw)
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.thread_time()
             g.fit(X)
             times.append(time.perf_counter() - t)
+            cpu.append(time.thread_time() - c)
         # One EM iteration of the sensorimotor model's size, for reference.
         o = f["online"]
         L = np.array(o["lot"]).reshape(-1, 9)
@@ -106,19 +111,27 @@ def main():
             t = time.perf_counter()
             g9.fit(L)
             t9.append(time.perf_counter() - t)
-    sk = float(np.median(times))
+    sk, sk_min = float(np.median(times)), float(np.min(times))
     print(f"scikit-learn {sklearn.__version__} (1 thread): EM K={k}, n={len(X)}, d={d}: "
-          f"median {sk * 1e3:.2f} ms, n_iter {g.n_iter_}, lower bound {g.lower_bound_:.12f}")
+          f"median {sk * 1e3:.2f} ms (fastest {sk_min * 1e3:.2f} ms), n_iter {g.n_iter_}, lower bound {g.lower_bound_:.12f}")
     print(f"scikit-learn: one EM iteration K=28, n=400, d=9 (max_iter=1): median {np.median(t9) * 1e3:.2f} ms")
     ours = rust_estimate("em_k12_n4800_d4")
     if ours is None:
         print("no criterion result under target/criterion/gmm/em_k12_n4800_d4: run `cargo bench -p babble --bench gmm` first")
         return
-    print(f"babble (criterion median): {ours * 1e3:.2f} ms  →  babble is {sk / ours:.1f}× faster than scikit-learn")
-    for name in ["online_update_k28_n400_d9", "conditional_sample_k28_2to7"]:
+    print(f"babble: median {ours[0] * 1e3:.2f} ms (fastest {ours[1] * 1e3:.2f} ms)  →  babble is "
+          f"{sk / ours[0]:.1f}× faster than scikit-learn by medians, {sk_min / ours[1]:.1f}× by fastest runs")
+    sk_cpu = float(np.median(cpu))
+    ours_cpu = rust_estimate("em_k12_n4800_d4", "gmm_cpu")
+    if ours_cpu is not None:
+        print(f"thread CPU time: scikit-learn median {sk_cpu * 1e3:.2f} ms, babble median {ours_cpu[0] * 1e3:.2f} ms"
+              f"  →  babble is {sk_cpu / ours_cpu[0]:.1f}× faster (CPU time, unaffected by waiting for a core)")
+    for name in ["online_update_k28_n400_d9", "conditional_sample_k28_2to7", "conditioner_build_k28_2to7"]:
         v = rust_estimate(name)
+        c = rust_estimate(name, "gmm_cpu")
         if v is not None:
-            print(f"babble {name}: {v * 1e6:.3f} µs")
+            cpu_txt = f", CPU time median {c[0] * 1e6:.3f} µs" if c is not None else ""
+            print(f"babble {name}: median {v[0] * 1e6:.3f} µs (fastest {v[1] * 1e6:.3f} µs){cpu_txt}")
 
 
 if __name__ == "__main__":

@@ -1,10 +1,12 @@
 //! `babble::gmm` against the reference libraries (scikit-learn 1.9.1, gmr
-//! 2.0.3; fixtures written by `tests/oracles/gen.py`), exact identities,
+//! 2.0.3; fixtures written by `tests/oracles/gen.py`; agreement to 1e-12
+//! relative, measured ≤ 1e-13), exact identities,
 //! properties and degenerate cases (issue 2).
 
 use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
 use babble::{Error, prng};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use serde::Deserialize;
 
 // ---------------------------------------------------------------- fixtures
@@ -151,14 +153,14 @@ fn em_against_sklearn(name: &str) {
             &[run.lower_bound],
             1e-12,
         );
-        check_gmm(&what, &g, &run.weights, &run.means, &run.covariances, 1e-10);
+        check_gmm(&what, &g, &run.weights, &run.means, &run.covariances, 1e-12);
         if run.converged {
             let ss = g.score_samples(&f.data).unwrap();
             close(
                 &format!("{what} score_samples"),
                 &ss,
                 &f.score_samples,
-                1e-10,
+                1e-12,
             );
         }
     }
@@ -310,21 +312,21 @@ fn conditioning_matches_gmr() {
         for c in &m.cases {
             let what = format!("{} at x = {:?}", m.name, c.x);
             let cg = g.condition(&m.given, &c.x).unwrap();
-            check_gmm(&what, &cg, &c.weights, &c.means, &c.covariances, 1e-10);
+            check_gmm(&what, &cg, &c.weights, &c.means, &c.covariances, 1e-12);
             close(
                 &format!("{what} conditioner weights"),
                 cond.weights(&c.x),
                 &c.weights,
-                1e-10,
+                1e-12,
             );
             let mut y = vec![0.0; dy];
             cond.predict(&c.x, &mut y);
-            close(&format!("{what} predict"), &y, &c.predict, 1e-10);
+            close(&format!("{what} predict"), &y, &c.predict, 1e-12);
             close(
                 &format!("{what} mixture_mean"),
                 &cg.mixture_mean(),
                 &c.predict,
-                1e-10,
+                1e-12,
             );
             let mut cov = vec![0.0; dy * dy];
             cond.covariance(&c.x, &mut cov);
@@ -332,20 +334,20 @@ fn conditioning_matches_gmr() {
                 &format!("{what} total covariance"),
                 &cov,
                 &c.total_covariance,
-                1e-10,
+                1e-12,
             );
             close(
                 &format!("{what} mixture_covariance"),
                 &cg.mixture_covariance(),
                 &c.total_covariance,
-                1e-10,
+                1e-12,
             );
         }
         let n = m.density.len();
         let dens: Vec<f64> = (0..n)
             .map(|i| g.density(&m.density_points[i * m.dim..(i + 1) * m.dim]))
             .collect();
-        close(&format!("{} density", m.name), &dens, &m.density, 1e-10);
+        close(&format!("{} density", m.name), &dens, &m.density, 1e-12);
     }
 }
 
@@ -384,7 +386,7 @@ fn online_alpha_one_is_one_batch_iteration() {
         // and against scikit-learn's one iteration
         let r = &f.runs[0];
         assert_eq!(r.max_iter, 1);
-        check_gmm(name, on.gmm(), &r.weights, &r.means, &r.covariances, 1e-10);
+        check_gmm(name, on.gmm(), &r.weights, &r.means, &r.covariances, 1e-12);
         close(
             "lot log-likelihood",
             &[on.last_log_likelihood()],
@@ -546,7 +548,8 @@ fn draw(g: &Gmm, n: usize, seed: u64) -> Vec<f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+    // A fixed seed: the same cases on every run (CI is deterministic).
+    #![proptest_config(ProptestConfig { cases: 16, rng_seed: RngSeed::Fixed(2013), ..ProptestConfig::default() })]
 
     #[test]
     fn cholesky_reproduces_the_covariance(dim in 1usize..8, a in prop::collection::vec(-2.0f64..2.0, 64), ridge in 1e-3f64..1.0) {
@@ -884,4 +887,246 @@ fn bad_input_is_an_error_naming_what_to_change() {
         g3.condition(&[0], &[f64::INFINITY]),
         Err(Error::InvalidData(_))
     ));
+}
+
+// ------------------------------------------------- allocation-free inference
+
+/// Counts heap allocations made by the current thread (tests run on several
+/// threads; each reads only its own counter).
+struct CountingAlloc;
+
+std::thread_local! {
+    static ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+// SAFETY: forwards every call unchanged to the system allocator; the counter
+// is a const-initialised thread-local `Cell`, which does not allocate.
+unsafe impl std::alloc::GlobalAlloc for CountingAlloc {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { std::alloc::System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { std::alloc::System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { std::alloc::System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAlloc = CountingAlloc;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}
+
+#[test]
+fn conditioner_inference_allocates_nothing() {
+    let g = random_gmm(9, 28, 5);
+    let mut c = g.conditioner(&[7, 8]).unwrap();
+    let mut rng = prng(1);
+    let (x, mut y, mut cov) = ([0.2, -0.1], [0.0; 7], [0.0; 49]);
+    let before = allocations();
+    for _ in 0..100 {
+        c.sample(&x, &mut rng, &mut y);
+        c.predict(&x, &mut y);
+        let _ = c.weights(&x);
+        c.covariance(&x, &mut cov);
+    }
+    assert_eq!(allocations() - before, 0, "Conditioner inference allocated");
+    // the counter works
+    let v = vec![1.0f64; 3];
+    assert!(allocations() > before, "{v:?}");
+}
+
+// ------------------------------------------------------------------ serde
+
+#[test]
+fn serde_round_trip_validates() {
+    let g = mixture_4d();
+    let json = serde_json::to_string(&g).unwrap();
+    assert!(json.contains("\"covariances\""));
+    let back: Gmm = serde_json::from_str(&json).unwrap();
+    close("weights", back.weights(), g.weights(), 1e-15);
+    close("means", back.means(), g.means(), 0.0);
+    close(
+        "covariances",
+        &all_covariances(&back),
+        &all_covariances(&g),
+        1e-14,
+    );
+    let bad = r#"{"dim":1,"weights":[1.0],"means":[0.0],"covariances":[-1.0]}"#;
+    assert!(serde_json::from_str::<Gmm>(bad).is_err());
+}
+
+// ------------------------------------------- the sensorimotor model's use
+
+#[test]
+fn online_em_at_the_paper_scale_stays_finite_and_learns() {
+    // A 7-joint planar arm (lengths ∝ (2/3)^i, joint range ±π/3): m ∈ R⁷,
+    // s = hand position ∈ R²; the model is over (m, s) ∈ R⁹, K = 28, lots of
+    // 400, α from 0.1 to 0.01 logarithmically (Section IV).
+    use rand::RngExt;
+    let mut rng = prng(21);
+    let lengths: Vec<f64> = (0..7).map(|i| (2.0f64 / 3.0).powi(i)).collect();
+    let total: f64 = lengths.iter().sum();
+    let lot = |rng: &mut babble::Prng| -> Vec<f64> {
+        let mut out = Vec::with_capacity(400 * 9);
+        for _ in 0..400 {
+            let m: Vec<f64> = (0..7)
+                .map(|_| (rng.random::<f64>() - 0.5) * 2.0 * std::f64::consts::FRAC_PI_3)
+                .collect();
+            let (mut a, mut x, mut y) = (0.0, 0.0, 0.0);
+            for (mi, li) in m.iter().zip(&lengths) {
+                a += mi;
+                x += li * a.cos() / total;
+                y += li * a.sin() / total;
+            }
+            out.extend_from_slice(&m);
+            out.extend_from_slice(&[x, y]);
+        }
+        out
+    };
+    let first = lot(&mut rng);
+    let config = EmConfig {
+        n_components: 28,
+        ..EmConfig::default()
+    };
+    let (g0, _) = fit_em(&first, 9, &config, Init::KMeans, &mut rng).unwrap();
+    let test = lot(&mut rng);
+    let score = |g: &Gmm| g.score_samples(&test).unwrap().iter().sum::<f64>() / 400.0;
+    let s0 = score(&g0);
+    let g_start = g0.clone();
+    let mut on = OnlineEm::new(g0, OnlineEmConfig::default()).unwrap();
+    let n = 40;
+    for t in 0..n {
+        let alpha = 0.1 * 0.1f64.powf(t as f64 / (n - 1) as f64);
+        let b = lot(&mut rng);
+        on.update(&b, alpha, &mut rng).unwrap();
+        let g = on.gmm();
+        assert!(
+            g.weights().iter().chain(g.means()).all(|v| v.is_finite()),
+            "update {t}"
+        );
+    }
+    let s1 = score(on.gmm());
+    assert!(
+        s1.is_finite() && s1 > s0,
+        "held-out log-likelihood {s0} → {s1}"
+    );
+    // Inverse model: infer m from s with a precomputed conditioner (GMR
+    // mean); the arm must land 3× closer to the goal than the constant
+    // guess m = 0 (the goal set's spread).
+    let hand = |m: &[f64]| {
+        let (mut a, mut x, mut y) = (0.0, 0.0, 0.0);
+        for (mi, li) in m.iter().zip(&lengths) {
+            a += mi;
+            x += li * a.cos() / total;
+            y += li * a.sin() / total;
+        }
+        (x, y)
+    };
+    let reach_error = |g: &Gmm| {
+        let mut c = g.conditioner(&[7, 8]).unwrap();
+        let mut m = [0.0; 7];
+        let mut err = 0.0;
+        for row in test.chunks(9) {
+            c.predict(&row[7..], &mut m);
+            let (x, y) = hand(&m);
+            err += ((x - row[7]).powi(2) + (y - row[8]).powi(2)).sqrt() / 400.0;
+        }
+        err
+    };
+    let (hx, hy) = hand(&[0.0; 7]);
+    let baseline: f64 = test
+        .chunks(9)
+        .map(|r| ((hx - r[7]).powi(2) + (hy - r[8]).powi(2)).sqrt())
+        .sum::<f64>()
+        / 400.0;
+    let err = reach_error(on.gmm());
+    assert!(
+        err < 0.3 * baseline,
+        "mean reaching error {err} (constant guess {baseline}, batch start {})",
+        reach_error(&g_start)
+    );
+}
+
+#[test]
+fn online_update_equals_the_textbook_stepwise_formulas() {
+    // One pass at α = 0.3 against s ← (1−α) s + α·(lot statistics) in the
+    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (numerics.md),
+    // followed by π = s0/Σ s0, μ = s1/s0, Σ = S2/s0 − μμᵀ.
+    let start = random_gmm(3, 3, 9);
+    let lot = draw(&random_gmm(3, 3, 10), 150, 11);
+    let (alpha, reg, d, k, n) = (0.3, 1e-6, 3, 3, 150);
+    let config = OnlineEmConfig {
+        passes: 1,
+        reg_covar: reg,
+        weight_floor: 0.0,
+        ..OnlineEmConfig::default()
+    };
+    let mut on = OnlineEm::new(start.clone(), config).unwrap();
+    on.update(&lot, alpha, &mut prng(0)).unwrap();
+    // responsibilities from single-component mixtures
+    let comps: Vec<Gmm> = (0..k)
+        .map(|c| Gmm::new(d, &[1.0], start.mean(c), &start.covariance(c)).unwrap())
+        .collect();
+    let mut s0 = vec![0.0; k];
+    let mut s1 = vec![0.0; k * d];
+    let mut s2 = vec![0.0; k * d * d];
+    for c in 0..k {
+        let (w, m, cv) = (start.weights()[c], start.mean(c), start.covariance(c));
+        s0[c] = (1.0 - alpha) * w;
+        for a in 0..d {
+            s1[c * d + a] = (1.0 - alpha) * w * m[a];
+            for b in 0..d {
+                s2[(c * d + a) * d + b] = (1.0 - alpha) * w * (cv[a * d + b] + m[a] * m[b]);
+            }
+        }
+    }
+    let mut nk = vec![10.0 * f64::EPSILON; k];
+    let mut sx = vec![0.0; k * d];
+    let mut sxx = vec![0.0; k * d * d];
+    for x in lot.chunks(d) {
+        let l: Vec<f64> = (0..k)
+            .map(|c| start.weights()[c].ln() + comps[c].log_density(x))
+            .collect();
+        let lp = start.log_density(x);
+        for c in 0..k {
+            let r = (l[c] - lp).exp();
+            nk[c] += r;
+            for a in 0..d {
+                sx[c * d + a] += r * x[a];
+                for b in 0..d {
+                    sxx[(c * d + a) * d + b] += r * x[a] * x[b];
+                }
+            }
+        }
+    }
+    for c in 0..k {
+        s0[c] += alpha * nk[c] / n as f64;
+        for a in 0..d {
+            s1[c * d + a] += alpha * sx[c * d + a] / n as f64;
+            for b in 0..d {
+                let regb = if a == b { reg * nk[c] } else { 0.0 };
+                s2[(c * d + a) * d + b] += alpha * (sxx[(c * d + a) * d + b] + regb) / n as f64;
+            }
+        }
+    }
+    let tot: f64 = s0.iter().sum();
+    let g = on.gmm();
+    for c in 0..k {
+        close("π", &[g.weights()[c]], &[s0[c] / tot], 1e-12);
+        let mu: Vec<f64> = (0..d).map(|a| s1[c * d + a] / s0[c]).collect();
+        close("μ", g.mean(c), &mu, 1e-12);
+        let cov: Vec<f64> = (0..d * d)
+            .map(|ab| s2[c * d * d + ab] / s0[c] - mu[ab / d] * mu[ab % d])
+            .collect();
+        close("Σ", &g.covariance(c), &cov, 1e-11);
+    }
 }
