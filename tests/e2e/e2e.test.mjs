@@ -229,6 +229,7 @@ test('embed mode shows only the canvas and a minimal control bar', async () => {
     assert.ok(await t.page.isVisible('#play'));
     const box = await t.page.locator('#view').boundingBox();
     assert.ok(box.height > 250 && box.height <= 420 && box.width <= 480, `canvas ${box.width}×${box.height} does not fill the frame`);
+    assert.ok(Math.abs(box.x - (480 - box.x - box.width)) < 4, `the canvas is not centred (x = ${box.x}, width ${box.width})`);
     const scroll = await t.page.evaluate(() => document.documentElement.scrollHeight);
     assert.ok(scroll <= 421, `embed page scrolls (${scroll} px)`);
   });
