@@ -322,7 +322,15 @@ export function drawAreaFunction(canvas, areas, maxArea) {
 function niceMax(v) {
   if (!(v > 0)) return 1;
   const p = 10 ** Math.floor(Math.log10(v));
-  for (const k of [1, 2, 2.5, 5, 10]) if (k * p >= v) return k * p;
+  for (const k of [1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10]) if (k * p >= v * (1 - 1e-12)) return k * p;
+  return 10 * p;
+}
+
+/** A 1-2-5 tick step giving about 4 to 8 ticks up to `max`. */
+function tickStep(max) {
+  const raw = max / 6;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  for (const k of [1, 2, 5, 10]) if (k * p >= raw * (1 - 1e-12)) return k * p;
   return 10 * p;
 }
 
@@ -353,14 +361,14 @@ export function drawCurves(canvas, series, opts = {}) {
   ctx.lineWidth = 1;
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
-  const yticks = niceMax(ymax / 5);
+  const yticks = tickStep(ymax);
   for (let v = 0; v <= ymax + 1e-12; v += yticks) {
     ctx.beginPath(); ctx.moveTo(box.x, Y(v) + 0.5); ctx.lineTo(box.x + box.w, Y(v) + 0.5); ctx.stroke();
     ctx.fillText(String(Number(v.toPrecision(3))), box.x - 6, Y(v));
   }
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
-  const xticks = niceMax(xmax / 5);
+  const xticks = tickStep(xmax);
   for (let v = 0; v <= xmax + 1e-9; v += xticks) {
     ctx.fillText(String(Number(v.toPrecision(4))), X(v), box.y + box.h + 4);
   }
@@ -399,6 +407,11 @@ export function drawCurves(canvas, series, opts = {}) {
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   let ly = box.y + 12;
+  const labelled = series.filter((s) => s.label);
+  if (labelled.length) {
+    ctx.fillStyle = 'rgba(255,255,255,0.85)';
+    ctx.fillRect(box.x + box.w - 156, box.y + 3, 152, 16 * labelled.length + 2);
+  }
   for (const s of series) {
     if (!s.label) continue;
     ctx.fillStyle = s.color;
