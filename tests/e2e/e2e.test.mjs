@@ -291,9 +291,26 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
   await withPage('speed', '/?env=arm&strategy=sagg-riac&seed=1&speed=400', {}, async (t) => {
     await t.page.click('#play');
     await t.page.waitForTimeout(8000);
-    const m = await t.page.evaluate(() => ({ ips: Number(document.body.dataset.ips), fps: Number(document.body.dataset.fps), iteration: Number(document.body.dataset.iteration) }));
+    const m = await t.page.evaluate(() => ({ ips: Number(document.body.dataset.ips), fps: Number(document.body.dataset.fps), iteration: Number(document.body.dataset.iteration), stepMs: Number(document.body.dataset.stepMs), drawMs: Number(document.body.dataset.drawMs) }));
     await t.page.click('#play');
-    const report = `arm SAGG-RIAC in the page, 400 iterations per frame: ${Math.round(m.ips)} iterations/s at ${m.fps.toFixed(1)} frames/s (${m.iteration} iterations in ~8 s, headless Chromium)`;
+    // The same run without drawing, in the page's thread: the core's own speed in wasm, and
+    // the share of the sensorimotor + interest updates (one per sm_step = 400 iterations).
+    const raw = await t.page.evaluate(() => {
+      const lab = new wasm_bindgen.Lab('arm', { strategy: 'sagg-riac' }, 1); // eslint-disable-line no-undef
+      const times = [];
+      for (let u = 0; u < 30; u++) {
+        const t0 = performance.now();
+        lab.step(399);
+        const t1 = performance.now();
+        lab.step(1); // the iteration that triggers the update
+        times.push([t1 - t0, performance.now() - t1]);
+      }
+      lab.free();
+      const plain = times.reduce((a, x) => a + x[0], 0) / (30 * 399);
+      const update = times.reduce((a, x) => a + x[1], 0) / 30;
+      return { ips: 12000 / times.reduce((a, x) => a + x[0] + x[1], 0) * 1000, plainUs: plain * 1000, updateMs: update };
+    });
+    const report = `arm SAGG-RIAC in the page, 400 iterations per frame: ${Math.round(m.ips)} iterations/s at ${m.fps.toFixed(1)} frames/s while drawing (${m.iteration} iterations in ~8 s, headless Chromium; per frame ${m.stepMs.toFixed(1)} ms stepping + ${m.drawMs.toFixed(1)} ms drawing); without drawing over the first 30 updates: ${Math.round(raw.ips)} iterations/s, ${raw.plainUs.toFixed(1)} µs per iteration + ${raw.updateMs.toFixed(1)} ms per update`;
     console.log(report);
     await writeFile(join(shots, 'speed.txt'), `${report}\n`);
     assert.ok(m.ips > 0 && m.fps > 0, 'no speed measured');

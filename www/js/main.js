@@ -18,7 +18,7 @@ const app = {
   compare: null, // { runs, summary } after a comparison
   worker: null,
   cache: { iteration: -1, updates: -1 },
-  perf: { t0: 0, iters0: 0, frames: 0, ips: 0, fps: 0 },
+  perf: { t0: 0, iters0: 0, frames: 0, stepMs: 0, drawMs: 0, ips: 0, fps: 0 },
   nextEval: EVAL_EVERY,
   failed: false,
 };
@@ -135,7 +135,7 @@ function setPlaying(on) {
   app.playing = on;
   $('play').textContent = on ? 'Pause' : 'Play';
   $('play').setAttribute('aria-pressed', on ? 'true' : 'false');
-  app.perf = { t0: performance.now(), iters0: app.lab ? app.lab.snapshot().iteration : 0, frames: 0, ips: app.perf.ips, fps: app.perf.fps };
+  app.perf = { t0: performance.now(), iters0: app.lab ? app.lab.snapshot().iteration : 0, frames: 0, stepMs: 0, drawMs: 0, ips: app.perf.ips, fps: app.perf.fps };
 }
 
 function fmt(v, digits = 3) {
@@ -213,23 +213,31 @@ function draw(force) {
 
 function frame(now) {
   if (app.playing && app.lab && !app.failed) {
+    const t0 = performance.now();
     step(app.state.speed);
+    const t1 = performance.now();
+    draw(false);
     const p = app.perf;
+    p.stepMs += t1 - t0;
+    p.drawMs += performance.now() - t1;
     p.frames++;
     const dt = now - p.t0;
     if (dt >= 1000) {
       const it = app.lab.snapshot().iteration;
       p.ips = ((it - p.iters0) * 1000) / dt;
       p.fps = (p.frames * 1000) / dt;
+      document.body.dataset.stepMs = String(p.stepMs / p.frames);
+      document.body.dataset.drawMs = String(p.drawMs / p.frames);
       p.t0 = now;
       p.iters0 = it;
       p.frames = 0;
+      p.stepMs = 0;
+      p.drawMs = 0;
       $('s-ips').textContent = `${Math.round(p.ips).toLocaleString('en')} it/s · ${Math.round(p.fps)} fps`;
       document.body.dataset.ips = String(p.ips);
       document.body.dataset.fps = String(p.fps);
     }
   }
-  if (app.playing) draw(false);
   requestAnimationFrame(frame);
 }
 
