@@ -169,7 +169,13 @@ function draw(force) {
     c.joints = lab.joints();
     c.area = lab.areaFunction();
   }
-  if (force || snap.updates !== c.updates) {
+  // The model layers change once per update (every sm_step iterations); the interest heatmap
+  // costs a histogram and a Gaussian filter, so it is refreshed at most 4 times per second
+  // while running (always when paused, stepped or reset).
+  const now = performance.now();
+  if (force || (snap.updates !== c.updates && (!app.playing || now - (c.modelAt || 0) > 250))) {
+    c.modelAt = now;
+    c.updates = snap.updates;
     const interest = lab.interestRgba();
     c.interest = interest.length ? { rgba: interest, w: lab.interestWidth(), h: lab.interestHeight() } : null;
     c.ellipses = lab.ellipses();
@@ -182,7 +188,6 @@ function draw(force) {
     c.axes = lab.sensoryAxes();
   }
   c.iteration = snap.iteration;
-  c.updates = snap.updates;
   const sagg = snap.strategy.startsWith('sagg');
   drawView($('view'), {
     env: snap.env,
@@ -208,7 +213,11 @@ function draw(force) {
   $('s-coverage').dataset.value = String(snap.coverage);
   $('s-error').textContent = fmt(snap.error);
   document.body.dataset.iteration = String(snap.iteration);
-  drawCurves($('curve'), [{ label: STRATEGY_LABELS[snap.strategy], color: STRATEGY_COLORS[snap.strategy], x: app.curve.updates, y: app.curve.errors }], { xmax: Math.max(EVAL_EVERY, snap.updates) });
+  const curveKey = `${app.curve.updates.length}/${snap.strategy}/${app.nextEval}`;
+  if (force || curveKey !== c.curveKey) {
+    c.curveKey = curveKey;
+    drawCurves($('curve'), [{ label: STRATEGY_LABELS[snap.strategy], color: STRATEGY_COLORS[snap.strategy], x: app.curve.updates, y: app.curve.errors }], { xmax: app.nextEval });
+  }
 }
 
 function frame(now) {
@@ -243,7 +252,7 @@ function frame(now) {
 
 function setEnv(env) {
   app.state.env = env;
-  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-selected', b.dataset.env === env ? 'true' : 'false');
+  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-pressed', b.dataset.env === env ? 'true' : 'false');
   reset();
 }
 
@@ -469,7 +478,7 @@ async function main() {
   $('speed').value = String(app.state.speed);
   for (const f of PARAM_FIELDS) $(`p-${f}`).value = String(params[f]);
   $('eval-every').textContent = String(EVAL_EVERY);
-  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-selected', b.dataset.env === app.state.env ? 'true' : 'false');
+  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-pressed', b.dataset.env === app.state.env ? 'true' : 'false');
   wire();
   if (!reset()) {
     // A link with a refused parameter: show the messages, start from the paper's values.

@@ -9,12 +9,20 @@ function base64Bytes(b64) {
   return bytes;
 }
 
+async function compileBytes(bytes) {
+  try {
+    return await WebAssembly.compile(bytes);
+  } catch (e) {
+    throw new Error(`this browser cannot compile the lab's WebAssembly (it needs WebAssembly SIMD: Chrome or Edge 91+, Firefox 89+, Safari 16.4+): ${e.message}`);
+  }
+}
+
 async function compileWasm() {
-  if (globalThis.BABBLE_WASM_B64) return WebAssembly.compile(base64Bytes(globalThis.BABBLE_WASM_B64));
+  if (globalThis.BABBLE_WASM_B64) return compileBytes(base64Bytes(globalThis.BABBLE_WASM_B64));
   const url = new URL('pkg/babble_web_bg.wasm', document.baseURI);
   const response = await fetch(url);
   if (!response.ok) throw new Error(`cannot load ${url}: HTTP ${response.status}`);
-  return WebAssembly.compile(await response.arrayBuffer());
+  return compileBytes(await response.arrayBuffer());
 }
 
 /** Loads the module once; returns { Lab, module } (module: a WebAssembly.Module, for the worker). */
