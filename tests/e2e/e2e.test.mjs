@@ -91,18 +91,20 @@ async function pixelStats(page, selector, colours = {}) {
     const distinct = new Set();
     let differing = 0;
     let neutral = 0; // light, colourless pixels: the reached-point density
+    let warm = 0; // red-orange-yellow pixels: the interest heatmap
     const near = Object.fromEntries(Object.keys(cols).map((k) => [k, 0]));
     const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
     const targets = Object.entries(cols).map(([k, h]) => [k, hex(h)]);
     for (let i = 0; i < d.length; i += 4) {
       distinct.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      if (d[i] > 120 && d[i + 2] < 80 && d[i] - d[i + 2] > 80) warm++;
       if (d[i] > 110 && Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) < 12) neutral++;
       if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 30) differing++;
       for (const [k, t] of targets) {
         if (Math.abs(d[i] - t[0]) + Math.abs(d[i + 1] - t[1]) + Math.abs(d[i + 2] - t[2]) < 40) near[k]++;
       }
     }
-    return { neutral, distinct: distinct.size, differing: differing / (d.length / 4), near, width: c.width, height: c.height };
+    return { neutral, warm, distinct: distinct.size, differing: differing / (d.length / 4), near, width: c.width, height: c.height };
   }, [selector, colours]);
 }
 
@@ -121,6 +123,8 @@ test('the arm view loads with no console error and draws the arm, the points and
     assert.ok(s.differing > 0.2, `only ${(100 * s.differing).toFixed(1)} % of the view differs from the background`);
     assert.ok(s.near.arm > 100, `the arm is not drawn (${s.near.arm} red pixels)`);
     assert.ok(s.near.goal > 10, `the goal is not drawn (${s.near.goal} green pixels)`);
+    assert.ok(s.warm > 500, `the interest heatmap is not drawn (${s.warm} warm pixels)`);
+    assert.ok(s.neutral > 500, `the reached points are not drawn (${s.neutral} grey-white pixels)`);
     await t.page.locator('.stage').screenshot({ path: join(shots, 'stage-arm.png') });
     // Every control has an accessible name, and keyboard focus is visible.
     const unnamed = await t.page.$$eval('input, select, button', (els) => els
@@ -313,6 +317,13 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     const report = `arm SAGG-RIAC in the page, 400 iterations per frame: ${Math.round(m.ips)} iterations/s at ${m.fps.toFixed(1)} frames/s while drawing (${m.iteration} iterations in ~8 s, headless Chromium; per frame ${m.stepMs.toFixed(1)} ms stepping + ${m.drawMs.toFixed(1)} ms drawing); without drawing over the first 30 updates: ${Math.round(raw.ips)} iterations/s, ${raw.plainUs.toFixed(1)} µs per iteration + ${raw.updateMs.toFixed(1)} ms per update`;
     console.log(report);
     await writeFile(join(shots, 'speed.txt'), `${report}\n`);
+    // Longer runs for the README's screenshots (docs/screenshot-*.png are copies of these).
+    await t.page.locator('.stage').screenshot({ path: join(shots, 'readme-arm.png') });
+    await t.page.click('#tab-vocal');
+    await t.page.click('#play');
+    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 60, null, { timeout: 120000 });
+    await t.page.click('#play');
+    await t.page.locator('.stage').screenshot({ path: join(shots, 'readme-vocal.png') });
     assert.ok(m.ips > 0 && m.fps > 0, 'no speed measured');
   });
 });

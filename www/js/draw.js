@@ -270,7 +270,7 @@ export function drawView(canvas, d) {
   const items = [['#ffffff', 'reached points']];
   if (d.goal) items.push(['#3cff8f', d.goalLabel || 'goal']);
   if (d.ellipses && d.ellipses.length) items.push(['#ffd23f', 'mixture, 1 σ']);
-  if (d.interest) items.push(['#ff8c1a', 'interest']);
+  if (d.interest) items.push(['#ff9900', 'interest']);
   let y = g.box.y + 12;
   for (const [c, label] of items) {
     ctx.fillStyle = 'rgba(0,0,0,0.6)';

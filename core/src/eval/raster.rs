@@ -194,9 +194,10 @@ impl Density {
 }
 
 /// A heat map of non-negative values (row-major `width × height`, row 0 at the
-/// top) as RGBA, scaled by the maximum: black-red-yellow-white ("hot"), with
-/// opacity growing with the value (zero is transparent). Non-finite or negative
-/// values count as zero; an all-zero map is fully transparent.
+/// top) as RGBA, scaled by the maximum: transparent → dark red → orange →
+/// yellow (never white: the density layer drawn over it is white), opacity
+/// growing with the value (zero is transparent). Non-finite or negative values
+/// count as zero; an all-zero map is fully transparent.
 #[must_use]
 pub fn heat_rgba(values: &[f64]) -> Vec<u8> {
     let max = values
@@ -214,11 +215,12 @@ pub fn heat_rgba(values: &[f64]) -> Vec<u8> {
         } else {
             0.0
         };
-        // three linear ramps: red 0–⅓, green ⅓–⅔, blue ⅔–1
-        let r = (3.0 * t).min(1.0);
-        let g = (3.0 * t - 1.0).clamp(0.0, 1.0);
-        let b = (3.0 * t - 2.0).clamp(0.0, 1.0);
-        let a = libm::sqrt(t).min(1.0) * 0.85;
+        // red ramps up over 0–½, green over ½–1 up to 0.8: dark red → orange → yellow,
+        // never white (white is the reached-point density drawn over it)
+        let r = (2.0 * t).min(1.0);
+        let g = 0.8 * (2.0 * t - 1.0).clamp(0.0, 1.0);
+        let b = 0.0;
+        let a = libm::sqrt(t).min(1.0) * 0.8;
         px.copy_from_slice(&[
             (255.0 * r) as u8,
             (255.0 * g) as u8,
@@ -329,9 +331,9 @@ mod tests {
     fn heat_scales_by_the_maximum() {
         let h = heat_rgba(&[0.0, 0.5, 1.0, f64::NAN]);
         assert_eq!(&h[0..4], &[0, 0, 0, 0]);
-        assert_eq!(&h[8..12], &[255, 255, 255, 216]);
+        assert_eq!(&h[8..12], &[255, 204, 0, 204]); // the maximum: yellow
         assert_eq!(h[4], 255); // half: red saturated
-        assert!(h[5] > 100 && h[5] < 155); // green half-way
+        assert_eq!(h[5], 0); // green starts at half
         assert_eq!(&h[12..16], &[0, 0, 0, 0]);
         assert!(heat_rgba(&[0.0; 3]).iter().all(|&b| b == 0));
     }
@@ -346,7 +348,7 @@ mod tests {
         };
         let px = histogram_rgba(&h);
         assert_eq!(px[3], 0); // top-left: empty
-        assert_eq!(&px[8..12], &[255, 255, 255, 216]); // bottom-left: the maximum
+        assert_eq!(&px[8..12], &[255, 204, 0, 204]); // bottom-left: the maximum
         let mut d = Density::new(&B, 2, 2).unwrap();
         d.add(&[0.5, 1.5], 2);
         assert_eq!(d.occupied(), vec![false, true, false, false]);
