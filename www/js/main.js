@@ -132,7 +132,9 @@ function reset() {
 }
 
 function setPlaying(on) {
+  const wasPlaying = app.playing;
   app.playing = on;
+  if (wasPlaying && !on && app.lab) draw(true); // bring the throttled layers up to date
   $('play').textContent = on ? 'Pause' : 'Play';
   $('play').setAttribute('aria-pressed', on ? 'true' : 'false');
   app.perf = { t0: performance.now(), iters0: app.lab ? app.lab.snapshot().iteration : 0, frames: 0, stepMs: 0, drawMs: 0, ips: app.perf.ips, fps: app.perf.fps };
