@@ -51,8 +51,12 @@
 //!   fewer than dim + 1 tuples (π_k · n < dim + 1) is re-seeded — mean on a
 //!   window tuple drawn uniformly, covariance the window's covariance, weight
 //!   1/K_I, the others renormalised (counted in [`InterestCounters::reseeds`]).
-//!   A component that dies during a fit has ≈ 0 weight and Σ_tc ≈ 0, so it
-//!   plays no part in the interest until it is re-seeded at the next update.
+//!   A component that dies during a fit keeps a Σ_tc of the same order as the
+//!   live ones (the paper's weights ignore π_k), but it is left on the old end
+//!   of the window (μ_τ ≈ −1), far from τ⁺, so conditioning gives it almost no
+//!   weight until it is re-seeded at the next update (measured on the vocal
+//!   tract, seed 0, 150 updates: 0.0 % of the interest for SAGG-RIAC, 0.3 %
+//!   for ACTUATOR-RIAC).
 //! - If EM fails even from k-means (an ill-defined covariance), the interest
 //!   is uniform until the next update and the failure is counted. When no
 //!   component has Σ_tc > 0 the interest is uniform (counted as a *uniform
@@ -373,6 +377,59 @@ mod tests {
         let g = Gmm::new(3, &[0.5, 0.5], &means, &covs).unwrap();
         assert_eq!(progress_weights(&g), vec![0.0, 0.0]);
         assert!(interest_from_fit(&g, 0.1).unwrap().is_none());
+    }
+
+    /// The whole refit on a synthetic window (t in updates, as the explorer
+    /// stores it): x uniform in [−1, 1]², competence rising with time where
+    /// x₁ > 0 (falling when `sign` < 0) and flat elsewhere. The interest must
+    /// put most of its draws where competence progresses, and avoid the region
+    /// where it regresses (catches the wrong covariance entry, t/c swapped, a
+    /// wrong sign, conditioning on the wrong dimension; x does not move with
+    /// time here, so the value of τ⁺ is checked by `time_normalisation`).
+    fn share_of_progressing_half(sign: f64) -> f64 {
+        let (sm_step, im_step, k_i, update) = (100, 12, 12, 13);
+        let mut m = InterestModel::new(2, sm_step * im_step);
+        let mut rng = crate::prng(11);
+        // Lots after updates 1 … 12: iterations 100 … 1299, t = (i + 1) / sm_step ∈ (1, 13].
+        for i in sm_step..(update * sm_step) {
+            let t = (i + 1) as f64 / sm_step as f64;
+            let x1 = 2.0 * rng.random::<f64>() - 1.0;
+            let x2 = 2.0 * rng.random::<f64>() - 1.0;
+            let progress = if x1 > 0.0 {
+                sign * 0.03 * (t - 1.0)
+            } else {
+                0.0
+            };
+            let c = 0.5 + progress + 0.02 * (rng.random::<f64>() - 0.5);
+            m.window.push(&[t, x1, x2, c]);
+        }
+        let em = EmConfig {
+            n_components: k_i,
+            tol: 1e-3,
+            max_iter: 1000,
+            reg_covar: 1e-6,
+            ..EmConfig::default()
+        };
+        m.refit(update, sm_step, k_i, im_step, &em, &mut rng)
+            .unwrap();
+        let g = m.interest.expect("some component has Σ_tc > 0");
+        let mut x = [0.0; 2];
+        let n = 4000;
+        let hits = (0..n)
+            .filter(|_| {
+                g.sample(&mut rng, &mut x);
+                x[0] > 0.0
+            })
+            .count();
+        hits as f64 / n as f64
+    }
+
+    #[test]
+    fn refit_follows_competence_progress() {
+        let up = share_of_progressing_half(1.0);
+        assert!(up > 0.8, "share of draws where competence rises: {up}");
+        let down = share_of_progressing_half(-1.0);
+        assert!(down < 0.3, "share of draws where competence falls: {down}");
     }
 
     #[test]
