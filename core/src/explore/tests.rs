@@ -2,8 +2,6 @@
 use alloc::vec;
 use alloc::vec::Vec;
 
-use rand_distr::{Distribution, StandardNormal};
-
 use super::*;
 use crate::env::Environment;
 
@@ -49,8 +47,7 @@ impl Environment for TinyArm {
         s[1] = y;
         if let Some(rng) = noise {
             for v in s.iter_mut() {
-                let z: f64 = StandardNormal.sample(rng);
-                *v += self.noise * z;
+                *v += self.noise * crate::standard_normal(rng);
             }
         }
     }
