@@ -82,13 +82,7 @@ impl ArmConfig {
                 ),
             ));
         }
-        if !(self.noise_sd >= 0.0 && self.noise_sd.is_finite()) {
-            return Err(Error::param(
-                "noise_sd",
-                alloc::format!("{}: use a finite standard deviation ≥ 0", self.noise_sd),
-            ));
-        }
-        Ok(())
+        super::check_noise_sd(self.noise_sd)
     }
 }
 

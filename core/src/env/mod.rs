@@ -99,6 +99,18 @@ impl From<VocalTract> for AnyEnv {
 
 /// `x` clamped into `[lo, hi]`; a NaN becomes the midpoint (the rest position).
 #[inline]
+/// The sensory noise of an environment: a finite standard deviation ≥ 0.
+pub(crate) fn check_noise_sd(noise_sd: f64) -> Result<(), crate::Error> {
+    if noise_sd >= 0.0 && noise_sd.is_finite() {
+        Ok(())
+    } else {
+        Err(crate::Error::param(
+            "noise_sd",
+            alloc::format!("{noise_sd}: use a finite standard deviation ≥ 0"),
+        ))
+    }
+}
+
 pub(crate) fn clamp_or_mid(x: f64, lo: f64, hi: f64) -> f64 {
     if x.is_nan() {
         0.5 * (lo + hi)

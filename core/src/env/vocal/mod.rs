@@ -63,13 +63,7 @@ impl VocalConfig {
                 ),
             ));
         }
-        if !(self.noise_sd >= 0.0 && self.noise_sd.is_finite()) {
-            return Err(Error::param(
-                "noise_sd",
-                alloc::format!("{}: use a finite standard deviation ≥ 0", self.noise_sd),
-            ));
-        }
-        Ok(())
+        crate::env::check_noise_sd(self.noise_sd)
     }
 }
 
