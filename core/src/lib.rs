@@ -27,6 +27,7 @@ mod error;
 pub mod eval;
 pub mod explore;
 pub mod gmm;
+mod simd;
 
 pub use error::Error;
 

@@ -98,37 +98,24 @@ pub(crate) fn llt(d: usize, l: &[f64]) -> Vec<f64> {
 /// halves the E-step against `libm::exp`.
 #[inline(always)]
 pub(crate) fn exp_nonpos(x: f64) -> f64 {
-    const LOG2E: f64 = core::f64::consts::LOG2_E;
-    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000); // ln 2, high 32 bits
-    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76); // ln 2 − LN2_HI
-    const MAGIC: f64 = 6_755_399_441_055_744.0; // 1.5 · 2⁵²
-    let xc = if x < -745.2 { -745.2 } else { x };
+    use crate::simd::exp_consts::{LN2_HI, LN2_LO, LOG2E, LOW, MAGIC, MANTISSA, TAYLOR};
+    let xc = if x < LOW { LOW } else { x };
     let t = xc * LOG2E + MAGIC;
     let kf = t - MAGIC;
     let r = (xc - kf * LN2_HI) - kf * LN2_LO;
     // exp(r), Horner, 1/n! for n = 13 … 0
-    let mut p = 1.0 / 6_227_020_800.0;
-    p = p * r + 1.0 / 479_001_600.0;
-    p = p * r + 1.0 / 39_916_800.0;
-    p = p * r + 1.0 / 3_628_800.0;
-    p = p * r + 1.0 / 362_880.0;
-    p = p * r + 1.0 / 40_320.0;
-    p = p * r + 1.0 / 5_040.0;
-    p = p * r + 1.0 / 720.0;
-    p = p * r + 1.0 / 120.0;
-    p = p * r + 1.0 / 24.0;
-    p = p * r + 1.0 / 6.0;
-    p = p * r + 0.5;
-    p = p * r + 1.0;
-    p = p * r + 1.0;
+    let mut p = TAYLOR[0];
+    for &c in &TAYLOR[1..] {
+        p = p * r + c;
+    }
     // t = 2⁵² + 2⁵¹ + k exactly, so its mantissa field is 2⁵¹ + k; split k = k1 + k2.
-    let k = (t.to_bits() & 0x000f_ffff_ffff_ffff) as i64 - (1i64 << 51);
+    let k = (t.to_bits() & MANTISSA) as i64 - (1i64 << 51);
     let k1 = k >> 1;
     let k2 = k - k1;
     let s1 = f64::from_bits(((k1 + 1023) as u64) << 52);
     let s2 = f64::from_bits(((k2 + 1023) as u64) << 52);
     let v = p * s1 * s2;
-    if x < -745.2 { 0.0 } else { v }
+    if x < LOW { 0.0 } else { v }
 }
 
 /// `log Σ exp(v_k)`, stable; `-∞` for an empty slice or all `-∞`.

@@ -38,7 +38,7 @@
 mod condition;
 mod em;
 mod kmeans;
-mod linalg;
+pub(crate) mod linalg;
 mod mixture;
 mod online;
 
