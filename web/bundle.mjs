@@ -1,6 +1,8 @@
 // Writes the single self-contained page: `node web/bundle.mjs www dist/babble.html`.
 // Inlines style.css, the wasm glue (classic script), the wasm itself (base64),
-// the worker's source (for a Blob worker) and the page's ES modules, joined in
+// the workers' sources (js/worker.js, the comparison, and js/runner.js, the
+// running agent: each becomes a Blob worker with the glue prepended, see
+// makeWorker in js/wasm.js) and the page's ES modules, joined in
 // dependency order with their `import` lines dropped and `export` keywords
 // stripped (the modules are written for that: named imports of unique
 // top-level names, one module per file, no default exports). Opens from file://.
@@ -41,7 +43,7 @@ const safe = (s, what) => {
   return s;
 };
 const glue = safe(read('pkg/babble_web.js'), 'the glue');
-const worker = safe(read('js/worker.js'), 'the worker');
+const workers = ['worker', 'runner'].map((name) => [name, safe(read(`js/${name}.js`), `js/${name}.js`)]);
 const wasm = readFileSync(join(www, 'pkg/babble_web_bg.wasm')).toString('base64');
 const css = read('style.css');
 
@@ -54,7 +56,7 @@ replace('<link rel="stylesheet" href="style.css">', `<style>\n${css}</style>`);
 replace('<script src="pkg/babble_web.js"></script>',
   `<script id="glue-src">\n${glue}\n</script>\n` +
   `<script>globalThis.BABBLE_WASM_B64 = "${wasm}";</script>\n` +
-  `<script type="text/plain" id="worker-src">\n${worker}\n</script>`);
+  workers.map(([name, src]) => `<script type="text/plain" id="${name}-src">\n${src}\n</script>`).join('\n'));
 replace('<script type="module" src="js/main.js"></script>', `<script type="module">\n${safe(modules, 'the modules')}\n</script>`);
 writeFileSync(out, html);
 console.log(`${out}: ${(html.length / 1024).toFixed(0)} KiB (wasm ${(wasm.length * 0.75 / 1024).toFixed(0)} KiB, modules ${order.join(', ')})`);

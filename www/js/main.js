@@ -1,4 +1,8 @@
-// The page: owns the clock (requestAnimationFrame), calls Lab.step(n) and draws.
+// The page: owns the clock (requestAnimationFrame) and draws. The running agent's Lab
+// lives in a worker (js/runner.js): each animation frame asks it for `speed` more
+// iterations and draws the latest view it sent, so that the page keeps its frame rate
+// whatever an update costs. The page keeps its own wasm instance for what it computes
+// itself: validating the parameters as they are typed, the defaults, mean ± std, seeds.
 import { loadBabble, makeWorker } from './wasm.js';
 import { readUrlState, writeUrlState, PARAM_FIELDS, STRATEGIES } from './state.js';
 import { drawView, drawAreaFunction, drawCurves, STRATEGY_COLORS, STRATEGY_LABELS } from './draw.js';
@@ -11,14 +15,19 @@ const app = {
   Lab: null,
   module: null,
   defaults: null,
-  lab: null,
+  runner: null, // the worker that owns the running Lab (js/runner.js)
+  seq: 0, // the last command sent to the runner
+  runConfig: null, // the configuration in use, as the runner's Lab reports it
+  snap: null, // the snapshot of the last view received
   state: null,
   playing: false,
   curve: { updates: [], errors: [] },
   compare: null, // { runs, summary } after a comparison
   worker: null,
-  cache: { iteration: -1, updates: -1 },
-  perf: { t0: 0, iters0: 0, frames: 0, stepMs: 0, drawMs: 0, ips: 0, fps: 0 },
+  cache: {}, // the layers of the last views received (each view updates some)
+  dirty: false, // a view arrived since the last drawing
+  perf: null,
+  totals: { frames: 0, views: 0 }, // frames drawn while playing, and those that showed a new view
   nextEval: EVAL_EVERY,
   failed: false,
 };
@@ -60,7 +69,7 @@ function markFields(errors) {
   }
 }
 
-/** Tries the configuration in the core (the core validates); returns a Lab or shows the messages. */
+/** Tries the configuration in the core (the core validates); returns a Lab (to free) or shows the messages. */
 function tryLab(state) {
   const config = Object.assign({}, state.params, { strategy: state.strategy });
   try {
@@ -114,82 +123,137 @@ function reset() {
   const state = Object.assign({}, app.state, { strategy: $('strategy').value, seed, speed, params });
   const lab = tryLab(state);
   if (!lab) return false;
-  if (app.lab) app.lab.free();
-  app.lab = lab;
+  lab.free();
   app.state = state;
-  app.curve = { updates: [], errors: [] };
-  app.cache = { iteration: -1, updates: -1 };
-  app.nextEval = EVAL_EVERY;
-  app.failed = false;
   showError('bar-error', '');
   writeUrlState(app.state, app.defaults);
+  startRun(Object.assign({}, state.params, { strategy: state.strategy }));
+  return true;
+}
+
+// ---- the running agent, in a worker ---------------------------------------------
+
+/** Sends a command to the runner; `idle` is set again by the first view that has seen it. */
+function command(message) {
+  if (!app.runner) return;
+  app.seq++;
+  document.body.dataset.idle = '0';
+  app.runner.postMessage(Object.assign({ seq: app.seq }, message));
+}
+
+function stopRunner() {
+  if (app.runner) app.runner.terminate();
+  app.runner = null;
+}
+
+/** Starts a new run in a new worker (the previous one is terminated). */
+function startRun(config) {
+  stopRunner();
+  const state = app.state;
+  app.curve = { updates: [], errors: [] };
+  app.cache = {};
+  app.snap = null;
+  app.runConfig = null;
+  app.dirty = false;
+  app.nextEval = EVAL_EVERY;
+  app.failed = false;
   document.body.dataset.env = state.env;
+  document.body.dataset.iteration = '0';
+  document.body.dataset.updates = '0';
+  document.body.dataset.idle = '0';
   $('view-caption').textContent = state.env === 'arm'
     ? 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross) and arm.'
     : 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue).';
-  draw(true);
-  return true;
+  drawCurve(true);
+  const worker = makeWorker('runner');
+  app.runner = worker;
+  worker.onmessage = (event) => { if (app.runner === worker) onRunnerMessage(event.data); };
+  worker.onerror = (event) => {
+    event.preventDefault();
+    if (app.runner === worker) runFailed(`the worker failed: ${event.message || 'unknown error'}`);
+  };
+  worker.onmessageerror = () => { if (app.runner === worker) runFailed('the worker sent a message the page cannot read'); };
+  app.seq++;
+  worker.postMessage({ type: 'start', module: app.module, env: state.env, config, seed: state.seed, evalEvery: EVAL_EVERY, seq: app.seq });
+  worker.postMessage({ type: 'view' });
+  if (app.playing) command({ type: 'play' });
+}
+
+function runFailed(message) {
+  app.failed = true;
+  setPlaying(false);
+  showError('bar-error', `The run stopped: ${message}`);
+}
+
+function onRunnerMessage(m) {
+  if (m.type === 'view') onView(m);
+  else if (m.type === 'started') app.runConfig = m.config;
+  else if (m.type === 'failed') runFailed(m.message);
+}
+
+/** Keeps what a view brings, asks for the next one, updates the stats; drawing waits for the next frame. */
+function onView(v) {
+  app.runner.postMessage({ type: 'view' });
+  const c = app.cache;
+  for (const k of ['density', 'joints', 'area', 'interest', 'ellipses', 'reachable', 'bounds', 'sensoryBounds', 'axes']) {
+    if (v[k] !== undefined) c[k] = v[k];
+  }
+  for (const [updates, error] of v.evals) {
+    app.curve.updates.push(updates);
+    app.curve.errors.push(error);
+    app.nextEval = (Math.floor(updates / EVAL_EVERY) + 1) * EVAL_EVERY;
+  }
+  app.snap = v.snap;
+  app.workerStats = v.stats;
+  app.dirty = true;
+  const snap = v.snap;
+  $('s-iteration').textContent = String(snap.iteration);
+  $('s-updates').textContent = String(snap.updates);
+  $('s-competence').textContent = fmt(snap.competence);
+  $('s-coverage').textContent = `${(100 * snap.coverage).toFixed(1)} %`;
+  $('s-coverage').dataset.value = String(snap.coverage);
+  $('s-error').textContent = fmt(snap.error);
+  document.body.dataset.iteration = String(snap.iteration);
+  document.body.dataset.updates = String(snap.updates);
+  document.body.dataset.runnerStepMs = String(v.stats.stepMs); // cumulative, for the speed test
+  document.body.dataset.idle = v.idle && v.seq === app.seq ? '1' : '0';
+  if (!app.playing) render();
 }
 
 function setPlaying(on) {
   const wasPlaying = app.playing;
   app.playing = on;
-  if (wasPlaying && !on && app.lab) draw(true); // bring the throttled layers up to date
+  // Pausing drops the runner's pending iterations and brings the throttled layers up to date.
+  if (on !== wasPlaying) command({ type: on ? 'play' : 'pause' });
   $('play').textContent = on ? 'Pause' : 'Play';
   $('play').setAttribute('aria-pressed', on ? 'true' : 'false');
-  app.perf = { t0: performance.now(), iters0: app.lab ? app.lab.snapshot().iteration : 0, frames: 0, stepMs: 0, drawMs: 0, ips: app.perf.ips, fps: app.perf.fps };
+  app.perf = null; // a new measurement window starts with the next frame
 }
 
 function fmt(v, digits = 3) {
   return v === null || v === undefined ? '–' : Number(v).toFixed(digits);
 }
 
-function step(n) {
-  try {
-    app.lab.step(n);
-    const snap = app.lab.snapshot();
-    while (snap.updates >= app.nextEval) {
-      const error = app.lab.evaluate();
-      app.curve.updates.push(snap.updates);
-      app.curve.errors.push(error);
-      app.nextEval = (Math.floor(snap.updates / EVAL_EVERY) + 1) * EVAL_EVERY;
-    }
-  } catch (e) {
-    app.failed = true;
-    setPlaying(false);
-    showError('bar-error', `The run stopped: ${errorMessage(e)}`);
-  }
+/** Step (button, →): exactly one frame's iterations, then the result is shown. */
+function stepOnce() {
+  setPlaying(false);
+  command({ type: 'step', n: app.state.speed });
 }
 
-function draw(force) {
-  const lab = app.lab;
-  if (!lab) return;
-  const snap = lab.snapshot();
+function drawCurve(force) {
+  const strategy = app.snap ? app.snap.strategy : app.state.strategy;
+  const key = `${app.curve.updates.length}/${strategy}/${app.nextEval}`;
+  if (!force && key === app.cache.curveKey) return;
+  app.cache.curveKey = key;
+  drawCurves($('curve'), [{ label: STRATEGY_LABELS[strategy], color: STRATEGY_COLORS[strategy], x: app.curve.updates, y: app.curve.errors }], { xmax: app.nextEval });
+}
+
+/** Draws the last view received (nothing before the run's first view). */
+function render() {
+  app.dirty = false;
+  const snap = app.snap;
   const c = app.cache;
-  if (force || snap.iteration !== c.iteration) {
-    c.density = { rgba: lab.densityRgba(), w: lab.densityWidth(), h: lab.densityHeight() };
-    c.joints = lab.joints();
-    c.area = lab.areaFunction();
-  }
-  // The model layers change once per update (every sm_step iterations); the interest heatmap
-  // costs a histogram and a Gaussian filter, so it is refreshed at most 4 times per second
-  // while running (always when paused, stepped or reset).
-  const now = performance.now();
-  if (force || (snap.updates !== c.updates && (!app.playing || now - (c.modelAt || 0) > 250))) {
-    c.modelAt = now;
-    c.updates = snap.updates;
-    const interest = lab.interestRgba();
-    c.interest = interest.length ? { rgba: interest, w: lab.interestWidth(), h: lab.interestHeight() } : null;
-    c.ellipses = lab.ellipses();
-    if (!c.reachable || force) {
-      const r = lab.reachableRgba();
-      c.reachable = r.length ? { rgba: r, w: lab.reachableWidth(), h: lab.reachableWidth() } : null;
-    }
-    c.bounds = lab.displayBounds();
-    c.sensoryBounds = lab.sensoryBounds();
-    c.axes = lab.sensoryAxes();
-  }
-  c.iteration = snap.iteration;
+  if (!snap || !c.bounds) return;
   const sagg = snap.strategy.startsWith('sagg');
   drawView($('view'), {
     env: snap.env,
@@ -208,46 +272,47 @@ function draw(force) {
     reached: snap.reached,
   });
   if (snap.env === 'vocal') drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
-  $('s-iteration').textContent = String(snap.iteration);
-  $('s-updates').textContent = String(snap.updates);
-  $('s-competence').textContent = fmt(snap.competence);
-  $('s-coverage').textContent = `${(100 * snap.coverage).toFixed(1)} %`;
-  $('s-coverage').dataset.value = String(snap.coverage);
-  $('s-error').textContent = fmt(snap.error);
-  document.body.dataset.iteration = String(snap.iteration);
-  const curveKey = `${app.curve.updates.length}/${snap.strategy}/${app.nextEval}`;
-  if (force || curveKey !== c.curveKey) {
-    c.curveKey = curveKey;
-    drawCurves($('curve'), [{ label: STRATEGY_LABELS[snap.strategy], color: STRATEGY_COLORS[snap.strategy], x: app.curve.updates, y: app.curve.errors }], { xmax: app.nextEval });
-  }
+  drawCurve(false);
 }
 
+/**
+ * The clock. While playing, each frame asks the runner for `speed` more iterations and
+ * draws the last view (the page's drawing rate does not depend on the runner's); when
+ * paused, a frame draws only when a view arrived.
+ */
 function frame(now) {
-  if (app.playing && app.lab && !app.failed) {
+  if (app.playing && app.runner && !app.failed) {
+    app.runner.postMessage({ type: 'budget', n: app.state.speed });
+    const fresh = app.dirty;
     const t0 = performance.now();
-    step(app.state.speed);
+    render();
     const t1 = performance.now();
-    draw(false);
+    const t = app.totals;
+    t.frames++;
+    if (fresh) t.views++;
+    document.body.dataset.frames = String(t.frames);
+    document.body.dataset.views = String(t.views);
+    const it = app.snap ? app.snap.iteration : 0;
+    const stats = app.workerStats || { stepMs: 0, busyMs: 0 };
+    if (!app.perf) app.perf = { t0: now, iters0: it, frames: 0, views: 0, drawMs: 0, stepMs0: stats.stepMs };
     const p = app.perf;
-    p.stepMs += t1 - t0;
-    p.drawMs += performance.now() - t1;
+    p.drawMs += t1 - t0;
     p.frames++;
+    if (fresh) p.views++;
     const dt = now - p.t0;
     if (dt >= 1000) {
-      const it = app.lab.snapshot().iteration;
-      p.ips = ((it - p.iters0) * 1000) / dt;
-      p.fps = (p.frames * 1000) / dt;
-      document.body.dataset.stepMs = String(p.stepMs / p.frames);
+      const ips = ((it - p.iters0) * 1000) / dt;
+      const fps = (p.frames * 1000) / dt;
+      document.body.dataset.stepMs = String((stats.stepMs - p.stepMs0) / p.frames); // the runner's stepping time per frame
       document.body.dataset.drawMs = String(p.drawMs / p.frames);
-      p.t0 = now;
-      p.iters0 = it;
-      p.frames = 0;
-      p.stepMs = 0;
-      p.drawMs = 0;
-      $('s-ips').textContent = `${Math.round(p.ips).toLocaleString('en')} it/s · ${Math.round(p.fps)} fps`;
-      document.body.dataset.ips = String(p.ips);
-      document.body.dataset.fps = String(p.fps);
+      document.body.dataset.vps = String((p.views * 1000) / dt);
+      $('s-ips').textContent = `${Math.round(ips).toLocaleString('en')} it/s · ${Math.round(fps)} fps`;
+      document.body.dataset.ips = String(ips);
+      document.body.dataset.fps = String(fps);
+      app.perf = { t0: now, iters0: it, frames: 0, views: 0, drawMs: 0, stepMs0: stats.stepMs };
     }
+  } else if (app.dirty) {
+    render();
   }
   requestAnimationFrame(frame);
 }
@@ -306,7 +371,7 @@ function startCompare() {
     updates,
     every,
   };
-  const worker = makeWorker();
+  const worker = makeWorker('worker');
   app.worker = worker;
   $('compare').disabled = true;
   $('cancel').disabled = false;
@@ -373,8 +438,8 @@ function results() {
     env: app.state.env,
     strategy: app.state.strategy,
     seed: app.state.seed,
-    config: app.lab.config(),
-    snapshot: app.lab.snapshot(),
+    config: app.runConfig,
+    snapshot: app.snap,
     learning_curve: app.curve.updates.map((u, i) => ({ updates: u, control_error: app.curve.errors[i] })),
     comparison: app.compare ? { job: app.compare.job, runs: app.compare.runs } : null,
     url: location.href,
@@ -398,7 +463,7 @@ function exportCsv() {
 
 function wire() {
   $('play').addEventListener('click', () => setPlaying(!app.playing));
-  $('step').addEventListener('click', () => { setPlaying(false); step(app.state.speed); draw(false); });
+  $('step').addEventListener('click', stepOnce);
   $('reset').addEventListener('click', () => { reset(); });
   $('strategy').addEventListener('change', () => reset());
   $('seed').addEventListener('change', () => reset());
@@ -443,16 +508,15 @@ function wire() {
       setPlaying(!app.playing);
     } else if (e.code === 'ArrowRight') {
       e.preventDefault();
-      setPlaying(false);
-      step(app.state.speed);
-      draw(false);
+      stepOnce();
     }
   });
   let resizeTimer = 0;
   addEventListener('resize', () => {
     clearTimeout(resizeTimer);
     resizeTimer = setTimeout(() => {
-      draw(true);
+      render();
+      drawCurve(true);
       if (app.compare) drawCurves($('compare-plot'), app.compare.series, { xmax: app.compare.job.updates });
     }, 50);
   });
@@ -486,12 +550,10 @@ async function main() {
     // A link with a refused parameter: show the messages, start from the paper's values.
     $('advanced').open = true;
   }
-  if (!app.lab) {
+  if (!app.runner) {
     // Keep the refused values and their messages in the form; run the paper's values meanwhile.
     for (const f of PARAM_FIELDS) app.state.params[f] = app.defaults[f];
-    app.lab = new Lab(app.state.env, { strategy: app.state.strategy }, app.state.seed);
-    document.body.dataset.env = app.state.env;
-    draw(true);
+    startRun({ strategy: app.state.strategy });
   }
   drawCurves($('compare-plot'), [], { xmax: 100 });
   requestAnimationFrame(frame);

@@ -36,13 +36,21 @@ export async function loadBabble() {
   return { Lab: wb.Lab, module };
 }
 
-/** A worker running js/worker.js: from its file when served, from the inlined sources in the single-file build. */
-export function makeWorker() {
-  const inlined = document.getElementById('worker-src');
+const workerUrls = new Map();
+
+/**
+ * A worker running js/NAME.js (`worker`: the comparison; `runner`: the running agent):
+ * from its file when served, from the inlined sources (#NAME-src after the glue) in the
+ * single-file build (one Blob URL per source, made once and reused).
+ */
+export function makeWorker(name = 'worker') {
+  const inlined = document.getElementById(`${name}-src`);
   if (inlined) {
-    const glue = document.getElementById('glue-src').textContent;
-    const blob = new Blob([glue, '\n', inlined.textContent], { type: 'text/javascript' });
-    return new Worker(URL.createObjectURL(blob));
+    if (!workerUrls.has(name)) {
+      const glue = document.getElementById('glue-src').textContent;
+      workerUrls.set(name, URL.createObjectURL(new Blob([glue, '\n', inlined.textContent], { type: 'text/javascript' })));
+    }
+    return new Worker(workerUrls.get(name));
   }
-  return new Worker(new URL('js/worker.js', document.baseURI));
+  return new Worker(new URL(`js/${name}.js`, document.baseURI));
 }

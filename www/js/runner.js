@@ -1,0 +1,245 @@
+// The running agent: owns the page's Lab off the main thread, so that the page
+// draws at its own frame rate whatever a sensorimotor + interest update costs.
+// A classic worker: served, it imports the wasm glue; in the single-file build
+// the glue is prepended to this source. One worker per run: the page terminates
+// it and starts a new one on reset.
+//
+// Pacing. Each animation frame the page sends { type: 'budget', n } (n = the
+// "speed", iterations per frame); the worker adds n to its pending iterations,
+// capped at BUDGET_FRAMES · n so that a worker slower than the demand never
+// builds up lag, and runs them in chunks of at most n iterations that never
+// cross an update (a chunk holds at most one update), yielding to its event
+// loop between chunks so that messages are answered promptly. Throughput is
+// then min(n · frame rate, what the worker can do). 'pause' drops the pending
+// iterations; 'step' adds exactly n.
+//
+// Learning curve: after each chunk, evaluate when updates ≥ nextEval (every
+// `evalEvery` updates), as the page did when it stepped on its own thread;
+// since chunks stop at every update, evaluations happen at exactly the update
+// count, whatever the chunking (the run is a function of its seed only).
+//
+// Views. The page asks for a view ({ type: 'view' }) when it has received the
+// previous one: at most one is in flight. A view is sent as soon as one is
+// wanted and something changed: the snapshot, the reached-point density, the
+// joints and the area function; the interest heatmap and the ellipses when the
+// updates changed, at most every MODEL_EVERY_MS while playing (always when
+// paused or stepped); the static layers once per run. Typed arrays are
+// transferred.
+//
+// Messages in: { type: 'start', module, env, config, seed, evalEvery, seq },
+// { type: 'play' | 'pause', seq }, { type: 'budget', n }, { type: 'step', n, seq },
+// { type: 'view' }. Out: { type: 'started', seq, config },
+// { type: 'view', seq, idle, snap, evals: [[updates, error], …], stats, density?,
+// joints?, area?, interest?, ellipses?, reachable?, bounds?, sensoryBounds?, axes? },
+// { type: 'failed', message, starting }. `seq` is the last command seen, so
+// that the page knows when a view reflects all its commands (`idle`: paused
+// and nothing pending).
+/* global wasm_bindgen, importScripts */
+if (typeof wasm_bindgen === 'undefined') importScripts('../pkg/babble_web.js');
+
+const BUDGET_FRAMES = 3; // the pending iterations are capped at this many frames' worth
+const MODEL_EVERY_MS = 250; // the interest heatmap and ellipses refresh at most 4 times per second while playing
+
+const run = {
+  lab: null,
+  smStep: 1,
+  evalEvery: 10,
+  nextEval: 10,
+  iteration: 0,
+  playing: false,
+  pending: 0,
+  chunk: 1,
+  failed: false,
+  seq: 0,
+  // views
+  viewWanted: false,
+  force: true, // send a view even if nothing changed (a command was seen)
+  layers: true, // refresh the throttled model layers in the next view
+  statics: true, // send the static layers in the next view
+  sentIteration: -1,
+  sentUpdates: -1,
+  modelAt: 0,
+  evals: [],
+  // cumulative timings, ms
+  stepMs: 0,
+  busyMs: 0,
+  scheduled: false,
+};
+
+function errorMessage(e) {
+  return String(e && e.message ? e.message : e);
+}
+
+const tick = new MessageChannel();
+tick.port1.onmessage = () => {
+  run.scheduled = false;
+  work();
+};
+
+function schedule() {
+  if (!run.scheduled && run.lab && !run.failed && run.pending > 0) {
+    run.scheduled = true;
+    tick.port2.postMessage(null);
+  }
+}
+
+function fail(e) {
+  run.failed = true;
+  run.pending = 0;
+  run.force = true;
+  run.layers = true;
+  self.postMessage({ type: 'failed', message: errorMessage(e), starting: false });
+}
+
+/** Evaluates the learning curve when it is due (updates ≥ nextEval), as the page did. */
+function evaluateDue() {
+  if (Math.floor(run.iteration / run.smStep) < run.nextEval) return;
+  const snap = run.lab.snapshot();
+  while (snap.updates >= run.nextEval) {
+    const error = run.lab.evaluate();
+    run.evals.push([snap.updates, error]);
+    run.nextEval = (Math.floor(snap.updates / run.evalEvery) + 1) * run.evalEvery;
+  }
+}
+
+/** One chunk of the pending iterations: at most `chunk`, never past the next update. */
+function work() {
+  if (!run.lab || run.failed || run.pending <= 0) return;
+  const toUpdate = run.smStep - (run.iteration % run.smStep);
+  const n = Math.min(run.pending, run.chunk, toUpdate);
+  const t0 = performance.now();
+  try {
+    run.lab.step(n);
+    run.iteration += n;
+    run.pending -= n;
+    run.stepMs += performance.now() - t0;
+    evaluateDue();
+  } catch (e) {
+    fail(e);
+  }
+  run.busyMs += performance.now() - t0;
+  sendView();
+  schedule();
+}
+
+/** A typed array's buffer if it can be transferred (it owns a whole buffer, not a view into wasm memory). */
+function transferable(a, list) {
+  if (a && a.buffer && a.byteLength > 0 && a.byteOffset === 0 && a.buffer.byteLength === a.byteLength) list.push(a.buffer);
+  return a;
+}
+
+/** Sends a view if one is wanted and there is something new. */
+function sendView() {
+  if (!run.viewWanted || !run.lab) return;
+  if (!run.force && run.iteration === run.sentIteration && !run.evals.length) return;
+  const t0 = performance.now();
+  try {
+    const lab = run.lab;
+    const snap = lab.snapshot();
+    const transfer = [];
+    const view = {
+      type: 'view',
+      seq: run.seq,
+      idle: !run.playing && run.pending === 0,
+      snap,
+      evals: run.evals,
+      stats: { stepMs: run.stepMs, busyMs: run.busyMs },
+    };
+    if (run.force || snap.iteration !== run.sentIteration) {
+      view.density = { rgba: transferable(lab.densityRgba(), transfer), w: lab.densityWidth(), h: lab.densityHeight() };
+      view.joints = transferable(lab.joints(), transfer);
+      view.area = transferable(lab.areaFunction(), transfer);
+    }
+    const now = performance.now();
+    if (run.layers || (snap.updates !== run.sentUpdates && (!run.playing || now - run.modelAt > MODEL_EVERY_MS))) {
+      run.modelAt = now;
+      run.sentUpdates = snap.updates;
+      const interest = lab.interestRgba();
+      view.interest = interest.length ? { rgba: transferable(interest, transfer), w: lab.interestWidth(), h: lab.interestHeight() } : null;
+      view.ellipses = transferable(lab.ellipses(), transfer);
+    }
+    if (run.statics) {
+      const r = lab.reachableRgba();
+      view.reachable = r.length ? { rgba: transferable(r, transfer), w: lab.reachableWidth(), h: lab.reachableWidth() } : null;
+      view.bounds = lab.displayBounds();
+      view.sensoryBounds = lab.sensoryBounds();
+      view.axes = lab.sensoryAxes();
+      run.statics = false;
+    }
+    run.evals = [];
+    run.force = false;
+    run.layers = false;
+    run.viewWanted = false;
+    run.sentIteration = snap.iteration;
+    self.postMessage(view, transfer);
+  } catch (e) {
+    if (!run.failed) fail(e);
+  }
+  run.busyMs += performance.now() - t0;
+}
+
+async function start(m) {
+  try {
+    await wasm_bindgen({ module_or_path: m.module });
+    run.lab = new wasm_bindgen.Lab(m.env, m.config, m.seed);
+    const config = run.lab.config();
+    run.smStep = config.sm_step;
+    run.evalEvery = m.evalEvery;
+    run.nextEval = m.evalEvery;
+    run.seq = m.seq;
+    self.postMessage({ type: 'started', seq: m.seq, config });
+    return true;
+  } catch (e) {
+    run.failed = true;
+    self.postMessage({ type: 'failed', message: errorMessage(e), starting: true });
+    return false;
+  }
+}
+
+function handle(m) {
+  if (m.seq !== undefined) {
+    run.seq = m.seq;
+    run.force = true;
+  }
+  switch (m.type) {
+    case 'view':
+      run.viewWanted = true;
+      break;
+    case 'play':
+      run.playing = true;
+      break;
+    case 'pause':
+      run.playing = false;
+      run.pending = 0;
+      run.layers = true; // bring the throttled layers up to date
+      break;
+    case 'budget':
+      if (run.playing && !run.failed && m.n >= 1) {
+        run.chunk = m.n;
+        run.pending = Math.min(run.pending + m.n, BUDGET_FRAMES * m.n);
+      }
+      break;
+    case 'step':
+      // As the page's Step did: try again even after a failure.
+      if (m.n >= 1) {
+        run.failed = false;
+        run.chunk = m.n;
+        run.pending += m.n;
+      }
+      break;
+    default:
+      break;
+  }
+  sendView();
+  schedule();
+}
+
+let ready = null;
+self.onmessage = (event) => {
+  const m = event.data;
+  if (m.type === 'start') {
+    if (!ready) ready = start(m);
+    return;
+  }
+  if (ready) ready.then((ok) => { if (ok) handle(m); });
+};
