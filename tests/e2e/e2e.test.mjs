@@ -108,6 +108,9 @@ async function pixelStats(page, selector, colours = {}) {
   }, [selector, colours]);
 }
 
+/** Waits until the runner has done everything the page asked (paused, nothing pending) and the page shows it. */
+const settle = (page) => page.waitForFunction(() => document.body.dataset.idle === '1', null, { timeout: 60000 });
+
 const snapshotOf = (page) => page.evaluate(() => ({
   iteration: Number(document.body.dataset.iteration),
   coverage: Number(document.querySelector('#s-coverage').dataset.value),
@@ -118,6 +121,11 @@ test('the arm view loads with no console error and draws the arm, the points and
     await t.page.click('#play');
     await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 12, null, { timeout: 60000 });
     await t.page.click('#play');
+    await settle(t.page);
+    // Pause stops the run: nothing more arrives.
+    const paused = Number(await t.page.evaluate(() => document.body.dataset.iteration));
+    await t.page.waitForTimeout(300);
+    assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), paused, 'the run went on after Pause');
     const s = await pixelStats(t.page, '#view', { arm: '#ff5c5c', goal: '#3cff8f' });
     assert.ok(s.distinct > 50, `the view has only ${s.distinct} colours`);
     assert.ok(s.differing > 0.2, `only ${(100 * s.differing).toFixed(1)} % of the view differs from the background`);
@@ -154,6 +162,7 @@ test('the vocal view shows reached points, ellipses, vowels and the area functio
     const first = await snapshotOf(t.page);
     await t.page.waitForFunction((it) => Number(document.body.dataset.iteration) >= it + 400 * 4, first.iteration, { timeout: 60000 });
     await t.page.click('#play');
+    await settle(t.page);
     const later = await snapshotOf(t.page);
     assert.ok(first.coverage > 0, 'coverage is 0 after 800 iterations');
     assert.ok(later.coverage > first.coverage, `coverage did not grow: ${first.coverage} → ${later.coverage}`);
@@ -244,6 +253,7 @@ test('a narrow window at devicePixelRatio 3 lays out and draws sharply', async (
     await t.page.click('#play');
     await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 1200, null, { timeout: 60000 });
     await t.page.click('#play');
+    await settle(t.page);
     const s = await pixelStats(t.page, '#view');
     const css = await t.page.locator('#view').boundingBox();
     assert.ok(Math.abs(s.width - css.width * 3) <= 3, `the canvas backing store (${s.width} px) is not devicePixelRatio-sized (${css.width} CSS px)`);
@@ -252,6 +262,7 @@ test('a narrow window at devicePixelRatio 3 lays out and draws sharply', async (
     // Keyboard: space toggles play, → steps.
     const it0 = Number(await t.page.evaluate(() => document.body.dataset.iteration));
     await t.page.keyboard.press('ArrowRight');
+    await settle(t.page);
     assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), it0 + 400);
   });
 });
@@ -265,9 +276,12 @@ test('the state lives in the URL: a link reproduces the run', async () => {
     assert.match(href, /k_sm=10/);
     assert.equal(await t.page.inputValue('#p-k_sm'), '10');
     for (let i = 0; i < 3; i++) await t.page.click('#step');
+    await settle(t.page);
+    assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), 150);
     const a = await t.page.textContent('#s-competence');
     const u = await open(href);
     for (let i = 0; i < 3; i++) await u.page.click('#step');
+    await settle(u.page);
     assert.equal(await u.page.textContent('#s-competence'), a);
     await u.context.close();
   });
@@ -280,6 +294,7 @@ test('the single-file build dist/babble.html loads from file:// and runs the com
     await t.page.click('#play');
     await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 3, null, { timeout: 60000 });
     await t.page.click('#play');
+    await settle(t.page);
     const s = await pixelStats(t.page, '#view', { ellipse: '#ffd23f' });
     assert.ok(s.differing > 0.2 && s.near.ellipse > 100, 'the single file does not draw');
     await t.page.fill('#c-seeds', '1');
@@ -291,18 +306,82 @@ test('the single-file build dist/babble.html loads from file:// and runs the com
   });
 });
 
+/** The JSON export of a page, parsed. */
+async function exportJson(page) {
+  const [d] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  return JSON.parse(await readFile(await d.path(), 'utf8'));
+}
+
+test('the run is a function of the seed: chunks, steps, playing and a reset while playing give the same run', async () => {
+  const base = '/?env=arm&strategy=sagg-riac&seed=9';
+  // 25 steps of 320 iterations (the runner's chunks stop at every update, 320 does not divide 400)…
+  await withPage('determinism', `${base}&speed=320`, {}, async (t) => {
+    for (let i = 0; i < 25; i++) await t.page.click('#step');
+    await settle(t.page);
+    const a = await exportJson(t.page);
+    assert.equal(a.snapshot.iteration, 8000);
+    assert.equal(a.snapshot.updates, 20);
+    assert.deepEqual(a.learning_curve.map((p) => p.updates), [10, 20]);
+    assert.equal(a.config.sm_step, 400);
+    // … 2 steps of 4000 reach the same state and the same learning curve, bit for bit …
+    const u = await open(`${base}&speed=4000`);
+    for (let i = 0; i < 2; i++) await u.page.click('#step');
+    await settle(u.page);
+    const b = await exportJson(u.page);
+    assert.deepEqual(b.snapshot, a.snapshot);
+    assert.deepEqual(b.learning_curve, a.learning_curve);
+    // … and so does a played run (chunks that depend on timing), reset while it plays.
+    await u.page.fill('#speed', '400');
+    await u.page.locator('#speed').dispatchEvent('change');
+    await u.page.click('#play');
+    await u.page.waitForFunction(() => Number(document.body.dataset.updates) >= 24, null, { timeout: 60000 });
+    await u.page.click('#reset');
+    assert.ok(Number(await u.page.evaluate(() => document.body.dataset.iteration)) < 8000, 'Reset did not restart the run');
+    await u.page.waitForFunction(() => Number(document.body.dataset.updates) >= 20, null, { timeout: 60000 });
+    await u.page.click('#play');
+    await settle(u.page);
+    const c = await exportJson(u.page);
+    assert.deepEqual(c.learning_curve.slice(0, 2), a.learning_curve);
+    assert.ok(c.snapshot.iteration >= 8000);
+    await u.context.close();
+    assert.deepEqual(u.problems, [], 'console errors, page errors or foreign requests in the second page');
+  });
+});
+
 test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
+  // The issue's target: the arm's SAGG-RIAC runs ≥ 20,000 iterations/s in the page while the
+  // page draws at 60 frames/s. Measured over 8 s of a run at the default 400 iterations per
+  // frame, after 2 s of warm-up (the interest window fills during the first 12 updates).
+  const WARMUP_MS = 2000;
+  const WINDOW_MS = 8000;
   await withPage('speed', '/?env=arm&strategy=sagg-riac&seed=1&speed=400', {}, async (t) => {
+    const sample = () => t.page.evaluate(() => {
+      const d = document.body.dataset;
+      return { t: performance.now(), iteration: Number(d.iteration), updates: Number(d.updates), frames: Number(d.frames), views: Number(d.views), stepMs: Number(d.runnerStepMs) };
+    });
     await t.page.click('#play');
-    await t.page.waitForTimeout(8000);
-    const m = await t.page.evaluate(() => ({ ips: Number(document.body.dataset.ips), fps: Number(document.body.dataset.fps), iteration: Number(document.body.dataset.iteration), stepMs: Number(document.body.dataset.stepMs), drawMs: Number(document.body.dataset.drawMs) }));
+    await t.page.waitForTimeout(WARMUP_MS);
+    const a = await sample();
+    await t.page.waitForTimeout(WINDOW_MS);
+    const b = await sample();
+    const drawMs = Number(await t.page.evaluate(() => document.body.dataset.drawMs));
     await t.page.click('#play');
+    await settle(t.page);
+    const s = (b.t - a.t) / 1000;
+    const m = {
+      ips: (b.iteration - a.iteration) / s, // iterations/s of the running agent (in its worker)
+      fps: (b.frames - a.frames) / s, // frames/s the page's thread drew
+      vps: (b.views - a.views) / s, // of which frames showing a new view of the run
+      busy: (b.stepMs - a.stepMs) / (b.t - a.t), // the share of the worker's time spent in Lab.step
+      updates: [a.updates, b.updates],
+    };
     // The same run without drawing, in the page's thread: the core's own speed in wasm, and
-    // the share of the sensorimotor + interest updates (one per sm_step = 400 iterations).
+    // the cost of the sensorimotor + interest updates (one per sm_step = 400 iterations),
+    // over the first 30 updates and over the next 30 (the interest window is full then).
     const raw = await t.page.evaluate(() => {
       const lab = new wasm_bindgen.Lab('arm', { strategy: 'sagg-riac' }, 1); // eslint-disable-line no-undef
       const times = [];
-      for (let u = 0; u < 30; u++) {
+      for (let u = 0; u < 60; u++) {
         const t0 = performance.now();
         lab.step(399);
         const t1 = performance.now();
@@ -310,11 +389,18 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
         times.push([t1 - t0, performance.now() - t1]);
       }
       lab.free();
-      const plain = times.reduce((a, x) => a + x[0], 0) / (30 * 399);
-      const update = times.reduce((a, x) => a + x[1], 0) / 30;
-      return { ips: 12000 / times.reduce((a, x) => a + x[0] + x[1], 0) * 1000, plainUs: plain * 1000, updateMs: update };
+      const part = (xs) => {
+        const plain = xs.reduce((acc, x) => acc + x[0], 0) / (xs.length * 399);
+        const update = xs.reduce((acc, x) => acc + x[1], 0) / xs.length;
+        return { ips: (400 * xs.length) / xs.reduce((acc, x) => acc + x[0] + x[1], 0) * 1000, plainUs: plain * 1000, updateMs: update };
+      };
+      return [part(times.slice(0, 30)), part(times.slice(30))];
     });
-    const report = `arm SAGG-RIAC in the page, 400 iterations per frame: ${Math.round(m.ips)} iterations/s at ${m.fps.toFixed(1)} frames/s while drawing (${m.iteration} iterations in ~8 s, headless Chromium; per frame ${m.stepMs.toFixed(1)} ms stepping + ${m.drawMs.toFixed(1)} ms drawing); without drawing over the first 30 updates: ${Math.round(raw.ips)} iterations/s, ${raw.plainUs.toFixed(1)} µs per iteration + ${raw.updateMs.toFixed(1)} ms per update`;
+    const rawText = (r, what) => `${Math.round(r.ips)} iterations/s over ${what} (${r.plainUs.toFixed(1)} µs per iteration + ${r.updateMs.toFixed(1)} ms per update)`;
+    const report = `arm SAGG-RIAC in the page, 400 iterations per frame, over ${(s).toFixed(1)} s after ${WARMUP_MS / 1000} s of warm-up (updates ${m.updates[0]}–${m.updates[1]}), headless Chromium: ` +
+      `${Math.round(m.ips)} iterations/s in the runner's worker (stepping ${(100 * m.busy).toFixed(0)} % of its time) while the page drew ${m.fps.toFixed(1)} frames/s ` +
+      `(${drawMs.toFixed(1)} ms each; ${m.vps.toFixed(1)} of them per second showed a new view of the run); ` +
+      `without drawing, in the page's thread: ${rawText(raw[0], 'the first 30 updates')}, ${rawText(raw[1], 'updates 31–60')}`;
     console.log(report);
     await writeFile(join(shots, 'speed.txt'), `${report}\n`);
     // Longer runs for the README's screenshots (docs/screenshot-*.png are copies of these).
@@ -323,7 +409,9 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     await t.page.click('#play');
     await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 60, null, { timeout: 120000 });
     await t.page.click('#play');
+    await settle(t.page);
     await t.page.locator('.stage').screenshot({ path: join(shots, 'readme-vocal.png') });
-    assert.ok(m.ips > 0 && m.fps > 0, 'no speed measured');
+    assert.ok(m.ips >= 20000, `the issue's target is not met: ${Math.round(m.ips)} iterations/s (≥ 20,000 asked)`);
+    assert.ok(m.fps >= 55, `the issue's target is not met: ${m.fps.toFixed(1)} frames/s (60 asked, ≥ 55 accepted)`);
   });
 });
