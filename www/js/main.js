@@ -180,6 +180,7 @@ function startRun(config) {
 }
 
 function runFailed(message) {
+  if (!document.body.dataset.ready) document.body.dataset.ready = 'error';
   app.failed = true;
   setPlaying(false);
   showError('bar-error', `The run stopped: ${message}`);
@@ -217,7 +218,8 @@ function onView(v) {
   document.body.dataset.updates = String(snap.updates);
   document.body.dataset.runnerStepMs = String(v.stats.stepMs); // cumulative, for the speed test
   document.body.dataset.idle = v.idle && v.seq === app.seq ? '1' : '0';
-  if (!app.playing) render();
+  if (!app.playing || !document.body.dataset.ready) render();
+  if (!document.body.dataset.ready) document.body.dataset.ready = '1'; // the lab has shown its first view
 }
 
 function setPlaying(on) {
@@ -558,7 +560,7 @@ async function main() {
   drawCurves($('compare-plot'), [], { xmax: 100 });
   requestAnimationFrame(frame);
   setPlaying(url.play || url.embed);
-  document.body.dataset.ready = '1';
+  // document.body.dataset.ready is set when the runner's first view has been drawn.
 }
 
 main().catch((e) => {
