@@ -370,8 +370,8 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     const s = (b.t - a.t) / 1000;
     const m = {
       ips: (b.iteration - a.iteration) / s, // iterations/s of the running agent (in its worker)
-      fps: (b.frames - a.frames) / s, // frames/s the page's thread drew
-      vps: (b.views - a.views) / s, // of which frames showing a new view of the run
+      fps: (b.frames - a.frames) / s, // the page's frame rate: animation frames/s of its thread, which only draws
+      vps: (b.views - a.views) / s, // of which frames that drew a new view of the run
       busy: (b.stepMs - a.stepMs) / (b.t - a.t), // the share of the worker's time spent in Lab.step
       updates: [a.updates, b.updates],
     };
@@ -398,8 +398,8 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     });
     const rawText = (r, what) => `${Math.round(r.ips)} iterations/s over ${what} (${r.plainUs.toFixed(1)} µs per iteration + ${r.updateMs.toFixed(1)} ms per update)`;
     const report = `arm SAGG-RIAC in the page, 400 iterations per frame, over ${(s).toFixed(1)} s after ${WARMUP_MS / 1000} s of warm-up (updates ${m.updates[0]}–${m.updates[1]}), headless Chromium: ` +
-      `${Math.round(m.ips)} iterations/s in the runner's worker (stepping ${(100 * m.busy).toFixed(0)} % of its time) while the page drew ${m.fps.toFixed(1)} frames/s ` +
-      `(${drawMs.toFixed(1)} ms each; ${m.vps.toFixed(1)} of them per second showed a new view of the run); ` +
+      `${Math.round(m.ips)} iterations/s in the runner's worker (stepping ${(100 * m.busy).toFixed(0)} % of its time) while the page ran at ${m.fps.toFixed(1)} frames/s ` +
+      `(${m.vps.toFixed(1)} of them per second drew a new view of the run, ${drawMs.toFixed(1)} ms each); ` +
       `without drawing, in the page's thread: ${rawText(raw[0], 'the first 30 updates')}, ${rawText(raw[1], 'updates 31–60')}`;
     console.log(report);
     await writeFile(join(shots, 'speed.txt'), `${report}\n`);

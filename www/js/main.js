@@ -27,7 +27,7 @@ const app = {
   cache: {}, // the layers of the last views received (each view updates some)
   dirty: false, // a view arrived since the last drawing
   perf: null,
-  totals: { frames: 0, views: 0 }, // frames drawn while playing, and those that showed a new view
+  totals: { frames: 0, views: 0 }, // animation frames while playing, and those that drew a new view
   nextEval: EVAL_EVERY,
   failed: false,
 };
@@ -278,16 +278,20 @@ function render() {
 }
 
 /**
- * The clock. While playing, each frame asks the runner for `speed` more iterations and
- * draws the last view (the page's drawing rate does not depend on the runner's); when
- * paused, a frame draws only when a view arrived.
+ * The clock. While playing, each frame asks the runner for `speed` more iterations; a
+ * frame draws when a new view arrived since the previous one (redrawing an unchanged view
+ * would only take CPU time from the runner). The runner never blocks this thread, so the
+ * page keeps its frame rate whatever an update costs; new views arrive at most once per
+ * chunk of iterations, about once per update when the runner is the bottleneck.
+ * Measured per second while playing: it/s (the runner's iterations), fps (this thread's
+ * animation frames), vps (frames that drew a new view), ms per frame drawing.
  */
 function frame(now) {
   if (app.playing && app.runner && !app.failed) {
     app.runner.postMessage({ type: 'budget', n: app.state.speed });
     const fresh = app.dirty;
     const t0 = performance.now();
-    render();
+    if (fresh) render();
     const t1 = performance.now();
     const t = app.totals;
     t.frames++;
@@ -306,7 +310,7 @@ function frame(now) {
       const ips = ((it - p.iters0) * 1000) / dt;
       const fps = (p.frames * 1000) / dt;
       document.body.dataset.stepMs = String((stats.stepMs - p.stepMs0) / p.frames); // the runner's stepping time per frame
-      document.body.dataset.drawMs = String(p.drawMs / p.frames);
+      document.body.dataset.drawMs = String(p.views ? p.drawMs / p.views : 0); // per frame that drew
       document.body.dataset.vps = String((p.views * 1000) / dt);
       $('s-ips').textContent = `${Math.round(ips).toLocaleString('en')} it/s · ${Math.round(fps)} fps`;
       document.body.dataset.ips = String(ips);
