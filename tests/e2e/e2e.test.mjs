@@ -357,7 +357,7 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
   await withPage('speed', '/?env=arm&strategy=sagg-riac&seed=1&speed=400', {}, async (t) => {
     const sample = () => t.page.evaluate(() => {
       const d = document.body.dataset;
-      return { t: performance.now(), iteration: Number(d.iteration), updates: Number(d.updates), frames: Number(d.frames), views: Number(d.views), stepMs: Number(d.runnerStepMs) };
+      return { t: performance.now(), iteration: Number(d.iteration), updates: Number(d.updates), frames: Number(d.frames), views: Number(d.views), stepMs: Number(d.runnerStepMs), busyMs: Number(d.runnerBusyMs) };
     });
     await t.page.click('#play');
     await t.page.waitForTimeout(WARMUP_MS);
@@ -372,7 +372,8 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
       ips: (b.iteration - a.iteration) / s, // iterations/s of the running agent (in its worker)
       fps: (b.frames - a.frames) / s, // the page's frame rate: animation frames/s of its thread, which only draws
       vps: (b.views - a.views) / s, // of which frames that drew a new view of the run
-      busy: (b.stepMs - a.stepMs) / (b.t - a.t), // the share of the worker's time spent in Lab.step
+      stepping: (b.stepMs - a.stepMs) / (b.t - a.t), // the share of the worker's time spent in Lab.step
+      busy: (b.busyMs - a.busyMs) / (b.t - a.t), // … in Lab.step, the evaluations and the views
       updates: [a.updates, b.updates],
     };
     // The same run without drawing, in the page's thread: the core's own speed in wasm, and
@@ -398,7 +399,7 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     });
     const rawText = (r, what) => `${Math.round(r.ips)} iterations/s over ${what} (${r.plainUs.toFixed(1)} µs per iteration + ${r.updateMs.toFixed(1)} ms per update)`;
     const report = `arm SAGG-RIAC in the page, 400 iterations per frame, over ${(s).toFixed(1)} s after ${WARMUP_MS / 1000} s of warm-up (updates ${m.updates[0]}–${m.updates[1]}), headless Chromium: ` +
-      `${Math.round(m.ips)} iterations/s in the runner's worker (stepping ${(100 * m.busy).toFixed(0)} % of its time) while the page ran at ${m.fps.toFixed(1)} frames/s ` +
+      `${Math.round(m.ips)} iterations/s in the runner's worker (stepping ${(100 * m.stepping).toFixed(0)} % of its time, busy ${(100 * m.busy).toFixed(0)} % with the evaluations and the views) while the page ran at ${m.fps.toFixed(1)} frames/s ` +
       `(${m.vps.toFixed(1)} of them per second drew a new view of the run, ${drawMs.toFixed(1)} ms each); ` +
       `without drawing, in the page's thread: ${rawText(raw[0], 'the first 30 updates')}, ${rawText(raw[1], 'updates 31–60')}`;
     console.log(report);

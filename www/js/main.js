@@ -217,6 +217,7 @@ function onView(v) {
   document.body.dataset.iteration = String(snap.iteration);
   document.body.dataset.updates = String(snap.updates);
   document.body.dataset.runnerStepMs = String(v.stats.stepMs); // cumulative, for the speed test
+  document.body.dataset.runnerBusyMs = String(v.stats.busyMs);
   document.body.dataset.idle = v.idle && v.seq === app.seq ? '1' : '0';
   if (!app.playing || !document.body.dataset.ready) render();
   if (!document.body.dataset.ready) document.body.dataset.ready = '1'; // the lab has shown its first view
