@@ -2,8 +2,9 @@
 //!
 //! One opaque handle, [`Lab`], owns a core [`Explorer`] over an [`AnyEnv`]
 //! (the Rust-and-WebAssembly book's rule: long-lived state stays in Rust; JS
-//! calls [`Lab::step`] from its own `requestAnimationFrame` clock and reads
-//! small snapshots or bulk typed arrays, which are copies).
+//! calls [`Lab::step`] — the page from a dedicated worker, `www/js/runner.js`,
+//! paced by its `requestAnimationFrame` clock — and reads small snapshots or
+//! bulk typed arrays, which are copies).
 //!
 //! There are no numerics here: every exported method translates JS values to
 //! core types and back and delegates to `babble`. Every error crosses the
