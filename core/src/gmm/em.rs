@@ -243,9 +243,14 @@ fn exp_shifted_accumulate(l: &mut [f64], m: &[f64], s: &mut [f64]) {
     let mut mc = m.chunks_exact(W);
     let mut sc = s.chunks_exact_mut(W);
     for ((l8, m8), s8) in (&mut lc).zip(&mut mc).zip(&mut sc) {
-        let e: [F2; 4] = core::array::from_fn(|h| {
-            (F2::load(&l8[2 * h..]) - F2::load(&m8[2 * h..])).exp_nonpos()
-        });
+        // Four independent exponentials, written out: `core::array::from_fn`'s
+        // closure was not inlined in the release profile (half the run's time).
+        let e = [
+            (F2::load(&l8[0..]) - F2::load(&m8[0..])).exp_nonpos(),
+            (F2::load(&l8[2..]) - F2::load(&m8[2..])).exp_nonpos(),
+            (F2::load(&l8[4..]) - F2::load(&m8[4..])).exp_nonpos(),
+            (F2::load(&l8[6..]) - F2::load(&m8[6..])).exp_nonpos(),
+        ];
         for (h, e) in e.iter().enumerate() {
             e.store(&mut l8[2 * h..]);
             (F2::load(&s8[2 * h..]) + *e).store(&mut s8[2 * h..]);
@@ -497,9 +502,12 @@ fn component_stats_const<const D: usize>(
     let mut acc = [[zero; D]; D];
     for i in (0..full).step_by(4) {
         let rr = [F2::load(&r[i..]), F2::load(&r[i + 2..])];
-        let c: [[F2; 2]; D] = core::array::from_fn(|j| {
-            core::array::from_fn(|h| F2::load(&xs[j][i + 2 * h..]) - mu2[j])
-        });
+        let mut c = [zero; D];
+        for j in 0..D {
+            for h in 0..2 {
+                c[j][h] = F2::load(&xs[j][i + 2 * h..]) - mu2[j];
+            }
+        }
         for a in 0..D {
             let rw = [rr[0] * c[a][0], rr[1] * c[a][1]];
             for b in 0..=a {
