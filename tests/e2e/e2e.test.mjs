@@ -376,32 +376,23 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
       busy: (b.busyMs - a.busyMs) / (b.t - a.t), // … in Lab.step, the evaluations and the views
       updates: [a.updates, b.updates],
     };
-    // The same run without drawing, in the page's thread: the core's own speed in wasm, and
-    // the cost of the sensorimotor + interest updates (one per sm_step = 400 iterations),
-    // over the first 30 updates and over the next 30 (the interest window is full then).
-    const raw = await t.page.evaluate(() => {
+    // The same run without drawing and without a worker, in the page's thread, over the same
+    // updates: the core's own speed in wasm on this machine at this moment, so that the page's
+    // figure can be read as a share of it (the machines are shared and their speed drifts).
+    const [u0, u1] = m.updates;
+    const raw = await t.page.evaluate(([from, to]) => {
       const lab = new wasm_bindgen.Lab('arm', { strategy: 'sagg-riac' }, 1); // eslint-disable-line no-undef
-      const times = [];
-      for (let u = 0; u < 60; u++) {
-        const t0 = performance.now();
-        lab.step(399);
-        const t1 = performance.now();
-        lab.step(1); // the iteration that triggers the update
-        times.push([t1 - t0, performance.now() - t1]);
-      }
+      lab.step(400 * from);
+      const t0 = performance.now();
+      lab.step(400 * (to - from));
+      const ms = performance.now() - t0;
       lab.free();
-      const part = (xs) => {
-        const plain = xs.reduce((acc, x) => acc + x[0], 0) / (xs.length * 399);
-        const update = xs.reduce((acc, x) => acc + x[1], 0) / xs.length;
-        return { ips: (400 * xs.length) / xs.reduce((acc, x) => acc + x[0] + x[1], 0) * 1000, plainUs: plain * 1000, updateMs: update };
-      };
-      return [part(times.slice(0, 30)), part(times.slice(30))];
-    });
-    const rawText = (r, what) => `${Math.round(r.ips)} iterations/s over ${what} (${r.plainUs.toFixed(1)} µs per iteration + ${r.updateMs.toFixed(1)} ms per update)`;
-    const report = `arm SAGG-RIAC in the page, 400 iterations per frame, over ${(s).toFixed(1)} s after ${WARMUP_MS / 1000} s of warm-up (updates ${m.updates[0]}–${m.updates[1]}), headless Chromium: ` +
+      return { ips: (400 * (to - from) * 1000) / ms };
+    }, [u0, u1]);
+    const report = `arm SAGG-RIAC in the page, 400 iterations per frame, over ${(s).toFixed(1)} s after ${WARMUP_MS / 1000} s of warm-up (updates ${u0}–${u1}), headless Chromium: ` +
       `${Math.round(m.ips)} iterations/s in the runner's worker (stepping ${(100 * m.stepping).toFixed(0)} % of its time, busy ${(100 * m.busy).toFixed(0)} % with the evaluations and the views) while the page ran at ${m.fps.toFixed(1)} frames/s ` +
       `(${m.vps.toFixed(1)} of them per second drew a new view of the run, ${drawMs.toFixed(1)} ms each); ` +
-      `without drawing, in the page's thread: ${rawText(raw[0], 'the first 30 updates')}, ${rawText(raw[1], 'updates 31–60')}`;
+      `the same updates stepped right after in the page's thread, no drawing, no worker: ${Math.round(raw.ips)} iterations/s (the page ran at ${(100 * m.ips / raw.ips).toFixed(0)} % of that)`;
     console.log(report);
     await writeFile(join(shots, 'speed.txt'), `${report}\n`);
     // Longer runs for the README's screenshots (docs/screenshot-*.png are copies of these).
