@@ -383,16 +383,24 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     const raw = await t.page.evaluate(([from, to]) => {
       const lab = new wasm_bindgen.Lab('arm', { strategy: 'sagg-riac' }, 1); // eslint-disable-line no-undef
       lab.step(400 * from);
-      const t0 = performance.now();
-      lab.step(400 * (to - from));
-      const ms = performance.now() - t0;
+      let plain = 0; // ms in the 399 iterations of a lot that only act and observe
+      let update = 0; // ms in the iteration that ends the lot: the sensorimotor and interest updates
+      for (let u = from; u < to; u++) {
+        const t0 = performance.now();
+        lab.step(399);
+        const t1 = performance.now();
+        lab.step(1);
+        plain += t1 - t0;
+        update += performance.now() - t1;
+      }
       lab.free();
-      return { ips: (400 * (to - from) * 1000) / ms };
+      const lots = to - from;
+      return { ips: (400 * lots * 1000) / (plain + update), plainUs: (1000 * plain) / (399 * lots), updateMs: update / lots };
     }, [u0, u1]);
     const report = `arm SAGG-RIAC in the page, 400 iterations per frame, over ${(s).toFixed(1)} s after ${WARMUP_MS / 1000} s of warm-up (updates ${u0}–${u1}), headless Chromium: ` +
       `${Math.round(m.ips)} iterations/s in the runner's worker (stepping ${(100 * m.stepping).toFixed(0)} % of its time, busy ${(100 * m.busy).toFixed(0)} % with the evaluations and the views) while the page ran at ${m.fps.toFixed(1)} frames/s ` +
       `(${m.vps.toFixed(1)} of them per second drew a new view of the run, ${drawMs.toFixed(1)} ms each); ` +
-      `the same updates stepped right after in the page's thread, no drawing, no worker: ${Math.round(raw.ips)} iterations/s (the page ran at ${(100 * m.ips / raw.ips).toFixed(0)} % of that)`;
+      `the same updates stepped right after in the page's thread, no drawing, no worker: ${Math.round(raw.ips)} iterations/s (${raw.plainUs.toFixed(1)} µs per iteration + ${raw.updateMs.toFixed(1)} ms per update; the page ran at ${(100 * m.ips / raw.ips).toFixed(0)} % of that)`;
     console.log(report);
     await writeFile(join(shots, 'speed.txt'), `${report}\n`);
     // Longer runs for the README's screenshots (docs/screenshot-*.png are copies of these).
