@@ -259,7 +259,15 @@ test('a narrow window at devicePixelRatio 3 lays out and draws sharply', async (
     assert.ok(Math.abs(s.width - css.width * 3) <= 3, `the canvas backing store (${s.width} px) is not devicePixelRatio-sized (${css.width} CSS px)`);
     const overflow = await t.page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
     assert.ok(overflow <= 0, `the page overflows horizontally by ${overflow} px`);
-    // Keyboard: space toggles play, → steps.
+    // Keyboard: space toggles play, → steps (focus on the page, not on a control).
+    await t.page.evaluate(() => document.activeElement && document.activeElement.blur());
+    const before = Number(await t.page.evaluate(() => document.body.dataset.iteration));
+    await t.page.keyboard.press('Space');
+    assert.equal(await t.page.getAttribute('#play', 'aria-pressed'), 'true', 'space did not start the run');
+    await t.page.waitForFunction((n) => Number(document.body.dataset.iteration) > n, before, { timeout: 30000 });
+    await t.page.keyboard.press('Space');
+    assert.equal(await t.page.getAttribute('#play', 'aria-pressed'), 'false', 'space did not pause the run');
+    await settle(t.page);
     const it0 = Number(await t.page.evaluate(() => document.body.dataset.iteration));
     await t.page.keyboard.press('ArrowRight');
     await settle(t.page);
