@@ -139,6 +139,35 @@ test('the arm view loads with no console error and draws the arm, the points and
       .filter((e) => !(e.labels && e.labels.length) && !e.getAttribute('aria-label') && !e.textContent.trim())
       .map((e) => e.id || e.outerHTML.slice(0, 60)));
     assert.deepEqual(unnamed, [], 'controls without a label');
+    // Text contrast (WCAG 2 AA): every visible element with text of its own against the first
+    // opaque background behind it, 4.5:1 (3:1 for large text); disabled controls are exempt.
+    const lowContrast = await t.page.evaluate(() => {
+      const rgb = (c) => (c.match(/[\d.]+/g) || []).map(Number);
+      const lum = ([r, g, b]) => {
+        const f = (v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; };
+        return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b);
+      };
+      const background = (el) => {
+        for (let e = el; e; e = e.parentElement) {
+          const c = rgb(getComputedStyle(e).backgroundColor);
+          if (c.length === 3 || c[3] === 1) return c.slice(0, 3);
+        }
+        return [255, 255, 255];
+      };
+      const bad = [];
+      for (const el of document.querySelectorAll('body *')) {
+        const own = [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent.trim());
+        const st = getComputedStyle(el);
+        if (!own || el.disabled || el.closest('[hidden], details:not([open]) > :not(summary)') || st.visibility === 'hidden' || !el.getClientRects().length) continue;
+        const [a, b] = [lum(rgb(st.color).slice(0, 3)), lum(background(el))];
+        const ratio = (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+        const size = parseFloat(st.fontSize);
+        const large = size >= 24 || (size >= 18.66 && Number(st.fontWeight) >= 700);
+        if (ratio < (large ? 3 : 4.5)) bad.push(`${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ''} "${el.textContent.trim().slice(0, 30)}": ${ratio.toFixed(2)}:1`);
+      }
+      return bad;
+    });
+    assert.deepEqual(lowContrast, [], 'text below the WCAG AA contrast ratio');
     await t.page.keyboard.press('Tab');
     const outline = await t.page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
     assert.notEqual(outline, 'none', 'keyboard focus is not visible');
