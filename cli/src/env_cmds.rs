@@ -3,43 +3,18 @@
 //! Each returns the one JSON line to print, or a [`CliError`] naming the
 //! argument to fix; `main` prints either and sets the exit code.
 
-use std::fmt;
-
 use babble::env::acoustics::{self, Acoustic};
 use babble::env::{Arm, ArmConfig, VocalConfig, VocalTract};
 use clap::Args;
 use serde::Serialize;
 
-/// A bad argument: printed as one line, `babble: <arg>: <message>`, exit code 2.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CliError {
-    /// The argument as the user typed it, e.g. `--areas`.
-    pub arg: &'static str,
-    /// What is wrong and what is allowed.
-    pub message: String,
-}
-
-impl CliError {
-    /// A new error on `arg`.
-    pub fn new(arg: &'static str, message: impl Into<String>) -> Self {
-        CliError {
-            arg,
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.arg, self.message)
-    }
-}
+use crate::error::CliError;
 
 /// Parses a comma-separated list of finite numbers given to `arg`.
 pub fn parse_list(arg: &'static str, text: &str) -> Result<Vec<f64>, CliError> {
     let text = text.trim();
     if text.is_empty() {
-        return Err(CliError::new(
+        return Err(CliError::arg(
             arg,
             "no values given: give comma-separated numbers, e.g. 0,0.5,-1",
         ));
@@ -50,7 +25,7 @@ pub fn parse_list(arg: &'static str, text: &str) -> Result<Vec<f64>, CliError> {
             let t = t.trim();
             match t.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(CliError::new(
+                _ => Err(CliError::arg(
                     arg,
                     format!("value {} ({t:?}) is not a finite number", i + 1),
                 )),
@@ -63,7 +38,7 @@ pub fn parse_list(arg: &'static str, text: &str) -> Result<Vec<f64>, CliError> {
 pub fn parse_number(arg: &'static str, text: &str) -> Result<f64, CliError> {
     match text.trim().parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(CliError::new(
+        _ => Err(CliError::arg(
             arg,
             format!("{text:?} is not a finite number"),
         )),
@@ -71,7 +46,7 @@ pub fn parse_number(arg: &'static str, text: &str) -> Result<f64, CliError> {
 }
 
 fn serialize(value: &impl Serialize) -> Result<String, CliError> {
-    serde_json::to_string(value).map_err(|e| CliError::new("output", e.to_string()))
+    serde_json::to_string(value).map_err(|e| CliError::arg("output", e.to_string()))
 }
 
 /// `babble synth`: one articulation of the vocal tract.
@@ -88,7 +63,7 @@ pub struct SynthArgs {
 pub fn synth(args: &SynthArgs) -> Result<String, CliError> {
     let m = parse_list("--m", &args.m)?;
     if m.len() != 7 {
-        return Err(CliError::new(
+        return Err(CliError::arg(
             "--m",
             format!("{} values given: give 7 articulatory parameters", m.len()),
         ));
@@ -98,16 +73,16 @@ pub fn synth(args: &SynthArgs) -> Result<String, CliError> {
         .enumerate()
         .find(|(_, v)| !(-1.0..=1.0).contains(*v))
     {
-        return Err(CliError::new(
+        return Err(CliError::arg(
             "--m",
             format!("parameter {} is {v}: each must lie in [-1, 1]", i + 1),
         ));
     }
     let vt =
-        VocalTract::new(VocalConfig::default()).map_err(|e| CliError::new("--m", e.to_string()))?;
+        VocalTract::new(VocalConfig::default()).map_err(|e| CliError::arg("--m", e.to_string()))?;
     let syn = vt
         .synthesize(&m)
-        .map_err(|e| CliError::new("--m", e.to_string()))?;
+        .map_err(|e| CliError::arg("--m", e.to_string()))?;
     serialize(&syn)
 }
 
@@ -135,14 +110,14 @@ struct FormantsOut {
 pub fn formants(args: &FormantsArgs) -> Result<String, CliError> {
     let len = parse_number("--tract-length-cm", &args.tract_length_cm)?;
     if len <= 0.0 {
-        return Err(CliError::new(
+        return Err(CliError::arg(
             "--tract-length-cm",
             format!("{len}: the tract length must be > 0 (cm)"),
         ));
     }
     let areas = parse_list("--areas", &args.areas)?;
     if let Some((i, a)) = areas.iter().enumerate().find(|(_, a)| **a <= 0.0) {
-        return Err(CliError::new(
+        return Err(CliError::arg(
             "--areas",
             format!("area {} is {a}: every area must be > 0 (cm²)", i + 1),
         ));
@@ -153,7 +128,7 @@ pub fn formants(args: &FormantsArgs) -> Result<String, CliError> {
         Acoustic::Full
     };
     let f = acoustics::formants(&areas, len / areas.len() as f64, model)
-        .map_err(|e| CliError::new("--areas", e.to_string()))?;
+        .map_err(|e| CliError::arg("--areas", e.to_string()))?;
     serialize(&FormantsOut { formants_hz: f })
 }
 
@@ -174,16 +149,16 @@ struct ArmOut {
 /// Prints `{"hand": [x, y], "joints": [[x, y], …]}` (base first, hand last).
 pub fn arm(args: &ArmArgs) -> Result<String, CliError> {
     let m = parse_list("--m", &args.m)?;
-    let arm = Arm::new(ArmConfig::default()).map_err(|e| CliError::new("--m", e.to_string()))?;
+    let arm = Arm::new(ArmConfig::default()).map_err(|e| CliError::arg("--m", e.to_string()))?;
     if m.len() != 7 {
-        return Err(CliError::new(
+        return Err(CliError::arg(
             "--m",
             format!("{} angles given: the arm has 7 joints", m.len()),
         ));
     }
     let joints = arm.try_forward(&m).map_err(|e| match e {
-        babble::Error::InvalidParameter { message, .. } => CliError::new("--m", message),
-        other => CliError::new("--m", other.to_string()),
+        babble::Error::InvalidParameter { message, .. } => CliError::arg("--m", message),
+        other => CliError::arg("--m", other.to_string()),
     })?;
     let hand = joints[joints.len() - 1];
     serialize(&ArmOut {
@@ -203,8 +178,11 @@ mod tests {
             vec![1.0, -2.5, 0.3]
         );
         let e = parse_list("--m", "1,x").unwrap_err();
-        assert_eq!(e.arg, "--m");
-        assert!(e.message.contains("value 2"));
+        assert!(
+            matches!(&e, CliError::Usage(m) if m.starts_with("--m: ")),
+            "{e}"
+        );
+        assert!(e.to_string().contains("value 2"));
         assert!(parse_list("--m", "1,nan").is_err());
         assert!(parse_list("--m", "").is_err());
         assert!(parse_list("--m", "1,,2").is_err());

@@ -10,6 +10,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod env_cmds;
+mod error;
 mod explore_cmd;
 
 /// Curiosity-driven exploration (Moulin-Frier & Oudeyer 2013): environments,
@@ -45,36 +46,23 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
             let text = e.to_string();
-            eprintln!("{}", text.lines().next().unwrap_or("error: bad arguments"));
+            let first = text.lines().next().unwrap_or("bad arguments");
+            eprintln!("babble: {}", first.trim_start_matches("error: "));
             return ExitCode::from(2);
         }
         Err(e) => e.exit(),
     };
     let result = match &cli.command {
-        Command::Synth(a) => env_cmds::synth(a),
-        Command::Formants(a) => env_cmds::formants(a),
-        Command::Arm(a) => env_cmds::arm(a),
-        Command::Run(a) => return explore(explore_cmd::run(a)),
-        Command::Compare(a) => return explore(explore_cmd::compare(a)),
-        Command::Merge(a) => return explore(explore_cmd::merge(a)),
-        Command::Figure(a) => return explore(explore_cmd::figure(a)),
+        Command::Synth(a) => env_cmds::synth(a).map(|json| println!("{json}")),
+        Command::Formants(a) => env_cmds::formants(a).map(|json| println!("{json}")),
+        Command::Arm(a) => env_cmds::arm(a).map(|json| println!("{json}")),
+        Command::Run(a) => explore_cmd::run(a),
+        Command::Compare(a) => explore_cmd::compare(a),
+        Command::Merge(a) => explore_cmd::merge(a),
+        Command::Figure(a) => explore_cmd::figure(a),
     };
     match result {
-        Ok(json) => {
-            println!("{json}");
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            eprintln!("babble: {e}");
-            ExitCode::from(2)
-        }
-    }
-}
-
-/// Exit status of an exploration subcommand (its output is already written).
-fn explore(r: Result<(), explore_cmd::common::CliError>) -> ExitCode {
-    match r {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => ExitCode::from(explore_cmd::report(&e) as u8),
+        Err(e) => ExitCode::from(error::report(&e)),
     }
 }

@@ -158,8 +158,14 @@ fn a_run_is_reproducible_and_complete() {
     assert_eq!(c["updates"], serde_json::json!([1, 2, 3]));
     assert_eq!(c["per_goal"][2].as_array().unwrap().len(), 30);
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&a).unwrap()).unwrap();
-    assert_eq!(v["config"]["k_sm"], 4);
+    assert_eq!(v["config"]["sensorimotor"]["k_sm"], 4);
     assert_eq!(v["seed"], 4);
+    // No timing in the record: the same command writes the same bytes.
+    assert_eq!(
+        std::fs::read(&a).unwrap(),
+        std::fs::read(&b).unwrap(),
+        "two runs of one command wrote different JSON"
+    );
 }
 
 #[test]

@@ -60,11 +60,10 @@ fn timed(
     updates: usize,
     planned: usize,
 ) -> (Duration, Duration, usize, usize) {
-    let config = Config {
-        planned_updates: planned,
-        ..Config::paper(strategy)
-    };
-    let sm = config.sm_step;
+    let config = Config::paper(strategy)
+        .with("planned_updates", (planned) as f64)
+        .unwrap();
+    let sm = config.sensorimotor.sm_step;
     let mut e = Explorer::new(env.clone(), config, 1).unwrap();
     let (mut it, mut up, mut allocs) = (Duration::ZERO, Duration::ZERO, 0);
     for _ in 0..updates {

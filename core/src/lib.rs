@@ -10,6 +10,8 @@
 //! - [`explore`]: Algorithm 1, the choice space, the sensorimotor and interest
 //!   models, the four strategies of Table I.
 //! - [`eval`]: test goals, control error, coverage, displays (Figs. 2, 4, 5).
+//! - [`experiment`]: one run with its evaluation schedule and learning curve
+//!   ([`experiment::Session`]), and the summary across seeds.
 //!
 //! The crate is `#![no_std]` with `alloc`; the `std` feature never changes the
 //! numerics. Every random draw takes the caller's [`Prng`], so a run is a pure
@@ -25,6 +27,7 @@ extern crate std;
 pub mod env;
 mod error;
 pub mod eval;
+pub mod experiment;
 pub mod explore;
 pub mod gmm;
 mod simd;

@@ -256,7 +256,8 @@ test('the comparison runs in a worker, can be cancelled, and draws four mean ± 
     const [download] = await Promise.all([t.page.waitForEvent('download'), t.page.click('#export-csv')]);
     const csv = await readFile(await download.path(), 'utf8');
     assert.match(csv, /^kind,env,strategy,seed,updates,control_error\n/);
-    assert.equal(csv.split('\n').filter((l) => l.startsWith('compare,')).length, 4 * 2 * 4);
+    // 4 strategies × 2 seeds × the schedule's points (updates 1, 5, 10, 15, 20: the command line's rule).
+    assert.equal(csv.split('\n').filter((l) => l.startsWith('compare,')).length, 4 * 2 * 5);
     await t.page.locator('#compare-plot').scrollIntoViewIfNeeded();
   });
 });
@@ -358,8 +359,8 @@ test('the run is a function of the seed: chunks, steps, playing and a reset whil
     const a = await exportJson(t.page);
     assert.equal(a.snapshot.iteration, 8000);
     assert.equal(a.snapshot.updates, 20);
-    assert.deepEqual(a.learning_curve.map((p) => p.updates), [10, 20]);
-    assert.equal(a.config.sm_step, 400);
+    assert.deepEqual(a.learning_curve.map((p) => p.updates), [1, 10, 20]); // update 1, then every 10 (the command line's schedule)
+    assert.equal(a.config.sensorimotor.sm_step, 400); // the nested configuration
     // … 2 steps of 4000 reach the same state and the same learning curve, bit for bit …
     const u = await open(`${base}&speed=4000`);
     for (let i = 0; i < 2; i++) await u.page.click('#step');
@@ -378,7 +379,7 @@ test('the run is a function of the seed: chunks, steps, playing and a reset whil
     await u.page.click('#play');
     await settle(u.page);
     const c = await exportJson(u.page);
-    assert.deepEqual(c.learning_curve.slice(0, 2), a.learning_curve);
+    assert.deepEqual(c.learning_curve.slice(0, a.learning_curve.length), a.learning_curve);
     assert.ok(c.snapshot.iteration >= 8000);
     await u.context.close();
     assert.deepEqual(u.problems, [], 'console errors, page errors or foreign requests in the second page');

@@ -11,13 +11,15 @@ fn envs() -> Vec<AnyEnv> {
 }
 
 fn small(strategy: Strategy) -> Config {
-    Config {
-        sm_step: 100,
-        k_i: 4,
-        im_step: 3,
-        planned_updates: 6,
-        ..Config::paper(strategy)
-    }
+    Config::paper(strategy)
+        .with("sm_step", 100.0)
+        .unwrap()
+        .with("k_i", 4.0)
+        .unwrap()
+        .with("im_step", 3.0)
+        .unwrap()
+        .with("planned_updates", 6.0)
+        .unwrap()
 }
 
 /// Everything observable of a run, as bits.
@@ -114,4 +116,37 @@ fn evaluation_is_deterministic_and_finite() {
         (a.mean_error.to_bits(), a.coverage.to_bits())
     };
     assert_eq!(eval(5), eval(5));
+}
+
+/// Configurations written by earlier versions (one flat object, as the
+/// comparison summaries and the page's URLs had them) load into the nested
+/// configuration; the nested form round-trips; a flat key overrides.
+#[test]
+fn old_flat_configurations_keep_loading() {
+    let flat = r#"{"strategy":"actuator-riac","choice_space":null,"k_sm":20,"sm_step":300,
+        "alpha_start":0.2,"alpha_end":0.02,"planned_updates":50,"sm_reg_covar":1e-5,
+        "sm_max_iter":90,"k_i":8,"im_step":6,"im_tol":0.01,"im_max_iter":500,
+        "im_reg_covar":1e-4,"interest_max_draws":7,"interest_uniform_mix":0.25}"#;
+    let c: Config = serde_json::from_str(flat).unwrap();
+    assert_eq!(c.strategy, Strategy::ActuatorRiac);
+    let (s, i) = (&c.sensorimotor, &c.interest);
+    assert_eq!(
+        (s.k_sm, s.sm_step, s.planned_updates, s.max_iter),
+        (20, 300, 50, 90)
+    );
+    assert_eq!((s.alpha_start, s.alpha_end, s.reg_covar), (0.2, 0.02, 1e-5));
+    assert_eq!((i.k_i, i.im_step, i.max_iter, i.max_draws), (8, 6, 500, 7));
+    assert_eq!((i.tol, i.reg_covar, i.uniform_mix), (0.01, 1e-4, 0.25));
+    let nested = serde_json::to_value(&c).unwrap();
+    assert_eq!(nested["sensorimotor"]["k_sm"], 20);
+    assert_eq!(serde_json::from_value::<Config>(nested).unwrap(), c);
+    let mixed: Config =
+        serde_json::from_str(r#"{"sensorimotor":{"k_sm":5},"k_sm":7,"k_i":2}"#).unwrap();
+    assert_eq!((mixed.sensorimotor.k_sm, mixed.interest.k_i), (7, 2));
+    assert_eq!(
+        mixed.sensorimotor.sm_step, 400,
+        "the rest keeps the paper's values"
+    );
+    assert!(serde_json::from_str::<Config>(r#"{"k_zz":1}"#).is_err());
+    assert!(serde_json::from_str::<Config>(r#"{"sensorimotor":{"k_zz":1}}"#).is_err());
 }

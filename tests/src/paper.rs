@@ -7,26 +7,22 @@
 //! README gives their figures, and they can be run with
 //! `cargo test --release -p babble-tests -- --ignored not_reproduced --nocapture`.
 use babble::env::{AnyEnv, Arm, ArmConfig, Environment, VocalConfig, VocalTract};
-use babble::eval::{Evaluator, Reachable, ReachableConfig};
+use babble::eval::{Reachable, ReachableConfig};
+use babble::experiment::{Schedule, Session};
 use babble::explore::{Config, Explorer, Strategy};
 
-/// Final control error (after `updates` updates) of one run, with the paper's test set.
+/// Final control error (after `updates` updates) of one run, with the paper's
+/// test set, evaluated every 10 updates as `babble run` and `babble compare`
+/// do (one [`Session`], so the value is the README's, number for number).
 fn final_error(env: &AnyEnv, strategy: Strategy, seed: u64, updates: usize) -> f64 {
     let (r, t) = Reachable::paper_test_set(env, &ReachableConfig::default()).unwrap();
-    let mut e = Explorer::new(
-        env.clone(),
-        Config {
-            planned_updates: updates,
-            ..Config::paper(strategy)
-        },
-        seed,
-    )
-    .unwrap();
-    let mut ev = Evaluator::new(&r, t, seed ^ 0xE7A1_0000_0000_0000);
-    while e.updates() < updates {
-        e.run_update().unwrap();
-    }
-    ev.evaluate(&e).unwrap().mean_error
+    let config = Config::paper(strategy)
+        .with("planned_updates", updates as f64)
+        .unwrap();
+    let schedule = Schedule::new(updates, 10).unwrap();
+    let mut run = Session::new(env.clone(), config, seed, &r, t, schedule).unwrap();
+    run.run().unwrap();
+    *run.curve().mean_error.last().unwrap()
 }
 
 /// Mean over `seeds` of the final error of `strategy` on the vocal tract after 500 updates,
@@ -162,7 +158,7 @@ mod not_reproduced {
                     continue;
                 }
                 // The goal was chosen with `updates()` updates done (before the update this step may have triggered).
-                let u = s.iteration / e.config().sm_step;
+                let u = s.iteration / e.config().sensorimotor.sm_step;
                 if u < 100 {
                     first.push(s.x.clone());
                 } else if u >= 400 {

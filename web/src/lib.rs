@@ -1,6 +1,6 @@
 //! # babble-web: the wasm-bindgen boundary of the browser lab
 //!
-//! One opaque handle, [`Lab`], owns a core [`Explorer`] over an [`AnyEnv`]
+//! One opaque handle, [`Lab`], owns a core [`Session`] (an explorer over an [`AnyEnv`], its evaluator and learning curve)
 //! (the Rust-and-WebAssembly book's rule: long-lived state stays in Rust; JS
 //! calls [`Lab::step`] — the page from a dedicated worker, `www/js/runner.js`,
 //! paced by its `requestAnimationFrame` clock — and reads small snapshots or
@@ -17,11 +17,12 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use babble::env::vocal::{VocalConfig, VocalTract};
-use babble::env::{AnyEnv, Arm, ArmConfig, Environment};
+use babble::env::vocal::VocalTract;
+use babble::env::{AnyEnv, Environment};
 use babble::eval::raster::{self, Density};
-use babble::eval::{Coverage, Evaluator, Reachable, ReachableConfig, TestSet};
-use babble::explore::{Config, Explorer, Strategy};
+use babble::eval::{Coverage, Reachable, ReachableConfig, TestSet};
+use babble::experiment::{Curve, Schedule, Session, summarise};
+use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use js_sys::{Array, Float32Array, Float64Array, Object, Reflect, Uint8ClampedArray};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -52,16 +53,11 @@ fn init_panic_hook() {
 /// The environments by the names the page and the CLI use, with their default
 /// (paper) configurations.
 fn make_env(name: &str) -> Result<AnyEnv, JsError> {
-    match name {
-        "arm" => Ok(AnyEnv::Arm(Arm::new(ArmConfig::default()).map_err(js_err)?)),
-        "vocal" => Ok(AnyEnv::Vocal(
-            VocalTract::new(VocalConfig::default()).map_err(js_err)?,
-        )),
-        _ => Err(JsError::new(&format!(
-            "invalid `env`: unknown environment {name:?}: use \"arm\" or \"vocal\""
-        ))),
-    }
+    AnyEnv::by_name(name).map_err(js_err)
 }
+
+/// The evaluation period of the page's learning curve when none is given (as `babble run`'s).
+const DEFAULT_EVAL_EVERY: usize = 10;
 
 /// The reachable set and the paper's test goals of an environment depend on
 /// nothing but the environment (a fixed seed, see `ReachableConfig`), and take
@@ -107,10 +103,12 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// Reads a (possibly partial) configuration object: missing fields take the
-/// paper's values; an unknown field, a value of the wrong type or a value the
-/// core refuses is an error naming the field. `strategy` is a name
-/// (`"sagg-riac"`, …).
+/// Reads a (possibly partial) configuration object, nested
+/// (`{strategy, choice_space, sensorimotor: {…}, interest: {…}}`) or flat with
+/// the keys of [`FIELDS`] (`{strategy, k_sm, sm_step, …}`, the page's and
+/// earlier versions' form), or both: missing fields take the paper's values;
+/// an unknown field, a value of the wrong type or a value the core refuses is
+/// an error naming the field.
 fn read_config(value: &JsValue) -> Result<Config, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(Config::default());
@@ -120,42 +118,53 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
             "invalid `config`: pass an object of configuration fields, or undefined for the paper's values",
         ));
     }
-    let defaults = to_js(&Config::default())?;
-    let known: Vec<String> = Object::keys(defaults.unchecked_ref::<Object>())
-        .iter()
-        .filter_map(|k| k.as_string())
-        .collect();
+    // Own enumerable keys only (an inherited field is not a field).
+    let known = ["strategy", "choice_space", "sensorimotor", "interest"];
     for key in Object::keys(value.unchecked_ref::<Object>())
         .iter()
         .filter_map(|k| k.as_string())
     {
-        if !known.contains(&key) {
+        if !known.contains(&key.as_str()) && babble::explore::field_of(&key).is_none() {
+            let keys: Vec<&str> = known
+                .iter()
+                .copied()
+                .chain(FIELDS.iter().map(|f| f.key))
+                .collect();
             return Err(JsError::new(&format!(
                 "invalid `{key}`: not a configuration field; the fields are {}",
-                known.join(", ")
+                keys.join(", ")
             )));
         }
-    }
-    let strategy =
-        Reflect::get(value, &JsValue::from_str("strategy")).unwrap_or(JsValue::UNDEFINED);
-    let strategy = match strategy.as_string() {
-        Some(name) => Some(name.parse::<Strategy>().map_err(js_err)?),
-        None if strategy.is_undefined() || strategy.is_null() => None,
-        None => {
-            return Err(JsError::new(
-                "invalid `strategy`: give a name such as \"sagg-riac\"",
-            ));
+        let v = Reflect::get(value, &JsValue::from_str(&key)).unwrap_or(JsValue::UNDEFINED);
+        if babble::explore::field_of(&key).is_some() && v.as_f64().is_none() {
+            return Err(JsError::new(&format!("invalid `{key}`: give a number")));
         }
-    };
-    let merged = Object::assign(&Object::new(), value.unchecked_ref::<Object>());
-    Reflect::delete_property(&merged, &JsValue::from_str("strategy")).ok();
-    let mut config: Config = serde_path_to_error::deserialize(
-        serde_wasm_bindgen::Deserializer::from(JsValue::from(merged)),
-    )
-    .map_err(|e| JsError::new(&format!("invalid `{}`: {}", e.path(), e.inner())))?;
-    if let Some(s) = strategy {
-        config.strategy = s;
+        if key == "strategy" && !v.is_undefined() && !v.is_null() {
+            match v.as_string() {
+                Some(name) => {
+                    name.parse::<Strategy>().map_err(js_err)?;
+                }
+                None => {
+                    return Err(JsError::new(
+                        "invalid `strategy`: give a name such as \"sagg-riac\"",
+                    ));
+                }
+            }
+        }
     }
+    let copy = Object::assign(&Object::new(), value.unchecked_ref::<Object>());
+    let config: Config = serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(
+        JsValue::from(copy),
+    ))
+    .map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.inner().to_string();
+        if path == "." {
+            JsError::new(&inner)
+        } else {
+            JsError::new(&format!("invalid `{path}`: {inner}"))
+        }
+    })?;
     config.validate().map_err(js_err)?;
     Ok(config)
 }
@@ -178,6 +187,7 @@ struct Snapshot<'a> {
     env: &'a str,
     strategy: &'a str,
     iteration: usize,
+    eval_every: usize,
     updates: usize,
     planned_updates: usize,
     sm_step: usize,
@@ -198,58 +208,138 @@ struct Axis {
     scale: f64,
 }
 
-/// The lab: one exploring agent, its environment, and what the displays read.
+/// One row of [`Lab::strategies`].
+#[derive(Serialize)]
+struct StrategyInfo {
+    name: &'static str,
+    label: &'static str,
+    colour: &'static str,
+    goal: bool,
+    active: bool,
+}
+
+/// One row of [`Lab::fields`].
+#[derive(Serialize)]
+struct FieldInfo {
+    key: &'static str,
+    path: &'static str,
+    kind: &'static str,
+    symbol: &'static str,
+    help: &'static str,
+    common: bool,
+    default: f64,
+}
+
+/// The lab: one experiment run (a core [`Session`]: the exploring agent, its
+/// evaluator and learning curve), its environment, and what the displays read.
 #[wasm_bindgen]
 pub struct Lab {
     env_name: String,
-    explorer: Explorer<AnyEnv>,
-    seed: u64,
+    session: Session<AnyEnv>,
     data: Rc<EnvData>,
-    evaluator: Evaluator,
     coverage: Coverage,
     density: Density,
-    /// The last evaluation: (updates at the time, mean control error).
-    error: Option<(usize, f64)>,
 }
 
 #[wasm_bindgen]
 impl Lab {
-    /// `new Lab(env, config, seed)`: `env` is `"arm"` or `"vocal"`, `config` a
-    /// (possibly partial) configuration object or `undefined` (the paper's
-    /// values), `seed` a whole number. Throws an `Error` naming the bad field.
+    /// `new Lab(env, config, seed, evalEvery?)`: `env` is `"arm"` or
+    /// `"vocal"`, `config` a (possibly partial) configuration object or
+    /// `undefined` (the paper's values), `seed` a whole number, `evalEvery` the
+    /// learning curve's period in updates (default 10). The run is evaluated as
+    /// `babble run --updates planned_updates --eval-every evalEvery` evaluates
+    /// it (after update 1, every `evalEvery` and after `planned_updates`; then
+    /// every `evalEvery`), with the same evaluator seed, so the page's curve
+    /// is the command line's, number for number. Throws an `Error` naming the
+    /// bad field.
     #[wasm_bindgen(constructor)]
-    pub fn new(env: &str, config: JsValue, seed: f64) -> Result<Lab, JsError> {
+    pub fn new(
+        env: &str,
+        config: JsValue,
+        seed: f64,
+        eval_every: Option<f64>,
+    ) -> Result<Lab, JsError> {
         init_panic_hook();
         let seed = read_seed(seed)?;
         let config = read_config(&config)?;
+        let every = match eval_every {
+            None => DEFAULT_EVAL_EVERY,
+            Some(v) if v.is_finite() && v >= 1.0 && v.fract() == 0.0 && v <= 1e9 => v as usize,
+            Some(v) => {
+                return Err(JsError::new(&format!(
+                    "invalid `evalEvery`: {v}: use a whole number of updates ≥ 1"
+                )));
+            }
+        };
+        let schedule = Schedule::new(config.sensorimotor.planned_updates, every).map_err(js_err)?;
         let environment = make_env(env)?;
         let data = env_data(env, &environment)?;
-        let evaluator = Evaluator::new(&data.reachable, data.test.clone(), seed);
         let coverage = Coverage::new(&data.reachable);
         let density = Density::new(environment.sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS)
             .map_err(js_err)?;
-        let explorer = Explorer::new(environment, config, seed).map_err(js_err)?;
+        let session = Session::new(
+            environment,
+            config,
+            seed,
+            &data.reachable,
+            data.test.clone(),
+            schedule,
+        )
+        .map_err(js_err)?;
         Ok(Lab {
             env_name: env.to_owned(),
-            explorer,
-            seed,
+            session,
             data,
-            evaluator,
             coverage,
             density,
-            error: None,
         })
     }
 
-    /// The paper's configuration as a plain object (the page's defaults).
+    /// The paper's configuration as a plain (nested) object.
     #[wasm_bindgen(js_name = defaultConfig)]
     pub fn default_config() -> Result<JsValue, JsError> {
         to_js(&Config::default())
     }
 
-    /// The names of the four strategies of Table I, in the table's order.
-    pub fn strategies() -> Vec<String> {
-        Strategy::ALL.iter().map(|s| s.name().to_owned()).collect()
+    /// The numeric configuration fields, described once in the core:
+    /// `[{key, path, kind ("count" | "real"), symbol, help, common, default}]`;
+    /// `key` is the name in a flat configuration object and in the page's URL,
+    /// `common` marks the paper's parameters the page shows.
+    pub fn fields() -> Result<JsValue, JsError> {
+        let d = Config::default();
+        let rows: Vec<FieldInfo> = FIELDS
+            .iter()
+            .map(|f| FieldInfo {
+                key: f.key,
+                path: f.path,
+                kind: match f.kind {
+                    FieldKind::Count => "count",
+                    FieldKind::Real => "real",
+                },
+                symbol: f.symbol,
+                help: f.help,
+                common: f.common,
+                default: d.get(f.key).unwrap_or(f64::NAN),
+            })
+            .collect();
+        to_js(&rows)
+    }
+
+    /// The four strategies of Table I, in the table's order:
+    /// `[{name, label, colour, goal, active}]` (`label` the paper's name,
+    /// `colour` the one every figure uses).
+    pub fn strategies() -> Result<JsValue, JsError> {
+        let rows: Vec<StrategyInfo> = Strategy::ALL
+            .iter()
+            .map(|&s| StrategyInfo {
+                name: s.name(),
+                label: s.paper_name(),
+                colour: s.colour(),
+                goal: s.is_goal(),
+                active: s.is_active(),
+            })
+            .collect();
+        to_js(&rows)
     }
 
     /// A fresh seed from the browser's entropy source, in [0, 2³¹) (for the
@@ -268,12 +358,50 @@ impl Lab {
         1
     }
 
-    /// `[mean, standard deviation]` of the values (the sample standard
-    /// deviation, n − 1; 0 for one value), for the comparison's mean ± std curves.
-    #[wasm_bindgen(js_name = meanStd)]
-    pub fn mean_std(values: &[f64]) -> Result<Float64Array, JsError> {
-        let (m, s) = babble::eval::mean_std(values).map_err(js_err)?;
-        Ok(Float64Array::from(&[m, s][..]))
+    /// The summary across seeds of a strategy comparison (Fig. 4), by the
+    /// core's rule: `runs` is `[{strategy, curve: {updates, mean_error,
+    /// coverage}}]`; the result `[{strategy, runs, updates, error_mean,
+    /// error_std, coverage_mean, coverage_std}]`, one per strategy present,
+    /// in Table I order.
+    pub fn summarise(runs: JsValue) -> Result<JsValue, JsError> {
+        #[derive(serde::Deserialize)]
+        struct RunIn {
+            strategy: Strategy,
+            curve: CurveIn,
+        }
+        #[derive(serde::Deserialize)]
+        struct CurveIn {
+            updates: Vec<usize>,
+            mean_error: Vec<f64>,
+            coverage: Vec<f64>,
+        }
+        let runs: Vec<RunIn> =
+            serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(runs))
+                .map_err(|e| JsError::new(&format!("invalid `runs{}`: {}", e.path(), e.inner())))?;
+        let curves: Vec<(Strategy, Curve)> = runs
+            .into_iter()
+            .map(|r| {
+                if r.curve.mean_error.len() != r.curve.updates.len()
+                    || r.curve.coverage.len() != r.curve.updates.len()
+                {
+                    return Err(JsError::new(
+                        "invalid `runs`: a curve's updates, mean_error and coverage must have one value per evaluation",
+                    ));
+                }
+                let n = r.curve.updates.len();
+                Ok((
+                    r.strategy,
+                    Curve {
+                        updates: r.curve.updates,
+                        mean_error: r.curve.mean_error,
+                        per_goal: vec![Vec::new(); n],
+                        coverage: r.curve.coverage,
+                    },
+                ))
+            })
+            .collect::<Result<_, _>>()?;
+        let pairs: Vec<(Strategy, &Curve)> = curves.iter().map(|(s, c)| (*s, c)).collect();
+        to_js(&summarise(&pairs).map_err(js_err)?)
     }
 
     /// The environment's name.
@@ -285,23 +413,59 @@ impl Lab {
     /// The seed of this run.
     #[wasm_bindgen(getter)]
     pub fn seed(&self) -> f64 {
-        self.seed as f64
+        self.session.seed() as f64
     }
 
-    /// The configuration in use, as a plain object.
+    /// The configuration in use, as a plain (nested) object.
     pub fn config(&self) -> Result<JsValue, JsError> {
-        to_js(self.explorer.config())
+        to_js(self.session.explorer().config())
     }
 
-    /// Runs `n` iterations of Algorithm 1, then adds the new sensory points to
-    /// the coverage and the density layer.
-    pub fn step(&mut self, n: u32) -> Result<(), JsError> {
-        let before = self.explorer.reached().len();
-        self.explorer.run(n as usize).map_err(js_err)?;
-        let new = &self.explorer.reached()[before..];
+    /// Runs `n` iterations of Algorithm 1 — evaluating the run right after
+    /// each scheduled update — then adds the new sensory points to the
+    /// coverage and the density layer. Returns the number of evaluations made.
+    pub fn step(&mut self, n: u32) -> Result<u32, JsError> {
+        let before = self.session.explorer().reached().len();
+        let evaluations = self.session.step(n as usize).map_err(js_err)?;
+        let explorer = self.session.explorer();
+        let new = &explorer.reached()[before..];
         self.coverage.add(new);
-        self.density.add(new, self.explorer.env().sensory_dim());
-        Ok(())
+        self.density.add(new, explorer.env().sensory_dim());
+        Ok(evaluations as u32)
+    }
+
+    /// Iterations until (and including) the next sensorimotor update (and its
+    /// evaluation when one is due). Returns the number of evaluations made.
+    #[wasm_bindgen(js_name = runUpdate)]
+    pub fn run_update(&mut self) -> Result<u32, JsError> {
+        let explorer = self.session.explorer();
+        let sm_step = explorer.config().sensorimotor.sm_step;
+        let left = sm_step - explorer.iteration() % sm_step;
+        self.step(left as u32)
+    }
+
+    /// The learning curve so far (Fig. 4): `{updates, mean_error, coverage}`,
+    /// one value per evaluation; `from` skips the first `from` evaluations.
+    pub fn curve(&self, from: Option<u32>) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct CurveOut<'a> {
+            updates: &'a [usize],
+            mean_error: &'a [f64],
+            coverage: &'a [f64],
+        }
+        let c = self.session.curve();
+        let k = (from.unwrap_or(0) as usize).min(c.len());
+        to_js(&CurveOut {
+            updates: &c.updates[k..],
+            mean_error: &c.mean_error[k..],
+            coverage: &c.coverage[k..],
+        })
+    }
+
+    /// `true` once `planned_updates` updates are done (the run may go on).
+    #[wasm_bindgen(js_name = isFinished)]
+    pub fn is_finished(&self) -> bool {
+        self.session.is_finished()
     }
 
     /// `{env, strategy, iteration, updates, planned_updates, sm_step, goal,
@@ -311,38 +475,33 @@ impl Lab {
     /// competence (`null` during the bootstrap); `coverage` the fraction of the
     /// reachable area reached; `error` the last [`Lab::evaluate`] (`null` before).
     pub fn snapshot(&self) -> Result<JsValue, JsError> {
-        let last = self.explorer.last();
-        let config = self.explorer.config();
+        let explorer = self.session.explorer();
+        let last = explorer.last();
+        let config = explorer.config();
+        let error = self.session.last_evaluation();
         to_js(&Snapshot {
             env: &self.env_name,
             strategy: config.strategy.name(),
-            iteration: self.explorer.iteration(),
-            updates: self.explorer.updates(),
-            planned_updates: config.planned_updates,
-            sm_step: config.sm_step,
+            iteration: explorer.iteration(),
+            eval_every: self.session.schedule().every,
+            updates: explorer.updates(),
+            planned_updates: config.sensorimotor.planned_updates,
+            sm_step: config.sensorimotor.sm_step,
             goal: last.map(|l| l.expected.as_slice()),
             reached: last.map(|l| l.s.as_slice()),
             competence: last.and_then(|l| l.competence),
             coverage: self.coverage.fraction(),
-            error: self.error.map(|e| e.1),
-            error_updates: self.error.map(|e| e.0),
+            error: error.map(|e| e.mean_error),
+            error_updates: error.map(|e| e.updates),
         })
-    }
-
-    /// The paper's evaluation (Fig. 4) of the current sensorimotor model: the
-    /// mean control error over the 30 test goals, 10 commands per goal. Throws
-    /// before the first sensorimotor update.
-    pub fn evaluate(&mut self) -> Result<f64, JsError> {
-        let e = self.evaluator.evaluate(&self.explorer).map_err(js_err)?;
-        self.error = Some((e.updates, e.mean_error));
-        Ok(e.mean_error)
     }
 
     /// The sensory bounds `[lo₀, hi₀, lo₁, hi₁]`.
     #[wasm_bindgen(js_name = sensoryBounds)]
     pub fn sensory_bounds(&self) -> Float64Array {
         let b: Vec<f64> = self
-            .explorer
+            .session
+            .explorer()
             .env()
             .sensory_bounds()
             .iter()
@@ -356,10 +515,13 @@ impl Lab {
     /// cover exactly this rectangle (the interest layer covers the sensory bounds).
     #[wasm_bindgen(js_name = displayBounds)]
     pub fn display_bounds(&self) -> Float64Array {
-        let b: Vec<f64> = raster::padded(self.explorer.env().sensory_bounds(), DISPLAY_PADDING)
-            .iter()
-            .flat_map(|&(l, h)| [l, h])
-            .collect();
+        let b: Vec<f64> = raster::padded(
+            self.session.explorer().env().sensory_bounds(),
+            DISPLAY_PADDING,
+        )
+        .iter()
+        .flat_map(|&(l, h)| [l, h])
+        .collect();
         Float64Array::from(b.as_slice())
     }
 
@@ -368,7 +530,7 @@ impl Lab {
     /// for the vocal tract; the hand's coordinates for the arm).
     #[wasm_bindgen(js_name = sensoryAxes)]
     pub fn sensory_axes(&self) -> Result<JsValue, JsError> {
-        let axes = match self.explorer.env() {
+        let axes = match self.session.explorer().env() {
             AnyEnv::Vocal(_) => {
                 let c = VocalTract::denormalise(0.0, 0.0);
                 let one = VocalTract::denormalise(1.0, 1.0);
@@ -407,7 +569,7 @@ impl Lab {
 
     /// All sensory points reached so far, row-major (2 per point).
     pub fn reached(&self) -> Float64Array {
-        Float64Array::from(self.explorer.reached())
+        Float64Array::from(self.session.explorer().reached())
     }
 
     /// The reached-point density as RGBA, [`Lab::density_width`] ×
@@ -445,16 +607,16 @@ impl Lab {
     }
 
     fn interest_histogram(&self) -> Result<Option<babble::eval::Histogram2>, JsError> {
-        let sd = self.explorer.env().sensory_dim();
-        let md = self.explorer.env().motor_dim();
+        let sd = self.session.explorer().env().sensory_dim();
+        let md = self.session.explorer().env().motor_dim();
         // Fig. 2 shows goals: only when the choice space is S.
-        let dims = self.explorer.choice_dims();
+        let dims = self.session.explorer().choice_dims();
         if sd != 2 || dims.len() != 2 || dims[0] != md || dims[1] != md + 1 {
             return Ok(None);
         }
-        let b = self.explorer.env().sensory_bounds();
+        let b = self.session.explorer().env().sensory_bounds();
         babble::eval::interest_histogram(
-            &self.explorer.window_points(),
+            &self.session.explorer().window_points(),
             2,
             [0, 1],
             [b[0], b[1]],
@@ -509,10 +671,10 @@ impl Lab {
     /// `[cx, cy, semi-axis a, semi-axis b, angle (rad, from the s₀ axis), weight]`
     /// per component; empty before the first update.
     pub fn ellipses(&self) -> Result<Float64Array, JsError> {
-        let Some(gmm) = self.explorer.sensorimotor() else {
+        let Some(gmm) = self.session.explorer().sensorimotor() else {
             return Ok(Float64Array::new_with_length(0));
         };
-        let md = self.explorer.env().motor_dim();
+        let md = self.session.explorer().env().motor_dim();
         let es = babble::eval::ellipses(gmm, [md, md + 1]).map_err(js_err)?;
         let v: Vec<f64> = es
             .iter()
@@ -534,12 +696,13 @@ impl Lab {
     /// position before the first), `[x₀, y₀, x₁, y₁, …]` from the base to the
     /// hand; empty for the vocal tract.
     pub fn joints(&self) -> Result<Float64Array, JsError> {
-        let AnyEnv::Arm(arm) = self.explorer.env() else {
+        let AnyEnv::Arm(arm) = self.session.explorer().env() else {
             return Ok(Float64Array::new_with_length(0));
         };
         let rest = vec![0.0; arm.motor_dim()];
         let m = self
-            .explorer
+            .session
+            .explorer()
             .last()
             .map_or(rest.as_slice(), |l| l.m.as_slice());
         let joints = arm.try_forward(m).map_err(js_err)?;
@@ -551,12 +714,13 @@ impl Lab {
     /// motor command (the neutral one before the first); empty for the arm.
     #[wasm_bindgen(js_name = areaFunction)]
     pub fn area_function(&self) -> Float64Array {
-        let AnyEnv::Vocal(v) = self.explorer.env() else {
+        let AnyEnv::Vocal(v) = self.session.explorer().env() else {
             return Float64Array::new_with_length(0);
         };
         let neutral = vec![0.0; v.motor_dim()];
         let m = self
-            .explorer
+            .session
+            .explorer()
             .last()
             .map_or(neutral.as_slice(), |l| l.m.as_slice());
         let mut areas = vec![0.0; v.n_sections()];

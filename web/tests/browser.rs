@@ -39,7 +39,7 @@ fn message(e: JsValue) -> String {
 
 /// The construction error's message, through JS (as the page sees it).
 fn construct_err(env: &str, config: JsValue, seed: f64) -> String {
-    match Lab::new(env, config, seed) {
+    match Lab::new(env, config, seed, None) {
         Ok(_) => panic!("the configuration was accepted"),
         Err(e) => message(JsValue::from(e)),
     }
@@ -48,12 +48,29 @@ fn construct_err(env: &str, config: JsValue, seed: f64) -> String {
 #[wasm_bindgen_test]
 fn constructs_with_the_paper_defaults() {
     let defaults = Lab::default_config().unwrap();
-    assert_eq!(get(&defaults, "k_sm").as_f64(), Some(28.0));
-    assert_eq!(get(&defaults, "sm_step").as_f64(), Some(400.0));
-    assert_eq!(get(&defaults, "k_i").as_f64(), Some(12.0));
-    assert_eq!(get(&defaults, "im_step").as_f64(), Some(12.0));
+    let (sm, im) = (get(&defaults, "sensorimotor"), get(&defaults, "interest"));
+    assert_eq!(get(&sm, "k_sm").as_f64(), Some(28.0));
+    assert_eq!(get(&sm, "sm_step").as_f64(), Some(400.0));
+    assert_eq!(get(&im, "k_i").as_f64(), Some(12.0));
+    assert_eq!(get(&im, "im_step").as_f64(), Some(12.0));
+    // The flat keys the page and its URLs use, with the same defaults.
+    let fields = js_sys::Array::from(&Lab::fields().unwrap());
+    let default_of = |key: &str| {
+        fields
+            .iter()
+            .find(|f| get(f, "key").as_string().as_deref() == Some(key))
+            .map(|f| get(&f, "default").as_f64())
+    };
+    assert_eq!(default_of("k_sm"), Some(Some(28.0)));
+    assert_eq!(default_of("im_step"), Some(Some(12.0)));
+    let strategies = js_sys::Array::from(&Lab::strategies().unwrap());
+    assert_eq!(strategies.length(), 4);
+    assert_eq!(
+        get(&strategies.get(3), "label").as_string().as_deref(),
+        Some("SAGG-RIAC")
+    );
     for env in ["arm", "vocal"] {
-        let lab = Lab::new(env, JsValue::UNDEFINED, 1.0).unwrap();
+        let lab = Lab::new(env, JsValue::UNDEFINED, 1.0, None).unwrap();
         let snap = lab.snapshot().unwrap();
         assert_eq!(get(&snap, "iteration").as_f64(), Some(0.0));
         assert_eq!(get(&snap, "updates").as_f64(), Some(0.0));
@@ -70,9 +87,10 @@ fn constructs_with_the_paper_defaults() {
         "arm",
         obj(&[("k_sm", 10.into()), ("strategy", "actuator-riac".into())]),
         2.0,
+        None,
     )
     .unwrap();
-    let c = lab.config().unwrap();
+    let c = get(&lab.config().unwrap(), "sensorimotor");
     assert_eq!(get(&c, "k_sm").as_f64(), Some(10.0));
     assert_eq!(get(&c, "sm_step").as_f64(), Some(400.0));
     let snap = lab.snapshot().unwrap();
@@ -112,7 +130,7 @@ fn steps_and_snapshots() {
         ("k_i", 4.into()),
         ("im_step", 4.into()),
     ]);
-    let mut lab = Lab::new("arm", config, 3.0).unwrap();
+    let mut lab = Lab::new("arm", config, 3.0, None).unwrap();
     lab.step(1).unwrap();
     let snap = lab.snapshot().unwrap();
     assert_eq!(get(&snap, "iteration").as_f64(), Some(1.0));
@@ -122,11 +140,15 @@ fn steps_and_snapshots() {
         get(&snap, "competence").is_null(),
         "the first sm_step iterations are motor babbling"
     );
-    assert!(
-        lab.evaluate().is_err(),
-        "no sensorimotor model to evaluate yet"
+    assert_eq!(
+        get(&lab.curve(None).unwrap(), "updates")
+            .unchecked_into::<js_sys::Array>()
+            .length(),
+        0,
+        "nothing evaluated before the first sensorimotor update"
     );
-    lab.step(50).unwrap();
+    assert_eq!(lab.step(49).unwrap(), 1, "update 1 is evaluated");
+    lab.step(1).unwrap();
     let snap = lab.snapshot().unwrap();
     assert!(
         get(&snap, "competence")
@@ -139,11 +161,18 @@ fn steps_and_snapshots() {
     assert_eq!(get(&snap, "updates").as_f64(), Some(5.0));
     let coverage = get(&snap, "coverage").as_f64().unwrap();
     assert!(coverage > 0.0 && coverage <= 1.0, "{coverage}");
-    let e = lab.evaluate().unwrap();
+    let curve = lab.curve(None).unwrap();
+    let updates = js_sys::Array::from(&get(&curve, "updates"));
+    let errors = js_sys::Array::from(&get(&curve, "mean_error"));
+    assert_eq!(
+        updates.length(),
+        1,
+        "evaluated after update 1 only (every 10)"
+    );
+    let e = errors.get(0).as_f64().unwrap();
     assert!(e.is_finite() && e > 0.0, "{e}");
-    let snap = lab.snapshot().unwrap();
     assert_eq!(get(&snap, "error").as_f64(), Some(e));
-    assert_eq!(get(&snap, "error_updates").as_f64(), Some(5.0));
+    assert_eq!(get(&snap, "error_updates").as_f64(), Some(1.0));
 }
 
 #[wasm_bindgen_test]
@@ -154,7 +183,7 @@ fn typed_arrays_have_their_sizes() {
         ("k_i", 4.into()),
         ("im_step", 4.into()),
     ]);
-    let mut arm = Lab::new("arm", config.clone(), 4.0).unwrap();
+    let mut arm = Lab::new("arm", config.clone(), 4.0, None).unwrap();
     assert_eq!(
         arm.ellipses().unwrap().length(),
         0,
@@ -190,7 +219,7 @@ fn typed_arrays_have_their_sizes() {
     let axes = arm.sensory_axes().unwrap();
     assert_eq!(js_sys::Array::from(&axes).length(), 2);
 
-    let mut vocal = Lab::new("vocal", config, 4.0).unwrap();
+    let mut vocal = Lab::new("vocal", config, 4.0, None).unwrap();
     vocal.step(60).unwrap();
     assert_eq!(vocal.reached().length(), 2 * 60);
     assert_eq!(vocal.joints().unwrap().length(), 0);
@@ -203,13 +232,26 @@ fn typed_arrays_have_their_sizes() {
     );
     assert!(reachable.chunks(4).any(|p| p[3] > 0));
     assert_eq!(vocal.ellipses().unwrap().length(), 6 * 6);
-    let ms = Lab::mean_std(&[1.0, 2.0, 3.0, 4.0]).unwrap().to_vec();
-    assert!((ms[0] - 2.5).abs() < 1e-12);
+    // The comparison's summary is the core's: mean and sample standard deviation per point.
+    let runs = js_sys::JSON::parse(
+        r#"[{"strategy":"sagg-riac","curve":{"updates":[1,10],"mean_error":[1,3],"coverage":[0.1,0.2]}},
+            {"strategy":"sagg-riac","curve":{"updates":[1,10],"mean_error":[2,4],"coverage":[0.3,0.4]}}]"#,
+    )
+    .unwrap();
+    let s = js_sys::Array::from(&Lab::summarise(runs).unwrap());
+    assert_eq!(s.length(), 1);
+    let first = s.get(0);
+    let mean = js_sys::Array::from(&get(&first, "error_mean"));
+    let sd = js_sys::Array::from(&get(&first, "error_std"));
+    assert_eq!(mean.get(1).as_f64(), Some(3.5));
+    assert!((sd.get(1).as_f64().unwrap() - 0.5f64.sqrt()).abs() < 1e-15);
+    let bad = js_sys::JSON::parse(r#"[{"strategy":"sagg","curve":{}}]"#).unwrap();
+    assert!(Lab::summarise(bad).is_err());
 }
 
 #[wasm_bindgen_test]
 fn step_errors_do_not_panic_and_a_freed_run_restarts() {
-    let mut lab = Lab::new("vocal", JsValue::UNDEFINED, 9.0).unwrap();
+    let mut lab = Lab::new("vocal", JsValue::UNDEFINED, 9.0, None).unwrap();
     lab.step(0).unwrap();
     assert_eq!(
         get(&lab.snapshot().unwrap(), "iteration").as_f64(),
@@ -229,6 +271,7 @@ fn matches_the_native_run() {
             case["env"].as_str().unwrap(),
             config,
             case["seed"].as_f64().unwrap(),
+            case["eval_every"].as_f64(),
         )
         .unwrap();
         lab.step(case["iterations"].as_u64().unwrap() as u32)
@@ -254,12 +297,11 @@ fn matches_the_native_run() {
             "{}",
             case["name"]
         );
-        let e = lab.evaluate().unwrap();
-        assert_eq!(
-            e,
-            case["control_error"].as_f64().unwrap(),
-            "{}: control error",
-            case["name"]
-        );
+        // The learning curve, number for number (the update-1 point included).
+        let curve: serde_json::Value = serde_json::from_str(&String::from(
+            js_sys::JSON::stringify(&lab.curve(None).unwrap()).unwrap(),
+        ))
+        .unwrap();
+        assert_eq!(curve, case["curve"], "{}: learning curve", case["name"]);
     }
 }

@@ -5,10 +5,10 @@
 //! `BLESS=1 cargo test -p babble-web --test fixture` rewrites it.
 #![cfg(not(target_arch = "wasm32"))]
 
-use babble::env::vocal::{VocalConfig, VocalTract};
-use babble::env::{AnyEnv, Arm, ArmConfig};
-use babble::eval::{Evaluator, Reachable, ReachableConfig};
-use babble::explore::{Config, Explorer};
+use babble::env::AnyEnv;
+use babble::eval::{Reachable, ReachableConfig};
+use babble::experiment::{Schedule, Session};
+use babble::explore::Config;
 use serde_json::{Value, json};
 
 const PATH: &str = concat!(
@@ -28,37 +28,34 @@ fn cases() -> Vec<Value> {
     ] {
         let mut config = small.clone();
         config["strategy"] = json!(strategy);
-        cases.push(json!({"name": name, "env": env, "seed": seed, "iterations": iterations, "config": config}));
+        cases.push(json!({"name": name, "env": env, "seed": seed, "iterations": iterations, "eval_every": 2, "config": config}));
     }
     cases
 }
 
 /// What `Lab` does, with the core directly: the environment with its default
-/// configuration, `Explorer::new(env, config, seed)`, `run(iterations)`, then the
-/// paper's evaluation with an `Evaluator` seeded with the run's seed.
-fn compute(case: &Value) -> Value {
-    let env = match case["env"].as_str().unwrap() {
-        "arm" => AnyEnv::Arm(Arm::new(ArmConfig::default()).unwrap()),
-        _ => AnyEnv::Vocal(VocalTract::new(VocalConfig::default()).unwrap()),
-    };
+/// configuration and the paper's test set, one `Session` evaluated every
+/// `eval_every` updates over `planned_updates` (as `babble run --updates
+/// planned_updates --eval-every eval_every`), stepped `iterations` times.
+pub fn compute(case: &Value) -> Value {
+    let env = AnyEnv::by_name(case["env"].as_str().unwrap()).unwrap();
     let seed = case["seed"].as_u64().unwrap();
     let config: Config = serde_json::from_value(case["config"].clone()).unwrap();
     let (reachable, test) = Reachable::paper_test_set(&env, &ReachableConfig::default()).unwrap();
-    let mut explorer = Explorer::new(env, config, seed).unwrap();
-    explorer
-        .run(case["iterations"].as_u64().unwrap() as usize)
+    let every = case["eval_every"].as_u64().unwrap() as usize;
+    let schedule = Schedule::new(config.sensorimotor.planned_updates, every).unwrap();
+    let mut run = Session::new(env, config, seed, &reachable, test, schedule).unwrap();
+    run.step(case["iterations"].as_u64().unwrap() as usize)
         .unwrap();
-    let reached = explorer.reached();
+    let reached = run.explorer().reached();
     let last: Vec<f64> = reached[reached.len() - 2 * LAST..].to_vec();
     let sum: f64 = reached.iter().sum();
-    let error = Evaluator::new(&reachable, test, seed)
-        .evaluate(&explorer)
-        .unwrap()
-        .mean_error;
+    let c = run.curve();
     let mut out = case.clone();
     out["last_reached"] = json!(last);
     out["reached_sum"] = json!(sum);
-    out["control_error"] = json!(error);
+    out["curve"] =
+        json!({"updates": c.updates, "mean_error": c.mean_error, "coverage": c.coverage});
     out
 }
 

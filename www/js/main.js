@@ -332,22 +332,16 @@ function setEnv(env) {
 
 // ---- comparison in a worker ------------------------------------------------
 
-function compareSummary(runs) {
-  const series = [];
-  for (const strategy of STRATEGIES) {
-    const mine = runs.filter((r) => r.strategy === strategy);
-    if (!mine.length) continue;
-    const x = mine[0].updates;
-    const y = [];
-    const sd = [];
-    for (let i = 0; i < x.length; i++) {
-      const ms = app.Lab.meanStd(Float64Array.from(mine.map((r) => r.errors[i])));
-      y.push(ms[0]);
-      sd.push(ms[1]);
-    }
-    series.push({ strategy, label: STRATEGY_LABELS[strategy], color: STRATEGY_COLORS[strategy], x, y, sd });
-  }
-  return series;
+/** The comparison's series from the core's summary (mean ± sd per evaluation point). */
+function compareSummary(summary) {
+  return summary.map((s) => ({
+    strategy: s.strategy,
+    label: STRATEGY_LABELS[s.strategy],
+    color: STRATEGY_COLORS[s.strategy],
+    x: s.updates,
+    y: s.error_mean,
+    sd: s.error_std,
+  }));
 }
 
 function stopWorker() {
@@ -390,11 +384,11 @@ function startCompare() {
     const m = event.data;
     if (m.type === 'progress') {
       $('c-progress').value = m.done / m.total;
-      $('c-status').textContent = `${m.done} / ${m.total} evaluations (${STRATEGY_LABELS[m.strategy]}, seed ${m.seed}, ${m.updates} updates)`;
+      $('c-status').textContent = `${m.done} / ${m.total} updates (${STRATEGY_LABELS[m.strategy]}, seed ${m.seed}, ${m.updates} updates)`;
       partial.push(m);
     } else if (m.type === 'result') {
       stopWorker();
-      const series = compareSummary(m.runs);
+      const series = compareSummary(m.summary);
       app.compare = { job: { env: job.env, config: params, seeds: job.seeds, updates, every }, runs: m.runs, series };
       drawCurves($('compare-plot'), series, { xmax: updates });
       $('c-progress').value = 1;
@@ -533,7 +527,7 @@ async function main() {
   const { Lab, module } = await loadBabble();
   app.Lab = Lab;
   app.module = module;
-  app.defaults = Lab.defaultConfig();
+  app.defaults = Object.fromEntries(Lab.fields().map((f) => [f.key, f.default]));
   const url = readUrlState(location.search);
   if (url.embed) document.body.classList.add('embed');
   const params = {};

@@ -13,10 +13,11 @@
 // then min(n · frame rate, what the worker can do). 'pause' drops the pending
 // iterations; 'step' adds exactly n.
 //
-// Learning curve: after each chunk, evaluate when updates ≥ nextEval (every
-// `evalEvery` updates), as the page did when it stepped on its own thread;
-// since chunks stop at every update, evaluations happen at exactly the update
-// count, whatever the chunking (the run is a function of its seed only).
+// Learning curve: the Lab's core session evaluates the run itself, right after
+// each scheduled update (update 1, every `evalEvery`, the last planned one),
+// with the evaluator seed of `babble run`; after each chunk the worker only
+// forwards the new points of the curve. Whatever the chunking, the curve is the
+// command line's, number for number.
 //
 // Views. The page asks for a view ({ type: 'view' }) when it has received the
 // previous one: at most one is in flight. A view is sent as soon as one is
@@ -43,8 +44,7 @@ const MODEL_EVERY_MS = 250; // the interest heatmap and ellipses refresh at most
 const run = {
   lab: null,
   smStep: 1,
-  evalEvery: 10,
-  nextEval: 10,
+  curveSent: 0,
   iteration: 0,
   playing: false,
   pending: 0,
@@ -91,15 +91,11 @@ function fail(e) {
   self.postMessage({ type: 'failed', message: errorMessage(e), starting: false });
 }
 
-/** Evaluates the learning curve when it is due (updates ≥ nextEval), as the page did. */
-function evaluateDue() {
-  if (Math.floor(run.iteration / run.smStep) < run.nextEval) return;
-  const snap = run.lab.snapshot();
-  while (snap.updates >= run.nextEval) {
-    const error = run.lab.evaluate();
-    run.evals.push([snap.updates, error]);
-    run.nextEval = (Math.floor(snap.updates / run.evalEvery) + 1) * run.evalEvery;
-  }
+/** Queues the curve's new evaluations for the next view. */
+function collectEvaluations() {
+  const c = run.lab.curve(run.curveSent);
+  for (let i = 0; i < c.updates.length; i++) run.evals.push([c.updates[i], c.mean_error[i]]);
+  run.curveSent += c.updates.length;
 }
 
 /** One chunk of the pending iterations: at most `chunk`, never past the next update. */
@@ -109,11 +105,11 @@ function work() {
   const n = Math.min(run.pending, run.chunk, toUpdate);
   const t0 = performance.now();
   try {
-    run.lab.step(n);
+    const evaluations = run.lab.step(n);
     run.iteration += n;
     run.pending -= n;
     run.stepMs += performance.now() - t0;
-    evaluateDue();
+    if (evaluations > 0) collectEvaluations();
   } catch (e) {
     fail(e);
   }
@@ -181,11 +177,9 @@ function sendView() {
 async function start(m) {
   try {
     await wasm_bindgen({ module_or_path: m.module });
-    run.lab = new wasm_bindgen.Lab(m.env, m.config, m.seed);
+    run.lab = new wasm_bindgen.Lab(m.env, m.config, m.seed, m.evalEvery);
     const config = run.lab.config();
-    run.smStep = config.sm_step;
-    run.evalEvery = m.evalEvery;
-    run.nextEval = m.evalEvery;
+    run.smStep = config.sensorimotor.sm_step;
     run.seq = m.seq;
     self.postMessage({ type: 'started', seq: m.seq, config });
     return true;

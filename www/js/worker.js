@@ -2,9 +2,10 @@
 // off the main thread. A classic worker: served, it imports the wasm glue;
 // in the single-file build the glue is prepended to this source.
 // Message in: { module (WebAssembly.Module), env, config, strategies, seeds: [..],
-//               updates, every }. Messages out: { type: 'progress', done, total,
+//               updates, every }. Messages out: { type: 'progress', done, total (in updates),
 //               strategy, seed, updates, error } after each evaluation,
-//               { type: 'result', runs: [{strategy, seed, updates: [..], errors: [..]}] },
+//               { type: 'result', runs: [{strategy, seed, curve, updates: [..], errors: [..]}],
+//                 summary: [{strategy, updates, error_mean, error_std, …}] } (the core's summary),
 //               { type: 'error', message }. Cancelling = the page terminates the worker.
 /* global wasm_bindgen, importScripts */
 if (typeof wasm_bindgen === 'undefined') importScripts('../pkg/babble_web.js');
@@ -14,35 +15,31 @@ self.onmessage = async (event) => {
   try {
     await wasm_bindgen({ module_or_path: job.module });
     const { Lab } = wasm_bindgen;
-    const evals = Math.ceil(job.updates / job.every);
-    const total = job.strategies.length * job.seeds.length * evals;
+    // Progress in updates; the core session evaluates on its own schedule.
+    const total = job.strategies.length * job.seeds.length * job.updates;
     let done = 0;
     const runs = [];
     for (const strategy of job.strategies) {
       for (const seed of job.seeds) {
         const config = Object.assign({}, job.config, { strategy, planned_updates: job.updates });
-        const lab = new Lab(job.env, config, seed);
-        const smStep = lab.config().sm_step;
-        const run = { strategy, seed, updates: [], errors: [] };
+        const lab = new Lab(job.env, config, seed, job.every);
         let t = performance.now();
-        for (let k = 1; k <= evals; k++) {
-          const target = Math.min(job.updates, k * job.every);
-          lab.step(target * smStep - lab.snapshot().iteration);
-          const error = lab.evaluate();
-          run.updates.push(target);
-          run.errors.push(error);
+        while (!lab.isFinished()) {
+          lab.runUpdate();
           done++;
           const now = performance.now();
           if (now - t > 50 || done === total) {
-            self.postMessage({ type: 'progress', done, total, strategy, seed, updates: target, error });
+            const s = lab.snapshot();
+            self.postMessage({ type: 'progress', done, total, strategy, seed, updates: s.updates, error: s.error });
             t = now;
           }
         }
+        const curve = lab.curve();
         lab.free();
-        runs.push(run);
+        runs.push({ strategy, seed, curve, updates: curve.updates, errors: curve.mean_error });
       }
     }
-    self.postMessage({ type: 'result', runs });
+    self.postMessage({ type: 'result', runs, summary: Lab.summarise(runs) });
   } catch (e) {
     self.postMessage({ type: 'error', message: String(e && e.message ? e.message : e) });
   }

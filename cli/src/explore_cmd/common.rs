@@ -1,67 +1,18 @@
 //! What `run`, `compare` and `figure` share: the environment, the configuration
-//! arguments, one simulation with its learning curve, the JSON records, errors.
-use std::fmt;
-use std::time::Instant;
+//! flags (derived from the core's one table of fields), one simulation as a
+//! record, the thread pool, output.
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use babble::Error;
-use babble::env::{AnyEnv, Arm, ArmConfig, VocalConfig, VocalTract};
-use babble::eval::{Evaluator, Reachable, ReachableConfig, TestSet};
-use babble::explore::{Config, Counters, Explorer, Strategy};
-use clap::{Args, ValueEnum};
+use babble::env::AnyEnv;
+use babble::eval::{Reachable, ReachableConfig, TestSet};
+use babble::experiment::{Curve, Schedule, Session};
+use babble::explore::{Config, Counters, FIELDS, FieldKind, Strategy};
+use clap::{ArgMatches, Args, FromArgMatches, ValueEnum};
 use serde::{Deserialize, Serialize};
 
-/// A command-line failure: a bad argument (exit 2) or a failure while running (exit 1).
-#[derive(Debug)]
-pub enum CliError {
-    /// A bad argument: names it. Exit code 2.
-    Usage(String),
-    /// Anything else (I/O, a model error during the run). Exit code 1.
-    Failed(String),
-}
-
-impl CliError {
-    /// The process exit code.
-    pub fn exit_code(&self) -> i32 {
-        match self {
-            CliError::Usage(_) => 2,
-            CliError::Failed(_) => 1,
-        }
-    }
-
-    /// A usage error about `arg`.
-    pub fn arg(arg: &str, msg: impl fmt::Display) -> Self {
-        CliError::Usage(format!("{arg}: {msg}"))
-    }
-
-    /// Maps a configuration error (which names a field) to a usage error naming the argument.
-    pub fn config(e: Error) -> Self {
-        match e {
-            Error::InvalidParameter { field, message } => {
-                CliError::Usage(format!("--{}: {message}", field.replace('_', "-")))
-            }
-            other => CliError::Usage(other.to_string()),
-        }
-    }
-
-    /// A failure during the run.
-    pub fn failed(msg: impl fmt::Display) -> Self {
-        CliError::Failed(msg.to_string())
-    }
-}
-
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CliError::Usage(m) | CliError::Failed(m) => f.write_str(m),
-        }
-    }
-}
-
-/// Prints `error: …` on one line of stderr and returns the exit code.
-pub fn report(e: &CliError) -> i32 {
-    eprintln!("error: {}", e.to_string().replace('\n', " "));
-    e.exit_code()
-}
+pub use crate::error::CliError;
 
 /// The environments of the paper's two experiments.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
@@ -84,13 +35,7 @@ impl EnvName {
 
     /// The environment with its default configuration (its documented noise).
     pub fn make(self) -> Result<AnyEnv, CliError> {
-        let env = match self {
-            EnvName::Arm => AnyEnv::from(Arm::new(ArmConfig::default()).map_err(CliError::config)?),
-            EnvName::Vocal => {
-                AnyEnv::from(VocalTract::new(VocalConfig::default()).map_err(CliError::config)?)
-            }
-        };
-        Ok(env)
+        AnyEnv::by_name(self.name()).map_err(CliError::config)
     }
 
     /// Axis labels of S.
@@ -102,78 +47,85 @@ impl EnvName {
     }
 }
 
-/// The configuration fields of an exploration run, as optional overrides of the paper's values.
-#[derive(Args, Debug, Clone, Default)]
+/// The configuration flags of an exploration run, as optional overrides of
+/// the paper's values: one `--key` per entry of the core's
+/// [`FIELDS`](babble::explore::FIELDS) table (`k_sm` → `--k-sm`), plus
+/// `--choice-space`.
+#[derive(Debug, Clone, Default)]
 pub struct ModelArgs {
-    /// K_SM, components of the sensorimotor mixture [paper: 28]
-    #[arg(long, value_name = "K")]
-    pub k_sm: Option<usize>,
-    /// Iterations between sensorimotor updates [paper: 400]
-    #[arg(long, value_name = "N")]
-    pub sm_step: Option<usize>,
-    /// Learning rate at the first update [paper: 0.1]
-    #[arg(long, value_name = "A")]
-    pub alpha_start: Option<f64>,
-    /// Learning rate at the last planned update [paper: 0.01]
-    #[arg(long, value_name = "A")]
-    pub alpha_end: Option<f64>,
-    /// Updates over which α decreases [default: the number of updates run]
-    #[arg(long, value_name = "U")]
-    pub planned_updates: Option<usize>,
-    /// Covariance regularisation of the sensorimotor mixture [1e-6]
-    #[arg(long, value_name = "R")]
-    pub sm_reg_covar: Option<f64>,
-    /// Maximum EM iterations of the first batch fit [100]
-    #[arg(long, value_name = "N")]
-    pub sm_max_iter: Option<usize>,
-    /// K_I, components of the interest mixture [paper: 12]
-    #[arg(long, value_name = "K")]
-    pub k_i: Option<usize>,
-    /// Updates in the interest window [paper: 12]
-    #[arg(long, value_name = "N")]
-    pub im_step: Option<usize>,
-    /// Interest EM tolerance [1e-3]
-    #[arg(long, value_name = "T")]
-    pub im_tol: Option<f64>,
-    /// Interest EM maximum iterations [1000]
-    #[arg(long, value_name = "N")]
-    pub im_max_iter: Option<usize>,
-    /// Covariance regularisation of the interest mixture [1e-6]
-    #[arg(long, value_name = "R")]
-    pub im_reg_covar: Option<f64>,
-    /// Draws of p(X | ω_I) before clipping to the bounds [100]
-    #[arg(long, value_name = "N")]
-    pub interest_max_draws: Option<usize>,
-    /// Share of uniform choices mixed into the active strategies (not in the paper) [0]
-    #[arg(long, value_name = "P")]
-    pub interest_uniform_mix: Option<f64>,
-    /// Choice space override: comma-separated dimensions of M × S (motor first), e.g. 0,8
-    #[arg(long, value_name = "DIMS", value_delimiter = ',')]
+    /// The fields given, by key, in the table's order.
+    pub values: Vec<(&'static str, f64)>,
+    /// Choice space override: dimensions of M × S (motor first).
     pub choice_space: Option<Vec<usize>>,
 }
 
-impl ModelArgs {
-    /// The configuration of `strategy` with these overrides, for a run of `updates` updates.
-    pub fn config(&self, strategy: Strategy, updates: usize) -> Config {
-        let d = Config::paper(strategy);
-        Config {
-            strategy,
-            choice_space: self.choice_space.clone(),
-            k_sm: self.k_sm.unwrap_or(d.k_sm),
-            sm_step: self.sm_step.unwrap_or(d.sm_step),
-            alpha_start: self.alpha_start.unwrap_or(d.alpha_start),
-            alpha_end: self.alpha_end.unwrap_or(d.alpha_end),
-            planned_updates: self.planned_updates.unwrap_or(updates.max(1)),
-            sm_reg_covar: self.sm_reg_covar.unwrap_or(d.sm_reg_covar),
-            sm_max_iter: self.sm_max_iter.unwrap_or(d.sm_max_iter),
-            k_i: self.k_i.unwrap_or(d.k_i),
-            im_step: self.im_step.unwrap_or(d.im_step),
-            im_tol: self.im_tol.unwrap_or(d.im_tol),
-            im_max_iter: self.im_max_iter.unwrap_or(d.im_max_iter),
-            im_reg_covar: self.im_reg_covar.unwrap_or(d.im_reg_covar),
-            interest_max_draws: self.interest_max_draws.unwrap_or(d.interest_max_draws),
-            interest_uniform_mix: self.interest_uniform_mix.unwrap_or(d.interest_uniform_mix),
+impl Args for ModelArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        let mut cmd = cmd;
+        for f in FIELDS {
+            let arg = clap::Arg::new(f.key)
+                .long(f.key.replace('_', "-"))
+                .help(format!("{}: {}", f.symbol, f.help))
+                .help_heading("Model");
+            cmd = cmd.arg(match f.kind {
+                FieldKind::Count => arg.value_name("N").value_parser(clap::value_parser!(usize)),
+                FieldKind::Real => arg.value_name("X").value_parser(clap::value_parser!(f64)),
+            });
         }
+        cmd.arg(
+            clap::Arg::new("choice_space")
+                .long("choice-space")
+                .value_name("DIMS")
+                .value_delimiter(',')
+                .value_parser(clap::value_parser!(usize))
+                .help("Choice space override: comma-separated dimensions of M × S (motor first), e.g. 0,8")
+                .help_heading("Model"),
+        )
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl FromArgMatches for ModelArgs {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut out = ModelArgs::default();
+        out.update_from_arg_matches(m)?;
+        Ok(out)
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        for f in FIELDS {
+            let v = match f.kind {
+                FieldKind::Count => m.get_one::<usize>(f.key).map(|&v| v as f64),
+                FieldKind::Real => m.get_one::<f64>(f.key).copied(),
+            };
+            if let Some(v) = v {
+                self.values.retain(|(k, _)| *k != f.key);
+                self.values.push((f.key, v));
+            }
+        }
+        if let Some(dims) = m.get_many::<usize>("choice_space") {
+            self.choice_space = Some(dims.copied().collect());
+        }
+        Ok(())
+    }
+}
+
+impl ModelArgs {
+    /// The configuration of `strategy` with these overrides, for a run of
+    /// `updates` updates (α decreases over the updates run unless
+    /// `--planned-updates` says otherwise), checked: an error names the flag.
+    pub fn config(&self, strategy: Strategy, updates: usize) -> Result<Config, CliError> {
+        let mut c = Config::paper(strategy);
+        c.choice_space = self.choice_space.clone();
+        c.sensorimotor.planned_updates = updates.max(1);
+        for &(k, v) in &self.values {
+            c.set(k, v).map_err(CliError::config)?;
+        }
+        c.validate().map_err(CliError::config)?;
+        Ok(c)
     }
 }
 
@@ -218,20 +170,9 @@ impl TestArgs {
     }
 }
 
-/// The learning curve of one run (Fig. 4), as columns.
-#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
-pub struct Curves {
-    /// Sensorimotor updates at each evaluation.
-    pub updates: Vec<usize>,
-    /// Mean control error over the test goals.
-    pub mean_error: Vec<f64>,
-    /// Control error of each goal at each evaluation (`per_goal[i][g]`).
-    pub per_goal: Vec<Vec<f64>>,
-    /// Fraction of the reachable cells reached so far.
-    pub coverage: Vec<f64>,
-}
-
-/// The JSON record of one simulation (`babble run`, and each run of `babble compare`).
+/// The JSON record of one simulation (`babble run`, and each run of `babble
+/// compare`). It holds no timing: the same command gives the same record,
+/// byte for byte.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct RunRecord {
     /// `arm` or `vocal`.
@@ -251,87 +192,75 @@ pub struct RunRecord {
     /// The test goals (row-major).
     pub test_goals: Vec<f64>,
     /// The learning curve.
-    pub curves: Curves,
+    pub curves: Curve,
     /// Counters at the end of the run.
     pub counters: Counters,
-    /// Wall-clock seconds of the run (evaluation included).
-    pub seconds: f64,
 }
 
-/// The updates at which a run of `updates` updates is evaluated: 1, every `every`, and the last.
-pub fn eval_points(updates: usize, every: usize) -> Vec<usize> {
-    let mut v: Vec<usize> = (1..=updates)
-        .filter(|u| *u == 1 || u % every == 0 || *u == updates)
-        .collect();
-    v.dedup();
-    v
-}
-
-/// Checks the run-length arguments.
-pub fn check_run_args(updates: usize, eval_every: usize) -> Result<(), CliError> {
-    if updates == 0 {
-        return Err(CliError::arg(
-            "--updates",
-            "is 0: run at least 1 sensorimotor update",
-        ));
-    }
-    if eval_every == 0 {
-        return Err(CliError::arg(
-            "--eval-every",
-            "is 0: evaluate at least every N ≥ 1 updates",
-        ));
-    }
-    Ok(())
-}
-
-/// One simulation with its learning curve. `tick` is called after each update.
+/// One simulation with its learning curve (a core [`Session`]). `tick` is
+/// called after each update.
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     env_name: EnvName,
     env: AnyEnv,
     config: Config,
     seed: u64,
-    updates: usize,
-    eval_every: usize,
+    schedule: Schedule,
     reachable: &Reachable,
     test: &TestSet,
     test_config: &ReachableConfig,
     mut tick: impl FnMut(usize),
 ) -> Result<RunRecord, CliError> {
-    let start = Instant::now();
-    let mut agent = Explorer::new(env, config.clone(), seed).map_err(CliError::config)?;
-    // The evaluator's own generator: evaluation never perturbs the run.
-    let mut evaluator = Evaluator::new(reachable, test.clone(), seed ^ 0xE7A1_0000_0000_0000);
-    let points = eval_points(updates, eval_every);
-    let mut next = 0;
-    let mut curves = Curves::default();
-    while agent.updates() < updates {
-        agent
-            .run_update()
+    let mut run = Session::new(env, config.clone(), seed, reachable, test.clone(), schedule)
+        .map_err(CliError::config)?;
+    while !run.is_finished() {
+        run.run_update()
             .map_err(|e| CliError::failed(format!("{} seed {seed}: {e}", config.strategy)))?;
-        tick(agent.updates());
-        if next < points.len() && agent.updates() == points[next] {
-            let e = evaluator.evaluate(&agent).map_err(CliError::failed)?;
-            curves.updates.push(e.updates);
-            curves.mean_error.push(e.mean_error);
-            curves.per_goal.push(e.per_goal);
-            curves.coverage.push(e.coverage);
-            next += 1;
-        }
+        tick(run.explorer().updates());
     }
     Ok(RunRecord {
         env: env_name,
         strategy: config.strategy,
         seed,
-        updates,
-        eval_every,
+        updates: schedule.updates,
+        eval_every: schedule.every,
+        counters: run.explorer().counters(),
+        curves: run.curve().clone(),
         config,
         test: test_config.clone(),
         test_goals: test.goals.clone(),
-        curves,
-        counters: agent.counters(),
-        seconds: start.elapsed().as_secs_f64(),
     })
+}
+
+/// The run-length arguments as a schedule (an error names the flag).
+pub fn schedule(updates: usize, eval_every: usize) -> Result<Schedule, CliError> {
+    Schedule::new(updates, eval_every).map_err(CliError::config)
+}
+
+/// `f(0), …, f(n − 1)` on `jobs` threads (at least one), in index order.
+pub fn parallel_map<T: Send>(n: usize, jobs: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<T>>> = Mutex::new((0..n).map(|_| None).collect());
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.clamp(1, n.max(1)) {
+            scope.spawn(|| {
+                loop {
+                    let j = next.fetch_add(1, Ordering::Relaxed);
+                    if j >= n {
+                        break;
+                    }
+                    let r = f(j);
+                    results.lock().expect("no worker panics")[j] = Some(r);
+                }
+            });
+        }
+    });
+    results
+        .into_inner()
+        .expect("no worker panics")
+        .into_iter()
+        .map(|r| r.expect("every job ran"))
+        .collect()
 }
 
 /// Writes `text` to `path` (`-` = stdout).

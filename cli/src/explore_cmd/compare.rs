@@ -1,17 +1,16 @@
 //! `babble compare` (the four strategies × seeds, Fig. 4) and `babble merge`.
 use std::collections::BTreeMap;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
+use babble::experiment::{Summary, summarise};
 use babble::explore::Strategy;
 use clap::Args;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    CliError, EnvName, ModelArgs, RunRecord, TestArgs, check_run_args, progress, simulate,
+    CliError, EnvName, ModelArgs, RunRecord, TestArgs, parallel_map, progress, schedule, simulate,
     write_out,
 };
-use super::svg::{Panel, STRATEGY_COLOURS, Svg};
+use super::svg::{Panel, Svg};
 
 /// Arguments of `babble compare`.
 #[derive(Args, Debug, Clone)]
@@ -72,27 +71,6 @@ pub struct MergeArgs {
     pub summary: Option<String>,
 }
 
-/// Mean and standard deviation across seeds for one strategy.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct Summary {
-    /// The strategy.
-    pub strategy: Strategy,
-    /// Runs (seeds) summarised.
-    pub runs: usize,
-    /// Evaluation points (updates).
-    pub updates: Vec<usize>,
-    /// Mean over seeds of the mean control error.
-    pub error_mean: Vec<f64>,
-    /// Sample standard deviation (n − 1) over seeds of the mean control error (0 for one run).
-    pub error_std: Vec<f64>,
-    /// Mean over seeds of the coverage.
-    pub coverage_mean: Vec<f64>,
-    /// Sample standard deviation of the coverage.
-    pub coverage_std: Vec<f64>,
-    /// Mean wall-clock seconds per run.
-    pub seconds_mean: f64,
-}
-
 /// The JSON of `babble compare` / `babble merge`.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct CompareRecord {
@@ -126,57 +104,15 @@ fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
     Ok((i, n))
 }
 
-fn mean_std(v: &[f64]) -> (f64, f64) {
-    let n = v.len() as f64;
-    let m = v.iter().sum::<f64>() / n;
-    if v.len() < 2 {
-        return (m, 0.0);
-    }
-    let var = v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1.0);
-    (m, var.sqrt())
-}
-
-/// Summaries of runs (any order), one per strategy present, Table I order.
-pub fn summarise(runs: &[RunRecord]) -> Vec<Summary> {
-    let mut out = Vec::new();
-    for strategy in Strategy::ALL {
-        let rs: Vec<&RunRecord> = runs.iter().filter(|r| r.strategy == strategy).collect();
-        let Some(first) = rs.first() else { continue };
-        let updates = first.curves.updates.clone();
-        let mut s = Summary {
-            strategy,
-            runs: rs.len(),
-            updates: updates.clone(),
-            error_mean: vec![],
-            error_std: vec![],
-            coverage_mean: vec![],
-            coverage_std: vec![],
-            seconds_mean: rs.iter().map(|r| r.seconds).sum::<f64>() / rs.len() as f64,
-        };
-        for i in 0..updates.len() {
-            let e: Vec<f64> = rs
-                .iter()
-                .filter_map(|r| r.curves.mean_error.get(i).copied())
-                .collect();
-            let c: Vec<f64> = rs
-                .iter()
-                .filter_map(|r| r.curves.coverage.get(i).copied())
-                .collect();
-            let (em, es) = mean_std(&e);
-            let (cm, cs) = mean_std(&c);
-            s.error_mean.push(em);
-            s.error_std.push(es);
-            s.coverage_mean.push(cm);
-            s.coverage_std.push(cs);
-        }
-        out.push(s);
-    }
-    out
+/// The core's summaries of `runs` (one per strategy present, Table I order).
+fn summary_of(runs: &[RunRecord]) -> Result<Vec<Summary>, CliError> {
+    let pairs: Vec<_> = runs.iter().map(|r| (r.strategy, &r.curves)).collect();
+    summarise(&pairs).map_err(|e| CliError::arg("INPUTS", e))
 }
 
 /// Runs `babble compare`.
 pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
-    check_run_args(args.updates, args.eval_every)?;
+    let schedule = schedule(args.updates, args.eval_every)?;
     if args.seeds == 0 {
         return Err(CliError::arg("--seeds", "is 0: use at least 1 seed"));
     }
@@ -191,12 +127,10 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
     if strategies.is_empty() {
         return Err(CliError::arg("--strategies", "is empty"));
     }
-    for &s in &strategies {
-        args.model
-            .config(s, args.updates)
-            .validate()
-            .map_err(CliError::config)?;
-    }
+    let configs = strategies
+        .iter()
+        .map(|&s| Ok((s, args.model.config(s, args.updates)?)))
+        .collect::<Result<Vec<_>, CliError>>()?;
     let env = args.env.make()?;
     let (reachable, test) = args.test.build(&env)?;
     let test_config = args.test.config();
@@ -211,46 +145,40 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         (pairs.len() * args.updates) as u64,
         &format!("{} runs", pairs.len()),
     );
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<RunRecord, CliError>>>> =
-        Mutex::new((0..pairs.len()).map(|_| None).collect());
-    std::thread::scope(|scope| {
-        for _ in 0..args.jobs.min(pairs.len().max(1)) {
-            scope.spawn(|| {
-                loop {
-                    let j = next.fetch_add(1, Ordering::Relaxed);
-                    if j >= pairs.len() {
-                        break;
-                    }
-                    let (strategy, seed) = pairs[j];
-                    let r = simulate(
-                        args.env,
-                        env.clone(),
-                        args.model.config(strategy, args.updates),
-                        seed,
-                        args.updates,
-                        args.eval_every,
-                        &reachable,
-                        &test,
-                        &test_config,
-                        |_| bar.inc(1),
-                    );
-                    results.lock().expect("no worker panics")[j] = Some(r);
-                }
-            });
-        }
+    let start = std::time::Instant::now();
+    let results = parallel_map(pairs.len(), args.jobs, |j| {
+        let (strategy, seed) = pairs[j];
+        let config = configs
+            .iter()
+            .find(|(s, _)| *s == strategy)
+            .map(|(_, c)| c.clone())
+            .expect("a configuration per strategy");
+        simulate(
+            args.env,
+            env.clone(),
+            config,
+            seed,
+            schedule,
+            &reachable,
+            &test,
+            &test_config,
+            |_| bar.inc(1),
+        )
     });
     bar.finish_and_clear();
-    let mut runs = Vec::with_capacity(pairs.len());
-    for r in results.into_inner().expect("no worker panics") {
-        runs.push(r.expect("every job ran")?);
-    }
+    let runs = results.into_iter().collect::<Result<Vec<_>, _>>()?;
+    eprintln!(
+        "{} runs in {:.1} s ({} threads)",
+        runs.len(),
+        start.elapsed().as_secs_f64(),
+        args.jobs
+    );
     let record = CompareRecord {
         env: args.env,
         updates: args.updates,
         eval_every: args.eval_every,
         shard: args.shard.clone(),
-        summary: summarise(&runs),
+        summary: summary_of(&runs)?,
         runs,
     };
     finish(
@@ -301,11 +229,10 @@ fn finish(
             s.coverage_mean.get(last),
         ) {
             eprintln!(
-                "{:<16} {} runs: error at {} updates {m:.4} ± {sd:.4}, coverage {c:.3}, {:.1} s/run",
+                "{:<16} {} runs: error at {} updates {m:.4} ± {sd:.4}, coverage {c:.3}",
                 s.strategy.paper_name(),
                 s.runs,
                 s.updates.get(last).copied().unwrap_or(0),
-                s.seconds_mean
             );
         }
     }
@@ -359,7 +286,7 @@ pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
         updates,
         eval_every,
         shard: None,
-        summary: summarise(&runs),
+        summary: summary_of(&runs)?,
         runs,
     };
     finish(
@@ -387,10 +314,7 @@ pub fn fig4(record: &CompareRecord) -> String {
         yr: (0.0, ymax),
     };
     for s in &record.summary {
-        let colour = STRATEGY_COLOURS[Strategy::ALL
-            .iter()
-            .position(|&k| k == s.strategy)
-            .unwrap_or(0)];
+        let colour = s.strategy.colour();
         let upper: Vec<(f64, f64)> = s
             .updates
             .iter()
@@ -422,10 +346,7 @@ pub fn fig4(record: &CompareRecord) -> String {
         &format!("{}: mean ± sd over {seeds} seeds", record.env.name()),
     );
     for (i, s) in record.summary.iter().enumerate() {
-        let colour = STRATEGY_COLOURS[Strategy::ALL
-            .iter()
-            .position(|&k| k == s.strategy)
-            .unwrap_or(0)];
+        let colour = s.strategy.colour();
         let y = 60.0 + 20.0 * i as f64;
         svg.rect(485.0, y - 9.0, 14.0, 10.0, colour, None);
         svg.text(505.0, y, 11.0, "start", s.strategy.paper_name());
@@ -438,14 +359,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn shards_and_statistics() {
+    fn shards() {
         assert_eq!(parse_shard("1/4").unwrap(), (1, 4));
         assert!(
             parse_shard("4/4").is_err() && parse_shard("x").is_err() && parse_shard("0/0").is_err()
         );
-        let (m, s) = mean_std(&[1.0, 2.0, 3.0, 4.0]);
-        assert_eq!(m, 2.5);
-        assert!((s - (5.0f64 / 3.0).sqrt()).abs() < 1e-15);
-        assert_eq!(mean_std(&[3.0]), (3.0, 0.0));
     }
 }

@@ -4,8 +4,8 @@ use babble::eval::{Grid, Reachable, ReachableConfig, ellipses, interest_histogra
 use babble::explore::{Config, Explorer, Strategy};
 use clap::{Args, ValueEnum};
 
-use super::common::{CliError, EnvName, ModelArgs, progress, write_out};
-use super::svg::{Panel, STRATEGY_COLOURS, Svg, heat};
+use super::common::{CliError, EnvName, ModelArgs, parallel_map, progress, write_out};
+use super::svg::{Panel, Svg, heat};
 
 /// Which figure.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -161,7 +161,7 @@ fn make_explorer(
     strategy: Strategy,
     updates: usize,
 ) -> Result<Explorer<AnyEnv>, CliError> {
-    let config: Config = args.model.config(strategy, updates);
+    let config: Config = args.model.config(strategy, updates)?;
     Explorer::new(env, config, args.seed).map_err(CliError::config)
 }
 
@@ -243,39 +243,24 @@ fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
     let (xr, yr) = sensory_box(&env);
     let md = env.motor_dim();
     let bar = progress((4 * updates) as u64, "4 strategies");
-    let mut agents: Vec<Option<Result<Explorer<AnyEnv>, CliError>>> =
-        (0..4).map(|_| None).collect();
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots = std::sync::Mutex::new(&mut agents);
-    std::thread::scope(|scope| {
-        for _ in 0..args.jobs.min(4) {
-            scope.spawn(|| {
-                loop {
-                    let j = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    if j >= 4 {
-                        break;
-                    }
-                    let r = make_explorer(args, env.clone(), Strategy::ALL[j], updates).and_then(
-                        |mut a| {
-                            while a.updates() < updates {
-                                a.run_update().map_err(CliError::failed)?;
-                                bar.inc(1);
-                            }
-                            Ok(a)
-                        },
-                    );
-                    slots.lock().expect("no worker panics")[j] = Some(r);
-                }
-            });
+    for s in Strategy::ALL {
+        args.model.config(s, updates)?;
+    }
+    let agents = parallel_map(4, args.jobs, |j| {
+        let mut a = make_explorer(args, env.clone(), Strategy::ALL[j], updates)?;
+        while a.updates() < updates {
+            a.run_update().map_err(CliError::failed)?;
+            bar.inc(1);
         }
+        Ok::<_, CliError>(a)
     });
     bar.finish_and_clear();
     let pw = 260.0;
     let ph = pw * (yr.1 - yr.0) / (xr.1 - xr.0);
     let mut svg = Svg::new(40.0 + 4.0 * (pw + 50.0), ph + 110.0);
     let [lx, ly] = args.env.sensory_labels();
-    for (j, slot) in agents.into_iter().enumerate() {
-        let agent = slot.expect("every run ran")?;
+    for (j, agent) in agents.into_iter().enumerate() {
+        let agent = agent?;
         let panel = Panel {
             px: (60.0 + j as f64 * (pw + 50.0), 40.0, pw, ph),
             xr,
@@ -298,7 +283,7 @@ fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
                 e.semi_axes[0] * sx,
                 e.semi_axes[1] * sx,
                 -e.angle.to_degrees(),
-                STRATEGY_COLOURS[j],
+                Strategy::ALL[j].colour(),
                 1.2,
             );
             svg.circle(cx, cy, 1.5, "#222222");

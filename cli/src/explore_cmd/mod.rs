@@ -1,4 +1,4 @@
-//! The exploration subcommands: `run`, `compare`, `merge`, `figure` (issue 4).
+//! The exploration subcommands: `run`, `compare`, `merge`, `figure`.
 //!
 //! `main.rs` adds them to its clap enum:
 //! ```text
@@ -6,14 +6,13 @@
 //! Merge(explore_cmd::MergeArgs), Figure(explore_cmd::FigureArgs)
 //! ```
 //! and dispatches to [`run`], [`compare`], [`merge`], [`figure`]; an `Err` is
-//! printed on one line by [`report`], whose value is the exit code (2 for a bad argument).
+//! printed on one line by `error::report`, whose value is the exit code (2 for bad input).
 pub mod common;
 pub mod compare;
 pub mod figure;
 pub mod run;
 pub mod svg;
 
-pub use common::report;
 pub use compare::{CompareArgs, MergeArgs, compare, merge};
 pub use figure::{FigureArgs, figure};
 pub use run::{RunArgs, run};

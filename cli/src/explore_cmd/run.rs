@@ -3,7 +3,7 @@ use babble::explore::Strategy;
 use clap::Args;
 
 use super::common::{
-    CliError, EnvName, ModelArgs, TestArgs, check_run_args, progress, simulate, write_out,
+    CliError, EnvName, ModelArgs, TestArgs, progress, schedule, simulate, write_out,
 };
 
 /// Arguments of `babble run`.
@@ -35,19 +35,18 @@ pub struct RunArgs {
 
 /// Parses a strategy name (for clap).
 pub fn parse_strategy(s: &str) -> Result<Strategy, String> {
-    s.parse::<Strategy>().map_err(|_| {
-        format!(
-            "unknown strategy `{s}`: use actuator-random, actuator-riac, sagg-random or sagg-riac"
-        )
+    s.parse::<Strategy>().map_err(|e| match e {
+        babble::Error::InvalidParameter { message, .. } => message,
+        other => other.to_string(),
     })
 }
 
 /// Runs `babble run`.
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
-    check_run_args(args.updates, args.eval_every)?;
-    let config = args.model.config(args.strategy, args.updates);
-    config.validate().map_err(CliError::config)?;
+    let schedule = schedule(args.updates, args.eval_every)?;
+    let config = args.model.config(args.strategy, args.updates)?;
     let env = args.env.make()?;
+    let start = std::time::Instant::now();
     let (reachable, test) = args.test.build(&env)?;
     let bar = progress(args.updates as u64, args.strategy.name());
     let record = simulate(
@@ -55,8 +54,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         env,
         config,
         args.seed,
-        args.updates,
-        args.eval_every,
+        schedule,
         &reachable,
         &test,
         &args.test.config(),
@@ -75,7 +73,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
             args.strategy,
             args.seed,
             args.updates,
-            record.seconds
+            start.elapsed().as_secs_f64()
         );
     }
     Ok(())

@@ -284,9 +284,6 @@ pub fn heat(t: f64) -> String {
     )
 }
 
-/// One colour per strategy (ACTUATOR-RANDOM, ACTUATOR-RIAC, SAGG-RANDOM, SAGG-RIAC).
-pub const STRATEGY_COLOURS: [&str; 4] = ["#1f77b4", "#2ca02c", "#ff7f0e", "#d62728"];
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -118,3 +118,30 @@ pub(crate) fn clamp_or_mid(x: f64, lo: f64, hi: f64) -> f64 {
         x.clamp(lo, hi)
     }
 }
+
+impl AnyEnv {
+    /// The names of the paper's two environments, in the order of its experiments.
+    pub const NAMES: [&'static str; 2] = ["arm", "vocal"];
+
+    /// The environment called `name` (`"arm"`, Experiment 1, or `"vocal"`,
+    /// Experiment 2) with its default configuration.
+    pub fn by_name(name: &str) -> Result<AnyEnv, crate::Error> {
+        match name {
+            "arm" => Ok(AnyEnv::Arm(Arm::new(ArmConfig::default())?)),
+            "vocal" => Ok(AnyEnv::Vocal(VocalTract::new(VocalConfig::default())?)),
+            _ => Err(crate::Error::param(
+                "env",
+                alloc::format!("unknown environment `{name}`: use arm or vocal"),
+            )),
+        }
+    }
+
+    /// `"arm"` or `"vocal"`.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            AnyEnv::Arm(_) => "arm",
+            AnyEnv::Vocal(_) => "vocal",
+        }
+    }
+}

@@ -60,6 +60,7 @@ pub struct Evaluator {
     seen: usize,
     draws: usize,
     rng: Prng,
+    last: Option<Evaluation>,
 }
 
 impl Evaluator {
@@ -73,6 +74,7 @@ impl Evaluator {
             seen: 0,
             draws: DRAWS_PER_GOAL,
             rng: prng(seed),
+            last: None,
         }
     }
 
@@ -104,12 +106,20 @@ impl Evaluator {
             )
         })?;
         let e = control_error(explorer.env(), gmm, &self.test, self.draws, &mut self.rng)?;
-        Ok(Evaluation {
+        let e = Evaluation {
             updates: explorer.updates(),
             mean_error: e.mean,
             per_goal: e.per_goal,
             coverage: self.coverage.fraction(),
-        })
+        };
+        self.last = Some(e.clone());
+        Ok(e)
+    }
+
+    /// The last evaluation (`None` before the first).
+    #[must_use]
+    pub fn last(&self) -> Option<&Evaluation> {
+        self.last.as_ref()
     }
 }
 

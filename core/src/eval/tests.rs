@@ -114,12 +114,13 @@ fn control_error_by_hand_and_learning_lowers_it() {
     };
     let (r, t) = Reachable::paper_test_set(&env, &cfg).unwrap();
     assert_eq!(t.len(), 10);
-    let config = Config {
-        k_sm: 8,
-        sm_step: 200,
-        planned_updates: 20,
-        ..Config::paper(Strategy::SaggRandom)
-    };
+    let config = Config::paper(Strategy::SaggRandom)
+        .with("k_sm", 8.0)
+        .unwrap()
+        .with("sm_step", 200.0)
+        .unwrap()
+        .with("planned_updates", 20.0)
+        .unwrap();
     let mut e = Explorer::new(TinyArm::new(0.0), config, 9).unwrap();
     let mut ev = Evaluator::new(&r, t.clone(), 5);
     assert!(ev.evaluate(&e).is_err(), "no model before the first update");

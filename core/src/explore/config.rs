@@ -59,6 +59,18 @@ impl Strategy {
         }
     }
 
+    /// The strategy's colour in every figure and in the page (Okabe & Ito's
+    /// colour-blind-safe palette, 2008), as `#rrggbb`.
+    #[must_use]
+    pub fn colour(self) -> &'static str {
+        match self {
+            Strategy::ActuatorRandom => "#e69f00",
+            Strategy::ActuatorRiac => "#56b4e9",
+            Strategy::SaggRandom => "#009e73",
+            Strategy::SaggRiac => "#d55e00",
+        }
+    }
+
     /// `true` for the goal strategies (X = S), `false` for the motor ones (X = M).
     #[must_use]
     pub fn is_goal(self) -> bool {
@@ -104,13 +116,19 @@ impl FromStr for Strategy {
     }
 }
 
-/// Everything an exploration run needs besides the environment and the seed.
-/// `Default` gives the values of the paper (Section IV and V); every field is
-/// checked by [`Config::validate`] (and, against the environment's
-/// dimensions, by [`Config::validate_for`]).
+/// Everything an exploration run needs besides the environment and the seed:
+/// the strategy, the choice space, and the two models of Algorithm 1.
+/// `Default` gives the values of the paper (Sections IV–V). Every field is
+/// checked by [`Config::validate`] (and, against the environment's dimensions,
+/// by [`Config::validate_for`], which returns a [`ValidConfig`]).
+///
+/// Every numeric field also has a flat *key* (`k_sm`, `sm_step`, …, see
+/// [`FIELDS`]): the command line's flags (`--k-sm`), the page's fields and its
+/// URL, and the configurations of earlier versions (one flat object) all use
+/// these keys, through [`Config::set`] and [`Config::get`].
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(default))]
+#[cfg_attr(feature = "serde", serde(try_from = "ConfigRepr"))]
 pub struct Config {
     /// The strategy of Table I: sets the choice space X (unless
     /// [`choice_space`](Self::choice_space) overrides it) and whether the
@@ -122,42 +140,92 @@ pub struct Config {
     /// deal with any part of M ∧ S as the choice space"). `None` = the
     /// strategy's own (M or S). Y is the complement, in increasing order.
     pub choice_space: Option<Vec<usize>>,
-    /// K_SM, the number of components of the sensorimotor mixture p(M S | ω_SM) (paper: 28).
+    /// The sensorimotor model ω_SM.
+    pub sensorimotor: SensorimotorConfig,
+    /// The interest model ω_I.
+    pub interest: InterestConfig,
+}
+
+/// The sensorimotor model p(M S | ω_SM): a Gaussian mixture learnt by batch EM
+/// on the first lot, then by incremental EM with a decreasing learning rate.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct SensorimotorConfig {
+    /// K_SM, the number of components (paper: 28). Key `k_sm`.
     pub k_sm: usize,
-    /// sm_step, iterations of Algorithm 1 between two sensorimotor updates (paper: 400).
+    /// sm_step, iterations of Algorithm 1 between two updates (paper: 400). Key `sm_step`.
     pub sm_step: usize,
-    /// Learning rate α of the incremental EM at the first update (paper: 0.1).
+    /// Learning rate α of the incremental EM at the first update (paper: 0.1). Key `alpha_start`.
     pub alpha_start: f64,
-    /// Learning rate α at update `planned_updates` and after (paper: 0.01).
+    /// Learning rate α at update `planned_updates` and after (paper: 0.01). Key `alpha_end`.
     pub alpha_end: f64,
-    /// The number of sensorimotor updates over which α decreases geometrically
-    /// from `alpha_start` to `alpha_end` (the paper's simulations: 500).
+    /// The number of updates over which α decreases geometrically from
+    /// `alpha_start` to `alpha_end` (the paper's simulations: 500). Key `planned_updates`.
     pub planned_updates: usize,
-    /// Covariance regularisation added to the diagonal of the sensorimotor
-    /// mixture's covariances (scikit-learn's `reg_covar`; default 1e-6).
-    pub sm_reg_covar: f64,
-    /// Maximum EM iterations of the first (batch) sensorimotor fit (default 100, scikit-learn's).
-    pub sm_max_iter: usize,
-    /// K_I, the number of components of the interest mixture p(T X C | ω_TXC) (paper: 12).
+    /// Added to the diagonal of the covariances (scikit-learn's `reg_covar`;
+    /// default 1e-6). Key `sm_reg_covar`.
+    pub reg_covar: f64,
+    /// Maximum EM iterations of the first (batch) fit (default 100,
+    /// scikit-learn's). Key `sm_max_iter`.
+    pub max_iter: usize,
+}
+
+impl Default for SensorimotorConfig {
+    fn default() -> Self {
+        SensorimotorConfig {
+            k_sm: 28,
+            sm_step: 400,
+            alpha_start: 0.1,
+            alpha_end: 0.01,
+            planned_updates: 500,
+            reg_covar: 1e-6,
+            max_iter: 100,
+        }
+    }
+}
+
+/// The interest model p(X | ω_I) of the active strategies (the random ones
+/// draw x uniformly and ignore these fields except `max_draws`).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct InterestConfig {
+    /// K_I, the number of components of p(T X C | ω_TXC) (paper: 12). Key `k_i`.
     pub k_i: usize,
-    /// im_step: the interest model is learnt on the last `sm_step · im_step`
-    /// tuples (t, x, c), i.e. the last `im_step` sensorimotor updates (paper: 12).
+    /// im_step: the model is learnt on the last `sm_step · im_step` tuples
+    /// (t, x, c), i.e. the last `im_step` sensorimotor updates (paper: 12). Key `im_step`.
     pub im_step: usize,
-    /// Convergence tolerance of the interest EM on the mean log-likelihood (default 1e-3, scikit-learn's).
-    pub im_tol: f64,
-    /// Maximum EM iterations of each interest fit ("to convergence": default 1000).
-    pub im_max_iter: usize,
-    /// Covariance regularisation of the interest mixture (default 1e-6).
-    pub im_reg_covar: f64,
+    /// Convergence tolerance of the EM on the mean log-likelihood (default
+    /// 1e-3, scikit-learn's). Key `im_tol`.
+    pub tol: f64,
+    /// Maximum EM iterations of each fit ("to convergence": default 1000). Key `im_max_iter`.
+    pub max_iter: usize,
+    /// Covariance regularisation (default 1e-6). Key `im_reg_covar`.
+    pub reg_covar: f64,
     /// A draw of p(X | ω_I) outside the choice-space bounds is redrawn up to
-    /// this many times in total; if all draws fall outside, the last one is
-    /// clipped to the bounds (and counted). Default 100. Must be ≥ 1.
-    pub interest_max_draws: usize,
-    /// **Not in the paper** (default 0 = the paper): for the active strategies,
-    /// the probability that x is drawn uniformly in the bounds of X instead of
-    /// from p(X | ω_I) — the random-exploration share that SAGG-RIAC
-    /// implementations (Baranes & Oudeyer) mix in. Must lie in [0, 1].
-    pub interest_uniform_mix: f64,
+    /// this many times in total; if all fall outside, the last one is clipped
+    /// to the bounds (and counted). Default 100, ≥ 1. Key `interest_max_draws`.
+    pub max_draws: usize,
+    /// **Not in the paper** (default 0 = the paper): the probability that an
+    /// active strategy draws x uniformly in the bounds of X instead of from
+    /// p(X | ω_I) — the random-exploration share that SAGG-RIAC
+    /// implementations (Baranes & Oudeyer 2013) mix in. In [0, 1]. Key `interest_uniform_mix`.
+    pub uniform_mix: f64,
+}
+
+impl Default for InterestConfig {
+    fn default() -> Self {
+        InterestConfig {
+            k_i: 12,
+            im_step: 12,
+            tol: 1e-3,
+            max_iter: 1000,
+            reg_covar: 1e-6,
+            max_draws: 100,
+            uniform_mix: 0.0,
+        }
+    }
 }
 
 impl Default for Config {
@@ -165,22 +233,191 @@ impl Default for Config {
         Config {
             strategy: Strategy::SaggRiac,
             choice_space: None,
-            k_sm: 28,
-            sm_step: 400,
-            alpha_start: 0.1,
-            alpha_end: 0.01,
-            planned_updates: 500,
-            sm_reg_covar: 1e-6,
-            sm_max_iter: 100,
-            k_i: 12,
-            im_step: 12,
-            im_tol: 1e-3,
-            im_max_iter: 1000,
-            im_reg_covar: 1e-6,
-            interest_max_draws: 100,
-            interest_uniform_mix: 0.0,
+            sensorimotor: SensorimotorConfig::default(),
+            interest: InterestConfig::default(),
         }
     }
+}
+
+/// What kind of value a configuration field holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FieldKind {
+    /// A whole number ≥ 0 (`usize`).
+    Count,
+    /// A real number (`f64`).
+    Real,
+}
+
+/// One numeric field of [`Config`], described once for every front end: the
+/// command line derives its flags from [`FIELDS`] (`key` with `-` for `_`),
+/// the page its fields and URL parameters, the JSON reader the flat keys of
+/// earlier configurations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Field {
+    /// The flat key: `k_sm`, `sm_step`, … (the name in errors, flags and URLs).
+    pub key: &'static str,
+    /// Where the field lives in the nested configuration (`sensorimotor.k_sm`).
+    pub path: &'static str,
+    /// The value's kind.
+    pub kind: FieldKind,
+    /// The paper's symbol or a short name (`K_SM`).
+    pub symbol: &'static str,
+    /// One line of help, with the paper's value where it has one.
+    pub help: &'static str,
+    /// `true` for the fields a course page shows (the paper's parameters).
+    pub common: bool,
+}
+
+const fn field(
+    key: &'static str,
+    path: &'static str,
+    kind: FieldKind,
+    symbol: &'static str,
+    help: &'static str,
+    common: bool,
+) -> Field {
+    Field {
+        key,
+        path,
+        kind,
+        symbol,
+        help,
+        common,
+    }
+}
+
+/// Every numeric field of [`Config`], sensorimotor model first, in the order
+/// the front ends show them.
+pub const FIELDS: &[Field] = {
+    use FieldKind::{Count, Real};
+    &[
+        field(
+            "k_sm",
+            "sensorimotor.k_sm",
+            Count,
+            "K_SM",
+            "components of the sensorimotor mixture [paper: 28]",
+            true,
+        ),
+        field(
+            "sm_step",
+            "sensorimotor.sm_step",
+            Count,
+            "sm_step",
+            "iterations between sensorimotor updates [paper: 400]",
+            true,
+        ),
+        field(
+            "alpha_start",
+            "sensorimotor.alpha_start",
+            Real,
+            "α start",
+            "learning rate of the incremental EM at the first update [paper: 0.1]",
+            true,
+        ),
+        field(
+            "alpha_end",
+            "sensorimotor.alpha_end",
+            Real,
+            "α end",
+            "learning rate at the last planned update and after [paper: 0.01]",
+            true,
+        ),
+        field(
+            "planned_updates",
+            "sensorimotor.planned_updates",
+            Count,
+            "planned updates",
+            "updates over which α decreases [paper: 500; the command line: the number of updates run]",
+            true,
+        ),
+        field(
+            "sm_reg_covar",
+            "sensorimotor.reg_covar",
+            Real,
+            "reg_covar (SM)",
+            "covariance regularisation of the sensorimotor mixture [1e-6]",
+            false,
+        ),
+        field(
+            "sm_max_iter",
+            "sensorimotor.max_iter",
+            Count,
+            "max_iter (SM)",
+            "maximum EM iterations of the first batch fit [100]",
+            false,
+        ),
+        field(
+            "k_i",
+            "interest.k_i",
+            Count,
+            "K_I",
+            "components of the interest mixture [paper: 12]",
+            true,
+        ),
+        field(
+            "im_step",
+            "interest.im_step",
+            Count,
+            "im_step",
+            "sensorimotor updates in the interest window [paper: 12]",
+            true,
+        ),
+        field(
+            "im_tol",
+            "interest.tol",
+            Real,
+            "tol (I)",
+            "interest EM tolerance [1e-3]",
+            false,
+        ),
+        field(
+            "im_max_iter",
+            "interest.max_iter",
+            Count,
+            "max_iter (I)",
+            "interest EM maximum iterations [1000]",
+            false,
+        ),
+        field(
+            "im_reg_covar",
+            "interest.reg_covar",
+            Real,
+            "reg_covar (I)",
+            "covariance regularisation of the interest mixture [1e-6]",
+            false,
+        ),
+        field(
+            "interest_max_draws",
+            "interest.max_draws",
+            Count,
+            "max draws",
+            "draws of p(X | ω_I) before clipping to the bounds [100]",
+            false,
+        ),
+        field(
+            "interest_uniform_mix",
+            "interest.uniform_mix",
+            Real,
+            "uniform share",
+            "share of uniform choices mixed into the active strategies (not in the paper) [0]",
+            false,
+        ),
+    ]
+};
+
+/// The [`Field`] of a flat key, if there is one.
+#[must_use]
+pub fn field_of(key: &str) -> Option<&'static Field> {
+    FIELDS.iter().find(|f| f.key == key)
+}
+
+fn unknown_key(key: &str) -> Error {
+    let keys: Vec<&str> = FIELDS.iter().map(|f| f.key).collect();
+    Error::InvalidData(format!(
+        "`{key}` is not a configuration field; the fields are strategy, choice_space, {}",
+        keys.join(", ")
+    ))
 }
 
 impl Config {
@@ -193,35 +430,114 @@ impl Config {
         }
     }
 
+    /// The value of the numeric field with flat key `key` (see [`FIELDS`]).
+    #[must_use]
+    pub fn get(&self, key: &str) -> Option<f64> {
+        let (s, i) = (&self.sensorimotor, &self.interest);
+        Some(match key {
+            "k_sm" => s.k_sm as f64,
+            "sm_step" => s.sm_step as f64,
+            "alpha_start" => s.alpha_start,
+            "alpha_end" => s.alpha_end,
+            "planned_updates" => s.planned_updates as f64,
+            "sm_reg_covar" => s.reg_covar,
+            "sm_max_iter" => s.max_iter as f64,
+            "k_i" => i.k_i as f64,
+            "im_step" => i.im_step as f64,
+            "im_tol" => i.tol,
+            "im_max_iter" => i.max_iter as f64,
+            "im_reg_covar" => i.reg_covar,
+            "interest_max_draws" => i.max_draws as f64,
+            "interest_uniform_mix" => i.uniform_mix,
+            _ => return None,
+        })
+    }
+
+    /// Sets the numeric field with flat key `key` (see [`FIELDS`]). A count
+    /// must be a whole number ≥ 0; the value's range is checked by
+    /// [`validate`](Self::validate), not here. An unknown key or a value that
+    /// does not fit the kind is an error naming the key.
+    pub fn set(&mut self, key: &str, value: f64) -> Result<(), Error> {
+        let f = field_of(key).ok_or_else(|| unknown_key(key))?;
+        let count = || -> Result<usize, Error> {
+            if value.is_finite()
+                && value >= 0.0
+                && value.fract() == 0.0
+                && value <= usize::MAX as f64
+            {
+                Ok(value as usize)
+            } else {
+                Err(Error::param(
+                    f.key,
+                    format!("is {value}: must be a whole number ≥ 0"),
+                ))
+            }
+        };
+        let (s, i) = (&mut self.sensorimotor, &mut self.interest);
+        match f.key {
+            "k_sm" => s.k_sm = count()?,
+            "sm_step" => s.sm_step = count()?,
+            "alpha_start" => s.alpha_start = value,
+            "alpha_end" => s.alpha_end = value,
+            "planned_updates" => s.planned_updates = count()?,
+            "sm_reg_covar" => s.reg_covar = value,
+            "sm_max_iter" => s.max_iter = count()?,
+            "k_i" => i.k_i = count()?,
+            "im_step" => i.im_step = count()?,
+            "im_tol" => i.tol = value,
+            "im_max_iter" => i.max_iter = count()?,
+            "im_reg_covar" => i.reg_covar = value,
+            "interest_max_draws" => i.max_draws = count()?,
+            "interest_uniform_mix" => i.uniform_mix = value,
+            _ => return Err(unknown_key(key)),
+        }
+        Ok(())
+    }
+
+    /// `self` with the numeric field `key` set to `value` ([`set`](Self::set)):
+    /// `Config::paper(Strategy::SaggRiac).with("sm_step", 50.0)?.with("k_sm", 4.0)?`.
+    pub fn with(mut self, key: &str, value: f64) -> Result<Config, Error> {
+        self.set(key, value)?;
+        Ok(self)
+    }
+
     /// Checks every field that does not depend on the environment. The error
-    /// names the field and says what is allowed.
+    /// names the field (by its flat key) and says what is allowed.
     pub fn validate(&self) -> Result<(), Error> {
-        positive("k_sm", self.k_sm)?;
-        positive("sm_step", self.sm_step)?;
-        positive("planned_updates", self.planned_updates)?;
-        positive("sm_max_iter", self.sm_max_iter)?;
-        positive("k_i", self.k_i)?;
-        positive("im_step", self.im_step)?;
-        positive("im_max_iter", self.im_max_iter)?;
-        positive("interest_max_draws", self.interest_max_draws)?;
-        rate("alpha_start", self.alpha_start)?;
-        rate("alpha_end", self.alpha_end)?;
-        non_negative("sm_reg_covar", self.sm_reg_covar)?;
-        non_negative("im_reg_covar", self.im_reg_covar)?;
-        non_negative("im_tol", self.im_tol)?;
-        if !(0.0..=1.0).contains(&self.interest_uniform_mix) {
+        let (s, i) = (&self.sensorimotor, &self.interest);
+        positive("k_sm", s.k_sm)?;
+        positive("sm_step", s.sm_step)?;
+        positive("planned_updates", s.planned_updates)?;
+        positive("sm_max_iter", s.max_iter)?;
+        positive("k_i", i.k_i)?;
+        positive("im_step", i.im_step)?;
+        positive("im_max_iter", i.max_iter)?;
+        positive("interest_max_draws", i.max_draws)?;
+        rate("alpha_start", s.alpha_start)?;
+        rate("alpha_end", s.alpha_end)?;
+        non_negative("sm_reg_covar", s.reg_covar)?;
+        non_negative("im_reg_covar", i.reg_covar)?;
+        non_negative("im_tol", i.tol)?;
+        if !(0.0..=1.0).contains(&i.uniform_mix) {
             return Err(Error::param(
                 "interest_uniform_mix",
-                format!(
-                    "is {}: a probability must lie in [0, 1]",
-                    self.interest_uniform_mix
-                ),
+                format!("is {}: a probability must lie in [0, 1]", i.uniform_mix),
             ));
         }
-        if self.sm_step.checked_mul(self.im_step).is_none() {
+        if s.sm_step.checked_mul(i.im_step).is_none() {
             return Err(Error::param(
                 "im_step",
                 "sm_step · im_step overflows: use smaller values",
+            ));
+        }
+        // The batch EM of the first lot needs at least one point per component.
+        if s.k_sm > s.sm_step {
+            return Err(Error::param(
+                "k_sm",
+                format!(
+                    "is {}: the first lot of sm_step = {} points cannot fit more components than points: use k_sm ≤ sm_step",
+                    s.k_sm, s.sm_step
+                ),
             ));
         }
         if let Some(cs) = &self.choice_space {
@@ -246,7 +562,8 @@ impl Config {
     /// [`validate`](Self::validate) plus the checks against an environment
     /// with `motor_dim` motor and `sensory_dim` sensory dimensions: the choice
     /// space must be a non-empty proper subset of `0..motor_dim + sensory_dim`.
-    pub fn validate_for(&self, motor_dim: usize, sensory_dim: usize) -> Result<(), Error> {
+    /// The result is a configuration that cannot be invalid for that environment.
+    pub fn validate_for(self, motor_dim: usize, sensory_dim: usize) -> Result<ValidConfig, Error> {
         self.validate()?;
         if motor_dim == 0 || sensory_dim == 0 {
             return Err(Error::param(
@@ -273,7 +590,13 @@ impl Config {
                 ));
             }
         }
-        Ok(())
+        let x_dims = self.choice_dims(motor_dim, sensory_dim);
+        Ok(ValidConfig {
+            config: self,
+            motor_dim,
+            sensory_dim,
+            x_dims,
+        })
     }
 
     /// The choice space X in increasing order, for an environment of the given dimensions.
@@ -290,7 +613,90 @@ impl Config {
     /// The number of tuples (t, x, c) the interest model keeps: `sm_step · im_step`.
     #[must_use]
     pub fn interest_window(&self) -> usize {
-        self.sm_step.saturating_mul(self.im_step)
+        self.sensorimotor
+            .sm_step
+            .saturating_mul(self.interest.im_step)
+    }
+}
+
+/// A [`Config`] checked against an environment's dimensions by
+/// [`Config::validate_for`]: the only way to make one, so an explorer built
+/// from it needs no further checks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidConfig {
+    config: Config,
+    motor_dim: usize,
+    sensory_dim: usize,
+    x_dims: Vec<usize>,
+}
+
+impl ValidConfig {
+    /// The configuration.
+    #[must_use]
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The choice space X (dimensions of M × S, increasing).
+    #[must_use]
+    pub fn choice_dims(&self) -> &[usize] {
+        &self.x_dims
+    }
+
+    /// The (motor, sensory) dimensions it was checked against.
+    #[must_use]
+    pub fn dims(&self) -> (usize, usize) {
+        (self.motor_dim, self.sensory_dim)
+    }
+
+    /// The configuration, unwrapped.
+    #[must_use]
+    pub fn into_inner(self) -> Config {
+        self.config
+    }
+}
+
+impl core::ops::Deref for ValidConfig {
+    type Target = Config;
+    fn deref(&self) -> &Config {
+        &self.config
+    }
+}
+
+/// What a configuration looks like on the wire: the nested form
+/// (`{"strategy", "choice_space", "sensorimotor": {…}, "interest": {…}}`), or
+/// the flat form of earlier versions (`{"strategy", "k_sm", "sm_step", …}`),
+/// or a mix; a flat key overrides the nested value. Missing fields take the
+/// paper's values.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+struct ConfigRepr {
+    #[serde(default)]
+    strategy: Option<Strategy>,
+    #[serde(default)]
+    choice_space: Option<Vec<usize>>,
+    #[serde(default)]
+    sensorimotor: Option<SensorimotorConfig>,
+    #[serde(default)]
+    interest: Option<InterestConfig>,
+    #[serde(flatten)]
+    flat: alloc::collections::BTreeMap<alloc::string::String, f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<ConfigRepr> for Config {
+    type Error = Error;
+    fn try_from(r: ConfigRepr) -> Result<Self, Error> {
+        let mut c = Config {
+            strategy: r.strategy.unwrap_or(Strategy::SaggRiac),
+            choice_space: r.choice_space,
+            sensorimotor: r.sensorimotor.unwrap_or_default(),
+            interest: r.interest.unwrap_or_default(),
+        };
+        for (k, v) in &r.flat {
+            c.set(k, *v)?;
+        }
+        Ok(c)
     }
 }
 
@@ -329,6 +735,8 @@ mod tests {
     use super::*;
     use alloc::vec;
 
+    use super::field_of as field_of_key;
+
     fn field_of(e: Error) -> &'static str {
         match e {
             Error::InvalidParameter { field, .. } => field,
@@ -336,11 +744,18 @@ mod tests {
         }
     }
 
+    fn with(key: &str, v: f64) -> Config {
+        let mut c = Config::default();
+        c.set(key, v).unwrap();
+        c
+    }
+
     #[test]
     fn defaults_are_the_papers() {
         let c = Config::default();
-        assert_eq!((c.k_sm, c.sm_step, c.k_i, c.im_step), (28, 400, 12, 12));
-        assert_eq!((c.alpha_start, c.alpha_end), (0.1, 0.01));
+        let (s, i) = (&c.sensorimotor, &c.interest);
+        assert_eq!((s.k_sm, s.sm_step, i.k_i, i.im_step), (28, 400, 12, 12));
+        assert_eq!((s.alpha_start, s.alpha_end), (0.1, 0.01));
         assert_eq!(c.interest_window(), 4800);
         c.validate_for(7, 2).unwrap();
     }
@@ -348,83 +763,19 @@ mod tests {
     #[test]
     fn bad_values_name_the_field() {
         let cases: Vec<(Config, &str)> = vec![
-            (
-                Config {
-                    k_sm: 0,
-                    ..Config::default()
-                },
-                "k_sm",
-            ),
-            (
-                Config {
-                    k_i: 0,
-                    ..Config::default()
-                },
-                "k_i",
-            ),
-            (
-                Config {
-                    sm_step: 0,
-                    ..Config::default()
-                },
-                "sm_step",
-            ),
-            (
-                Config {
-                    im_step: 0,
-                    ..Config::default()
-                },
-                "im_step",
-            ),
-            (
-                Config {
-                    planned_updates: 0,
-                    ..Config::default()
-                },
-                "planned_updates",
-            ),
-            (
-                Config {
-                    alpha_start: 0.0,
-                    ..Config::default()
-                },
-                "alpha_start",
-            ),
-            (
-                Config {
-                    alpha_start: 1.5,
-                    ..Config::default()
-                },
-                "alpha_start",
-            ),
-            (
-                Config {
-                    alpha_end: f64::NAN,
-                    ..Config::default()
-                },
-                "alpha_end",
-            ),
-            (
-                Config {
-                    alpha_end: -0.1,
-                    ..Config::default()
-                },
-                "alpha_end",
-            ),
-            (
-                Config {
-                    sm_reg_covar: -1.0,
-                    ..Config::default()
-                },
-                "sm_reg_covar",
-            ),
-            (
-                Config {
-                    interest_max_draws: 0,
-                    ..Config::default()
-                },
-                "interest_max_draws",
-            ),
+            (with("k_sm", 0.0), "k_sm"),
+            (with("k_i", 0.0), "k_i"),
+            (with("sm_step", 0.0), "sm_step"),
+            (with("im_step", 0.0), "im_step"),
+            (with("planned_updates", 0.0), "planned_updates"),
+            (with("alpha_start", 0.0), "alpha_start"),
+            (with("alpha_start", 1.5), "alpha_start"),
+            (with("alpha_end", f64::NAN), "alpha_end"),
+            (with("alpha_end", -0.1), "alpha_end"),
+            (with("sm_reg_covar", -1.0), "sm_reg_covar"),
+            (with("interest_max_draws", 0.0), "interest_max_draws"),
+            (with("k_sm", 100_000.0), "k_sm"),
+            (with("sm_step", 1.0), "k_sm"),
             (
                 Config {
                     choice_space: Some(vec![]),
@@ -465,13 +816,35 @@ mod tests {
             "env"
         );
         // alpha = 1 is allowed (the interval is half-open).
-        Config {
-            alpha_start: 1.0,
-            alpha_end: 1.0,
-            ..Config::default()
+        let mut one = with("alpha_start", 1.0);
+        one.set("alpha_end", 1.0).unwrap();
+        one.validate().unwrap();
+    }
+
+    #[test]
+    fn every_field_round_trips_through_its_key() {
+        for (n, f) in FIELDS.iter().enumerate() {
+            let mut c = Config::default();
+            let v = match f.kind {
+                FieldKind::Count => 3.0 + n as f64,
+                FieldKind::Real => 0.25 + n as f64 / 1000.0,
+            };
+            assert_ne!(c.get(f.key), Some(v), "{}", f.key);
+            c.set(f.key, v).unwrap();
+            assert_eq!(c.get(f.key), Some(v), "{}", f.key);
+            // exactly one field changed
+            let changed = FIELDS
+                .iter()
+                .filter(|g| c.get(g.key) != Config::default().get(g.key))
+                .count();
+            assert_eq!(changed, 1, "{}", f.key);
+            assert_eq!(field_of_key(f.key).map(|g| g.path), Some(f.path));
         }
-        .validate()
-        .unwrap();
+        let mut c = Config::default();
+        assert!(matches!(c.set("k_zz", 1.0), Err(Error::InvalidData(_))));
+        assert_eq!(field_of(c.set("k_sm", 2.5).unwrap_err()), "k_sm");
+        assert_eq!(field_of(c.set("sm_step", -1.0).unwrap_err()), "sm_step");
+        assert_eq!(c, Config::default(), "a refused value changes nothing");
     }
 
     #[test]

@@ -23,9 +23,9 @@
 //! - Line 3: x is drawn uniformly in the bounds of X (random strategies, and
 //!   active ones while their interest model has no fit), or from the interest
 //!   mixture p(X | ω_I) (see [`interest`]). A draw outside the bounds of X is
-//!   redrawn, at most [`Config::interest_max_draws`] times in total, then the
+//!   redrawn, at most [`InterestConfig::max_draws`] times in total, then the
 //!   last draw is clipped (both counted in [`InterestCounters`]).
-//!   [`Config::interest_uniform_mix`] (default 0, not in the paper) replaces
+//!   [`InterestConfig::uniform_mix`] (default 0, not in the paper) replaces
 //!   that share of the active strategies' draws by uniform ones.
 //! - Line 4: y is *sampled* (not the regression mean) from the conditional
 //!   mixture p(Y | x, ω_SM), through a [`Conditioner`] precomputed once per
@@ -38,7 +38,8 @@
 //! - Line 7: (m, s) is appended to the current lot; every `sm_step`
 //!   iterations the lot updates ω_SM: the first lot by batch EM (k-means
 //!   initialisation, K_SM components), each next lot by one incremental EM
-//!   update with α = [`learning_rate`]`(α_start, α_end, planned_updates, u)`.
+//!   update with α = [`learning_rate`]`(α_start, α_end, planned_updates, u)`
+//!   ([`SensorimotorModel`]).
 //! - Line 8: (t, x, c) is appended to the interest window; after each
 //!   sensorimotor update the active strategies refit ω_I.
 //!
@@ -60,20 +61,25 @@ use alloc::vec::Vec;
 
 use rand::RngExt;
 
-use crate::env::Environment;
-use crate::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
+use crate::env::{Environment, clamp_or_mid};
+use crate::gmm::{EmConfig, Gmm};
 use crate::{Error, Prng, prng};
 
 mod competence;
 mod config;
 pub mod interest;
 mod schedule;
+mod sensorimotor;
 mod window;
 
 pub use competence::competence;
-pub use config::{Config, Strategy};
+pub use config::{
+    Config, FIELDS, Field, FieldKind, InterestConfig, SensorimotorConfig, Strategy, ValidConfig,
+    field_of,
+};
 pub use interest::InterestCounters;
 pub use schedule::learning_rate;
+pub use sensorimotor::SensorimotorModel;
 pub use window::Window;
 
 use interest::InterestModel;
@@ -136,7 +142,11 @@ pub struct Counters {
 /// # fn main() -> Result<(), babble::Error> {
 /// use babble::env::{Arm, ArmConfig};
 /// use babble::explore::{Config, Explorer, Strategy};
-/// let config = Config { sm_step: 50, k_sm: 4, k_i: 3, im_step: 3, ..Config::paper(Strategy::SaggRiac) };
+/// let mut config = Config::paper(Strategy::SaggRiac);
+/// config.sensorimotor.sm_step = 50;
+/// config.sensorimotor.k_sm = 4;
+/// config.interest.k_i = 3;
+/// config.interest.im_step = 3;
 /// let mut agent = Explorer::new(Arm::new(ArmConfig::default())?, config, 7)?;
 /// agent.run(200)?;
 /// assert_eq!(agent.updates(), 4);
@@ -145,9 +155,8 @@ pub struct Counters {
 /// ```
 pub struct Explorer<E: Environment> {
     env: E,
-    config: Config,
+    config: ValidConfig,
     motor_dim: usize,
-    sensory_dim: usize,
     x_dims: Vec<usize>,
     y_dims: Vec<usize>,
     x_bounds: Vec<(f64, f64)>,
@@ -157,9 +166,7 @@ pub struct Explorer<E: Environment> {
     noise_rng: Prng,
     fit_rng: Prng,
     counters: Counters,
-    lot: Vec<f64>,
-    online: Option<OnlineEm>,
-    conditioner: Option<Conditioner>,
+    sensorimotor: SensorimotorModel,
     interest: InterestModel,
     reached: Vec<f64>,
     step: Step,
@@ -172,13 +179,28 @@ impl<E: Environment> Explorer<E> {
     /// A new agent with no experience. Validates `config` against the
     /// environment (dimensions, bounds) and derives the generators from `seed`.
     pub fn new(env: E, config: Config, seed: u64) -> Result<Self, Error> {
+        let valid = config.validate_for(env.motor_dim(), env.sensory_dim())?;
+        Self::with_valid(env, valid, seed)
+    }
+
+    /// A new agent from a configuration already checked against this
+    /// environment's dimensions ([`Config::validate_for`]).
+    pub fn with_valid(env: E, config: ValidConfig, seed: u64) -> Result<Self, Error> {
         let motor_dim = env.motor_dim();
         let sensory_dim = env.sensory_dim();
-        config.validate_for(motor_dim, sensory_dim)?;
+        if config.dims() != (motor_dim, sensory_dim) {
+            let (m, s) = config.dims();
+            return Err(Error::param(
+                "env",
+                alloc::format!(
+                    "the configuration was checked for {m} motor and {s} sensory dimensions, the environment has {motor_dim} and {sensory_dim}: validate it for this environment"
+                ),
+            ));
+        }
         check_bounds("motor_bounds", env.motor_bounds(), motor_dim)?;
         check_bounds("sensory_bounds", env.sensory_bounds(), sensory_dim)?;
         let total = motor_dim + sensory_dim;
-        let x_dims = config.choice_dims(motor_dim, sensory_dim);
+        let x_dims = config.choice_dims().to_vec();
         let y_dims: Vec<usize> = (0..total).filter(|d| !x_dims.contains(d)).collect();
         let motor_bounds = env.motor_bounds().to_vec();
         let bound = |d: usize| {
@@ -197,14 +219,13 @@ impl<E: Environment> Explorer<E> {
         let interest = InterestModel::new(x_dims.len(), config.interest_window());
         Ok(Explorer {
             active: config.strategy.is_active(),
-            lot: Vec::with_capacity(config.sm_step * total),
+            sensorimotor: SensorimotorModel::new(config.sensorimotor.clone(), total),
             reached: Vec::new(),
             joint: vec![0.0; total],
             tuple: vec![0.0; x_dims.len() + 2],
             env,
             config,
             motor_dim,
-            sensory_dim,
             x_dims,
             y_dims,
             x_bounds,
@@ -213,8 +234,6 @@ impl<E: Environment> Explorer<E> {
             noise_rng,
             fit_rng,
             counters: Counters::default(),
-            online: None,
-            conditioner: None,
             interest,
             step,
             has_step: false,
@@ -226,14 +245,14 @@ impl<E: Environment> Explorer<E> {
     pub fn step(&mut self) -> Result<(), Error> {
         let md = self.motor_dim;
         let it = self.counters.iterations;
-        let bootstrap = self.conditioner.is_none();
+        let bootstrap = !self.sensorimotor.is_fitted();
         if bootstrap {
             for (j, &(lo, hi)) in self.motor_bounds.iter().enumerate() {
                 self.joint[j] = uniform(&mut self.rng, lo, hi);
             }
         } else {
             self.draw_choice();
-            let cond = self.conditioner.as_mut().expect("checked above");
+            let cond = self.sensorimotor.conditioner().expect("checked above");
             cond.try_sample(&self.step.x, &mut self.rng, &mut self.step.y)?;
             for (i, &d) in self.x_dims.iter().enumerate() {
                 self.joint[d] = self.step.x[i];
@@ -246,11 +265,7 @@ impl<E: Environment> Explorer<E> {
         let mut clipped = false;
         for (j, &(lo, hi)) in self.motor_bounds.iter().enumerate() {
             let v = self.joint[j];
-            let c = if v.is_nan() {
-                0.5 * (lo + hi)
-            } else {
-                v.clamp(lo, hi)
-            };
+            let c = clamp_or_mid(v, lo, hi);
             clipped |= c != v;
             self.step.m[j] = c;
         }
@@ -283,16 +298,15 @@ impl<E: Environment> Explorer<E> {
         // Line 8 (data part): the tuple (t, x, c), t in sensorimotor updates.
         if let Some(c) = self.step.competence {
             let nx = self.x_dims.len();
-            self.tuple[0] = (it + 1) as f64 / self.config.sm_step as f64;
+            self.tuple[0] = (it + 1) as f64 / self.config.sensorimotor.sm_step as f64;
             self.tuple[1..=nx].copy_from_slice(&self.step.x);
             self.tuple[nx + 1] = c;
             self.interest.window.push(&self.tuple);
         }
         // Line 7 (data part): the lot of (m, s).
-        self.lot.extend_from_slice(&self.step.m);
-        self.lot.extend_from_slice(&self.step.s);
+        self.sensorimotor.push(&self.step.m, &self.step.s);
         self.counters.iterations += 1;
-        if self.counters.iterations % self.config.sm_step == 0 {
+        if self.counters.iterations % self.config.sensorimotor.sm_step == 0 {
             self.update()?;
         }
         Ok(())
@@ -309,18 +323,19 @@ impl<E: Environment> Explorer<E> {
     /// Iterations until (and including) the next sensorimotor update, then stops:
     /// afterwards [`updates`](Self::updates) has grown by one.
     pub fn run_update(&mut self) -> Result<(), Error> {
-        let left = self.config.sm_step - self.counters.iterations % self.config.sm_step;
+        let sm_step = self.config.sensorimotor.sm_step;
+        let left = sm_step - self.counters.iterations % sm_step;
         self.run(left)
     }
 
     /// Line 3: x ~ p(X | ω_I), kept inside the bounds of X.
     fn draw_choice(&mut self) {
-        let mix = self.config.interest_uniform_mix;
+        let mix = self.config.interest.uniform_mix;
         // No draw at all when the mix is 0, so the paper's runs keep their random stream.
         let uniform_now = mix > 0.0 && self.rng.random::<f64>() < mix;
         match (self.active && !uniform_now, &self.interest.interest) {
             (true, Some(g)) => {
-                let max = self.config.interest_max_draws;
+                let max = self.config.interest.max_draws;
                 for attempt in 1..=max {
                     g.sample(&mut self.rng, &mut self.step.x);
                     let inside = self
@@ -338,11 +353,7 @@ impl<E: Environment> Explorer<E> {
                 }
                 self.interest.counters.clipped_draws += 1;
                 for (v, &(lo, hi)) in self.step.x.iter_mut().zip(&self.x_bounds) {
-                    *v = if v.is_nan() {
-                        0.5 * (lo + hi)
-                    } else {
-                        v.clamp(lo, hi)
-                    };
+                    *v = clamp_or_mid(*v, lo, hi);
                 }
             }
             _ => {
@@ -353,54 +364,28 @@ impl<E: Environment> Explorer<E> {
         }
     }
 
-    /// Lines 7–8 (model part): update ω_SM on the lot, recompute the
-    /// conditioner, refit ω_I.
+    /// Lines 7–8 (model part): update ω_SM on the lot (which recomputes the
+    /// conditioner), refit ω_I.
     fn update(&mut self) -> Result<(), Error> {
-        let dim = self.motor_dim + self.sensory_dim;
         let u = self.counters.updates + 1;
-        match &mut self.online {
-            None => {
-                let em = EmConfig {
-                    n_components: self.config.k_sm,
-                    max_iter: self.config.sm_max_iter,
-                    reg_covar: self.config.sm_reg_covar,
-                    ..EmConfig::default()
-                };
-                let (g, _) = fit_em(&self.lot, dim, &em, Init::KMeans, &mut self.fit_rng)?;
-                let oc = OnlineEmConfig {
-                    reg_covar: self.config.sm_reg_covar,
-                    ..OnlineEmConfig::default()
-                };
-                self.online = Some(OnlineEm::new(g, oc)?);
-            }
-            Some(online) => {
-                let alpha = learning_rate(
-                    self.config.alpha_start,
-                    self.config.alpha_end,
-                    self.config.planned_updates,
-                    u,
-                );
-                online.update(&self.lot, alpha, &mut self.fit_rng)?;
-            }
-        }
-        self.lot.clear();
+        self.sensorimotor
+            .update(u, &self.x_dims, &mut self.fit_rng)?;
         self.counters.updates = u;
-        let online = self.online.as_ref().expect("set above");
-        self.counters.reseeds = online.reseeded();
-        self.conditioner = Some(online.gmm().conditioner(&self.x_dims)?);
+        self.counters.reseeds = self.sensorimotor.reseeds();
         if self.active {
+            let c = &self.config.interest;
             let em = EmConfig {
-                n_components: self.config.k_i,
-                tol: self.config.im_tol,
-                max_iter: self.config.im_max_iter,
-                reg_covar: self.config.im_reg_covar,
+                n_components: c.k_i,
+                tol: c.tol,
+                max_iter: c.max_iter,
+                reg_covar: c.reg_covar,
                 ..EmConfig::default()
             };
             self.interest.refit(
                 u,
-                self.config.sm_step,
-                self.config.k_i,
-                self.config.im_step,
+                self.config.sensorimotor.sm_step,
+                c.k_i,
+                c.im_step,
                 &em,
                 &mut self.fit_rng,
             )?;
@@ -443,7 +428,7 @@ impl<E: Environment> Explorer<E> {
     /// The current sensorimotor mixture p(M S | ω_SM) over M × S (`None` before the first update).
     #[must_use]
     pub fn sensorimotor(&self) -> Option<&Gmm> {
-        self.online.as_ref().map(OnlineEm::gmm)
+        self.sensorimotor.gmm()
     }
 
     /// The current interest distribution p(X | ω_I) over the choice space
@@ -505,7 +490,7 @@ impl<E: Environment> Explorer<E> {
     /// The configuration.
     #[must_use]
     pub fn config(&self) -> &Config {
-        &self.config
+        self.config.config()
     }
 }
 

@@ -54,14 +54,17 @@ impl Environment for TinyArm {
 }
 
 fn small(strategy: Strategy) -> Config {
-    Config {
-        k_sm: 5,
-        sm_step: 100,
-        k_i: 3,
-        im_step: 3,
-        planned_updates: 10,
-        ..Config::paper(strategy)
-    }
+    Config::paper(strategy)
+        .with("k_sm", 5.0)
+        .unwrap()
+        .with("sm_step", 100.0)
+        .unwrap()
+        .with("k_i", 3.0)
+        .unwrap()
+        .with("im_step", 3.0)
+        .unwrap()
+        .with("planned_updates", 10.0)
+        .unwrap()
 }
 
 #[test]
@@ -237,20 +240,18 @@ fn run_update_stops_after_the_next_update() {
 
 #[test]
 fn uniform_mix_of_one_never_uses_the_interest_model() {
-    let config = Config {
-        interest_uniform_mix: 1.0,
-        ..small(Strategy::SaggRiac)
-    };
+    let config = small(Strategy::SaggRiac)
+        .with("interest_uniform_mix", 1.0)
+        .unwrap();
     let mut e = Explorer::new(TinyArm::new(0.01), config, 4).unwrap();
     e.run(800).unwrap();
     let c = e.counters().interest;
     assert!(c.fits > 0, "the interest model is still fitted");
     assert_eq!((c.redraws, c.clipped_draws), (0, 0), "but never drawn from");
     // The default (0) draws nothing extra: the same run as before the option existed.
-    let a = Config {
-        interest_uniform_mix: 0.0,
-        ..small(Strategy::SaggRiac)
-    };
+    let a = small(Strategy::SaggRiac)
+        .with("interest_uniform_mix", 0.0)
+        .unwrap();
     let mut x = Explorer::new(TinyArm::new(0.01), a, 4).unwrap();
     let mut y = Explorer::new(TinyArm::new(0.01), small(Strategy::SaggRiac), 4).unwrap();
     x.run(800).unwrap();

@@ -1,0 +1,318 @@
+//! One experiment run, defined once: an explorer, its evaluator, the
+//! evaluation schedule and the learning curve (Fig. 4), and the summary of
+//! runs across seeds.
+//!
+//! Every front end — the command line's `run`, `compare` and `figure`, the
+//! page's running agent and its strategy comparison, the paper-level tests —
+//! drives a [`Session`], so the same (configuration, seed, schedule) gives the
+//! same curve everywhere, number for number. The rules:
+//! - **Evaluator seed**: the evaluator draws its inferred motor commands from
+//!   its own generator, seeded with [`evaluator_seed`]`(seed)` =
+//!   `seed ^ 0xE7A1_0000_0000_0000`, so evaluating never perturbs the run and
+//!   does not share a stream with it.
+//! - **Schedule**: a run of U updates evaluated every k is measured after
+//!   update 1, after every update that is a multiple of k, and after update U
+//!   ([`Schedule`]); a session stepped past U keeps evaluating every k.
+//! - **Summary**: per strategy and evaluation point, the mean and the sample
+//!   standard deviation (n − 1) over seeds of the mean control error and of the
+//!   coverage ([`summarise`], through [`mean_std`]).
+use alloc::vec::Vec;
+
+use crate::Error;
+use crate::env::Environment;
+use crate::eval::{Evaluation, Evaluator, Reachable, TestSet, mean_std};
+use crate::explore::{Config, Explorer, Strategy};
+
+/// The seed of a run's evaluator: `seed ^ 0xE7A1_0000_0000_0000`.
+#[must_use]
+pub fn evaluator_seed(seed: u64) -> u64 {
+    seed ^ 0xE7A1_0000_0000_0000
+}
+
+/// When a run is evaluated: after update 1, every `every` updates, and after
+/// the last planned update `updates`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Schedule {
+    /// The run's length in sensorimotor updates (U ≥ 1).
+    pub updates: usize,
+    /// The evaluation period in updates (k ≥ 1).
+    pub every: usize,
+}
+
+impl Schedule {
+    /// A schedule of `updates` updates evaluated every `every`; both must be ≥ 1.
+    pub fn new(updates: usize, every: usize) -> Result<Self, Error> {
+        if updates == 0 {
+            return Err(Error::param(
+                "updates",
+                "is 0: run at least 1 sensorimotor update",
+            ));
+        }
+        if every == 0 {
+            return Err(Error::param(
+                "eval_every",
+                "is 0: evaluate at least every N ≥ 1 updates",
+            ));
+        }
+        Ok(Schedule { updates, every })
+    }
+
+    /// `true` if the run is evaluated right after update `u` (1-based).
+    #[must_use]
+    pub fn is_due(&self, u: usize) -> bool {
+        u == 1 || u % self.every == 0 || u == self.updates
+    }
+
+    /// Every evaluation point up to the run's length, increasing.
+    #[must_use]
+    pub fn points(&self) -> Vec<usize> {
+        (1..=self.updates).filter(|&u| self.is_due(u)).collect()
+    }
+}
+
+/// The learning curve of one run (Fig. 4), as columns.
+#[derive(Debug, Clone, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Curve {
+    /// Sensorimotor updates at each evaluation.
+    pub updates: Vec<usize>,
+    /// Mean control error over the test goals.
+    pub mean_error: Vec<f64>,
+    /// Control error of each goal at each evaluation (`per_goal[i][g]`).
+    pub per_goal: Vec<Vec<f64>>,
+    /// Fraction of the reachable cells reached so far.
+    pub coverage: Vec<f64>,
+}
+
+impl Curve {
+    fn push(&mut self, e: &Evaluation) {
+        self.updates.push(e.updates);
+        self.mean_error.push(e.mean_error);
+        self.per_goal.push(e.per_goal.clone());
+        self.coverage.push(e.coverage);
+    }
+
+    /// The number of evaluations.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.updates.len()
+    }
+
+    /// `true` before the first evaluation.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.updates.is_empty()
+    }
+}
+
+/// One experiment run: Algorithm 1 on an environment, evaluated on a fixed
+/// test set along a [`Schedule`].
+///
+/// ```
+/// # fn main() -> Result<(), babble::Error> {
+/// use babble::env::{Arm, ArmConfig};
+/// use babble::eval::{Reachable, ReachableConfig};
+/// use babble::experiment::{Schedule, Session};
+/// use babble::explore::{Config, Strategy};
+/// let env = Arm::new(ArmConfig::default())?;
+/// let test = ReachableConfig { samples: 5_000, n_goals: 5, ..ReachableConfig::default() };
+/// let (reachable, goals) = Reachable::paper_test_set(&env, &test)?;
+/// let mut config = Config::paper(Strategy::SaggRandom);
+/// config.sensorimotor.sm_step = 50;
+/// config.sensorimotor.k_sm = 4;
+/// let mut run = Session::new(env, config, 3, &reachable, goals, Schedule::new(4, 2)?)?;
+/// run.run()?;
+/// assert_eq!(run.curve().updates, [1, 2, 4]);
+/// # Ok(()) }
+/// ```
+pub struct Session<E: Environment> {
+    explorer: Explorer<E>,
+    evaluator: Evaluator,
+    schedule: Schedule,
+    curve: Curve,
+    seed: u64,
+}
+
+impl<E: Environment> Session<E> {
+    /// A run of `config` on `env` with `seed`, evaluated on `test` (goals in
+    /// `reachable`'s grid) along `schedule`. The evaluator's seed is
+    /// [`evaluator_seed`]`(seed)`.
+    pub fn new(
+        env: E,
+        config: Config,
+        seed: u64,
+        reachable: &Reachable,
+        test: TestSet,
+        schedule: Schedule,
+    ) -> Result<Self, Error> {
+        Schedule::new(schedule.updates, schedule.every)?;
+        if test.dim != env.sensory_dim() {
+            return Err(Error::InvalidData(alloc::format!(
+                "the test goals have {} dimensions, the environment's sensory space {}: make the test set on this environment",
+                test.dim,
+                env.sensory_dim()
+            )));
+        }
+        let explorer = Explorer::new(env, config, seed)?;
+        Ok(Session {
+            evaluator: Evaluator::new(reachable, test, evaluator_seed(seed)),
+            explorer,
+            schedule,
+            curve: Curve::default(),
+            seed,
+        })
+    }
+
+    /// Runs at most `n` iterations, evaluating right after each scheduled
+    /// update. However a run is cut into calls, the curve is the same.
+    /// Returns the number of evaluations made.
+    pub fn step(&mut self, n: usize) -> Result<usize, Error> {
+        let sm_step = self.explorer.config().sensorimotor.sm_step;
+        let mut left = n;
+        let mut evaluations = 0;
+        while left > 0 {
+            let to_update = sm_step - self.explorer.iteration() % sm_step;
+            let k = left.min(to_update);
+            self.explorer.run(k)?;
+            left -= k;
+            if k == to_update && self.schedule.is_due(self.explorer.updates()) {
+                self.evaluate_now()?;
+                evaluations += 1;
+            }
+        }
+        Ok(evaluations)
+    }
+
+    /// Iterations until (and including) the next sensorimotor update, and its
+    /// evaluation if one is due (returned).
+    pub fn run_update(&mut self) -> Result<Option<&Evaluation>, Error> {
+        let sm_step = self.explorer.config().sensorimotor.sm_step;
+        let left = sm_step - self.explorer.iteration() % sm_step;
+        if self.step(left)? > 0 {
+            Ok(self.evaluator.last())
+        } else {
+            Ok(None)
+        }
+    }
+
+    /// Runs to the end of the schedule (nothing if already there).
+    pub fn run(&mut self) -> Result<(), Error> {
+        while !self.is_finished() {
+            self.run_update()?;
+        }
+        Ok(())
+    }
+
+    fn evaluate_now(&mut self) -> Result<(), Error> {
+        let e = self.evaluator.evaluate(&self.explorer)?;
+        self.curve.push(&e);
+        Ok(())
+    }
+
+    /// `true` once the schedule's last update is done.
+    #[must_use]
+    pub fn is_finished(&self) -> bool {
+        self.explorer.updates() >= self.schedule.updates
+    }
+
+    /// The learning curve so far.
+    #[must_use]
+    pub fn curve(&self) -> &Curve {
+        &self.curve
+    }
+
+    /// The last evaluation (`None` before the first).
+    #[must_use]
+    pub fn last_evaluation(&self) -> Option<&Evaluation> {
+        self.evaluator.last()
+    }
+
+    /// The exploring agent.
+    #[must_use]
+    pub fn explorer(&self) -> &Explorer<E> {
+        &self.explorer
+    }
+
+    /// The evaluator (test goals, coverage).
+    #[must_use]
+    pub fn evaluator(&self) -> &Evaluator {
+        &self.evaluator
+    }
+
+    /// The schedule.
+    #[must_use]
+    pub fn schedule(&self) -> Schedule {
+        self.schedule
+    }
+
+    /// The run's seed.
+    #[must_use]
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+}
+
+/// Mean and standard deviation across seeds for one strategy (Fig. 4).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Summary {
+    /// The strategy.
+    pub strategy: Strategy,
+    /// Runs (seeds) summarised.
+    pub runs: usize,
+    /// Evaluation points (updates).
+    pub updates: Vec<usize>,
+    /// Mean over seeds of the mean control error.
+    pub error_mean: Vec<f64>,
+    /// Sample standard deviation (n − 1) over seeds of the mean control error (0 for one run).
+    pub error_std: Vec<f64>,
+    /// Mean over seeds of the coverage.
+    pub coverage_mean: Vec<f64>,
+    /// Sample standard deviation of the coverage.
+    pub coverage_std: Vec<f64>,
+}
+
+/// One [`Summary`] per strategy present in `runs` (pairs of a strategy and a
+/// run's curve, any order), in Table I order. Runs of one strategy must share
+/// their evaluation points.
+pub fn summarise(runs: &[(Strategy, &Curve)]) -> Result<Vec<Summary>, Error> {
+    let mut out = Vec::new();
+    for strategy in Strategy::ALL {
+        let rs: Vec<&Curve> = runs
+            .iter()
+            .filter(|(s, _)| *s == strategy)
+            .map(|(_, c)| *c)
+            .collect();
+        let Some(first) = rs.first() else { continue };
+        if rs.iter().any(|c| c.updates != first.updates) {
+            return Err(Error::InvalidData(alloc::format!(
+                "the runs of {strategy} were evaluated at different updates: summarise runs of one schedule"
+            )));
+        }
+        let mut s = Summary {
+            strategy,
+            runs: rs.len(),
+            updates: first.updates.clone(),
+            error_mean: Vec::new(),
+            error_std: Vec::new(),
+            coverage_mean: Vec::new(),
+            coverage_std: Vec::new(),
+        };
+        for i in 0..first.len() {
+            let e: Vec<f64> = rs.iter().map(|c| c.mean_error[i]).collect();
+            let c: Vec<f64> = rs.iter().map(|c| c.coverage[i]).collect();
+            let (em, es) = mean_std(&e)?;
+            let (cm, cs) = mean_std(&c)?;
+            s.error_mean.push(em);
+            s.error_std.push(es);
+            s.coverage_mean.push(cm);
+            s.coverage_std.push(cs);
+        }
+        out.push(s);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,174 @@
+use alloc::vec;
+use alloc::vec::Vec;
+
+use super::*;
+use crate::eval::ReachableConfig;
+use crate::explore::tests::TinyArm;
+
+fn small(strategy: Strategy) -> Config {
+    Config::paper(strategy)
+        .with("k_sm", 5.0)
+        .and_then(|c| c.with("sm_step", 100.0))
+        .and_then(|c| c.with("k_i", 3.0))
+        .and_then(|c| c.with("im_step", 3.0))
+        .and_then(|c| c.with("planned_updates", 12.0))
+        .unwrap()
+}
+
+fn test_set() -> (Reachable, TestSet) {
+    let cfg = ReachableConfig {
+        samples: 5_000,
+        bins: 12,
+        n_goals: 6,
+        seed: 4,
+    };
+    Reachable::paper_test_set(&TinyArm::new(0.0), &cfg).unwrap()
+}
+
+fn session(strategy: Strategy, seed: u64, schedule: Schedule) -> Session<TinyArm> {
+    let (r, t) = test_set();
+    Session::new(TinyArm::new(0.01), small(strategy), seed, &r, t, schedule).unwrap()
+}
+
+fn bits(c: &Curve) -> Vec<u64> {
+    c.mean_error
+        .iter()
+        .chain(&c.coverage)
+        .chain(c.per_goal.iter().flatten())
+        .map(|v| v.to_bits())
+        .collect()
+}
+
+#[test]
+fn schedule_is_update_one_every_k_and_the_last() {
+    assert_eq!(Schedule::new(25, 10).unwrap().points(), [1, 10, 20, 25]);
+    assert_eq!(Schedule::new(20, 10).unwrap().points(), [1, 10, 20]);
+    assert_eq!(Schedule::new(1, 10).unwrap().points(), [1]);
+    assert_eq!(Schedule::new(3, 1).unwrap().points(), [1, 2, 3]);
+    let s = Schedule::new(25, 10).unwrap();
+    assert!(s.is_due(30) && !s.is_due(31), "past the end: every k");
+    assert!(matches!(
+        Schedule::new(0, 10),
+        Err(Error::InvalidParameter {
+            field: "updates",
+            ..
+        })
+    ));
+    assert!(matches!(
+        Schedule::new(5, 0),
+        Err(Error::InvalidParameter {
+            field: "eval_every",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn the_curve_follows_the_schedule_and_the_documented_evaluator_seed() {
+    let schedule = Schedule::new(7, 3).unwrap();
+    let mut run = session(Strategy::SaggRiac, 5, schedule);
+    run.run().unwrap();
+    assert_eq!(run.curve().updates, [1, 3, 6, 7]);
+    assert!(run.is_finished());
+    // The same rule written out by hand: an explorer, an evaluator seeded
+    // with seed ^ 0xE7A1 << 48, evaluated after updates 1, 3, 6 and 7.
+    let (r, t) = test_set();
+    let mut e = Explorer::new(TinyArm::new(0.01), small(Strategy::SaggRiac), 5).unwrap();
+    let mut ev = Evaluator::new(&r, t, 5 ^ 0xE7A1_0000_0000_0000);
+    let mut by_hand = Curve::default();
+    for u in 1..=7 {
+        e.run_update().unwrap();
+        if [1, 3, 6, 7].contains(&u) {
+            by_hand.push(&ev.evaluate(&e).unwrap());
+        }
+    }
+    assert_eq!(bits(run.curve()), bits(&by_hand));
+    assert_eq!(run.curve().updates, by_hand.updates);
+    // Another evaluator seed gives other numbers (the rule matters).
+    let (r, t) = test_set();
+    let mut e = Explorer::new(TinyArm::new(0.01), small(Strategy::SaggRiac), 5).unwrap();
+    let mut other = Evaluator::new(&r, t, 5);
+    e.run_update().unwrap();
+    assert_ne!(
+        other.evaluate(&e).unwrap().mean_error.to_bits(),
+        by_hand.mean_error[0].to_bits()
+    );
+}
+
+#[test]
+fn chunking_does_not_change_the_curve() {
+    let schedule = Schedule::new(6, 2).unwrap();
+    let mut whole = session(Strategy::ActuatorRiac, 2, schedule);
+    whole.run().unwrap();
+    let mut chunked = session(Strategy::ActuatorRiac, 2, schedule);
+    let mut evaluations = 0;
+    for n in [1, 99, 37, 263, 0, 150, 50].iter().cycle() {
+        if chunked.is_finished() {
+            break;
+        }
+        evaluations += chunked.step(*n).unwrap();
+    }
+    assert_eq!(evaluations, 4);
+    assert_eq!(chunked.curve().updates, [1, 2, 4, 6]);
+    assert_eq!(bits(chunked.curve()), bits(whole.curve()));
+    // Stepping past the end keeps evaluating every k.
+    chunked.step(200).unwrap();
+    assert_eq!(chunked.curve().updates, [1, 2, 4, 6, 8]);
+    assert_eq!(
+        chunked.last_evaluation().map(|e| e.updates),
+        Some(8),
+        "the last evaluation is the newest"
+    );
+}
+
+#[test]
+fn summaries_by_hand_and_their_errors() {
+    let a = Curve {
+        updates: vec![1, 10],
+        mean_error: vec![0.5, 0.2],
+        per_goal: vec![vec![], vec![]],
+        coverage: vec![0.1, 0.4],
+    };
+    let b = Curve {
+        mean_error: vec![0.3, 0.4],
+        coverage: vec![0.3, 0.6],
+        ..a.clone()
+    };
+    let s = summarise(&[
+        (Strategy::SaggRiac, &a),
+        (Strategy::ActuatorRandom, &b),
+        (Strategy::SaggRiac, &b),
+    ])
+    .unwrap();
+    assert_eq!(s.len(), 2);
+    assert_eq!(
+        (s[0].strategy, s[0].runs, s[1].strategy, s[1].runs),
+        (Strategy::ActuatorRandom, 1, Strategy::SaggRiac, 2)
+    );
+    assert_eq!(s[0].error_std, [0.0, 0.0]);
+    assert!((s[1].error_mean[0] - 0.4).abs() < 1e-15);
+    assert!((s[1].error_std[1] - libm::sqrt(0.02)).abs() < 1e-15);
+    assert!((s[1].coverage_mean[1] - 0.5).abs() < 1e-15);
+    let c = Curve {
+        updates: vec![1, 5],
+        ..a.clone()
+    };
+    assert!(summarise(&[(Strategy::SaggRiac, &a), (Strategy::SaggRiac, &c)]).is_err());
+}
+
+#[test]
+fn a_test_set_of_another_dimension_is_refused() {
+    let (r, mut t) = test_set();
+    t.dim = 3;
+    let err = Session::new(
+        TinyArm::new(0.0),
+        small(Strategy::SaggRandom),
+        0,
+        &r,
+        t,
+        Schedule::new(2, 1).unwrap(),
+    )
+    .err()
+    .unwrap();
+    assert!(matches!(err, Error::InvalidData(_)));
+}
