@@ -27,7 +27,6 @@ mod error;
 pub mod eval;
 pub mod explore;
 pub mod gmm;
-mod simd;
 
 pub use error::Error;
 

@@ -7,7 +7,8 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use super::Gmm;
-use super::linalg::{self, LN_2PI};
+use super::kernel::exp_nonpos;
+use super::linalg::{self, Factor, LN_2PI, block_mut};
 use super::mixture::{check_dims, check_finite};
 use crate::{Error, Prng};
 
@@ -107,22 +108,22 @@ impl Conditioner {
             for (a, &i) in inferred.iter().enumerate() {
                 mean_y[c * dy + a] = m[i];
             }
-            let lx = &mut chol_x[c * dx * dx..(c + 1) * dx * dx];
+            let lx = block_mut(&mut chol_x, dx, c);
             for a in 0..dx {
                 lx[a * dx..(a + 1) * dx].copy_from_slice(&lp[a * d..a * d + dx]);
             }
-            let ly = &mut chol_y[c * dy * dy..(c + 1) * dy * dy];
+            let lx = Factor::new(dx, lx);
+            let ly = block_mut(&mut chol_y, dy, c);
             for a in 0..dy {
                 ly[a * dy..(a + 1) * dy].copy_from_slice(&lp[(dx + a) * d + dx..(dx + a) * d + d]);
             }
             // K = L_YX L_XX⁻¹: each row r of K solves L_XXᵀ rᵀ = (row of L_YX)ᵀ.
             for a in 0..dy {
                 row.copy_from_slice(&lp[(dx + a) * d..(dx + a) * d + dx]);
-                linalg::backward_sub_t(dx, lx, &mut row);
+                lx.backward_sub_t(&mut row);
                 gain[(c * dy + a) * dx..(c * dy + a + 1) * dx].copy_from_slice(&row);
             }
-            log_c[c] =
-                libm::log(g.weights[c]) - 0.5 * dx as f64 * LN_2PI - linalg::half_log_det(dx, lx);
+            log_c[c] = libm::log(g.weights[c]) - 0.5 * dx as f64 * LN_2PI - lx.half_log_det();
         }
         Ok(Conditioner {
             given: given.to_vec(),
@@ -205,11 +206,7 @@ impl Conditioner {
             {
                 *z = xi - mi;
             }
-            linalg::forward_sub(
-                dx,
-                &self.chol_x[c * dx * dx..(c + 1) * dx * dx],
-                &mut self.diff,
-            );
+            Factor::nth(&self.chol_x, dx, c).forward_sub(&mut self.diff);
             let q: f64 = self.diff.iter().map(|z| z * z).sum();
             self.logw[c] = self.log_c[c] - 0.5 * q;
         }
@@ -220,7 +217,7 @@ impl Conditioner {
         }
         let mut sum = 0.0;
         for (w, l) in self.w.iter_mut().zip(&self.logw) {
-            let e = linalg::exp_nonpos(l - m);
+            let e = exp_nonpos(l - m);
             *w = e;
             sum += e;
         }
@@ -335,11 +332,11 @@ impl Conditioner {
         let dy = self.inferred.len();
         self.component_mean(c, x, y);
         crate::fill_standard_normal(rng, &mut self.z);
-        let l = &self.chol_y[c * dy * dy..(c + 1) * dy * dy];
+        let l = Factor::nth(&self.chol_y, dy, c);
         for a in 0..dy {
             let mut acc = 0.0;
             for b in 0..=a {
-                acc += l[a * dy + b] * self.z[b];
+                acc += l.at(a, b) * self.z[b];
             }
             y[a] += acc;
         }
@@ -385,14 +382,14 @@ impl Conditioner {
             if w == 0.0 {
                 continue;
             }
-            let l = &self.chol_y[c * dy * dy..(c + 1) * dy * dy];
+            let l = Factor::nth(&self.chol_y, dy, c);
             for a in 0..dy {
                 let ma = self.component_mean_entry(c, x, a) - yhat[a];
                 for b in 0..=a {
                     let mb = self.component_mean_entry(c, x, b) - yhat[b];
                     let mut s = 0.0;
                     for t in 0..=b {
-                        s += l[a * dy + t] * l[b * dy + t];
+                        s += l.at(a, t) * l.at(b, t);
                     }
                     out[a * dy + b] += w * (s + ma * mb);
                 }

@@ -6,7 +6,8 @@ use alloc::vec::Vec;
 
 use rand::RngExt;
 
-use super::linalg::{self, LN_2PI};
+use super::kernel::{Estep, Params, transpose};
+use super::linalg::{self, Factor, LN_2PI, block, block_mut};
 use crate::{Error, Prng};
 
 /// A Gaussian mixture with full covariances,
@@ -84,6 +85,17 @@ pub(crate) fn check_finite(what: &str, v: &[f64]) -> Result<(), Error> {
     }
 }
 
+/// Checks a `reg_covar` (batch and online EM): finite and `≥ 0`.
+pub(crate) fn check_reg(reg: f64) -> Result<(), Error> {
+    if !(reg.is_finite() && reg >= 0.0) {
+        return Err(Error::param(
+            "reg_covar",
+            format!("is {reg}: use a finite value ≥ 0 (scikit-learn's default is 1e-6)"),
+        ));
+    }
+    Ok(())
+}
+
 /// Checks a row-major data matrix and returns its number of rows.
 pub(crate) fn check_data(data: &[f64], dim: usize) -> Result<usize, Error> {
     if dim == 0 {
@@ -151,9 +163,8 @@ impl Gmm {
         }
         check_finite("means", means)?;
         check_finite("covariances", covariances)?;
-        let d2 = dim * dim;
         for c in 0..k {
-            let s = &covariances[c * d2..(c + 1) * d2];
+            let s = block(covariances, dim, c);
             for i in 0..dim {
                 for j in 0..i {
                     let (a, b) = (s[i * dim + j], s[j * dim + i]);
@@ -169,12 +180,12 @@ impl Gmm {
                 }
             }
         }
-        let mut chol = vec![0.0; k * d2];
+        let mut chol = vec![0.0; k * dim * dim];
         for c in 0..k {
             if !linalg::cholesky(
                 dim,
-                &covariances[c * d2..(c + 1) * d2],
-                &mut chol[c * d2..(c + 1) * d2],
+                block(covariances, dim, c),
+                block_mut(&mut chol, dim, c),
             ) {
                 return Err(Error::IllDefinedCovariance { component: c });
             }
@@ -212,11 +223,25 @@ impl Gmm {
 
     pub(crate) fn refresh_log_norm(&mut self) {
         let d = self.dim;
-        let d2 = d * d;
         for c in 0..self.weights.len() {
-            self.log_norm[c] = -0.5 * d as f64 * LN_2PI
-                - linalg::half_log_det(d, &self.chol[c * d2..(c + 1) * d2]);
+            self.log_norm[c] = -0.5 * d as f64 * LN_2PI - self.factor(c).half_log_det();
         }
+    }
+
+    /// The mixture as the kernels read it.
+    pub(crate) fn params(&self) -> Params<'_> {
+        Params {
+            dim: self.dim,
+            weights: &self.weights,
+            means: &self.means,
+            chol: &self.chol,
+            log_norm: &self.log_norm,
+        }
+    }
+
+    /// The Cholesky factor `L_k` of component `k`.
+    pub(crate) fn factor(&self, k: usize) -> Factor<'_> {
+        Factor::nth(&self.chol, self.dim, k)
     }
 
     /// The dimension `d` of the space.
@@ -293,8 +318,7 @@ impl Gmm {
     /// If `k ≥ K`.
     #[must_use]
     pub fn cholesky(&self, k: usize) -> &[f64] {
-        let d2 = self.dim * self.dim;
-        &self.chol[k * d2..(k + 1) * d2]
+        self.factor(k).as_slice()
     }
 
     /// The covariance `Σ_k = L_k L_kᵀ` of component `k` (`d × d` row-major).
@@ -303,19 +327,18 @@ impl Gmm {
     /// If `k ≥ K`.
     #[must_use]
     pub fn covariance(&self, k: usize) -> Vec<f64> {
-        linalg::llt(self.dim, self.cholesky(k))
+        self.factor(k).llt()
     }
 
     /// `ln π_k + log N(x | μ_k, Σ_k)` for every component, written into `out`
     /// (`K` values); `diff` is scratch of length `d`.
     pub(crate) fn component_log_densities(&self, x: &[f64], diff: &mut [f64], out: &mut [f64]) {
         let d = self.dim;
-        let d2 = d * d;
         for c in 0..self.weights.len() {
             for ((z, xi), mi) in diff.iter_mut().zip(x).zip(&self.means[c * d..(c + 1) * d]) {
                 *z = xi - mi;
             }
-            linalg::forward_sub(d, &self.chol[c * d2..(c + 1) * d2], diff);
+            self.factor(c).forward_sub(diff);
             let q: f64 = diff.iter().map(|z| z * z).sum();
             out[c] = libm::log(self.weights[c]) + self.log_norm[c] - 0.5 * q;
         }
@@ -357,9 +380,9 @@ impl Gmm {
     /// or non-finite values.
     pub fn score_samples(&self, data: &[f64]) -> Result<Vec<f64>, Error> {
         let n = check_data(data, self.dim)?;
-        let xt = super::em::transpose(data, n, self.dim);
-        let mut es = super::em::Estep::default();
-        es.run(self, &xt, n);
+        let xt = transpose(data, n, self.dim);
+        let mut es = Estep::default();
+        es.run(self.params(), &xt, n);
         Ok(es.logp)
     }
 
@@ -400,12 +423,12 @@ impl Gmm {
             &mut zv
         };
         crate::fill_standard_normal(rng, z);
-        let l = self.cholesky(k);
+        let l = self.factor(k);
         let m = self.mean(k);
         for i in 0..d {
             let mut acc = m[i];
             for j in 0..=i {
-                acc += l[i * d + j] * z[j];
+                acc += l.at(i, j) * z[j];
             }
             out[i] = acc;
         }
@@ -434,7 +457,7 @@ impl Gmm {
                     sub[a * m + b] = s[i * d + j];
                 }
             }
-            if !linalg::cholesky(m, &sub, &mut chol[c * m * m..(c + 1) * m * m]) {
+            if !linalg::cholesky(m, &sub, block_mut(&mut chol, m, c)) {
                 return Err(Error::IllDefinedCovariance { component: c });
             }
         }

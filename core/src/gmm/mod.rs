@@ -12,7 +12,7 @@
 //!   `α` (the paper's sensorimotor model, after Calinon).
 //!
 //! Data are row-major `&[f64]` with an explicit dimension; the linear algebra
-//! (nalgebra) stays private.
+//! (nalgebra) and the E- and M-step kernels stay private.
 //!
 //! ```
 //! use babble::gmm::{fit_em, EmConfig, Gmm, Init};
@@ -37,6 +37,7 @@
 
 mod condition;
 mod em;
+mod kernel;
 mod kmeans;
 pub(crate) mod linalg;
 mod mixture;

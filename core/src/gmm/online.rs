@@ -10,9 +10,9 @@ use alloc::vec::Vec;
 use rand::RngExt;
 
 use super::Gmm;
-use super::em::{Estep, check_reg, component_stats, transpose};
-use super::linalg;
-use super::mixture::check_data;
+use super::kernel::{Estep, component_stats, transpose};
+use super::linalg::{self, block, block_mut};
+use super::mixture::{check_data, check_reg};
 use crate::{Error, Prng};
 
 /// Settings of [`OnlineEm`].
@@ -131,7 +131,7 @@ impl OnlineEm {
         let d = gmm.dim();
         let mut covs = vec![0.0; k * d * d];
         for c in 0..k {
-            covs[c * d * d..(c + 1) * d * d].copy_from_slice(&gmm.covariance(c));
+            block_mut(&mut covs, d, c).copy_from_slice(&gmm.covariance(c));
         }
         Ok(OnlineEm {
             config,
@@ -211,13 +211,13 @@ impl OnlineEm {
         let mut prev = f64::NEG_INFINITY;
         let mut ll = prev;
         for _ in 0..self.config.passes {
-            ll = self.es.run(&g, &xt, n);
+            ll = self.es.run(g.params(), &xt, n);
             for c in 0..k {
                 let nk = component_stats(
                     &xt,
                     n,
                     d,
-                    &self.es.resp[c * n..(c + 1) * n],
+                    self.es.responsibilities(c),
                     &mut bm,
                     &mut bc,
                     &mut scratch,
@@ -236,8 +236,8 @@ impl OnlineEm {
                     dm[a] = m_old[a] - bm[a];
                     means[c * d + a] = wa * m_old[a] + wb * bm[a];
                 }
-                let c_old = &self.covs[c * d2..(c + 1) * d2];
-                let cn = &mut covs[c * d2..(c + 1) * d2];
+                let c_old = block(&self.covs, d, c);
+                let cn = block_mut(&mut covs, d, c);
                 let ab = wa * wb;
                 for a in 0..d {
                     for b in 0..d {
@@ -245,7 +245,7 @@ impl OnlineEm {
                             wa * c_old[a * d + b] + wb * bc[a * d + b] + ab * dm[a] * dm[b];
                     }
                 }
-                ok[c] = linalg::cholesky(d, cn, &mut chol[c * d2..(c + 1) * d2]);
+                ok[c] = linalg::cholesky(d, cn, block_mut(&mut chol, d, c));
             }
             let tot: f64 = s0.iter().sum();
             let weights: Vec<f64> = s0.iter().map(|s| s / tot).collect();
@@ -253,7 +253,7 @@ impl OnlineEm {
             // the next pass; it is re-seeded below if it still fails.
             for c in 0..k {
                 if !ok[c] {
-                    chol[c * d2..(c + 1) * d2].copy_from_slice(&g.chol[c * d2..(c + 1) * d2]);
+                    block_mut(&mut chol, d, c).copy_from_slice(g.cholesky(c));
                 }
             }
             g = Gmm::from_parts(d, weights, means.clone(), chol.clone());
@@ -282,13 +282,12 @@ impl OnlineEm {
                     lot_cov[a * d + a] += reg;
                 }
             }
-            let bc = &lot_cov;
-            let cs = &mut chol[c * d2..(c + 1) * d2];
-            if linalg::cholesky(d, bc, cs) {
-                covs[c * d2..(c + 1) * d2].copy_from_slice(bc);
-            } else if linalg::cholesky(d, &self.covs[c * d2..(c + 1) * d2], cs) {
-                let old = self.covs[c * d2..(c + 1) * d2].to_vec();
-                covs[c * d2..(c + 1) * d2].copy_from_slice(&old);
+            let cs = block_mut(&mut chol, d, c);
+            let old = block(&self.covs, d, c);
+            if linalg::cholesky(d, &lot_cov, cs) {
+                block_mut(&mut covs, d, c).copy_from_slice(&lot_cov);
+            } else if linalg::cholesky(d, old, cs) {
+                block_mut(&mut covs, d, c).copy_from_slice(old);
             } else {
                 return Err(Error::IllDefinedCovariance { component: c });
             }
