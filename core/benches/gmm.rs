@@ -1,4 +1,4 @@
-//! Gaussian-mixture benchmark (issue 2): `cargo bench -p babble --bench gmm`,
+//! Gaussian-mixture benchmark: `cargo bench -p babble --bench gmm`,
 //! then `python3 tests/oracles/bench_sklearn.py` for scikit-learn's side and
 //! the ratio. Data and initial parameters: `tests/fixtures/gmm_bench.json`
 //! (written by `bench_sklearn.py --write`).

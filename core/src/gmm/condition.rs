@@ -1,6 +1,10 @@
-//! Conditioning on any split of the dimensions: Gaussian mixture regression
-//! (Section IV of the paper: the sensorimotor model infers `m` from `s`, or
-//! `s` from `m`, by conditioning the joint mixture over `M × S`).
+//! Conditioning on any split of the dimensions: Gaussian mixture regression.
+//!
+//! Section IV of the paper: the sensorimotor model infers `m` from `s`, or
+//! `s` from `m`, by conditioning the joint mixture over `M × S`.
+//! [`Conditioner`] precomputes, once per model update, everything that does
+//! not depend on the given values (DESIGN.md §2, decision 7), so that one
+//! inference costs `O(K d²)` and allocates nothing.
 
 use alloc::format;
 use alloc::vec;
@@ -14,7 +18,7 @@ use crate::{Error, Prng};
 
 /// Everything about `p(y | x)` that does not depend on `x`, for a fixed
 /// split of the dimensions into given `X` and inferred `Y`, precomputed once
-/// per model update (numerics.md, "Conditioning and regression").
+/// per model update (DESIGN.md §2, decision 7).
 ///
 /// Per component `k`, with the covariance permuted to `[X, Y]` order and
 /// factorised once, `P Σ_k Pᵀ = [[L_XX, 0], [L_YX, L_YY]] [[L_XX, 0], [L_YX, L_YY]]ᵀ`:
@@ -360,7 +364,7 @@ impl Conditioner {
 
     /// The total conditional covariance
     /// `Cov[y | x] = Σ_k w_k (Σ_Y|X,k + (μ_{Y|x,k} − ŷ)(μ_{Y|x,k} − ŷ)ᵀ)`, `ŷ = E[y | x]`
-    /// (numerics.md's `Σ w_k(Σ_k + μ̂_k μ̂_kᵀ) − ŷŷᵀ`, written centred), into
+    /// (the textbook `Σ w_k(Σ_k + μ̂_k μ̂_kᵀ) − ŷŷᵀ`, written centred), into
     /// `out` (`d_Y × d_Y` row-major). Allocates nothing on success.
     ///
     /// # Errors
@@ -595,7 +599,7 @@ mod tests {
 
     #[test]
     fn gmr_hand_values() {
-        // numerics.md: priors [.5,.5], means [[0,1],[1,2]], covariances I;
+        // By hand: priors [.5,.5], means [[0,1],[1,2]], covariances I;
         // predict dim 1 from dim 0 = 0 → (1 + 2e^{−½})/(1 + e^{−½}).
         let g = Gmm::new(
             2,

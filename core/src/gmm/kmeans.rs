@@ -1,5 +1,10 @@
-//! k-means for EM's initialisation, as scikit-learn's `KMeans(n_init=1)`:
-//! k-means++ seeding then Lloyd's iterations.
+//! k-means for EM's initialisation, as scikit-learn's `KMeans(n_init=1)`.
+//!
+//! Greedy k-means++ seeding (`2 + ⌊ln K⌋` candidates drawn ∝ D², D the
+//! distance to the closest chosen centre), then Lloyd's iterations until the
+//! labels stop changing or the centres' squared shift falls below
+//! scikit-learn's tolerance; `em.rs` turns the labels into one M-step
+//! (DESIGN.md §2, decision 4).
 
 use alloc::vec;
 use alloc::vec::Vec;

@@ -1,4 +1,11 @@
 //! The Gaussian mixture itself: storage, densities, sampling, marginals.
+//!
+//! [`Gmm`] keeps the weights, the means and the Cholesky factors of the
+//! covariances (never inverses) with each component's log normaliser, and
+//! computes densities in the log domain; [`Gmm::score_samples`] runs the
+//! kernels' E-step (`kernel/`). The input checks shared by the mixture
+//! modules (`check_data`, `check_finite`, `check_dims`, `check_reg`) are
+//! here too.
 
 use alloc::format;
 use alloc::vec;
@@ -544,7 +551,8 @@ mod tests {
 
     #[test]
     fn density_hand_value() {
-        // numerics.md: gmr's density at (0.3, −0.2) is 0.06150320957.
+        // gmr's density at (0.3, −0.2) is 0.06150320957 (gmr as pinned in
+        // tests/oracles/requirements.txt).
         let g = two();
         assert!((g.density(&[0.3, -0.2]) - 0.061_503_209_57).abs() < 1e-11);
     }

@@ -1,7 +1,11 @@
-//! Incremental (stepwise) EM on lots with a learning rate: the paper's
-//! sensorimotor model (Section IV, "an online version of EM proposed by
-//! [Calinon] where incoming data are considered in lots in an incremental
-//! manner … a learning rate parameter α").
+//! Incremental (stepwise) EM on lots with a learning rate: the paper's sensorimotor model.
+//!
+//! Section IV of the paper: "an online version of EM proposed by \[Calinon\]
+//! where incoming data are considered in lots in an incremental manner … a
+//! learning rate parameter α". [`OnlineEm`] keeps centred statistics and, for
+//! each lot, runs the kernels' E-step and weighted sums (`kernel/`), then the
+//! stepwise M-step, re-seeding collapsed components (DESIGN.md §2,
+//! decisions 5–6).
 
 use alloc::format;
 use alloc::vec;
@@ -76,8 +80,8 @@ impl OnlineEmConfig {
     }
 }
 
-/// Stepwise incremental EM (numerics.md, "Incremental EM with a learning
-/// rate"): the paper's sensorimotor model `p(M S | ω_SM)` (Section IV:
+/// Stepwise incremental EM with a learning rate (DESIGN.md §2, decisions
+/// 5–6): the paper's sensorimotor model `p(M S | ω_SM)` (Section IV:
 /// `K_SM = 28` components, one update per lot of `sm_step = 400` pairs, `α`
 /// from 0.1 to 0.01, decreasing logarithmically; the schedule is the
 /// caller's).
