@@ -30,7 +30,6 @@ pub mod eval;
 pub mod experiment;
 pub mod explore;
 pub mod gmm;
-mod simd;
 
 pub use error::Error;
 

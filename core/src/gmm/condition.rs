@@ -1,19 +1,24 @@
-//! Conditioning on any split of the dimensions: Gaussian mixture regression
-//! (Section IV of the paper: the sensorimotor model infers `m` from `s`, or
-//! `s` from `m`, by conditioning the joint mixture over `M × S`).
+//! Conditioning on any split of the dimensions: Gaussian mixture regression.
+//!
+//! Section IV of the paper: the sensorimotor model infers `m` from `s`, or
+//! `s` from `m`, by conditioning the joint mixture over `M × S`.
+//! [`Conditioner`] precomputes, once per model update, everything that does
+//! not depend on the given values (DESIGN.md §2, decision 7), so that one
+//! inference costs `O(K d²)` and allocates nothing.
 
 use alloc::format;
 use alloc::vec;
 use alloc::vec::Vec;
 
 use super::Gmm;
-use super::linalg::{self, LN_2PI};
+use super::kernel::exp_nonpos;
+use super::linalg::{self, Factor, LN_2PI, block_mut};
 use super::mixture::{check_dims, check_finite};
 use crate::{Error, Prng};
 
 /// Everything about `p(y | x)` that does not depend on `x`, for a fixed
 /// split of the dimensions into given `X` and inferred `Y`, precomputed once
-/// per model update (numerics.md, "Conditioning and regression").
+/// per model update (DESIGN.md §2, decision 7).
 ///
 /// Per component `k`, with the covariance permuted to `[X, Y]` order and
 /// factorised once, `P Σ_k Pᵀ = [[L_XX, 0], [L_YX, L_YY]] [[L_XX, 0], [L_YX, L_YY]]ᵀ`:
@@ -107,22 +112,22 @@ impl Conditioner {
             for (a, &i) in inferred.iter().enumerate() {
                 mean_y[c * dy + a] = m[i];
             }
-            let lx = &mut chol_x[c * dx * dx..(c + 1) * dx * dx];
+            let lx = block_mut(&mut chol_x, dx, c);
             for a in 0..dx {
                 lx[a * dx..(a + 1) * dx].copy_from_slice(&lp[a * d..a * d + dx]);
             }
-            let ly = &mut chol_y[c * dy * dy..(c + 1) * dy * dy];
+            let lx = Factor::new(dx, lx);
+            let ly = block_mut(&mut chol_y, dy, c);
             for a in 0..dy {
                 ly[a * dy..(a + 1) * dy].copy_from_slice(&lp[(dx + a) * d + dx..(dx + a) * d + d]);
             }
             // K = L_YX L_XX⁻¹: each row r of K solves L_XXᵀ rᵀ = (row of L_YX)ᵀ.
             for a in 0..dy {
                 row.copy_from_slice(&lp[(dx + a) * d..(dx + a) * d + dx]);
-                linalg::backward_sub_t(dx, lx, &mut row);
+                lx.backward_sub_t(&mut row);
                 gain[(c * dy + a) * dx..(c * dy + a + 1) * dx].copy_from_slice(&row);
             }
-            log_c[c] =
-                libm::log(g.weights[c]) - 0.5 * dx as f64 * LN_2PI - linalg::half_log_det(dx, lx);
+            log_c[c] = libm::log(g.weights[c]) - 0.5 * dx as f64 * LN_2PI - lx.half_log_det();
         }
         Ok(Conditioner {
             given: given.to_vec(),
@@ -205,11 +210,7 @@ impl Conditioner {
             {
                 *z = xi - mi;
             }
-            linalg::forward_sub(
-                dx,
-                &self.chol_x[c * dx * dx..(c + 1) * dx * dx],
-                &mut self.diff,
-            );
+            Factor::nth(&self.chol_x, dx, c).forward_sub(&mut self.diff);
             let q: f64 = self.diff.iter().map(|z| z * z).sum();
             self.logw[c] = self.log_c[c] - 0.5 * q;
         }
@@ -220,7 +221,7 @@ impl Conditioner {
         }
         let mut sum = 0.0;
         for (w, l) in self.w.iter_mut().zip(&self.logw) {
-            let e = linalg::exp_nonpos(l - m);
+            let e = exp_nonpos(l - m);
             *w = e;
             sum += e;
         }
@@ -335,11 +336,11 @@ impl Conditioner {
         let dy = self.inferred.len();
         self.component_mean(c, x, y);
         crate::fill_standard_normal(rng, &mut self.z);
-        let l = &self.chol_y[c * dy * dy..(c + 1) * dy * dy];
+        let l = Factor::nth(&self.chol_y, dy, c);
         for a in 0..dy {
             let mut acc = 0.0;
             for b in 0..=a {
-                acc += l[a * dy + b] * self.z[b];
+                acc += l.at(a, b) * self.z[b];
             }
             y[a] += acc;
         }
@@ -363,7 +364,7 @@ impl Conditioner {
 
     /// The total conditional covariance
     /// `Cov[y | x] = Σ_k w_k (Σ_Y|X,k + (μ_{Y|x,k} − ŷ)(μ_{Y|x,k} − ŷ)ᵀ)`, `ŷ = E[y | x]`
-    /// (numerics.md's `Σ w_k(Σ_k + μ̂_k μ̂_kᵀ) − ŷŷᵀ`, written centred), into
+    /// (the textbook `Σ w_k(Σ_k + μ̂_k μ̂_kᵀ) − ŷŷᵀ`, written centred), into
     /// `out` (`d_Y × d_Y` row-major). Allocates nothing on success.
     ///
     /// # Errors
@@ -385,14 +386,14 @@ impl Conditioner {
             if w == 0.0 {
                 continue;
             }
-            let l = &self.chol_y[c * dy * dy..(c + 1) * dy * dy];
+            let l = Factor::nth(&self.chol_y, dy, c);
             for a in 0..dy {
                 let ma = self.component_mean_entry(c, x, a) - yhat[a];
                 for b in 0..=a {
                     let mb = self.component_mean_entry(c, x, b) - yhat[b];
                     let mut s = 0.0;
                     for t in 0..=b {
-                        s += l[a * dy + t] * l[b * dy + t];
+                        s += l.at(a, t) * l.at(b, t);
                     }
                     out[a * dy + b] += w * (s + ma * mb);
                 }
@@ -598,7 +599,7 @@ mod tests {
 
     #[test]
     fn gmr_hand_values() {
-        // numerics.md: priors [.5,.5], means [[0,1],[1,2]], covariances I;
+        // By hand: priors [.5,.5], means [[0,1],[1,2]], covariances I;
         // predict dim 1 from dim 0 = 0 → (1 + 2e^{−½})/(1 + e^{−½}).
         let g = Gmm::new(
             2,
