@@ -67,7 +67,9 @@ use crate::{Error, Prng, prng};
 mod competence;
 mod config;
 pub mod interest;
+mod progress;
 mod schedule;
+pub mod tree;
 mod window;
 
 pub use competence::competence;

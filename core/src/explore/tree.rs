@@ -1,0 +1,1212 @@
+//! SAGG-RIAC's interest model: a recursive split of the choice space into
+//! regions, each scored by its absolute competence progress.
+//!
+//! After A. Baranes & P.-Y. Oudeyer, "Active learning of inverse models with
+//! intrinsically motivated goal exploration in robots", Robotics and
+//! Autonomous Systems 61(1), 2013 (Section 3, SAGG-RIAC), with the defaults
+//! of Explauto's `tree` interest model (facts and formulas only; no code was
+//! looked at). The choice space X (a box) starts as one region. Every
+//! observation (x, c) is stored in the leaf that contains x; a leaf holding
+//! more than `max_points_per_region` points is cut in two along one axis and
+//! its children inherit its points. The interest of a leaf is the absolute
+//! progress of the competences of its most recent points; draws choose a
+//! leaf by interest and a goal inside it, or a goal anywhere, or a goal near
+//! the worst recent point of a leaf chosen by interest.
+//!
+//! # Choices (formula, then source)
+//! - **Interest of a region.** With γ₁ … γ_k the competences of its last
+//!   k = min(n, ζ) points in time order (ζ = [`TreeConfig::progress_window`],
+//!   default 50, Explauto), interest = |mean(γ_{⌊k/2⌋+1} … γ_k) −
+//!   mean(γ₁ … γ_{⌊k/2⌋})|: the recent half against the older half, the
+//!   middle point of an odd window counted as recent, 0 when k < 2. A region
+//!   with fewer than ζ points uses the points it has (our choice). The
+//!   article writes |Σ older − Σ recent| / ζ, which is half this value for a
+//!   full window: every use below (softmax after dividing by the max, the
+//!   split score's argmax) is invariant to that factor. Absolute: a region
+//!   where competence falls is as interesting as one where it rises (the
+//!   article, to track forgetting and changes).
+//! - **Split rule.** When a leaf has more than `max_points_per_region`
+//!   (default 100, the article and Explauto) points and its depth (root = 0)
+//!   is below `max_depth` (default 20, Explauto), the cut (dimension j,
+//!   position v) maximises card(R₁)·card(R₂)·|interest(R₁) − interest(R₂)|
+//!   (the article), R₁ = {x_j < v}, R₂ = {x_j ≥ v}, each side's interest
+//!   computed by the rule above on its own points in time order. Candidate
+//!   positions (our choice, deterministic): for each dimension where the
+//!   leaf's points are not all equal, `split_candidates` (default 9) evenly
+//!   spaced positions v = min + (max − min)·i/(C + 1), i = 1 … C, strictly
+//!   between the points' min and max, so both sides are non-empty. Ties: the
+//!   larger card(R₁)·card(R₂), then the dimension where the leaf is widest
+//!   relative to the whole space, then the lower dimension and position. A
+//!   leaf whose points are all equal cannot be cut; it is tried again when
+//!   its count has doubled (amortised cost). A split rescans only the leaf's
+//!   ≤ max + 1 points: O(d · C · max) per split.
+//! - **Leaves at `max_depth`** keep growing; their count goes on, but only
+//!   their last ζ … 2ζ points are stored (nothing else reads older ones).
+//! - **Choice of a leaf** (modes 1 and 3): softmax over the interest divided
+//!   by the largest leaf interest I_max, temperature τ
+//!   ([`TreeConfig::temperature`], default 0.2, Explauto):
+//!   P(leaf) ∝ vol(leaf)·exp(I/(τ·I_max)), uniform by volume when every
+//!   interest is 0. The article instead draws a region with a probability
+//!   proportional to its interest. The volume factor (our choice, on by
+//!   default, [`TreeConfig::volume_weighting`]) makes the choice an interest
+//!   *density*: without it a much-split (much-sampled) area has many leaves
+//!   and gets more draws for that reason alone; with it, zero interest
+//!   everywhere gives uniform goals.
+//! - **Modes** (the article's shares, also Explauto's): mode 1 (p = 0.7,
+//!   `interest_share`): a leaf by interest, then a goal uniform inside it;
+//!   mode 2 (p = 0.2, `uniform_share`): a goal uniform in the whole space;
+//!   mode 3 (p = 0.1, `local_share`): a leaf by interest, then a goal near
+//!   the point with the lowest competence among its last ζ points (the
+//!   earliest of equal ones): that point plus N(0, (σ·w_j)²) per dimension,
+//!   w_j the leaf's width, σ = `local_sigma` (default 0.1, our choice, the
+//!   article says only "close to"), clipped to the leaf. A leaf with no point
+//!   gives a uniform goal in it.
+//! - **Observations**: x is clipped to the bounds; an observation with a
+//!   non-finite x or c is ignored.
+//!
+//! # Cost and exactness
+//! Weights live in a segment tree over the leaves (O(log L) update and
+//! draw). The softmax divides by I_max, which any observation can move, so
+//! the stored weights use a reference I_ref instead:
+//! q = vol·exp((I/I_ref − 1)/τ), and a draw from q is accepted with
+//! probability exp(a·I − max(0, a·I_max)), a = (1/I_max − 1/I_ref)/τ
+//! (rejection sampling: the accepted leaf follows the softmax exactly). I_ref
+//! is reset to I_max, and all weights recomputed in O(L), only when
+//! |1 − I_max/I_ref| > κ·τ with κ = 0.5, which keeps every acceptance
+//! probability ≥ e^−κ ≈ 0.61 and every exponent of q ≤ κ. Observe: O(depth +
+//! ζ + log L) plus amortised splits; sample: O(log L + d) expected.
+use alloc::vec;
+use alloc::vec::Vec;
+
+use rand::RngExt;
+
+use super::progress::{Segments, half_progress};
+use crate::{Error, Prng, fill_standard_normal};
+
+/// Bound on |log| of the rejection step's acceptance (see the module doc).
+const KAPPA: f64 = 0.5;
+/// Cap on rejection attempts per draw; each succeeds with probability ≥ e^−κ,
+/// so reaching it has probability < 10⁻²⁶ (then the last proposal is kept).
+const MAX_TRIES: usize = 64;
+
+/// The parameters of [`TreeInterest`]. `Default` gives the published values
+/// (see the [module doc](self) for each one's source).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default))]
+pub struct TreeConfig {
+    /// A leaf holding more points than this is split (default 100; ≥ 1).
+    pub max_points_per_region: usize,
+    /// Leaves at this depth (root = 0) are never split (default 20).
+    pub max_depth: usize,
+    /// ζ: the interest of a region uses its last ζ points (default 50; ≥ 2).
+    pub progress_window: usize,
+    /// Candidate cut positions per dimension when splitting (default 9; ≥ 1).
+    pub split_candidates: usize,
+    /// Softmax temperature over the interests divided by the largest one
+    /// (default 0.2; finite, > 0). Smaller is greedier; the cost of keeping the
+    /// softmax exact grows as it shrinks (weights rebuilt on a relative change of I_max > τ/2).
+    pub temperature: f64,
+    /// Multiply each leaf's softmax weight by its volume (default `true`).
+    pub volume_weighting: bool,
+    /// Share of mode 1: a leaf by interest, a goal uniform in it (default 0.7).
+    pub interest_share: f64,
+    /// Share of mode 2: a goal uniform in the whole space (default 0.2).
+    pub uniform_share: f64,
+    /// Share of mode 3: a leaf by interest, a goal near its worst recent point (default 0.1).
+    pub local_share: f64,
+    /// Mode 3's standard deviation per dimension, as a fraction of the leaf's
+    /// width in that dimension (default 0.1; finite, > 0).
+    pub local_sigma: f64,
+}
+
+impl Default for TreeConfig {
+    fn default() -> Self {
+        TreeConfig {
+            max_points_per_region: 100,
+            max_depth: 20,
+            progress_window: 50,
+            split_candidates: 9,
+            temperature: 0.2,
+            volume_weighting: true,
+            interest_share: 0.7,
+            uniform_share: 0.2,
+            local_share: 0.1,
+            local_sigma: 0.1,
+        }
+    }
+}
+
+impl TreeConfig {
+    /// Checks every field; the error names the field and says what is allowed.
+    pub fn validate(&self) -> Result<(), Error> {
+        if self.max_points_per_region == 0 {
+            return Err(Error::param(
+                "max_points_per_region",
+                "is 0: a region must hold at least 1 point before it is split",
+            ));
+        }
+        if self.progress_window < 2 {
+            return Err(Error::param(
+                "progress_window",
+                alloc::format!(
+                    "is {}: need ≥ 2 (an older and a recent half)",
+                    self.progress_window
+                ),
+            ));
+        }
+        if self.split_candidates == 0 {
+            return Err(Error::param(
+                "split_candidates",
+                "is 0: need ≥ 1 candidate cut per dimension",
+            ));
+        }
+        positive("temperature", self.temperature)?;
+        positive("local_sigma", self.local_sigma)?;
+        check_shares(&[
+            ("interest_share", self.interest_share),
+            ("uniform_share", self.uniform_share),
+            ("local_share", self.local_share),
+        ])?;
+        Ok(())
+    }
+}
+
+/// Requires a finite value > 0.
+pub(crate) fn positive(field: &'static str, v: f64) -> Result<(), Error> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::param(
+            field,
+            alloc::format!("is {v}: need a finite value > 0"),
+        ))
+    }
+}
+
+/// Requires each share finite in [0, 1] and their sum within 1e-9 of 1.
+fn check_shares(shares: &[(&'static str, f64)]) -> Result<(), Error> {
+    for &(field, v) in shares {
+        if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+            return Err(Error::param(
+                field,
+                alloc::format!("is {v}: a share must be finite, in [0, 1]"),
+            ));
+        }
+    }
+    let sum: f64 = shares.iter().map(|s| s.1).sum();
+    if libm::fabs(sum - 1.0) > 1e-9 {
+        return Err(Error::param(
+            "interest_share + uniform_share + local_share",
+            alloc::format!("sum to {sum}: the three shares must sum to 1"),
+        ));
+    }
+    Ok(())
+}
+
+/// Requires a non-empty list of finite (low, high) pairs with low < high.
+pub(crate) fn check_bounds(bounds: &[(f64, f64)]) -> Result<(), Error> {
+    if bounds.is_empty() {
+        return Err(Error::param(
+            "bounds",
+            "is empty: give one (low, high) pair per dimension of the choice space",
+        ));
+    }
+    for (i, &(lo, hi)) in bounds.iter().enumerate() {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return Err(Error::param(
+                "bounds",
+                alloc::format!("dimension {i} has ({lo}, {hi}): need finite low < high"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Which of the three modes produced a draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// Mode 1: a leaf chosen by interest, a goal uniform inside it.
+    Interest,
+    /// Mode 2: a goal uniform in the whole space.
+    Uniform,
+    /// Mode 3: a leaf chosen by interest, a goal near its worst recent point.
+    Local,
+}
+
+/// A leaf of the tree, for displays and tests.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Leaf {
+    /// Lower corner of the region.
+    pub lo: Vec<f64>,
+    /// Upper corner of the region.
+    pub hi: Vec<f64>,
+    /// Observations that fell in the region (inherited ones included).
+    pub points: usize,
+    /// Its interest: |mean(recent half) − mean(older half)| of its last ζ competences.
+    pub interest: f64,
+    /// Its depth (the root is 0).
+    pub depth: usize,
+}
+
+#[derive(Debug, Clone)]
+enum Node {
+    Leaf(usize),
+    Split {
+        dim: usize,
+        cut: f64,
+        left: usize,
+        right: usize,
+    },
+}
+
+#[derive(Debug, Clone)]
+struct LeafState {
+    node: usize,
+    depth: usize,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    /// Volume relative to the whole space.
+    volume: f64,
+    /// Stored points, row-major, oldest first, and their competences.
+    xs: Vec<f64>,
+    cs: Vec<f64>,
+    count: usize,
+    interest: f64,
+    /// No split is tried before `count` reaches this (set when no cut exists).
+    retry_at: usize,
+}
+
+/// SAGG-RIAC's region tree over a box (see the [module doc](self)).
+///
+/// ```
+/// use babble::explore::tree::{TreeConfig, TreeInterest};
+/// let mut t = TreeInterest::new(&[(-1.0, 1.0), (-1.0, 1.0)], TreeConfig::default()).unwrap();
+/// let mut rng = babble::prng(1);
+/// let mut x = [0.0; 2];
+/// for i in 0..500 {
+///     t.sample(&mut rng, &mut x);
+///     let c = if x[0] < 0.0 { 0.2 + 0.001 * i as f64 } else { 0.5 };
+///     t.observe(&x, c);
+/// }
+/// assert!(t.leaves().len() > 1);
+/// assert!(x.iter().all(|v| (-1.0..=1.0).contains(v)));
+/// ```
+#[derive(Debug, Clone)]
+pub struct TreeInterest {
+    config: TreeConfig,
+    bounds: Vec<(f64, f64)>,
+    nodes: Vec<Node>,
+    leaves: Vec<LeafState>,
+    /// Per leaf: weight q (sum) and interest (max).
+    weights: Segments,
+    /// I_ref of the module doc (0 while every interest is 0).
+    reference: f64,
+    /// Full weight rebuilds done (for tests and cost reports).
+    rebuilds: usize,
+}
+
+impl TreeInterest {
+    /// One region covering `bounds` (one finite (low, high) per dimension, low < high).
+    pub fn new(bounds: &[(f64, f64)], config: TreeConfig) -> Result<Self, Error> {
+        config.validate()?;
+        check_bounds(bounds)?;
+        let root = LeafState {
+            node: 0,
+            depth: 0,
+            lo: bounds.iter().map(|b| b.0).collect(),
+            hi: bounds.iter().map(|b| b.1).collect(),
+            volume: 1.0,
+            xs: Vec::new(),
+            cs: Vec::new(),
+            count: 0,
+            interest: 0.0,
+            retry_at: 0,
+        };
+        let mut t = TreeInterest {
+            config,
+            bounds: bounds.to_vec(),
+            nodes: vec![Node::Leaf(0)],
+            leaves: vec![root],
+            weights: Segments::new(0),
+            reference: 0.0,
+            rebuilds: 0,
+        };
+        let w = leaf_weight(&t.leaves[0], &t.config, 0.0);
+        t.weights.push(w, 0.0);
+        Ok(t)
+    }
+
+    /// The configuration.
+    #[must_use]
+    pub fn config(&self) -> &TreeConfig {
+        &self.config
+    }
+
+    /// The bounds of the choice space.
+    #[must_use]
+    pub fn bounds(&self) -> &[(f64, f64)] {
+        &self.bounds
+    }
+
+    /// One outcome: the chosen point x (inside the bounds; clipped otherwise)
+    /// and its competence c (in (0, 1], higher = better). Non-finite x or c:
+    /// ignored.
+    ///
+    /// # Panics
+    /// If `x.len()` is not the dimension of the bounds.
+    pub fn observe(&mut self, x: &[f64], c: f64) {
+        let d = self.bounds.len();
+        assert_eq!(x.len(), d, "observe: x has the wrong dimension");
+        if !c.is_finite() || x.iter().any(|v| !v.is_finite()) {
+            return;
+        }
+        let slot = self.locate(x);
+        let cfg = &self.config;
+        let w = cfg.progress_window;
+        let leaf = &mut self.leaves[slot];
+        for (v, &(lo, hi)) in x.iter().zip(&self.bounds) {
+            leaf.xs.push(v.clamp(lo, hi));
+        }
+        leaf.cs.push(c);
+        leaf.count += 1;
+        if leaf.depth >= cfg.max_depth && leaf.cs.len() >= 2 * w {
+            let drop = leaf.cs.len() - w;
+            leaf.cs.drain(..drop);
+            leaf.xs.drain(..drop * d);
+        }
+        leaf.interest = recent_progress(&leaf.cs, w);
+        let split = leaf.count > cfg.max_points_per_region
+            && leaf.depth < cfg.max_depth
+            && leaf.count >= leaf.retry_at;
+        self.update_weight(slot);
+        if split {
+            self.split(slot);
+        }
+        self.refresh();
+    }
+
+    /// One choice x ∈ bounds, written into `out`.
+    ///
+    /// # Panics
+    /// If `out.len()` is not the dimension of the bounds.
+    pub fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
+        self.sample_mode(rng, out);
+    }
+
+    /// [`sample`](Self::sample), also saying which mode produced the draw
+    /// (same draws, same random stream).
+    ///
+    /// # Panics
+    /// If `out.len()` is not the dimension of the bounds.
+    pub fn sample_mode(&self, rng: &mut Prng, out: &mut [f64]) -> Mode {
+        let d = self.bounds.len();
+        assert_eq!(out.len(), d, "sample: out has the wrong dimension");
+        let cfg = &self.config;
+        let total = cfg.interest_share + cfg.uniform_share + cfg.local_share;
+        let u = rng.random::<f64>() * total;
+        let mode = if u < cfg.interest_share {
+            Mode::Interest
+        } else if u < cfg.interest_share + cfg.uniform_share {
+            Mode::Uniform
+        } else {
+            Mode::Local
+        };
+        let slot = match mode {
+            Mode::Uniform => None,
+            _ => self.pick_leaf(rng),
+        };
+        let Some(slot) = slot else {
+            uniform_in(rng, self.bounds.iter().copied(), out);
+            return mode;
+        };
+        let leaf = &self.leaves[slot];
+        let boxed = || leaf.lo.iter().copied().zip(leaf.hi.iter().copied());
+        let n = leaf.cs.len();
+        if mode == Mode::Interest || n == 0 {
+            uniform_in(rng, boxed(), out);
+            return mode;
+        }
+        let start = n - n.min(cfg.progress_window);
+        let mut worst = start;
+        for i in start..n {
+            if leaf.cs[i] < leaf.cs[worst] {
+                worst = i;
+            }
+        }
+        fill_standard_normal(rng, out);
+        let p = &leaf.xs[worst * d..(worst + 1) * d];
+        for ((o, (lo, hi)), &pj) in out.iter_mut().zip(boxed()).zip(p) {
+            *o = (pj + cfg.local_sigma * (hi - lo) * *o).clamp(lo, hi);
+        }
+        mode
+    }
+
+    /// The leaves, depth first, lower side of each cut first.
+    #[must_use]
+    pub fn leaves(&self) -> Vec<Leaf> {
+        let mut out = Vec::with_capacity(self.leaves.len());
+        let mut stack = vec![0];
+        while let Some(n) = stack.pop() {
+            match self.nodes[n] {
+                Node::Leaf(s) => {
+                    let l = &self.leaves[s];
+                    out.push(Leaf {
+                        lo: l.lo.clone(),
+                        hi: l.hi.clone(),
+                        points: l.count,
+                        interest: l.interest,
+                        depth: l.depth,
+                    });
+                }
+                Node::Split { left, right, .. } => {
+                    stack.push(right);
+                    stack.push(left);
+                }
+            }
+        }
+        out
+    }
+
+    /// The interest of the leaf containing `x` (clipped to the bounds), for heat maps.
+    ///
+    /// # Panics
+    /// If `x.len()` is not the dimension of the bounds.
+    #[must_use]
+    pub fn interest_at(&self, x: &[f64]) -> f64 {
+        assert_eq!(x.len(), self.bounds.len(), "interest_at: wrong dimension");
+        self.leaves[self.locate(x)].interest
+    }
+
+    /// The slot of the leaf containing `x` (clipped to the bounds).
+    fn locate(&self, x: &[f64]) -> usize {
+        let mut n = 0;
+        loop {
+            match self.nodes[n] {
+                Node::Leaf(s) => return s,
+                Node::Split {
+                    dim,
+                    cut,
+                    left,
+                    right,
+                } => {
+                    let (lo, hi) = self.bounds[dim];
+                    n = if x[dim].clamp(lo, hi) < cut {
+                        left
+                    } else {
+                        right
+                    };
+                }
+            }
+        }
+    }
+
+    fn update_weight(&mut self, slot: usize) {
+        let l = &self.leaves[slot];
+        let w = leaf_weight(l, &self.config, self.reference);
+        self.weights.set(slot, w, l.interest);
+    }
+
+    /// Resets I_ref and rebuilds the weights when I_max left its band.
+    fn refresh(&mut self) {
+        let m = self.weights.max_key();
+        let r = self.reference;
+        let ok = if m > 0.0 {
+            r > 0.0 && libm::fabs(1.0 - m / r) <= KAPPA * self.config.temperature
+        } else {
+            r == 0.0
+        };
+        if !ok {
+            self.reference = m;
+            self.rebuilds += 1;
+            let (leaves, cfg) = (&self.leaves, &self.config);
+            self.weights
+                .set_all_weights(|i| leaf_weight(&leaves[i], cfg, m));
+        }
+    }
+
+    /// A leaf with P ∝ vol·exp(I / (τ I_max)) (exact, by rejection from the
+    /// stored weights); `None` if every weight is 0 (underflowed volumes).
+    fn pick_leaf(&self, rng: &mut Prng) -> Option<usize> {
+        let total = self.weights.total();
+        if total.is_nan() || total <= 0.0 {
+            return None;
+        }
+        let m = self.weights.max_key();
+        let r = self.reference;
+        let a = if m > 0.0 && r > 0.0 {
+            (1.0 / m - 1.0 / r) / self.config.temperature
+        } else {
+            0.0
+        };
+        let shift = if a > 0.0 { a * m } else { 0.0 };
+        let mut slot = 0;
+        for _ in 0..MAX_TRIES {
+            slot = self.weights.find(rng.random::<f64>() * total);
+            if a == 0.0 {
+                return Some(slot);
+            }
+            let log_accept = a * self.leaves[slot].interest - shift;
+            if rng.random::<f64>() < libm::exp(log_accept) {
+                return Some(slot);
+            }
+        }
+        Some(slot)
+    }
+
+    /// Splits leaf `slot` at the best cut (see the module doc), if any.
+    fn split(&mut self, slot: usize) {
+        let d = self.bounds.len();
+        let cfg = &self.config;
+        let w = cfg.progress_window;
+        let leaf = &self.leaves[slot];
+        let n = leaf.cs.len();
+        let c = cfg.split_candidates;
+        // (score, balance, relative width, dim, cut); strictly better replaces.
+        let mut best: Option<(f64, f64, f64, usize, f64)> = None;
+        for j in 0..d {
+            let (mut mn, mut mx) = (f64::INFINITY, f64::NEG_INFINITY);
+            for row in leaf.xs.chunks_exact(d) {
+                mn = mn.min(row[j]);
+                mx = mx.max(row[j]);
+            }
+            if mx <= mn {
+                continue;
+            }
+            let (blo, bhi) = self.bounds[j];
+            let width = (leaf.hi[j] - leaf.lo[j]) / (bhi - blo);
+            for i in 1..=c {
+                let cut = mn + (mx - mn) * (i as f64 / (c + 1) as f64);
+                if cut <= mn || cut >= mx {
+                    continue;
+                }
+                let (nl, il, ir) = sides(&leaf.xs, &leaf.cs, d, j, cut, w);
+                let balance = nl as f64 * (n - nl) as f64;
+                let score = balance * libm::fabs(il - ir);
+                let better = match best {
+                    None => true,
+                    Some((s, b, wd, _, _)) => (score, balance, width) > (s, b, wd),
+                };
+                if better {
+                    best = Some((score, balance, width, j, cut));
+                }
+            }
+        }
+        let Some((_, _, _, dim, cut)) = best else {
+            let leaf = &mut self.leaves[slot];
+            leaf.retry_at = 2 * leaf.count;
+            return;
+        };
+        let leaf = &self.leaves[slot];
+        let make = |is_left: bool| {
+            let (mut lo, mut hi) = (leaf.lo.clone(), leaf.hi.clone());
+            if is_left {
+                hi[dim] = cut;
+            } else {
+                lo[dim] = cut;
+            }
+            let mut xs = Vec::with_capacity(leaf.xs.len());
+            let mut cs = Vec::with_capacity(n);
+            for (row, &ci) in leaf.xs.chunks_exact(d).zip(&leaf.cs) {
+                if (row[dim] < cut) == is_left {
+                    xs.extend_from_slice(row);
+                    cs.push(ci);
+                }
+            }
+            let volume = lo
+                .iter()
+                .zip(&hi)
+                .zip(&self.bounds)
+                .map(|((l, h), b)| (h - l) / (b.1 - b.0))
+                .product();
+            LeafState {
+                node: 0,
+                depth: leaf.depth + 1,
+                lo,
+                hi,
+                volume,
+                count: cs.len(),
+                interest: recent_progress(&cs, w),
+                xs,
+                cs,
+                retry_at: 0,
+            }
+        };
+        let (mut left, mut right) = (make(true), make(false));
+        let parent = leaf.node;
+        let right_slot = self.leaves.len();
+        left.node = self.nodes.len();
+        right.node = left.node + 1;
+        self.nodes.push(Node::Leaf(slot));
+        self.nodes.push(Node::Leaf(right_slot));
+        self.nodes[parent] = Node::Split {
+            dim,
+            cut,
+            left: left.node,
+            right: right.node,
+        };
+        self.leaves[slot] = left;
+        self.leaves.push(right);
+        self.update_weight(slot);
+        let r = &self.leaves[right_slot];
+        let wr = leaf_weight(r, &self.config, self.reference);
+        self.weights.push(wr, r.interest);
+    }
+}
+
+/// The stored weight q = vol·exp((I/I_ref − 1)/τ) (vol alone when I_ref = 0).
+fn leaf_weight(l: &LeafState, cfg: &TreeConfig, reference: f64) -> f64 {
+    let v = if cfg.volume_weighting { l.volume } else { 1.0 };
+    if reference > 0.0 {
+        v * libm::exp((l.interest / reference - 1.0) / cfg.temperature)
+    } else {
+        v
+    }
+}
+
+/// The interest of the last min(n, w) competences.
+fn recent_progress(cs: &[f64], w: usize) -> f64 {
+    half_progress(&cs[cs.len().saturating_sub(w)..])
+}
+
+/// For the cut x_j < v: the number of points below it and the interests of
+/// the two sides (each over its own last ≤ w points in time order).
+fn sides(xs: &[f64], cs: &[f64], d: usize, j: usize, cut: f64, w: usize) -> (usize, f64, f64) {
+    /// One side's last k competences, met newest first: the first ⌈k/2⌉ are
+    /// the recent half, the next ⌊k/2⌋ the older half.
+    struct Side {
+        k: usize,
+        taken: usize,
+        recent: f64,
+        older: f64,
+    }
+    impl Side {
+        fn new(n: usize, w: usize) -> Self {
+            Side {
+                k: n.min(w),
+                taken: 0,
+                recent: 0.0,
+                older: 0.0,
+            }
+        }
+        fn full(&self) -> bool {
+            self.taken == self.k
+        }
+        fn take(&mut self, c: f64) {
+            if self.taken < self.k - self.k / 2 {
+                self.recent += c;
+            } else {
+                self.older += c;
+            }
+            self.taken += 1;
+        }
+        fn progress(&self) -> f64 {
+            if self.k < 2 {
+                return 0.0;
+            }
+            let older = self.k / 2;
+            libm::fabs(self.recent / (self.k - older) as f64 - self.older / older as f64)
+        }
+    }
+    let nl = xs.chunks_exact(d).filter(|r| r[j] < cut).count();
+    let (mut l, mut r) = (Side::new(nl, w), Side::new(cs.len() - nl, w));
+    for (row, &c) in xs.chunks_exact(d).zip(cs).rev() {
+        let side = if row[j] < cut { &mut l } else { &mut r };
+        if !side.full() {
+            side.take(c);
+            if l.full() && r.full() {
+                break;
+            }
+        }
+    }
+    (nl, l.progress(), r.progress())
+}
+
+/// A point uniform in the box, clipped against rounding.
+pub(crate) fn uniform_in(
+    rng: &mut Prng,
+    bounds: impl Iterator<Item = (f64, f64)>,
+    out: &mut [f64],
+) {
+    for (o, (lo, hi)) in out.iter_mut().zip(bounds) {
+        *o = (lo + (hi - lo) * rng.random::<f64>()).clamp(lo, hi);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::prng;
+
+    fn square() -> Vec<(f64, f64)> {
+        vec![(-1.0, 1.0); 2]
+    }
+
+    fn u(rng: &mut Prng, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * rng.random::<f64>()
+    }
+
+    /// The corner x₀ < −0.4, x₁ < −0.4 of [−1, 1]² (9 % of the square).
+    fn in_corner(x: &[f64]) -> bool {
+        x[0] < -0.4 && x[1] < -0.4
+    }
+
+    /// `n` steps of sample → observe. Competence moves with practice in the
+    /// corner (0.5 → 0.5 + 0.4·sign over 10 000 draws there), flat 0.5
+    /// elsewhere, uniform noise ±0.002 everywhere.
+    fn train(t: &mut TreeInterest, rng: &mut Prng, n: usize, sign: f64) {
+        let mut x = vec![0.0; t.bounds().len()];
+        let mut practice = 0.0;
+        for _ in 0..n {
+            t.sample(rng, &mut x);
+            let mut c = 0.5;
+            if in_corner(&x) {
+                practice += 1.0;
+                c += sign * 0.4 * (practice / 10_000.0f64).min(1.0);
+            }
+            t.observe(&x, c + u(rng, -0.002, 0.002));
+        }
+    }
+
+    fn corner_share(t: &TreeInterest, rng: &mut Prng, n: usize) -> f64 {
+        let mut x = [0.0; 2];
+        let hits = (0..n)
+            .filter(|_| {
+                t.sample(rng, &mut x);
+                in_corner(&x)
+            })
+            .count();
+        hits as f64 / n as f64
+    }
+
+    #[test]
+    fn draws_concentrate_where_competence_moves_either_way() {
+        for sign in [1.0, -1.0] {
+            let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
+            let mut rng = prng(3);
+            train(&mut t, &mut rng, 4000, sign);
+            let share = corner_share(&t, &mut rng, 20_000);
+            // Uniform would give 0.09.
+            assert!(
+                share > 0.3,
+                "sign {sign}: share of draws in the corner {share}"
+            );
+            assert!(t.interest_at(&[-0.8, -0.8]) > 5.0 * t.interest_at(&[0.5, 0.5]));
+        }
+    }
+
+    /// 101 points uniform in the square, competence rising in time where
+    /// x_dim < 0 and flat (exactly 0.5) elsewhere: the 101st point splits the
+    /// root along `dim`, near 0, the progressing side more interesting.
+    #[test]
+    fn first_split_is_on_the_progressing_dimension_near_the_boundary() {
+        for dim in [0, 1] {
+            let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
+            let mut rng = prng(5 + dim as u64);
+            for i in 0..=100 {
+                let x = [u(&mut rng, -1.0, 1.0), u(&mut rng, -1.0, 1.0)];
+                let c = if x[dim] < 0.0 {
+                    0.2 + 0.006 * i as f64
+                } else {
+                    0.5
+                };
+                assert_eq!(t.leaves().len(), 1, "split before 101 points");
+                t.observe(&x, c);
+            }
+            let l = t.leaves();
+            assert_eq!(l.len(), 2);
+            let (a, b) = (&l[0], &l[1]);
+            let other = 1 - dim;
+            assert_eq!((a.lo[other], a.hi[other]), (-1.0, 1.0));
+            assert_eq!((b.lo[other], b.hi[other]), (-1.0, 1.0));
+            assert_eq!(a.hi[dim], b.lo[dim]);
+            let cut = a.hi[dim];
+            assert!(libm::fabs(cut) < 0.05, "dim {dim}: cut at {cut}");
+            assert_eq!((a.depth, b.depth, a.points + b.points), (1, 1, 101));
+            assert!(a.interest > 0.1, "{a:?}");
+            assert!(b.interest < a.interest / 5.0, "{b:?}");
+        }
+    }
+
+    #[test]
+    fn leaves_hold_at_most_max_points_below_max_depth() {
+        let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
+        let mut rng = prng(8);
+        for _ in 0..20_000 {
+            let x = [u(&mut rng, -1.0, 1.0), u(&mut rng, -1.0, 1.0)];
+            let c = 0.5 + 0.3 * x[0] * x[1] + u(&mut rng, -0.1, 0.1);
+            t.observe(&x, c);
+        }
+        let l = t.leaves();
+        assert!(l.len() > 150, "{} leaves", l.len());
+        assert_eq!(l.iter().map(|l| l.points).sum::<usize>(), 20_000);
+        for leaf in &l {
+            assert!(leaf.depth < 20 && leaf.points <= 100, "{leaf:?}");
+            assert!(leaf.points >= 1);
+            for j in 0..2 {
+                assert!(-1.0 <= leaf.lo[j] && leaf.lo[j] < leaf.hi[j] && leaf.hi[j] <= 1.0);
+            }
+        }
+        // The leaves tile the square.
+        let area: f64 = l
+            .iter()
+            .map(|l| (l.hi[0] - l.lo[0]) * (l.hi[1] - l.lo[1]))
+            .sum();
+        assert!(libm::fabs(area - 4.0) < 1e-9, "{area}");
+    }
+
+    #[test]
+    fn depth_limit_is_respected_and_deep_leaves_keep_a_bounded_store() {
+        let config = TreeConfig {
+            max_depth: 3,
+            max_points_per_region: 10,
+            ..TreeConfig::default()
+        };
+        let mut t = TreeInterest::new(&square(), config).unwrap();
+        let mut rng = prng(9);
+        for _ in 0..5000 {
+            let x = [u(&mut rng, -1.0, 1.0), u(&mut rng, -1.0, 1.0)];
+            t.observe(&x, rng.random::<f64>());
+        }
+        let l = t.leaves();
+        assert!(l.len() <= 8 && l.iter().all(|l| l.depth <= 3), "{l:?}");
+        assert!(l.iter().any(|l| l.depth == 3 && l.points > 10));
+        assert_eq!(l.iter().map(|l| l.points).sum::<usize>(), 5000);
+        assert!(
+            t.leaves
+                .iter()
+                .all(|s| s.cs.len() < 2 * 50 && s.xs.len() == 2 * s.cs.len())
+        );
+    }
+
+    #[test]
+    fn a_leaf_of_equal_points_is_not_split_and_is_retried_rarely() {
+        let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
+        for i in 0..1000 {
+            t.observe(&[0.25, 0.25], (i % 7) as f64 / 7.0);
+        }
+        assert_eq!(t.leaves().len(), 1);
+        assert_eq!(t.leaves()[0].points, 1000);
+        assert_eq!(t.leaves[0].retry_at, 2 * 808); // tried at 101, 202, 404, 808
+        t.observe(&[0.5, 0.5], 0.5); // a different point, not yet retried
+        assert_eq!(t.leaves().len(), 1);
+    }
+
+    #[test]
+    fn interest_is_the_half_window_progress_of_the_last_points() {
+        let config = TreeConfig {
+            max_points_per_region: 1000,
+            progress_window: 4,
+            ..TreeConfig::default()
+        };
+        let mut t = TreeInterest::new(&square(), config).unwrap();
+        let x = [0.0, 0.0];
+        t.observe(&x, 0.3);
+        assert_eq!(t.leaves()[0].interest, 0.0); // one point
+        t.observe(&x, 0.5);
+        assert!(libm::fabs(t.leaves()[0].interest - 0.2) < 1e-15);
+        t.observe(&x, 0.9); // [0.3] vs [0.5, 0.9]
+        assert!(libm::fabs(t.interest_at(&x) - 0.4) < 1e-15);
+        t.observe(&x, 0.1); // [0.3, 0.5] vs [0.9, 0.1]
+        assert!(libm::fabs(t.interest_at(&x) - 0.1) < 1e-15);
+        t.observe(&x, 0.1); // window slides: [0.5, 0.9] vs [0.1, 0.1]
+        assert!(libm::fabs(t.interest_at(&x) - 0.6) < 1e-15);
+    }
+
+    #[test]
+    fn mode_shares_are_the_published_ones() {
+        let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
+        let mut rng = prng(10);
+        train(&mut t, &mut rng, 3000, 1.0);
+        let mut x = [0.0; 2];
+        let n = 200_000;
+        let mut counts = [0usize; 3];
+        for _ in 0..n {
+            let m = t.sample_mode(&mut rng, &mut x);
+            counts[m as usize] += 1;
+        }
+        let share = counts.map(|c| c as f64 / n as f64);
+        for (got, want) in share.iter().zip([0.7, 0.2, 0.1]) {
+            assert!(libm::fabs(got - want) < 0.005, "{share:?}");
+        }
+        // Mode 2 alone: uniform over the square.
+        let cfg = TreeConfig {
+            interest_share: 0.0,
+            uniform_share: 1.0,
+            local_share: 0.0,
+            ..TreeConfig::default()
+        };
+        let mut t2 = TreeInterest::new(&square(), cfg).unwrap();
+        train(&mut t2, &mut rng, 3000, 1.0);
+        let s = corner_share(&t2, &mut rng, 50_000);
+        assert!(libm::fabs(s - 0.09) < 0.006, "{s}");
+    }
+
+    /// The rejection step makes the leaf choice exactly the softmax of the
+    /// module doc, also while I_ref ≠ I_max.
+    #[test]
+    fn leaf_choice_is_the_volume_weighted_softmax() {
+        for volume_weighting in [true, false] {
+            let config = TreeConfig {
+                volume_weighting,
+                ..TreeConfig::default()
+            };
+            let mut t = TreeInterest::new(&square(), config).unwrap();
+            let mut rng = prng(12);
+            train(&mut t, &mut rng, 3000, 1.0);
+            // Stop where I_ref ≠ I_max, so the rejection step is exercised.
+            for _ in 0..10_000 {
+                if t.reference != t.weights.max_key() {
+                    break;
+                }
+                train(&mut t, &mut rng, 1, 1.0);
+            }
+            let m = t.weights.max_key();
+            assert!(
+                m > 0.0 && t.reference != m,
+                "the rejection path is exercised"
+            );
+            let tau = t.config.temperature;
+            let p: Vec<f64> = t
+                .leaves
+                .iter()
+                .map(|l| {
+                    let v = if volume_weighting { l.volume } else { 1.0 };
+                    v * libm::exp(l.interest / (tau * m))
+                })
+                .collect();
+            let z: f64 = p.iter().sum();
+            let n = 300_000;
+            let mut counts = vec![0usize; p.len()];
+            for _ in 0..n {
+                counts[t.pick_leaf(&mut rng).unwrap()] += 1;
+            }
+            for (i, (&c, &pi)) in counts.iter().zip(&p).enumerate() {
+                let (got, want) = (c as f64 / n as f64, pi / z);
+                let tol = 5.0 * libm::sqrt(want * (1.0 - want) / n as f64) + 1e-4;
+                assert!(libm::fabs(got - want) < tol, "leaf {i}: {got} vs {want}");
+            }
+        }
+    }
+
+    #[test]
+    fn local_mode_aims_near_the_worst_recent_point() {
+        let config = TreeConfig {
+            max_points_per_region: 1000,
+            ..TreeConfig::default()
+        };
+        let mut t = TreeInterest::new(&square(), config).unwrap();
+        let mut rng = prng(13);
+        t.observe(&[-0.5, 0.5], 0.01); // the worst, but out of the last 50 at the end
+        for i in 0..69 {
+            if i == 40 {
+                t.observe(&[0.5, -0.5], 0.05);
+            } else {
+                let x = [u(&mut rng, -1.0, 1.0), u(&mut rng, -1.0, 1.0)];
+                t.observe(&x, 0.9);
+            }
+        }
+        let mut x = [0.0; 2];
+        let (mut n, mut s, mut s2) = (0.0, [0.0; 2], [0.0; 2]);
+        for _ in 0..50_000 {
+            if t.sample_mode(&mut rng, &mut x) == Mode::Local {
+                n += 1.0;
+                for j in 0..2 {
+                    s[j] += x[j];
+                    s2[j] += x[j] * x[j];
+                }
+            }
+        }
+        for (j, want) in [0.5, -0.5].into_iter().enumerate() {
+            let mean = s[j] / n;
+            let sd = libm::sqrt(s2[j] / n - mean * mean);
+            assert!(libm::fabs(mean - want) < 0.02, "dim {j}: mean {mean}");
+            // σ = 0.1 × the leaf's width 2.
+            assert!((0.17..0.23).contains(&sd), "dim {j}: sd {sd}");
+        }
+    }
+
+    #[test]
+    fn same_seed_same_draws_bit_for_bit() {
+        let run = |seed: u64| {
+            let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
+            let mut rng = prng(seed);
+            train(&mut t, &mut rng, 3000, 1.0);
+            let mut x = [0.0; 2];
+            let draws: Vec<u64> = (0..1000)
+                .flat_map(|_| {
+                    t.sample(&mut rng, &mut x);
+                    x.map(f64::to_bits)
+                })
+                .collect();
+            (draws, t.leaves())
+        };
+        let (a, la) = run(21);
+        let (b, lb) = run(21);
+        assert_eq!(a, b);
+        assert_eq!(la, lb);
+        assert_ne!(a, run(22).0);
+    }
+
+    #[test]
+    fn draws_stay_inside_the_bounds() {
+        let b2 = vec![(0.0, 3.0), (-2.0, -1.0)];
+        let b7: Vec<(f64, f64)> = (0..7).map(|i| (-1.0 - i as f64, 0.5 + i as f64)).collect();
+        for bounds in [b2, b7] {
+            let d = bounds.len();
+            let mut t = TreeInterest::new(&bounds, TreeConfig::default()).unwrap();
+            let mut rng = prng(14);
+            let mut x = vec![0.0; d];
+            for i in 0..6000 {
+                t.sample(&mut rng, &mut x);
+                let c = libm::exp(-libm::fabs(x[0] - bounds[0].0) * (1.0 + i as f64 / 1000.0));
+                t.observe(&x, c);
+            }
+            t.observe(&vec![1e9; d], 0.5); // outside: clipped, not an error
+            t.observe(&vec![f64::NAN; d], 0.5); // ignored
+            t.observe(&x, f64::NAN); // ignored
+            assert_eq!(t.leaves().iter().map(|l| l.points).sum::<usize>(), 6001);
+            for _ in 0..30_000 {
+                t.sample(&mut rng, &mut x);
+                for (v, &(lo, hi)) in x.iter().zip(&bounds) {
+                    assert!(lo <= *v && *v <= hi, "{v} outside ({lo}, {hi})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn bad_configs_name_their_field() {
+        let field = |c: TreeConfig| match TreeInterest::new(&square(), c) {
+            Err(Error::InvalidParameter { field, .. }) => field,
+            other => panic!("expected an invalid parameter, got {other:?}"),
+        };
+        let d = TreeConfig::default;
+        assert!(d().validate().is_ok());
+        let cases: [(TreeConfig, &str); 11] = [
+            (
+                TreeConfig {
+                    max_points_per_region: 0,
+                    ..d()
+                },
+                "max_points_per_region",
+            ),
+            (
+                TreeConfig {
+                    progress_window: 1,
+                    ..d()
+                },
+                "progress_window",
+            ),
+            (
+                TreeConfig {
+                    split_candidates: 0,
+                    ..d()
+                },
+                "split_candidates",
+            ),
+            (
+                TreeConfig {
+                    temperature: 0.0,
+                    ..d()
+                },
+                "temperature",
+            ),
+            (
+                TreeConfig {
+                    temperature: -1.0,
+                    ..d()
+                },
+                "temperature",
+            ),
+            (
+                TreeConfig {
+                    temperature: f64::NAN,
+                    ..d()
+                },
+                "temperature",
+            ),
+            (
+                TreeConfig {
+                    local_sigma: f64::INFINITY,
+                    ..d()
+                },
+                "local_sigma",
+            ),
+            (
+                TreeConfig {
+                    uniform_share: f64::NAN,
+                    ..d()
+                },
+                "uniform_share",
+            ),
+            (
+                TreeConfig {
+                    local_share: -0.1,
+                    interest_share: 0.8,
+                    ..d()
+                },
+                "local_share",
+            ),
+            (
+                TreeConfig {
+                    interest_share: 0.6,
+                    ..d()
+                },
+                "interest_share + uniform_share + local_share",
+            ),
+            (
+                TreeConfig {
+                    interest_share: 1.5,
+                    ..d()
+                },
+                "interest_share",
+            ),
+        ];
+        for (c, want) in cases {
+            assert_eq!(field(c), want);
+        }
+        for bounds in [vec![], vec![(0.0, 0.0)], vec![(0.0, 1.0), (f64::NAN, 1.0)]] {
+            assert!(matches!(
+                TreeInterest::new(&bounds, d()),
+                Err(Error::InvalidParameter {
+                    field: "bounds",
+                    ..
+                })
+            ));
+        }
+    }
+
+    /// 200 000 observe + sample in 2-D and 7-D: every operation is O(log n)
+    /// or amortised (no timing asserted; `--nocapture` prints it).
+    #[test]
+    fn cost_of_200k_steps() {
+        for d in [2, 7] {
+            let bounds = vec![(-1.0, 1.0); d];
+            let mut t = TreeInterest::new(&bounds, TreeConfig::default()).unwrap();
+            let mut rng = prng(15);
+            let mut x = vec![0.0; d];
+            #[cfg(feature = "std")]
+            let start = std::time::Instant::now();
+            let mut practice = 0.0;
+            for _ in 0..200_000 {
+                t.sample(&mut rng, &mut x);
+                let mut c = 0.5 + u(&mut rng, -0.05, 0.05);
+                if x[0] < 0.0 && x[1] < 0.0 {
+                    practice += 1.0;
+                    c += 0.4 * (practice / 100_000.0f64).min(1.0);
+                }
+                t.observe(&x, c);
+            }
+            #[cfg(feature = "std")]
+            std::eprintln!(
+                "tree {d}-D: 200k observe+sample in {:?} ({:.2} µs/step), {} leaves, {} weight rebuilds",
+                start.elapsed(),
+                start.elapsed().as_secs_f64() * 5.0,
+                t.leaves.len(),
+                t.rebuilds
+            );
+            assert_eq!(t.leaves().iter().map(|l| l.points).sum::<usize>(), 200_000);
+        }
+    }
+}
