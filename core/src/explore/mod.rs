@@ -66,6 +66,7 @@ use crate::{Error, Prng, prng};
 
 mod competence;
 mod config;
+pub mod discretized;
 pub mod interest;
 mod progress;
 mod schedule;

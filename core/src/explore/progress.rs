@@ -23,6 +23,25 @@ pub(crate) fn half_progress(values: &[f64]) -> f64 {
     libm::fabs(mean_new - mean_old)
 }
 
+/// [`half_progress`] of a ring of `len` values starting at `head` in `ring`.
+pub(crate) fn half_progress_ring(ring: &[f64], head: usize, len: usize) -> f64 {
+    if len < 2 {
+        return 0.0;
+    }
+    let cap = ring.len();
+    let older = len / 2;
+    let (mut s_old, mut s_new) = (0.0, 0.0);
+    for i in 0..len {
+        let v = ring[(head + i) % cap];
+        if i < older {
+            s_old += v;
+        } else {
+            s_new += v;
+        }
+    }
+    libm::fabs(s_new / (len - older) as f64 - s_old / older as f64)
+}
+
 /// A complete binary tree over `len` slots holding, per slot, a weight
 /// (aggregated by sum) and a key (aggregated by max). Updates recompute the
 /// parents from their two children (never add/subtract), so the sums carry
@@ -147,6 +166,12 @@ mod tests {
         assert_eq!(
             half_progress(&[0.9, 0.9, 0.1, 0.1]),
             half_progress(&[0.1, 0.1, 0.9, 0.9])
+        );
+        // Ring form: same values, rotated storage.
+        let ring = [0.6, 0.1, 0.2];
+        assert_eq!(
+            half_progress_ring(&ring, 1, 3),
+            half_progress(&[0.1, 0.2, 0.6])
         );
     }
 
