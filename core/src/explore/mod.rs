@@ -67,9 +67,12 @@ use crate::{Error, Prng, prng};
 
 mod competence;
 mod config;
+pub mod discretized;
 pub mod interest;
+mod progress;
 mod schedule;
 mod sensorimotor;
+pub mod tree;
 mod window;
 
 pub use competence::competence;
