@@ -97,9 +97,8 @@ impl From<VocalTract> for AnyEnv {
     }
 }
 
-/// `x` clamped into `[lo, hi]`; a NaN becomes the midpoint (the rest position).
-#[inline]
-/// The sensory noise of an environment: a finite standard deviation ≥ 0.
+/// Checks an environment's sensory noise: a finite standard deviation ≥ 0,
+/// else `InvalidParameter` naming `noise_sd`.
 pub(crate) fn check_noise_sd(noise_sd: f64) -> Result<(), crate::Error> {
     if noise_sd >= 0.0 && noise_sd.is_finite() {
         Ok(())
@@ -111,6 +110,8 @@ pub(crate) fn check_noise_sd(noise_sd: f64) -> Result<(), crate::Error> {
     }
 }
 
+/// `x` clamped into `[lo, hi]`; a NaN becomes the midpoint (the rest position).
+#[inline]
 pub(crate) fn clamp_or_mid(x: f64, lo: f64, hi: f64) -> f64 {
     if x.is_nan() {
         0.5 * (lo + hi)
