@@ -1,4 +1,4 @@
-//! The environment subcommands: `synth`, `formants`, `arm` (issue 3).
+//! The environment subcommands: `synth`, `formants`, `arm`.
 //!
 //! Each returns the one JSON line to print, or a [`CliError`] naming the
 //! argument to fix; `main` prints either and sets the exit code.

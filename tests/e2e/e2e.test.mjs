@@ -386,9 +386,10 @@ test('the run is a function of the seed: chunks, steps, playing and a reset whil
 });
 
 test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
-  // The issue's target: the arm's SAGG-RIAC runs ≥ 20,000 iterations/s in the page while the
-  // page draws at 60 frames/s. Measured over 8 s of a run at the default 400 iterations per
-  // frame, after 2 s of warm-up (the interest window fills during the first 12 updates).
+  // The target (README, "The browser lab"): the arm's SAGG-RIAC runs ≥ 20,000 iterations/s
+  // in the page while the page draws at 60 frames/s. Measured over 8 s of a run at the
+  // default 400 iterations per frame, after 2 s of warm-up (the interest window fills during
+  // the first 12 updates).
   const WARMUP_MS = 2000;
   const WINDOW_MS = 8000;
   await withPage('speed', '/?env=arm&strategy=sagg-riac&seed=1&speed=400', {}, async (t) => {
@@ -448,7 +449,7 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     await t.page.click('#play');
     await settle(t.page);
     await t.page.locator('.stage').screenshot({ path: join(shots, 'readme-vocal.png') });
-    // The figures go to the README (the issue's target: ≥ 20,000 iterations/s at 60 frames/s).
+    // The figures go to the README (the target: ≥ 20,000 iterations/s at 60 frames/s).
     // A shared machine's timings are measured and reported, not asserted (a benchmark, not a
     // timed test): what is asserted is that the run advanced in its worker while the page drew.
     assert.ok(m.ips > 0 && m.updates[1] > m.updates[0], 'the run did not advance in its worker');

@@ -6,8 +6,9 @@ Reference libraries (BSD-3), pinned:
 
 Run from the repository root:  python3 tests/oracles/gen.py
 The Rust tests (tests/src/gmm.rs) read the committed JSON and need no Python.
-The script first checks itself against the hand values of the team brief
-(numerics.md) and stops if they do not reproduce.
+The script first checks itself against the hand values listed in
+docs/numerics.md ("Values to check against") and stops if they do not
+reproduce.
 """
 import json
 import os
@@ -71,7 +72,7 @@ def kmeans_bound(X, k):
 
 
 # ---------------------------------------------------------------------------
-# 1. numerics.md's 2-D data set, EM from a given start.
+# 1. The 2-D data set of docs/numerics.md, EM from a given start.
 rs = np.random.RandomState(0)
 X2 = np.vstack([rs.multivariate_normal([0, 1], [[.5, -1], [-1, 5]], 200),
                 rs.multivariate_normal([2, -1], [[5, 1], [1, .5]], 200)])
@@ -79,7 +80,7 @@ w0 = np.array([.5, .5])
 m0 = np.array([[.5, .5], [1.5, -.5]])
 c0 = np.array([np.eye(2), np.eye(2)])
 g2, runs2 = em_case(X2, w0, m0, c0, [1, 2, 5])
-# self-check against numerics.md
+# self-check against the hand values of docs/numerics.md
 r1 = runs2[0]
 assert abs(r1["lower_bound"] - -5.080886500672159) < 1e-12, r1["lower_bound"]
 assert np.allclose(r1["weights"], [0.447455713263, 0.552544286737], atol=1e-11)
@@ -160,4 +161,4 @@ for name, dim, k, given in [("5-D, 3 components, given [1, 3]", 5, 3, [1, 3]),
     xs = [mu[0, given] + 0.3, rs.normal(size=len(given)), mu[k - 1, given]]
     cases.append(cond_case(name, pri, mu, np.array(cv), given, xs))
 write("gmm_condition.json", dict(source="gmr 2.0.3 GMM.condition / GMM.predict / to_probability_density", mixtures=cases))
-print("all numerics.md hand values reproduced")
+print("all docs/numerics.md hand values reproduced")

@@ -1,6 +1,10 @@
-//! Integration tests of the environments (issue 3): the planar arm of
-//! Experiment 1 and the vocal tract of Experiment 2, against the reference
-//! values and the twelve tests of `shared/brief/vocal-tract.md` §5.
+//! Integration tests of the environments: the planar arm of Experiment 1 and
+//! the vocal tract of Experiment 2.
+//!
+//! The vocal-tract tests check the reference values and the twelve tests of
+//! `docs/vocal-tract.md` (§3 and §5; the `§5.n` below are its test numbers),
+//! plus a Kelly–Lochbaum cross-check; the arm tests check the paper's
+//! geometry (Section V-A) against hand-computed poses.
 
 use babble::env::acoustics::{self, Acoustic};
 use babble::env::{AnyEnv, Arm, ArmConfig, DVec2, Environment, VocalConfig, VocalTract};
@@ -371,8 +375,8 @@ fn resampling_change(areas: &[f64], l: f64, counts: &[usize]) -> f64 {
     worst
 }
 
-/// §5.5: area-weighted resampling to another section count (within the
-/// brief's N ≈ 32–44) moves F1 and F2 by < 2 %: for the reference tubes, the
+/// §5.5: area-weighted resampling to another section count (32, 40 and 44,
+/// within the usual N ≈ 32–44) moves F1 and F2 by < 2 %: for the reference tubes, the
 /// neutral tract and every open articulation (all areas ≥ 0.2 cm²). Near a
 /// closure F1 hangs on the leak's exact geometry, which a coarser grid
 /// blurs; there we require < 2 % for ≥ 95 % of them (≈ 97 % measured) and < 5 % for all.
@@ -425,8 +429,8 @@ fn vt05_resampling_changes_formants_little() {
 /// Kelly–Lochbaum cross-check (Rabiner & Schafer 1978, ch. 3): the lattice
 /// polynomial `D(z)` at `fs = c/(2l)` (step-up recursion over the reflection
 /// coefficients `rₖ = (Aₖ₊₁ − Aₖ)/(Aₖ₊₁ + Aₖ)`, sections numbered glottis →
-/// lips — the brief's `(Aₖ − Aₖ₊₁)/(Aₖ + Aₖ₊₁)` with the numbering from the
-/// lips — and `r_N = 1` for the ideal lips) has its roots on the unit circle
+/// lips — `docs/vocal-tract.md`'s `(Aₖ − Aₖ₊₁)/(Aₖ + Aₖ₊₁)` with the sections
+/// numbered from the lips — and `r_N = 1` for the ideal lips) has its roots on the unit circle
 /// at the formants. An independent, time-domain derivation of the same tube.
 #[test]
 fn vt_kelly_lochbaum_cross_check() {

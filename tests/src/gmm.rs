@@ -1,7 +1,8 @@
 //! `babble::gmm` against the reference libraries (scikit-learn 1.9.1, gmr
 //! 2.0.3; fixtures written by `tests/oracles/gen.py`; agreement to 1e-12
 //! relative, measured ≤ 1e-13), exact identities,
-//! properties and degenerate cases (issue 2).
+//! properties and degenerate cases. The formulas and hand values are those of
+//! `docs/numerics.md`.
 
 use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
 use babble::{Error, prng};
@@ -1056,7 +1057,7 @@ fn online_em_at_the_paper_scale_stays_finite_and_learns() {
     );
 }
 
-/// One textbook stepwise-EM M-step, uncentred (numerics.md): the
+/// One textbook stepwise-EM M-step, uncentred (`docs/numerics.md`): the
 /// responsibilities come from `resp`, the old statistics from `old`
 /// (`s0 = π`, `s1 = π μ`, `S2 = π (Σ + μμᵀ)`), then
 /// `s ← (1−α) s + α·(lot statistics)`, `π = s0/Σ s0`, `μ = s1/s0`,
@@ -1170,7 +1171,7 @@ fn max_param_diff(a: &Gmm, b: &Gmm) -> f64 {
 #[test]
 fn online_update_equals_the_textbook_stepwise_formulas() {
     // One pass at α = 0.3 against s ← (1−α) s + α·(lot statistics) in the
-    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (numerics.md),
+    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (docs/numerics.md),
     // followed by π = s0/Σ s0, μ = s1/s0, Σ = S2/s0 − μμᵀ.
     let start = random_gmm(3, 3, 9);
     let lot = draw(&random_gmm(3, 3, 10), 150, 11);
