@@ -1,8 +1,9 @@
-//! `babble::gmm` against the reference libraries (scikit-learn 1.9.1, gmr
-//! 2.0.3; fixtures written by `tests/oracles/gen.py`; agreement to 1e-12
-//! relative, measured ≤ 1e-13), exact identities,
-//! properties and degenerate cases. The formulas and hand values are those of
-//! `docs/numerics.md`.
+//! `babble::gmm` against scikit-learn and gmr, exact identities, properties and degenerate cases.
+//!
+//! The fixtures are scikit-learn 1.9.1's and gmr 2.0.3's results, written by
+//! `tests/oracles/gen.py` and committed; agreement is required to 1e-12
+//! relative (measured ≤ 1e-13). The formulas, the hand values and the ported
+//! tests of the reference libraries' suites are listed in `docs/numerics.md`.
 
 use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
 use babble::{Error, prng};

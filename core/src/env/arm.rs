@@ -1,20 +1,15 @@
-//! The planar arm of Experiment 1 (Section V-A, Fig. 1 of the paper).
+//! The planar arm of Experiment 1 (Section V-A, Fig. 1): joint angles → hand position.
 //!
 //! `n` revolute joints in a plane, the base at the origin pointing along +x.
 //! Segment `i` has length `lᵢ = l₀ rⁱ` with the ratio `r` (paper: each segment
 //! is 2/3 as long as the previous one) and `Σ lᵢ = 1`, so
-//! `l₀ = (1 − r) / (1 − rⁿ)` (≈ 0.354, 0.236, 0.157, … for 7 joints).
-//! With the cumulative angles `θ̄ᵢ = θ₁ + … + θᵢ` the hand is at
-//!
-//! `(x, y) = (Σ lᵢ cos θ̄ᵢ, Σ lᵢ sin θ̄ᵢ)`.
-//!
-//! Joint angles live in `[−range, range]` (paper: `[−π/3, π/3]`).
-//! [`Environment::execute`] clamps each angle to that range — the joints stop
-//! at their limits, as in the usual robot-simulator convention — and, when
+//! `l₀ = (1 − r) / (1 − rⁿ)` (≈ 0.354, 0.236, 0.157, … for 7 joints); with the
+//! cumulative angles `θ̄ᵢ = θ₁ + … + θᵢ` the hand is at
+//! `(x, y) = (Σ lᵢ cos θ̄ᵢ, Σ lᵢ sin θ̄ᵢ)`. Joint angles live in
+//! `[−range, range]` (paper: `[−π/3, π/3]`); [`Environment::execute`] clamps
+//! each angle into that range (the joints stop at their limits) and, when
 //! given a generator, adds isotropic Gaussian noise of standard deviation
-//! `noise_sd` to the hand position (our choice: σ = 0.02, 1 % of the reach
-//! diameter; the paper says only "possible sensorimotor constraints and
-//! noises", Algorithm 1 line 6).
+//! `noise_sd` (default 0.02) to the hand position.
 
 use alloc::vec;
 use alloc::vec::Vec;

@@ -1,13 +1,13 @@
-//! Environments `f : M → S` (Section V of the paper).
+//! Environments `f : M → S` (Section V of the paper): the arm and the vocal tract.
 //!
-//! - [`Arm`]: the 7-DoF planar arm of Experiment 1 (joint angles → hand position).
-//! - [`VocalTract`]: our articulatory vocal tract standing in for DIVA's
-//!   synthesizer in Experiment 2 (7 articulatory parameters → F1, F2).
-//! - [`AnyEnv`]: either one behind one type, for the command line and the page.
-//!
-//! Every environment is a pure function of its motor command; sensory noise
-//! is added only when the caller passes its generator to
-//! [`Environment::execute`], so a run stays a function of (configuration, seed).
+//! [`Arm`] is the 7-DoF planar arm of Experiment 1 (joint angles → hand
+//! position); [`VocalTract`] is our articulatory vocal tract in place of DIVA's
+//! synthesizer in Experiment 2 (7 articulatory parameters → F1, F2); [`AnyEnv`]
+//! holds either behind one type, for the command line and the page. Every
+//! environment is a pure function of its motor command, which
+//! [`Environment::execute`] clamps into the motor bounds; sensory noise is
+//! added only when the caller passes its generator, so a run stays a function
+//! of (configuration, seed).
 
 mod arm;
 pub mod vocal;

@@ -1,57 +1,29 @@
-//! Formants of an area function: lossless tube acoustics (Fant 1960;
-//! Rabiner & Schafer 1978, ch. 3; Stevens 1998, ch. 3).
+//! Formants of an area function by lossless tube acoustics ([`formants`]).
 //!
 //! The tract is `N` equal sections, glottis → lips, areas `Aᵢ` (cm²), length
-//! `l` (cm); `k = 2πf/c`, `c = 35 000 cm/s`, `Zᵢ = ρc/Aᵢ`. A section's chain
-//! (ABCD) matrix is `Kᵢ = [[cos kl, j Zᵢ sin kl], [j sin kl / Zᵢ, cos kl]]` and
-//! `[P_g, U_g]ᵀ = K₁ ⋯ K_N [P_l, U_l]ᵀ`. Writing the product as
-//! `[[a, j b], [j c, d]]` (a, b, c, d real), with the glottis closed
-//! (`U_g = 0`):
-//!
-//! - ideal open lips (`P_l = 0`): `U_l/U_g = 1/d(f)`, the formants are the
-//!   zeros of `d`;
-//! - lip radiation as an end correction, a mass `X = ρc·k·Δl/A_N` with
-//!   `Δl = 0.8 √(A_N/π)` (`P_l = jX U_l`): the zeros of `D = d − c·X`.
-//!
-//! **How the zeros are found (our exact scheme).** We propagate the state
-//! `(p, v)` (pressure and `u = j v`) from the glottis (`p = 1, v = 0`) to the
-//! lips: `p ← cos(kl) p + sin(kl) v/Aᵢ`, `v ← cos(kl) v − sin(kl) Aᵢ p`, so
-//! that at the lips `p = d` and `v = −c` (`det K = 1`), and `D = p + (kΔl/A_N)·v`.
-//! One `sin`/`cos` per frequency (the same `kl` for every section) and a few
-//! real multiplications per section, as with the real-form matrix product.
-//! In each section's normalised coordinates `(p, Zᵢ v)` a section is a
-//! rotation by `kl`, a junction rescales one coordinate by a positive factor
-//! (the quadrant is kept), and the radiation mass is one more rotation by
-//! `atan(kΔl)`; the total (Prüfer) angle grows strictly with `f`. Hence, as
-//! long as `kl < π`, **the number of formants below `f` equals the number of
-//! sign changes of `p` along the chain** — a Sturm count. We scan a coarse
-//! grid (`SCAN_STEP_HZ`), split any grid interval that holds more than one
-//! root by bisection on the count, and refine each single-root interval (a
-//! sign change of `D`) by the Illinois variant of regula falsi to
-//! `TOLERANCE_HZ`. This is exact in the sense the brief's 25 Hz scan is
-//! not: two close formants are never merged, whatever the grid. For speed,
-//! the scan evaluates two grid points per pass over the sections and the
-//! brackets are refined in lockstep (F1, F2, F3 in one pass): independent
-//! recurrences overlap in the processor, where one alone waits on its
-//! multiply–add chain (measured: −35 % per call, identical results).
-//! Sections with `N < 8` are split into equal sub-sections (acoustically
-//! identical) so that F1…F3 all lie below `c/(4l)`, where the count is
-//! provably ≥ N/2. For extreme area ratios (areas are accepted within
-//! [1e-60, 1e60] cm²) the state is rescaled along the chain (`D` is
-//! homogeneous in `(p, v)`), so nothing overflows.
-//!
-//! **Wall vibration** (Fant 1972; Stevens 1998): a yielding wall adds a
-//! mass–compliance branch; for a uniform tract `Fₙ² = Fₙ,rigid² + F_w²` with
-//! `F_w ≈ 180 Hz`. We apply it to every formant (it matters for F1 — a closed
-//! tract's F1 tends to `F_w`, not 0 — and moves F2, F3 by < 1 %); applying it
-//! to all keeps `F1 < F2 < F3` strict for every input.
+//! `l` (cm); `k = 2πf/c`, `c` = [`SPEED_OF_SOUND_CM_S`], `Zᵢ = ρc/Aᵢ`. Each
+//! section is the lossless chain matrix
+//! `Kᵢ = [[cos kl, j Zᵢ sin kl], [j sin kl / Zᵢ, cos kl]]` (Fant 1960; Rabiner
+//! & Schafer 1978, ch. 3; Stevens 1998, ch. 3), and
+//! `[P_g, U_g]ᵀ = K₁ ⋯ K_N [P_l, U_l]ᵀ`; write the product as
+//! `[[a, j b], [j c, d]]` (a, b, c, d real). With the glottis closed
+//! (`U_g = 0`) the formants are the zeros of `d` for ideally open lips
+//! (`P_l = 0`, [`Acoustic::Ideal`]), and the zeros of `D = d − c·X` with the
+//! lip radiation as a mass end correction, `X = ρc·k·Δl/A_N`,
+//! `Δl = 0.8 √(A_N/π)` ([`Acoustic::Radiation`]); [`Acoustic::Full`] adds the
+//! wall vibration, `Fₙ ← √(Fₙ² + F_w²)` with `F_w` = [`WALL_FREQUENCY_HZ`]
+//! (Fant 1972; Stevens 1998), to every formant. The roots come from an exact
+//! count of sign changes along the tube, refined to [`TOLERANCE_HZ`], so two
+//! close formants are never merged and `F1 < F2 < F3` always. Reference values
+//! and the tests that check them: `docs/vocal-tract.md`.
 
 use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 use crate::Error;
 
-/// Speed of sound in warm moist air, cm/s (the brief's value).
+/// Speed of sound in warm moist air, cm/s (the value of the reference tables
+/// in `docs/vocal-tract.md`).
 pub const SPEED_OF_SOUND_CM_S: f64 = 35_000.0;
 /// Density of air, g/cm³ (`Z = ρc/A`; it cancels out of the formants).
 pub const AIR_DENSITY_G_CM3: f64 = 1.14e-3;
@@ -88,6 +60,29 @@ pub enum Acoustic {
 }
 
 /// The tube at one frequency: state propagation and the Sturm count.
+///
+/// The state `(p, v)` (pressure and `u = j v`) goes from the closed glottis
+/// (`p = 1, v = 0`) to the lips: `p ← cos(kl) p + sin(kl) v/Aᵢ`,
+/// `v ← cos(kl) v − sin(kl) Aᵢ p`, so that at the lips `p = d` and `v = −c`
+/// (`det K = 1`), and `D = p + (kΔl/A_N)·v`: one `sin`/`cos` per frequency
+/// (the same `kl` for every section; `ρ` cancels) and a few real
+/// multiplications per section. In each section's normalised coordinates
+/// `(p, Zᵢ v)` a section is a rotation by `kl`, a junction rescales one
+/// coordinate by a positive factor (the quadrant is kept), and the radiation
+/// mass is one more rotation by `atan(kΔl)`, so the total (Prüfer) angle grows
+/// strictly with `f`. Hence, while `kl < π`, the number of formants below `f`
+/// equals the number of sign changes of `p` along the chain (a Sturm count).
+/// [`Chain::roots`] scans a coarse grid ([`SCAN_STEP_HZ`]), splits any grid
+/// interval that holds more than one root by bisection on the count, and
+/// refines each single-root interval (a sign change of `D`) by the Illinois
+/// variant of regula falsi to [`TOLERANCE_HZ`]. The scan evaluates two grid
+/// points per pass over the sections and up to three brackets are refined in
+/// lockstep; the independent recurrences overlap in the processor, and the
+/// results are identical. Fewer than 8 sections are split into equal
+/// sub-sections (acoustically identical) so that F1…F3 lie below `c/(4l)`,
+/// where the count is provably ≥ N/2. For extreme area ratios (areas are
+/// accepted within [1e-60, 1e60] cm²) the state is rescaled along the chain
+/// (`D` is homogeneous in `(p, v)`), so nothing overflows.
 #[derive(Clone, Copy)]
 pub(crate) struct Chain<'a> {
     areas: &'a [f64],
@@ -418,7 +413,11 @@ impl Bracket {
     }
 }
 
-/// `Fₙ ← √(Fₙ² + F_w²)` for every formant (see the module doc).
+/// `Fₙ ← √(Fₙ² + F_w²)` for every formant: a yielding wall adds a
+/// mass–compliance branch, and for a uniform tract `Fₙ² = Fₙ,rigid² + F_w²`
+/// (Fant 1972; Stevens 1998). A closed tract's F1 tends to `F_w`, not 0; F2
+/// and F3 move by < 1 %; a tie from rounding is broken by the next
+/// representable value, so `F1 < F2 < F3` stays strict.
 #[inline]
 pub(crate) fn wall_correct(out: &mut [f64]) {
     let mut prev = 0.0f64;

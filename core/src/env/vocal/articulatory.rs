@@ -1,62 +1,18 @@
-//! Our articulatory model: 7 parameters → an area function.
+//! Our articulatory model: 7 parameters → an area function ([`area_function`]).
 //!
-//! **This model is ours** (designed for this project; DIVA's and Maeda's data
-//! and code are not used). It follows the published picture of how
-//! articulators shape the tract — Stevens & House 1955 (constriction place and
-//! degree, lip opening), Fant 1960 (tube models, nomograms), Lindblom &
-//! Sundberg 1971 (jaw, lips, tongue, larynx as separate, coupled
-//! articulators), Maeda 1990 (seven factors: jaw, tongue body, tongue dorsum,
-//! tongue tip, lip height, lip protrusion, larynx height), Story 2005 (a
-//! neutral area function deformed by a few smooth modes).
-//!
-//! **Geometry.** The tract runs from the glottis (`x = 0`) to the lips:
-//! pharynx `L_ph = 8.0 − 0.9·larynx` cm (the larynx moves ±0.9 cm), oral
-//! cavity 7.9 cm, lip tube `1.6 + 0.6·protrusion` cm (1.0–2.2 cm); 17.5 cm at
-//! rest, 16.0–19.0 cm in all. It is cut into `N` equal sections. At each
-//! section centre an equivalent diameter `d(x)` (cm) is built from the terms
-//! below; `d` is smoothed along the tract by the binomial kernel
-//! `[1, 4, 6, 4, 1]/16` (no feature narrower than ≈ 3 sections ≈ 1.5 cm, so
-//! that the formants do not hang on the grid — brief test 5), and the area is
-//! `A = 0.05 + π/4·max(d, 0)²` cm², capped at 10.2 cm²: a closure leaves the
-//! brief's 0.05 cm² leak and the area joins that floor smoothly.
-//!
-//! **Terms of `d(x)`** (`B(u) = (1 − u⁴)²` on `|u| < 1`, a flat-topped bump;
-//! `S` a cubic smoothstep). Parameters `m = (j, p, h, t, a, r, y)`, in order:
-//! jaw opening, tongue-body position (front −1 ↔ back +1), tongue-body height,
-//! tongue tip (raised +1), lip aperture (open +1), lip protrusion, larynx
-//! height (raised +1).
-//! - neutral: `d = 2.0` (A ≈ 3.2 cm²) with a narrower epilarynx near the
-//!   glottis (`d = 1.5` tapering to 2.0 over 1.5 cm): a near-uniform,
-//!   schwa-like tube (F1 ≈ 470, F2 ≈ 1430 Hz).
-//! - tongue body, a mass that moves front ↔ back and up ↔ down and rides on
-//!   the jaw: a constriction `−c_t·B((x − x_c)/3.4)` centred at
-//!   `x_c = L_ph + 0.9 − 3.2 p` (prepalatal for `p = −1`, velar near `p = 0`,
-//!   upper pharynx for `p = +1`), of depth
-//!   `c_t = (0.55 + 0.75 h − 0.3 j)·(1 − 0.3 max(p, 0))` (a tongue pulled into
-//!   the pharynx cannot also be raised high); plus the displaced volume, a
-//!   front–back mode `−0.6·p·φ(x)` with `φ = +1` in the pharynx and `−1` in
-//!   the oral cavity (a front tongue widens the pharynx, a back tongue the
-//!   mouth: the two-tube picture of /i/ and /ɑ/).
-//! - jaw: widens the oral cavity (`+0.35 j`), pushes the tongue root into the
-//!   pharynx (`−0.15 j`), lowers the tongue body and the tip, opens the lips.
-//! - tongue tip/blade: `−c_tip·B((x − x_tip)/2.8)` centred 1.3 cm behind the
-//!   lip tube, depth `c_tip = 1.6·((t + 1)/2)² − 0.25 j` (quadratic: nothing
-//!   when lowered, a closure when raised with the jaw up).
-//! - lips: the oral cavity blends (smoothstep from 1.4 cm behind the lip tube
-//!   to 35 % into it) into a lip tube of diameter
-//!   `d_lip = 1.6 + 1.1 a + 0.5 j − 0.35 max(r, 0)` (protrusion also rounds a
-//!   little); jaw and lips both shut (`a = j = −1`) close the lips.
-//!
-//! The jaw enters the tongue, the tip and the lips: several articulations
-//! reach the same formants (redundancy), and the closures, the floor and the
-//! moving constriction make the map strongly non-linear — as in a real tract.
-//! The smoothing kernel is in sections, so the default N = 36 is the
-//! calibrated one (other N within 32–44 move the neutral F1 by < 2 %).
-//!
-//! Measured (tests in `tests/src/env.rs`): under uniform babbling F1 spans
-//! ≈ 190–790 Hz and F2 ≈ 650–2600 Hz; /i/ (270, 2290), /ɑ/ (730, 1090) and
-//! /u/ (300, 870) are all reachable; each monotonic effect of the brief holds
-//! at ≥ 97 % of random base articulations.
+//! The model is ours (no data or code of DIVA or Maeda), built in the spirit of
+//! Stevens & House 1955, Fant 1960, Lindblom & Sundberg 1971, Maeda 1990 and
+//! Story 2005: a near-uniform, schwa-like tube, 17.5 cm at rest (16.0–19.0 cm
+//! in all), shaped by a tongue-body constriction whose place follows the
+//! tongue position and whose depth follows tongue height and the jaw, the
+//! volume the tongue displaces, a tongue-tip constriction behind the teeth,
+//! the jaw widening the mouth, a lip tube whose area follows aperture and jaw
+//! and whose length follows protrusion, and a larynx that moves ±0.9 cm. The
+//! jaw enters the tongue, the tip and the lips, so several articulations give
+//! one sound; closures (the floor [`MIN_AREA_CM2`]) and the moving
+//! constriction make the map strongly non-linear. The formulas are on
+//! [`area_function`]; what the model must satisfy, and the tests that check
+//! it, are in `docs/vocal-tract.md`.
 
 /// Number of articulatory parameters.
 pub const N_PARAMS: usize = 7;
@@ -141,6 +97,43 @@ fn smoothstep(x: f64, a: f64, b: f64) -> f64 {
 /// Writes the area function (cm², glottis → lips) of the clamped articulation
 /// `m ∈ [−1, 1]⁷` into `areas` (`areas.len()` = the number of sections) and
 /// returns the section length (cm) (the total length if `areas` is empty).
+///
+/// **Parameters**, in order, `m = (j, p, h, t, a, r, y)`: jaw opening,
+/// tongue-body position (front −1 ↔ back +1), tongue-body height, tongue tip
+/// (raised +1), lip aperture (open +1), lip protrusion, larynx height
+/// (raised +1).
+///
+/// **Geometry** ([`lengths`]). From the glottis (`x = 0`) to the lips: pharynx
+/// `L_ph = 8.0 − 0.9·y` cm, oral cavity 7.9 cm, lip tube `1.6 + 0.6·r` cm
+/// (1.0–2.2 cm). The tract is cut into `N` equal sections; at each section
+/// centre an equivalent diameter `d(x)` (cm) is the sum of the terms below,
+/// `d` is smoothed along the tract by the binomial kernel `[1, 4, 6, 4, 1]/16`
+/// (ends repeated), and the area is `A = 0.05 + π/4·max(d, 0)²` cm², capped at
+/// [`MAX_AREA_CM2`] = 10.2 cm²: a closure leaks [`MIN_AREA_CM2`] = 0.05 cm² and
+/// joins that floor smoothly.
+///
+/// **Terms of `d(x)`** (`B(u) = (1 − u⁴)²` on `|u| < 1`, a flat-topped bump;
+/// `S` a cubic smoothstep):
+/// - neutral: `d = 2.0` (A ≈ 3.2 cm²), with a narrower epilarynx near the
+///   glottis (`d = 1.5` tapering to 2.0 over 1.5 cm): F1 ≈ 470, F2 ≈ 1430 Hz.
+/// - tongue body, a mass that moves front ↔ back and up ↔ down and rides on
+///   the jaw: a constriction `−c_t·B((x − x_c)/3.4)` centred at
+///   `x_c = L_ph + 0.9 − 3.2 p` (prepalatal for `p = −1`, velar near `p = 0`,
+///   upper pharynx for `p = +1`), of depth
+///   `c_t = (0.55 + 0.75 h − 0.3 j)·(1 − 0.3 max(p, 0))` (a tongue pulled into
+///   the pharynx cannot also be raised high); plus the displaced volume, a
+///   front–back mode `−0.6·p·φ(x)` with `φ = +1` in the pharynx and `−1` in
+///   the oral cavity, changing sign over 3 cm around `L_ph` (a front tongue
+///   widens the pharynx, a back tongue the mouth).
+/// - jaw: widens the oral cavity (`+0.35 j`), pushes the tongue root into the
+///   pharynx (`−0.15 j`), and enters the tongue body, the tip and the lips.
+/// - tongue tip/blade: `−c_tip·B((x − x_tip)/2.8)` centred 1.3 cm behind the
+///   lip tube, depth `c_tip = 1.6·((t + 1)/2)² − 0.25 j` (nothing when
+///   lowered, a closure when raised with the jaw up).
+/// - lips: the oral cavity blends (`S` from 1.4 cm behind the lip tube to 35 %
+///   into it) into a lip tube of diameter
+///   `d_lip = 1.6 + 1.1 a + 0.5 j − 0.35 max(r, 0)` (protrusion also rounds a
+///   little); jaw and lips both shut (`a = j = −1`) close the lips.
 pub fn area_function(m: &[f64; N_PARAMS], areas: &mut [f64]) -> f64 {
     let [jaw, pos, height, tip, aperture, protrusion, _larynx] = *m;
     let (l_ph, l_or, l_lip) = lengths(m);

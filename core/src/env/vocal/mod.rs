@@ -2,12 +2,14 @@
 //! → an area function ([`articulatory`], our model) → tube acoustics
 //! ([`acoustics`]) → the first two formants, normalised.
 //!
-//! The paper drives DIVA's synthesizer (built on Maeda's model) and reads
-//! F1, F2 "approximately normalized in the range [−1, 1]". DIVA cannot be
-//! shipped; this is our own synthesizer from published physics (see the
-//! module docs and `shared/brief/vocal-tract.md`). The sensory space is
-//! `s₁ = (F1 − 500)/300`, `s₂ = (F2 − 1600)/900` (F1 200–800 Hz and F2
-//! 700–2500 Hz → [−1, 1]).
+//! [`VocalTract`] takes the place of the DIVA synthesizer the paper drives: it
+//! is our own synthesizer, built from published physics and checked against
+//! published values (`docs/vocal-tract.md`). The motor space is
+//! `m ∈ [−1, 1]⁷` (jaw opening, tongue-body position, tongue-body height,
+//! tongue tip, lip aperture, lip protrusion, larynx height); the sensory space
+//! is `s₁ = (F1 − 500)/300`, `s₂ = (F2 − 1600)/900` (F1 200–800 Hz and F2
+//! 700–2500 Hz → [−1, 1]), the paper's formants "approximately normalized in
+//! the range [−1, 1]"; reachable values may fall a little outside.
 
 pub mod acoustics;
 pub mod articulatory;
