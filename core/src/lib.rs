@@ -45,8 +45,9 @@ pub type Prng = rand_pcg::Pcg64Mcg;
 /// Why not `rand_distr::StandardNormal`: its ziggurat evaluates `exp`/`ln`
 /// through `num-traits`, which switches to the platform's libm as soon as any
 /// crate in the build (proptest, criterion) enables `num-traits/std`; glibc and
-/// `libm` differ in the last bit for a few inputs in a million, and one such
-/// draw changes the rest of a run. This draw is bit-identical on every target
+/// `libm` differ in the last bit for about 7 % of `ln` and 10 % of `exp`
+/// inputs, which changed a few draws in a million, and one such draw changes
+/// the rest of a run. This draw is bit-identical on every target
 /// and in every build (tests, benchmarks, the CLI, the browser).
 pub fn fill_standard_normal(rng: &mut Prng, out: &mut [f64]) {
     use rand::Rng;
