@@ -136,8 +136,17 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
             )));
         }
         let v = Reflect::get(value, &JsValue::from_str(&key)).unwrap_or(JsValue::UNDEFINED);
-        if babble::explore::field_of(&key).is_some() && v.as_f64().is_none() {
-            return Err(JsError::new(&format!("invalid `{key}`: give a number")));
+        match babble::explore::field_of(&key).map(|f| f.kind) {
+            Some(FieldKind::Choice(names)) if v.as_string().is_none() => {
+                return Err(JsError::new(&format!(
+                    "invalid `{key}`: give one of {}",
+                    names.join(", ")
+                )));
+            }
+            Some(FieldKind::Count | FieldKind::Real) if v.as_f64().is_none() => {
+                return Err(JsError::new(&format!("invalid `{key}`: give a number")));
+            }
+            _ => {}
         }
         if key == "strategy" && !v.is_undefined() && !v.is_null() {
             match v.as_string() {
@@ -227,7 +236,17 @@ struct FieldInfo {
     symbol: &'static str,
     help: &'static str,
     common: bool,
-    default: f64,
+    /// A number, or a name for a choice.
+    default: JsDefault,
+    /// The names a choice takes (empty for numbers).
+    options: &'static [&'static str],
+}
+
+#[derive(Serialize)]
+#[serde(untagged)]
+enum JsDefault {
+    Number(f64),
+    Name(&'static str),
 }
 
 /// The lab: one experiment run (a core [`Session`]: the exploring agent, its
@@ -302,7 +321,8 @@ impl Lab {
     }
 
     /// The numeric configuration fields, described once in the core:
-    /// `[{key, path, kind ("count" | "real"), symbol, help, common, default}]`;
+    /// `[{key, path, kind ("count" | "real" | "choice"), symbol, help, common,
+    /// default, options}]` (`options`: the names a choice takes);
     /// `key` is the name in a flat configuration object and in the page's URL,
     /// `common` marks the paper's parameters the page shows.
     pub fn fields() -> Result<JsValue, JsError> {
@@ -315,11 +335,19 @@ impl Lab {
                 kind: match f.kind {
                     FieldKind::Count => "count",
                     FieldKind::Real => "real",
+                    FieldKind::Choice(_) => "choice",
                 },
                 symbol: f.symbol,
                 help: f.help,
                 common: f.common,
-                default: d.get(f.key).unwrap_or(f64::NAN),
+                default: match d.get_choice(f.key) {
+                    Some(name) => JsDefault::Name(name),
+                    None => JsDefault::Number(d.get(f.key).unwrap_or(f64::NAN)),
+                },
+                options: match f.kind {
+                    FieldKind::Choice(names) => names,
+                    _ => &[],
+                },
             })
             .collect();
         to_js(&rows)

@@ -53,8 +53,10 @@ impl EnvName {
 /// `--choice-space`.
 #[derive(Debug, Clone, Default)]
 pub struct ModelArgs {
-    /// The fields given, by key, in the table's order.
+    /// The numeric fields given, by key, in the table's order.
     pub values: Vec<(&'static str, f64)>,
+    /// The named-choice fields given (`--interest tree`), in the table's order.
+    pub choices: Vec<(&'static str, String)>,
     /// Choice space override: dimensions of M × S (motor first).
     pub choice_space: Option<Vec<usize>>,
 }
@@ -70,6 +72,12 @@ impl Args for ModelArgs {
             cmd = cmd.arg(match f.kind {
                 FieldKind::Count => arg.value_name("N").value_parser(clap::value_parser!(usize)),
                 FieldKind::Real => arg.value_name("X").value_parser(clap::value_parser!(f64)),
+                FieldKind::Choice(names) => {
+                    arg.value_name("NAME")
+                        .value_parser(clap::builder::PossibleValuesParser::new(
+                            names.iter().copied(),
+                        ))
+                }
             });
         }
         cmd.arg(
@@ -100,6 +108,13 @@ impl FromArgMatches for ModelArgs {
             let v = match f.kind {
                 FieldKind::Count => m.get_one::<usize>(f.key).map(|&v| v as f64),
                 FieldKind::Real => m.get_one::<f64>(f.key).copied(),
+                FieldKind::Choice(_) => {
+                    if let Some(name) = m.get_one::<String>(f.key) {
+                        self.choices.retain(|(k, _)| *k != f.key);
+                        self.choices.push((f.key, name.clone()));
+                    }
+                    None
+                }
             };
             if let Some(v) = v {
                 self.values.retain(|(k, _)| *k != f.key);
@@ -121,6 +136,9 @@ impl ModelArgs {
         let mut c = Config::paper(strategy);
         c.choice_space = self.choice_space.clone();
         c.sensorimotor.planned_updates = updates.max(1);
+        for (k, name) in &self.choices {
+            c.set_choice(k, name).map_err(CliError::config)?;
+        }
         for &(k, v) in &self.values {
             c.set(k, v).map_err(CliError::config)?;
         }

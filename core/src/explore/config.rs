@@ -4,6 +4,9 @@ use alloc::vec::Vec;
 use core::fmt;
 use core::str::FromStr;
 
+use super::discretized::DiscretizedConfig;
+use super::interest::{GmmProgressOptions, ProgressTime, ProgressWeights};
+use super::tree::TreeConfig;
 use crate::Error;
 
 /// The four exploration strategies of Table I (Section II).
@@ -140,6 +143,11 @@ pub struct Config {
     /// deal with any part of M ∧ S as the choice space"). `None` = the
     /// strategy's own (M or S). Y is the complement, in increasing order.
     pub choice_space: Option<Vec<usize>>,
+    /// **Not in the paper** (default 1): the bounds of X are scaled by this
+    /// factor around their centre — a wider goal box, most of it unreachable,
+    /// as in Baranes & Oudeyer's experiments (key `choice_scale`). The test
+    /// set and the coverage keep the environment's own bounds.
+    pub choice_scale: f64,
     /// The sensorimotor model ω_SM.
     pub sensorimotor: SensorimotorConfig,
     /// The interest model ω_I.
@@ -191,6 +199,15 @@ impl Default for SensorimotorConfig {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct InterestConfig {
+    /// Which interest model the active strategies use (key `interest`).
+    pub model: InterestModelKind,
+    /// The options of the `gmm-progress` model (keys `progress_weights`,
+    /// `progress_time`, `zscore`).
+    pub gmm: GmmProgressOptions,
+    /// The parameters of the `tree` model.
+    pub tree: TreeConfig,
+    /// The parameters of the `discretized` model.
+    pub discretized: DiscretizedConfig,
     /// K_I, the number of components of p(T X C | ω_TXC) (paper: 12). Key `k_i`.
     pub k_i: usize,
     /// im_step: the model is learnt on the last `sm_step · im_step` tuples
@@ -214,9 +231,62 @@ pub struct InterestConfig {
     pub uniform_mix: f64,
 }
 
+/// The interest models of the active strategies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum InterestModelKind {
+    /// Competence progress as the covariance of time and competence in a
+    /// Gaussian mixture over (t, x, c), refitted after every sensorimotor
+    /// update (Section IV; [`interest`](super::interest)).
+    #[default]
+    GmmProgress,
+    /// Absolute competence progress per region of a recursive split of X
+    /// (Baranes & Oudeyer 2013's SAGG-RIAC; [`tree`](super::tree)).
+    Tree,
+    /// Absolute competence progress per cell of a fixed grid over X
+    /// ([`discretized`](super::discretized)).
+    Discretized,
+}
+
+impl InterestModelKind {
+    /// The model's name (`gmm-progress`, `tree`, `discretized`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            InterestModelKind::GmmProgress => "gmm-progress",
+            InterestModelKind::Tree => "tree",
+            InterestModelKind::Discretized => "discretized",
+        }
+    }
+}
+
+/// The names the `interest` key takes: the three models, and two presets of
+/// `gmm-progress` — `paper` (Section IV as written) and `authors-2014` (the
+/// authors' later implementation, [`GmmProgressOptions::AUTHORS_2014`]).
+pub const INTEREST_NAMES: &[&str] = &[
+    "gmm-progress",
+    "tree",
+    "discretized",
+    "paper",
+    "authors-2014",
+];
+const WEIGHT_NAMES: &[&str] = &[
+    "positive-covariance",
+    "exp-covariance",
+    "positive-correlation",
+    "absolute-covariance",
+];
+const TIME_NAMES: &[&str] = &["next-update", "window-end", "plus-one-sd", "marginal"];
+const SWITCH_NAMES: &[&str] = &["off", "on"];
+
 impl Default for InterestConfig {
     fn default() -> Self {
         InterestConfig {
+            model: InterestModelKind::default(),
+            gmm: GmmProgressOptions::default(),
+            tree: TreeConfig::default(),
+            discretized: DiscretizedConfig::default(),
             k_i: 12,
             im_step: 12,
             tol: 1e-3,
@@ -233,6 +303,7 @@ impl Default for Config {
         Config {
             strategy: Strategy::SaggRiac,
             choice_space: None,
+            choice_scale: 1.0,
             sensorimotor: SensorimotorConfig::default(),
             interest: InterestConfig::default(),
         }
@@ -246,6 +317,8 @@ pub enum FieldKind {
     Count,
     /// A real number (`f64`).
     Real,
+    /// One of a list of names.
+    Choice(&'static [&'static str]),
 }
 
 /// One numeric field of [`Config`], described once for every front end: the
@@ -289,7 +362,7 @@ const fn field(
 /// Every numeric field of [`Config`], sensorimotor model first, in the order
 /// the front ends show them.
 pub const FIELDS: &[Field] = {
-    use FieldKind::{Count, Real};
+    use FieldKind::{Choice, Count, Real};
     &[
         field(
             "k_sm",
@@ -403,6 +476,46 @@ pub const FIELDS: &[Field] = {
             "share of uniform choices mixed into the active strategies (not in the paper) [0]",
             false,
         ),
+        field(
+            "interest",
+            "interest.model",
+            Choice(INTEREST_NAMES),
+            "interest model",
+            "the active strategies' interest model: gmm-progress, tree, discretized, or the presets paper and authors-2014",
+            true,
+        ),
+        field(
+            "progress_weights",
+            "interest.gmm.weights",
+            Choice(WEIGHT_NAMES),
+            "progress weights",
+            "gmm-progress: the weights that replace the mixture's [paper: positive-covariance]",
+            false,
+        ),
+        field(
+            "progress_time",
+            "interest.gmm.time",
+            Choice(TIME_NAMES),
+            "progress time",
+            "gmm-progress: the time conditioned on [paper: next-update]",
+            false,
+        ),
+        field(
+            "zscore",
+            "interest.gmm.zscore",
+            Choice(SWITCH_NAMES),
+            "z-score",
+            "gmm-progress: standardise the window before the fit [paper: off]",
+            false,
+        ),
+        field(
+            "choice_scale",
+            "choice_scale",
+            Real,
+            "choice box scale",
+            "the bounds of X scaled around their centre (a study factor, not in the paper) [1]",
+            false,
+        ),
     ]
 };
 
@@ -449,8 +562,67 @@ impl Config {
             "im_reg_covar" => i.reg_covar,
             "interest_max_draws" => i.max_draws as f64,
             "interest_uniform_mix" => i.uniform_mix,
+            "choice_scale" => self.choice_scale,
             _ => return None,
         })
+    }
+
+    /// The value of the named-choice field `key` (see [`FIELDS`]).
+    #[must_use]
+    pub fn get_choice(&self, key: &str) -> Option<&'static str> {
+        let g = &self.interest.gmm;
+        Some(match key {
+            "interest" => self.interest.model.name(),
+            "progress_weights" => g.weights.name(),
+            "progress_time" => g.time.name(),
+            "zscore" => SWITCH_NAMES[usize::from(g.zscore)],
+            _ => return None,
+        })
+    }
+
+    /// Sets the named-choice field `key` to `name` (see [`FIELDS`]); the
+    /// `interest` presets `paper` and `authors-2014` also set the
+    /// `gmm-progress` options. An unknown key or name is an error naming the key.
+    pub fn set_choice(&mut self, key: &str, name: &str) -> Result<(), Error> {
+        let f = field_of(key).ok_or_else(|| unknown_key(key))?;
+        let FieldKind::Choice(names) = f.kind else {
+            return Err(Error::param(f.key, "give a number"));
+        };
+        let name = name.trim();
+        if !names.contains(&name) {
+            return Err(Error::param(
+                f.key,
+                format!("unknown value `{name}`: use {}", names.join(", ")),
+            ));
+        }
+        let i = &mut self.interest;
+        match (f.key, name) {
+            ("interest", "gmm-progress") => i.model = InterestModelKind::GmmProgress,
+            ("interest", "tree") => i.model = InterestModelKind::Tree,
+            ("interest", "discretized") => i.model = InterestModelKind::Discretized,
+            ("interest", "paper") => {
+                i.model = InterestModelKind::GmmProgress;
+                i.gmm = GmmProgressOptions::default();
+            }
+            ("interest", _) => {
+                i.model = InterestModelKind::GmmProgress;
+                i.gmm = GmmProgressOptions::AUTHORS_2014;
+            }
+            ("progress_weights", n) => {
+                i.gmm.weights = ProgressWeights::ALL
+                    .into_iter()
+                    .find(|w| w.name() == n)
+                    .expect("listed")
+            }
+            ("progress_time", n) => {
+                i.gmm.time = ProgressTime::ALL
+                    .into_iter()
+                    .find(|t| t.name() == n)
+                    .expect("listed")
+            }
+            (_, n) => i.gmm.zscore = n == "on",
+        }
+        Ok(())
     }
 
     /// Sets the numeric field with flat key `key` (see [`FIELDS`]). A count
@@ -489,7 +661,8 @@ impl Config {
             "im_reg_covar" => i.reg_covar = value,
             "interest_max_draws" => i.max_draws = count()?,
             "interest_uniform_mix" => i.uniform_mix = value,
-            _ => return Err(unknown_key(key)),
+            "choice_scale" => self.choice_scale = value,
+            _ => return Err(Error::param(f.key, "give a name, not a number")),
         }
         Ok(())
     }
@@ -524,6 +697,14 @@ impl Config {
                 format!("is {}: a probability must lie in [0, 1]", i.uniform_mix),
             ));
         }
+        if !(self.choice_scale.is_finite() && self.choice_scale > 0.0) {
+            return Err(Error::param(
+                "choice_scale",
+                format!("is {}: use a finite factor > 0", self.choice_scale),
+            ));
+        }
+        i.tree.validate()?;
+        i.discretized.validate()?;
         if s.sm_step.checked_mul(i.im_step).is_none() {
             return Err(Error::param(
                 "im_step",
@@ -676,11 +857,22 @@ struct ConfigRepr {
     #[serde(default)]
     choice_space: Option<Vec<usize>>,
     #[serde(default)]
+    choice_scale: Option<f64>,
+    #[serde(default)]
     sensorimotor: Option<SensorimotorConfig>,
     #[serde(default)]
     interest: Option<InterestConfig>,
     #[serde(flatten)]
-    flat: alloc::collections::BTreeMap<alloc::string::String, f64>,
+    flat: alloc::collections::BTreeMap<alloc::string::String, FlatValue>,
+}
+
+/// A value of the flat form: a number, or a name for a choice field.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum FlatValue {
+    Number(f64),
+    Name(alloc::string::String),
 }
 
 #[cfg(feature = "serde")]
@@ -690,11 +882,15 @@ impl TryFrom<ConfigRepr> for Config {
         let mut c = Config {
             strategy: r.strategy.unwrap_or(Strategy::SaggRiac),
             choice_space: r.choice_space,
+            choice_scale: r.choice_scale.unwrap_or(1.0),
             sensorimotor: r.sensorimotor.unwrap_or_default(),
             interest: r.interest.unwrap_or_default(),
         };
         for (k, v) in &r.flat {
-            c.set(k, *v)?;
+            match v {
+                FlatValue::Number(x) => c.set(k, *x)?,
+                FlatValue::Name(n) => c.set_choice(k, n)?,
+            }
         }
         Ok(c)
     }
@@ -776,6 +972,8 @@ mod tests {
             (with("interest_max_draws", 0.0), "interest_max_draws"),
             (with("k_sm", 100_000.0), "k_sm"),
             (with("sm_step", 1.0), "k_sm"),
+            (with("choice_scale", 0.0), "choice_scale"),
+            (with("choice_scale", f64::INFINITY), "choice_scale"),
             (
                 Config {
                     choice_space: Some(vec![]),
@@ -828,6 +1026,16 @@ mod tests {
             let v = match f.kind {
                 FieldKind::Count => 3.0 + n as f64,
                 FieldKind::Real => 0.25 + n as f64 / 1000.0,
+                FieldKind::Choice(names) => {
+                    // Every name sets the field; the getter gives a listed name back.
+                    for name in names {
+                        c.set_choice(f.key, name).unwrap();
+                        assert!(names.contains(&c.get_choice(f.key).unwrap()), "{}", f.key);
+                    }
+                    assert_eq!(field_of(c.set_choice(f.key, "nope").unwrap_err()), f.key);
+                    assert_eq!(field_of(c.set(f.key, 1.0).unwrap_err()), f.key);
+                    continue;
+                }
             };
             assert_ne!(c.get(f.key), Some(v), "{}", f.key);
             c.set(f.key, v).unwrap();
@@ -835,7 +1043,10 @@ mod tests {
             // exactly one field changed
             let changed = FIELDS
                 .iter()
-                .filter(|g| c.get(g.key) != Config::default().get(g.key))
+                .filter(|g| {
+                    c.get(g.key) != Config::default().get(g.key)
+                        || c.get_choice(g.key) != Config::default().get_choice(g.key)
+                })
                 .count();
             assert_eq!(changed, 1, "{}", f.key);
             assert_eq!(field_of_key(f.key).map(|g| g.path), Some(f.path));
@@ -845,6 +1056,20 @@ mod tests {
         assert_eq!(field_of(c.set("k_sm", 2.5).unwrap_err()), "k_sm");
         assert_eq!(field_of(c.set("sm_step", -1.0).unwrap_err()), "sm_step");
         assert_eq!(c, Config::default(), "a refused value changes nothing");
+    }
+
+    #[test]
+    fn interest_presets_set_the_models_options() {
+        let mut c = Config::default();
+        assert_eq!(c.get_choice("interest"), Some("gmm-progress"));
+        c.set_choice("interest", "authors-2014").unwrap();
+        assert_eq!(c.interest.gmm, GmmProgressOptions::AUTHORS_2014);
+        assert_eq!(c.get_choice("zscore"), Some("on"));
+        c.set_choice("interest", "tree").unwrap();
+        assert_eq!(c.interest.model, InterestModelKind::Tree);
+        assert_eq!(c.interest.gmm, GmmProgressOptions::AUTHORS_2014, "kept");
+        c.set_choice("interest", "paper").unwrap();
+        assert_eq!(c.interest, InterestConfig::default());
     }
 
     #[test]

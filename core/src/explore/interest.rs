@@ -79,6 +79,177 @@ pub fn normalised_time(t: f64, current_update: usize, im_step: usize) -> f64 {
     (t - current_update as f64) / im_step as f64
 }
 
+/// How [`InterestModel`]'s refit replaces the weights of the fitted
+/// p(T X C | ω_TXC) — the measure of competence progress of each component.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum ProgressWeights {
+    /// π_k ∝ max(Σ_k[t, c], 0): the paper (Section IV, "considering only the positive correlations").
+    #[default]
+    PositiveCovariance,
+    /// π_k ∝ exp(Σ_k[t, c]): the authors' 2014 implementation (Explauto's `GmmInterest`).
+    ExpCovariance,
+    /// π_k ∝ max(ρ_k, 0), ρ_k = Σ_k[t, c] / √(Σ_k[t, t] Σ_k[c, c]): a scale-free correlation.
+    PositiveCorrelation,
+    /// π_k ∝ |Σ_k[t, c]|: progress or regress alike, as the absolute progress of
+    /// Baranes & Oudeyer's SAGG-RIAC.
+    AbsoluteCovariance,
+}
+
+impl ProgressWeights {
+    /// All, in the order above.
+    pub const ALL: [ProgressWeights; 4] = [
+        ProgressWeights::PositiveCovariance,
+        ProgressWeights::ExpCovariance,
+        ProgressWeights::PositiveCorrelation,
+        ProgressWeights::AbsoluteCovariance,
+    ];
+    /// The option's name (`positive-covariance`, …).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            ProgressWeights::PositiveCovariance => "positive-covariance",
+            ProgressWeights::ExpCovariance => "exp-covariance",
+            ProgressWeights::PositiveCorrelation => "positive-correlation",
+            ProgressWeights::AbsoluteCovariance => "absolute-covariance",
+        }
+    }
+}
+
+/// The time the interest model conditions the progress-weighted mixture on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum ProgressTime {
+    /// t⁺, the time of the next sensorimotor update: the paper.
+    #[default]
+    NextUpdate,
+    /// The window's end (the current update), τ = 0.
+    WindowEnd,
+    /// One standard deviation above the window's mean time (standardised
+    /// t = +1): the authors' 2014 implementation.
+    PlusOneSd,
+    /// No conditioning: each component's marginal over X, with the new weights.
+    Marginal,
+}
+
+impl ProgressTime {
+    /// All, in the order above.
+    pub const ALL: [ProgressTime; 4] = [
+        ProgressTime::NextUpdate,
+        ProgressTime::WindowEnd,
+        ProgressTime::PlusOneSd,
+        ProgressTime::Marginal,
+    ];
+    /// The option's name (`next-update`, …).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            ProgressTime::NextUpdate => "next-update",
+            ProgressTime::WindowEnd => "window-end",
+            ProgressTime::PlusOneSd => "plus-one-sd",
+            ProgressTime::Marginal => "marginal",
+        }
+    }
+}
+
+/// The options of the Gaussian-mixture competence-progress model
+/// (`gmm-progress`); `Default` is the paper's Section IV.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct GmmProgressOptions {
+    /// The progress measure that replaces the weights.
+    pub weights: ProgressWeights,
+    /// The time conditioned on.
+    pub time: ProgressTime,
+    /// Standardise each column of the window (τ, x, c) to mean 0 and standard
+    /// deviation 1 before the fit (the authors' 2014 implementation); the
+    /// interest is mapped back to the units of X.
+    pub zscore: bool,
+}
+
+impl GmmProgressOptions {
+    /// The authors' 2014 implementation (Explauto's `GmmInterest`): z-scored
+    /// window, weights ∝ exp(Σ_tc), conditioned at standardised t = +1.
+    pub const AUTHORS_2014: GmmProgressOptions = GmmProgressOptions {
+        weights: ProgressWeights::ExpCovariance,
+        time: ProgressTime::PlusOneSd,
+        zscore: true,
+    };
+}
+
+/// The weights of `fit` (over (t, x, c): t first, c last) under `rule`,
+/// normalised to sum to 1; all zeros when none is positive.
+#[must_use]
+pub fn progress_weights_with(fit: &Gmm, rule: ProgressWeights) -> Vec<f64> {
+    let d = fit.dim();
+    let mut w: Vec<f64> = (0..fit.n_components())
+        .map(|k| {
+            let cov = fit.covariance(k);
+            let tc = cov[d - 1]; // row 0 (t), column d − 1 (c)
+            let v = match rule {
+                ProgressWeights::PositiveCovariance => tc,
+                ProgressWeights::ExpCovariance => libm::exp(tc),
+                ProgressWeights::PositiveCorrelation => {
+                    let den = libm::sqrt(cov[0] * cov[d * d - 1]);
+                    if den > 0.0 { tc / den } else { 0.0 }
+                }
+                ProgressWeights::AbsoluteCovariance => libm::fabs(tc),
+            };
+            if v > 0.0 && v.is_finite() { v } else { 0.0 }
+        })
+        .collect();
+    let sum: f64 = w.iter().sum();
+    if sum > 0.0 {
+        for v in &mut w {
+            *v /= sum;
+        }
+    }
+    w
+}
+
+/// p(X | [T = t] ω_TXC) (or, with `t = None`, the marginal over X) of `fit`
+/// with its weights replaced by `rule` ([`progress_weights_with`]).
+/// `Ok(None)` when no weight is positive (uniform fallback).
+pub fn interest_from_fit_with(
+    fit: &Gmm,
+    rule: ProgressWeights,
+    t: Option<f64>,
+) -> Result<Option<Gmm>, Error> {
+    let d = fit.dim();
+    if d < 3 {
+        return Err(Error::InvalidData(alloc::format!(
+            "an interest mixture is over (t, x, c): dimension {d} < 3"
+        )));
+    }
+    let w = progress_weights_with(fit, rule);
+    let e = d - 1; // dimensions (t, x) kept
+    let mut weights = Vec::new();
+    let mut means = Vec::new();
+    let mut covs = Vec::new();
+    for (k, &wk) in w.iter().enumerate() {
+        if wk <= 0.0 {
+            continue;
+        }
+        weights.push(wk);
+        means.extend_from_slice(&fit.mean(k)[..e]);
+        let c = fit.covariance(k);
+        for i in 0..e {
+            covs.extend_from_slice(&c[i * d..i * d + e]);
+        }
+    }
+    if weights.is_empty() {
+        return Ok(None);
+    }
+    let tx = Gmm::new(e, &weights, &means, &covs)?;
+    Ok(Some(match t {
+        Some(t) => tx.condition(&[0], &[t])?,
+        None => tx.marginal(&(1..e).collect::<Vec<_>>())?,
+    }))
+}
+
 /// The competence-progress weights of a fitted p(T X C): component k gets
 /// max(Σ_k[t, c], 0) / Σ_j max(Σ_j[t, c], 0), with t the first and c the
 /// last dimension. All zeros when no component has a positive covariance.
@@ -166,6 +337,11 @@ pub(crate) struct InterestModel {
     /// p(X | τ⁺) with the competence-progress weights, `None` = uniform.
     pub interest: Option<Gmm>,
     pub counters: InterestCounters,
+    /// The model's options (the paper's by default).
+    pub options: GmmProgressOptions,
+    /// Column means and standard deviations of the last fitted window when
+    /// z-scored (the fit is then in standardised units).
+    pub zstats: Option<(Vec<f64>, Vec<f64>)>,
     scratch: Vec<f64>,
 }
 
@@ -176,6 +352,8 @@ impl InterestModel {
             fit: None,
             interest: None,
             counters: InterestCounters::default(),
+            options: GmmProgressOptions::default(),
+            zstats: None,
             scratch: Vec::new(),
         }
     }
@@ -200,12 +378,28 @@ impl InterestModel {
         for row in self.scratch.chunks_exact_mut(d) {
             row[0] = normalised_time(row[0], update, im_step);
         }
+        // Standardised window (an option): every column to mean 0, sd 1.
+        let mut time_scale = 1.0;
+        let zstats = if self.options.zscore {
+            let (m, sd) = column_stats(&self.scratch, d);
+            for row in self.scratch.chunks_exact_mut(d) {
+                for j in 0..d {
+                    row[j] = (row[j] - m[j]) / sd[j];
+                }
+            }
+            time_scale = sd[0];
+            Some((m, sd))
+        } else {
+            None
+        };
         let data = &self.scratch;
         // Warm start: the previous fit, its time means moved to the new τ, its
-        // dead components re-seeded on this window.
+        // dead components re-seeded on this window. (Standardised, the shift is
+        // in units of the window's time sd; the other columns' statistics move
+        // little between updates, and a warm start is only a starting point.)
         let mut warm = match &self.fit {
             Some(prev) if prev.n_components() == k_i => {
-                shift_time(prev, -1.0 / im_step as f64).ok()
+                shift_time(prev, -1.0 / (im_step as f64 * time_scale)).ok()
             }
             _ => None,
         };
@@ -230,8 +424,32 @@ impl InterestModel {
         self.counters.fits += 1;
         match fitted {
             Ok(g) => {
-                let t_plus = normalised_time((update + 1) as f64, update, im_step);
-                self.interest = interest_from_fit(&g, t_plus)?;
+                let raw = |t: f64| match &zstats {
+                    Some((m, sd)) => (t - m[0]) / sd[0],
+                    None => t,
+                };
+                let t = match self.options.time {
+                    ProgressTime::NextUpdate => {
+                        Some(raw(normalised_time((update + 1) as f64, update, im_step)))
+                    }
+                    ProgressTime::WindowEnd => Some(raw(0.0)),
+                    ProgressTime::PlusOneSd => Some(match &zstats {
+                        Some(_) => 1.0,
+                        None => {
+                            let (m, sd) = column_stats(data, d);
+                            m[0] + sd[0]
+                        }
+                    }),
+                    ProgressTime::Marginal => None,
+                };
+                let interest = interest_from_fit_with(&g, self.options.weights, t)?;
+                self.interest = match (&zstats, interest) {
+                    (Some((m, sd)), Some(z)) => {
+                        Some(unstandardise(&z, &m[1..d - 1], &sd[1..d - 1])?)
+                    }
+                    (_, i) => i,
+                };
+                self.zstats = zstats;
                 if self.interest.is_none() {
                     self.counters.uniform_fallbacks += 1;
                 }
@@ -304,6 +522,55 @@ fn reseed_dead(g: &Gmm, data: &[f64], rng: &mut Prng) -> Result<Option<(Gmm, usi
         }
     }
     Ok(Some((Gmm::new(d, &weights, &means, &covs)?, n_dead)))
+}
+
+/// The mean and the standard deviation (divisor n; 1 where it is 0) of each
+/// of the `d` columns of the row-major `data`.
+fn column_stats(data: &[f64], d: usize) -> (Vec<f64>, Vec<f64>) {
+    let n = (data.len() / d).max(1) as f64;
+    let mut m = vec![0.0; d];
+    for row in data.chunks_exact(d) {
+        for (a, v) in m.iter_mut().zip(row) {
+            *a += v;
+        }
+    }
+    for a in &mut m {
+        *a /= n;
+    }
+    let mut sd = vec![0.0; d];
+    for row in data.chunks_exact(d) {
+        for j in 0..d {
+            sd[j] += (row[j] - m[j]) * (row[j] - m[j]);
+        }
+    }
+    for s in &mut sd {
+        *s = libm::sqrt(*s / n);
+        if *s <= 0.0 || s.is_nan() {
+            *s = 1.0;
+        }
+    }
+    (m, sd)
+}
+
+/// A mixture over standardised coordinates z = (x − m) / sd mapped back to x:
+/// means m + sd·μ, covariances sd_i sd_j Σ_ij.
+fn unstandardise(g: &Gmm, m: &[f64], sd: &[f64]) -> Result<Gmm, Error> {
+    let d = g.dim();
+    let k = g.n_components();
+    let mut means = Vec::with_capacity(k * d);
+    let mut covs = Vec::with_capacity(k * d * d);
+    for j in 0..k {
+        for (i, mu) in g.mean(j).iter().enumerate() {
+            means.push(m[i] + sd[i] * mu);
+        }
+        let c = g.covariance(j);
+        for a in 0..d {
+            for b in 0..d {
+                covs.push(sd[a] * sd[b] * c[a * d + b]);
+            }
+        }
+    }
+    Gmm::new(d, g.weights(), &means, &covs)
 }
 
 /// The same mixture with every mean's first coordinate moved by `dt`.

@@ -77,10 +77,11 @@ mod window;
 
 pub use competence::competence;
 pub use config::{
-    Config, FIELDS, Field, FieldKind, InterestConfig, SensorimotorConfig, Strategy, ValidConfig,
-    field_of,
+    Config, FIELDS, Field, FieldKind, INTEREST_NAMES, InterestConfig, InterestModelKind,
+    SensorimotorConfig, Strategy, ValidConfig, field_of,
 };
 pub use interest::InterestCounters;
+pub use interest::{GmmProgressOptions, ProgressTime, ProgressWeights};
 pub use schedule::learning_rate;
 pub use sensorimotor::SensorimotorModel;
 pub use window::Window;
@@ -171,6 +172,7 @@ pub struct Explorer<E: Environment> {
     counters: Counters,
     sensorimotor: SensorimotorModel,
     interest: InterestModel,
+    region: Option<RegionModel>,
     reached: Vec<f64>,
     step: Step,
     has_step: bool,
@@ -213,13 +215,36 @@ impl<E: Environment> Explorer<E> {
                 env.sensory_bounds()[d - motor_dim]
             }
         };
-        let x_bounds = x_dims.iter().map(|&d| bound(d)).collect();
+        let scale = config.choice_scale;
+        let x_bounds: Vec<(f64, f64)> = x_dims
+            .iter()
+            .map(|&d| {
+                let (lo, hi) = bound(d);
+                let (c, h) = (0.5 * (lo + hi), 0.5 * (hi - lo) * scale);
+                (c - h, c + h)
+            })
+            .collect();
+        let region = match config.interest.model {
+            _ if !config.strategy.is_active() => None,
+            InterestModelKind::GmmProgress => None,
+            InterestModelKind::Tree => Some(RegionModel::Tree(tree::TreeInterest::new(
+                &x_bounds,
+                config.interest.tree.clone(),
+            )?)),
+            InterestModelKind::Discretized => Some(RegionModel::Discretized(
+                discretized::DiscretizedInterest::new(
+                    &x_bounds,
+                    config.interest.discretized.clone(),
+                )?,
+            )),
+        };
         let mut master = prng(seed);
         let rng = prng(master.random::<u64>());
         let noise_rng = prng(master.random::<u64>());
         let fit_rng = prng(master.random::<u64>());
         let step = Step::new(x_dims.len(), y_dims.len(), motor_dim, sensory_dim);
-        let interest = InterestModel::new(x_dims.len(), config.interest_window());
+        let mut interest = InterestModel::new(x_dims.len(), config.interest_window());
+        interest.options = config.interest.gmm;
         Ok(Explorer {
             active: config.strategy.is_active(),
             sensorimotor: SensorimotorModel::new(config.sensorimotor.clone(), total),
@@ -238,6 +263,7 @@ impl<E: Environment> Explorer<E> {
             fit_rng,
             counters: Counters::default(),
             interest,
+            region,
             step,
             has_step: false,
         })
@@ -305,6 +331,9 @@ impl<E: Environment> Explorer<E> {
             self.tuple[1..=nx].copy_from_slice(&self.step.x);
             self.tuple[nx + 1] = c;
             self.interest.window.push(&self.tuple);
+            if let Some(r) = &mut self.region {
+                r.observe(&self.step.x, c);
+            }
         }
         // Line 7 (data part): the lot of (m, s).
         self.sensorimotor.push(&self.step.m, &self.step.s);
@@ -336,6 +365,10 @@ impl<E: Environment> Explorer<E> {
         let mix = self.config.interest.uniform_mix;
         // No draw at all when the mix is 0, so the paper's runs keep their random stream.
         let uniform_now = mix > 0.0 && self.rng.random::<f64>() < mix;
+        if let (false, Some(r)) = (uniform_now, &self.region) {
+            r.sample(&mut self.rng, &mut self.step.x);
+            return;
+        }
         match (self.active && !uniform_now, &self.interest.interest) {
             (true, Some(g)) => {
                 let max = self.config.interest.max_draws;
@@ -375,7 +408,7 @@ impl<E: Environment> Explorer<E> {
             .update(u, &self.x_dims, &mut self.fit_rng)?;
         self.counters.updates = u;
         self.counters.reseeds = self.sensorimotor.reseeds();
-        if self.active {
+        if self.active && self.region.is_none() {
             let c = &self.config.interest;
             let em = EmConfig {
                 n_components: c.k_i,
@@ -494,6 +527,30 @@ impl<E: Environment> Explorer<E> {
     #[must_use]
     pub fn config(&self) -> &Config {
         self.config.config()
+    }
+}
+
+/// The region-based interest models (they learn from every outcome, not
+/// after each update).
+#[derive(Debug, Clone)]
+enum RegionModel {
+    Tree(tree::TreeInterest),
+    Discretized(discretized::DiscretizedInterest),
+}
+
+impl RegionModel {
+    fn observe(&mut self, x: &[f64], c: f64) {
+        match self {
+            RegionModel::Tree(t) => t.observe(x, c),
+            RegionModel::Discretized(g) => g.observe(x, c),
+        }
+    }
+
+    fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
+        match self {
+            RegionModel::Tree(t) => t.sample(rng, out),
+            RegionModel::Discretized(g) => g.sample(rng, out),
+        }
     }
 }
 
