@@ -209,3 +209,83 @@ fn shards_merge_into_the_full_comparison() {
     assert_eq!(f["summary"][3]["error_mean"], m["summary"][3]["error_mean"]);
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
 }
+
+#[test]
+fn a_trace_has_one_line_per_iteration_and_changes_nothing() {
+    let (plain, traced, trace) = (tmp("plain.json"), tmp("traced.json"), tmp("trace.jsonl"));
+    for (out, extra) in [(&plain, None), (&traced, Some(&trace))] {
+        let mut args = vec![
+            "run",
+            "--env",
+            "vocal",
+            "--strategy",
+            "sagg-riac",
+            "--seed",
+            "2",
+            "--out",
+            out,
+        ];
+        if let Some(t) = extra {
+            args.extend_from_slice(&["--trace", t]);
+        }
+        args.extend_from_slice(TINY);
+        let o = babble(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    assert_eq!(
+        std::fs::read(&plain).unwrap(),
+        std::fs::read(&traced).unwrap()
+    );
+    let lines: Vec<serde_json::Value> = std::fs::read_to_string(&trace)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3 * 50, "3 updates of 50 iterations");
+    assert!(
+        lines[..50].iter().all(|l| l["competence"].is_null()),
+        "bootstrap"
+    );
+    assert!(lines[50..].iter().all(|l| {
+        l["competence"]
+            .as_f64()
+            .is_some_and(|c| c > 0.0 && c <= 1.0)
+    }));
+    assert_eq!(lines[149]["iteration"], 149);
+    assert_eq!(lines[149]["update"], 2);
+    assert_eq!(
+        lines[60]["x"].as_array().unwrap().len(),
+        2,
+        "X = S for SAGG"
+    );
+    assert_eq!(lines[60]["m"].as_array().unwrap().len(), 7);
+}
+
+#[test]
+fn a_model_error_found_at_the_start_names_the_flag_and_exits_2() {
+    for (flag, value) in [
+        ("--k-sm", "100000"),
+        ("--sm-step", "1"),
+        ("--interest", "curious"),
+    ] {
+        let o = babble(&[
+            "run",
+            "--env",
+            "arm",
+            "--strategy",
+            "sagg-riac",
+            "--updates",
+            "2",
+            flag,
+            value,
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{flag} {value}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.starts_with("babble: "), "one prefix: {err}");
+        assert!(
+            err.contains("--k-sm") || err.contains("--interest"),
+            "{err}"
+        );
+        assert!(o.stdout.is_empty());
+    }
+}

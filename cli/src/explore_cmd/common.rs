@@ -7,8 +7,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use babble::Error;
 use babble::env::AnyEnv;
 use babble::eval::{Reachable, ReachableConfig, TestSet};
-use babble::experiment::{Curve, Schedule, Session};
-use babble::explore::{Config, Counters, FIELDS, FieldKind, Strategy};
+use babble::experiment::{Curve, GoalStats, Schedule, Session};
+use babble::explore::{Config, Counters, FIELDS, FieldKind, Step, Strategy};
 use clap::{ArgMatches, Args, FromArgMatches, ValueEnum};
 use serde::{Deserialize, Serialize};
 
@@ -213,6 +213,9 @@ pub struct RunRecord {
     pub curves: Curve,
     /// Counters at the end of the run.
     pub counters: Counters,
+    /// Where the goals went, per 100 updates (goal strategies only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goals: Option<GoalStats>,
 }
 
 /// One simulation with its learning curve (a core [`Session`]). `tick` is
@@ -228,13 +231,30 @@ pub fn simulate(
     test: &TestSet,
     test_config: &ReachableConfig,
     mut tick: impl FnMut(usize),
+    mut trace: Option<&mut dyn std::io::Write>,
 ) -> Result<RunRecord, CliError> {
     let mut run = Session::new(env, config.clone(), seed, reachable, test.clone(), schedule)
         .map_err(CliError::config)?;
+    let failed = |e: Error| CliError::failed(format!("{} seed {seed}: {e}", config.strategy));
     while !run.is_finished() {
-        run.run_update()
-            .map_err(|e| CliError::failed(format!("{} seed {seed}: {e}", config.strategy)))?;
+        match trace.as_mut() {
+            None => {
+                run.run_update().map_err(failed)?;
+            }
+            Some(w) => {
+                let u = run.explorer().updates();
+                while run.explorer().updates() == u {
+                    let update = run.explorer().updates();
+                    run.step(1).map_err(failed)?;
+                    write_trace(w, update, run.explorer().last().expect("a step was made"))?;
+                }
+            }
+        }
         tick(run.explorer().updates());
+    }
+    if let Some(w) = trace {
+        w.flush()
+            .map_err(|e| CliError::arg("--trace", format!("cannot write: {e}")))?;
     }
     Ok(RunRecord {
         env: env_name,
@@ -244,10 +264,26 @@ pub fn simulate(
         eval_every: schedule.every,
         counters: run.explorer().counters(),
         curves: run.curve().clone(),
+        goals: run.goal_stats().cloned(),
         config,
         test: test_config.clone(),
         test_goals: test.goals.clone(),
     })
+}
+
+/// One line of a `--trace`: the iteration (0-based), the sensorimotor updates
+/// done before it, x, y, m, s and the competence (`null` while bootstrapping).
+fn write_trace(w: &mut dyn std::io::Write, update: usize, s: &Step) -> Result<(), CliError> {
+    let line = serde_json::json!({
+        "iteration": s.iteration,
+        "update": update,
+        "x": s.x,
+        "y": s.y,
+        "m": s.m,
+        "s": s.s,
+        "competence": s.competence,
+    });
+    writeln!(w, "{line}").map_err(|e| CliError::arg("--trace", format!("cannot write: {e}")))
 }
 
 /// The run-length arguments as a schedule (an error names the flag).

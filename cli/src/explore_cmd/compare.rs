@@ -163,6 +163,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
             &test,
             &test_config,
             |_| bar.inc(1),
+            None,
         )
     });
     bar.finish_and_clear();

@@ -27,6 +27,9 @@ pub struct RunArgs {
     /// Output JSON file (`-` = stdout)
     #[arg(long, default_value = "-")]
     pub out: String,
+    /// Also write one JSON line per iteration to FILE: {"iteration", "update", "x", "y", "m", "s", "competence"}
+    #[arg(long, value_name = "FILE")]
+    pub trace: Option<String>,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
@@ -49,6 +52,12 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let start = std::time::Instant::now();
     let (reachable, test) = args.test.build(&env)?;
     let bar = progress(args.updates as u64, args.strategy.name());
+    let mut trace = match &args.trace {
+        None => None,
+        Some(p) => Some(std::io::BufWriter::new(std::fs::File::create(p).map_err(
+            |e| CliError::arg("--trace", format!("cannot write {p}: {e}")),
+        )?)),
+    };
     let record = simulate(
         args.env,
         env,
@@ -59,6 +68,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         &test,
         &args.test.config(),
         |u| bar.set_position(u as u64),
+        trace.as_mut().map(|w| w as &mut dyn std::io::Write),
     )?;
     bar.finish_and_clear();
     let json = serde_json::to_string_pretty(&record).map_err(CliError::failed)?;

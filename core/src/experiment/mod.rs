@@ -106,6 +106,55 @@ impl Curve {
     }
 }
 
+/// Where a goal strategy's goals go (the study of the active strategies,
+/// Fig. 2's measures): per window of [`GOAL_WINDOW`] sensorimotor updates,
+/// the goals chosen, how many fall in a reachable cell of the test grid, the
+/// sum of their first coordinate and how many have it below 0 (on the arm:
+/// behind the base). Kept for runs whose choice space is S.
+#[derive(Debug, Clone, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct GoalStats {
+    /// Goals chosen in window w (updates 100·w + 1 … 100·(w + 1)).
+    pub goals: Vec<usize>,
+    /// … of which in a reachable cell.
+    pub reachable: Vec<usize>,
+    /// Σ of the goals' first coordinate.
+    pub sum_first: Vec<f64>,
+    /// … with the first coordinate < 0.
+    pub first_below_zero: Vec<usize>,
+}
+
+/// Updates per window of [`GoalStats`] (Fig. 2's panels: every 100 updates).
+pub const GOAL_WINDOW: usize = 100;
+
+impl GoalStats {
+    fn add(&mut self, w: usize, goal: &[f64], reachable: bool) {
+        if self.goals.len() <= w {
+            self.goals.resize(w + 1, 0);
+            self.reachable.resize(w + 1, 0);
+            self.sum_first.resize(w + 1, 0.0);
+            self.first_below_zero.resize(w + 1, 0);
+        }
+        self.goals[w] += 1;
+        self.reachable[w] += usize::from(reachable);
+        self.sum_first[w] += goal[0];
+        self.first_below_zero[w] += usize::from(goal[0] < 0.0);
+    }
+
+    /// The share of all goals that fell in a reachable cell (`None` without goals).
+    #[must_use]
+    pub fn reachable_share(&self) -> Option<f64> {
+        let n: usize = self.goals.iter().sum();
+        (n > 0).then(|| self.reachable.iter().sum::<usize>() as f64 / n as f64)
+    }
+}
+
+struct GoalTracker {
+    grid: crate::eval::Grid,
+    reachable: Vec<bool>,
+    stats: GoalStats,
+}
+
 /// One experiment run: Algorithm 1 on an environment, evaluated on a fixed
 /// test set along a [`Schedule`].
 ///
@@ -132,6 +181,7 @@ pub struct Session<E: Environment> {
     schedule: Schedule,
     curve: Curve,
     seed: u64,
+    goals: Option<GoalTracker>,
 }
 
 impl<E: Environment> Session<E> {
@@ -155,7 +205,19 @@ impl<E: Environment> Session<E> {
             )));
         }
         let explorer = Explorer::new(env, config, seed)?;
+        let (md, sd) = (explorer.env().motor_dim(), explorer.env().sensory_dim());
+        let goals =
+            (explorer.choice_dims() == (md..md + sd).collect::<Vec<_>>().as_slice()).then(|| {
+                GoalTracker {
+                    grid: reachable.grid().clone(),
+                    reachable: (0..reachable.grid().n_cells())
+                        .map(|c| reachable.is_reachable(c))
+                        .collect(),
+                    stats: GoalStats::default(),
+                }
+            });
         Ok(Session {
+            goals,
             evaluator: Evaluator::new(reachable, test, evaluator_seed(seed)),
             explorer,
             schedule,
@@ -174,7 +236,20 @@ impl<E: Environment> Session<E> {
         while left > 0 {
             let to_update = sm_step - self.explorer.iteration() % sm_step;
             let k = left.min(to_update);
-            self.explorer.run(k)?;
+            match &mut self.goals {
+                None => self.explorer.run(k)?,
+                Some(g) => {
+                    for _ in 0..k {
+                        let w = self.explorer.updates() / GOAL_WINDOW;
+                        self.explorer.step()?;
+                        let last = self.explorer.last().expect("a step was made");
+                        if !last.bootstrap {
+                            let r = g.grid.cell(&last.x).is_some_and(|c| g.reachable[c]);
+                            g.stats.add(w, &last.x, r);
+                        }
+                    }
+                }
+            }
             left -= k;
             if k == to_update && self.schedule.is_due(self.explorer.updates()) {
                 self.evaluate_now()?;
@@ -220,6 +295,12 @@ impl<E: Environment> Session<E> {
     #[must_use]
     pub fn curve(&self) -> &Curve {
         &self.curve
+    }
+
+    /// Where the goals went (`None` unless the choice space is S).
+    #[must_use]
+    pub fn goal_stats(&self) -> Option<&GoalStats> {
+        self.goals.as_ref().map(|g| &g.stats)
     }
 
     /// The last evaluation (`None` before the first).

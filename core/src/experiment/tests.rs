@@ -172,3 +172,33 @@ fn a_test_set_of_another_dimension_is_refused() {
     .unwrap();
     assert!(matches!(err, Error::InvalidData(_)));
 }
+
+#[test]
+fn goal_stats_count_the_goals_and_their_reachability() {
+    let schedule = Schedule::new(3, 3).unwrap();
+    let mut a = session(Strategy::ActuatorRandom, 1, schedule);
+    a.run().unwrap();
+    assert!(a.goal_stats().is_none(), "motor strategies choose no goal");
+    let mut s = session(Strategy::SaggRandom, 1, schedule);
+    s.run().unwrap();
+    let g = s.goal_stats().unwrap();
+    assert_eq!(
+        g.goals,
+        [200],
+        "updates 1–3: 300 iterations less the 100 of the bootstrap"
+    );
+    let near = g.reachable_share().unwrap();
+    // The same run with a goal box 4 times as wide: most goals are unreachable.
+    let (r, t) = test_set();
+    let wide = small(Strategy::SaggRandom)
+        .with("choice_scale", 4.0)
+        .unwrap();
+    let mut w = Session::new(TinyArm::new(0.01), wide, 1, &r, t, schedule).unwrap();
+    w.run().unwrap();
+    let far = w.goal_stats().unwrap().reachable_share().unwrap();
+    assert!(
+        far < 0.5 * near,
+        "reachable share {near} → {far} with a 4× box"
+    );
+    assert!(g.first_below_zero[0] <= g.goals[0]);
+}
