@@ -24,21 +24,23 @@ setup-web: setup-rust
 	@command -v wasm-pack >/dev/null || { echo "setup-web: installing wasm-pack"; cargo install wasm-pack --locked; }
 	@[ -d tests/e2e/node_modules/playwright-core ] || (cd tests/e2e && npm ci --no-audit --no-fund)
 
-# The page's wasm and its JS glue (classic script, usable in the page and in the worker).
+# The page's wasm, its JS glue (classic script, usable in the page and in the workers)
+# and the glue's TypeScript declarations (pkg/babble_web.d.ts, for editors: www/jsconfig.json).
 wasm: setup-rust
 	cargo build -p babble-web --release --target wasm32-unknown-unknown
-	wasm-bindgen --target no-modules --no-typescript --out-dir www/pkg $(WASM)
+	wasm-bindgen --target no-modules --out-dir www/pkg $(WASM)
 
 # Build the page and serve it on 127.0.0.1 only.
 serve: setup-web wasm
 	@echo "babble: serving the lab on http://127.0.0.1:$(PORT)/ (Ctrl-C to stop)"
 	python3 -m http.server --bind 127.0.0.1 --directory www $(PORT)
 
-# dist/: the page for any static host (relative paths), and dist/babble.html: one
-# self-contained file (JS and the wasm inlined, base64) that also opens from file://.
+# dist/: the page for any static host (relative paths; the declarations stay out), and
+# dist/babble.html: one self-contained file (JS and the wasm inlined, base64) that also opens from file://.
 dist: setup-web wasm
 	rm -rf dist && mkdir -p dist
-	cp -r www/index.html www/style.css www/js www/pkg dist/
+	cp -r www/index.html www/style.css www/js dist/
+	mkdir -p dist/pkg && cp www/pkg/babble_web.js www/pkg/babble_web_bg.wasm dist/pkg/
 	node web/bundle.mjs www dist/babble.html
 
 check-static: setup-rust

@@ -42,6 +42,7 @@ const BUDGET_FRAMES = 3; // the pending iterations are capped at this many frame
 const MODEL_EVERY_MS = 250; // the interest heatmap and ellipses refresh at most 4 times per second while playing
 
 const run = {
+  /** @type {wasm_bindgen.Lab | null} */
   lab: null,
   smStep: 1,
   curveSent: 0,
@@ -174,6 +175,11 @@ function sendView() {
   run.busyMs += performance.now() - t0;
 }
 
+/**
+ * Makes the run's Lab from the 'start' message; false (and a 'failed' message) if the core refuses it.
+ * @param {{module: WebAssembly.Module, env: string, config: object, seed: number, evalEvery: number, seq: number}} m
+ * @returns {Promise<boolean>}
+ */
 async function start(m) {
   try {
     await wasm_bindgen({ module_or_path: m.module });

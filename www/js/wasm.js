@@ -25,7 +25,10 @@ async function compileWasm() {
   return compileBytes(await response.arrayBuffer());
 }
 
-/** Loads the module once; returns { Lab, module } (module: a WebAssembly.Module, for the worker). */
+/**
+ * Loads the module once; returns { Lab, module } (module: a WebAssembly.Module, for the workers).
+ * @returns {Promise<{Lab: typeof wasm_bindgen.Lab, module: WebAssembly.Module}>}
+ */
 export async function loadBabble() {
   // The no-modules glue declares `let wasm_bindgen` at the top level of a classic
   // script: visible to modules as a global binding, not as a property of globalThis.
@@ -42,6 +45,8 @@ const workerUrls = new Map();
  * A worker running js/NAME.js (`worker`: the comparison; `runner`: the running agent):
  * from its file when served, from the inlined sources (#NAME-src after the glue) in the
  * single-file build (one Blob URL per source, made once and reused).
+ * @param {'worker' | 'runner'} name
+ * @returns {Worker}
  */
 export function makeWorker(name = 'worker') {
   const inlined = document.getElementById(`${name}-src`);
