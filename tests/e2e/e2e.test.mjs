@@ -52,6 +52,19 @@ after(async () => {
   server?.close();
 });
 
+/**
+ * What the page shows, as plain values, read through its one test hook
+ * (`window.__babbleTestHook.snapshot()`, www/js/testhook.js): ready, env, iteration, updates,
+ * coverage, idle, frames, views, drawMs, runnerStepMs, runnerBusyMs, compare, compareCurves.
+ */
+const probe = (page) => page.evaluate(() => window.__babbleTestHook.snapshot());
+
+/** Waits until `predicate(snapshot, arg)` holds in the page (the predicate is sent as source and runs there). */
+function until(page, predicate, arg = null, timeout = 60000) {
+  const expression = `(() => { const h = window.__babbleTestHook; return !!h && !!(${predicate})(h.snapshot(), ${JSON.stringify(arg)}); })()`;
+  return page.waitForFunction(expression, null, { timeout });
+}
+
 /** A page that records console errors, page errors and foreign requests. */
 async function open(path, { viewport = { width: 1280, height: 1000 }, dpr = 1, url } = {}) {
   const context = await browser.newContext({ viewport, deviceScaleFactor: dpr, acceptDownloads: true });
@@ -65,8 +78,8 @@ async function open(path, { viewport = { width: 1280, height: 1000 }, dpr = 1, u
     if (!own && !u.startsWith('data:') && !u.startsWith('blob:')) problems.push(`foreign request: ${u}`);
   });
   await page.goto(url || `${origin}${path}`);
-  await page.waitForFunction(() => document.body.dataset.ready, null, { timeout: 20000 });
-  assert.equal(await page.evaluate(() => document.body.dataset.ready), '1', `the page did not start: ${await page.textContent('#bar-error')}`);
+  await until(page, (s) => s.ready !== 'starting', null, 20000);
+  assert.equal((await probe(page)).ready, 'ready', `the page did not start: ${await page.textContent('#bar-error')}`);
   return { page, context, problems };
 }
 
@@ -109,23 +122,21 @@ async function pixelStats(page, selector, colours = {}) {
 }
 
 /** Waits until the runner has done everything the page asked (paused, nothing pending) and the page shows it. */
-const settle = (page) => page.waitForFunction(() => document.body.dataset.idle === '1', null, { timeout: 60000 });
+const settle = (page) => until(page, (s) => s.idle);
 
-const snapshotOf = (page) => page.evaluate(() => ({
-  iteration: Number(document.body.dataset.iteration),
-  coverage: Number(document.querySelector('#s-coverage').dataset.value),
-}));
+/** The iteration of the view shown. */
+const iterationOf = async (page) => (await probe(page)).iteration;
 
 test('the arm view loads with no console error and draws the arm, the points and the heatmap', async () => {
   await withPage('arm', '/?env=arm&strategy=sagg-riac&seed=3&speed=400', {}, async (t) => {
     await t.page.click('#play');
-    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 12, null, { timeout: 60000 });
+    await until(t.page, (s) => s.iteration >= 400 * 12);
     await t.page.click('#play');
     await settle(t.page);
     // Pause stops the run: nothing more arrives.
-    const paused = Number(await t.page.evaluate(() => document.body.dataset.iteration));
+    const paused = await iterationOf(t.page);
     await t.page.waitForTimeout(300);
-    assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), paused, 'the run went on after Pause');
+    assert.equal(await iterationOf(t.page), paused, 'the run went on after Pause');
     const s = await pixelStats(t.page, '#view', { arm: '#ff5c5c', goal: '#3cff8f' });
     assert.ok(s.distinct > 50, `the view has only ${s.distinct} colours`);
     assert.ok(s.differing > 0.2, `only ${(100 * s.differing).toFixed(1)} % of the view differs from the background`);
@@ -185,14 +196,14 @@ test('the arm view loads with no console error and draws the arm, the points and
 test('the vocal view shows reached points, ellipses, vowels and the area function; coverage grows', async () => {
   await withPage('vocal', '/?env=arm&strategy=sagg-riac&seed=5&speed=400', {}, async (t) => {
     await t.page.click('#tab-vocal');
-    assert.equal(await t.page.evaluate(() => document.body.dataset.env), 'vocal');
+    assert.equal((await probe(t.page)).env, 'vocal');
     await t.page.click('#play');
-    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 2, null, { timeout: 60000 });
-    const first = await snapshotOf(t.page);
-    await t.page.waitForFunction((it) => Number(document.body.dataset.iteration) >= it + 400 * 4, first.iteration, { timeout: 60000 });
+    await until(t.page, (s) => s.iteration >= 400 * 2);
+    const first = await probe(t.page);
+    await until(t.page, (s, it) => s.iteration >= it + 400 * 4, first.iteration);
     await t.page.click('#play');
     await settle(t.page);
-    const later = await snapshotOf(t.page);
+    const later = await probe(t.page);
     assert.ok(first.coverage > 0, 'coverage is 0 after 800 iterations');
     assert.ok(later.coverage > first.coverage, `coverage did not grow: ${first.coverage} → ${later.coverage}`);
     const s = await pixelStats(t.page, '#view', { ellipse: '#ffd23f', vowel: '#6fd3ff', outline: '#96b4e6' });
@@ -244,14 +255,17 @@ test('the comparison runs in a worker, can be cancelled, and draws four mean ± 
     const ticks = await t.page.evaluate(() => new Promise((ok) => { let n = 0; const f = () => (++n < 10 ? requestAnimationFrame(f) : ok(n)); requestAnimationFrame(f); }));
     assert.equal(ticks, 10);
     await t.page.click('#cancel');
-    assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'cancelled');
+    assert.equal((await probe(t.page)).compare, 'cancelled');
     await t.page.fill('#c-updates', '20');
     await t.page.fill('#c-every', '5');
     await t.page.click('#compare');
-    await t.page.waitForFunction(() => document.body.dataset.compare === 'done' || document.body.dataset.compare === 'error', null, { timeout: 120000 });
-    assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'done', await t.page.textContent('#e-compare'));
-    assert.equal(await t.page.evaluate(() => document.body.dataset.compareCurves), '4');
-    const s = await pixelStats(t.page, '#compare-plot', { ar: '#e69f00', ariac: '#56b4e9', sr: '#009e73', sriac: '#d55e00' });
+    await until(t.page, (s) => s.compare === 'done' || s.compare === 'error', null, 120000);
+    assert.equal((await probe(t.page)).compare, 'done', await t.page.textContent('#e-compare'));
+    assert.equal((await probe(t.page)).compareCurves, 4);
+    // Each strategy's curve in its colour, the one palette of the core (Lab.strategies()).
+    const strategies = await t.page.evaluate(() => wasm_bindgen.Lab.strategies()); // eslint-disable-line no-undef
+    assert.equal(strategies.length, 4);
+    const s = await pixelStats(t.page, '#compare-plot', Object.fromEntries(strategies.map((x) => [x.name, x.colour])));
     for (const [k, n] of Object.entries(s.near)) assert.ok(n > 30, `curve ${k} not drawn (${n} pixels)`);
     const [download] = await Promise.all([t.page.waitForEvent('download'), t.page.click('#export-csv')]);
     const csv = await readFile(await download.path(), 'utf8');
@@ -281,7 +295,7 @@ test('embed mode shows only the canvas and a minimal control bar', async () => {
 test('a narrow window at devicePixelRatio 3 lays out and draws sharply', async () => {
   await withPage('narrow', '/?env=vocal&seed=4&speed=400', { viewport: { width: 390, height: 844 }, dpr: 3 }, async (t) => {
     await t.page.click('#play');
-    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 1200, null, { timeout: 60000 });
+    await until(t.page, (s) => s.iteration >= 1200);
     await t.page.click('#play');
     await settle(t.page);
     const s = await pixelStats(t.page, '#view');
@@ -291,17 +305,17 @@ test('a narrow window at devicePixelRatio 3 lays out and draws sharply', async (
     assert.ok(overflow <= 0, `the page overflows horizontally by ${overflow} px`);
     // Keyboard: space toggles play, → steps (focus on the page, not on a control).
     await t.page.evaluate(() => document.activeElement && document.activeElement.blur());
-    const before = Number(await t.page.evaluate(() => document.body.dataset.iteration));
+    const before = await iterationOf(t.page);
     await t.page.keyboard.press('Space');
     assert.equal(await t.page.getAttribute('#play', 'aria-pressed'), 'true', 'space did not start the run');
-    await t.page.waitForFunction((n) => Number(document.body.dataset.iteration) > n, before, { timeout: 30000 });
+    await until(t.page, (s, n) => s.iteration > n, before, 30000);
     await t.page.keyboard.press('Space');
     assert.equal(await t.page.getAttribute('#play', 'aria-pressed'), 'false', 'space did not pause the run');
     await settle(t.page);
-    const it0 = Number(await t.page.evaluate(() => document.body.dataset.iteration));
+    const it0 = await iterationOf(t.page);
     await t.page.keyboard.press('ArrowRight');
     await settle(t.page);
-    assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), it0 + 400);
+    assert.equal(await iterationOf(t.page), it0 + 400);
   });
 });
 
@@ -315,7 +329,7 @@ test('the state lives in the URL: a link reproduces the run', async () => {
     assert.equal(await t.page.inputValue('#p-k_sm'), '10');
     for (let i = 0; i < 3; i++) await t.page.click('#step');
     await settle(t.page);
-    assert.equal(Number(await t.page.evaluate(() => document.body.dataset.iteration)), 150);
+    assert.equal(await iterationOf(t.page), 150);
     const a = await t.page.textContent('#s-competence');
     const u = await open(href);
     for (let i = 0; i < 3; i++) await u.page.click('#step');
@@ -330,7 +344,7 @@ test('the single-file build dist/babble.html loads from file:// and runs the com
   await stat(file).catch(() => { throw new Error('dist/babble.html is missing: run `make dist`'); });
   await withPage('single-file', '', { url: `${pathToFileURL(file).href}?env=vocal&seed=6&speed=400&sm_step=40&k_sm=6&k_i=4&im_step=4` }, async (t) => {
     await t.page.click('#play');
-    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 3, null, { timeout: 60000 });
+    await until(t.page, (s) => s.iteration >= 400 * 3);
     await t.page.click('#play');
     await settle(t.page);
     const s = await pixelStats(t.page, '#view', { ellipse: '#ffd23f' });
@@ -339,8 +353,8 @@ test('the single-file build dist/babble.html loads from file:// and runs the com
     await t.page.fill('#c-updates', '10');
     await t.page.fill('#c-every', '5');
     await t.page.click('#compare');
-    await t.page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.compare), null, { timeout: 120000 });
-    assert.equal(await t.page.evaluate(() => document.body.dataset.compare), 'done', await t.page.textContent('#e-compare'));
+    await until(t.page, (s) => ['done', 'error'].includes(s.compare), null, 120000);
+    assert.equal((await probe(t.page)).compare, 'done', await t.page.textContent('#e-compare'));
   });
 });
 
@@ -372,10 +386,10 @@ test('the run is a function of the seed: chunks, steps, playing and a reset whil
     await u.page.fill('#speed', '400');
     await u.page.locator('#speed').dispatchEvent('change');
     await u.page.click('#play');
-    await u.page.waitForFunction(() => Number(document.body.dataset.updates) >= 24, null, { timeout: 60000 });
+    await until(u.page, (s) => s.updates >= 24);
     await u.page.click('#reset');
-    assert.ok(Number(await u.page.evaluate(() => document.body.dataset.iteration)) < 8000, 'Reset did not restart the run');
-    await u.page.waitForFunction(() => Number(document.body.dataset.updates) >= 20, null, { timeout: 60000 });
+    assert.ok((await iterationOf(u.page)) < 8000, 'Reset did not restart the run');
+    await until(u.page, (s) => s.updates >= 20);
     await u.page.click('#play');
     await settle(u.page);
     const c = await exportJson(u.page);
@@ -395,15 +409,15 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
   const WINDOW_MS = 8000;
   await withPage('speed', '/?env=arm&strategy=sagg-riac&seed=1&speed=400', {}, async (t) => {
     const sample = () => t.page.evaluate(() => {
-      const d = document.body.dataset;
-      return { t: performance.now(), iteration: Number(d.iteration), updates: Number(d.updates), frames: Number(d.frames), views: Number(d.views), stepMs: Number(d.runnerStepMs), busyMs: Number(d.runnerBusyMs) };
+      const d = window.__babbleTestHook.snapshot();
+      return { t: performance.now(), iteration: d.iteration, updates: d.updates, frames: d.frames, views: d.views, stepMs: d.runnerStepMs, busyMs: d.runnerBusyMs };
     });
     await t.page.click('#play');
     await t.page.waitForTimeout(WARMUP_MS);
     const a = await sample();
     await t.page.waitForTimeout(WINDOW_MS);
     const b = await sample();
-    const drawMs = Number(await t.page.evaluate(() => document.body.dataset.drawMs));
+    const drawMs = (await probe(t.page)).drawMs;
     await t.page.click('#play');
     await settle(t.page);
     const s = (b.t - a.t) / 1000;
@@ -446,7 +460,7 @@ test('speed: arm SAGG-RIAC iterations per second while drawing', async () => {
     await t.page.locator('.stage').screenshot({ path: join(shots, 'readme-arm.png') });
     await t.page.click('#tab-vocal');
     await t.page.click('#play');
-    await t.page.waitForFunction(() => Number(document.body.dataset.iteration) >= 400 * 60, null, { timeout: 120000 });
+    await until(t.page, (s) => s.iteration >= 400 * 60, null, 120000);
     await t.page.click('#play');
     await settle(t.page);
     await t.page.locator('.stage').screenshot({ path: join(shots, 'readme-vocal.png') });

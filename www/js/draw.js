@@ -1,22 +1,10 @@
 // Drawing: the canvases are devicePixelRatio-aware; bulk layers (density,
 // interest heatmap) arrive as RGBA from Rust and are blitted with one
 // putImageData each; the few vector things (arm, ellipses, axes, labels) are
-// drawn directly. Only display mapping happens here, no model numerics.
+// drawn directly. Only display mapping happens here, no model numerics; the
+// strategies' labels and colours come with the series (from Lab.strategies()).
 
-export const STRATEGY_COLORS = {
-  'actuator-random': '#e69f00',
-  'actuator-riac': '#56b4e9',
-  'sagg-random': '#009e73',
-  'sagg-riac': '#d55e00',
-};
-export const STRATEGY_LABELS = {
-  'actuator-random': 'ACTUATOR-RANDOM',
-  'actuator-riac': 'ACTUATOR-RIAC',
-  'sagg-random': 'SAGG-RANDOM',
-  'sagg-riac': 'SAGG-RIAC',
-};
-
-/** Peterson & Barney (1952), adult male averages, F1/F2 in Hz. */
+/** Peterson & Barney (1952), adult male averages, F1/F2 in Hz. @type {[string, number, number][]} */
 export const PB_VOWELS = [
   ['i', 270, 2290], ['ɪ', 390, 1990], ['ɛ', 530, 1840], ['æ', 660, 1720], ['ɑ', 730, 1090],
   ['ɔ', 570, 840], ['ʊ', 440, 1020], ['u', 300, 870], ['ʌ', 640, 1190],

@@ -2,43 +2,37 @@
 // lives in a worker (js/runner.js): each animation frame asks it for `speed` more
 // iterations and draws the latest view it sent, so that the page keeps its frame rate
 // whatever an update costs. The page keeps its own wasm instance for what it computes
-// itself: validating the parameters as they are typed, the defaults, mean ± std, seeds.
+// itself: validating the parameters as they are typed, the tables of strategies and
+// fields, the seeds. Everything the page knows is in one object, js/state.js.
 import { loadBabble, makeWorker } from './wasm.js';
-import { readUrlState, writeUrlState, PARAM_FIELDS, STRATEGIES } from './state.js';
-import { drawView, drawAreaFunction, drawCurves, STRATEGY_COLORS, STRATEGY_LABELS } from './draw.js';
+import { state, freshRun, setWasm, commonFields, strategyInfo, EVAL_EVERY } from './state.js';
+import { readUrlState, writeUrlState } from './url.js';
+import { buildParamInputs, fillParamInputs, readParamInputs, markParamInputs } from './params.js';
+import { $, showError, errorMessage } from './dom.js';
+import { installTestHook } from './testhook.js';
+import { drawView, drawAreaFunction, drawCurves } from './draw.js';
 
-const $ = (id) => document.getElementById(id);
-const EVAL_EVERY = 10; // updates between two evaluations of the learning curve
+/**
+ * @typedef {import('./state.js').Lab} Lab
+ * @typedef {import('./state.js').Settings} Settings
+ */
+
 const MAX_AREA_CM2 = 10; // the widest section the area-function view shows at full width
-
-const app = {
-  Lab: null,
-  module: null,
-  defaults: null,
-  runner: null, // the worker that owns the running Lab (js/runner.js)
-  seq: 0, // the last command sent to the runner
-  runConfig: null, // the configuration in use, as the runner's Lab reports it
-  snap: null, // the snapshot of the last view received
-  state: null,
-  playing: false,
-  curve: { updates: [], errors: [] },
-  compare: null, // { runs, summary } after a comparison
-  worker: null,
-  cache: {}, // the layers of the last views received (each view updates some)
-  dirty: false, // a view arrived since the last drawing
-  perf: null,
-  totals: { frames: 0, views: 0 }, // animation frames while playing, and those that drew a new view
-  nextEval: EVAL_EVERY,
-  failed: false,
+const CAPTIONS = {
+  arm: 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross) and arm.',
+  vocal: 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue).',
 };
 
-function showError(id, message) {
-  const el = $(id);
-  if (el) el.textContent = message || '';
+installTestHook(state);
+
+/** The environment tabs (each names its environment in data-env). */
+function envTabs() {
+  return /** @type {HTMLButtonElement[]} */ ([...document.querySelectorAll('.tabs button')]);
 }
 
-function errorMessage(e) {
-  return String(e && e.message ? e.message : e);
+/** The environments, as the tabs name them. */
+function envNames() {
+  return envTabs().map((b) => b.dataset.env);
 }
 
 /** The field named in a core error ("invalid `k_sm`: …"), if any. */
@@ -47,40 +41,36 @@ function fieldOf(message) {
   return m ? m[1] : null;
 }
 
-function configFromForm() {
-  const params = {};
-  const errors = {};
-  for (const f of PARAM_FIELDS) {
-    const input = $(`p-${f}`);
-    const raw = input.value.trim();
-    if (raw === '' || !Number.isFinite(Number(raw))) errors[f] = 'enter a number';
-    else params[f] = Number(raw);
-  }
-  return { params, errors };
+/**
+ * The parameters of a run: the form's common fields over the other fields the settings hold.
+ * @returns {{params: Record<string, number>, errors: Record<string, string>}}
+ */
+function paramsFromForm() {
+  const { params, errors } = readParamInputs(commonFields());
+  return { params: Object.assign({}, state.settings.params, params), errors };
 }
 
-function markFields(errors) {
-  for (const f of PARAM_FIELDS) {
-    const input = $(`p-${f}`);
-    const msg = errors[f] || '';
-    showError(`e-${f}`, msg);
-    input.setAttribute('aria-invalid', msg ? 'true' : 'false');
-    if (msg) input.setAttribute('aria-describedby', `e-${f}`); else input.removeAttribute('aria-describedby');
-  }
+/** The flat configuration object of `new Lab` for these settings. */
+function labConfig(settings) {
+  return Object.assign({}, settings.params, { strategy: settings.strategy });
 }
 
-/** Tries the configuration in the core (the core validates); returns a Lab (to free) or shows the messages. */
-function tryLab(state) {
-  const config = Object.assign({}, state.params, { strategy: state.strategy });
+/**
+ * Tries the settings in the core (the core validates); returns a Lab (to free) or shows the messages.
+ * @param {Settings} settings
+ * @returns {Lab | null}
+ */
+function tryLab(settings) {
+  const fields = commonFields();
   try {
-    const lab = new app.Lab(state.env, config, state.seed);
-    markFields({});
+    const lab = new state.wasm.Lab(settings.env, labConfig(settings), settings.seed);
+    markParamInputs(fields, {});
     showError('e-config', '');
     return lab;
   } catch (e) {
     const message = errorMessage(e);
     const field = fieldOf(message);
-    if (field && PARAM_FIELDS.includes(field)) markFields({ [field]: message });
+    if (field && fields.some((f) => f.key === field)) markParamInputs(fields, { [field]: message });
     else showError('e-config', message);
     if (field === 'seed') showError('bar-error', message);
     return null;
@@ -110,24 +100,31 @@ function readSpeed() {
   return v;
 }
 
-/** Rebuilds the run from the controls (Reset). Returns false when a value is refused. */
+function writeUrl() {
+  return writeUrlState(state.settings, state.wasm.fields, state.wasm.defaults);
+}
+
+/**
+ * Rebuilds the run from the controls (Reset).
+ * @returns {boolean} false when a value is refused (its message is shown)
+ */
 function reset() {
-  const { params, errors } = configFromForm();
+  const { params, errors } = paramsFromForm();
   if (Object.keys(errors).length) {
-    markFields(errors);
+    markParamInputs(commonFields(), errors);
     return false;
   }
   const seed = readSeed();
   const speed = readSpeed();
   if (seed === null || speed === null) return false;
-  const state = Object.assign({}, app.state, { strategy: $('strategy').value, seed, speed, params });
-  const lab = tryLab(state);
+  const settings = Object.assign({}, state.settings, { strategy: $('strategy').value, seed, speed, params });
+  const lab = tryLab(settings);
   if (!lab) return false;
   lab.free();
-  app.state = state;
+  state.settings = settings;
   showError('bar-error', '');
-  writeUrlState(app.state, app.defaults);
-  startRun(Object.assign({}, state.params, { strategy: state.strategy }));
+  writeUrl();
+  startRun(labConfig(settings));
   return true;
 }
 
@@ -135,102 +132,95 @@ function reset() {
 
 /** Sends a command to the runner; `idle` is set again by the first view that has seen it. */
 function command(message) {
-  if (!app.runner) return;
-  app.seq++;
-  document.body.dataset.idle = '0';
-  app.runner.postMessage(Object.assign({ seq: app.seq }, message));
+  const run = state.run;
+  if (!run.runner) return;
+  run.seq++;
+  run.idle = false;
+  run.runner.postMessage(Object.assign({ seq: run.seq }, message));
 }
 
 function stopRunner() {
-  if (app.runner) app.runner.terminate();
-  app.runner = null;
+  if (state.run.runner) state.run.runner.terminate();
+  state.run.runner = null;
 }
 
-/** Starts a new run in a new worker (the previous one is terminated). */
+/**
+ * Starts a new run of the settings' environment and seed in a new worker (the previous one
+ * is terminated).
+ * @param {object} config  the flat configuration object of `new Lab`
+ */
 function startRun(config) {
   stopRunner();
-  const state = app.state;
-  app.curve = { updates: [], errors: [] };
-  app.cache = {};
-  app.snap = null;
-  app.runConfig = null;
-  app.dirty = false;
-  app.nextEval = EVAL_EVERY;
-  app.failed = false;
-  document.body.dataset.env = state.env;
-  document.body.dataset.iteration = '0';
-  document.body.dataset.updates = '0';
-  document.body.dataset.idle = '0';
-  $('view-caption').textContent = state.env === 'arm'
-    ? 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross) and arm.'
-    : 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue).';
+  const settings = state.settings;
+  const run = freshRun(settings.env);
+  state.run = run;
+  document.body.dataset.env = settings.env; // the stylesheet shows the area function for the vocal tract only
+  $('view-caption').textContent = CAPTIONS[settings.env] || '';
   drawCurve(true);
   const worker = makeWorker('runner');
-  app.runner = worker;
-  worker.onmessage = (event) => { if (app.runner === worker) onRunnerMessage(event.data); };
+  run.runner = worker;
+  worker.onmessage = (event) => { if (run.runner === worker) onRunnerMessage(event.data); };
   worker.onerror = (event) => {
     event.preventDefault();
-    if (app.runner === worker) runFailed(`the worker failed: ${event.message || 'unknown error'}`);
+    if (run.runner === worker) runFailed(`the worker failed: ${event.message || 'unknown error'}`);
   };
-  worker.onmessageerror = () => { if (app.runner === worker) runFailed('the worker sent a message the page cannot read'); };
-  app.seq++;
-  worker.postMessage({ type: 'start', module: app.module, env: state.env, config, seed: state.seed, evalEvery: EVAL_EVERY, seq: app.seq });
+  worker.onmessageerror = () => { if (run.runner === worker) runFailed('the worker sent a message the page cannot read'); };
+  run.seq++;
+  worker.postMessage({ type: 'start', module: state.wasm.module, env: settings.env, config, seed: settings.seed, evalEvery: EVAL_EVERY, seq: run.seq });
   worker.postMessage({ type: 'view' });
-  if (app.playing) command({ type: 'play' });
+  if (state.view.playing) command({ type: 'play' });
 }
 
 function runFailed(message) {
-  if (!document.body.dataset.ready) document.body.dataset.ready = 'error';
-  app.failed = true;
+  if (state.status === 'starting') state.status = 'error';
+  state.run.failed = true;
   setPlaying(false);
   showError('bar-error', `The run stopped: ${message}`);
 }
 
 function onRunnerMessage(m) {
   if (m.type === 'view') onView(m);
-  else if (m.type === 'started') app.runConfig = m.config;
+  else if (m.type === 'started') state.run.config = m.config;
   else if (m.type === 'failed') runFailed(m.message);
 }
 
 /** Keeps what a view brings, asks for the next one, updates the stats; drawing waits for the next frame. */
 function onView(v) {
-  app.runner.postMessage({ type: 'view' });
-  const c = app.cache;
+  const run = state.run;
+  run.runner.postMessage({ type: 'view' });
+  const c = run.layers;
   for (const k of ['density', 'joints', 'area', 'interest', 'ellipses', 'reachable', 'bounds', 'sensoryBounds', 'axes']) {
     if (v[k] !== undefined) c[k] = v[k];
   }
   for (const [updates, error] of v.evals) {
-    app.curve.updates.push(updates);
-    app.curve.errors.push(error);
-    app.nextEval = (Math.floor(updates / EVAL_EVERY) + 1) * EVAL_EVERY;
+    run.curve.updates.push(updates);
+    run.curve.errors.push(error);
+    run.nextEval = (Math.floor(updates / EVAL_EVERY) + 1) * EVAL_EVERY;
   }
-  app.snap = v.snap;
-  app.workerStats = v.stats;
-  app.dirty = true;
+  run.snap = v.snap;
+  run.stats = v.stats;
+  run.dirty = true;
+  run.idle = v.idle && v.seq === run.seq;
   const snap = v.snap;
   $('s-iteration').textContent = String(snap.iteration);
   $('s-updates').textContent = String(snap.updates);
   $('s-competence').textContent = fmt(snap.competence);
   $('s-coverage').textContent = `${(100 * snap.coverage).toFixed(1)} %`;
-  $('s-coverage').dataset.value = String(snap.coverage);
   $('s-error').textContent = fmt(snap.error);
-  document.body.dataset.iteration = String(snap.iteration);
-  document.body.dataset.updates = String(snap.updates);
-  document.body.dataset.runnerStepMs = String(v.stats.stepMs); // cumulative, for the speed test
-  document.body.dataset.runnerBusyMs = String(v.stats.busyMs);
-  document.body.dataset.idle = v.idle && v.seq === app.seq ? '1' : '0';
-  if (!app.playing || !document.body.dataset.ready) render();
-  if (!document.body.dataset.ready) document.body.dataset.ready = '1'; // the lab has shown its first view
+  const first = state.status === 'starting';
+  if (!state.view.playing || first) render();
+  if (first) state.status = 'ready'; // the lab has shown its first view
 }
 
+/** Play (true) or pause (false). */
 function setPlaying(on) {
-  const wasPlaying = app.playing;
-  app.playing = on;
+  const wasPlaying = state.view.playing;
+  state.view.playing = on;
   // Pausing drops the runner's pending iterations and brings the throttled layers up to date.
   if (on !== wasPlaying) command({ type: on ? 'play' : 'pause' });
   $('play').textContent = on ? 'Pause' : 'Play';
   $('play').setAttribute('aria-pressed', on ? 'true' : 'false');
-  app.perf = null; // a new measurement window starts with the next frame
+  state.view.perf = null; // a new measurement window starts with the next frame
 }
 
 function fmt(v, digits = 3) {
@@ -240,24 +230,27 @@ function fmt(v, digits = 3) {
 /** Step (button, →): exactly one frame's iterations, then the result is shown. */
 function stepOnce() {
   setPlaying(false);
-  command({ type: 'step', n: app.state.speed });
+  command({ type: 'step', n: state.settings.speed });
 }
 
+/** Draws the learning curve when it changed (or always, `force`). */
 function drawCurve(force) {
-  const strategy = app.snap ? app.snap.strategy : app.state.strategy;
-  const key = `${app.curve.updates.length}/${strategy}/${app.nextEval}`;
-  if (!force && key === app.cache.curveKey) return;
-  app.cache.curveKey = key;
-  drawCurves($('curve'), [{ label: STRATEGY_LABELS[strategy], color: STRATEGY_COLORS[strategy], x: app.curve.updates, y: app.curve.errors }], { xmax: app.nextEval });
+  const run = state.run;
+  const info = strategyInfo(run.snap ? run.snap.strategy : state.settings.strategy);
+  const key = `${run.curve.updates.length}/${info.name}/${run.nextEval}`;
+  if (!force && key === state.view.curveKey) return;
+  state.view.curveKey = key;
+  drawCurves($('curve'), [{ label: info.label, color: info.colour, x: run.curve.updates, y: run.curve.errors }], { xmax: run.nextEval });
 }
 
 /** Draws the last view received (nothing before the run's first view). */
 function render() {
-  app.dirty = false;
-  const snap = app.snap;
-  const c = app.cache;
+  const run = state.run;
+  run.dirty = false;
+  const snap = run.snap;
+  const c = run.layers;
   if (!snap || !c.bounds) return;
-  const sagg = snap.strategy.startsWith('sagg');
+  const info = strategyInfo(snap.strategy);
   drawView($('view'), {
     env: snap.env,
     bounds: c.bounds,
@@ -268,10 +261,11 @@ function render() {
     reachable: snap.env === 'vocal' ? c.reachable : null,
     ellipses: snap.env === 'vocal' ? c.ellipses : null,
     joints: snap.env === 'arm' ? c.joints : null,
-    // S((x, y)) of the last iteration: the goal (SAGG) or the forward prediction (ACTUATOR-RIAC);
-    // nothing during the bootstrap (competence null) or for ACTUATOR-RANDOM, which predicts nothing.
-    goal: snap.goal && snap.competence !== null && snap.strategy !== 'actuator-random' ? snap.goal : null,
-    goalLabel: sagg ? 'current goal' : 'prediction of s',
+    // S((x, y)) of the last iteration: the goal (goal babbling) or the forward prediction (an
+    // active motor strategy); nothing during the bootstrap (competence null) or for a random
+    // motor strategy, which predicts nothing.
+    goal: snap.goal && snap.competence !== null && (info.goal || info.active) ? snap.goal : null,
+    goalLabel: info.goal ? 'current goal' : 'prediction of s',
     reached: snap.reached,
   });
   if (snap.env === 'vocal') drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
@@ -284,73 +278,73 @@ function render() {
  * would only take CPU time from the runner). The runner never blocks this thread, so the
  * page keeps its frame rate whatever an update costs; new views arrive at most once per
  * chunk of iterations, about once per update when the runner is the bottleneck.
- * Measured per second while playing: it/s (the runner's iterations), fps (this thread's
- * animation frames), vps (frames that drew a new view), ms per frame drawing.
+ * Measured per second while playing (state.view.measured): it/s (the runner's iterations),
+ * fps (this thread's animation frames), vps (frames that drew a new view), ms per frame drawing.
+ * @param {DOMHighResTimeStamp} now
  */
 function frame(now) {
-  if (app.playing && app.runner && !app.failed) {
-    app.runner.postMessage({ type: 'budget', n: app.state.speed });
-    const fresh = app.dirty;
+  const { run, view } = state;
+  if (view.playing && run.runner && !run.failed) {
+    run.runner.postMessage({ type: 'budget', n: state.settings.speed });
+    const fresh = run.dirty;
     const t0 = performance.now();
     if (fresh) render();
     const t1 = performance.now();
-    const t = app.totals;
+    const t = view.totals;
     t.frames++;
     if (fresh) t.views++;
-    document.body.dataset.frames = String(t.frames);
-    document.body.dataset.views = String(t.views);
-    const it = app.snap ? app.snap.iteration : 0;
-    const stats = app.workerStats || { stepMs: 0, busyMs: 0 };
-    if (!app.perf) app.perf = { t0: now, iters0: it, frames: 0, views: 0, drawMs: 0, stepMs0: stats.stepMs };
-    const p = app.perf;
+    const it = run.snap ? run.snap.iteration : 0;
+    const stats = run.stats;
+    if (!view.perf) view.perf = { t0: now, iters0: it, frames: 0, views: 0, drawMs: 0, stepMs0: stats.stepMs };
+    const p = view.perf;
     p.drawMs += t1 - t0;
     p.frames++;
     if (fresh) p.views++;
     const dt = now - p.t0;
     if (dt >= 1000) {
-      const ips = ((it - p.iters0) * 1000) / dt;
-      const fps = (p.frames * 1000) / dt;
-      document.body.dataset.stepMs = String((stats.stepMs - p.stepMs0) / p.frames); // the runner's stepping time per frame
-      document.body.dataset.drawMs = String(p.views ? p.drawMs / p.views : 0); // per frame that drew
-      document.body.dataset.vps = String((p.views * 1000) / dt);
-      $('s-ips').textContent = `${Math.round(ips).toLocaleString('en')} it/s · ${Math.round(fps)} fps`;
-      document.body.dataset.ips = String(ips);
-      document.body.dataset.fps = String(fps);
-      app.perf = { t0: now, iters0: it, frames: 0, views: 0, drawMs: 0, stepMs0: stats.stepMs };
+      const m = view.measured;
+      m.ips = ((it - p.iters0) * 1000) / dt;
+      m.fps = (p.frames * 1000) / dt;
+      m.vps = (p.views * 1000) / dt;
+      m.stepMs = (stats.stepMs - p.stepMs0) / p.frames; // the runner's stepping time per frame
+      m.drawMs = p.views ? p.drawMs / p.views : 0; // per frame that drew
+      $('s-ips').textContent = `${Math.round(m.ips).toLocaleString('en')} it/s · ${Math.round(m.fps)} fps`;
+      view.perf = { t0: now, iters0: it, frames: 0, views: 0, drawMs: 0, stepMs0: stats.stepMs };
     }
-  } else if (app.dirty) {
+  } else if (run.dirty) {
     render();
   }
   requestAnimationFrame(frame);
 }
 
+function showEnvTabs(env) {
+  for (const b of envTabs()) b.setAttribute('aria-pressed', b.dataset.env === env ? 'true' : 'false');
+}
+
 function setEnv(env) {
-  app.state.env = env;
-  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-pressed', b.dataset.env === env ? 'true' : 'false');
+  state.settings.env = env;
+  showEnvTabs(env);
   reset();
 }
 
 // ---- comparison in a worker ------------------------------------------------
 
 /** The comparison's series from the core's summary (mean ± sd per evaluation point). */
-function compareSummary(summary) {
-  return summary.map((s) => ({
-    strategy: s.strategy,
-    label: STRATEGY_LABELS[s.strategy],
-    color: STRATEGY_COLORS[s.strategy],
-    x: s.updates,
-    y: s.error_mean,
-    sd: s.error_std,
-  }));
+function compareSeries(summary) {
+  return summary.map((s) => {
+    const info = strategyInfo(s.strategy);
+    return { strategy: s.strategy, label: info.label, color: info.colour, x: s.updates, y: s.error_mean, sd: s.error_std };
+  });
 }
 
-function stopWorker() {
-  if (app.worker) app.worker.terminate();
-  app.worker = null;
+function stopCompareWorker() {
+  if (state.compare.worker) state.compare.worker.terminate();
+  state.compare.worker = null;
   $('compare').disabled = false;
   $('cancel').disabled = true;
 }
 
+/** Compare strategies: every strategy of Table I over several seeds, in a worker of its own. */
 function startCompare() {
   showError('e-compare', '');
   const seeds = Math.round(Number($('c-seeds').value));
@@ -359,60 +353,57 @@ function startCompare() {
   if (!(seeds >= 1 && seeds <= 20)) return showError('e-compare', 'Seeds: between 1 and 20.');
   if (!(updates >= 1 && updates <= 2000)) return showError('e-compare', 'Updates: between 1 and 2000.');
   if (!(every >= 1 && every <= updates)) return showError('e-compare', 'Evaluate every: between 1 and the number of updates.');
-  const { params, errors } = configFromForm();
-  if (Object.keys(errors).length) return markFields(errors);
-  stopWorker();
-  const seed0 = app.state.seed;
+  const { params, errors } = paramsFromForm();
+  if (Object.keys(errors).length) return markParamInputs(commonFields(), errors);
+  stopCompareWorker();
+  const compare = state.compare;
+  const seed0 = state.settings.seed;
   const job = {
-    module: app.module,
-    env: app.state.env,
+    module: state.wasm.module,
+    env: state.settings.env,
     config: params,
-    strategies: STRATEGIES,
+    strategies: state.wasm.strategies.map((s) => s.name),
     seeds: Array.from({ length: seeds }, (_, i) => seed0 + i),
     updates,
     every,
   };
   const worker = makeWorker('worker');
-  app.worker = worker;
+  compare.worker = worker;
   $('compare').disabled = true;
   $('cancel').disabled = false;
   $('c-progress').value = 0;
   $('c-status').textContent = 'starting…';
-  document.body.dataset.compare = 'running';
-  const partial = [];
+  compare.status = 'running';
+  const failed = (message) => {
+    stopCompareWorker();
+    showError('e-compare', message);
+    compare.status = 'error';
+  };
   worker.onmessage = (event) => {
     const m = event.data;
     if (m.type === 'progress') {
       $('c-progress').value = m.done / m.total;
-      $('c-status').textContent = `${m.done} / ${m.total} updates (${STRATEGY_LABELS[m.strategy]}, seed ${m.seed}, ${m.updates} updates)`;
-      partial.push(m);
+      $('c-status').textContent = `${m.done} / ${m.total} updates (${strategyInfo(m.strategy).label}, seed ${m.seed}, ${m.updates} updates)`;
     } else if (m.type === 'result') {
-      stopWorker();
-      const series = compareSummary(m.summary);
-      app.compare = { job: { env: job.env, config: params, seeds: job.seeds, updates, every }, runs: m.runs, series };
+      stopCompareWorker();
+      const series = compareSeries(m.summary);
+      compare.result = { job: { env: job.env, config: params, seeds: job.seeds, updates, every }, runs: m.runs, series };
       drawCurves($('compare-plot'), series, { xmax: updates });
       $('c-progress').value = 1;
       $('c-status').textContent = `done: ${job.strategies.length} strategies × ${seeds} seeds`;
-      document.body.dataset.compare = 'done';
-      document.body.dataset.compareCurves = String(series.length);
+      compare.status = 'done';
     } else if (m.type === 'error') {
-      stopWorker();
-      showError('e-compare', m.message);
-      document.body.dataset.compare = 'error';
+      failed(m.message);
     }
   };
-  worker.onerror = (e) => {
-    stopWorker();
-    showError('e-compare', `The worker failed: ${e.message}`);
-    document.body.dataset.compare = 'error';
-  };
+  worker.onerror = (e) => failed(`The worker failed: ${e.message}`);
   worker.postMessage(job);
 }
 
 function cancelCompare() {
-  stopWorker();
+  stopCompareWorker();
   $('c-status').textContent = 'cancelled';
-  document.body.dataset.compare = 'cancelled';
+  state.compare.status = 'cancelled';
 }
 
 // ---- export ------------------------------------------------------------------
@@ -429,32 +420,35 @@ function download(name, blob) {
 }
 
 function baseName() {
-  const s = app.state;
+  const s = state.settings;
   return `babble-${s.env}-${s.strategy}-seed${s.seed}`;
 }
 
+/** The JSON export: the run (configuration, snapshot, learning curve) and the last comparison. */
 function results() {
+  const { settings, run, compare } = state;
   return {
     paper: 'Moulin-Frier & Oudeyer, ICDL-Epirob 2013',
-    env: app.state.env,
-    strategy: app.state.strategy,
-    seed: app.state.seed,
-    config: app.runConfig,
-    snapshot: app.snap,
-    learning_curve: app.curve.updates.map((u, i) => ({ updates: u, control_error: app.curve.errors[i] })),
-    comparison: app.compare ? { job: app.compare.job, runs: app.compare.runs } : null,
+    env: settings.env,
+    strategy: settings.strategy,
+    seed: settings.seed,
+    config: run.config,
+    snapshot: run.snap,
+    learning_curve: run.curve.updates.map((u, i) => ({ updates: u, control_error: run.curve.errors[i] })),
+    comparison: compare.result ? { job: compare.result.job, runs: compare.result.runs } : null,
     url: location.href,
   };
 }
 
 function exportCsv() {
+  const { settings, run, compare } = state;
   const rows = ['kind,env,strategy,seed,updates,control_error'];
-  for (let i = 0; i < app.curve.updates.length; i++) {
-    rows.push(`run,${app.state.env},${app.state.strategy},${app.state.seed},${app.curve.updates[i]},${app.curve.errors[i]}`);
+  for (let i = 0; i < run.curve.updates.length; i++) {
+    rows.push(`run,${settings.env},${settings.strategy},${settings.seed},${run.curve.updates[i]},${run.curve.errors[i]}`);
   }
-  if (app.compare) {
-    for (const r of app.compare.runs) {
-      for (let i = 0; i < r.updates.length; i++) rows.push(`compare,${app.compare.job.env},${r.strategy},${r.seed},${r.updates[i]},${r.errors[i]}`);
+  if (compare.result) {
+    for (const r of compare.result.runs) {
+      for (let i = 0; i < r.updates.length; i++) rows.push(`compare,${compare.result.job.env},${r.strategy},${r.seed},${r.updates[i]},${r.errors[i]}`);
     }
   }
   download(`${baseName()}.csv`, new Blob([rows.join('\n') + '\n'], { type: 'text/csv' }));
@@ -463,28 +457,30 @@ function exportCsv() {
 // ---- start -------------------------------------------------------------------
 
 function wire() {
-  $('play').addEventListener('click', () => setPlaying(!app.playing));
+  $('play').addEventListener('click', () => setPlaying(!state.view.playing));
   $('step').addEventListener('click', stepOnce);
   $('reset').addEventListener('click', () => { reset(); });
   $('strategy').addEventListener('change', () => reset());
   $('seed').addEventListener('change', () => reset());
   $('speed').addEventListener('change', () => {
     const v = readSpeed();
-    if (v !== null) { app.state.speed = v; writeUrlState(app.state, app.defaults); }
+    if (v !== null) { state.settings.speed = v; writeUrl(); }
   });
-  for (const b of document.querySelectorAll('.tabs button')) b.addEventListener('click', () => setEnv(b.dataset.env));
+  for (const b of envTabs()) b.addEventListener('click', () => setEnv(b.dataset.env));
   $('params').addEventListener('submit', (e) => { e.preventDefault(); reset(); });
-  for (const f of PARAM_FIELDS) {
-    $(`p-${f}`).addEventListener('input', () => {
+  for (const f of commonFields()) {
+    $(`p-${f.key}`).addEventListener('input', () => {
       // Validate as the user types: the core says what is wrong with which field.
-      const { params, errors } = configFromForm();
-      if (Object.keys(errors).length) return markFields(errors);
-      const lab = tryLab(Object.assign({}, app.state, { params }));
+      const { params, errors } = paramsFromForm();
+      if (Object.keys(errors).length) return markParamInputs(commonFields(), errors);
+      const lab = tryLab(Object.assign({}, state.settings, { params }));
       if (lab) lab.free();
     });
   }
   $('params-default').addEventListener('click', () => {
-    for (const f of PARAM_FIELDS) $(`p-${f}`).value = app.defaults[f];
+    // The paper's values: the common fields in the form, the others (from a link) dropped.
+    state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, state.wasm.defaults[f.key]]));
+    fillParamInputs(commonFields(), state.settings.params);
     reset();
   });
   $('compare').addEventListener('click', startCompare);
@@ -493,7 +489,7 @@ function wire() {
   $('export-csv').addEventListener('click', exportCsv);
   $('export-json').addEventListener('click', () => download(`${baseName()}.json`, new Blob([JSON.stringify(results(), null, 2)], { type: 'application/json' })));
   $('copy-link').addEventListener('click', async () => {
-    const url = writeUrlState(app.state, app.defaults);
+    const url = writeUrl();
     try {
       await navigator.clipboard.writeText(new URL(url, location.href).href);
       $('export-status').textContent = 'link copied';
@@ -502,11 +498,11 @@ function wire() {
     }
   });
   document.addEventListener('keydown', (e) => {
-    const t = e.target;
+    const t = /** @type {HTMLElement | null} */ (e.target);
     if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA')) return;
     if (e.code === 'Space' && !(t && t.tagName === 'BUTTON')) {
       e.preventDefault();
-      setPlaying(!app.playing);
+      setPlaying(!state.view.playing);
     } else if (e.code === 'ArrowRight') {
       e.preventDefault();
       stepOnce();
@@ -518,21 +514,29 @@ function wire() {
     resizeTimer = setTimeout(() => {
       render();
       drawCurve(true);
-      if (app.compare) drawCurves($('compare-plot'), app.compare.series, { xmax: app.compare.job.updates });
+      const r = state.compare.result;
+      if (r) drawCurves($('compare-plot'), r.series, { xmax: r.job.updates });
     }, 50);
   });
 }
 
+/** The controls the core's tables make: the strategies' options and the Advanced fold's rows. */
+function buildControls() {
+  const select = $('strategy');
+  select.replaceChildren(...state.wasm.strategies.map((s) => new Option(s.label, s.name)));
+  buildParamInputs($('param-grid'), commonFields());
+}
+
 async function main() {
   const { Lab, module } = await loadBabble();
-  app.Lab = Lab;
-  app.module = module;
-  app.defaults = Object.fromEntries(Lab.fields().map((f) => [f.key, f.default]));
-  const url = readUrlState(location.search);
+  setWasm(Lab, module);
+  buildControls();
+  const { fields, defaults, strategies } = state.wasm;
+  const url = readUrlState(location.search, { envs: envNames(), strategies: strategies.map((s) => s.name), fields });
   if (url.embed) document.body.classList.add('embed');
-  const params = {};
-  for (const f of PARAM_FIELDS) params[f] = url.params[f] !== undefined ? url.params[f] : app.defaults[f];
-  app.state = {
+  // Every common field (the URL's value or the paper's), and the other fields the URL gives.
+  const params = Object.assign(Object.fromEntries(commonFields().map((f) => [f.key, defaults[f.key]])), url.params);
+  state.settings = {
     env: url.env || 'arm',
     strategy: url.strategy || 'sagg-riac',
     seed: url.seed !== null ? url.seed : Lab.randomSeed(),
@@ -540,30 +544,30 @@ async function main() {
     params,
     embed: url.embed,
   };
-  $('strategy').value = app.state.strategy;
-  $('seed').value = String(app.state.seed);
-  $('speed').value = String(app.state.speed);
-  for (const f of PARAM_FIELDS) $(`p-${f}`).value = String(params[f]);
+  $('strategy').value = state.settings.strategy;
+  $('seed').value = String(state.settings.seed);
+  $('speed').value = String(state.settings.speed);
+  fillParamInputs(commonFields(), params);
   $('eval-every').textContent = String(EVAL_EVERY);
-  for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-pressed', b.dataset.env === app.state.env ? 'true' : 'false');
+  showEnvTabs(state.settings.env);
   wire();
   if (!reset()) {
     // A link with a refused parameter: show the messages, start from the paper's values.
     $('advanced').open = true;
   }
-  if (!app.runner) {
+  if (!state.run.runner) {
     // Keep the refused values and their messages in the form; run the paper's values meanwhile.
-    for (const f of PARAM_FIELDS) app.state.params[f] = app.defaults[f];
-    startRun({ strategy: app.state.strategy });
+    state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, defaults[f.key]]));
+    startRun({ strategy: state.settings.strategy });
   }
   drawCurves($('compare-plot'), [], { xmax: 100 });
   requestAnimationFrame(frame);
   setPlaying(url.play || url.embed);
-  // document.body.dataset.ready is set when the runner's first view has been drawn.
+  // state.status becomes 'ready' when the runner's first view has been drawn.
 }
 
 main().catch((e) => {
-  document.body.dataset.ready = 'error';
+  state.status = 'error';
   showError('bar-error', `The lab could not start: ${errorMessage(e)}`);
   console.error(e);
 });

@@ -1,39 +1,113 @@
-// The page state lives in the URL, so that a link reproduces a run.
+// The page's state: one object, in four parts. `wasm` is what the core says once
+// loaded (its tables of strategies and fields, read, never retyped here); `settings`
+// the run the URL holds; `run` the run in progress; `view` the clock and its
+// measurements; `compare` the strategy comparison. The UI code changes this object
+// and reads it back; the end-to-end tests read it through js/testhook.js only.
 
-export const PARAM_FIELDS = ['k_sm', 'sm_step', 'alpha_start', 'alpha_end', 'planned_updates', 'k_i', 'im_step'];
-export const STRATEGIES = ['actuator-random', 'actuator-riac', 'sagg-random', 'sagg-riac'];
-export const ENVS = ['arm', 'vocal'];
+/**
+ * @typedef {wasm_bindgen.Lab} Lab  One run in the core (the wasm handle; free it).
+ * @typedef {typeof wasm_bindgen.Lab} LabClass  The class, with its static tables.
+ * @typedef {{key: string, path: string, kind: 'count' | 'real', symbol: string, help: string, common: boolean, default: number}} FieldInfo
+ *   One row of `Lab.fields()`: `key` is the flat key of a config object and of the URL.
+ * @typedef {{name: string, label: string, colour: string, goal: boolean, active: boolean}} StrategyInfo
+ *   One row of `Lab.strategies()`: `label` the paper's name, `colour` the one every figure uses,
+ *   `goal` for goal babbling (SAGG), `active` for an interest model (RIAC).
+ * @typedef {{env: string, strategy: string, iteration: number, eval_every: number, updates: number,
+ *   planned_updates: number, sm_step: number, goal: number[] | null, reached: number[] | null,
+ *   competence: number | null, coverage: number, error: number | null, error_updates: number | null}} Snapshot
+ *   What `lab.snapshot()` returns.
+ * @typedef {{env: string, strategy: string, seed: number, speed: number, params: Record<string, number>, embed: boolean}} Settings
+ *   The run the URL holds: `params` has every common field and the other fields the URL gave.
+ * @typedef {{stepMs: number, busyMs: number}} RunnerStats  The runner's cumulative timings, ms.
+ */
 
-/** Reads { env, strategy, seed, speed, params, embed, play } from the query string (missing → null). */
-export function readUrlState(search) {
-  const q = new URLSearchParams(search);
-  const params = {};
-  for (const f of PARAM_FIELDS) {
-    if (q.has(f) && q.get(f) !== '') params[f] = Number(q.get(f));
-  }
-  const env = ENVS.includes(q.get('env')) ? q.get('env') : null;
-  const strategy = STRATEGIES.includes(q.get('strategy')) ? q.get('strategy') : null;
-  const seed = q.has('seed') && /^\d+$/.test(q.get('seed')) ? Number(q.get('seed')) : null;
-  const speed = q.has('speed') && /^\d+$/.test(q.get('speed')) ? Number(q.get('speed')) : null;
-  return { env, strategy, seed, speed, params, embed: q.get('embed') === '1', play: q.get('play') === '1' };
+export const EVAL_EVERY = 10; // updates between two evaluations of the learning curve
+
+/** A run before its first view: what `startRun` resets. */
+export function freshRun(env) {
+  return {
+    env, // the environment of the run started
+    /** @type {Worker | null} the worker owning the running Lab (js/runner.js) */
+    runner: null,
+    seq: 0, // the last command sent to the runner
+    idle: false, // the runner has done all it was asked and the page shows it
+    failed: false,
+    /** @type {object | null} the configuration in use (nested), as the runner's Lab reports it */
+    config: null,
+    /** @type {Snapshot | null} the snapshot of the last view received */
+    snap: null,
+    /** @type {RunnerStats} */
+    stats: { stepMs: 0, busyMs: 0 },
+    curve: { /** @type {number[]} */ updates: [], /** @type {number[]} */ errors: [] },
+    nextEval: EVAL_EVERY, // the updates of the next evaluation (the curve's x range)
+    /** @type {Record<string, any>} the layers of the last views received (each view updates some) */
+    layers: {},
+    dirty: false, // a view arrived since the last drawing
+  };
 }
 
-/** Writes the state into the URL (replaceState: no history entry per change). */
-export function writeUrlState(s, defaults) {
-  const q = new URLSearchParams();
-  q.set('env', s.env);
-  q.set('strategy', s.strategy);
-  q.set('seed', String(s.seed));
-  q.set('speed', String(s.speed));
-  for (const f of PARAM_FIELDS) {
-    if (s.params[f] !== undefined && s.params[f] !== defaults[f]) q.set(f, String(s.params[f]));
-  }
-  if (s.embed) q.set('embed', '1');
-  const url = `${location.pathname}?${q.toString()}${location.hash}`;
-  try {
-    history.replaceState(null, '', url);
-  } catch (_) {
-    // file:// pages in some browsers refuse replaceState; the state just is not in the URL then.
-  }
-  return url;
+export const state = {
+  /** 'starting', then 'ready' once the first view is shown, or 'error'. */
+  status: 'starting',
+  wasm: {
+    /** @type {LabClass | null} */
+    Lab: null,
+    /** @type {WebAssembly.Module | null} the compiled module, sent to the workers */
+    module: null,
+    /** @type {StrategyInfo[]} Table I, in its order */
+    strategies: [],
+    /** @type {FieldInfo[]} every numeric configuration field */
+    fields: [],
+    /** @type {Record<string, number>} the paper's value of each field */
+    defaults: {},
+  },
+  /** @type {Settings | null} */
+  settings: null,
+  run: freshRun('arm'),
+  view: {
+    playing: false,
+    curveKey: '', // what the learning curve shows, to redraw it only when it changes
+    /** @type {null | {t0: number, iters0: number, frames: number, views: number, drawMs: number, stepMs0: number}} */
+    perf: null, // the current one-second measurement window
+    totals: { frames: 0, views: 0 }, // animation frames while playing, and those that drew a new view
+    // the last full second's measurements: the runner's iterations/s, frames/s, frames/s that drew a
+    // new view, the runner's stepping ms per frame, ms per frame that drew
+    measured: { ips: 0, fps: 0, vps: 0, stepMs: 0, drawMs: 0 },
+  },
+  compare: {
+    /** @type {Worker | null} */
+    worker: null,
+    /** 'idle' | 'running' | 'done' | 'cancelled' | 'error' */
+    status: 'idle',
+    /** @type {null | {job: object, runs: object[], series: object[]}} */
+    result: null,
+  },
+};
+
+/**
+ * Reads the core's tables once the wasm is initialised.
+ * @param {LabClass} Lab
+ * @param {WebAssembly.Module} module
+ */
+export function setWasm(Lab, module) {
+  const w = state.wasm;
+  w.Lab = Lab;
+  w.module = module;
+  w.strategies = Lab.strategies();
+  w.fields = Lab.fields();
+  w.defaults = Object.fromEntries(w.fields.map((f) => [f.key, f.default]));
+}
+
+/** The fields the Advanced fold shows (the paper's parameters), in the core's order. */
+export function commonFields() {
+  return state.wasm.fields.filter((f) => f.common);
+}
+
+/**
+ * A strategy's row of Table I (its label and colour).
+ * @param {string} name
+ * @returns {StrategyInfo}
+ */
+export function strategyInfo(name) {
+  return state.wasm.strategies.find((s) => s.name === name) || { name, label: name, colour: '#888888', goal: false, active: false };
 }

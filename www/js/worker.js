@@ -1,8 +1,9 @@
-// "Compare strategies": runs the four strategies of Table I over several seeds
-// off the main thread. A classic worker: served, it imports the wasm glue;
-// in the single-file build the glue is prepended to this source.
-// Message in: { module (WebAssembly.Module), env, config, strategies, seeds: [..],
-//               updates, every }. Messages out: { type: 'progress', done, total (in updates),
+// "Compare strategies": runs the strategies it is given (the page sends the names
+// of Lab.strategies(), Table I) over several seeds off the main thread. A classic
+// worker: served, it imports the wasm glue; in the single-file build the glue is
+// prepended to this source.
+// Message in: { module (WebAssembly.Module), env, config (flat), strategies: [name, …],
+//               seeds: [..], updates, every }. Messages out: { type: 'progress', done, total (in updates),
 //               strategy, seed, updates, error } after each evaluation,
 //               { type: 'result', runs: [{strategy, seed, curve, updates: [..], errors: [..]}],
 //                 summary: [{strategy, updates, error_mean, error_std, …}] } (the core's summary),
@@ -10,6 +11,12 @@
 /* global wasm_bindgen, importScripts */
 if (typeof wasm_bindgen === 'undefined') importScripts('../pkg/babble_web.js');
 
+/**
+ * @typedef {{module: WebAssembly.Module, env: string, config: Record<string, number>,
+ *   strategies: string[], seeds: number[], updates: number, every: number}} CompareJob
+ */
+
+/** @param {MessageEvent<CompareJob>} event */
 self.onmessage = async (event) => {
   const job = event.data;
   try {
@@ -22,6 +29,7 @@ self.onmessage = async (event) => {
     for (const strategy of job.strategies) {
       for (const seed of job.seeds) {
         const config = Object.assign({}, job.config, { strategy, planned_updates: job.updates });
+        /** @type {wasm_bindgen.Lab} */
         const lab = new Lab(job.env, config, seed, job.every);
         let t = performance.now();
         while (!lab.isFinished()) {

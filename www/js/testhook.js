@@ -1,0 +1,39 @@
+// The one door of the end-to-end tests (tests/e2e/) into the page: a read-only summary
+// of the page's state, computed when asked. The page itself never reads it.
+
+/** @typedef {typeof import('./state.js').state} PageState */
+
+/**
+ * Installs `window.__babbleTestHook`: `snapshot()` returns plain values —
+ * `ready` ('starting' | 'ready' once the first view is shown | 'error'), the `env` of the
+ * run started, the `iteration`, `updates` and `coverage` of the view shown (0 before the
+ * first), `idle` (the runner has done all the page asked and the page shows it), the clock's
+ * `frames` and `views` (animation frames while playing, and those that drew a new view),
+ * `drawMs` (ms per frame that drew, over the last second), the runner's cumulative
+ * `runnerStepMs` and `runnerBusyMs`, and the comparison's `compare` status and
+ * `compareCurves` (series drawn).
+ * @param {PageState} state
+ */
+export function installTestHook(state) {
+  globalThis.__babbleTestHook = Object.freeze({
+    snapshot() {
+      const { run, view, compare } = state;
+      const snap = run.snap;
+      return {
+        ready: state.status,
+        env: run.env,
+        iteration: snap ? snap.iteration : 0,
+        updates: snap ? snap.updates : 0,
+        coverage: snap ? snap.coverage : 0,
+        idle: run.idle,
+        frames: view.totals.frames,
+        views: view.totals.views,
+        drawMs: view.measured.drawMs,
+        runnerStepMs: run.stats.stepMs,
+        runnerBusyMs: run.stats.busyMs,
+        compare: compare.status,
+        compareCurves: compare.result ? compare.result.series.length : 0,
+      };
+    },
+  });
+}
