@@ -339,6 +339,46 @@ test('the state lives in the URL: a link reproduces the run', async () => {
   });
 });
 
+test('the controls come from the core: its strategies, its common fields, and any field from the URL', async () => {
+  await withPage('fields', '/?env=arm&strategy=sagg-random&seed=12&speed=50&k_sm=10&sm_max_iter=50', {}, async (t) => {
+    const { strategies, fields } = await t.page.evaluate(() => ({ strategies: wasm_bindgen.Lab.strategies(), fields: wasm_bindgen.Lab.fields() })); // eslint-disable-line no-undef
+    // The strategy menu is Table I as the core gives it (names and the paper's labels).
+    const options = await t.page.$$eval('#strategy option', (els) => els.map((e) => [e.value, e.textContent]));
+    assert.deepEqual(options, strategies.map((x) => [x.name, x.label]));
+    // The Advanced fold has one input per common field, in the core's order, with its help.
+    const common = fields.filter((f) => f.common);
+    assert.ok(common.length >= 7, `only ${common.length} common fields`);
+    const inputs = await t.page.$$eval('#params .grid input', (els) => els.map((e) => [e.name, e.title]));
+    assert.deepEqual(inputs, common.map((f) => [f.key, f.help]));
+    assert.equal(await t.page.inputValue('#p-k_sm'), '10');
+    // A field the fold does not show, given by the URL, reaches the run and stays in the URL.
+    const hidden = fields.find((f) => f.key === 'sm_max_iter');
+    assert.ok(hidden && !hidden.common, 'sm_max_iter is not a field the fold leaves out');
+    assert.equal(await t.page.$('#p-sm_max_iter'), null);
+    await t.page.click('#step');
+    await settle(t.page);
+    const value = (config, path) => path.split('.').reduce((o, k) => o[k], config);
+    const a = await exportJson(t.page);
+    assert.equal(value(a.config, hidden.path), 50);
+    assert.equal(value(a.config, 'sensorimotor.k_sm'), 10);
+    await t.page.selectOption('#strategy', 'actuator-riac');
+    const href = await t.page.evaluate(() => location.search);
+    assert.match(href, /sm_max_iter=50/);
+    assert.match(href, /k_sm=10/);
+    await t.page.click('#step');
+    await settle(t.page);
+    const b = await exportJson(t.page);
+    assert.equal(b.strategy, 'actuator-riac');
+    assert.equal(value(b.config, hidden.path), 50);
+    // "Paper defaults" brings every field back to the paper's values, the hidden one too.
+    await t.page.click('#advanced summary');
+    await t.page.click('#params-default');
+    const plain = await t.page.evaluate(() => location.search);
+    assert.doesNotMatch(plain, /sm_max_iter|k_sm/);
+    assert.equal(await t.page.inputValue('#p-k_sm'), String(common.find((f) => f.key === 'k_sm').default));
+  });
+});
+
 test('the single-file build dist/babble.html loads from file:// and runs the comparison', async () => {
   const file = join(root, 'dist/babble.html');
   await stat(file).catch(() => { throw new Error('dist/babble.html is missing: run `make dist`'); });
