@@ -348,7 +348,7 @@ test('the controls come from the core: its strategies, its common fields, and an
     // The Advanced fold has one input per common field, in the core's order, with its help.
     const common = fields.filter((f) => f.common);
     assert.ok(common.length >= 7, `only ${common.length} common fields`);
-    const inputs = await t.page.$$eval('#params .grid input', (els) => els.map((e) => [e.name, e.title]));
+    const inputs = await t.page.$$eval('#params .grid input, #params .grid select', (els) => els.map((e) => [e.name, e.title]));
     assert.deepEqual(inputs, common.map((f) => [f.key, f.help]));
     assert.equal(await t.page.inputValue('#p-k_sm'), '10');
     // A field the fold does not show, given by the URL, reaches the run and stays in the URL.

@@ -26,12 +26,24 @@ export function buildParamInputs(grid, fields) {
     label.htmlFor = `p-${f.key}`;
     label.title = f.help;
     label.append(...symbolNodes(f.symbol));
-    const input = document.createElement('input');
+    let input;
+    if (f.kind === 'choice') {
+      // A named choice (the interest model): a menu of the core's names.
+      input = document.createElement('select');
+      for (const name of f.options) {
+        const o = document.createElement('option');
+        o.value = name;
+        o.textContent = name;
+        input.append(o);
+      }
+    } else {
+      input = document.createElement('input');
+      input.type = 'number';
+      input.step = f.kind === 'count' ? '1' : 'any';
+      input.inputMode = f.kind === 'count' ? 'numeric' : 'decimal';
+    }
     input.id = `p-${f.key}`;
     input.name = f.key;
-    input.type = 'number';
-    input.step = f.kind === 'count' ? '1' : 'any';
-    input.inputMode = f.kind === 'count' ? 'numeric' : 'decimal';
     input.title = f.help;
     input.setAttribute('aria-describedby', `h-${f.key}`);
     const note = document.createElement('div');
@@ -73,7 +85,10 @@ export function readParamInputs(fields) {
   const errors = {};
   for (const f of fields) {
     const raw = $(`p-${f.key}`).value.trim();
-    if (raw === '' || !Number.isFinite(Number(raw))) errors[f.key] = 'enter a number';
+    if (f.kind === 'choice') {
+      if (f.options.includes(raw)) params[f.key] = raw;
+      else errors[f.key] = `choose one of ${f.options.join(', ')}`;
+    } else if (raw === '' || !Number.isFinite(Number(raw))) errors[f.key] = 'enter a number';
     else params[f.key] = Number(raw);
   }
   return { params, errors };

@@ -7,7 +7,7 @@
 /**
  * @typedef {wasm_bindgen.Lab} Lab  One run in the core (the wasm handle; free it).
  * @typedef {typeof wasm_bindgen.Lab} LabClass  The class, with its static tables.
- * @typedef {{key: string, path: string, kind: 'count' | 'real', symbol: string, help: string, common: boolean, default: number}} FieldInfo
+ * @typedef {{key: string, path: string, kind: 'count' | 'real' | 'choice', symbol: string, help: string, common: boolean, default: number | string, options: string[]}} FieldInfo
  *   One row of `Lab.fields()`: `key` is the flat key of a config object and of the URL.
  * @typedef {{name: string, label: string, colour: string, goal: boolean, active: boolean}} StrategyInfo
  *   One row of `Lab.strategies()`: `label` the paper's name, `colour` the one every figure uses,
@@ -56,7 +56,7 @@ export const state = {
     module: null,
     /** @type {StrategyInfo[]} Table I, in its order */
     strategies: [],
-    /** @type {FieldInfo[]} every numeric configuration field */
+    /** @type {FieldInfo[]} every configuration field (numbers and named choices) */
     fields: [],
     /** @type {Record<string, number>} the paper's value of each field */
     defaults: {},

@@ -20,7 +20,7 @@ export function readUrlState(search, known) {
   /** @type {Record<string, number>} */
   const params = {};
   for (const f of known.fields) {
-    if (q.has(f.key) && q.get(f.key) !== '') params[f.key] = Number(q.get(f.key));
+    if (q.has(f.key) && q.get(f.key) !== '') params[f.key] = f.kind === 'choice' ? q.get(f.key) : Number(q.get(f.key));
   }
   const env = known.envs.includes(q.get('env')) ? q.get('env') : null;
   const strategy = known.strategies.includes(q.get('strategy')) ? q.get('strategy') : null;

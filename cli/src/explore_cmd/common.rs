@@ -69,6 +69,12 @@ impl Args for ModelArgs {
                 .long(f.key.replace('_', "-"))
                 .help(format!("{}: {}", f.symbol, f.help))
                 .help_heading("Model");
+            // `--interest tree` reads as the paper's vocabulary.
+            let arg = if f.key == "interest_model" {
+                arg.visible_alias("interest")
+            } else {
+                arg
+            };
             cmd = cmd.arg(match f.kind {
                 FieldKind::Count => arg.value_name("N").value_parser(clap::value_parser!(usize)),
                 FieldKind::Real => arg.value_name("X").value_parser(clap::value_parser!(f64)),

@@ -199,7 +199,8 @@ impl Default for SensorimotorConfig {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct InterestConfig {
-    /// Which interest model the active strategies use (key `interest`).
+    /// Which interest model the active strategies use (key `interest_model`;
+    /// on the command line also `--interest`).
     pub model: InterestModelKind,
     /// The options of the `gmm-progress` model (keys `progress_weights`,
     /// `progress_time`, `zscore`).
@@ -261,7 +262,7 @@ impl InterestModelKind {
     }
 }
 
-/// The names the `interest` key takes: the three models, and two presets of
+/// The names the `interest_model` key takes: the three models, and two presets of
 /// `gmm-progress` — `paper` (Section IV as written) and `authors-2014` (the
 /// authors' later implementation, [`GmmProgressOptions::AUTHORS_2014`]).
 pub const INTEREST_NAMES: &[&str] = &[
@@ -477,7 +478,7 @@ pub const FIELDS: &[Field] = {
             false,
         ),
         field(
-            "interest",
+            "interest_model",
             "interest.model",
             Choice(INTEREST_NAMES),
             "interest model",
@@ -572,7 +573,7 @@ impl Config {
     pub fn get_choice(&self, key: &str) -> Option<&'static str> {
         let g = &self.interest.gmm;
         Some(match key {
-            "interest" => self.interest.model.name(),
+            "interest_model" => self.interest.model.name(),
             "progress_weights" => g.weights.name(),
             "progress_time" => g.time.name(),
             "zscore" => SWITCH_NAMES[usize::from(g.zscore)],
@@ -581,7 +582,7 @@ impl Config {
     }
 
     /// Sets the named-choice field `key` to `name` (see [`FIELDS`]); the
-    /// `interest` presets `paper` and `authors-2014` also set the
+    /// `interest_model` presets `paper` and `authors-2014` also set the
     /// `gmm-progress` options. An unknown key or name is an error naming the key.
     pub fn set_choice(&mut self, key: &str, name: &str) -> Result<(), Error> {
         let f = field_of(key).ok_or_else(|| unknown_key(key))?;
@@ -597,14 +598,14 @@ impl Config {
         }
         let i = &mut self.interest;
         match (f.key, name) {
-            ("interest", "gmm-progress") => i.model = InterestModelKind::GmmProgress,
-            ("interest", "tree") => i.model = InterestModelKind::Tree,
-            ("interest", "discretized") => i.model = InterestModelKind::Discretized,
-            ("interest", "paper") => {
+            ("interest_model", "gmm-progress") => i.model = InterestModelKind::GmmProgress,
+            ("interest_model", "tree") => i.model = InterestModelKind::Tree,
+            ("interest_model", "discretized") => i.model = InterestModelKind::Discretized,
+            ("interest_model", "paper") => {
                 i.model = InterestModelKind::GmmProgress;
                 i.gmm = GmmProgressOptions::default();
             }
-            ("interest", _) => {
+            ("interest_model", _) => {
                 i.model = InterestModelKind::GmmProgress;
                 i.gmm = GmmProgressOptions::AUTHORS_2014;
             }
@@ -1061,14 +1062,14 @@ mod tests {
     #[test]
     fn interest_presets_set_the_models_options() {
         let mut c = Config::default();
-        assert_eq!(c.get_choice("interest"), Some("gmm-progress"));
-        c.set_choice("interest", "authors-2014").unwrap();
+        assert_eq!(c.get_choice("interest_model"), Some("gmm-progress"));
+        c.set_choice("interest_model", "authors-2014").unwrap();
         assert_eq!(c.interest.gmm, GmmProgressOptions::AUTHORS_2014);
         assert_eq!(c.get_choice("zscore"), Some("on"));
-        c.set_choice("interest", "tree").unwrap();
+        c.set_choice("interest_model", "tree").unwrap();
         assert_eq!(c.interest.model, InterestModelKind::Tree);
         assert_eq!(c.interest.gmm, GmmProgressOptions::AUTHORS_2014, "kept");
-        c.set_choice("interest", "paper").unwrap();
+        c.set_choice("interest_model", "paper").unwrap();
         assert_eq!(c.interest, InterestConfig::default());
     }
 

@@ -654,8 +654,13 @@ mod tests {
     /// wrong sign, conditioning on the wrong dimension; x does not move with
     /// time here, so the value of τ⁺ is checked by `time_normalisation`).
     fn share_of_progressing_half(sign: f64) -> f64 {
+        share_of_progressing_half_with(sign, GmmProgressOptions::default())
+    }
+
+    fn share_of_progressing_half_with(sign: f64, options: GmmProgressOptions) -> f64 {
         let (sm_step, im_step, k_i, update) = (100, 12, 12, 13);
         let mut m = InterestModel::new(2, sm_step * im_step);
+        m.options = options;
         let mut rng = crate::prng(11);
         // Lots after updates 1 … 12: iterations 100 … 1299, t = (i + 1) / sm_step ∈ (1, 13].
         for i in sm_step..(update * sm_step) {
@@ -697,6 +702,51 @@ mod tests {
         assert!(up > 0.8, "share of draws where competence rises: {up}");
         let down = share_of_progressing_half(-1.0);
         assert!(down < 0.3, "share of draws where competence falls: {down}");
+    }
+
+    /// Every variant on the same synthetic windows: the positive-only rules
+    /// draw where competence rises and avoid where it falls; the absolute rule
+    /// goes where competence changes, up or down; exp(Σ_tc) prefers the rising
+    /// half without avoiding the falling one.
+    #[test]
+    fn each_variant_follows_its_rule() {
+        use ProgressTime::*;
+        use ProgressWeights::*;
+        for time in [NextUpdate, WindowEnd, PlusOneSd, Marginal] {
+            for zscore in [false, true] {
+                for weights in [PositiveCovariance, PositiveCorrelation] {
+                    let o = GmmProgressOptions {
+                        weights,
+                        time,
+                        zscore,
+                    };
+                    let up = share_of_progressing_half_with(1.0, o);
+                    let down = share_of_progressing_half_with(-1.0, o);
+                    assert!(
+                        up > 0.75 && down < 0.3,
+                        "{o:?}: rising {up}, falling {down}"
+                    );
+                }
+                let o = GmmProgressOptions {
+                    weights: AbsoluteCovariance,
+                    time,
+                    zscore,
+                };
+                let up = share_of_progressing_half_with(1.0, o);
+                let down = share_of_progressing_half_with(-1.0, o);
+                assert!(
+                    up > 0.75 && down > 0.75,
+                    "{o:?}: rising {up}, falling {down}"
+                );
+            }
+        }
+        let o = GmmProgressOptions::AUTHORS_2014;
+        let up = share_of_progressing_half_with(1.0, o);
+        let down = share_of_progressing_half_with(-1.0, o);
+        assert!(
+            up > 0.5 && down < 0.5 && up > down + 0.05,
+            "{o:?}: rising {up}, falling {down}"
+        );
     }
 
     #[test]
