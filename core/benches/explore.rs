@@ -8,7 +8,8 @@
 //! ```
 //! Each line splits the time into the iterations proper (lines 3–6 of
 //! Algorithm 1: interest draw, conditional sample, execution) and the
-//! updates (incremental EM on the lot, conditioner, interest EM).
+//! updates (incremental EM on the lot, conditioner, interest EM). The active
+//! strategies are timed with each interest model (`paper`, `tree`, `discretized`).
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -57,12 +58,14 @@ fn envs() -> [(&'static str, AnyEnv); 2] {
 fn timed(
     env: &AnyEnv,
     strategy: Strategy,
+    interest: &str,
     updates: usize,
     planned: usize,
 ) -> (Duration, Duration, usize, usize) {
-    let config = Config::paper(strategy)
+    let mut config = Config::paper(strategy)
         .with("planned_updates", (planned) as f64)
         .unwrap();
+    config.set_choice("interest_model", interest).unwrap();
     let sm = config.sensorimotor.sm_step;
     let mut e = Explorer::new(env.clone(), config, 1).unwrap();
     let (mut it, mut up, mut allocs) = (Duration::ZERO, Duration::ZERO, 0);
@@ -92,28 +95,47 @@ fn main() {
         "{updates} updates (400 iterations each) per run; planned_updates = 500 (the paper's α schedule)"
     );
     println!(
-        "{:<6} {:<16} {:>10} {:>13} {:>10} {:>9} {:>12}",
-        "env", "strategy", "iter/s", "µs/iteration", "ms/update", "total s", "allocs/iter"
+        "{:<6} {:<16} {:<13} {:>10} {:>13} {:>10} {:>9} {:>12}",
+        "env",
+        "strategy",
+        "interest",
+        "iter/s",
+        "µs/iteration",
+        "ms/update",
+        "total s",
+        "allocs/iter"
     );
     for (name, env) in envs() {
         for strategy in Strategy::ALL {
-            let (it, up, n, allocs) = timed(&env, strategy, updates, 500);
-            let total = (it + up).as_secs_f64();
-            println!(
-                "{name:<6} {:<16} {:>10.0} {:>13.2} {:>10.2} {:>9.2} {:>12.4}",
-                strategy.paper_name(),
-                n as f64 / total,
-                it.as_secs_f64() * 1e6 / (n - updates) as f64,
-                up.as_secs_f64() * 1e3 / updates as f64,
-                total,
-                allocs as f64 / (n - updates) as f64
-            );
+            let models: &[&str] = if strategy.is_active() {
+                &["paper", "tree", "discretized"]
+            } else {
+                &["paper"]
+            };
+            for &interest in models {
+                let (it, up, n, allocs) = timed(&env, strategy, interest, updates, 500);
+                let total = (it + up).as_secs_f64();
+                println!(
+                    "{name:<6} {:<16} {:<13} {:>10.0} {:>13.2} {:>10.2} {:>9.2} {:>12.4}",
+                    strategy.paper_name(),
+                    if strategy.is_active() {
+                        interest
+                    } else {
+                        "–"
+                    },
+                    n as f64 / total,
+                    it.as_secs_f64() * 1e6 / (n - updates) as f64,
+                    up.as_secs_f64() * 1e3 / updates as f64,
+                    total,
+                    allocs as f64 / (n - updates) as f64
+                );
+            }
         }
     }
     if full {
         for (name, env) in envs() {
             let t = Instant::now();
-            let (_, _, n, _) = timed(&env, Strategy::SaggRiac, 500, 500);
+            let (_, _, n, _) = timed(&env, Strategy::SaggRiac, "paper", 500, 500);
             println!(
                 "full run: {name} SAGG-RIAC, 500 updates ({n} iterations): {:.2} s",
                 t.elapsed().as_secs_f64()

@@ -515,7 +515,7 @@ pub const FIELDS: &[Field] = {
             Real,
             "choice box scale",
             "the bounds of X scaled around their centre (a study factor, not in the paper) [1]",
-            false,
+            true,
         ),
     ]
 };
