@@ -15,14 +15,85 @@ use babble::explore::{Config, Explorer, Strategy};
 /// test set, evaluated every 10 updates as `babble run` and `babble compare`
 /// do (one [`Session`], so the value is the README's, number for number).
 fn final_error(env: &AnyEnv, strategy: Strategy, seed: u64, updates: usize) -> f64 {
+    run_of(env, Config::paper(strategy), seed, updates)
+        .curve()
+        .mean_error
+        .last()
+        .copied()
+        .unwrap()
+}
+
+/// One run of `config` for `updates` updates, evaluated every 10 (a [`Session`]).
+fn run_of(env: &AnyEnv, config: Config, seed: u64, updates: usize) -> Session<AnyEnv> {
     let (r, t) = Reachable::paper_test_set(env, &ReachableConfig::default()).unwrap();
-    let config = Config::paper(strategy)
-        .with("planned_updates", updates as f64)
-        .unwrap();
+    let config = config.with("planned_updates", updates as f64).unwrap();
     let schedule = Schedule::new(updates, 10).unwrap();
     let mut run = Session::new(env.clone(), config, seed, &r, t, schedule).unwrap();
     run.run().unwrap();
-    *run.curve().mean_error.last().unwrap()
+    run
+}
+
+/// `f(job)` for every job, on two threads, in order.
+fn on_two_threads<J: Sync, T: Send>(jobs: &[J], f: impl Fn(&J) -> T + Sync) -> Vec<T> {
+    let mut out: Vec<Option<T>> = (0..jobs.len()).map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..2)
+            .map(|t| {
+                let f = &f;
+                scope.spawn(move || {
+                    (t..jobs.len())
+                        .step_by(2)
+                        .map(|j| (j, f(&jobs[j])))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            for (j, v) in h.join().unwrap() {
+                out[j] = Some(v);
+            }
+        }
+    });
+    out.into_iter().map(Option::unwrap).collect()
+}
+
+/// babble's default (the interest model the study chose) on fresh seeds
+/// 10–19, 500 updates on the vocal tract: the paper's claims of Fig. 4 and 5,
+/// as the study set them before these seeds were run (`docs/curiosity.md`).
+/// Per strategy: (mean final error, mean error at 100 updates, mean final coverage).
+fn default_vocal_fresh() -> Vec<(f64, f64, f64)> {
+    let env = AnyEnv::from(VocalTract::new(VocalConfig::default()).unwrap());
+    let jobs: Vec<(Strategy, u64)> = Strategy::ALL
+        .iter()
+        .flat_map(|&s| (10u64..20).map(move |k| (s, k)))
+        .collect();
+    let runs = on_two_threads(&jobs, |&(s, seed)| {
+        let run = run_of(&env, Config::for_strategy(s), seed, 500);
+        let c = run.curve();
+        let at100 = c.updates.iter().position(|&u| u == 100).unwrap();
+        (
+            *c.mean_error.last().unwrap(),
+            c.mean_error[at100],
+            *c.coverage.last().unwrap(),
+        )
+    });
+    Strategy::ALL
+        .iter()
+        .map(|&s| {
+            let mine: Vec<&(f64, f64, f64)> = jobs
+                .iter()
+                .zip(&runs)
+                .filter(|((k, _), _)| *k == s)
+                .map(|(_, r)| r)
+                .collect();
+            let n = mine.len() as f64;
+            (
+                mine.iter().map(|r| r.0).sum::<f64>() / n,
+                mine.iter().map(|r| r.1).sum::<f64>() / n,
+                mine.iter().map(|r| r.2).sum::<f64>() / n,
+            )
+        })
+        .collect()
 }
 
 /// Mean over `seeds` of the final error of `strategy` on the vocal tract after 500 updates,
@@ -85,6 +156,117 @@ fn vocal_goal_babbling_beats_motor_babbling() {
         m[1],
         m[0]
     );
+}
+
+static FRESH: std::sync::OnceLock<Vec<(f64, f64, f64)>> = std::sync::OnceLock::new();
+
+fn fresh() -> [(f64, f64, f64); 4] {
+    let m = FRESH.get_or_init(|| {
+        let m = default_vocal_fresh();
+        for (s, r) in Strategy::ALL.iter().zip(&m) {
+            eprintln!(
+                "vocal, default interest model, seeds 10–19: {:<16} error {:.4} (at 100 updates {:.4}), coverage {:.3}",
+                s.paper_name(),
+                r.0,
+                r.1,
+                r.2
+            );
+        }
+        m
+    });
+    [m[0], m[1], m[2], m[3]]
+}
+
+/// Fig. 4 with babble's default, fresh seeds: SAGG-RIAC is not worse than
+/// SAGG-RANDOM, after 500 updates and after 100.
+#[test]
+#[ignore = "slow (≈ 1–2 min in release): paper-level result"]
+fn default_sagg_riac_not_worse_than_sagg_random() {
+    let [_, _, sr, si] = fresh();
+    assert!(
+        si.0 <= sr.0,
+        "at 500 updates: SAGG-RIAC {} > SAGG-RANDOM {}",
+        si.0,
+        sr.0
+    );
+    assert!(
+        si.1 <= sr.1,
+        "at 100 updates: SAGG-RIAC {} > SAGG-RANDOM {}",
+        si.1,
+        sr.1
+    );
+}
+
+/// Fig. 4 with babble's default, fresh seeds: ACTUATOR-RIAC is not worse than ACTUATOR-RANDOM.
+#[test]
+#[ignore = "slow (≈ 1–2 min in release): paper-level result"]
+fn default_actuator_riac_not_worse_than_actuator_random() {
+    let [ar, ai, _, _] = fresh();
+    assert!(
+        ai.0 <= ar.0,
+        "ACTUATOR-RIAC {} > ACTUATOR-RANDOM {}",
+        ai.0,
+        ar.0
+    );
+}
+
+/// Fig. 4 with babble's default, fresh seeds: both goal strategies below both motor strategies.
+#[test]
+#[ignore = "slow (≈ 1–2 min in release): paper-level result"]
+fn default_goal_strategies_beat_motor_strategies() {
+    let [ar, ai, sr, si] = fresh();
+    assert!(
+        sr.0.max(si.0) < ar.0.min(ai.0),
+        "goal {} {} vs motor {} {}",
+        sr.0,
+        si.0,
+        ar.0,
+        ai.0
+    );
+}
+
+/// Fig. 5 with babble's default, fresh seeds: SAGG-RIAC covers the reachable
+/// area at least as well as SAGG-RANDOM.
+#[test]
+#[ignore = "slow (≈ 1–2 min in release): paper-level result"]
+fn default_sagg_riac_covers_at_least_as_much() {
+    let [_, _, sr, si] = fresh();
+    assert!(
+        si.2 >= sr.2,
+        "coverage SAGG-RIAC {} < SAGG-RANDOM {}",
+        si.2,
+        sr.2
+    );
+}
+
+/// Fig. 2 with babble's default, fresh seeds: on the arm, the share of
+/// SAGG-RIAC's goals behind the base (x < 0) is higher in updates 301–500
+/// than in updates 1–100 (pooled over seeds 10–19).
+#[test]
+#[ignore = "slow (≈ 30 s in release): paper-level result"]
+fn default_arm_goals_move_behind() {
+    let env = AnyEnv::from(Arm::new(ArmConfig::default()).unwrap());
+    let seeds: Vec<u64> = (10..20).collect();
+    let stats = on_two_threads(&seeds, |&seed| {
+        let run = run_of(&env, Config::for_strategy(Strategy::SaggRiac), seed, 500);
+        run.goal_stats().unwrap().clone()
+    });
+    let share = |w: std::ops::Range<usize>| {
+        let below: usize = stats
+            .iter()
+            .map(|g| g.first_below_zero[w.clone()].iter().sum::<usize>())
+            .sum();
+        let all: usize = stats
+            .iter()
+            .map(|g| g.goals[w.clone()].iter().sum::<usize>())
+            .sum();
+        below as f64 / all as f64
+    };
+    let (early, late) = (share(0..1), share(3..5));
+    eprintln!(
+        "arm, default SAGG-RIAC, seeds 10–19: goals with x < 0: {early:.3} (updates 1–100) → {late:.3} (301–500)"
+    );
+    assert!(late > early, "x < 0 share {early} → {late}");
 }
 
 /// The paper's claims that our implementation does not reproduce (see the

@@ -139,7 +139,7 @@ impl ModelArgs {
     /// `updates` updates (α decreases over the updates run unless
     /// `--planned-updates` says otherwise), checked: an error names the flag.
     pub fn config(&self, strategy: Strategy, updates: usize) -> Result<Config, CliError> {
-        let mut c = Config::paper(strategy);
+        let mut c = Config::for_strategy(strategy);
         c.choice_space = self.choice_space.clone();
         c.sensorimotor.planned_updates = updates.max(1);
         for (k, name) in &self.choices {

@@ -263,7 +263,7 @@ impl InterestModelKind {
 }
 
 /// The names the `interest_model` key takes: the three models, and two presets of
-/// `gmm-progress` — `paper` (Section IV as written) and `authors-2014` (the
+/// `gmm-progress` — `paper` (Section IV as written, no uniform share) and `authors-2014` (the
 /// authors' later implementation, [`GmmProgressOptions::AUTHORS_2014`]).
 pub const INTEREST_NAMES: &[&str] = &[
     "gmm-progress",
@@ -280,6 +280,21 @@ const WEIGHT_NAMES: &[&str] = &[
 ];
 const TIME_NAMES: &[&str] = &["next-update", "window-end", "plus-one-sd", "marginal"];
 const SWITCH_NAMES: &[&str] = &["off", "on"];
+
+impl InterestConfig {
+    /// Section IV as written: `gmm-progress` with the paper's options
+    /// (positive covariances, conditioned on t⁺, no z-scoring) and no
+    /// uniform share.
+    #[must_use]
+    pub fn paper() -> Self {
+        InterestConfig {
+            model: InterestModelKind::GmmProgress,
+            gmm: GmmProgressOptions::default(),
+            uniform_mix: 0.0,
+            ..InterestConfig::default()
+        }
+    }
+}
 
 impl Default for InterestConfig {
     fn default() -> Self {
@@ -535,9 +550,20 @@ fn unknown_key(key: &str) -> Error {
 }
 
 impl Config {
-    /// The paper's configuration for one strategy.
+    /// The paper's configuration for one strategy: Sections IV–V as written,
+    /// the interest model included ([`InterestConfig::paper`]).
     #[must_use]
     pub fn paper(strategy: Strategy) -> Self {
+        let mut c = Config::for_strategy(strategy);
+        c.interest = InterestConfig::paper();
+        c
+    }
+
+    /// babble's default configuration for one strategy: the paper's values,
+    /// with the interest model [`InterestConfig::default`] (the variant the
+    /// study of the active strategies supports, `docs/curiosity.md`).
+    #[must_use]
+    pub fn for_strategy(strategy: Strategy) -> Self {
         Config {
             strategy,
             ..Config::default()
@@ -602,8 +628,8 @@ impl Config {
             ("interest_model", "tree") => i.model = InterestModelKind::Tree,
             ("interest_model", "discretized") => i.model = InterestModelKind::Discretized,
             ("interest_model", "paper") => {
-                i.model = InterestModelKind::GmmProgress;
-                i.gmm = GmmProgressOptions::default();
+                let p = InterestConfig::paper();
+                (i.model, i.gmm, i.uniform_mix) = (p.model, p.gmm, p.uniform_mix);
             }
             ("interest_model", _) => {
                 i.model = InterestModelKind::GmmProgress;
@@ -1070,7 +1096,7 @@ mod tests {
         assert_eq!(c.interest.model, InterestModelKind::Tree);
         assert_eq!(c.interest.gmm, GmmProgressOptions::AUTHORS_2014, "kept");
         c.set_choice("interest_model", "paper").unwrap();
-        assert_eq!(c.interest, InterestConfig::default());
+        assert_eq!(c.interest, InterestConfig::paper());
     }
 
     #[test]
