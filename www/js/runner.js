@@ -27,11 +27,20 @@
 // paused or stepped); the static layers once per run. Typed arrays are
 // transferred.
 //
+// Fig. 2 panels. On the arm, when the choice space is S (goal babbling: the
+// interest heatmap exists), the worker captures the interest heatmap and the
+// reached-point density each time the run reaches a multiple of FIG2_EVERY
+// updates (chunks end at every update, so it is checked after each chunk that
+// ends one), FIG2_MAX_PANELS at most per run, and sends them with the next view.
+// Capturing only reads the Lab: the run is the same with or without it.
+//
 // Messages in: { type: 'start', module, env, config, seed, evalEvery, seq },
 // { type: 'play' | 'pause', seq }, { type: 'budget', n }, { type: 'step', n, seq },
-// { type: 'view' }. Out: { type: 'started', seq, config },
+// { type: 'view' }. Out: { type: 'started', seq, config, fig2 (the run captures
+// Fig. 2 panels), fig2Every, fig2Max },
 // { type: 'view', seq, idle, snap, evals: [[updates, error], …], stats, density?,
-// joints?, area?, interest?, ellipses?, reachable?, bounds?, sensoryBounds?, axes? },
+// joints?, area?, interest?, ellipses?, reachable?, bounds?, sensoryBounds?, axes?,
+// fig2?: [{ from, to, interest: {rgba, w, h, bounds}, density: {rgba, w, h, bounds} }, …] },
 // { type: 'failed', message, starting }. `seq` is the last command seen, so
 // that the page knows when a view reflects all its commands (`idle`: paused
 // and nothing pending).
@@ -40,6 +49,8 @@ if (typeof wasm_bindgen === 'undefined') importScripts('../pkg/babble_web.js');
 
 const BUDGET_FRAMES = 3; // the pending iterations are capped at this many frames' worth
 const MODEL_EVERY_MS = 250; // the interest heatmap and ellipses refresh at most 4 times per second while playing
+const FIG2_EVERY = 100; // updates per Fig. 2 panel (the paper's windows)
+const FIG2_MAX_PANELS = 50; // Fig. 2 panels captured per run at most (about 200 KB each)
 
 const run = {
   /** @type {wasm_bindgen.Lab | null} */
@@ -61,6 +72,12 @@ const run = {
   sentUpdates: -1,
   modelAt: 0,
   evals: [],
+  // Fig. 2 panels
+  fig2: false, // this run captures them (the arm, choice space S)
+  fig2Last: 0, // the updates of the last capture
+  fig2Count: 0,
+  /** @type {object[]} captured, not yet sent */
+  fig2Pending: [],
   // cumulative timings, ms
   stepMs: 0,
   busyMs: 0,
@@ -111,12 +128,31 @@ function work() {
     run.pending -= n;
     run.stepMs += performance.now() - t0;
     if (evaluations > 0) collectEvaluations();
+    if (run.fig2 && run.iteration % run.smStep === 0) captureFig2();
   } catch (e) {
     fail(e);
   }
   run.busyMs += performance.now() - t0;
   sendView();
   schedule();
+}
+
+/** After a chunk that ended an update: one Fig. 2 panel if the run is at a new multiple of FIG2_EVERY updates. */
+function captureFig2() {
+  if (run.fig2Count >= FIG2_MAX_PANELS) return;
+  const lab = run.lab;
+  const updates = lab.snapshot().updates;
+  if (updates === 0 || updates % FIG2_EVERY !== 0 || updates <= run.fig2Last) return;
+  const interest = lab.interestRgba();
+  if (!interest.length) return;
+  run.fig2Last = updates;
+  run.fig2Count++;
+  run.fig2Pending.push({
+    from: updates - FIG2_EVERY,
+    to: updates,
+    interest: { rgba: interest, w: lab.interestWidth(), h: lab.interestHeight(), bounds: lab.sensoryBounds() },
+    density: { rgba: lab.densityRgba(), w: lab.densityWidth(), h: lab.densityHeight(), bounds: lab.displayBounds() },
+  });
 }
 
 /** A typed array's buffer if it can be transferred (it owns a whole buffer, not a view into wasm memory). */
@@ -128,7 +164,7 @@ function transferable(a, list) {
 /** Sends a view if one is wanted and there is something new. */
 function sendView() {
   if (!run.viewWanted || !run.lab) return;
-  if (!run.force && run.iteration === run.sentIteration && !run.evals.length) return;
+  if (!run.force && run.iteration === run.sentIteration && !run.evals.length && !run.fig2Pending.length) return;
   const t0 = performance.now();
   try {
     const lab = run.lab;
@@ -163,6 +199,14 @@ function sendView() {
       view.axes = lab.sensoryAxes();
       run.statics = false;
     }
+    if (run.fig2Pending.length) {
+      view.fig2 = run.fig2Pending;
+      for (const p of view.fig2) {
+        transferable(p.interest.rgba, transfer);
+        transferable(p.density.rgba, transfer);
+      }
+      run.fig2Pending = [];
+    }
     run.evals = [];
     run.force = false;
     run.layers = false;
@@ -187,7 +231,9 @@ async function start(m) {
     const config = run.lab.config();
     run.smStep = config.sensorimotor.sm_step;
     run.seq = m.seq;
-    self.postMessage({ type: 'started', seq: m.seq, config });
+    // Fig. 2 shows goals: the interest heatmap is empty when the choice space is not S.
+    run.fig2 = m.env === 'arm' && run.lab.interestRgba().length > 0;
+    self.postMessage({ type: 'started', seq: m.seq, config, fig2: run.fig2, fig2Every: FIG2_EVERY, fig2Max: FIG2_MAX_PANELS });
     return true;
   } catch (e) {
     run.failed = true;
