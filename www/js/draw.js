@@ -47,10 +47,10 @@ function rgbaLayer(key, rgba, width, height) {
 
 /**
  * The display geometry of a view: an affine map from sensory coordinates (s0, s1)
- * to CSS pixels, X = a s0 + c s1 + e, Y = b s0 + d s1 + f, inside a plot box.
+ * to CSS pixels, X = a s0 + c s1 + e, Y = b s0 + d s1 + f, inside a plot box
+ * (`pad`: the margins around it, room for the axes by default).
  */
-export function viewGeometry(env, bounds, w, h, axes) {
-  const pad = { l: 54, r: 12, t: 12, b: 40 };
+export function viewGeometry(env, bounds, w, h, axes, pad = { l: 54, r: 12, t: 12, b: 40 }) {
   const size = Math.min(w - pad.l - pad.r, h - pad.t - pad.b);
   const box = { x: pad.l + Math.max(0, (w - pad.l - pad.r - size) / 2), y: pad.t, w: size, h: size };
   const [lo0, hi0, lo1, hi1] = bounds;
@@ -271,6 +271,30 @@ export function drawView(canvas, d) {
   }
   ctx.restore();
   return g;
+}
+
+/**
+ * One panel of Fig. 2: the reached-point density (white) over the interest heatmap, in the
+ * main view's geometry (same orientation and aspect) with thin margins and no axes.
+ * @param {HTMLCanvasElement} canvas
+ * @param {string} env
+ * @param {import('./state.js').Fig2Panel} p
+ */
+export function drawFig2Panel(canvas, env, p) {
+  const { ctx, w, h } = fitCanvas(canvas);
+  ctx.fillStyle = '#111';
+  ctx.fillRect(0, 0, w, h);
+  const g = viewGeometry(env, p.density.bounds, w, h, null, { l: 3, r: 3, t: 3, b: 3 });
+  ctx.fillStyle = '#000';
+  ctx.fillRect(g.box.x, g.box.y, g.box.w, g.box.h);
+  ctx.imageSmoothingEnabled = true;
+  drawRaster(ctx, g, rgbaLayer('fig2-interest', p.interest.rgba, p.interest.w, p.interest.h), p.interest.bounds);
+  ctx.imageSmoothingEnabled = false;
+  drawRaster(ctx, g, rgbaLayer('fig2-density', p.density.rgba, p.density.w, p.density.h), p.density.bounds);
+  ctx.imageSmoothingEnabled = true;
+  ctx.strokeStyle = '#8a8a8a';
+  ctx.lineWidth = 1;
+  ctx.strokeRect(g.box.x + 0.5, g.box.y + 0.5, g.box.w - 1, g.box.h - 1);
 }
 
 /** The vocal tract's area function as a tube profile, glottis at the bottom, lips at the top. */

@@ -11,6 +11,7 @@ import { buildParamInputs, fillParamInputs, readParamInputs, markParamInputs } f
 import { $, showError, errorMessage } from './dom.js';
 import { installTestHook } from './testhook.js';
 import { drawView, drawAreaFunction, drawCurves } from './draw.js';
+import { syncFig2Strip } from './fig2.js';
 
 /**
  * @typedef {import('./state.js').Lab} Lab
@@ -157,6 +158,8 @@ function startRun(config) {
   document.body.dataset.env = settings.env; // the stylesheet shows the area function for the vocal tract only
   $('view-caption').textContent = CAPTIONS[settings.env] || '';
   drawCurve(true);
+  $('fig2-grid').replaceChildren(); // the previous run's panels
+  showFig2(); // the toggle waits for the runner
   const worker = makeWorker('runner');
   run.runner = worker;
   worker.onmessage = (event) => { if (run.runner === worker) onRunnerMessage(event.data); };
@@ -180,7 +183,12 @@ function runFailed(message) {
 
 function onRunnerMessage(m) {
   if (m.type === 'view') onView(m);
-  else if (m.type === 'started') state.run.config = m.config;
+  else if (m.type === 'started') {
+    const run = state.run;
+    run.config = m.config;
+    Object.assign(run.fig2, { available: m.fig2, every: m.fig2Every, max: m.fig2Max });
+    showFig2();
+  }
   else if (m.type === 'failed') runFailed(m.message);
 }
 
@@ -191,6 +199,10 @@ function onView(v) {
   const c = run.layers;
   for (const k of ['density', 'joints', 'area', 'interest', 'ellipses', 'reachable', 'bounds', 'sensoryBounds', 'axes']) {
     if (v[k] !== undefined) c[k] = v[k];
+  }
+  if (v.fig2) {
+    run.fig2.panels.push(...v.fig2);
+    showFig2();
   }
   for (const [updates, error] of v.evals) {
     run.curve.updates.push(updates);
@@ -231,6 +243,38 @@ function fmt(v, digits = 3) {
 function stepOnce() {
   setPlaying(false);
   command({ type: 'step', n: state.settings.speed });
+}
+
+// ---- Fig. 2: the arm's panels every 100 updates --------------------------------
+
+/**
+ * The Fig. 2 toggle and strip: the toggle is enabled when the run captures panels (the arm,
+ * goal babbling), the strip shown when the toggle is pressed; the panels are drawn while the
+ * strip is shown (the new ones and those whose size changed).
+ */
+function showFig2() {
+  const run = state.run;
+  const f = run.fig2;
+  const toggle = $('fig2-toggle');
+  toggle.disabled = !f.available;
+  toggle.title = f.available
+    ? `The reached points and the interest over goals every ${f.every} updates (the paper's Fig. 2)`
+    : run.env === 'arm' ? 'Fig. 2 shows goals: for a goal-babbling strategy (SAGG) only' : 'Fig. 2: on the arm only';
+  const open = f.available && state.view.fig2Open;
+  toggle.setAttribute('aria-pressed', open ? 'true' : 'false');
+  $('fig2').hidden = !open;
+  if (!open) return;
+  $('fig2-every').textContent = String(f.every);
+  const n = f.panels.length;
+  $('fig2-note').textContent = n === 0
+    ? `The first panel comes at update ${f.every}.`
+    : n >= f.max ? `The run keeps its first ${f.max} panels (updates 0–${f.max * f.every}).` : '';
+  syncFig2Strip($('fig2-grid'), run.env, f.panels);
+}
+
+function toggleFig2() {
+  state.view.fig2Open = !state.view.fig2Open;
+  showFig2();
 }
 
 /** Draws the learning curve when it changed (or always, `force`). */
@@ -459,6 +503,7 @@ function exportCsv() {
 function wire() {
   $('play').addEventListener('click', () => setPlaying(!state.view.playing));
   $('step').addEventListener('click', stepOnce);
+  $('fig2-toggle').addEventListener('click', toggleFig2);
   $('reset').addEventListener('click', () => { reset(); });
   $('strategy').addEventListener('change', () => reset());
   $('seed').addEventListener('change', () => reset());
@@ -514,6 +559,7 @@ function wire() {
     resizeTimer = setTimeout(() => {
       render();
       drawCurve(true);
+      showFig2(); // the panels whose size changed
       const r = state.compare.result;
       if (r) drawCurves($('compare-plot'), r.series, { xmax: r.job.updates });
     }, 50);

@@ -19,6 +19,11 @@
  * @typedef {{env: string, strategy: string, seed: number, speed: number, params: Record<string, number>, embed: boolean}} Settings
  *   The run the URL holds: `params` has every common field and the other fields the URL gave.
  * @typedef {{stepMs: number, busyMs: number}} RunnerStats  The runner's cumulative timings, ms.
+ * @typedef {{rgba: Uint8ClampedArray, w: number, h: number, bounds: Float64Array}} Fig2Layer
+ *   One RGBA layer of a Fig. 2 panel: w × h cells over `bounds` [lo₀, hi₀, lo₁, hi₁], row 0 at the top.
+ * @typedef {{from: number, to: number, interest: Fig2Layer, density: Fig2Layer}} Fig2Panel
+ *   Fig. 2 at update `to`: the interest heatmap (over the sensory bounds) and the reached-point
+ *   density (over the display bounds), for the window of updates `from`–`to`.
  */
 
 export const EVAL_EVERY = 10; // updates between two evaluations of the learning curve
@@ -42,6 +47,13 @@ export function freshRun(env) {
     nextEval: EVAL_EVERY, // the updates of the next evaluation (the curve's x range)
     /** @type {Record<string, any>} the layers of the last views received (each view updates some) */
     layers: {},
+    fig2: {
+      available: false, // the runner captures Fig. 2 panels for this run (the arm, goals in S)
+      every: 100, // updates per panel, as the runner says
+      max: 0, // panels per run at most, as the runner says
+      /** @type {Fig2Panel[]} the panels captured so far, in order */
+      panels: [],
+    },
     dirty: false, // a view arrived since the last drawing
   };
 }
@@ -66,6 +78,7 @@ export const state = {
   run: freshRun('arm'),
   view: {
     playing: false,
+    fig2Open: false, // the Fig. 2 strip is shown (when the run has it)
     curveKey: '', // what the learning curve shows, to redraw it only when it changes
     /** @type {null | {t0: number, iters0: number, frames: number, views: number, drawMs: number, stepMs0: number}} */
     perf: null, // the current one-second measurement window

@@ -10,8 +10,8 @@
  * first), `idle` (the runner has done all the page asked and the page shows it), the clock's
  * `frames` and `views` (animation frames while playing, and those that drew a new view),
  * `drawMs` (ms per frame that drew, over the last second), the runner's cumulative
- * `runnerStepMs` and `runnerBusyMs`, and the comparison's `compare` status and
- * `compareCurves` (series drawn).
+ * `runnerStepMs` and `runnerBusyMs`, `fig2Panels` (the Fig. 2 panels captured in the run),
+ * and the comparison's `compare` status and `compareCurves` (series drawn).
  * @param {PageState} state
  */
 export function installTestHook(state) {
@@ -31,6 +31,7 @@ export function installTestHook(state) {
         drawMs: view.measured.drawMs,
         runnerStepMs: run.stats.stepMs,
         runnerBusyMs: run.stats.busyMs,
+        fig2Panels: run.fig2.panels.length,
         compare: compare.status,
         compareCurves: compare.result ? compare.result.series.length : 0,
       };
