@@ -55,7 +55,7 @@ after(async () => {
 /**
  * What the page shows, as plain values, read through its one test hook
  * (`window.__babbleTestHook.snapshot()`, www/js/testhook.js): ready, env, iteration, updates,
- * coverage, idle, frames, views, drawMs, runnerStepMs, runnerBusyMs, compare, compareCurves.
+ * coverage, idle, frames, views, drawMs, runnerStepMs, runnerBusyMs, fig2Panels, compare, compareCurves.
  */
 const probe = (page) => page.evaluate(() => window.__babbleTestHook.snapshot());
 
@@ -193,10 +193,111 @@ test('the arm view loads with no console error and draws the arm, the points and
   });
 });
 
+/** The Fig. 2 strip's panels: their captions and each canvas's data URL (their pixels, for comparing runs). */
+const fig2Panels = (page) => page.$$eval('#fig2-grid .fig2-panel', (els) => els.map((e) => ({
+  caption: e.querySelector('figcaption').textContent,
+  pixels: e.querySelector('canvas').toDataURL(),
+})));
+
+/** Pixel statistics of the Fig. 2 panels 1…n (see pixelStats). */
+async function fig2PanelStats(page, n) {
+  const out = [];
+  for (let i = 1; i <= n; i++) out.push(await pixelStats(page, `#fig2-grid .fig2-panel:nth-child(${i}) canvas`));
+  return out;
+}
+
+/** Asserts that every panel draws both the interest heatmap (warm pixels) and the reached points (white). */
+function assertFig2Drawn(stats) {
+  stats.forEach((s, i) => {
+    assert.ok(s.warm > 100, `Fig. 2 panel ${i + 1}: no interest heatmap (${s.warm} warm pixels)`);
+    assert.ok(s.neutral > 100, `Fig. 2 panel ${i + 1}: no reached points (${s.neutral} grey-white pixels)`);
+  });
+}
+
+const FIG2_RUN = 'env=arm&strategy=sagg-riac&seed=3&speed=5000&sm_step=50&k_sm=6&k_i=4&im_step=4';
+
+test('Fig. 2 on the arm: a panel every 100 updates, density over the heatmap, kept when toggled, cleared on reset', async () => {
+  await withPage('fig2', `/?${FIG2_RUN}`, {}, async (t) => {
+    const toggle = t.page.locator('#fig2-toggle');
+    assert.ok(await toggle.isVisible(), 'no Fig. 2 toggle on the arm');
+    assert.ok(await toggle.isEnabled(), 'the Fig. 2 toggle is disabled for SAGG-RIAC on the arm');
+    assert.equal(await toggle.getAttribute('aria-pressed'), 'false');
+    assert.equal(await t.page.isVisible('#fig2'), false, 'the strip is shown before the toggle is pressed');
+    await t.page.click('#play');
+    await until(t.page, (s) => s.updates >= 200);
+    await t.page.click('#play');
+    await settle(t.page);
+    const played = await probe(t.page);
+    // Exactly one panel per multiple of 100 updates reached (the pause may land past 200).
+    assert.ok(played.fig2Panels >= 2, `${played.fig2Panels} Fig. 2 panels after ${played.updates} updates`);
+    assert.equal(played.fig2Panels, Math.floor(played.updates / 100));
+    // The toggle from the keyboard.
+    await toggle.focus();
+    await t.page.keyboard.press('Enter');
+    assert.equal(await toggle.getAttribute('aria-pressed'), 'true', 'Enter did not press the Fig. 2 toggle');
+    assert.ok(await t.page.isVisible('#fig2'), 'the strip is not shown');
+    const panels = await fig2Panels(t.page);
+    assert.equal(panels.length, played.fig2Panels);
+    assert.deepEqual(panels.slice(0, 2).map((p) => p.caption), ['updates 0–100', 'updates 100–200']);
+    const stats = await fig2PanelStats(t.page, 2);
+    assertFig2Drawn(stats);
+    console.log(`Fig. 2 panels after ${played.updates} updates: ${stats.map((s, i) => `#${i + 1} ${s.width}×${s.height} px, ${s.warm} warm, ${s.neutral} white`).join('; ')}`);
+    // The panels are laid out at a readable size.
+    const box = await t.page.locator('#fig2-grid .fig2-panel canvas').first().boundingBox();
+    assert.ok(box.width > 60, `the panels are ${box.width} px wide`);
+    await t.page.locator('.stage').screenshot({ path: join(shots, 'stage-fig2.png') });
+    // Toggled off and on, the panels are still there, unchanged.
+    await toggle.press('Space');
+    assert.equal(await toggle.getAttribute('aria-pressed'), 'false');
+    assert.equal(await t.page.isVisible('#fig2'), false, 'the strip stays shown after the toggle is released');
+    assert.equal((await probe(t.page)).fig2Panels, played.fig2Panels, 'hiding the strip dropped panels');
+    await toggle.click();
+    assert.deepEqual(await fig2Panels(t.page), panels, 'the panels changed when the strip was hidden and shown');
+    // Reset clears them; two steps of 5000 iterations (exactly 200 updates) capture the same two
+    // panels as the played run: capturing does not depend on the chunking.
+    await t.page.click('#reset');
+    await until(t.page, (s) => s.idle && s.iteration === 0);
+    assert.equal((await probe(t.page)).fig2Panels, 0);
+    assert.equal((await fig2Panels(t.page)).length, 0, 'Reset left the previous run\'s panels');
+    assert.match(await t.page.textContent('#fig2-note'), /update 100/);
+    for (let i = 0; i < 2; i++) await t.page.click('#step');
+    await settle(t.page);
+    const stepped = await probe(t.page);
+    assert.equal(stepped.updates, 200);
+    assert.equal(stepped.fig2Panels, 2);
+    assert.deepEqual(await fig2Panels(t.page), panels.slice(0, 2), 'stepping and playing captured different panels');
+    // Not for a strategy that chooses motor commands (no interest over goals).
+    await t.page.selectOption('#strategy', 'actuator-riac');
+    await t.page.click('#step');
+    await settle(t.page);
+    assert.ok(await toggle.isDisabled(), 'the Fig. 2 toggle is enabled for ACTUATOR-RIAC');
+    assert.equal(await t.page.isVisible('#fig2'), false, 'the strip is shown for ACTUATOR-RIAC');
+    assert.equal((await probe(t.page)).fig2Panels, 0);
+    // The single-file build: the strip open before the first panel fills as the run goes.
+    const file = join(root, 'dist/babble.html');
+    await stat(file).catch(() => { throw new Error('dist/babble.html is missing: run `make dist`'); });
+    const u = await open('', { url: `${pathToFileURL(file).href}?${FIG2_RUN}` });
+    await u.page.click('#fig2-toggle');
+    assert.ok(await u.page.isVisible('#fig2'), 'the single file does not show the strip');
+    for (let i = 0; i < 2; i++) await u.page.click('#step');
+    await settle(u.page);
+    assert.equal((await probe(u.page)).fig2Panels, 2);
+    const single = await fig2Panels(u.page);
+    assert.deepEqual(single.map((p) => p.caption), ['updates 0–100', 'updates 100–200']);
+    assertFig2Drawn(await fig2PanelStats(u.page, 2));
+    await u.context.close();
+    assert.deepEqual(u.problems, [], 'console errors, page errors or foreign requests in the single file');
+  });
+});
+
 test('the vocal view shows reached points, ellipses, vowels and the area function; coverage grows', async () => {
   await withPage('vocal', '/?env=arm&strategy=sagg-riac&seed=5&speed=400', {}, async (t) => {
     await t.page.click('#tab-vocal');
     assert.equal((await probe(t.page)).env, 'vocal');
+    // Fig. 2 is the arm's: no toggle on the vocal tract.
+    const fig2 = t.page.locator('#fig2-toggle');
+    assert.ok(!(await fig2.isVisible()) || (await fig2.isDisabled()), 'the Fig. 2 toggle is offered on the vocal tract');
+    assert.equal(await t.page.isVisible('#fig2'), false);
     await t.page.click('#play');
     await until(t.page, (s) => s.iteration >= 400 * 2);
     const first = await probe(t.page);
