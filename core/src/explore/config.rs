@@ -121,7 +121,9 @@ impl FromStr for Strategy {
 
 /// Everything an exploration run needs besides the environment and the seed:
 /// the strategy, the choice space, and the two models of Algorithm 1.
-/// `Default` gives the values of the paper (Sections IV–V). Every field is
+/// `Default` gives the values of the paper (Sections IV–V) with babble's default
+/// interest model ([`InterestConfig::default`]); [`Config::paper`] gives Section IV
+/// as written. Every field is
 /// checked by [`Config::validate`] (and, against the environment's dimensions,
 /// by [`Config::validate_for`], which returns a [`ValidConfig`]).
 ///
@@ -225,9 +227,9 @@ pub struct InterestConfig {
     /// this many times in total; if all fall outside, the last one is clipped
     /// to the bounds (and counted). Default 100, ≥ 1. Key `interest_max_draws`.
     pub max_draws: usize,
-    /// **Not in the paper** (default 0 = the paper): the probability that an
-    /// active strategy draws x uniformly in the bounds of X instead of from
-    /// p(X | ω_I) — the random-exploration share that SAGG-RIAC
+    /// **Not in the paper** (the paper: 0; babble's default: 0.2, see
+    /// [`InterestConfig::default`]): the probability that an active strategy
+    /// draws x uniformly in the bounds of X instead of from p(X | ω_I) — the random-exploration share that SAGG-RIAC
     /// implementations (Baranes & Oudeyer 2013) mix in. In [0, 1]. Key `interest_uniform_mix`.
     pub uniform_mix: f64,
 }
@@ -296,6 +298,11 @@ impl InterestConfig {
     }
 }
 
+/// babble's default: Section IV's model (`gmm-progress`, the paper's options)
+/// with 20 % of the choices uniform in X — the variant the study of the active
+/// strategies supports (`docs/curiosity.md`: it ties with the random
+/// strategies when most goals are reachable and beats them when most are
+/// not, where Section IV alone collapses onto a few regions).
 impl Default for InterestConfig {
     fn default() -> Self {
         InterestConfig {
@@ -309,10 +316,13 @@ impl Default for InterestConfig {
             max_iter: 1000,
             reg_covar: 1e-6,
             max_draws: 100,
-            uniform_mix: 0.0,
+            uniform_mix: DEFAULT_UNIFORM_MIX,
         }
     }
 }
+
+/// The uniform share of babble's default interest model.
+pub const DEFAULT_UNIFORM_MIX: f64 = 0.2;
 
 impl Default for Config {
     fn default() -> Self {
@@ -489,7 +499,7 @@ pub const FIELDS: &[Field] = {
             "interest.uniform_mix",
             Real,
             "uniform share",
-            "share of uniform choices mixed into the active strategies (not in the paper) [0]",
+            "share of uniform choices mixed into the active strategies [paper: 0; default 0.2]",
             false,
         ),
         field(
