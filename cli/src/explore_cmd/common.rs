@@ -213,7 +213,8 @@ pub struct RunRecord {
     pub config: Config,
     /// How the test set was made.
     pub test: ReachableConfig,
-    /// The test goals (row-major).
+    /// The test goals (row-major; may be left out of a stored record).
+    #[serde(default)]
     pub test_goals: Vec<f64>,
     /// The learning curve.
     pub curves: Curve,

@@ -79,7 +79,9 @@ pub struct Curve {
     pub updates: Vec<usize>,
     /// Mean control error over the test goals.
     pub mean_error: Vec<f64>,
-    /// Control error of each goal at each evaluation (`per_goal[i][g]`).
+    /// Control error of each goal at each evaluation (`per_goal[i][g]`;
+    /// may be left out of a stored record).
+    #[cfg_attr(feature = "serde", serde(default))]
     pub per_goal: Vec<Vec<f64>>,
     /// Fraction of the reachable cells reached so far.
     pub coverage: Vec<f64>,

@@ -1,0 +1,222 @@
+#!/usr/bin/env python3
+"""The study of the active strategies (docs/curiosity.md), over `babble compare`.
+
+    python3 docs/curiosity/study.py screen     # every variant, 3 seeds x 300 updates, both environments
+    python3 docs/curiosity/study.py screen2    # the second round (combinations of the first's remedies)
+    python3 docs/curiosity/study.py confirm V… # the variants V, 10 seeds x 500 updates (seeds 0-9), box x1 and x4
+    python3 docs/curiosity/study.py fresh V    # the chosen default on fresh seeds 10-19, box x1 and x4
+    python3 docs/curiosity/study.py svg V…     # Fig. 4-style SVGs of the confirmation (random + V)
+    python3 docs/curiosity/study.py report     # the tables of docs/curiosity.md from the JSON
+
+Each `babble compare` call writes docs/curiosity/runs/<stage>-<env>-<variant>-x<scale>.json
+(summaries and per-run curves are regenerated bit for bit by the same command). Paired
+differences: an active strategy's final error minus its random counterpart's on the same
+seeds (they share the bootstrap lot), mean and 95 % t interval.
+Standard library only; `BABBLE` names the binary (default target/release/babble).
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+RUNS = os.path.join(HERE, "runs")
+BABBLE = os.environ.get("BABBLE", os.path.join(ROOT, "target", "release", "babble"))
+JOBS = os.environ.get("JOBS", "2")
+
+# name -> flags of the active strategies' interest model
+VARIANTS = {
+    "paper": ["--interest", "paper"],
+    "authors-2014": ["--interest", "authors-2014"],
+    "abs-cov": ["--interest", "paper", "--progress-weights", "absolute-covariance"],
+    "pos-corr": ["--interest", "paper", "--progress-weights", "positive-correlation"],
+    "window-end": ["--interest", "paper", "--progress-time", "window-end"],
+    "marginal": ["--interest", "paper", "--progress-time", "marginal"],
+    "zscore": ["--interest", "paper", "--zscore", "on"],
+    "mix30": ["--interest", "paper", "--interest-uniform-mix", "0.3"],
+    "tree": ["--interest", "tree"],
+    "discretized": ["--interest", "discretized"],
+    # second round: the first round's partial remedies combined
+    "mix20": ["--interest", "paper", "--interest-uniform-mix", "0.2"],
+    "marginal-mix20": ["--interest", "paper", "--progress-time", "marginal", "--interest-uniform-mix", "0.2"],
+    "pos-corr-mix20": ["--interest", "paper", "--progress-weights", "positive-correlation", "--interest-uniform-mix", "0.2"],
+    "authors-mix20": ["--interest", "authors-2014", "--interest-uniform-mix", "0.2"],
+}
+ROUND1 = ["paper", "authors-2014", "abs-cov", "pos-corr", "window-end", "marginal", "zscore", "mix30", "tree", "discretized"]
+ROUND2 = ["mix20", "marginal-mix20", "pos-corr-mix20", "authors-mix20"]
+ENVS = ["arm", "vocal"]
+SCALES = [1, 2, 4]
+# t quantiles (0.975) for n - 1 degrees of freedom
+T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
+        10: 2.228, 14: 2.145, 19: 2.093}
+
+
+def path(stage, env, variant, scale):
+    return os.path.join(RUNS, f"{stage}-{env}-{variant}-x{scale}.json")
+
+
+def compare(stage, env, variant, scale, strategies, seeds, first_seed, updates):
+    out = path(stage, env, variant, scale)
+    if os.path.exists(out):
+        return out
+    os.makedirs(RUNS, exist_ok=True)
+    cmd = [BABBLE, "compare", "--env", env, "--seeds", str(seeds), "--first-seed", str(first_seed),
+           "--updates", str(updates), "--eval-every", "10", "--jobs", JOBS,
+           "--strategies", ",".join(strategies), "--choice-scale", str(scale),
+           "--out", out + ".tmp"] + VARIANTS.get(variant, [])
+    print(" ".join(cmd[1:]), file=sys.stderr, flush=True)
+    subprocess.run(cmd, check=True)
+    # Keep what the tables need: curves' mean error and coverage, the goal stats.
+    rec = json.load(open(out + ".tmp"))
+    for r in rec["runs"]:
+        r["curves"].pop("per_goal", None)
+        r.pop("test_goals", None)
+    json.dump(rec, open(out, "w"), indent=1, sort_keys=True)
+    os.remove(out + ".tmp")
+    return out
+
+
+def stage_runs(stage, variants, seeds, first_seed, updates, scales=SCALES):
+    for env in ENVS:
+        for scale in scales:
+            strat = ["sagg-random"] if scale != 1 else ["actuator-random", "sagg-random"]
+            compare(stage, env, "random", scale, strat, seeds, first_seed, updates)
+            for v in variants:
+                strat = ["sagg-riac"] if scale != 1 else ["actuator-riac", "sagg-riac"]
+                compare(stage, env, v, scale, strat, seeds, first_seed, updates)
+
+
+def load(stage, env, variant, scale):
+    p = path(stage, env, variant, scale)
+    if not os.path.exists(p):
+        return {}
+    return {(r["strategy"], r["seed"]): r for r in json.load(open(p))["runs"]}
+
+
+def at(run, updates):
+    c = run["curves"]
+    for u, e in zip(c["updates"], c["mean_error"]):
+        if u == updates:
+            return e
+    return None
+
+
+def mean_ci(xs):
+    n = len(xs)
+    m = sum(xs) / n
+    if n < 2:
+        return m, float("nan")
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
+    return m, T975.get(n - 1, 1.96) * sd / math.sqrt(n)
+
+
+def fmt(m, h):
+    return f"{m:+.4f} ± {h:.4f}" + (" **" if abs(m) > h else "")
+
+
+def table(stage, variants, updates):
+    lines = []
+    for env in ENVS:
+        for scale in SCALES:
+            base = load(stage, env, "random", scale)
+            if not base:
+                continue
+            lines.append(f"\n#### {env}, goal box ×{scale} ({stage})\n")
+            lines.append("| variant | strategy | final error | Δ vs random (95 % CI) | error at 100 | Δ at 100 | coverage | goals reachable | goals x<0 in 1–100 → last 200 |")
+            lines.append("|---|---|---|---|---|---|---|---|---|")
+            rows = [("random", "actuator-random", None), ("random", "sagg-random", None)]
+            for v in variants:
+                rows += [(v, "actuator-riac", "actuator-random"), (v, "sagg-riac", "sagg-random")]
+            for v, s, ref in rows:
+                runs = base if v == "random" else load(stage, env, v, scale)
+                mine = {k[1]: r for k, r in runs.items() if k[0] == s}
+                if not mine:
+                    continue
+                seeds = sorted(mine)
+                fin = [at(mine[k], updates) for k in seeds]
+                e100 = [at(mine[k], 100) for k in seeds]
+                cov = [mine[k]["curves"]["coverage"][-1] for k in seeds]
+                cells = [v, s.upper(), f"{sum(fin)/len(fin):.4f}"]
+                if ref:
+                    rb = {k[1]: r for k, r in base.items() if k[0] == ref}
+                    d = [at(mine[k], updates) - at(rb[k], updates) for k in seeds if k in rb]
+                    d100 = [at(mine[k], 100) - at(rb[k], 100) for k in seeds if k in rb]
+                    cells.append(fmt(*mean_ci(d)) if d else "–")
+                else:
+                    cells.append("–")
+                cells.append(f"{sum(e100)/len(e100):.4f}" if None not in e100 else "–")
+                cells.append(fmt(*mean_ci(d100)) if ref and d100 and None not in d100 else "–")
+                cells.append(f"{sum(cov)/len(cov):.3f}")
+                g = [mine[k].get("goals") for k in seeds]
+                if all(g):
+                    share = sum(sum(x["reachable"]) for x in g) / sum(sum(x["goals"]) for x in g)
+                    first = sum(x["first_below_zero"][0] for x in g) / sum(x["goals"][0] for x in g)
+                    late = [sum(x["first_below_zero"][-2:]) / max(1, sum(x["goals"][-2:])) for x in g]
+                    cells.append(f"{share:.3f}")
+                    cells.append(f"{first:.3f} → {sum(late)/len(late):.3f}")
+                else:
+                    cells += ["–", "–"]
+                lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def compact(stage, variants, updates):
+    """One row per variant: the paired Δ of the final error against the random counterpart."""
+    cols = []
+    for env in ENVS:
+        cols += [(env, 1, "actuator-riac"), (env, 1, "sagg-riac"), (env, 2, "sagg-riac"), (env, 4, "sagg-riac")]
+    head = ["variant"] + [f"{e} ×{sc} {'A' if s.startswith('act') else 'S'}" for e, sc, s in cols]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for v in variants:
+        cells = [v]
+        for env, scale, s in cols:
+            runs, base = load(stage, env, v, scale), load(stage, env, "random", scale)
+            ref = s.replace("riac", "random")
+            mine = {k[1]: r for k, r in runs.items() if k[0] == s}
+            rb = {k[1]: r for k, r in base.items() if k[0] == ref}
+            d = [at(mine[k], updates) - at(rb[k], updates) for k in sorted(mine) if k in rb]
+            cells.append(fmt(*mean_ci(d)) if d else "–")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main():
+    what = sys.argv[1] if len(sys.argv) > 1 else "report"
+    if what == "screen":
+        stage_runs("screen", ROUND1, 3, 0, 300)
+    elif what == "screen2":
+        stage_runs("screen", ROUND2, 3, 0, 300)
+    elif what == "confirm":
+        stage_runs("confirm", sys.argv[2:], 10, 0, 500, scales=[1, 4])
+    elif what == "fresh":
+        stage_runs("fresh", sys.argv[2:], 10, 10, 500, scales=[1, 4])
+    elif what == "svg":
+        # Fig. 4-style plots of the confirmation: the random strategies with each variant.
+        for env in ENVS:
+            for scale in (1, 4):
+                for v in sys.argv[2:]:
+                    a, b = path("confirm", env, "random", scale), path("confirm", env, v, scale)
+                    if os.path.exists(a) and os.path.exists(b):
+                        out = os.path.join(HERE, f"fig4-{env}-{v}-x{scale}.svg")
+                        subprocess.run([BABBLE, "merge", a, b, "--out", os.devnull, "--svg", out], check=True)
+    elif what == "report":
+        stages = [("screen", list(VARIANTS), 300)]
+        for st in ("confirm", "fresh"):
+            vs = sorted({f.split("-", 2)[2].rsplit("-x", 1)[0] for f in os.listdir(RUNS)
+                         if f.startswith(st + "-")} - {"random"}) if os.path.isdir(RUNS) else []
+            vs = [v for v in VARIANTS if v in vs]
+            if vs:
+                stages.append((st, vs, 500))
+        for st, vs, u in stages:
+            print(f"\n### {st}: Δ final error vs the random counterpart (A: ACTUATOR-RIAC − ACTUATOR-RANDOM, S: SAGG-RIAC − SAGG-RANDOM; ** : the 95 % interval excludes 0)\n")
+            print(compact(st, vs, u))
+        for st, vs, u in stages:
+            print(table(st, vs, u))
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main()
