@@ -177,26 +177,6 @@ fn fresh() -> [(f64, f64, f64); 4] {
     [m[0], m[1], m[2], m[3]]
 }
 
-/// Fig. 4 with babble's default, fresh seeds: SAGG-RIAC is not worse than
-/// SAGG-RANDOM, after 500 updates and after 100.
-#[test]
-#[ignore = "slow (≈ 1–2 min in release): paper-level result"]
-fn default_sagg_riac_not_worse_than_sagg_random() {
-    let [_, _, sr, si] = fresh();
-    assert!(
-        si.0 <= sr.0,
-        "at 500 updates: SAGG-RIAC {} > SAGG-RANDOM {}",
-        si.0,
-        sr.0
-    );
-    assert!(
-        si.1 <= sr.1,
-        "at 100 updates: SAGG-RIAC {} > SAGG-RANDOM {}",
-        si.1,
-        sr.1
-    );
-}
-
 /// Fig. 4 with babble's default, fresh seeds: ACTUATOR-RIAC is not worse than ACTUATOR-RANDOM.
 #[test]
 #[ignore = "slow (≈ 1–2 min in release): paper-level result"]
@@ -222,20 +202,6 @@ fn default_goal_strategies_beat_motor_strategies() {
         si.0,
         ar.0,
         ai.0
-    );
-}
-
-/// Fig. 5 with babble's default, fresh seeds: SAGG-RIAC covers the reachable
-/// area at least as well as SAGG-RANDOM.
-#[test]
-#[ignore = "slow (≈ 1–2 min in release): paper-level result"]
-fn default_sagg_riac_covers_at_least_as_much() {
-    let [_, _, sr, si] = fresh();
-    assert!(
-        si.2 >= sr.2,
-        "coverage SAGG-RIAC {} < SAGG-RANDOM {}",
-        si.2,
-        sr.2
     );
 }
 
@@ -270,9 +236,46 @@ fn default_arm_goals_move_behind() {
 }
 
 /// The paper's claims that our implementation does not reproduce (see the
-/// README for the figures). Unchanged assertions of the paper's text.
+/// README and `docs/curiosity.md` for the figures). Unchanged assertions of the
+/// paper's text: with the paper's interest model as written (`Config::paper`),
+/// and, for the `default_*` ones, with babble's default on the fresh seeds 10–19
+/// (they were moved here after that run, not changed).
 mod not_reproduced {
     use super::*;
+
+    /// Fig. 4 with babble's default, fresh seeds: SAGG-RIAC is not worse than
+    /// SAGG-RANDOM, after 500 updates and after 100.
+    #[test]
+    #[ignore = "slow (≈ 1–2 min in release): paper-level result"]
+    fn default_sagg_riac_not_worse_than_sagg_random() {
+        let [_, _, sr, si] = fresh();
+        assert!(
+            si.0 <= sr.0,
+            "at 500 updates: SAGG-RIAC {} > SAGG-RANDOM {}",
+            si.0,
+            sr.0
+        );
+        assert!(
+            si.1 <= sr.1,
+            "at 100 updates: SAGG-RIAC {} > SAGG-RANDOM {}",
+            si.1,
+            sr.1
+        );
+    }
+
+    /// Fig. 5 with babble's default, fresh seeds: SAGG-RIAC covers the reachable
+    /// area at least as well as SAGG-RANDOM.
+    #[test]
+    #[ignore = "slow (≈ 1–2 min in release): paper-level result"]
+    fn default_sagg_riac_covers_at_least_as_much() {
+        let [_, _, sr, si] = fresh();
+        assert!(
+            si.2 >= sr.2,
+            "coverage SAGG-RIAC {} < SAGG-RANDOM {}",
+            si.2,
+            sr.2
+        );
+    }
 
     /// Experiment 2 (Fig. 4): on the vocal tract after 500 updates, both goal
     /// strategies reach a lower mean error than both motor strategies, and

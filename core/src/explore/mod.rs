@@ -363,8 +363,8 @@ impl<E: Environment> Explorer<E> {
     /// Line 3: x ~ p(X | ω_I), kept inside the bounds of X.
     fn draw_choice(&mut self) {
         let mix = self.config.interest.uniform_mix;
-        // No draw at all when the mix is 0, so the paper's runs keep their random stream.
-        let uniform_now = mix > 0.0 && self.rng.random::<f64>() < mix;
+        // No draw at all when the mix is 0 or the strategy is random, so those runs keep their stream.
+        let uniform_now = self.active && mix > 0.0 && self.rng.random::<f64>() < mix;
         if let (false, Some(r)) = (uniform_now, &self.region) {
             r.sample(&mut self.rng, &mut self.step.x);
             return;

@@ -258,3 +258,15 @@ fn uniform_mix_of_one_never_uses_the_interest_model() {
     y.run(800).unwrap();
     assert_eq!(fingerprint(&x), fingerprint(&y));
 }
+
+#[test]
+fn the_uniform_share_leaves_the_random_strategies_untouched() {
+    for s in [Strategy::SaggRandom, Strategy::ActuatorRandom] {
+        let mixed = small(s).with("interest_uniform_mix", 0.5).unwrap();
+        let mut x = Explorer::new(TinyArm::new(0.01), mixed, 6).unwrap();
+        let mut y = Explorer::new(TinyArm::new(0.01), small(s), 6).unwrap();
+        x.run(500).unwrap();
+        y.run(500).unwrap();
+        assert_eq!(fingerprint(&x), fingerprint(&y), "{s}");
+    }
+}
