@@ -289,3 +289,57 @@ fn a_model_error_found_at_the_start_names_the_flag_and_exits_2() {
         assert!(o.stdout.is_empty());
     }
 }
+
+/// The page's learning curve is `babble run`'s: the browser suite checks the
+/// wasm `Lab` against `web/tests/fixtures/determinism.json`; here `babble run`
+/// with each case's configuration and seed gives that same curve, number for
+/// number (the update-1 point included).
+#[test]
+fn babble_run_gives_the_pages_curve() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../web/tests/fixtures/determinism.json"
+    );
+    let fixture: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    for case in fixture["cases"].as_array().unwrap() {
+        let c = &case["config"];
+        let sm_step = c["sm_step"].as_u64().unwrap();
+        let updates = case["iterations"].as_u64().unwrap() / sm_step;
+        let out = tmp(&format!("page-{}.json", case["name"].as_str().unwrap()));
+        let s = |v: &serde_json::Value| v.to_string();
+        let args = [
+            "run".to_string(),
+            "--env".into(),
+            case["env"].as_str().unwrap().into(),
+            "--strategy".into(),
+            c["strategy"].as_str().unwrap().into(),
+            "--seed".into(),
+            s(&case["seed"]),
+            "--updates".into(),
+            updates.to_string(),
+            "--eval-every".into(),
+            s(&case["eval_every"]),
+            "--planned-updates".into(),
+            s(&c["planned_updates"]),
+            "--sm-step".into(),
+            s(&c["sm_step"]),
+            "--k-sm".into(),
+            s(&c["k_sm"]),
+            "--k-i".into(),
+            s(&c["k_i"]),
+            "--im-step".into(),
+            s(&c["im_step"]),
+            "--out".into(),
+            out.clone(),
+        ];
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = babble(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let got = curves(&out);
+        let want = &case["curve"];
+        assert_eq!(got["updates"], want["updates"], "{}", case["name"]);
+        assert_eq!(got["mean_error"], want["mean_error"], "{}", case["name"]);
+        assert_eq!(got["coverage"], want["coverage"], "{}", case["name"]);
+    }
+}
