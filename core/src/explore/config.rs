@@ -671,7 +671,7 @@ impl Config {
         let count = || -> Result<usize, Error> {
             if value.is_finite()
                 && value >= 0.0
-                && value.fract() == 0.0
+                && libm::trunc(value) == value
                 && value <= usize::MAX as f64
             {
                 Ok(value as usize)
