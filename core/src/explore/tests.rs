@@ -270,3 +270,46 @@ fn the_uniform_share_leaves_the_random_strategies_untouched() {
         assert_eq!(fingerprint(&x), fingerprint(&y), "{s}");
     }
 }
+
+#[test]
+fn every_interest_model_is_a_function_of_config_and_seed_and_shapes_the_choices() {
+    for model in ["paper", "authors-2014", "tree", "discretized"] {
+        for s in [Strategy::SaggRiac, Strategy::ActuatorRiac] {
+            let mut c = small(s);
+            c.set_choice("interest_model", model).unwrap();
+            let run = |seed| {
+                let mut e = Explorer::new(TinyArm::new(0.01), c.clone(), seed).unwrap();
+                e.run(900).unwrap();
+                e
+            };
+            let (a, b, other) = (run(8), run(8), run(9));
+            assert_eq!(fingerprint(&a), fingerprint(&b), "{model} {s}");
+            assert_ne!(
+                fingerprint(&a),
+                fingerprint(&other),
+                "{model} {s}: the seed matters"
+            );
+            // The model is really used: its choices differ from the uniform ones of the same seed.
+            let mut r = c.clone();
+            r.strategy = if s.is_goal() {
+                Strategy::SaggRandom
+            } else {
+                Strategy::ActuatorRandom
+            };
+            let mut u = Explorer::new(TinyArm::new(0.01), r, 8).unwrap();
+            u.run(900).unwrap();
+            assert_ne!(
+                fingerprint(&a),
+                fingerprint(&u),
+                "{model} {s}: same run as uniform choices"
+            );
+            let x = a.last().unwrap().x.clone();
+            assert!(
+                x.iter()
+                    .zip(a.choice_bounds())
+                    .all(|(v, &(lo, hi))| *v >= lo && *v <= hi),
+                "{model} {s}: a choice outside the bounds"
+            );
+        }
+    }
+}
