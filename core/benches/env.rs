@@ -1,5 +1,5 @@
 //! Speed of the environments: one vocal-tract call (articulation → F1, F2;
-//! target ≤ 5 µs natively, `docs/vocal-tract.md` §5) and one arm call.
+//! target ≤ 5 µs natively, `docs/tube-reference.md` §5) and one arm call.
 //!
 //! `cargo bench -p babble --bench env`
 use std::hint::black_box;

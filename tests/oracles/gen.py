@@ -7,7 +7,7 @@ Reference libraries (BSD-3), pinned:
 Run from the repository root:  python3 tests/oracles/gen.py
 The Rust tests (tests/src/gmm.rs) read the committed JSON and need no Python.
 The script first checks itself against the hand values listed in
-docs/numerics.md ("Values to check against") and stops if they do not
+docs/gmm-reference.md ("Values to check against") and stops if they do not
 reproduce.
 """
 import json
@@ -72,7 +72,7 @@ def kmeans_bound(X, k):
 
 
 # ---------------------------------------------------------------------------
-# 1. The 2-D data set of docs/numerics.md, EM from a given start.
+# 1. The 2-D data set of docs/gmm-reference.md, EM from a given start.
 rs = np.random.RandomState(0)
 X2 = np.vstack([rs.multivariate_normal([0, 1], [[.5, -1], [-1, 5]], 200),
                 rs.multivariate_normal([2, -1], [[5, 1], [1, .5]], 200)])
@@ -80,7 +80,7 @@ w0 = np.array([.5, .5])
 m0 = np.array([[.5, .5], [1.5, -.5]])
 c0 = np.array([np.eye(2), np.eye(2)])
 g2, runs2 = em_case(X2, w0, m0, c0, [1, 2, 5])
-# self-check against the hand values of docs/numerics.md
+# self-check against the hand values of docs/gmm-reference.md
 r1 = runs2[0]
 assert abs(r1["lower_bound"] - -5.080886500672159) < 1e-12, r1["lower_bound"]
 assert np.allclose(r1["weights"], [0.447455713263, 0.552544286737], atol=1e-11)
@@ -93,7 +93,7 @@ assert np.allclose(rc["means"], [0.029936570284, 0.884642633306, 2.199390978734,
 ss2 = g2.score_samples(X2)
 assert np.allclose(ss2[:3], [-4.455948468507, -5.97477693808, -5.045150725499], atol=1e-11)
 write("gmm_em_2d.json", dict(
-    source="numerics.md data set: RandomState(0), 200 of N([0,1],[[.5,-1],[-1,5]]) then 200 of N([2,-1],[[5,1],[1,.5]])",
+    source="gmm-reference.md data set: RandomState(0), 200 of N([0,1],[[.5,-1],[-1,5]]) then 200 of N([2,-1],[[5,1],[1,.5]])",
     dim=2, data=flat(X2), init=dict(weights=flat(w0), means=flat(m0), covariances=flat(c0)),
     reg_covar=1e-6, runs=runs2, score_samples=flat(ss2), kmeans_lower_bound=kmeans_bound(X2, 2)))
 
@@ -135,14 +135,14 @@ def cond_case(name, priors, means, covs, indices, xs):
 
 
 cases = []
-cases.append(cond_case("numerics.md identity pair", [.5, .5], [[0, 1], [1, 2]], [np.eye(2), np.eye(2)], [0], [[0.0], [1.5]]))
+cases.append(cond_case("gmm-reference.md identity pair", [.5, .5], [[0, 1], [1, 2]], [np.eye(2), np.eye(2)], [0], [[0.0], [1.5]]))
 assert abs(cases[-1]["cases"][0]["predict"][0] - 1.377540668798) < 1e-11
 mix2 = ([.5, .5], [[0, 1], [2, -1]], [[[.5, -1], [-1, 5]], [[5, 1], [1, .5]]])
-cases.append(cond_case("numerics.md pair, given dim 1", *mix2, [1], [[1.0], [-0.3]]))
+cases.append(cond_case("gmm-reference.md pair, given dim 1", *mix2, [1], [[1.0], [-0.3]]))
 assert np.allclose(cases[-1]["cases"][0]["weights"], [0.945251830943, 0.054748169057], atol=1e-11)
 assert np.allclose(cases[-1]["cases"][0]["means"], [0, 6], atol=1e-11)
 assert np.allclose(cases[-1]["cases"][0]["covariances"], [0.3, 3], atol=1e-11)
-cases.append(cond_case("numerics.md pair, given dim 0", *mix2, [0], [[2.0]]))
+cases.append(cond_case("gmm-reference.md pair, given dim 0", *mix2, [0], [[2.0]]))
 assert np.allclose(cases[-1]["cases"][0]["weights"], [0.054748169057, 0.945251830943], atol=1e-11)
 assert np.allclose(cases[-1]["cases"][0]["means"], [-3, -1], atol=1e-11)
 assert abs(gmr.GMM(2, np.array(mix2[0]), np.array(mix2[1], float), np.array(mix2[2], float))
@@ -161,4 +161,4 @@ for name, dim, k, given in [("5-D, 3 components, given [1, 3]", 5, 3, [1, 3]),
     xs = [mu[0, given] + 0.3, rs.normal(size=len(given)), mu[k - 1, given]]
     cases.append(cond_case(name, pri, mu, np.array(cv), given, xs))
 write("gmm_condition.json", dict(source="gmr 2.0.3 GMM.condition / GMM.predict / to_probability_density", mixtures=cases))
-print("all docs/numerics.md hand values reproduced")
+print("all docs/gmm-reference.md hand values reproduced")

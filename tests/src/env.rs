@@ -2,7 +2,7 @@
 //! the vocal tract of Experiment 2.
 //!
 //! The vocal-tract tests check the reference values and the twelve tests of
-//! `docs/vocal-tract.md` (§3 and §5; the `§5.n` below are its test numbers),
+//! `docs/tube-reference.md` (§3 and §5; the `§5.n` below are its test numbers),
 //! plus a Kelly–Lochbaum cross-check; the arm tests check the paper's
 //! geometry (Section V-A) against hand-computed poses.
 
@@ -429,7 +429,7 @@ fn vt05_resampling_changes_formants_little() {
 /// Kelly–Lochbaum cross-check (Rabiner & Schafer 1978, ch. 3): the lattice
 /// polynomial `D(z)` at `fs = c/(2l)` (step-up recursion over the reflection
 /// coefficients `rₖ = (Aₖ₊₁ − Aₖ)/(Aₖ₊₁ + Aₖ)`, sections numbered glottis →
-/// lips — `docs/vocal-tract.md`'s `(Aₖ − Aₖ₊₁)/(Aₖ + Aₖ₊₁)` with the sections
+/// lips — `docs/tube-reference.md`'s `(Aₖ − Aₖ₊₁)/(Aₖ + Aₖ₊₁)` with the sections
 /// numbered from the lips — and `r_N = 1` for the ideal lips) has its roots on the unit circle
 /// at the formants. An independent, time-domain derivation of the same tube.
 #[test]

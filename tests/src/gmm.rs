@@ -3,7 +3,7 @@
 //! The fixtures are scikit-learn 1.9.1's and gmr 2.0.3's results, written by
 //! `tests/oracles/gen.py` and committed; agreement is required to 1e-12
 //! relative (measured ≤ 1e-13). The formulas, the hand values and the ported
-//! tests of the reference libraries' suites are listed in `docs/numerics.md`.
+//! tests of the reference libraries' suites are listed in `docs/gmm-reference.md`.
 
 use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
 use babble::{Error, prng};
@@ -223,7 +223,7 @@ fn gmr_piecewise_linear_regression() {
 }
 
 #[test]
-fn em_matches_sklearn_on_the_numerics_data_set() {
+fn em_matches_sklearn_on_the_reference_data_set() {
     em_against_sklearn("2d");
 }
 
@@ -233,7 +233,7 @@ fn em_matches_sklearn_in_4d() {
 }
 
 #[test]
-fn numerics_md_hand_values() {
+fn reference_hand_values() {
     let f = em_fixture("2d");
     let init = params_gmm(2, &f.init);
     let one = EmConfig {
@@ -1058,7 +1058,7 @@ fn online_em_at_the_paper_scale_stays_finite_and_learns() {
     );
 }
 
-/// One textbook stepwise-EM M-step, uncentred (`docs/numerics.md`): the
+/// One textbook stepwise-EM M-step, uncentred (`docs/gmm-reference.md`): the
 /// responsibilities come from `resp`, the old statistics from `old`
 /// (`s0 = π`, `s1 = π μ`, `S2 = π (Σ + μμᵀ)`), then
 /// `s ← (1−α) s + α·(lot statistics)`, `π = s0/Σ s0`, `μ = s1/s0`,
@@ -1172,7 +1172,7 @@ fn max_param_diff(a: &Gmm, b: &Gmm) -> f64 {
 #[test]
 fn online_update_equals_the_textbook_stepwise_formulas() {
     // One pass at α = 0.3 against s ← (1−α) s + α·(lot statistics) in the
-    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (docs/numerics.md),
+    // uncentred textbook form s0, s1 = Σ r x, S2 = Σ r x xᵀ (docs/gmm-reference.md),
     // followed by π = s0/Σ s0, μ = s1/s0, Σ = S2/s0 − μμᵀ.
     let start = random_gmm(3, 3, 9);
     let lot = draw(&random_gmm(3, 3, 10), 150, 11);

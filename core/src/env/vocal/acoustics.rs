@@ -15,7 +15,7 @@
 //! (Fant 1972; Stevens 1998), to every formant. The roots come from an exact
 //! count of sign changes along the tube, refined to [`TOLERANCE_HZ`], so two
 //! close formants are never merged and `F1 < F2 < F3` always. Reference values
-//! and the tests that check them: `docs/vocal-tract.md`.
+//! and the tests that check them: `docs/tube-reference.md`.
 
 use alloc::vec::Vec;
 use core::f64::consts::PI;
@@ -23,7 +23,7 @@ use core::f64::consts::PI;
 use crate::Error;
 
 /// Speed of sound in warm moist air, cm/s (the value of the reference tables
-/// in `docs/vocal-tract.md`).
+/// in `docs/tube-reference.md`).
 pub const SPEED_OF_SOUND_CM_S: f64 = 35_000.0;
 /// Density of air, g/cm³ (`Z = ρc/A`; it cancels out of the formants).
 pub const AIR_DENSITY_G_CM3: f64 = 1.14e-3;

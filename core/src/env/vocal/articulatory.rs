@@ -12,7 +12,7 @@
 //! one sound; closures (the floor [`MIN_AREA_CM2`]) and the moving
 //! constriction make the map strongly non-linear. The formulas are on
 //! [`area_function`]; what the model must satisfy, and the tests that check
-//! it, are in `docs/vocal-tract.md`.
+//! it, are in `docs/tube-reference.md`.
 
 /// Number of articulatory parameters.
 pub const N_PARAMS: usize = 7;

@@ -4,7 +4,7 @@
 //!
 //! [`VocalTract`] takes the place of the DIVA synthesizer the paper drives: it
 //! is our own synthesizer, built from published physics and checked against
-//! published values (`docs/vocal-tract.md`). The motor space is
+//! published values (`docs/tube-reference.md`). The motor space is
 //! `m ∈ [−1, 1]⁷` (jaw opening, tongue-body position, tongue-body height,
 //! tongue tip, lip aperture, lip protrusion, larynx height); the sensory space
 //! is `s₁ = (F1 − 500)/300`, `s₂ = (F2 − 1600)/900` (F1 200–800 Hz and F2
