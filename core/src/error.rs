@@ -46,3 +46,36 @@ impl fmt::Display for Error {
 }
 
 impl core::error::Error for Error {}
+
+/// Checks a box of `(low, high)` pairs named `field`: non-empty, one pair per
+/// dimension when `dim` is given, every pair finite with low < high.
+pub(crate) fn check_bounds(
+    field: &'static str,
+    bounds: &[(f64, f64)],
+    dim: Option<usize>,
+) -> Result<(), Error> {
+    if let Some(d) = dim.filter(|&d| d != bounds.len()) {
+        return Err(Error::param(
+            field,
+            alloc::format!(
+                "has {} pairs for {d} dimensions: give one (low, high) per dimension",
+                bounds.len()
+            ),
+        ));
+    }
+    if bounds.is_empty() {
+        return Err(Error::param(
+            field,
+            "is empty: give one (low, high) pair per dimension",
+        ));
+    }
+    for (i, &(lo, hi)) in bounds.iter().enumerate() {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return Err(Error::param(
+                field,
+                alloc::format!("dimension {i} has ({lo}, {hi}): need finite low < high"),
+            ));
+        }
+    }
+    Ok(())
+}

@@ -32,6 +32,7 @@ pub mod explore;
 pub mod gmm;
 
 pub use error::Error;
+pub(crate) use error::check_bounds;
 
 /// The project's one pseudo-random generator: PCG-64 MCG (O'Neill 2014), a
 /// named, portable algorithm, so that a `u64` seed gives the same bits

@@ -28,20 +28,7 @@ impl Grid {
                 "is 0: use at least 1 cell per dimension",
             ));
         }
-        if bounds.is_empty() {
-            return Err(Error::param(
-                "bounds",
-                "are empty: give one (low, high) per dimension",
-            ));
-        }
-        for (i, &(lo, hi)) in bounds.iter().enumerate() {
-            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-                return Err(Error::param(
-                    "bounds",
-                    format!("dimension {i} has ({lo}, {hi}): need finite low < high"),
-                ));
-            }
-        }
+        crate::check_bounds("bounds", bounds, None)?;
         let mut cells = 1usize;
         for _ in bounds {
             cells = cells

@@ -46,7 +46,7 @@ use alloc::vec::Vec;
 use rand::RngExt;
 
 use super::progress::{Segments, half_progress_ring};
-use super::tree::{check_bounds, uniform_in};
+use super::tree::uniform_in;
 use crate::{Error, Prng};
 
 /// The largest grid allowed (cells), whatever `max_cells` says: 2²⁰.
@@ -199,7 +199,7 @@ impl DiscretizedInterest {
     /// [`DiscretizedConfig::bins_for`] bins per dimension.
     pub fn new(bounds: &[(f64, f64)], config: DiscretizedConfig) -> Result<Self, Error> {
         config.validate()?;
-        check_bounds(bounds)?;
+        crate::check_bounds("bounds", bounds, None)?;
         let bins = config.bins_for(bounds.len())?;
         let cells = (0..bounds.len()).fold(1, |n, _| n * bins);
         Ok(DiscretizedInterest {

@@ -250,59 +250,22 @@ pub fn interest_from_fit_with(
     }))
 }
 
-/// The competence-progress weights of a fitted p(T X C): component k gets
-/// max(Σ_k[t, c], 0) / Σ_j max(Σ_j[t, c], 0), with t the first and c the
-/// last dimension. All zeros when no component has a positive covariance.
+/// The paper's competence-progress weights of a fitted p(T X C): component k
+/// gets max(Σ_k[t, c], 0) / Σ_j max(Σ_j[t, c], 0), with t the first and c the
+/// last dimension ([`progress_weights_with`] and
+/// [`ProgressWeights::PositiveCovariance`]). All zeros when no component has a
+/// positive covariance.
 #[must_use]
 pub fn progress_weights(fit: &Gmm) -> Vec<f64> {
-    let d = fit.dim();
-    let mut w: Vec<f64> = (0..fit.n_components())
-        .map(|k| {
-            let c = fit.covariance(k)[d - 1]; // row 0 (t), column d − 1 (c)
-            if c > 0.0 && c.is_finite() { c } else { 0.0 }
-        })
-        .collect();
-    let sum: f64 = w.iter().sum();
-    if sum > 0.0 {
-        for v in &mut w {
-            *v /= sum;
-        }
-    }
-    w
+    progress_weights_with(fit, ProgressWeights::PositiveCovariance)
 }
 
-/// p(X | [T = τ⁺] ω_TXC) from a fitted mixture over (τ, x, c) whose weights
-/// are replaced by [`progress_weights`]: the components with a positive
-/// Σ_tc, restricted to (τ, x) (marginalising c), conditioned on τ = `t_plus`.
-/// `Ok(None)` when no component has a positive covariance (uniform fallback).
+/// The paper's p(X | [T = τ⁺] ω_TXC): the components with a positive Σ_tc,
+/// weighted by [`progress_weights`], restricted to (τ, x) (marginalising c),
+/// conditioned on τ = `t_plus` ([`interest_from_fit_with`]). `Ok(None)` when
+/// no component has a positive covariance (uniform fallback).
 pub fn interest_from_fit(fit: &Gmm, t_plus: f64) -> Result<Option<Gmm>, Error> {
-    let d = fit.dim();
-    if d < 3 {
-        return Err(Error::InvalidData(alloc::format!(
-            "an interest mixture is over (t, x, c): dimension {d} < 3"
-        )));
-    }
-    let w = progress_weights(fit);
-    let e = d - 1; // dimensions (t, x) kept
-    let mut weights = Vec::new();
-    let mut means = Vec::new();
-    let mut covs = Vec::new();
-    for (k, &wk) in w.iter().enumerate() {
-        if wk <= 0.0 {
-            continue;
-        }
-        weights.push(wk);
-        means.extend_from_slice(&fit.mean(k)[..e]);
-        let c = fit.covariance(k);
-        for i in 0..e {
-            covs.extend_from_slice(&c[i * d..i * d + e]);
-        }
-    }
-    if weights.is_empty() {
-        return Ok(None);
-    }
-    let tx = Gmm::new(e, &weights, &means, &covs)?;
-    Ok(Some(tx.condition(&[0], &[t_plus])?))
+    interest_from_fit_with(fit, ProgressWeights::PositiveCovariance, Some(t_plus))
 }
 
 /// Counters of the interest model (reported by the explorer).

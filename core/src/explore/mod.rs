@@ -202,8 +202,8 @@ impl<E: Environment> Explorer<E> {
                 ),
             ));
         }
-        check_bounds("motor_bounds", env.motor_bounds(), motor_dim)?;
-        check_bounds("sensory_bounds", env.sensory_bounds(), sensory_dim)?;
+        crate::check_bounds("motor_bounds", env.motor_bounds(), Some(motor_dim))?;
+        crate::check_bounds("sensory_bounds", env.sensory_bounds(), Some(sensory_dim))?;
         let total = motor_dim + sensory_dim;
         let x_dims = config.choice_dims().to_vec();
         let y_dims: Vec<usize> = (0..total).filter(|d| !x_dims.contains(d)).collect();
@@ -556,27 +556,6 @@ impl RegionModel {
 
 fn uniform(rng: &mut Prng, lo: f64, hi: f64) -> f64 {
     lo + (hi - lo) * rng.random::<f64>()
-}
-
-fn check_bounds(field: &'static str, b: &[(f64, f64)], dim: usize) -> Result<(), Error> {
-    if b.len() != dim {
-        return Err(Error::param(
-            field,
-            alloc::format!(
-                "has {} pairs for {dim} dimensions: give one (low, high) per dimension",
-                b.len()
-            ),
-        ));
-    }
-    for (i, &(lo, hi)) in b.iter().enumerate() {
-        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-            return Err(Error::param(
-                field,
-                alloc::format!("dimension {i} has bound ({lo}, {hi}): need finite low < high"),
-            ));
-        }
-    }
-    Ok(())
 }
 
 #[cfg(test)]

@@ -204,25 +204,6 @@ fn check_shares(shares: &[(&'static str, f64)]) -> Result<(), Error> {
     Ok(())
 }
 
-/// Requires a non-empty list of finite (low, high) pairs with low < high.
-pub(crate) fn check_bounds(bounds: &[(f64, f64)]) -> Result<(), Error> {
-    if bounds.is_empty() {
-        return Err(Error::param(
-            "bounds",
-            "is empty: give one (low, high) pair per dimension of the choice space",
-        ));
-    }
-    for (i, &(lo, hi)) in bounds.iter().enumerate() {
-        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-            return Err(Error::param(
-                "bounds",
-                alloc::format!("dimension {i} has ({lo}, {hi}): need finite low < high"),
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// Which of the three modes produced a draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
@@ -310,7 +291,7 @@ impl TreeInterest {
     /// One region covering `bounds` (one finite (low, high) per dimension, low < high).
     pub fn new(bounds: &[(f64, f64)], config: TreeConfig) -> Result<Self, Error> {
         config.validate()?;
-        check_bounds(bounds)?;
+        crate::check_bounds("bounds", bounds, None)?;
         let root = LeafState {
             node: 0,
             depth: 0,
