@@ -455,10 +455,7 @@ impl Lab {
     pub fn step(&mut self, n: u32) -> Result<u32, JsError> {
         let before = self.session.explorer().reached().len();
         let evaluations = self.session.step(n as usize).map_err(js_err)?;
-        let explorer = self.session.explorer();
-        let new = &explorer.reached()[before..];
-        self.coverage.add(new);
-        self.density.add(new, explorer.env().sensory_dim());
+        self.add_reached(before);
         Ok(evaluations as u32)
     }
 
@@ -466,10 +463,10 @@ impl Lab {
     /// evaluation when one is due). Returns the number of evaluations made.
     #[wasm_bindgen(js_name = runUpdate)]
     pub fn run_update(&mut self) -> Result<u32, JsError> {
-        let explorer = self.session.explorer();
-        let sm_step = explorer.config().sensorimotor.sm_step;
-        let left = sm_step - explorer.iteration() % sm_step;
-        self.step(left as u32)
+        let before = self.session.explorer().reached().len();
+        let evaluated = self.session.run_update().map_err(js_err)?.is_some();
+        self.add_reached(before);
+        Ok(u32::from(evaluated))
     }
 
     /// The learning curve so far (Fig. 4): `{updates, mean_error, coverage}`,
@@ -754,5 +751,15 @@ impl Lab {
         let mut areas = vec![0.0; v.n_sections()];
         v.area_function(m, &mut areas);
         Float64Array::from(areas.as_slice())
+    }
+}
+
+impl Lab {
+    /// Adds the sensory points reached since `before` to the coverage and the density layer.
+    fn add_reached(&mut self, before: usize) {
+        let explorer = self.session.explorer();
+        let new = &explorer.reached()[before..];
+        self.coverage.add(new);
+        self.density.add(new, explorer.env().sensory_dim());
     }
 }

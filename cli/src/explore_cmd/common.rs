@@ -69,11 +69,9 @@ impl Args for ModelArgs {
                 .long(f.key.replace('_', "-"))
                 .help(format!("{}: {}", f.symbol, f.help))
                 .help_heading("Model");
-            // `--interest tree` reads as the paper's vocabulary.
-            let arg = if f.key == "interest_model" {
-                arg.visible_alias("interest")
-            } else {
-                arg
+            let arg = match f.alias {
+                Some(a) => arg.visible_alias(a),
+                None => arg,
             };
             cmd = cmd.arg(match f.kind {
                 FieldKind::Count => arg.value_name("N").value_parser(clap::value_parser!(usize)),

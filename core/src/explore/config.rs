@@ -365,6 +365,17 @@ pub struct Field {
     pub help: &'static str,
     /// `true` for the fields a course page shows (the paper's parameters).
     pub common: bool,
+    /// Another name the command line accepts (`--interest` for `interest_model`).
+    pub alias: Option<&'static str>,
+}
+
+impl Field {
+    const fn aliased(self, alias: &'static str) -> Field {
+        Field {
+            alias: Some(alias),
+            ..self
+        }
+    }
 }
 
 const fn field(
@@ -382,6 +393,7 @@ const fn field(
         symbol,
         help,
         common,
+        alias: None,
     }
 }
 
@@ -509,7 +521,8 @@ pub const FIELDS: &[Field] = {
             "interest model",
             "the active strategies' interest model: gmm-progress, tree, discretized, or the presets paper and authors-2014",
             true,
-        ),
+        )
+        .aliased("interest"),
         field(
             "progress_weights",
             "interest.gmm.weights",
