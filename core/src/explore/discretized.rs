@@ -357,40 +357,22 @@ fn cell_edges(lo: f64, hi: f64, i: usize, b: usize) -> (f64, f64) {
     (at(i), at(i + 1))
 }
 
+impl super::progress::RegionInterest for DiscretizedInterest {
+    fn observe(&mut self, x: &[f64], c: f64) {
+        DiscretizedInterest::observe(self, x, c);
+    }
+    fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
+        DiscretizedInterest::sample(self, rng, out);
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::super::progress::testing::{
+        assert_draws_inside, babble_in, corner_share, draws_of, in_corner, square, train, u,
+    };
     use super::*;
     use crate::prng;
-
-    fn u(rng: &mut Prng, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * rng.random::<f64>()
-    }
-
-    /// x₀ < −0.4, x₁ < −0.4 in [−1, 1]²: 9 % of the square, 3 × 3 cells of the default grid.
-    fn in_corner(x: &[f64]) -> bool {
-        x[0] < -0.4 && x[1] < -0.4
-    }
-
-    fn square() -> Vec<(f64, f64)> {
-        vec![(-1.0, 1.0); 2]
-    }
-
-    /// `n` steps of sample → observe; competence moves with practice in the
-    /// corner (0.5 → 0.5 + 0.4·sign over 10 000 draws there), flat 0.5
-    /// elsewhere, noise ±0.002.
-    fn train(g: &mut DiscretizedInterest, rng: &mut Prng, n: usize, sign: f64) {
-        let mut x = vec![0.0; g.bounds.len()];
-        let mut practice = 0.0;
-        for _ in 0..n {
-            g.sample(rng, &mut x);
-            let mut c = 0.5;
-            if in_corner(&x) {
-                practice += 1.0;
-                c += sign * 0.4 * (practice / 10_000.0f64).min(1.0);
-            }
-            g.observe(&x, c + u(rng, -0.002, 0.002));
-        }
-    }
 
     #[test]
     fn draws_concentrate_where_competence_moves_either_way() {
@@ -398,15 +380,7 @@ mod tests {
             let mut g = DiscretizedInterest::new(&square(), DiscretizedConfig::default()).unwrap();
             let mut rng = prng(3);
             train(&mut g, &mut rng, 4000, sign);
-            let mut x = [0.0; 2];
-            let n = 20_000;
-            let hits = (0..n)
-                .filter(|_| {
-                    g.sample(&mut rng, &mut x);
-                    in_corner(&x)
-                })
-                .count();
-            let share = hits as f64 / n as f64;
+            let share = corner_share(&g, &mut rng, 20_000);
             // Uniform would give 0.09.
             assert!(share > 0.3, "sign {sign}: share in the corner {share}");
         }
@@ -509,17 +483,11 @@ mod tests {
     #[test]
     fn same_seed_same_draws_bit_for_bit() {
         let run = |seed: u64| {
-            let mut g = DiscretizedInterest::new(&square(), DiscretizedConfig::default()).unwrap();
-            let mut rng = prng(seed);
-            train(&mut g, &mut rng, 3000, 1.0);
-            let mut x = [0.0; 2];
-            let draws: Vec<u64> = (0..1000)
-                .flat_map(|_| {
-                    g.sample(&mut rng, &mut x);
-                    x.map(f64::to_bits)
-                })
-                .collect();
-            (draws, g.cells())
+            draws_of(
+                || DiscretizedInterest::new(&square(), DiscretizedConfig::default()).unwrap(),
+                DiscretizedInterest::cells,
+                seed,
+            )
         };
         let (a, ca) = run(21);
         let (b, cb) = run(21);
@@ -536,21 +504,11 @@ mod tests {
             let d = bounds.len();
             let mut g = DiscretizedInterest::new(&bounds, DiscretizedConfig::default()).unwrap();
             let mut rng = prng(14);
-            let mut x = vec![0.0; d];
-            for i in 0..6000 {
-                g.sample(&mut rng, &mut x);
-                let c = libm::exp(-libm::fabs(x[0] - bounds[0].0) * (1.0 + i as f64 / 1000.0));
-                g.observe(&x, c);
-            }
+            let x = babble_in(&mut g, &bounds, &mut rng);
             g.observe(&vec![f64::NAN; d], 0.5); // ignored
             g.observe(&x, f64::INFINITY); // ignored
             assert_eq!(g.cells().iter().map(|c| c.points).sum::<usize>(), 6000);
-            for _ in 0..30_000 {
-                g.sample(&mut rng, &mut x);
-                for (v, &(lo, hi)) in x.iter().zip(&bounds) {
-                    assert!(lo <= *v && *v <= hi, "{v} outside ({lo}, {hi})");
-                }
-            }
+            assert_draws_inside(&g, &bounds, &mut rng);
         }
     }
 

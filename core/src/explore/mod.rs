@@ -87,6 +87,7 @@ pub use sensorimotor::SensorimotorModel;
 pub use window::Window;
 
 use interest::InterestModel;
+use progress::RegionInterest;
 
 /// What happened in one iteration of Algorithm 1.
 #[derive(Debug, Clone, PartialEq)]
@@ -172,7 +173,9 @@ pub struct Explorer<E: Environment> {
     counters: Counters,
     sensorimotor: SensorimotorModel,
     interest: InterestModel,
-    region: Option<RegionModel>,
+    /// The region-based interest model (`tree`, `discretized`), which learns from
+    /// every outcome instead of after each update.
+    region: Option<alloc::boxed::Box<dyn RegionInterest>>,
     reached: Vec<f64>,
     step: Step,
     has_step: bool,
@@ -224,14 +227,14 @@ impl<E: Environment> Explorer<E> {
                 (c - h, c + h)
             })
             .collect();
-        let region = match config.interest.model {
+        let region: Option<alloc::boxed::Box<dyn RegionInterest>> = match config.interest.model {
             _ if !config.strategy.is_active() => None,
             InterestModelKind::GmmProgress => None,
-            InterestModelKind::Tree => Some(RegionModel::Tree(tree::TreeInterest::new(
+            InterestModelKind::Tree => Some(alloc::boxed::Box::new(tree::TreeInterest::new(
                 &x_bounds,
                 config.interest.tree.clone(),
             )?)),
-            InterestModelKind::Discretized => Some(RegionModel::Discretized(
+            InterestModelKind::Discretized => Some(alloc::boxed::Box::new(
                 discretized::DiscretizedInterest::new(
                     &x_bounds,
                     config.interest.discretized.clone(),
@@ -527,30 +530,6 @@ impl<E: Environment> Explorer<E> {
     #[must_use]
     pub fn config(&self) -> &Config {
         self.config.config()
-    }
-}
-
-/// The region-based interest models (they learn from every outcome, not
-/// after each update).
-#[derive(Debug, Clone)]
-enum RegionModel {
-    Tree(tree::TreeInterest),
-    Discretized(discretized::DiscretizedInterest),
-}
-
-impl RegionModel {
-    fn observe(&mut self, x: &[f64], c: f64) {
-        match self {
-            RegionModel::Tree(t) => t.observe(x, c),
-            RegionModel::Discretized(g) => g.observe(x, c),
-        }
-    }
-
-    fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
-        match self {
-            RegionModel::Tree(t) => t.sample(rng, out),
-            RegionModel::Discretized(g) => g.sample(rng, out),
-        }
     }
 }
 

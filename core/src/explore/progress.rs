@@ -1,9 +1,21 @@
 //! Shared pieces of the region-based interest models ([`tree`](super::tree),
-//! [`discretized`](super::discretized)): the absolute competence progress of
-//! a time-ordered window, and a segment tree to draw a slot with probability
-//! proportional to its weight in O(log n).
+//! [`discretized`](super::discretized)): what the explorer needs of them
+//! ([`RegionInterest`]), the absolute competence progress of a time-ordered
+//! window, and a segment tree to draw a slot with probability proportional
+//! to its weight in O(log n).
 use alloc::vec;
 use alloc::vec::Vec;
+
+use crate::Prng;
+
+/// A region-based interest model as the explorer drives it: it learns from
+/// every outcome (x, c) and draws the next choice x.
+pub(crate) trait RegionInterest: core::fmt::Debug + Send {
+    /// One outcome: the chosen point x and its competence c.
+    fn observe(&mut self, x: &[f64], c: f64);
+    /// One choice x, written into `out`.
+    fn sample(&self, rng: &mut Prng, out: &mut [f64]);
+}
 
 /// |mean(recent half) − mean(older half)| of `values`, oldest first.
 ///
@@ -148,6 +160,109 @@ impl Segments {
 impl Default for Segments {
     fn default() -> Self {
         Segments::new(0)
+    }
+}
+
+/// What the tests of both region models share: the same synthetic task and
+/// the same checks, written once.
+#[cfg(test)]
+pub(crate) mod testing {
+    use alloc::vec;
+    use alloc::vec::Vec;
+
+    use rand::RngExt;
+
+    use super::RegionInterest;
+    use crate::{Prng, prng};
+
+    pub fn square() -> Vec<(f64, f64)> {
+        vec![(-1.0, 1.0); 2]
+    }
+
+    pub fn u(rng: &mut Prng, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * rng.random::<f64>()
+    }
+
+    /// The corner x₀ < −0.4, x₁ < −0.4 of [−1, 1]² (9 % of the square; 3 × 3
+    /// cells of the default grid).
+    pub fn in_corner(x: &[f64]) -> bool {
+        x[0] < -0.4 && x[1] < -0.4
+    }
+
+    /// `n` steps of sample → observe on the square. Competence moves with
+    /// practice in the corner (0.5 → 0.5 + 0.4·sign over 10 000 draws
+    /// there), flat 0.5 elsewhere, uniform noise ±0.002 everywhere.
+    pub fn train(m: &mut impl RegionInterest, rng: &mut Prng, n: usize, sign: f64) {
+        let mut x = vec![0.0; 2];
+        let mut practice = 0.0;
+        for _ in 0..n {
+            m.sample(rng, &mut x);
+            let mut c = 0.5;
+            if in_corner(&x) {
+                practice += 1.0;
+                c += sign * 0.4 * (practice / 10_000.0f64).min(1.0);
+            }
+            m.observe(&x, c + u(rng, -0.002, 0.002));
+        }
+    }
+
+    /// The share of `n` draws that fall in the corner.
+    pub fn corner_share(m: &impl RegionInterest, rng: &mut Prng, n: usize) -> f64 {
+        let mut x = [0.0; 2];
+        let hits = (0..n)
+            .filter(|_| {
+                m.sample(rng, &mut x);
+                in_corner(&x)
+            })
+            .count();
+        hits as f64 / n as f64
+    }
+
+    /// 3000 training steps then 1000 draws from a model made by `make`, seeded
+    /// `seed`: the draws' bits and the model's state (`state`).
+    pub fn draws_of<M: RegionInterest, S>(
+        make: impl Fn() -> M,
+        state: impl Fn(&M) -> S,
+        seed: u64,
+    ) -> (Vec<u64>, S) {
+        let mut m = make();
+        let mut rng = prng(seed);
+        train(&mut m, &mut rng, 3000, 1.0);
+        let mut x = [0.0; 2];
+        let draws: Vec<u64> = (0..1000)
+            .flat_map(|_| {
+                m.sample(&mut rng, &mut x);
+                x.map(f64::to_bits)
+            })
+            .collect();
+        (draws, state(&m))
+    }
+
+    /// 6000 steps of sample → observe within `bounds`, competence falling
+    /// away from the lower bound of dimension 0 ever faster; returns the last x.
+    pub fn babble_in(
+        m: &mut impl RegionInterest,
+        bounds: &[(f64, f64)],
+        rng: &mut Prng,
+    ) -> Vec<f64> {
+        let mut x = vec![0.0; bounds.len()];
+        for i in 0..6000 {
+            m.sample(rng, &mut x);
+            let c = libm::exp(-libm::fabs(x[0] - bounds[0].0) * (1.0 + i as f64 / 1000.0));
+            m.observe(&x, c);
+        }
+        x
+    }
+
+    /// 30 000 draws, each inside `bounds`.
+    pub fn assert_draws_inside(m: &impl RegionInterest, bounds: &[(f64, f64)], rng: &mut Prng) {
+        let mut x = vec![0.0; bounds.len()];
+        for _ in 0..30_000 {
+            m.sample(rng, &mut x);
+            for (v, &(lo, hi)) in x.iter().zip(bounds) {
+                assert!(lo <= *v && *v <= hi, "{v} outside ({lo}, {hi})");
+            }
+        }
     }
 }
 

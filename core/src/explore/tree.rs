@@ -714,51 +714,22 @@ pub(crate) fn uniform_in(
     }
 }
 
+impl super::progress::RegionInterest for TreeInterest {
+    fn observe(&mut self, x: &[f64], c: f64) {
+        TreeInterest::observe(self, x, c);
+    }
+    fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
+        TreeInterest::sample(self, rng, out);
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::super::progress::testing::{
+        assert_draws_inside, babble_in, corner_share, draws_of, square, train, u,
+    };
     use super::*;
     use crate::prng;
-
-    fn square() -> Vec<(f64, f64)> {
-        vec![(-1.0, 1.0); 2]
-    }
-
-    fn u(rng: &mut Prng, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * rng.random::<f64>()
-    }
-
-    /// The corner x₀ < −0.4, x₁ < −0.4 of [−1, 1]² (9 % of the square).
-    fn in_corner(x: &[f64]) -> bool {
-        x[0] < -0.4 && x[1] < -0.4
-    }
-
-    /// `n` steps of sample → observe. Competence moves with practice in the
-    /// corner (0.5 → 0.5 + 0.4·sign over 10 000 draws there), flat 0.5
-    /// elsewhere, uniform noise ±0.002 everywhere.
-    fn train(t: &mut TreeInterest, rng: &mut Prng, n: usize, sign: f64) {
-        let mut x = vec![0.0; t.bounds().len()];
-        let mut practice = 0.0;
-        for _ in 0..n {
-            t.sample(rng, &mut x);
-            let mut c = 0.5;
-            if in_corner(&x) {
-                practice += 1.0;
-                c += sign * 0.4 * (practice / 10_000.0f64).min(1.0);
-            }
-            t.observe(&x, c + u(rng, -0.002, 0.002));
-        }
-    }
-
-    fn corner_share(t: &TreeInterest, rng: &mut Prng, n: usize) -> f64 {
-        let mut x = [0.0; 2];
-        let hits = (0..n)
-            .filter(|_| {
-                t.sample(rng, &mut x);
-                in_corner(&x)
-            })
-            .count();
-        hits as f64 / n as f64
-    }
 
     #[test]
     fn draws_concentrate_where_competence_moves_either_way() {
@@ -1010,17 +981,11 @@ mod tests {
     #[test]
     fn same_seed_same_draws_bit_for_bit() {
         let run = |seed: u64| {
-            let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
-            let mut rng = prng(seed);
-            train(&mut t, &mut rng, 3000, 1.0);
-            let mut x = [0.0; 2];
-            let draws: Vec<u64> = (0..1000)
-                .flat_map(|_| {
-                    t.sample(&mut rng, &mut x);
-                    x.map(f64::to_bits)
-                })
-                .collect();
-            (draws, t.leaves())
+            draws_of(
+                || TreeInterest::new(&square(), TreeConfig::default()).unwrap(),
+                TreeInterest::leaves,
+                seed,
+            )
         };
         let (a, la) = run(21);
         let (b, lb) = run(21);
@@ -1037,22 +1002,12 @@ mod tests {
             let d = bounds.len();
             let mut t = TreeInterest::new(&bounds, TreeConfig::default()).unwrap();
             let mut rng = prng(14);
-            let mut x = vec![0.0; d];
-            for i in 0..6000 {
-                t.sample(&mut rng, &mut x);
-                let c = libm::exp(-libm::fabs(x[0] - bounds[0].0) * (1.0 + i as f64 / 1000.0));
-                t.observe(&x, c);
-            }
+            let x = babble_in(&mut t, &bounds, &mut rng);
             t.observe(&vec![1e9; d], 0.5); // outside: clipped, not an error
             t.observe(&vec![f64::NAN; d], 0.5); // ignored
             t.observe(&x, f64::NAN); // ignored
             assert_eq!(t.leaves().iter().map(|l| l.points).sum::<usize>(), 6001);
-            for _ in 0..30_000 {
-                t.sample(&mut rng, &mut x);
-                for (v, &(lo, hi)) in x.iter().zip(&bounds) {
-                    assert!(lo <= *v && *v <= hi, "{v} outside ({lo}, {hi})");
-                }
-            }
+            assert_draws_inside(&t, &bounds, &mut rng);
         }
     }
 
