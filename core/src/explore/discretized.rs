@@ -369,7 +369,7 @@ impl super::progress::RegionInterest for DiscretizedInterest {
 #[cfg(test)]
 mod tests {
     use super::super::progress::testing::{
-        assert_draws_inside, babble_in, corner_share, draws_of, in_corner, square, train, u,
+        assert_draws_inside, babble_in, corner_share, draws_of, in_corner, long_run, square, train,
     };
     use super::*;
     use crate::prng;
@@ -565,33 +565,13 @@ mod tests {
         }
     }
 
-    /// 200 000 observe + sample in 2-D and 7-D (no timing asserted; `--nocapture` prints it).
+    /// 200 000 observe + sample in 2-D and 7-D (the speed is the explore benchmark's).
     #[test]
     fn cost_of_200k_steps() {
         for d in [2, 7] {
             let bounds = vec![(-1.0, 1.0); d];
             let mut g = DiscretizedInterest::new(&bounds, DiscretizedConfig::default()).unwrap();
-            let mut rng = prng(15);
-            let mut x = vec![0.0; d];
-            #[cfg(feature = "std")]
-            let start = std::time::Instant::now();
-            let mut practice = 0.0;
-            for _ in 0..200_000 {
-                g.sample(&mut rng, &mut x);
-                let mut c = 0.5 + u(&mut rng, -0.05, 0.05);
-                if x[0] < 0.0 && x[1] < 0.0 {
-                    practice += 1.0;
-                    c += 0.4 * (practice / 100_000.0f64).min(1.0);
-                }
-                g.observe(&x, c);
-            }
-            #[cfg(feature = "std")]
-            std::eprintln!(
-                "discretized {d}-D ({} cells): 200k observe+sample in {:?} ({:.2} µs/step)",
-                g.n_cells(),
-                start.elapsed(),
-                start.elapsed().as_secs_f64() * 5.0,
-            );
+            long_run(&mut g, d);
             assert_eq!(g.cells().iter().map(|c| c.points).sum::<usize>(), 200_000);
         }
     }

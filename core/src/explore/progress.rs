@@ -254,6 +254,24 @@ pub(crate) mod testing {
         x
     }
 
+    /// 200 000 steps of sample → observe in [−1, 1]^d, competence rising
+    /// slowly where x₀ < 0 and x₁ < 0 (a long run: every operation must stay
+    /// O(log n) or amortised; its speed is the explore benchmark's).
+    pub fn long_run(m: &mut impl RegionInterest, d: usize) {
+        let mut rng = prng(15);
+        let mut x = vec![0.0; d];
+        let mut practice = 0.0;
+        for _ in 0..200_000 {
+            m.sample(&mut rng, &mut x);
+            let mut c = 0.5 + u(&mut rng, -0.05, 0.05);
+            if x[0] < 0.0 && x[1] < 0.0 {
+                practice += 1.0;
+                c += 0.4 * (practice / 100_000.0f64).min(1.0);
+            }
+            m.observe(&x, c);
+        }
+    }
+
     /// 30 000 draws, each inside `bounds`.
     pub fn assert_draws_inside(m: &impl RegionInterest, bounds: &[(f64, f64)], rng: &mut Prng) {
         let mut x = vec![0.0; bounds.len()];

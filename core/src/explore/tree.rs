@@ -726,7 +726,7 @@ impl super::progress::RegionInterest for TreeInterest {
 #[cfg(test)]
 mod tests {
     use super::super::progress::testing::{
-        assert_draws_inside, babble_in, corner_share, draws_of, square, train, u,
+        assert_draws_inside, babble_in, corner_share, draws_of, long_run, square, train, u,
     };
     use super::*;
     use crate::prng;
@@ -1114,34 +1114,13 @@ mod tests {
     }
 
     /// 200 000 observe + sample in 2-D and 7-D: every operation is O(log n)
-    /// or amortised (no timing asserted; `--nocapture` prints it).
+    /// or amortised (the speed is the explore benchmark's).
     #[test]
     fn cost_of_200k_steps() {
         for d in [2, 7] {
             let bounds = vec![(-1.0, 1.0); d];
             let mut t = TreeInterest::new(&bounds, TreeConfig::default()).unwrap();
-            let mut rng = prng(15);
-            let mut x = vec![0.0; d];
-            #[cfg(feature = "std")]
-            let start = std::time::Instant::now();
-            let mut practice = 0.0;
-            for _ in 0..200_000 {
-                t.sample(&mut rng, &mut x);
-                let mut c = 0.5 + u(&mut rng, -0.05, 0.05);
-                if x[0] < 0.0 && x[1] < 0.0 {
-                    practice += 1.0;
-                    c += 0.4 * (practice / 100_000.0f64).min(1.0);
-                }
-                t.observe(&x, c);
-            }
-            #[cfg(feature = "std")]
-            std::eprintln!(
-                "tree {d}-D: 200k observe+sample in {:?} ({:.2} µs/step), {} leaves, {} weight rebuilds",
-                start.elapsed(),
-                start.elapsed().as_secs_f64() * 5.0,
-                t.leaves.len(),
-                t.rebuilds
-            );
+            long_run(&mut t, d);
             assert_eq!(t.leaves().iter().map(|l| l.points).sum::<usize>(), 200_000);
         }
     }
