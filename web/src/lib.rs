@@ -103,22 +103,336 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
+// ---- what crosses from JS ------------------------------------------------------
+//
+// Every parameter of an exported method arrives as a `JsValue` (typed for
+// TypeScript with `unchecked_param_type`), so the generated glue converts
+// nothing: a string where a number belongs, NaN, −1 (which a `u32` parameter
+// would receive as 4,294,967,295), a BigInt or a Symbol reach these readers,
+// which refuse them with an error naming the parameter. Configuration objects
+// are copied field by field into plain data first (`plain`): own fields only,
+// read once, into objects without a prototype, so that a getter, a prototype
+// or a polluted `Object.prototype` can neither change the run nor throw from
+// inside the deserializer.
+
+#[wasm_bindgen]
+extern "C" {
+    /// `Object.keys`, which throws for a revoked Proxy.
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
+    fn object_keys(o: &JsValue) -> Result<Array, JsValue>;
+    /// `Object.getOwnPropertyNames` (non-enumerable names too: a class's getters).
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = getOwnPropertyNames)]
+    fn own_property_names(o: &JsValue) -> Result<Array, JsValue>;
+    /// `Object.getPrototypeOf`.
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = getPrototypeOf)]
+    fn prototype_of(o: &JsValue) -> Result<JsValue, JsValue>;
+    /// `Object.prototype.toString.call(o)` ("[object Map]"…), which throws for a revoked Proxy.
+    #[wasm_bindgen(catch, js_namespace = ["Object", "prototype", "toString"], js_name = call)]
+    fn object_tag(o: &JsValue) -> Result<String, JsValue>;
+    /// `Array.isArray`, which throws for a revoked Proxy.
+    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
+    fn is_array(o: &JsValue) -> Result<bool, JsValue>;
+}
+
+/// Nesting depth of a configuration object (it has two levels; a cycle stops here).
+const MAX_DEPTH: usize = 6;
+/// Elements of an array crossing as plain data (`choice_space` has at most dim
+/// M × S elements; a learning curve given to [`Lab::summarise`] one per evaluation).
+const MAX_ARRAY: u32 = 1 << 16;
+/// Characters of a string crossing as plain data (names are short).
+const MAX_STRING: usize = 1000;
+/// Prototypes followed when looking for inherited fields.
+const MAX_PROTOTYPES: usize = 32;
+/// The most iterations one [`Lab::step`] runs: a call blocks its thread, and a
+/// million iterations already take from several seconds (random strategies) to
+/// about a minute (ACTUATOR-RIAC); call again for more.
+pub const MAX_STEP: f64 = 1_000_000.0;
+/// Memory the buffers a configuration sizes may take (the interest window and
+/// the responsibilities of the first sensorimotor EM and of the interest EM):
+/// a wasm32 page has at most 4 GiB, and a failed allocation aborts the module.
+const MEMORY_BUDGET: f64 = 1024.0 * 1024.0 * 1024.0;
+
+/// A short, safe rendering of a JS value for an error message (strings quoted
+/// and cut at 40 characters; objects by their type).
+fn shown(v: &JsValue) -> String {
+    if let Some(x) = v.as_f64() {
+        return format!("{x}");
+    }
+    if let Some(s) = v.as_string() {
+        let cut: String = s.chars().take(40).collect();
+        return if cut.len() < s.len() {
+            format!("{cut:?}… ({} characters)", s.chars().count())
+        } else {
+            format!("{cut:?}")
+        };
+    }
+    if v.is_undefined() {
+        return "undefined".into();
+    }
+    if v.is_null() {
+        return "null".into();
+    }
+    if let Some(b) = v.as_bool() {
+        return b.to_string();
+    }
+    if v.is_bigint() {
+        return "a BigInt".into();
+    }
+    if v.is_symbol() {
+        return "a Symbol".into();
+    }
+    if v.is_function() {
+        return "a function".into();
+    }
+    if is_array(v).unwrap_or(false) {
+        return "an array".into();
+    }
+    "an object".into()
+}
+
+/// A whole JS number in `[min, max]`, or an error naming `what`.
+fn read_whole(v: &JsValue, what: &str, min: f64, max: f64, hint: &str) -> Result<f64, JsError> {
+    match v.as_f64() {
+        Some(x) if x.is_finite() && x.fract() == 0.0 && x >= min && x <= max => Ok(x),
+        _ => Err(JsError::new(&format!(
+            "invalid `{what}`: {}: {hint}",
+            shown(v)
+        ))),
+    }
+}
+
+/// A seed from JS: a whole number in [0, 2⁵³) (a `u64` would be a BigInt in JS,
+/// so seeds cross as numbers).
+fn read_seed(seed: &JsValue) -> Result<u64, JsError> {
+    read_whole(
+        seed,
+        "seed",
+        0.0,
+        9_007_199_254_740_991.0,
+        "use a whole number between 0 and 2^53 - 1",
+    )
+    .map(|s| s as u64)
+}
+
+/// The environment's name: `"arm"` or `"vocal"`.
+fn read_env(env: &JsValue) -> Result<String, JsError> {
+    match env.as_string() {
+        Some(name) if name.len() <= 64 => Ok(name),
+        _ => Err(JsError::new(&format!(
+            "invalid `env`: {}: give \"arm\" or \"vocal\"",
+            shown(env)
+        ))),
+    }
+}
+
+/// A reading of a JS property that threw, as an error naming the field.
+fn threw(path: &str, e: &JsValue) -> JsError {
+    let why = e
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .unwrap_or_else(|| shown(e));
+    let cut: String = why.chars().take(200).collect();
+    JsError::new(&format!("invalid `{path}`: reading it threw: {cut}"))
+}
+
+fn join(path: &str, key: &str) -> String {
+    if path.is_empty() {
+        key.to_owned()
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
+/// Plain data from a JS value of a configuration: numbers, strings, booleans,
+/// `null`/`undefined`, arrays of those and objects of those, copied into new
+/// arrays and prototype-less objects. `expected` is the same place in the
+/// paper's configuration (`undefined` where there is none); `top` marks the
+/// configuration object itself, whose flat keys are the core's fields. A field
+/// found on a prototype instead of the object itself is an error naming it (an
+/// inherited value would be silently ignored otherwise); so are BigInts,
+/// Symbols, functions, cycles and throwing getters.
+fn plain(
+    value: &JsValue,
+    expected: &JsValue,
+    path: &str,
+    depth: usize,
+) -> Result<JsValue, JsError> {
+    let here = if path.is_empty() { "config" } else { path };
+    if let Some(s) = value.as_string() {
+        let n = s.chars().count();
+        if n > MAX_STRING {
+            return Err(JsError::new(&format!(
+                "invalid `{here}`: a string of {n} characters: at most {MAX_STRING}"
+            )));
+        }
+        return Ok(value.clone());
+    }
+    if value.is_undefined()
+        || value.is_null()
+        || value.as_bool().is_some()
+        || value.as_f64().is_some()
+    {
+        return Ok(value.clone());
+    }
+    if value.is_bigint() || value.is_symbol() || value.is_function() {
+        return Err(JsError::new(&format!(
+            "invalid `{here}`: {}: give a number, a name or an object of fields",
+            shown(value)
+        )));
+    }
+    if depth >= MAX_DEPTH {
+        return Err(JsError::new(&format!(
+            "invalid `{here}`: nested too deeply (a cycle?): a configuration has two levels"
+        )));
+    }
+    if is_array(value).map_err(|e| threw(here, &e))? {
+        if expected.is_object() && !is_array(expected).unwrap_or(false) {
+            return Err(JsError::new(&format!(
+                "invalid `{here}`: an array: give an object of fields"
+            )));
+        }
+        let arr: &Array = value.unchecked_ref();
+        let n = arr.length();
+        if n > MAX_ARRAY {
+            return Err(JsError::new(&format!(
+                "invalid `{here}`: {n} elements: at most {MAX_ARRAY}"
+            )));
+        }
+        let out = Array::new();
+        for i in 0..n {
+            let p = format!("{here}[{i}]");
+            let v = Reflect::get_u32(value, i).map_err(|e| threw(&p, &e))?;
+            out.push(&plain(&v, &JsValue::UNDEFINED, &p, depth + 1)?);
+        }
+        return Ok(out.into());
+    }
+    // A plain object (a class instance too), not a Map, a Date, a boxed number…
+    let tag = object_tag(value).map_err(|e| threw(here, &e))?;
+    if tag != "[object Object]" {
+        let what = tag.trim_start_matches("[object ").trim_end_matches(']');
+        return Err(JsError::new(&format!(
+            "invalid `{here}`: {}: give a plain object of fields",
+            &what.chars().take(40).collect::<String>()
+        )));
+    }
+    // An object: inherited fields first, then the own ones.
+    let expected_names: Vec<String> = if expected.is_object() {
+        object_keys(expected)
+            .map(|a| a.iter().filter_map(|k| k.as_string()).collect())
+            .unwrap_or_default()
+    } else {
+        Vec::new()
+    };
+    let is_field = |name: &str| {
+        expected_names.iter().any(|n| n == name)
+            || (depth == 0 && babble::explore::field_of(name).is_some())
+    };
+    let own: Vec<String> = object_keys(value)
+        .map_err(|e| threw(here, &e))?
+        .iter()
+        .filter_map(|k| k.as_string())
+        .collect();
+    let mut proto = prototype_of(value).map_err(|e| threw(here, &e))?;
+    for _ in 0..MAX_PROTOTYPES {
+        if proto.is_null() || proto.is_undefined() {
+            break;
+        }
+        let enumerable: Vec<String> = object_keys(&proto)
+            .map_err(|e| threw(here, &e))?
+            .iter()
+            .filter_map(|k| k.as_string())
+            .collect();
+        let names = own_property_names(&proto).map_err(|e| threw(here, &e))?;
+        for name in names.iter().filter_map(|k| k.as_string()) {
+            if own.contains(&name) {
+                continue;
+            }
+            if is_field(&name) || enumerable.contains(&name) {
+                return Err(JsError::new(&format!(
+                    "invalid `{}`: inherited from the object's prototype, not a field of the object itself: set it on the object (for example {{...config}} copies a class instance's fields)",
+                    join(path, &name)
+                )));
+            }
+        }
+        proto = prototype_of(&proto).map_err(|e| threw(here, &e))?;
+    }
+    // Below the top level (whose flat keys `read_config` checks), the fields are
+    // those of the paper's configuration at the same place.
+    if depth > 0
+        && expected.is_object()
+        && let Some(key) = own.iter().find(|k| !expected_names.contains(k))
+    {
+        let hint = nearest(key, expected_names.iter().map(String::as_str))
+            .map(|k| format!("did you mean `{k}`? "))
+            .unwrap_or_default();
+        return Err(JsError::new(&format!(
+            "invalid `{}`: not a field of `{here}`; {hint}its fields are {}",
+            join(path, &key.chars().take(40).collect::<String>()),
+            expected_names.join(", ")
+        )));
+    }
+    let out: Object = Object::create(JsValue::NULL.unchecked_ref::<Object>());
+    for key in &own {
+        let p = join(path, key);
+        let k = JsValue::from_str(key);
+        let v = Reflect::get(value, &k).map_err(|e| threw(&p, &e))?;
+        let child = if expected.is_object() {
+            Reflect::get(expected, &k).unwrap_or(JsValue::UNDEFINED)
+        } else {
+            JsValue::UNDEFINED
+        };
+        let v = plain(&v, &child, &p, depth + 1)?;
+        Reflect::set(&out, &k, &v).map_err(|e| threw(&p, &e))?;
+    }
+    Ok(out.into())
+}
+
+/// The field a typo most likely meant (at most two edits away), if any.
+fn nearest<'a>(key: &str, candidates: impl Iterator<Item = &'a str>) -> Option<&'a str> {
+    fn distance(a: &str, b: &str) -> usize {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, &cb) in b.iter().enumerate() {
+                let next = (row[j + 1] + 1)
+                    .min(row[j] + 1)
+                    .min(prev + usize::from(ca != cb));
+                prev = row[j + 1];
+                row[j + 1] = next;
+            }
+        }
+        row[b.len()]
+    }
+    let lower = key.to_lowercase();
+    candidates
+        .map(|c| (distance(&lower, c), c))
+        .filter(|&(d, _)| d <= 2)
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, c)| c)
+}
+
 /// Reads a (possibly partial) configuration object, nested
 /// (`{strategy, choice_space, sensorimotor: {…}, interest: {…}}`) or flat with
 /// the keys of [`FIELDS`] (`{strategy, k_sm, sm_step, …}`, the page's and
-/// earlier versions' form), or both: missing fields take the paper's values;
-/// an unknown field, a value of the wrong type or a value the core refuses is
-/// an error naming the field.
+/// earlier versions' form), or both: missing fields take the paper's values.
+/// An unknown field is an error naming it (and the field it most likely
+/// meant): a misspelt field silently left at the paper's value would be a run
+/// the user did not ask for. So is a value of the wrong type, a field
+/// inherited from a prototype, or a value the core refuses.
 fn read_config(value: &JsValue) -> Result<Config, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(Config::default());
     }
-    if !value.is_object() || Array::is_array(value) {
-        return Err(JsError::new(
-            "invalid `config`: pass an object of configuration fields, or undefined for the paper's values",
-        ));
+    if !value.is_object() || value.is_function() || is_array(value).unwrap_or(true) {
+        return Err(JsError::new(&format!(
+            "invalid `config`: {}: pass an object of configuration fields, or undefined for the paper's values",
+            shown(value)
+        )));
     }
-    // Own enumerable keys only (an inherited field is not a field).
+    let defaults = to_js(&Config::default())?;
+    let value = plain(value, &defaults, "", 0)?;
     let known = ["strategy", "choice_space", "sensorimotor", "interest"];
     for key in Object::keys(value.unchecked_ref::<Object>())
         .iter()
@@ -130,40 +444,48 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
                 .copied()
                 .chain(FIELDS.iter().map(|f| f.key))
                 .collect();
+            let hint = nearest(&key, keys.iter().copied())
+                .map(|k| format!("did you mean `{k}`? "))
+                .unwrap_or_default();
+            let cut: String = key.chars().take(40).collect();
             return Err(JsError::new(&format!(
-                "invalid `{key}`: not a configuration field; the fields are {}",
+                "invalid `{cut}`: not a configuration field; {hint}the fields are {}",
                 keys.join(", ")
             )));
         }
-        let v = Reflect::get(value, &JsValue::from_str(&key)).unwrap_or(JsValue::UNDEFINED);
+        let v = Reflect::get(&value, &JsValue::from_str(&key)).unwrap_or(JsValue::UNDEFINED);
         match babble::explore::field_of(&key).map(|f| f.kind) {
-            Some(FieldKind::Choice(names)) if v.as_string().is_none() => {
+            Some(FieldKind::Choice(names)) if v.as_string().is_none_or(|s| s.len() > 64) => {
                 return Err(JsError::new(&format!(
-                    "invalid `{key}`: give one of {}",
+                    "invalid `{key}`: {}: give one of {}",
+                    shown(&v),
                     names.join(", ")
                 )));
             }
             Some(FieldKind::Count | FieldKind::Real) if v.as_f64().is_none() => {
-                return Err(JsError::new(&format!("invalid `{key}`: give a number")));
+                return Err(JsError::new(&format!(
+                    "invalid `{key}`: {}: give a number",
+                    shown(&v)
+                )));
             }
             _ => {}
         }
         if key == "strategy" && !v.is_undefined() && !v.is_null() {
             match v.as_string() {
-                Some(name) => {
+                Some(name) if name.len() <= 64 => {
                     name.parse::<Strategy>().map_err(js_err)?;
                 }
-                None => {
-                    return Err(JsError::new(
-                        "invalid `strategy`: give a name such as \"sagg-riac\"",
-                    ));
+                _ => {
+                    return Err(JsError::new(&format!(
+                        "invalid `strategy`: {}: give a name such as \"sagg-riac\"",
+                        shown(&v)
+                    )));
                 }
             }
         }
     }
-    let copy = Object::assign(&Object::new(), value.unchecked_ref::<Object>());
     let config: Config = serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(
-        JsValue::from(copy),
+        value,
     ))
     .map_err(|e| {
         let path = e.path().to_string();
@@ -175,19 +497,47 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
         }
     })?;
     config.validate().map_err(js_err)?;
+    check_memory(&config)?;
     Ok(config)
 }
 
-/// A seed from JS: a whole number in [0, 2⁵³) (a `u64` would be a BigInt in JS,
-/// so seeds cross as `f64`).
-fn read_seed(seed: f64) -> Result<u64, JsError> {
-    if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed < 9_007_199_254_740_992.0 {
-        Ok(seed as u64)
-    } else {
-        Err(JsError::new(
-            "invalid `seed`: use a whole number between 0 and 2^53 - 1",
-        ))
+/// Refuses a configuration whose buffers would not fit in the page's memory
+/// (see [`MEMORY_BUDGET`]): the interest window holds sm_step · im_step rows of
+/// at most dim(M × S) + 2 values; the first sensorimotor EM k_sm · sm_step
+/// responsibilities; the interest EM k_i · sm_step · im_step.
+fn check_memory(config: &Config) -> Result<(), JsError> {
+    let (s, i) = (&config.sensorimotor, &config.interest);
+    let (k_sm, sm, k_i, im) = (
+        s.k_sm as f64,
+        s.sm_step as f64,
+        i.k_i as f64,
+        i.im_step as f64,
+    );
+    let gib = |bytes: f64| bytes / (1024.0 * 1024.0 * 1024.0);
+    let window = 8.0 * 11.0 * sm * im;
+    if window > MEMORY_BUDGET {
+        let field = if sm / 400.0 >= im / 12.0 {
+            "sm_step"
+        } else {
+            "im_step"
+        };
+        return Err(JsError::new(&format!(
+            "invalid `{field}`: the interest window of sm_step · im_step = {} iterations would take {:.1} GiB; the page has {:.0} GiB for it: use smaller values",
+            sm * im,
+            gib(window),
+            gib(MEMORY_BUDGET)
+        )));
     }
+    for (field, bytes) in [("k_sm", 8.0 * k_sm * sm), ("k_i", 8.0 * k_i * sm * im)] {
+        if bytes > MEMORY_BUDGET {
+            return Err(JsError::new(&format!(
+                "invalid `{field}`: its EM's responsibilities would take {:.1} GiB; the page has {:.0} GiB for them: use fewer components or shorter lots",
+                gib(bytes),
+                gib(MEMORY_BUDGET)
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// A small state summary (see [`Lab::snapshot`]).
@@ -273,26 +623,29 @@ impl Lab {
     /// bad field.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        env: &str,
-        config: JsValue,
-        seed: f64,
-        eval_every: Option<f64>,
+        #[wasm_bindgen(unchecked_param_type = "string")] env: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "object | undefined")] config: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] eval_every: JsValue,
     ) -> Result<Lab, JsError> {
         init_panic_hook();
-        let seed = read_seed(seed)?;
+        let env = read_env(&env)?;
+        let seed = read_seed(&seed)?;
         let config = read_config(&config)?;
-        let every = match eval_every {
-            None => DEFAULT_EVAL_EVERY,
-            Some(v) if v.is_finite() && v >= 1.0 && v.fract() == 0.0 && v <= 1e9 => v as usize,
-            Some(v) => {
-                return Err(JsError::new(&format!(
-                    "invalid `evalEvery`: {v}: use a whole number of updates ≥ 1"
-                )));
-            }
+        let every = if eval_every.is_undefined() || eval_every.is_null() {
+            DEFAULT_EVAL_EVERY
+        } else {
+            read_whole(
+                &eval_every,
+                "evalEvery",
+                1.0,
+                1e9,
+                "use a whole number of updates between 1 and 10^9",
+            )? as usize
         };
         let schedule = Schedule::new(config.sensorimotor.planned_updates, every).map_err(js_err)?;
-        let environment = make_env(env)?;
-        let data = env_data(env, &environment)?;
+        let environment = make_env(&env)?;
+        let data = env_data(&env, &environment)?;
         let coverage = Coverage::new(&data.reachable);
         let density = Density::new(environment.sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS)
             .map_err(js_err)?;
@@ -306,7 +659,7 @@ impl Lab {
         )
         .map_err(js_err)?;
         Ok(Lab {
-            env_name: env.to_owned(),
+            env_name: env,
             session,
             data,
             coverage,
@@ -391,7 +744,9 @@ impl Lab {
     /// coverage}}]`; the result `[{strategy, runs, updates, error_mean,
     /// error_std, coverage_mean, coverage_std}]`, one per strategy present,
     /// in Table I order.
-    pub fn summarise(runs: JsValue) -> Result<JsValue, JsError> {
+    pub fn summarise(
+        #[wasm_bindgen(unchecked_param_type = "object[]")] runs: JsValue,
+    ) -> Result<JsValue, JsError> {
         #[derive(serde::Deserialize)]
         struct RunIn {
             strategy: Strategy,
@@ -403,9 +758,24 @@ impl Lab {
             mean_error: Vec<f64>,
             coverage: Vec<f64>,
         }
+        if !is_array(&runs).unwrap_or(false) {
+            return Err(JsError::new(&format!(
+                "invalid `runs`: {}: give an array of {{strategy, curve: {{updates, mean_error, coverage}}}}",
+                shown(&runs)
+            )));
+        }
+        let runs = plain(&runs, &JsValue::UNDEFINED, "runs", 1)?;
         let runs: Vec<RunIn> =
             serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(runs))
                 .map_err(|e| JsError::new(&format!("invalid `runs{}`: {}", e.path(), e.inner())))?;
+        for (i, r) in runs.iter().enumerate() {
+            let values = r.curve.mean_error.iter().chain(&r.curve.coverage);
+            if let Some(v) = values.into_iter().find(|v| !v.is_finite()) {
+                return Err(JsError::new(&format!(
+                    "invalid `runs[{i}].curve`: {v}: every error and coverage must be a finite number"
+                )));
+            }
+        }
         let curves: Vec<(Strategy, Curve)> = runs
             .into_iter()
             .map(|r| {
@@ -452,9 +822,20 @@ impl Lab {
     /// Runs `n` iterations of Algorithm 1 — evaluating the run right after
     /// each scheduled update — then adds the new sensory points to the
     /// coverage and the density layer. Returns the number of evaluations made.
-    pub fn step(&mut self, n: u32) -> Result<u32, JsError> {
+    /// `n` is a whole number between 0 and 1,000,000 ([`MAX_STEP`]).
+    pub fn step(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
+    ) -> Result<u32, JsError> {
+        let n = read_whole(
+            &n,
+            "n",
+            0.0,
+            MAX_STEP,
+            "give a whole number of iterations between 0 and 1000000 (call again for more)",
+        )? as usize;
         let before = self.session.explorer().reached().len();
-        let evaluations = self.session.step(n as usize).map_err(js_err)?;
+        let evaluations = self.session.step(n).map_err(js_err)?;
         self.add_reached(before);
         Ok(evaluations as u32)
     }
@@ -471,7 +852,21 @@ impl Lab {
 
     /// The learning curve so far (Fig. 4): `{updates, mean_error, coverage}`,
     /// one value per evaluation; `from` skips the first `from` evaluations.
-    pub fn curve(&self, from: Option<u32>) -> Result<JsValue, JsError> {
+    pub fn curve(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] from: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let from = if from.is_undefined() || from.is_null() {
+            0.0
+        } else {
+            read_whole(
+                &from,
+                "from",
+                0.0,
+                9_007_199_254_740_991.0,
+                "give a whole number of evaluations to skip, or nothing",
+            )?
+        };
         #[derive(Serialize)]
         struct CurveOut<'a> {
             updates: &'a [usize],
@@ -479,7 +874,7 @@ impl Lab {
             coverage: &'a [f64],
         }
         let c = self.session.curve();
-        let k = (from.unwrap_or(0) as usize).min(c.len());
+        let k = (from.min(c.len() as f64)) as usize;
         to_js(&CurveOut {
             updates: &c.updates[k..],
             mean_error: &c.mean_error[k..],

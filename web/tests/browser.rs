@@ -32,6 +32,16 @@ fn get(o: &JsValue, k: &str) -> JsValue {
     Reflect::get(o, &JsValue::from_str(k)).unwrap()
 }
 
+/// `new Lab(env, config, seed, evalEvery)` as JS calls it.
+fn new_lab(env: &str, config: JsValue, seed: f64, every: Option<f64>) -> Result<Lab, JsError> {
+    Lab::new(
+        env.into(),
+        config,
+        seed.into(),
+        every.map_or(JsValue::UNDEFINED, JsValue::from),
+    )
+}
+
 fn message(e: JsValue) -> String {
     let e: js_sys::Error = e.dyn_into().expect("an Error object");
     String::from(e.message())
@@ -39,7 +49,7 @@ fn message(e: JsValue) -> String {
 
 /// The construction error's message, through JS (as the page sees it).
 fn construct_err(env: &str, config: JsValue, seed: f64) -> String {
-    match Lab::new(env, config, seed, None) {
+    match new_lab(env, config, seed, None) {
         Ok(_) => panic!("the configuration was accepted"),
         Err(e) => message(JsValue::from(e)),
     }
@@ -70,7 +80,7 @@ fn constructs_with_the_paper_defaults() {
         Some("SAGG-RIAC")
     );
     for env in ["arm", "vocal"] {
-        let lab = Lab::new(env, JsValue::UNDEFINED, 1.0, None).unwrap();
+        let lab = new_lab(env, JsValue::UNDEFINED, 1.0, None).unwrap();
         let snap = lab.snapshot().unwrap();
         assert_eq!(get(&snap, "iteration").as_f64(), Some(0.0));
         assert_eq!(get(&snap, "updates").as_f64(), Some(0.0));
@@ -83,7 +93,7 @@ fn constructs_with_the_paper_defaults() {
         assert_eq!(get(&snap, "env").as_string().as_deref(), Some(env));
     }
     // A partial object: the other fields keep the paper's values.
-    let lab = Lab::new(
+    let lab = new_lab(
         "arm",
         obj(&[("k_sm", 10.into()), ("strategy", "actuator-riac".into())]),
         2.0,
@@ -130,8 +140,8 @@ fn steps_and_snapshots() {
         ("k_i", 4.into()),
         ("im_step", 4.into()),
     ]);
-    let mut lab = Lab::new("arm", config, 3.0, None).unwrap();
-    lab.step(1).unwrap();
+    let mut lab = new_lab("arm", config, 3.0, None).unwrap();
+    lab.step(JsValue::from(1)).unwrap();
     let snap = lab.snapshot().unwrap();
     assert_eq!(get(&snap, "iteration").as_f64(), Some(1.0));
     let goal = js_sys::Array::from(&get(&snap, "goal"));
@@ -141,27 +151,31 @@ fn steps_and_snapshots() {
         "the first sm_step iterations are motor babbling"
     );
     assert_eq!(
-        get(&lab.curve(None).unwrap(), "updates")
+        get(&lab.curve(JsValue::UNDEFINED).unwrap(), "updates")
             .unchecked_into::<js_sys::Array>()
             .length(),
         0,
         "nothing evaluated before the first sensorimotor update"
     );
-    assert_eq!(lab.step(49).unwrap(), 1, "update 1 is evaluated");
-    lab.step(1).unwrap();
+    assert_eq!(
+        lab.step(JsValue::from(49)).unwrap(),
+        1,
+        "update 1 is evaluated"
+    );
+    lab.step(JsValue::from(1)).unwrap();
     let snap = lab.snapshot().unwrap();
     assert!(
         get(&snap, "competence")
             .as_f64()
             .is_some_and(|c| c > 0.0 && c <= 1.0)
     );
-    lab.step(199).unwrap();
+    lab.step(JsValue::from(199)).unwrap();
     let snap = lab.snapshot().unwrap();
     assert_eq!(get(&snap, "iteration").as_f64(), Some(250.0));
     assert_eq!(get(&snap, "updates").as_f64(), Some(5.0));
     let coverage = get(&snap, "coverage").as_f64().unwrap();
     assert!(coverage > 0.0 && coverage <= 1.0, "{coverage}");
-    let curve = lab.curve(None).unwrap();
+    let curve = lab.curve(JsValue::UNDEFINED).unwrap();
     let updates = js_sys::Array::from(&get(&curve, "updates"));
     let errors = js_sys::Array::from(&get(&curve, "mean_error"));
     assert_eq!(
@@ -183,13 +197,13 @@ fn typed_arrays_have_their_sizes() {
         ("k_i", 4.into()),
         ("im_step", 4.into()),
     ]);
-    let mut arm = Lab::new("arm", config.clone(), 4.0, None).unwrap();
+    let mut arm = new_lab("arm", config.clone(), 4.0, None).unwrap();
     assert_eq!(
         arm.ellipses().unwrap().length(),
         0,
         "no mixture before the first update"
     );
-    arm.step(120).unwrap();
+    arm.step(JsValue::from(120)).unwrap();
     assert_eq!(arm.reached().length(), 2 * 120);
     assert_eq!(arm.sensory_bounds().length(), 4);
     let (s, d) = (arm.sensory_bounds().to_vec(), arm.display_bounds().to_vec());
@@ -219,8 +233,8 @@ fn typed_arrays_have_their_sizes() {
     let axes = arm.sensory_axes().unwrap();
     assert_eq!(js_sys::Array::from(&axes).length(), 2);
 
-    let mut vocal = Lab::new("vocal", config, 4.0, None).unwrap();
-    vocal.step(60).unwrap();
+    let mut vocal = new_lab("vocal", config, 4.0, None).unwrap();
+    vocal.step(JsValue::from(60)).unwrap();
     assert_eq!(vocal.reached().length(), 2 * 60);
     assert_eq!(vocal.joints().unwrap().length(), 0);
     let areas = vocal.area_function().to_vec();
@@ -251,8 +265,8 @@ fn typed_arrays_have_their_sizes() {
 
 #[wasm_bindgen_test]
 fn step_errors_do_not_panic_and_a_freed_run_restarts() {
-    let mut lab = Lab::new("vocal", JsValue::UNDEFINED, 9.0, None).unwrap();
-    lab.step(0).unwrap();
+    let mut lab = new_lab("vocal", JsValue::UNDEFINED, 9.0, None).unwrap();
+    lab.step(JsValue::from(0)).unwrap();
     assert_eq!(
         get(&lab.snapshot().unwrap(), "iteration").as_f64(),
         Some(0.0)
@@ -267,14 +281,14 @@ fn matches_the_native_run() {
         serde_json::from_str(include_str!("fixtures/determinism.json")).unwrap();
     for case in fixture["cases"].as_array().unwrap() {
         let config = js_sys::JSON::parse(&case["config"].to_string()).unwrap();
-        let mut lab = Lab::new(
+        let mut lab = new_lab(
             case["env"].as_str().unwrap(),
             config,
             case["seed"].as_f64().unwrap(),
             case["eval_every"].as_f64(),
         )
         .unwrap();
-        lab.step(case["iterations"].as_u64().unwrap() as u32)
+        lab.step(JsValue::from(case["iterations"].as_u64().unwrap() as u32))
             .unwrap();
         let reached = lab.reached().to_vec();
         let want: Vec<f64> = case["last_reached"]
@@ -299,7 +313,7 @@ fn matches_the_native_run() {
         );
         // The learning curve, number for number (the update-1 point included).
         let curve: serde_json::Value = serde_json::from_str(&String::from(
-            js_sys::JSON::stringify(&lab.curve(None).unwrap()).unwrap(),
+            js_sys::JSON::stringify(&lab.curve(JsValue::UNDEFINED).unwrap()).unwrap(),
         ))
         .unwrap();
         assert_eq!(curve, case["curve"], "{}: learning curve", case["name"]);
