@@ -6,7 +6,9 @@
 // dependency order with their `import` lines dropped and `export` keywords
 // stripped (the modules are written for that: named imports of unique
 // top-level names, one module per file, no default exports). Opens from file://.
+// Its content security policy is index.html's with hashes in place of 'self' (below).
 import { readFileSync, writeFileSync } from 'node:fs';
+import { createHash } from 'node:crypto';
 import { join, dirname } from 'node:path';
 
 const [www, out] = process.argv.slice(2);
@@ -58,5 +60,32 @@ replace('<script src="pkg/babble_web.js"></script>',
   `<script>globalThis.BABBLE_WASM_B64 = "${wasm}";</script>\n` +
   workers.map(([name, src]) => `<script type="text/plain" id="${name}-src">\n${src}\n</script>`).join('\n'));
 replace('<script type="module" src="js/main.js"></script>', `<script type="module">\n${safe(modules, 'the modules')}\n</script>`);
+
+// The content security policy of index.html, with hashes instead of 'self': the inline
+// scripts that run (the glue, the base64 wasm, the modules; the workers' sources are
+// type="text/plain" data) and the inline style by their SHA-256; the workers are Blob URLs
+// (worker-src blob:; a Blob worker inherits this policy, so its WebAssembly needs the
+// 'wasm-unsafe-eval' of script-src); nothing is fetched (connect-src 'none').
+const sha = (text) => `'sha256-${createHash('sha256').update(text, 'utf8').digest('base64')}'`;
+const scripts = [...html.matchAll(/<script(?![^>]*type="text\/plain")[^>]*>([\s\S]*?)<\/script>/g)].map((m) => sha(m[1]));
+const styles = [...html.matchAll(/<style>([\s\S]*?)<\/style>/g)].map((m) => sha(m[1]));
+const meta = /<meta http-equiv="Content-Security-Policy" content="([^"]*)">/;
+const policy = meta.exec(html);
+if (!policy) throw new Error('index.html has no Content-Security-Policy meta tag');
+const directives = new Map(policy[1].split(';').map((d) => d.trim()).filter(Boolean).map((d) => {
+  const [name, ...values] = d.split(/\s+/);
+  return [name, values];
+}));
+const hashed = (name, values) => {
+  if (!directives.has(name)) throw new Error(`the policy has no ${name}`);
+  directives.set(name, values);
+};
+hashed('script-src', [...scripts, "'wasm-unsafe-eval'"]);
+hashed('style-src', styles);
+hashed('worker-src', ['blob:']);
+hashed('img-src', ['data:', 'blob:']);
+hashed('connect-src', ["'none'"]);
+const single = [...directives].map(([name, values]) => `${name} ${values.join(' ')}`).join('; ');
+html = html.replace(meta, () => `<meta http-equiv="Content-Security-Policy" content="${single}">`);
 writeFileSync(out, html);
 console.log(`${out}: ${(html.length / 1024).toFixed(0)} KiB (wasm ${(wasm.length * 0.75 / 1024).toFixed(0)} KiB, modules ${order.join(', ')})`);

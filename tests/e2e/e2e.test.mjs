@@ -1,21 +1,14 @@
 // End-to-end tests of the page in Debian's Chromium through playwright-core.
-// The page is served by this file on 127.0.0.1 (an ephemeral port); every test
+// The page is served on 127.0.0.1 (an ephemeral port, tests/e2e/harness.mjs); every test
 // fails on a console error, a page error or a request that leaves the origin,
 // and saves a screenshot in tests/e2e/screenshots/ (git-ignored).
 // Run: `make test-e2e` (builds the wasm and dist/ first) or `npm test` here.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { createServer } from 'node:http';
 import { readFile, mkdir, writeFile, stat } from 'node:fs/promises';
-import { extname, join, normalize, resolve, dirname } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
-
-const here = dirname(fileURLToPath(import.meta.url));
-const root = resolve(here, '../..');
-const www = join(root, 'www');
-const shots = join(here, 'screenshots');
-const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.png': 'image/png', '.json': 'application/json' };
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { root, www, shots, serve, launch, waitFor } from './harness.mjs';
 
 let server;
 let origin;
@@ -26,25 +19,9 @@ before(async () => {
   await stat(join(www, 'pkg/babble_web_bg.wasm')).catch(() => {
     throw new Error('www/pkg is missing: run `make wasm` (or `make test-e2e`) first');
   });
-  server = createServer(async (req, res) => {
-    const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
-    const file = join(www, path.endsWith('/') ? `${path}index.html` : path);
-    try {
-      const body = await readFile(file);
-      res.writeHead(200, { 'content-type': MIME[extname(file)] || 'application/octet-stream', 'cache-control': 'no-store' });
-      res.end(body);
-    } catch {
-      res.writeHead(404);
-      res.end('not found');
-    }
-  });
-  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-  origin = `http://127.0.0.1:${server.address().port}`;
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--allow-file-access-from-files'],
-  });
+  server = await serve(www);
+  origin = server.origin;
+  browser = await launch();
 });
 
 after(async () => {
@@ -59,10 +36,13 @@ after(async () => {
  */
 const probe = (page) => page.evaluate(() => window.__babbleTestHook.snapshot());
 
-/** Waits until `predicate(snapshot, arg)` holds in the page (the predicate is sent as source and runs there). */
+/**
+ * Waits until `predicate(snapshot, arg)` holds for the page's snapshot (the predicate runs here,
+ * on the snapshot read every 50 ms: the page's content security policy refuses the `eval` of
+ * `page.waitForFunction`).
+ */
 function until(page, predicate, arg = null, timeout = 60000) {
-  const expression = `(() => { const h = window.__babbleTestHook; return !!h && !!(${predicate})(h.snapshot(), ${JSON.stringify(arg)}); })()`;
-  return page.waitForFunction(expression, null, { timeout });
+  return waitFor(() => probe(page).then((s) => predicate(s, arg)), timeout, String(predicate));
 }
 
 /** A page that records console errors, page errors and foreign requests. */
@@ -324,7 +304,7 @@ test('an invalid parameter shows its message next to the field and the run keeps
     const xs = await t.page.$$eval('#params .grid input', (els) => els.map((e) => Math.round(e.getBoundingClientRect().x)));
     assert.equal(new Set(xs).size, 1, `the parameter inputs are not in one column: ${xs}`);
     await t.page.fill('#p-k_sm', '0');
-    await t.page.waitForFunction(() => document.querySelector('#e-k_sm').textContent.length > 0);
+    await waitFor(() => t.page.evaluate(() => document.querySelector('#e-k_sm').textContent.length > 0));
     const msg = await t.page.textContent('#e-k_sm');
     assert.match(msg, /k_sm/);
     assert.equal(await t.page.getAttribute('#p-k_sm', 'aria-invalid'), 'true');
@@ -351,7 +331,7 @@ test('the comparison runs in a worker, can be cancelled, and draws four mean ± 
     await t.page.fill('#c-updates', '400');
     await t.page.fill('#c-every', '10');
     await t.page.click('#compare');
-    await t.page.waitForFunction(() => document.querySelector('#c-progress').value > 0, null, { timeout: 30000 });
+    await waitFor(() => t.page.evaluate(() => document.querySelector('#c-progress').value > 0), 30000);
     // The page stays responsive while the worker runs.
     const ticks = await t.page.evaluate(() => new Promise((ok) => { let n = 0; const f = () => (++n < 10 ? requestAnimationFrame(f) : ok(n)); requestAnimationFrame(f); }));
     assert.equal(ticks, 10);

@@ -6,7 +6,7 @@
 // fields, the seeds. Everything the page knows is in one object, js/state.js.
 import { loadBabble, makeWorker } from './wasm.js';
 import { state, freshRun, setWasm, commonFields, strategyInfo, EVAL_EVERY } from './state.js';
-import { readUrlState, writeUrlState } from './url.js';
+import { readUrlState, writeUrlState, acceptUrlParams, showRefused } from './url.js';
 import { buildParamInputs, fillParamInputs, readParamInputs, markParamInputs } from './params.js';
 import { $, showError, errorMessage } from './dom.js';
 import { installTestHook } from './testhook.js';
@@ -580,16 +580,12 @@ async function main() {
   const { fields, defaults, strategies } = state.wasm;
   const url = readUrlState(location.search, { envs: envNames(), strategies: strategies.map((s) => s.name), fields });
   if (url.embed) document.body.classList.add('embed');
-  // Every common field (the URL's value or the paper's), and the other fields the URL gives.
+  // Every common field (the URL's value or the paper's), and the other fields the URL gives;
+  // what the page or the core refuses keeps its default, and the run starts with the rest.
   const params = Object.assign(Object.fromEntries(commonFields().map((f) => [f.key, defaults[f.key]])), url.params);
-  state.settings = {
-    env: url.env || 'arm',
-    strategy: url.strategy || 'sagg-riac',
-    seed: url.seed !== null ? url.seed : Lab.randomSeed(),
-    speed: url.speed || 400,
-    params,
-    embed: url.embed,
-  };
+  const run = { env: url.env || 'arm', strategy: url.strategy || 'sagg-riac', seed: url.seed !== null ? url.seed : Lab.randomSeed() };
+  const refusedFields = acceptUrlParams(Lab, run, params, defaults, url.params, url.refused);
+  state.settings = Object.assign(run, { speed: url.speed || 400, params, embed: url.embed });
   $('strategy').value = state.settings.strategy;
   $('seed').value = String(state.settings.seed);
   $('speed').value = String(state.settings.speed);
@@ -599,6 +595,16 @@ async function main() {
   wire();
   if (!reset()) {
     // A link with a refused parameter: show the messages, start from the paper's values.
+    $('advanced').open = true;
+  }
+  showRefused(url.refused);
+  // The link's refused values next to their fields too (the form shows the values in use).
+  const fieldMessages = {};
+  for (const r of url.refused) {
+    if (commonFields().some((f) => f.key === r.key)) fieldMessages[r.key] = refusedFields[r.key] || `invalid \`${r.key}\` in the link: ${r.reason}`;
+  }
+  if (Object.keys(fieldMessages).length) {
+    markParamInputs(commonFields(), fieldMessages);
     $('advanced').open = true;
   }
   if (!state.run.runner) {

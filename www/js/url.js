@@ -7,26 +7,159 @@
  * @typedef {import('./state.js').FieldInfo} FieldInfo
  */
 
+/** The page's own keys besides the core's fields (a key outside both is refused). */
+export const PAGE_KEYS = ['env', 'strategy', 'seed', 'speed', 'embed', 'play'];
+
+/** A decimal number as a person writes it (no hex, no Infinity, no spaces). */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+
+/** A URL value as a refusal shows it: quoted, cut at 40 characters (shown as text only). */
+export function shownValue(value) {
+  const s = String(value);
+  return JSON.stringify(s.length > 40 ? `${s.slice(0, 40)}…` : s);
+}
+
 /**
- * Reads the query string (missing or unknown → null; a field's value as Number(), so that a
- * value that is not a number reaches the form and its message).
+ * Reads the query string. A value the page cannot use is refused — the key then keeps its
+ * default, and the refusal (key, value, why) is listed for the page to show: an unknown key, a
+ * key given twice, an environment or strategy the page does not have, a seed or speed that is
+ * not a whole number in range, a field's value that is not a decimal number or not one of the
+ * field's names. The core checks the numbers' ranges later (acceptUrlParams). No value read
+ * here is ever written into the page as HTML: the page shows them as text.
  * @param {string} search  `location.search`
  * @param {{envs: string[], strategies: string[], fields: FieldInfo[]}} known  what the page accepts
  * @returns {{env: string | null, strategy: string | null, seed: number | null, speed: number | null,
- *   params: Record<string, number>, embed: boolean, play: boolean}}
+ *   params: Record<string, number>, embed: boolean, play: boolean,
+ *   refused: {key: string, value: string, reason: string}[]}}
  */
 export function readUrlState(search, known) {
   const q = new URLSearchParams(search);
+  /** @type {{key: string, value: string, reason: string}[]} */
+  const refused = [];
+  const fieldKeys = known.fields.map((f) => f.key);
+  const seen = new Set();
+  for (const key of q.keys()) {
+    if (seen.has(key)) continue;
+    seen.add(key);
+    const n = q.getAll(key).length;
+    if (!PAGE_KEYS.includes(key) && !fieldKeys.includes(key)) {
+      refused.push({ key, value: q.get(key), reason: 'not a parameter of the lab' });
+    } else if (n > 1) {
+      refused.push({ key, value: q.getAll(key).join(', '), reason: `given ${n} times: give it once` });
+    }
+  }
+  const usable = (key) => q.has(key) && q.getAll(key).length === 1;
+  /** Reads `key` when `ok(value)`; otherwise records the refusal. */
+  const read = (key, ok, reason) => {
+    if (!usable(key)) return null;
+    const v = /** @type {string} */ (q.get(key));
+    if (ok(v)) return v;
+    refused.push({ key, value: v, reason });
+    return null;
+  };
   /** @type {Record<string, number>} */
   const params = {};
   for (const f of known.fields) {
-    if (q.has(f.key) && q.get(f.key) !== '') params[f.key] = f.kind === 'choice' ? q.get(f.key) : Number(q.get(f.key));
+    if (!usable(f.key) || q.get(f.key) === '') continue;
+    const v = f.kind === 'choice'
+      ? read(f.key, (x) => f.options.includes(x), `use one of ${f.options.join(', ')}`)
+      : read(f.key, (x) => DECIMAL.test(x) && Number.isFinite(Number(x)), 'give a decimal number');
+    if (v !== null) params[f.key] = f.kind === 'choice' ? v : Number(v);
   }
-  const env = known.envs.includes(q.get('env')) ? q.get('env') : null;
-  const strategy = known.strategies.includes(q.get('strategy')) ? q.get('strategy') : null;
-  const seed = q.has('seed') && /^\d+$/.test(q.get('seed')) ? Number(q.get('seed')) : null;
-  const speed = q.has('speed') && /^\d+$/.test(q.get('speed')) ? Number(q.get('speed')) : null;
-  return { env, strategy, seed, speed, params, embed: q.get('embed') === '1', play: q.get('play') === '1' };
+  const whole = (lo, hi) => (x) => /^\d+$/.test(x) && Number(x) >= lo && Number(x) <= hi;
+  const env = read('env', (x) => known.envs.includes(x), `use ${known.envs.join(' or ')}`);
+  const strategy = read('strategy', (x) => known.strategies.includes(x), `use one of ${known.strategies.join(', ')}`);
+  const seed = read('seed', whole(0, Number.MAX_SAFE_INTEGER), 'give a whole number between 0 and 2^53 - 1');
+  const speed = read('speed', whole(1, 5000), 'give a whole number of iterations per frame between 1 and 5000');
+  const flag = (key) => read(key, (x) => x === '0' || x === '1', 'give 1 or 0') === '1';
+  return {
+    env,
+    strategy,
+    seed: seed === null ? null : Number(seed),
+    speed: speed === null ? null : Number(speed),
+    params,
+    embed: flag('embed'),
+    play: flag('play'),
+    refused,
+  };
+}
+
+/**
+ * Lets the core check the link's field values (`params`, changed in place): each field the
+ * link gives is tried alone over the paper's values, then all together; a field the core
+ * refuses goes back to the paper's value (`defaults`) and its refusal is added to `refused`,
+ * so that the run starts with the rest. When the fields pass alone but not together (a limit on
+ * two fields, such as k_sm ≤ sm_step), the field the core names goes back, or, when it names
+ * one the link did not give, every field the link gave.
+ * @param {any} Lab  the wasm module's Lab class
+ * @param {{env: string, strategy: string, seed: number}} run
+ * @param {Record<string, number>} params  the common fields' values over the link's
+ * @param {Record<string, number>} defaults  the paper's values
+ * @param {Record<string, number>} fromUrl  the values the link gave
+ * @param {{key: string, value: string, reason: string}[]} refused
+ * @returns {Record<string, string>} the core's message by refused field
+ */
+export function acceptUrlParams(Lab, run, params, defaults, fromUrl, refused) {
+  /** @type {Record<string, string>} */
+  const messages = {};
+  const attempt = (config) => {
+    try {
+      new Lab(run.env, Object.assign({}, config, { strategy: run.strategy }), run.seed).free();
+      return null;
+    } catch (e) {
+      return String(e && e.message ? e.message : e);
+    }
+  };
+  const back = (key, message) => {
+    refused.push({ key, value: String(fromUrl[key]), reason: message });
+    messages[key] = message;
+    if (key in defaults) params[key] = defaults[key];
+    else delete params[key];
+  };
+  for (const key of Object.keys(fromUrl)) {
+    const message = attempt({ [key]: fromUrl[key] });
+    if (message) back(key, message);
+  }
+  for (let i = 0; i <= Object.keys(fromUrl).length; i++) {
+    const message = attempt(params);
+    if (!message) break;
+    const m = /`([a-z_0-9]+)`/.exec(message);
+    const given = Object.keys(fromUrl).filter((k) => !(k in messages));
+    if (m && given.includes(m[1])) back(m[1], message);
+    else if (given.length) given.forEach((k) => back(k, message));
+    else break;
+  }
+  return messages;
+}
+
+/**
+ * Shows the link's refused parameters above the lab (or nothing), as text.
+ * @param {{key: string, value: string, reason: string}[]} refused
+ */
+export function showRefused(refused) {
+  let box = document.getElementById('url-refused');
+  if (!refused.length) {
+    if (box) box.remove();
+    return;
+  }
+  if (!box) {
+    box = document.createElement('div');
+    box.id = 'url-refused';
+    box.className = 'field-error url-refused';
+    box.setAttribute('role', 'alert');
+    document.getElementById('app').prepend(box);
+  }
+  const title = document.createElement('p');
+  title.textContent = refused.length === 1
+    ? 'The link has a parameter the lab refused; it runs with the rest:'
+    : `The link has ${refused.length} parameters the lab refused; it runs with the rest:`;
+  const list = document.createElement('ul');
+  for (const r of refused) {
+    const li = document.createElement('li');
+    li.textContent = `${r.key.slice(0, 40)} = ${shownValue(r.value)}: ${r.reason}`;
+    list.append(li);
+  }
+  box.replaceChildren(title, list);
 }
 
 /**
