@@ -218,6 +218,62 @@ test('a refused parameter is named next to its field and the others keep their v
   assert.deepEqual(t.problems, []);
 });
 
+test('the Lab through the page\'s own wasm glue: bad arguments throw Errors naming them, and the run goes on', async () => {
+  const t = await recordingPage((u) => u.startsWith(served.origin));
+  try {
+    await t.page.goto(`${served.origin}/?env=arm&seed=1`);
+    await until(t.page, (s) => s.ready === 'ready', 20000);
+    const result = await t.page.evaluate(() => {
+      const { Lab } = wasm_bindgen; // eslint-disable-line no-undef
+      const bad = [undefined, null, true, '', '7', 'abc', NaN, Infinity, -1, -0.5, 0.5, 2 ** 53, 2 ** 64, 5n, Symbol('s'), () => 1, [], [7], {}, { length: 1e10 }, new Number(7)];
+      const failures = [];
+      let tried = 0;
+      const refused = (label, field, call) => {
+        tried++;
+        try {
+          call();
+          failures.push(`${label}: accepted`);
+        } catch (e) {
+          if (!(e instanceof Error)) failures.push(`${label}: threw a non-Error ${String(e)}`);
+          else if (!e.message.includes(`\`${field}`)) failures.push(`${label}: ${e.message.slice(0, 200)}`);
+        }
+      };
+      const show = (v) => (typeof v === 'symbol' ? 'Symbol' : typeof v === 'bigint' ? `${v}n` : typeof v === 'function' ? 'function' : JSON.stringify(v) ?? String(v));
+      for (const v of bad) {
+        if (typeof v !== 'string') refused(`env ${show(v)}`, 'env', () => new Lab(v, undefined, 1));
+        refused(`seed ${show(v)}`, 'seed', () => new Lab('arm', undefined, v));
+        if (v !== undefined && v !== null) refused(`evalEvery ${show(v)}`, 'evalEvery', () => new Lab('arm', undefined, 1, v));
+        if (v !== undefined && v !== null && (typeof v !== 'object' || Array.isArray(v) || v instanceof Number)) refused(`config ${show(v)}`, 'config', () => new Lab('arm', v, 1));
+      }
+      const lab = new Lab('arm', { sm_step: 20, k_sm: 4, k_i: 3, im_step: 3 }, 2);
+      lab.step(10);
+      for (const v of [...bad, 1e6 + 1, 2 ** 32 - 1]) refused(`step(${show(v)})`, 'n', () => lab.step(v));
+      for (const v of bad) if (v !== undefined && v !== null) refused(`curve(${show(v)})`, 'from', () => lab.curve(v));
+      const iteration = lab.snapshot().iteration;
+      lab.step(5);
+      const after = lab.snapshot().iteration;
+      // A freed Lab, and a method called on something that is not a Lab: Errors, not crashes.
+      lab.free();
+      let freed = null;
+      try { lab.step(1); } catch (e) { freed = e instanceof Error; }
+      let foreign = null;
+      try { Lab.prototype.snapshot.call({}); } catch (e) { foreign = e instanceof Error; }
+      const again = new Lab('arm', undefined, 3);
+      again.step(3);
+      return { failures, tried, iteration, after, freed, foreign, restarted: again.snapshot().iteration };
+    });
+    console.log(`bad inputs through the glue: ${result.tried}`);
+    assert.deepEqual(result.failures, []);
+    assert.ok(result.tried >= 100, `${result.tried}`);
+    assert.equal(result.iteration, 10, 'a refused step ran iterations');
+    assert.equal(result.after, 15);
+    assert.deepEqual([result.freed, result.foreign, result.restarted], [true, true, 3]);
+  } finally {
+    await t.context.close();
+  }
+  assert.deepEqual(t.problems, []);
+});
+
 // ---- 2. the content security policy -----------------------------------------------
 
 /** Plays, compares and exports under the policy; then checks that an injected script is blocked. */
