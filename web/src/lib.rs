@@ -161,9 +161,9 @@ fn shown(v: &JsValue) -> String {
     if let Some(s) = v.as_string() {
         let cut: String = s.chars().take(40).collect();
         return if cut.len() < s.len() {
-            format!("{cut:?}… ({} characters)", s.chars().count())
+            format!("\"{cut}\"… ({} characters)", s.chars().count())
         } else {
-            format!("{cut:?}")
+            format!("\"{cut}\"")
         };
     }
     if v.is_undefined() {
@@ -405,7 +405,7 @@ fn nearest<'a>(key: &str, candidates: impl Iterator<Item = &'a str>) -> Option<&
         }
         row[b.len()]
     }
-    let lower = key.to_lowercase();
+    let lower = key.to_ascii_lowercase();
     candidates
         .map(|c| (distance(&lower, c), c))
         .filter(|&(d, _)| d <= 2)
@@ -513,7 +513,8 @@ fn check_memory(config: &Config) -> Result<(), JsError> {
         i.k_i as f64,
         i.im_step as f64,
     );
-    let gib = |bytes: f64| bytes / (1024.0 * 1024.0 * 1024.0);
+    // In GiB, rounded to 0.1.
+    let gib = |bytes: f64| (bytes / (1024.0 * 1024.0 * 1024.0) * 10.0).round() / 10.0;
     let window = 8.0 * 11.0 * sm * im;
     if window > MEMORY_BUDGET {
         let field = if sm / 400.0 >= im / 12.0 {
@@ -522,7 +523,7 @@ fn check_memory(config: &Config) -> Result<(), JsError> {
             "im_step"
         };
         return Err(JsError::new(&format!(
-            "invalid `{field}`: the interest window of sm_step · im_step = {} iterations would take {:.1} GiB; the page has {:.0} GiB for it: use smaller values",
+            "invalid `{field}`: the interest window of sm_step · im_step = {} iterations would take {} GiB; the page has {} GiB for it: use smaller values",
             sm * im,
             gib(window),
             gib(MEMORY_BUDGET)
@@ -531,7 +532,7 @@ fn check_memory(config: &Config) -> Result<(), JsError> {
     for (field, bytes) in [("k_sm", 8.0 * k_sm * sm), ("k_i", 8.0 * k_i * sm * im)] {
         if bytes > MEMORY_BUDGET {
             return Err(JsError::new(&format!(
-                "invalid `{field}`: its EM's responsibilities would take {:.1} GiB; the page has {:.0} GiB for them: use fewer components or shorter lots",
+                "invalid `{field}`: its EM's responsibilities would take {} GiB; the page has {} GiB for them: use fewer components or shorter lots",
                 gib(bytes),
                 gib(MEMORY_BUDGET)
             )));
