@@ -145,7 +145,7 @@ const MAX_STRING: usize = 1000;
 const MAX_PROTOTYPES: usize = 32;
 /// The most iterations one [`Lab::step`] runs: a call blocks its thread, and a
 /// million iterations already take from several seconds (random strategies) to
-/// about a minute (ACTUATOR-RIAC); call again for more.
+/// over a minute (ACTUATOR-RIAC, 12,500 iterations/s natively); call again for more.
 pub const MAX_STEP: f64 = 1_000_000.0;
 /// Memory the buffers a configuration sizes may take (the interest window and
 /// the responsibilities of the first sensorimotor EM and of the interest EM):
