@@ -1,37 +1,50 @@
 # babble — the two commands of the README are `make serve` and `make test`.
 SHELL := /bin/bash
-.PHONY: serve test setup-rust setup-web check-static test-native test-slow test-web test-wasm test-e2e bench wasm dist test-not-reproduced
+.PHONY: serve test setup-serve setup-rust setup-web check-static test-native test-slow test-web test-wasm test-e2e bench wasm dist test-not-reproduced
 
 # The wasm-bindgen CLI must be the exact version of the wasm-bindgen crate in Cargo.lock.
 WBG_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/{getline; gsub(/version = |"/,""); print; exit}' Cargo.lock)
 WASM = target/wasm32-unknown-unknown/release/babble_web.wasm
 PORT ?= 8000
 
+# What serving the page needs, and nothing more: the wasm target and the wasm-bindgen CLI.
+# Each step says what it does and how long it usually takes, and is skipped when done.
+setup-serve:
+	@if rustup target list --installed | grep -qx wasm32-unknown-unknown; then \
+	  echo "setup-serve 1/2: the wasm32-unknown-unknown target is installed"; \
+	else \
+	  echo "setup-serve 1/2: installing the wasm32-unknown-unknown target (rustup, a ~20 MB download: usually under a minute)"; \
+	  rustup target add wasm32-unknown-unknown; fi
+	@if [ "$$(wasm-bindgen --version 2>/dev/null | awk '{print $$2}')" = "$(WBG_VERSION)" ]; then \
+	  echo "setup-serve 2/2: wasm-bindgen-cli $(WBG_VERSION) is installed"; \
+	else \
+	  echo "setup-serve 2/2: installing wasm-bindgen-cli $(WBG_VERSION) (cargo install, once per machine: about 6 minutes on 2 cores)"; \
+	  cargo install wasm-bindgen-cli --version "$(WBG_VERSION)"; fi
+
 # Everything a fresh machine lacks for the native part, idempotently.
 setup-rust:
 	rustup target add wasm32-unknown-unknown x86_64-unknown-none
 	rustup component add rustfmt clippy
 
-# Everything a fresh machine lacks for the browser part, idempotently: each step
+# Everything a fresh machine lacks for the tests in the browser, idempotently: each step
 # is skipped when its tool is already there.
-setup-web: setup-rust
+setup-web: setup-rust setup-serve
 	@command -v chromedriver >/dev/null && command -v chromium >/dev/null || { \
 	  echo "setup-web: installing chromium and chromium-driver"; \
 	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium chromium-driver; }
-	@if [ "$$(wasm-bindgen --version 2>/dev/null | awk '{print $$2}')" != "$(WBG_VERSION)" ]; then \
-	  echo "setup-web: installing wasm-bindgen-cli $(WBG_VERSION)"; \
-	  cargo install wasm-bindgen-cli --version "$(WBG_VERSION)"; fi
 	@command -v wasm-pack >/dev/null || { echo "setup-web: installing wasm-pack"; cargo install wasm-pack --locked; }
 	@[ -d tests/e2e/node_modules/playwright-core ] || (cd tests/e2e && npm ci --no-audit --no-fund)
 
 # The page's wasm, its JS glue (classic script, usable in the page and in the workers)
 # and the glue's TypeScript declarations (pkg/babble_web.d.ts, for editors: www/jsconfig.json).
-wasm: setup-rust
+wasm: setup-serve
+	@echo "wasm: building the page's wasm (cargo, release: about 2 minutes from a fresh clone on 2 cores, seconds after)"
 	cargo build -p babble-web --release --target wasm32-unknown-unknown
 	wasm-bindgen --target no-modules --out-dir www/pkg $(WASM)
 
-# Build the page and serve it on 127.0.0.1 only.
-serve: setup-web wasm
+# Build the page and serve it on 127.0.0.1 only (only what serving needs is installed:
+# setup-serve; the test targets install the rest).
+serve: wasm
 	@echo "babble: serving the lab on http://127.0.0.1:$(PORT)/ (Ctrl-C to stop)"
 	python3 -m http.server --bind 127.0.0.1 --directory www $(PORT)
 
