@@ -12,6 +12,7 @@ import { $, showError, errorMessage } from './dom.js';
 import { installTestHook } from './testhook.js';
 import { drawView, drawAreaFunction, drawCurves } from './draw.js';
 import { syncFig2Strip } from './fig2.js';
+import { PRESETS, presetNamed, presetOf } from './presets.js';
 
 /**
  * @typedef {import('./state.js').Lab} Lab
@@ -101,6 +102,22 @@ function readSpeed() {
   return v;
 }
 
+/** The run length ("Stop at … updates"): null when empty (never), undefined when refused. */
+function readUntil() {
+  const raw = $('until').value.trim();
+  if (raw === '') {
+    $('until').setAttribute('aria-invalid', 'false');
+    return null;
+  }
+  if (!/^\d+$/.test(raw) || !(Number(raw) >= 1 && Number(raw) <= 100000)) {
+    showError('bar-error', 'Stop at: a whole number of updates between 1 and 100000, or empty (never).');
+    $('until').setAttribute('aria-invalid', 'true');
+    return undefined;
+  }
+  $('until').setAttribute('aria-invalid', 'false');
+  return Number(raw);
+}
+
 function writeUrl() {
   return writeUrlState(state.settings, state.wasm.fields, state.wasm.defaults);
 }
@@ -117,8 +134,11 @@ function reset() {
   }
   const seed = readSeed();
   const speed = readSpeed();
-  if (seed === null || speed === null) return false;
-  const settings = Object.assign({}, state.settings, { strategy: $('strategy').value, seed, speed, params });
+  const until = readUntil();
+  if (seed === null || speed === null || until === undefined) return false;
+  const settings = Object.assign({}, state.settings, { strategy: $('strategy').value, seed, speed, until, params });
+  // The preset holds while the settings are still its own.
+  settings.preset = presetOf(settings.preset, settings, state.wasm.defaults);
   const lab = tryLab(settings);
   if (!lab) return false;
   lab.free();
@@ -169,7 +189,8 @@ function startRun(config) {
   };
   worker.onmessageerror = () => { if (run.runner === worker) runFailed('the worker sent a message the page cannot read'); };
   run.seq++;
-  worker.postMessage({ type: 'start', module: state.wasm.module, env: settings.env, config, seed: settings.seed, evalEvery: EVAL_EVERY, seq: run.seq });
+  worker.postMessage({ type: 'start', module: state.wasm.module, env: settings.env, config, seed: settings.seed, evalEvery: EVAL_EVERY, stopAt: settings.until || 0, seq: run.seq });
+  showPresets();
   worker.postMessage({ type: 'view' });
   if (state.view.playing) command({ type: 'play' });
 }
@@ -219,6 +240,8 @@ function onView(v) {
   $('s-competence').textContent = fmt(snap.competence);
   $('s-coverage').textContent = `${(100 * snap.coverage).toFixed(1)} %`;
   $('s-error').textContent = fmt(snap.error);
+  // The run length: the runner stops there; the page shows it paused.
+  if (state.view.playing && state.settings.until && snap.updates >= state.settings.until && v.idle) setPlaying(false);
   const first = state.status === 'starting';
   if (!state.view.playing || first) render();
   if (first) state.status = 'ready'; // the lab has shown its first view
@@ -226,6 +249,11 @@ function onView(v) {
 
 /** Play (true) or pause (false). */
 function setPlaying(on) {
+  const until = state.settings.until;
+  if (on && until && state.run.snap && state.run.snap.updates >= until) {
+    // Play at the run's end goes on: the run length is dropped.
+    setUntil(null);
+  }
   const wasPlaying = state.view.playing;
   state.view.playing = on;
   // Pausing drops the runner's pending iterations and brings the throttled layers up to date.
@@ -233,6 +261,16 @@ function setPlaying(on) {
   $('play').textContent = on ? 'Pause' : 'Play';
   $('play').setAttribute('aria-pressed', on ? 'true' : 'false');
   state.view.perf = null; // a new measurement window starts with the next frame
+}
+
+/** Sets the run length of the run in progress (null: never stop) and writes it in the URL. */
+function setUntil(until) {
+  state.settings.until = until;
+  $('until').value = until ? String(until) : '';
+  state.settings.preset = presetOf(state.settings.preset, state.settings, state.wasm.defaults);
+  command({ type: 'stopAt', updates: until || 0 });
+  writeUrl();
+  showPresets();
 }
 
 function fmt(v, digits = 3) {
@@ -367,8 +405,69 @@ function showEnvTabs(env) {
 
 function setEnv(env) {
   state.settings.env = env;
+  state.settings.preset = null;
   showEnvTabs(env);
   reset();
+}
+
+// ---- the paper's figures as presets ----------------------------------------
+
+/** The preset buttons (pressed: the preset the settings are) and the preset's note. */
+function showPresets() {
+  const key = state.settings ? state.settings.preset : null;
+  for (const b of /** @type {HTMLButtonElement[]} */ ([...$('preset-buttons').children])) {
+    b.setAttribute('aria-pressed', b.dataset.preset === key ? 'true' : 'false');
+  }
+  const p = presetNamed(key);
+  $('preset-note').textContent = p ? p.note : '';
+}
+
+/**
+ * Sets the controls to a preset (environment, strategy, speed, run length, the paper's
+ * parameters, the view) and resets the run; `start` plays it (or starts its comparison).
+ * @param {import('./presets.js').Preset} p
+ * @param {boolean} start
+ */
+function applyPreset(p, start) {
+  setPlaying(false);
+  const defaults = state.wasm.defaults;
+  state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, defaults[f.key]]));
+  fillParamInputs(commonFields(), state.settings.params);
+  state.settings.env = p.env;
+  state.settings.preset = p.key;
+  showEnvTabs(p.env);
+  $('strategy').value = p.strategy;
+  $('speed').value = String(p.speed);
+  $('until').value = String(p.updates);
+  state.view.fig2Open = p.fig2;
+  if (p.compare) {
+    $('c-seeds').value = String(p.compare.seeds);
+    $('c-updates').value = String(p.compare.updates);
+    $('c-every').value = String(p.compare.every);
+  }
+  if (!reset()) return;
+  if (!start) return;
+  if (p.compare) {
+    startCompare();
+    $('compare-plot').scrollIntoView({ block: 'center' });
+  } else {
+    setPlaying(true);
+    if (p.fig2) $('fig2').scrollIntoView({ block: 'nearest' });
+  }
+}
+
+function buildPresets() {
+  $('preset-buttons').replaceChildren(...PRESETS.map((p) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.id = `preset-${p.key}`;
+    b.dataset.preset = p.key;
+    b.textContent = p.label;
+    b.title = p.title;
+    b.setAttribute('aria-pressed', 'false');
+    b.addEventListener('click', () => applyPreset(p, true));
+    return b;
+  }));
 }
 
 // ---- comparison in a worker ------------------------------------------------
@@ -511,6 +610,10 @@ function wire() {
     const v = readSpeed();
     if (v !== null) { state.settings.speed = v; writeUrl(); }
   });
+  $('until').addEventListener('change', () => {
+    const v = readUntil();
+    if (v !== undefined) { showError('bar-error', ''); setUntil(v); }
+  });
   for (const b of envTabs()) b.addEventListener('click', () => setEnv(b.dataset.env));
   $('params').addEventListener('submit', (e) => { e.preventDefault(); reset(); });
   for (const f of commonFields()) {
@@ -571,6 +674,7 @@ function buildControls() {
   const select = $('strategy');
   select.replaceChildren(...state.wasm.strategies.map((s) => new Option(s.label, s.name)));
   buildParamInputs($('param-grid'), commonFields());
+  buildPresets();
 }
 
 async function main() {
@@ -578,21 +682,34 @@ async function main() {
   setWasm(Lab, module);
   buildControls();
   const { fields, defaults, strategies } = state.wasm;
-  const url = readUrlState(location.search, { envs: envNames(), strategies: strategies.map((s) => s.name), fields });
+  const url = readUrlState(location.search, { envs: envNames(), strategies: strategies.map((s) => s.name), fields, presets: PRESETS.map((p) => p.key) });
   if (url.embed) document.body.classList.add('embed');
   // Every common field (the URL's value or the paper's), and the other fields the URL gives.
   const params = Object.assign(Object.fromEntries(commonFields().map((f) => [f.key, defaults[f.key]])), url.params);
+  // A preset gives what the URL does not say.
+  const preset = presetNamed(url.preset);
   state.settings = {
-    env: url.env || 'arm',
-    strategy: url.strategy || 'sagg-riac',
+    env: url.env || (preset ? preset.env : 'arm'),
+    strategy: url.strategy || (preset ? preset.strategy : 'sagg-riac'),
     seed: url.seed !== null ? url.seed : Lab.randomSeed(),
-    speed: url.speed || 400,
+    speed: url.speed || (preset ? preset.speed : 400),
+    until: url.until || (preset ? preset.updates : null),
+    preset: url.preset,
     params,
     embed: url.embed,
   };
+  if (preset) {
+    state.view.fig2Open = preset.fig2;
+    if (preset.compare) {
+      $('c-seeds').value = String(preset.compare.seeds);
+      $('c-updates').value = String(preset.compare.updates);
+      $('c-every').value = String(preset.compare.every);
+    }
+  }
   $('strategy').value = state.settings.strategy;
   $('seed').value = String(state.settings.seed);
   $('speed').value = String(state.settings.speed);
+  $('until').value = state.settings.until ? String(state.settings.until) : '';
   fillParamInputs(commonFields(), params);
   $('eval-every').textContent = String(EVAL_EVERY);
   showEnvTabs(state.settings.env);
@@ -608,7 +725,9 @@ async function main() {
   }
   drawCurves($('compare-plot'), [], { xmax: 100 });
   requestAnimationFrame(frame);
-  setPlaying(url.play || url.embed);
+  // ?play=1 plays the run (a preset's: its comparison, for Fig. 4).
+  if (preset && preset.compare && url.play && state.settings.preset) startCompare();
+  else setPlaying(url.play || url.embed);
   // state.status becomes 'ready' when the runner's first view has been drawn.
 }
 

@@ -34,9 +34,12 @@
 // ends one), FIG2_MAX_PANELS at most per run, and sends them with the next view.
 // Capturing only reads the Lab: the run is the same with or without it.
 //
-// Messages in: { type: 'start', module, env, config, seed, evalEvery, seq },
+// Run length. While playing, the run stops at `stopAt` updates (0: never): the
+// iterations past it are dropped and the worker pauses itself; Step goes on past it.
+//
+// Messages in: { type: 'start', module, env, config, seed, evalEvery, stopAt, seq },
 // { type: 'play' | 'pause', seq }, { type: 'budget', n }, { type: 'step', n, seq },
-// { type: 'view' }. Out: { type: 'started', seq, config, fig2 (the run captures
+// { type: 'stopAt', updates, seq }, { type: 'view' }. Out: { type: 'started', seq, config, fig2 (the run captures
 // Fig. 2 panels), fig2Every, fig2Max },
 // { type: 'view', seq, idle, snap, evals: [[updates, error], …], stats, density?,
 // joints?, area?, interest?, ellipses?, reachable?, bounds?, sensoryBounds?, axes?,
@@ -61,6 +64,7 @@ const run = {
   playing: false,
   pending: 0,
   chunk: 1,
+  stopAt: 0, // the run length in updates while playing (0: never)
   failed: false,
   seq: 0,
   // views
@@ -120,7 +124,16 @@ function collectEvaluations() {
 function work() {
   if (!run.lab || run.failed || run.pending <= 0) return;
   const toUpdate = run.smStep - (run.iteration % run.smStep);
-  const n = Math.min(run.pending, run.chunk, toUpdate);
+  const n = Math.min(run.pending, run.chunk, toUpdate, run.playing && run.stopAt > 0 ? run.stopAt * run.smStep - run.iteration : Infinity);
+  if (n <= 0) {
+    // At the run length: the worker pauses itself (the view says so: idle).
+    run.playing = false;
+    run.pending = 0;
+    run.force = true;
+    run.layers = true;
+    sendView();
+    return;
+  }
   const t0 = performance.now();
   try {
     const evaluations = run.lab.step(n);
@@ -230,6 +243,7 @@ async function start(m) {
     run.lab = new wasm_bindgen.Lab(m.env, m.config, m.seed, m.evalEvery);
     const config = run.lab.config();
     run.smStep = config.sensorimotor.sm_step;
+    run.stopAt = m.stopAt || 0;
     run.seq = m.seq;
     // Fig. 2 shows goals: the interest heatmap is empty when the choice space is not S.
     run.fig2 = m.env === 'arm' && run.lab.interestRgba().length > 0;
@@ -264,6 +278,9 @@ function handle(m) {
         run.chunk = m.n;
         run.pending = Math.min(run.pending + m.n, BUDGET_FRAMES * m.n);
       }
+      break;
+    case 'stopAt':
+      run.stopAt = m.updates >= 1 ? m.updates : 0;
       break;
     case 'step':
       // As the page's Step did: try again even after a failure.

@@ -16,8 +16,11 @@
  *   planned_updates: number, sm_step: number, goal: number[] | null, reached: number[] | null,
  *   competence: number | null, coverage: number, error: number | null, error_updates: number | null}} Snapshot
  *   What `lab.snapshot()` returns.
- * @typedef {{env: string, strategy: string, seed: number, speed: number, params: Record<string, number>, embed: boolean}} Settings
- *   The run the URL holds: `params` has every common field and the other fields the URL gave.
+ * @typedef {{env: string, strategy: string, seed: number, speed: number, until: number | null, preset: string | null,
+ *   params: Record<string, number>, embed: boolean}} Settings
+ *   The run the URL holds: `params` has every common field and the other fields the URL gave;
+ *   `until` the run length in updates (null: never stops); `preset` the paper's figure the
+ *   settings are (js/presets.js), null once they differ from it.
  * @typedef {{stepMs: number, busyMs: number}} RunnerStats  The runner's cumulative timings, ms.
  * @typedef {{rgba: Uint8ClampedArray, w: number, h: number, bounds: Float64Array}} Fig2Layer
  *   One RGBA layer of a Fig. 2 panel: w × h cells over `bounds` [lo₀, hi₀, lo₁, hi₁], row 0 at the top.

@@ -11,13 +11,16 @@
  * `frames` and `views` (animation frames while playing, and those that drew a new view),
  * `drawMs` (ms per frame that drew, over the last second), the runner's cumulative
  * `runnerStepMs` and `runnerBusyMs`, `fig2Panels` (the Fig. 2 panels captured in the run),
- * and the comparison's `compare` status and `compareCurves` (series drawn).
+ * `fig2Open` (the Fig. 2 strip is shown), the comparison's `compare` status and
+ * `compareCurves` (series drawn), and the settings: `strategy`, `seed`, `speed`, `until`
+ * (the run length, null: never), `preset` (the paper's figure the settings are, or null),
+ * `playing`.
  * @param {PageState} state
  */
 export function installTestHook(state) {
   globalThis.__babbleTestHook = Object.freeze({
     snapshot() {
-      const { run, view, compare } = state;
+      const { run, view, compare, settings } = state;
       const snap = run.snap;
       return {
         ready: state.status,
@@ -32,8 +35,15 @@ export function installTestHook(state) {
         runnerStepMs: run.stats.stepMs,
         runnerBusyMs: run.stats.busyMs,
         fig2Panels: run.fig2.panels.length,
+        fig2Open: view.fig2Open && run.fig2.available,
         compare: compare.status,
         compareCurves: compare.result ? compare.result.series.length : 0,
+        strategy: settings ? settings.strategy : null,
+        seed: settings ? settings.seed : null,
+        speed: settings ? settings.speed : null,
+        until: settings ? settings.until : null,
+        preset: settings ? settings.preset : null,
+        playing: view.playing,
       };
     },
   });

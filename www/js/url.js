@@ -1,6 +1,7 @@
 // The run lives in the URL, so that a link reproduces it:
 // ?env=vocal&strategy=sagg-riac&seed=7&speed=400&k_sm=28… (a field only when it differs
-// from the paper's value). Any key of the core's table of fields is read.
+// from the paper's value). Any key of the core's table of fields is read. `updates` is the
+// run length (the run pauses there), `preset` one of the paper's figures (js/presets.js).
 
 /**
  * @typedef {import('./state.js').Settings} Settings
@@ -11,9 +12,9 @@
  * Reads the query string (missing or unknown → null; a field's value as Number(), so that a
  * value that is not a number reaches the form and its message).
  * @param {string} search  `location.search`
- * @param {{envs: string[], strategies: string[], fields: FieldInfo[]}} known  what the page accepts
+ * @param {{envs: string[], strategies: string[], fields: FieldInfo[], presets: string[]}} known  what the page accepts
  * @returns {{env: string | null, strategy: string | null, seed: number | null, speed: number | null,
- *   params: Record<string, number>, embed: boolean, play: boolean}}
+ *   until: number | null, preset: string | null, params: Record<string, number>, embed: boolean, play: boolean}}
  */
 export function readUrlState(search, known) {
   const q = new URLSearchParams(search);
@@ -26,7 +27,9 @@ export function readUrlState(search, known) {
   const strategy = known.strategies.includes(q.get('strategy')) ? q.get('strategy') : null;
   const seed = q.has('seed') && /^\d+$/.test(q.get('seed')) ? Number(q.get('seed')) : null;
   const speed = q.has('speed') && /^\d+$/.test(q.get('speed')) ? Number(q.get('speed')) : null;
-  return { env, strategy, seed, speed, params, embed: q.get('embed') === '1', play: q.get('play') === '1' };
+  const until = q.has('updates') && /^[1-9]\d*$/.test(q.get('updates')) ? Number(q.get('updates')) : null;
+  const preset = known.presets.includes(q.get('preset')) ? q.get('preset') : null;
+  return { env, strategy, seed, speed, until, preset, params, embed: q.get('embed') === '1', play: q.get('play') === '1' };
 }
 
 /**
@@ -38,10 +41,12 @@ export function readUrlState(search, known) {
  */
 export function writeUrlState(s, fields, defaults) {
   const q = new URLSearchParams();
+  if (s.preset) q.set('preset', s.preset);
   q.set('env', s.env);
   q.set('strategy', s.strategy);
   q.set('seed', String(s.seed));
   q.set('speed', String(s.speed));
+  if (s.until) q.set('updates', String(s.until));
   for (const { key } of fields) {
     if (s.params[key] !== undefined && s.params[key] !== defaults[key]) q.set(key, String(s.params[key]));
   }

@@ -1,0 +1,92 @@
+// The paper's experiments, one click away: each preset sets the environment, the
+// strategy, the view and the run length of one figure of Moulin-Frier & Oudeyer (2013),
+// with the paper's parameters (the page's defaults), and says in two sentences what to
+// look for. The URL names a preset as ?preset=fig2 (js/url.js); a preset holds only as
+// long as the page's settings are still the preset's (presetOf).
+
+/**
+ * @typedef {{key: string, label: string, title: string, env: string, strategy: string,
+ *   updates: number, speed: number, fig2: boolean,
+ *   compare: null | {seeds: number, updates: number, every: number}, note: string}} Preset
+ *   `updates`: the run length (the run pauses there); `fig2`: the Fig. 2 strip is shown;
+ *   `compare`: the comparison's settings (the preset's view is the comparison).
+ */
+
+/** @type {Preset[]} */
+export const PRESETS = [
+  {
+    key: 'fig1',
+    label: 'Fig. 1',
+    title: "The arm's reachable space: 100,000 random motor commands",
+    env: 'arm',
+    strategy: 'actuator-random',
+    updates: 250,
+    speed: 1000,
+    fig2: false,
+    compare: null,
+    note: 'Fig. 1: the arm moves its 7 joints at random 100,000 times (250 updates of 400 movements), and each white dot is a place its hand reached. '
+      + 'Look at how the dots crowd in front of the arm and thin out behind it: random motor commands seldom reach the places behind the base.',
+  },
+  {
+    key: 'fig2',
+    label: 'Fig. 2',
+    title: 'Curious goal babbling on the arm, one panel every 100 updates',
+    env: 'arm',
+    strategy: 'sagg-riac',
+    updates: 600,
+    speed: 2000,
+    fig2: true,
+    compare: null,
+    note: 'Fig. 2: the arm chooses its own goals where it makes progress (SAGG-RIAC) for 600 updates, and the strip below the view keeps one picture every 100 updates. '
+      + 'Look at the warm colours, where it sets its goals: the paper sees them start at easy places in front of the arm and spread to harder ones behind it (in this implementation the shift is small; the README gives the figures).',
+  },
+  {
+    key: 'fig4',
+    label: 'Fig. 4',
+    title: 'The four strategies compared on the vocal tract, 10 seeds × 500 updates',
+    env: 'vocal',
+    strategy: 'sagg-riac',
+    updates: 500,
+    speed: 400,
+    fig2: false,
+    compare: { seeds: 10, updates: 500, every: 10 },
+    note: 'Fig. 4: the four strategies of Table I learn the vocal tract, each with 10 seeds for 500 updates, in the background (several minutes; fewer seeds are quicker but noisier). '
+      + 'Look at the comparison below as the curves come in: choosing goals among sounds (SAGG) should end with a lower error than choosing motor commands (ACTUATOR).',
+  },
+  {
+    key: 'fig5',
+    label: 'Fig. 5',
+    title: "The vocal tract's sensorimotor model after 500 updates of curious goal babbling",
+    env: 'vocal',
+    strategy: 'sagg-riac',
+    updates: 500,
+    speed: 2000,
+    fig2: false,
+    compare: null,
+    note: 'Fig. 5: the vocal tract babbles by choosing sounds to aim at (SAGG-RIAC) for 500 updates; the yellow ellipses are what it has learned, drawn on the vowel chart. '
+      + 'Look at how orderly they lie over the reached sounds, then pick ACTUATOR-RANDOM in the Strategy menu and play again: choosing motor commands leaves them disorganised, as in the paper.',
+  },
+];
+
+/**
+ * A preset by its key (the URL's value), or null.
+ * @param {string | null} key
+ * @returns {Preset | null}
+ */
+export function presetNamed(key) {
+  return PRESETS.find((p) => p.key === key) || null;
+}
+
+/**
+ * The preset the settings still are, if any: same environment, strategy and run length, and
+ * every parameter at the paper's value.
+ * @param {string | null} key  the preset last chosen
+ * @param {{env: string, strategy: string, until: number | null, params: Record<string, any>}} settings
+ * @param {Record<string, any>} defaults  the paper's values
+ * @returns {string | null}
+ */
+export function presetOf(key, settings, defaults) {
+  const p = presetNamed(key);
+  if (!p || p.env !== settings.env || p.strategy !== settings.strategy || p.updates !== settings.until) return null;
+  return Object.entries(settings.params).every(([k, v]) => v === defaults[k]) ? p.key : null;
+}
