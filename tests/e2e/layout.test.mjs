@@ -138,6 +138,9 @@ test('the presets set the environment, the strategy, the run length, the view an
     assert.equal(await t.page.textContent('#play'), 'Play');
     await t.page.waitForTimeout(300);
     assert.equal((await probe(t.page)).iteration, 100000, 'the run went on past its length');
+    // The README's picture of the page (docs/page.png is a copy of this one).
+    await t.page.evaluate(() => { document.activeElement.blur(); scrollTo(0, 0); });
+    await t.page.screenshot({ path: join(shots, 'readme-page.png') });
     // Play goes on past the run length, which is dropped; so is the preset.
     await t.page.click('#play');
     await until(t.page, (s) => s.updates > 252);
