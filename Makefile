@@ -18,7 +18,7 @@ setup-serve:
 	@if [ "$$(wasm-bindgen --version 2>/dev/null | awk '{print $$2}')" = "$(WBG_VERSION)" ]; then \
 	  echo "setup-serve 2/2: wasm-bindgen-cli $(WBG_VERSION) is installed"; \
 	else \
-	  echo "setup-serve 2/2: installing wasm-bindgen-cli $(WBG_VERSION) (cargo install, once per machine: about 6 minutes on 2 cores)"; \
+	  echo "setup-serve 2/2: installing wasm-bindgen-cli $(WBG_VERSION) (cargo install, once per machine: 166 crates, 19 minutes measured on a busy 2-core machine)"; \
 	  cargo install wasm-bindgen-cli --version "$(WBG_VERSION)"; fi
 
 # Everything a fresh machine lacks for the native part, idempotently.
@@ -38,7 +38,7 @@ setup-web: setup-rust setup-serve
 # The page's wasm, its JS glue (classic script, usable in the page and in the workers)
 # and the glue's TypeScript declarations (pkg/babble_web.d.ts, for editors: www/jsconfig.json).
 wasm: setup-serve
-	@echo "wasm: building the page's wasm (cargo, release: about 2 minutes from a fresh clone on 2 cores, seconds after)"
+	@echo "wasm: building the page's wasm (cargo, release: about 3 minutes from a fresh clone on a busy 2-core machine, seconds after)"
 	cargo build -p babble-web --release --target wasm32-unknown-unknown
 	wasm-bindgen --target no-modules --out-dir www/pkg $(WASM)
 
