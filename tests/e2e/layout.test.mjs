@@ -74,6 +74,17 @@ test('a narrow screen keeps one column: the view, then the controls, then the cu
   });
 });
 
+test('embed mode in a wide frame: the canvas fills its height, centred, and nothing scrolls', async () => {
+  await withPage('layout-embed-wide', '/?embed=1&env=vocal&seed=4', { viewport: { width: 1200, height: 600 } }, async (t) => {
+    const b = (await boxes(t.page, ['view']))['view'];
+    assert.ok(b.height > 0.8 * 600, `the canvas is ${b.height} px high in a 600 px frame`);
+    assert.ok(Math.abs(b.x - (1200 - b.right)) < 4, `the canvas is not centred (x = ${b.x}, width ${b.width})`);
+    assert.equal(await t.page.isVisible('.presets'), false, 'the presets are shown in embed mode');
+    const scroll = await t.page.evaluate(() => document.documentElement.scrollHeight);
+    assert.ok(scroll <= 601, `embed page scrolls (${scroll} px)`);
+  });
+});
+
 /** The URL's query as an object. */
 const query = async (page) => Object.fromEntries(new URLSearchParams(await page.evaluate(() => location.search)));
 

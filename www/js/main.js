@@ -452,7 +452,6 @@ function applyPreset(p, start) {
     $('compare-plot').scrollIntoView({ block: 'center' });
   } else {
     setPlaying(true);
-    if (p.fig2) $('fig2').scrollIntoView({ block: 'nearest' });
   }
 }
 
