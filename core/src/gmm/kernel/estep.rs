@@ -54,49 +54,7 @@ impl Estep {
     /// once (`z_j = (x_j − μ_j − Σ_{l<j} L_jl z_l) / L_jj` as vector
     /// operations), which is what makes it fast for small `d`.
     pub(crate) fn run(&mut self, g: Params<'_>, xt: &[f64], n: usize) -> f64 {
-        let d = g.dim;
-        let k = g.weights.len();
-        self.resp.resize(k * n, 0.0);
-        self.logp.resize(n, 0.0);
-        self.z.resize(d * BLOCK, 0.0);
-        self.q.resize(BLOCK, 0.0);
-        self.m.resize(BLOCK, 0.0);
-        self.s.resize(BLOCK, 0.0);
-        let mut total = 0.0;
-        let mut i0 = 0;
-        while i0 < n {
-            let b = BLOCK.min(n - i0);
-            for c in 0..k {
-                let mean = &g.means[c * d..(c + 1) * d];
-                let l = Factor::nth(g.chol, d, c);
-                let base = libm::log(g.weights[c]) + g.log_norm[c];
-                let out = &mut self.resp[c * n + i0..c * n + i0 + b];
-                if !log_density_fixed(d, xt, n, i0, mean, l, base, out) {
-                    log_density_rows(&mut self.z, &mut self.q, d, xt, n, i0, mean, l, base, out);
-                }
-            }
-            // log-sum-exp over the components, per point
-            let m = &mut self.m[..b];
-            m.fill(f64::NEG_INFINITY);
-            for c in 0..k {
-                max_into(m, &self.resp[c * n + i0..c * n + i0 + b]);
-            }
-            let s = &mut self.s[..b];
-            s.fill(0.0);
-            for c in 0..k {
-                exp_shifted_accumulate(&mut self.resp[c * n + i0..c * n + i0 + b], m, s);
-            }
-            for ((si, mi), lp) in s.iter_mut().zip(m.iter()).zip(&mut self.logp[i0..i0 + b]) {
-                *lp = mi + libm::log(*si);
-                total += *lp;
-                *si = 1.0 / *si;
-            }
-            for c in 0..k {
-                mul_into(&mut self.resp[c * n + i0..c * n + i0 + b], s);
-            }
-            i0 += b;
-        }
-        total / n as f64
+        run_dispatched(self, &g, xt, n)
     }
 
     /// The responsibilities `r_ic` of component `c` from the last run (`n` values).
@@ -106,9 +64,69 @@ impl Estep {
     }
 }
 
+/// [`Estep::run`] compiled twice natively — for the baseline x86-64 and for
+/// AVX2, chosen at run time (`multiversion`, with the `std` feature) — and
+/// once elsewhere. The same operations either way (no fused multiply-add:
+/// Rust never contracts `a * b + c`), so the same bits; a test below holds
+/// the dispatched run to the baseline one.
+#[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
+fn run_dispatched(es: &mut Estep, g: &Params, xt: &[f64], n: usize) -> f64 {
+    run_body(es, *g, xt, n)
+}
+
+/// The body of [`Estep::run`].
+#[inline(always)]
+fn run_body(es: &mut Estep, g: Params<'_>, xt: &[f64], n: usize) -> f64 {
+    {
+        let d = g.dim;
+        let k = g.weights.len();
+        es.resp.resize(k * n, 0.0);
+        es.logp.resize(n, 0.0);
+        es.z.resize(d * BLOCK, 0.0);
+        es.q.resize(BLOCK, 0.0);
+        es.m.resize(BLOCK, 0.0);
+        es.s.resize(BLOCK, 0.0);
+        let mut total = 0.0;
+        let mut i0 = 0;
+        while i0 < n {
+            let b = BLOCK.min(n - i0);
+            for c in 0..k {
+                let mean = &g.means[c * d..(c + 1) * d];
+                let l = Factor::nth(g.chol, d, c);
+                let base = libm::log(g.weights[c]) + g.log_norm[c];
+                let out = &mut es.resp[c * n + i0..c * n + i0 + b];
+                if !log_density_fixed(d, xt, n, i0, mean, l, base, out) {
+                    log_density_rows(&mut es.z, &mut es.q, d, xt, n, i0, mean, l, base, out);
+                }
+            }
+            // log-sum-exp over the components, per point
+            let m = &mut es.m[..b];
+            m.fill(f64::NEG_INFINITY);
+            for c in 0..k {
+                max_into(m, &es.resp[c * n + i0..c * n + i0 + b]);
+            }
+            let s = &mut es.s[..b];
+            s.fill(0.0);
+            for c in 0..k {
+                exp_shifted_accumulate(&mut es.resp[c * n + i0..c * n + i0 + b], m, s);
+            }
+            for ((si, mi), lp) in s.iter_mut().zip(m.iter()).zip(&mut es.logp[i0..i0 + b]) {
+                *lp = mi + libm::log(*si);
+                total += *lp;
+                *si = 1.0 / *si;
+            }
+            for c in 0..k {
+                mul_into(&mut es.resp[c * n + i0..c * n + i0 + b], s);
+            }
+            i0 += b;
+        }
+        total / n as f64
+    }
+}
+
 /// `m_i ← ℓ_i` where `ℓ_i > m_i` (not `f64::max`: in wasm that is a call to
 /// `fmax`, for its NaN rule; no ℓ is NaN).
-#[inline]
+#[inline(always)]
 fn max_into(m: &mut [f64], l: &[f64]) {
     let mut mc = m.chunks_exact_mut(2);
     let mut lc = l.chunks_exact(2);
@@ -123,7 +141,7 @@ fn max_into(m: &mut [f64], l: &[f64]) {
 }
 
 /// `r_i ← r_i · s_i`.
-#[inline]
+#[inline(always)]
 fn mul_into(r: &mut [f64], s: &[f64]) {
     let mut rc = r.chunks_exact_mut(2);
     let mut sc = s.chunks_exact(2);
@@ -139,7 +157,7 @@ fn mul_into(r: &mut [f64], s: &[f64]) {
 /// exponential's polynomial is a chain of 14 dependent multiply-adds, and four
 /// independent two-lane chains keep the pipeline full where one would wait on
 /// each step. The same operations per point, so the same bits.
-#[inline]
+#[inline(always)]
 fn exp_shifted_accumulate(l: &mut [f64], m: &[f64], s: &mut [f64]) {
     const W: usize = 8;
     let mut lc = l.chunks_exact_mut(W);
@@ -175,6 +193,7 @@ fn exp_shifted_accumulate(l: &mut [f64], m: &[f64], s: &mut [f64]) {
 /// forward substitution row by row over the block
 /// (`z_j = (x_j − μ_j − Σ_{l<j} L_jl z_l) / L_jj` as vector operations).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn log_density_rows(
     zs: &mut [f64],
     qs: &mut [f64],
@@ -273,6 +292,7 @@ fn log_density_const<const D: usize>(
 /// Dispatches [`log_density_const`] for `d ≤ 10` (the interest and
 /// sensorimotor mixtures of both environments); `false` for larger `d`.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn log_density_fixed(
     d: usize,
     xt: &[f64],
@@ -340,6 +360,47 @@ mod tests {
             0.0,
             &mut [0.0]
         ));
+    }
+
+    /// The E-step as dispatched (AVX2 where the machine has it, with the `std`
+    /// feature) gives the bits of its body compiled for the baseline target,
+    /// for the dimensions of both environments' mixtures, a generic one, and
+    /// a number of points that spans blocks and is odd.
+    #[test]
+    fn dispatched_e_step_matches_the_baseline_bit_for_bit() {
+        let mut rng = crate::prng(9);
+        for (d, k) in [(1, 3), (4, 12), (9, 12), (9, 28), (12, 4)] {
+            let n = 2 * BLOCK + 37;
+            let xt: Vec<f64> = (0..n * d).map(|_| rng.random_range(-2.0..2.0)).collect();
+            let raw: Vec<f64> = (0..k).map(|_| rng.random_range(0.1..1.0)).collect();
+            let total: f64 = raw.iter().sum();
+            let weights: Vec<f64> = raw.iter().map(|w| w / total).collect();
+            let means: Vec<f64> = (0..k * d).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let mut chol = vec![0.0; k * d * d];
+            for c in 0..k {
+                for a in 0..d {
+                    for b in 0..a {
+                        chol[c * d * d + a * d + b] = rng.random_range(-0.3..0.3);
+                    }
+                    chol[c * d * d + a * d + a] = rng.random_range(0.2..1.5);
+                }
+            }
+            let log_norm: Vec<f64> = (0..k).map(|_| rng.random_range(-3.0..0.0)).collect();
+            let g = Params {
+                dim: d,
+                weights: &weights,
+                means: &means,
+                chol: &chol,
+                log_norm: &log_norm,
+            };
+            let (mut a, mut b) = (Estep::default(), Estep::default());
+            let la = a.run(g, &xt, n);
+            let lb = run_body(&mut b, g, &xt, n);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(la.to_bits(), lb.to_bits(), "lower bound, d = {d}, k = {k}");
+            assert_eq!(bits(&a.logp), bits(&b.logp), "log p, d = {d}, k = {k}");
+            assert_eq!(bits(&a.resp), bits(&b.resp), "responsibilities, d = {d}, k = {k}");
+        }
     }
 
     /// The vector passes of the E-step agree with their scalar forms.

@@ -19,7 +19,7 @@ use super::lanes::F2;
 const NK_EPS: f64 = 10.0 * f64::EPSILON;
 
 /// `Σ a_i b_i` with four partial sums (so that it vectorises).
-#[inline]
+#[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut s = [0.0f64; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
@@ -38,7 +38,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// `Σ a_i` with four partial sums.
-#[inline]
+#[inline(always)]
 fn sum(a: &[f64]) -> f64 {
     let mut s = [0.0f64; 4];
     let c = a.chunks_exact(4);
@@ -58,7 +58,26 @@ fn sum(a: &[f64]) -> f64 {
 /// `cov = Σ r_i (x_i − mean)(x_i − mean)ᵀ / n_k` (no regularisation), like
 /// scikit-learn's `_estimate_gaussian_covariances_full`. `w` is scratch of
 /// length `(d + 1) n`.
+///
+/// Compiled twice natively — for the baseline x86-64 and for AVX2, chosen at
+/// run time (`multiversion`, with the `std` feature) — and once elsewhere:
+/// the same operations either way, so the same bits (tested below).
+#[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
 pub(crate) fn component_stats(
+    xt: &[f64],
+    n: usize,
+    d: usize,
+    r: &[f64],
+    mean: &mut [f64],
+    cov: &mut [f64],
+    w: &mut Vec<f64>,
+) -> f64 {
+    component_stats_body(xt, n, d, r, mean, cov, w)
+}
+
+/// The body of [`component_stats`].
+#[inline(always)]
+fn component_stats_body(
     xt: &[f64],
     n: usize,
     d: usize,
@@ -75,6 +94,7 @@ pub(crate) fn component_stats(
 
 /// [`component_stats`] for any `d`: `d` centred copies of the data, then one
 /// pass per sum.
+#[inline(always)]
 fn component_stats_rows(
     xt: &[f64],
     n: usize,
@@ -192,6 +212,7 @@ fn component_stats_const<const D: usize>(
 }
 
 /// Dispatches [`component_stats_const`] for `d ≤ 10`; `None` for larger `d`.
+#[inline(always)]
 fn component_stats_fixed(
     xt: &[f64],
     n: usize,
@@ -242,5 +263,26 @@ mod tests {
         assert!(
             component_stats_fixed(&[0.0; 11], 1, 11, &[1.0], &mut m, &mut [0.0; 121]).is_none()
         );
+    }
+
+    /// The sums as dispatched (AVX2 where the machine has it, with the `std`
+    /// feature) give the bits of their body compiled for the baseline target.
+    #[test]
+    fn dispatched_sums_match_the_baseline_bit_for_bit() {
+        let mut rng = crate::prng(10);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for d in [1, 4, 9, 12] {
+            let n = 4801;
+            let xt: Vec<f64> = (0..n * d).map(|_| rng.random_range(-2.0..2.0)).collect();
+            let r: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
+            let (mut m1, mut c1) = (vec![0.0; d], vec![0.0; d * d]);
+            let (mut m2, mut c2) = (vec![0.0; d], vec![0.0; d * d]);
+            let (mut w1, mut w2) = (Vec::new(), Vec::new());
+            let nk1 = component_stats(&xt, n, d, &r, &mut m1, &mut c1, &mut w1);
+            let nk2 = component_stats_body(&xt, n, d, &r, &mut m2, &mut c2, &mut w2);
+            assert_eq!(nk1.to_bits(), nk2.to_bits(), "n_k, d = {d}");
+            assert_eq!(bits(&m1), bits(&m2), "mean, d = {d}");
+            assert_eq!(bits(&c1), bits(&c2), "scatter, d = {d}");
+        }
     }
 }
