@@ -399,7 +399,11 @@ mod tests {
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(la.to_bits(), lb.to_bits(), "lower bound, d = {d}, k = {k}");
             assert_eq!(bits(&a.logp), bits(&b.logp), "log p, d = {d}, k = {k}");
-            assert_eq!(bits(&a.resp), bits(&b.resp), "responsibilities, d = {d}, k = {k}");
+            assert_eq!(
+                bits(&a.resp),
+                bits(&b.resp),
+                "responsibilities, d = {d}, k = {k}"
+            );
         }
     }
 
