@@ -2,7 +2,7 @@
 //!
 //! Each environment subcommand prints one JSON object on stdout; the
 //! exploration subcommands (`run`, `compare`, `merge`, `figure`) write JSON or
-//! SVG to `--out`. Bad input prints one line on stderr naming the argument,
+//! SVG to `--out`; `sweep` writes Slurm batch scripts. Bad input prints one line on stderr naming the argument,
 //! nothing on stdout, and exits with code 2.
 
 use std::process::ExitCode;
@@ -36,6 +36,8 @@ enum Command {
     Compare(explore_cmd::CompareArgs),
     /// Join `compare --shard` files.
     Merge(explore_cmd::MergeArgs),
+    /// A comparison as a Slurm job array and a merge job; `--status DIR` finds the shards to redo.
+    Sweep(explore_cmd::SweepArgs),
     /// Figs. 1, 2 and 5 as SVG.
     Figure(explore_cmd::FigureArgs),
 }
@@ -47,7 +49,21 @@ fn main() -> ExitCode {
         Err(e) if e.use_stderr() => {
             let text = e.to_string();
             let first = text.lines().next().unwrap_or("bad arguments");
-            eprintln!("babble: {}", first.trim_start_matches("error: "));
+            // "…were not provided:" names the arguments on the lines after it.
+            let named: Vec<&str> = if first.ends_with(':') {
+                let rest = text.lines().skip(1);
+                rest.take_while(|l| !l.trim().is_empty())
+                    .map(str::trim)
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            let line = [first.trim_start_matches("error: ")]
+                .into_iter()
+                .chain(named)
+                .collect::<Vec<_>>()
+                .join(" ");
+            eprintln!("babble: {line}");
             return ExitCode::from(2);
         }
         Err(e) => e.exit(),
@@ -59,6 +75,7 @@ fn main() -> ExitCode {
         Command::Run(a) => explore_cmd::run(a),
         Command::Compare(a) => explore_cmd::compare(a),
         Command::Merge(a) => explore_cmd::merge(a),
+        Command::Sweep(a) => explore_cmd::sweep(a),
         Command::Figure(a) => explore_cmd::figure(a),
     };
     match result {

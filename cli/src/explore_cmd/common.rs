@@ -133,6 +133,27 @@ impl FromArgMatches for ModelArgs {
 }
 
 impl ModelArgs {
+    /// The overrides given, as the flags that give them (`--k-sm=28`, with `=`
+    /// so that a negative value stays a value), in the table's order: parsed
+    /// again they give the same overrides.
+    pub fn to_args(&self) -> Vec<String> {
+        let mut a = Vec::new();
+        for f in FIELDS {
+            let flag = format!("--{}", f.key.replace('_', "-"));
+            if let Some((_, v)) = self.values.iter().find(|(k, _)| *k == f.key) {
+                a.push(format!("{flag}={v}"));
+            }
+            if let Some((_, name)) = self.choices.iter().find(|(k, _)| *k == f.key) {
+                a.push(format!("{flag}={name}"));
+            }
+        }
+        if let Some(dims) = &self.choice_space {
+            let dims: Vec<String> = dims.iter().map(usize::to_string).collect();
+            a.push(format!("--choice-space={}", dims.join(",")));
+        }
+        a
+    }
+
     /// The configuration of `strategy` with these overrides, for a run of
     /// `updates` updates (α decreases over the updates run unless
     /// `--planned-updates` says otherwise), checked: an error names the flag.
@@ -169,6 +190,19 @@ pub struct TestArgs {
 }
 
 impl TestArgs {
+    /// These options as flags (every value written out).
+    pub fn to_args(&self) -> Vec<String> {
+        [
+            ("--test-samples", self.test_samples as u64),
+            ("--test-bins", self.test_bins as u64),
+            ("--test-goals", self.test_goals as u64),
+            ("--test-seed", self.test_seed),
+        ]
+        .iter()
+        .flat_map(|(flag, v)| [flag.to_string(), v.to_string()])
+        .collect()
+    }
+
     /// As a core configuration.
     pub fn config(&self) -> ReachableConfig {
         ReachableConfig {

@@ -1,8 +1,8 @@
 //! `babble compare` (the four strategies × seeds, Fig. 4) and `babble merge`.
 use std::collections::BTreeMap;
 
-use babble::experiment::{Summary, summarise};
-use babble::explore::Strategy;
+use babble::experiment::{Schedule, Summary, summarise};
+use babble::explore::{Config, Strategy};
 use clap::Args;
 use serde::{Deserialize, Serialize};
 
@@ -12,9 +12,10 @@ use super::common::{
 };
 use super::svg::{Panel, Svg};
 
-/// Arguments of `babble compare`.
+/// What a comparison runs: the environment, the strategies × seeds, the run
+/// length, the model and the test set. Shared by `babble compare` and `babble sweep`.
 #[derive(Args, Debug, Clone)]
-pub struct CompareArgs {
+pub struct CompareSpec {
     /// Environment
     #[arg(long, value_enum)]
     pub env: EnvName,
@@ -30,15 +31,82 @@ pub struct CompareArgs {
     /// Evaluate every E updates (and after the first and the last)
     #[arg(long, default_value_t = 10)]
     pub eval_every: usize,
+    /// Comma-separated subset of strategies [default: all four]
+    #[arg(long, value_delimiter = ',', value_parser = super::run::parse_strategy)]
+    pub strategies: Option<Vec<Strategy>>,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub test: TestArgs,
+}
+
+impl CompareSpec {
+    /// These options as `babble compare` arguments (every value written out,
+    /// so the command means the same whatever the defaults become).
+    pub fn to_args(&self) -> Vec<String> {
+        let mut a: Vec<String> = vec![
+            "--env".into(),
+            self.env.name().into(),
+            "--seeds".into(),
+            self.seeds.to_string(),
+            "--first-seed".into(),
+            self.first_seed.to_string(),
+            "--updates".into(),
+            self.updates.to_string(),
+            "--eval-every".into(),
+            self.eval_every.to_string(),
+        ];
+        if let Some(s) = &self.strategies {
+            let names: Vec<&str> = s.iter().map(|s| s.name()).collect();
+            a.extend(["--strategies".into(), names.join(",")]);
+        }
+        a.extend(self.model.to_args());
+        a.extend(self.test.to_args());
+        a
+    }
+
+    /// The evaluation schedule and each strategy's configuration, checked (an
+    /// error names the flag to change).
+    pub fn plan(&self) -> Result<(Schedule, Vec<(Strategy, Config)>), CliError> {
+        let schedule = schedule(self.updates, self.eval_every)?;
+        if self.seeds == 0 {
+            return Err(CliError::arg("--seeds", "is 0: use at least 1 seed"));
+        }
+        let strategies = self
+            .strategies
+            .clone()
+            .unwrap_or_else(|| Strategy::ALL.to_vec());
+        if strategies.is_empty() {
+            return Err(CliError::arg("--strategies", "is empty"));
+        }
+        let configs = strategies
+            .iter()
+            .map(|&s| Ok((s, self.model.config(s, self.updates)?)))
+            .collect::<Result<Vec<_>, CliError>>()?;
+        Ok((schedule, configs))
+    }
+
+    /// The number of (strategy, seed) pairs, the most shards a sweep can have.
+    pub fn pairs(&self) -> usize {
+        let strategies = self
+            .strategies
+            .as_ref()
+            .map_or(Strategy::ALL.len(), Vec::len);
+        strategies * self.seeds as usize
+    }
+}
+
+/// Arguments of `babble compare`.
+#[derive(Args, Debug, Clone)]
+pub struct CompareArgs {
+    #[command(flatten)]
+    pub spec: CompareSpec,
     /// Worker threads
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
     /// Run only the (strategy, seed) pairs p with p mod n = i (0 ≤ i < n), pairs numbered strategy-major
     #[arg(long, value_name = "i/n")]
     pub shard: Option<String>,
-    /// Comma-separated subset of strategies [default: all four]
-    #[arg(long, value_delimiter = ',', value_parser = super::run::parse_strategy)]
-    pub strategies: Option<Vec<Strategy>>,
     /// Output JSON file (`-` = stdout)
     #[arg(long, default_value = "-")]
     pub out: String,
@@ -48,10 +116,6 @@ pub struct CompareArgs {
     /// Also write the per-strategy summary alone (no per-run curves) as JSON
     #[arg(long)]
     pub summary: Option<String>,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub test: TestArgs,
 }
 
 /// Arguments of `babble merge`.
@@ -88,7 +152,7 @@ pub struct CompareRecord {
     pub runs: Vec<RunRecord>,
 }
 
-fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
+pub(crate) fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
     let bad = || {
         CliError::arg(
             "--shard",
@@ -112,37 +176,25 @@ fn summary_of(runs: &[RunRecord]) -> Result<Vec<Summary>, CliError> {
 
 /// Runs `babble compare`.
 pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
-    let schedule = schedule(args.updates, args.eval_every)?;
-    if args.seeds == 0 {
-        return Err(CliError::arg("--seeds", "is 0: use at least 1 seed"));
-    }
+    let spec = &args.spec;
+    let (schedule, configs) = spec.plan()?;
     if args.jobs == 0 {
         return Err(CliError::arg("--jobs", "is 0: use at least 1 thread"));
     }
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
-    let strategies = args
-        .strategies
-        .clone()
-        .unwrap_or_else(|| Strategy::ALL.to_vec());
-    if strategies.is_empty() {
-        return Err(CliError::arg("--strategies", "is empty"));
-    }
-    let configs = strategies
-        .iter()
-        .map(|&s| Ok((s, args.model.config(s, args.updates)?)))
-        .collect::<Result<Vec<_>, CliError>>()?;
-    let env = args.env.make()?;
-    let (reachable, test) = args.test.build(&env)?;
-    let test_config = args.test.config();
+    let env = spec.env.make()?;
+    let (reachable, test) = spec.test.build(&env)?;
+    let test_config = spec.test.config();
+    let strategies: Vec<Strategy> = configs.iter().map(|(s, _)| *s).collect();
     let pairs: Vec<(Strategy, u64)> = strategies
         .iter()
-        .flat_map(|&s| (0..args.seeds).map(move |k| (s, args.first_seed + k)))
+        .flat_map(|&s| (0..spec.seeds).map(move |k| (s, spec.first_seed + k)))
         .enumerate()
         .filter(|(p, _)| shard.is_none_or(|(i, n)| p % n == i))
         .map(|(_, x)| x)
         .collect();
     let bar = progress(
-        (pairs.len() * args.updates) as u64,
+        (pairs.len() * spec.updates) as u64,
         &format!("{} runs", pairs.len()),
     );
     let start = std::time::Instant::now();
@@ -154,7 +206,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
             .map(|(_, c)| c.clone())
             .expect("a configuration per strategy");
         simulate(
-            args.env,
+            spec.env,
             env.clone(),
             config,
             seed,
@@ -175,9 +227,9 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         args.jobs
     );
     let record = CompareRecord {
-        env: args.env,
-        updates: args.updates,
-        eval_every: args.eval_every,
+        env: spec.env,
+        updates: spec.updates,
+        eval_every: spec.eval_every,
         shard: args.shard.clone(),
         summary: summary_of(&runs)?,
         runs,

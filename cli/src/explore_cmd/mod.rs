@@ -1,18 +1,20 @@
-//! The exploration subcommands: `run`, `compare`, `merge`, `figure`.
+//! The exploration subcommands: `run`, `compare`, `merge`, `sweep`, `figure`.
 //!
 //! `main.rs` adds them to its clap enum:
 //! ```text
 //! Run(explore_cmd::RunArgs), Compare(explore_cmd::CompareArgs),
-//! Merge(explore_cmd::MergeArgs), Figure(explore_cmd::FigureArgs)
+//! Merge(explore_cmd::MergeArgs), Sweep(explore_cmd::SweepArgs), Figure(explore_cmd::FigureArgs)
 //! ```
-//! and dispatches to [`run`], [`compare`], [`merge`], [`figure`]; an `Err` is
+//! and dispatches to [`run`], [`compare`], [`merge`], [`sweep`], [`figure`]; an `Err` is
 //! printed on one line by `error::report`, whose value is the exit code (2 for bad input).
 pub mod common;
 pub mod compare;
 pub mod figure;
 pub mod run;
 pub mod svg;
+pub mod sweep;
 
 pub use compare::{CompareArgs, MergeArgs, compare, merge};
 pub use figure::{FigureArgs, figure};
 pub use run::{RunArgs, run};
+pub use sweep::{SweepArgs, sweep};
