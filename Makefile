@@ -1,6 +1,6 @@
 # babble — the two commands of the README are `make serve` and `make test`.
 SHELL := /bin/bash
-.PHONY: serve test setup-rust setup-web check-static test-native test-slow test-web test-wasm test-e2e bench wasm dist test-not-reproduced
+.PHONY: serve test setup-rust setup-web setup-slurm check-static test-native test-slow test-web test-wasm test-e2e test-slurm bench wasm dist test-not-reproduced
 
 # The wasm-bindgen CLI must be the exact version of the wasm-bindgen crate in Cargo.lock.
 WBG_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/{getline; gsub(/version = |"/,""); print; exit}' Cargo.lock)
@@ -23,6 +23,12 @@ setup-web: setup-rust
 	  cargo install wasm-bindgen-cli --version "$(WBG_VERSION)"; fi
 	@command -v wasm-pack >/dev/null || { echo "setup-web: installing wasm-pack"; cargo install wasm-pack --locked; }
 	@[ -d tests/e2e/node_modules/playwright-core ] || (cd tests/e2e && npm ci --no-audit --no-fund)
+
+# Debian's Slurm (slurmctld, slurmd, the clients) and munge, for test-slurm; skipped when present.
+setup-slurm:
+	@for t in slurmctld slurmd sbatch munged mungekey; do PATH="$$PATH:/usr/sbin:/sbin" command -v $$t >/dev/null || missing=1; done; \
+	if [ -n "$$missing" ]; then echo "setup-slurm: installing slurm-wlm and munge"; \
+	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends slurm-wlm munge; fi
 
 # The page's wasm, its JS glue (classic script, usable in the page and in the workers)
 # and the glue's TypeScript declarations (pkg/babble_web.d.ts, for editors: www/jsconfig.json).
@@ -73,7 +79,13 @@ test-e2e: setup-web dist
 
 test-web: test-wasm test-e2e
 
-test: check-static test-native test-slow test-web
+# `babble sweep` on a real one-node Slurm cluster on 127.0.0.1, started and stopped by
+# tests/slurm/run.sh (about 40 s; as root).
+test-slurm: setup-slurm
+	cargo build --release -p babble-cli
+	bash tests/slurm/run.sh
+
+test: check-static test-native test-slow test-web test-slurm
 
 bench:
 	cargo bench -p babble
