@@ -6,7 +6,8 @@
 #      (`babble sweep --submit`), merged by the job that waits for the array (afterok);
 #   2. a sweep in which one array task fails (its output path is a folder) and one is
 #      cancelled before it starts: the merge must not run, `babble sweep --status` must
-#      name those two shards, and the sbatch line it prints must redo them and merge again.
+#      name those two shards, and the line it prints must redo them and merge again;
+#   3. a shard lost after the merge, redone by `babble sweep --resubmit`.
 # Everything lives in one temporary folder: the munge key and socket, slurm.conf, the
 # daemons' state, spool and logs. The daemons run in the foreground as children of this
 # script and are stopped on exit, whatever happens. Needs root (SlurmUser=root).
@@ -146,12 +147,13 @@ grep -q "4 shards, 4 done, 0 queued or running, 0 missing or failed" <<<"$st" ||
 
 # --- 2. one task fails, one is cancelled; --status; the printed line redoes them -------
 D=$T/arm-redo
-"$B" sweep --env arm "${SWEEP[@]}" --shards 4 --dir "$D" >/dev/null
 mkdir -p "$D/shards/2.json" # task 2 cannot write its result: it fails
-array=$(sbatch --parsable --hold "$D/shard.sbatch")
-merge=$(sbatch --parsable --dependency=afterok:"$array" "$D/merge.sbatch")
-scancel "${array}_3" # task 3 never starts
-scontrol release "$array"
+scontrol update PartitionName=babble State=DOWN # nothing starts until task 3 is cancelled
+out=$("$B" sweep --env arm "${SWEEP[@]}" --shards 4 --dir "$D" --submit)
+[[ $out =~ ^array\ job\ ([0-9]+)\ .*merge\ job\ ([0-9]+) ]] || fail "sweep --submit printed: $out"
+array=${BASH_REMATCH[1]} merge=${BASH_REMATCH[2]}
+scancel "${array}_3"
+scontrol update PartitionName=babble State=UP
 tasks_ended() { [ -z "$(squeue -h -j "$array" 2>/dev/null)" ]; }
 wait_for "end of the array's tasks" tasks_ended
 never() { squeue -h -j "$merge" -o %r | grep -q DependencyNeverSatisfied; }
@@ -163,15 +165,24 @@ echo "$st" | sed 's/^/test-slurm: status: /'
 grep -q "4 shards, 2 done, 0 queued or running, 2 missing or failed" <<<"$st" || fail "status did not count 2 missing shards"
 grep -q "shard 2: missing.*Is a directory" <<<"$st" || fail "status did not show task 2's error from its log"
 grep -q "shard 3: missing" <<<"$st" || fail "status did not name shard 3"
+grep -q "merge job $merge: PENDING (DependencyNeverSatisfied)" <<<"$st" || fail "status did not show the stuck merge job"
 line=$(tail -n 1 <<<"$st")
-[[ $line == *"sbatch --parsable --array=2-3 $D/shard.sbatch"* ]] || fail "status printed no sbatch --array=2-3 line: $line"
-redo=$(bash -c "$line")
-new_merge=$(tail -n 1 <<<"$redo")
-scancel "$merge" # the old merge waits for an array that failed: it can never run
+[[ $line == "scancel $merge; "*"sbatch --parsable --array=2-3 $D/shard.sbatch"* ]] ||
+  fail "status printed no scancel of the old merge and sbatch --array=2-3 line: $line"
+new_merge=$(bash -c "$line" | tail -n 1)
 wait_for "merge after the redo" gone "$new_merge"
+gone "$merge" || fail "the old merge job $merge is still queued"
 [ -f "$D/compare.json" ] || fail "the redone merge ended without compare.json"
 same "$D" "$T/arm"
-st=$("$B" sweep --status "$D")
-grep -q "4 shards, 4 done" <<<"$st" || fail "status after the redo: $st"
-echo "test-slurm: a failed and a cancelled task redone from --status's line, merge = the local compare, byte for byte"
+echo "test-slurm: a failed and a cancelled task redone by --status's line, merge = the local compare, byte for byte"
+
+# --- 3. a lost shard, resubmitted by babble sweep --resubmit ---------------------------
+rm "$T/vocal/shards/1.json" "$T/vocal/compare.json"
+out=$("$B" sweep --resubmit "$T/vocal" | tail -n 1)
+[[ $out =~ ^resubmitted:\ array\ job\ ([0-9]+)\ \(tasks\ 1\),\ merge\ job\ ([0-9]+)\ after\ it$ ]] || fail "--resubmit printed: $out"
+wait_for "merge after --resubmit" gone "${BASH_REMATCH[2]}"
+same "$T/vocal" "$T/vocal"
+st=$("$B" sweep --status "$T/vocal")
+grep -q "4 shards, 4 done" <<<"$st" && grep -q "^merged: " <<<"$st" || fail "status after --resubmit: $st"
+echo "test-slurm: a lost shard resubmitted by --resubmit, merge = the local compare, byte for byte"
 echo "test-slurm: passed in $(($(date +%s) - started)) s"

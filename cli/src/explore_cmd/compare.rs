@@ -411,6 +411,81 @@ pub fn fig4(record: &CompareRecord) -> String {
 mod tests {
     use super::*;
 
+    #[derive(clap::Parser)]
+    struct Spec {
+        #[command(flatten)]
+        spec: CompareSpec,
+    }
+
+    fn parse(args: &[String]) -> CompareSpec {
+        use clap::Parser;
+        let argv = std::iter::once("compare".to_string()).chain(args.iter().cloned());
+        Spec::try_parse_from(argv).expect("parses").spec
+    }
+
+    #[test]
+    fn the_options_written_out_parse_back_to_the_same_runs() {
+        let given: Vec<String> = [
+            "--env",
+            "vocal",
+            "--seeds",
+            "3",
+            "--first-seed",
+            "7",
+            "--updates",
+            "40",
+            "--eval-every",
+            "5",
+            "--strategies",
+            "sagg-riac,actuator-random",
+            "--k-sm",
+            "9",
+            "--alpha-end=0.05",
+            "--interest-uniform-mix",
+            "0.125",
+            "--interest",
+            "tree",
+            "--choice-space",
+            "0,8",
+            "--test-bins",
+            "20",
+            "--test-seed",
+            "99",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let a = parse(&given);
+        let again = a.to_args();
+        let b = parse(&again);
+        assert_eq!(b.to_args(), again);
+        assert_eq!(
+            (
+                a.env,
+                a.seeds,
+                a.first_seed,
+                a.updates,
+                a.eval_every,
+                &a.strategies
+            ),
+            (
+                b.env,
+                b.seeds,
+                b.first_seed,
+                b.updates,
+                b.eval_every,
+                &b.strategies
+            )
+        );
+        assert_eq!(a.test.config(), b.test.config());
+        let (plan_a, plan_b) = (a.plan().unwrap(), b.plan().unwrap());
+        assert_eq!(plan_a.1, plan_b.1);
+        assert_eq!(plan_a.1[0].1.choice_space, Some(vec![0, 8]));
+        // The defaults are written out too: the command does not lean on them.
+        assert!(again.windows(2).any(|w| w == ["--test-samples", "100000"]));
+        assert_eq!(parse(&["--env".into(), "arm".into()]).pairs(), 40);
+    }
+
     #[test]
     fn shards() {
         assert_eq!(parse_shard("1/4").unwrap(), (1, 4));

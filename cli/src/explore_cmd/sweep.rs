@@ -164,7 +164,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         manifest.pairs, manifest.shards
     );
     if args.submit {
-        let (array, merge) = submit(&dir, &array_all(&manifest), None)?;
+        let (array, merge) = submit(&dir, &array_all(&manifest), &[])?;
         println!(
             "array job {array} ({} tasks), merge job {merge} after it",
             manifest.shards
@@ -347,10 +347,10 @@ pub fn quote(s: &str) -> String {
 }
 
 /// Runs sbatch: the array (or `--array=ARRAY` of it), then the merge after it,
-/// cancelling `old_merge` first; records the ids in `dir/jobs`.
-fn submit(dir: &Path, array: &str, old_merge: Option<&str>) -> Result<(String, String), CliError> {
-    if let Some(old) = old_merge {
-        run_tool("scancel", &[old])?;
+/// cancelling the merge jobs `old_merges` first; records the ids in `dir/jobs`.
+fn submit(dir: &Path, array: &str, old_merges: &[&str]) -> Result<(String, String), CliError> {
+    if !old_merges.is_empty() {
+        run_tool("scancel", old_merges)?;
     }
     let shard = dir.join("shard.sbatch").to_string_lossy().into_owned();
     let merge = dir.join("merge.sbatch").to_string_lossy().into_owned();
@@ -540,10 +540,8 @@ fn status(dir: &Path, resubmit: bool) -> Result<(), CliError> {
     for (id, state) in &merges {
         println!("  merge job {id}: {state}");
     }
-    let old_merge = merges
-        .iter()
-        .find(|(_, s)| s.contains("DependencyNeverSatisfied"))
-        .map(|(id, _)| id.as_str());
+    // A merge still queued waits for tasks that ended without their shard: it can never run.
+    let old_merges: Vec<&str> = merges.iter().map(|(id, _)| id.as_str()).collect();
     if redo.is_empty() {
         if dir.join("compare.json").exists() {
             println!("merged: {}", dir.join("compare.json").display());
@@ -558,7 +556,7 @@ fn status(dir: &Path, resubmit: bool) -> Result<(), CliError> {
     }
     let array = throttled(&ranges(&redo), m.throttle);
     if resubmit {
-        let (a, j) = submit(&dir, &array, old_merge)?;
+        let (a, j) = submit(&dir, &array, &old_merges)?;
         println!("resubmitted: array job {a} (tasks {array}), merge job {j} after it");
         return Ok(());
     }
@@ -566,7 +564,11 @@ fn status(dir: &Path, resubmit: bool) -> Result<(), CliError> {
         "to redo them and merge again (or: babble sweep --resubmit {}):",
         quote(&dir.to_string_lossy())
     );
-    let cancel = old_merge.map_or(String::new(), |id| format!("scancel {id}; "));
+    let cancel = if old_merges.is_empty() {
+        String::new()
+    } else {
+        format!("scancel {}; ", old_merges.join(" "))
+    };
     println!(
         "{cancel}jid=$(sbatch --parsable --array={array} {}) && sbatch --parsable --dependency=afterok:${{jid%%;*}} {}",
         quote(&dir.join("shard.sbatch").to_string_lossy()),
