@@ -146,6 +146,41 @@ fn the_scripts_hold_the_options() {
         )
     );
     assert!(dir.join("shards").is_dir() && dir.join("logs").is_dir());
+    // The same sweep may be written again (other Slurm options); another may not.
+    let again = [
+        "sweep",
+        "--env",
+        "vocal",
+        "--seeds",
+        "3",
+        "--updates",
+        "50",
+        "--interest",
+        "tree",
+    ];
+    let rest = [
+        "--alpha-end",
+        "0.25",
+        "--strategies",
+        "sagg-random,sagg-riac",
+        "--shards",
+        "5",
+    ];
+    let last = ["--throttle", "2", "--test-samples", "2000", "--dir", &d];
+    ok(babble(&[&again[..], &rest[..], &last[..]].concat()));
+    let other = babble(&[&again[..], &rest[..4], &["--shards", "6"], &last[..]].concat());
+    let err = String::from_utf8_lossy(&other.stderr);
+    assert_eq!(other.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--dir") && err.contains("holds another sweep"),
+        "{err}"
+    );
+    assert_eq!(
+        read(&dir.join("shard.sbatch"))
+            .matches("--shard \"$i/5\"")
+            .count(),
+        1
+    );
 }
 
 #[test]

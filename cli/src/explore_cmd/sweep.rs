@@ -148,6 +148,18 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
             )
         })
     };
+    // Shards already there must be of this sweep: a folder holds one sweep.
+    if let Ok(text) = std::fs::read_to_string(dir.join("sweep.json"))
+        && serde_json::from_str::<Manifest>(&text).ok().as_ref() != Some(&manifest)
+    {
+        return Err(CliError::arg(
+            "--dir",
+            format!(
+                "{} holds another sweep (its sweep.json differs): use a new folder",
+                dir.display()
+            ),
+        ));
+    }
     let json = serde_json::to_string_pretty(&manifest).map_err(CliError::failed)?;
     write("sweep.json", &json)?;
     write(
