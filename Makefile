@@ -80,7 +80,7 @@ test-e2e: setup-web dist
 test-web: test-wasm test-e2e
 
 # `babble sweep` on a real one-node Slurm cluster on 127.0.0.1, started and stopped by
-# tests/slurm/run.sh (about 40 s after the release build; as root).
+# tests/slurm/run.sh (25–40 s after the release build; as root).
 test-slurm: setup-slurm
 	cargo build --release -p babble-cli
 	bash tests/slurm/run.sh

@@ -62,7 +62,13 @@ wait_for() {
     sleep 0.5
   done
 }
-free_port() { python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+# Two free ports on 127.0.0.1, distinct (both held open while they are chosen).
+free_ports() {
+  python3 -c 'import socket
+s = [socket.socket() for _ in range(2)]
+for x in s: x.bind(("127.0.0.1", 0))
+print(*(x.getsockname()[1] for x in s))'
+}
 
 # --- the cluster -------------------------------------------------------------------
 mkdir -p "$T/log" "$T/state" "$T/spool/babble0"
@@ -72,12 +78,14 @@ munged --foreground --key-file="$T/munge.key" --socket="$T/munge.sock" --pid-fil
 PIDS+=($!)
 wait_for "munge socket" test -S "$T/munge.sock"
 
-HOST=$(hostname -s)
+HOST=$(uname -n)
+HOST=${HOST%%.*} # slurmctld compares its short host name with SlurmctldHost
+read -r CTLD_PORT SLURMD_PORT < <(free_ports)
 cat >"$T/slurm.conf" <<EOF
 ClusterName=babbletest
 SlurmctldHost=$HOST(127.0.0.1)
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
+SlurmctldPort=$CTLD_PORT
+SlurmdPort=$SLURMD_PORT
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
