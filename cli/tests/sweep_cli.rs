@@ -166,7 +166,7 @@ fn the_scripts_hold_the_options() {
         "--shards",
         "5",
     ];
-    let last = ["--throttle", "2", "--test-samples", "2000", "--dir", &d];
+    let last = ["--throttle", "3", "--test-samples", "2000", "--dir", &d];
     ok(babble(&[&again[..], &rest[..], &last[..]].concat()));
     let other = babble(&[&again[..], &rest[..4], &["--shards", "6"], &last[..]].concat());
     let err = String::from_utf8_lossy(&other.stderr);
@@ -175,12 +175,8 @@ fn the_scripts_hold_the_options() {
         err.contains("--dir") && err.contains("holds another sweep"),
         "{err}"
     );
-    assert_eq!(
-        read(&dir.join("shard.sbatch"))
-            .matches("--shard \"$i/5\"")
-            .count(),
-        1
-    );
+    let shard = read(&dir.join("shard.sbatch"));
+    assert!(shard.contains("#SBATCH --array=0-4%3\n") && shard.contains("--shard \"$i/5\""));
 }
 
 #[test]

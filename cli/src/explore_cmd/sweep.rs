@@ -148,9 +148,17 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
             )
         })
     };
-    // Shards already there must be of this sweep: a folder holds one sweep.
+    // Shards already there must be of this sweep: a folder holds one sweep (its
+    // Slurm options, the throttle included, may change).
+    let runs = |m: &Manifest| Manifest {
+        throttle: None,
+        ..m.clone()
+    };
     if let Ok(text) = std::fs::read_to_string(dir.join("sweep.json"))
-        && serde_json::from_str::<Manifest>(&text).ok().as_ref() != Some(&manifest)
+        && serde_json::from_str::<Manifest>(&text)
+            .ok()
+            .map(|m| runs(&m))
+            != Some(runs(&manifest))
     {
         return Err(CliError::arg(
             "--dir",
