@@ -30,8 +30,8 @@ cleanup() {
   local rc=$?
   set +e
   if [ ${#PIDS[@]} -gt 1 ]; then
-    scancel --quiet --user=root 2>/dev/null
-    for _ in $(seq 50); do [ -z "$(squeue -h 2>/dev/null)" ] && break; sleep 0.2; done
+    timeout 20 scancel --quiet --user=root 2>/dev/null
+    for _ in $(seq 50); do [ -z "$(timeout 5 squeue -h 2>/dev/null)" ] && break; sleep 0.2; done
   fi
   # Stop the daemons in reverse order (slurmd, slurmctld, munged), each by its pid.
   for ((k = ${#PIDS[@]} - 1; k >= 0; k--)); do
