@@ -38,7 +38,7 @@ setup-web: setup-rust setup-serve
 # Debian's Slurm (slurmctld, slurmd, the clients) and munge, for test-slurm; skipped when present.
 setup-slurm:
 	@for t in slurmctld slurmd sbatch munged mungekey; do PATH="$$PATH:/usr/sbin:/sbin" command -v $$t >/dev/null || missing=1; done; \
-	if [ -n "$$missing" ]; then echo "setup-slurm: installing slurm-wlm and munge (apt, about 10 MB: 21 s measured, the apt-get update included)"; \
+	if [ -n "$$missing" ]; then echo "setup-slurm: installing slurm-wlm and munge (apt, a 3.8 MB download: 21 s measured, the apt-get update included)"; \
 	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends slurm-wlm munge; fi
 
 # The page's wasm, its JS glue (classic script, usable in the page and in the workers)
