@@ -13,6 +13,13 @@ Each `babble compare` call writes docs/curiosity/runs/<stage>-<env>-<variant>-x<
 differences: an active strategy's final error minus its random counterpart's on the same
 seeds (they share the bootstrap lot), mean and 95 % t interval.
 Standard library only; `BABBLE` names the binary (default target/release/babble).
+
+On a Slurm cluster, `SWEEP=DIR` makes each `babble compare` call a `babble sweep --submit`
+into DIR/<stage>-<env>-<variant>-x<scale>/ (one array task per run, at most `SWEEP_SHARDS`
+tasks; `SWEEP_ARGS` adds sweep options, e.g. "--partition short --time 1:00:00
+--cpus-per-task 2"); run the same command again once the jobs are done and it stores the
+merged comparisons in runs/ as a local run would (`babble sweep --status` on a folder
+tells what is left).
 """
 import json
 import math
@@ -25,6 +32,9 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 RUNS = os.path.join(HERE, "runs")
 BABBLE = os.environ.get("BABBLE", os.path.join(ROOT, "target", "release", "babble"))
 JOBS = os.environ.get("JOBS", "2")
+SWEEP = os.environ.get("SWEEP")
+SWEEP_SHARDS = int(os.environ.get("SWEEP_SHARDS", "20"))
+SWEEP_ARGS = os.environ.get("SWEEP_ARGS", "").split()
 
 # name -> flags of the active strategies' interest model
 VARIANTS = {
@@ -58,24 +68,43 @@ def path(stage, env, variant, scale):
 
 
 def compare(stage, env, variant, scale, strategies, seeds, first_seed, updates):
+    """The stored comparison's path; None while its sweep (SWEEP) is not merged yet."""
     out = path(stage, env, variant, scale)
     if os.path.exists(out):
         return out
     os.makedirs(RUNS, exist_ok=True)
-    cmd = [BABBLE, "compare", "--env", env, "--seeds", str(seeds), "--first-seed", str(first_seed),
-           "--updates", str(updates), "--eval-every", "10", "--jobs", JOBS,
-           "--strategies", ",".join(strategies), "--choice-scale", str(scale),
-           "--out", out + ".tmp"] + VARIANTS.get(variant, [])
+    opts = ["--env", env, "--seeds", str(seeds), "--first-seed", str(first_seed),
+            "--updates", str(updates), "--eval-every", "10",
+            "--strategies", ",".join(strategies), "--choice-scale", str(scale)] + VARIANTS.get(variant, [])
+    if SWEEP:
+        folder = os.path.join(SWEEP, os.path.basename(out)[:-len(".json")])
+        merged = os.path.join(folder, "compare.json")
+        if not os.path.exists(merged):
+            if os.path.exists(os.path.join(folder, "sweep.json")):
+                print(f"{folder}: not merged yet (babble sweep --status {folder})", file=sys.stderr)
+            else:
+                shards = min(SWEEP_SHARDS, seeds * len(strategies))
+                cmd = [BABBLE, "sweep"] + opts + ["--shards", str(shards), "--dir", folder, "--submit"] + SWEEP_ARGS
+                print(" ".join(cmd[1:]), file=sys.stderr, flush=True)
+                subprocess.run(cmd, check=True)
+            return None
+        store(merged, out)
+        return out
+    cmd = [BABBLE, "compare"] + opts + ["--jobs", JOBS, "--out", out + ".tmp"]
     print(" ".join(cmd[1:]), file=sys.stderr, flush=True)
     subprocess.run(cmd, check=True)
-    # Keep what the tables need: curves' mean error and coverage, the goal stats.
-    rec = json.load(open(out + ".tmp"))
+    store(out + ".tmp", out)
+    os.remove(out + ".tmp")
+    return out
+
+
+def store(record, out):
+    """Keeps what the tables need: curves' mean error and coverage, the goal stats."""
+    rec = json.load(open(record))
     for r in rec["runs"]:
         r["curves"].pop("per_goal", None)
         r.pop("test_goals", None)
     json.dump(rec, open(out, "w"), indent=1, sort_keys=True)
-    os.remove(out + ".tmp")
-    return out
 
 
 def stage_runs(stage, variants, seeds, first_seed, updates, scales=SCALES):

@@ -7,7 +7,8 @@
 #   2. a sweep in which one array task fails (its output path is a folder) and one is
 #      cancelled before it starts: the merge must not run, `babble sweep --status` must
 #      name those two shards, and the line it prints must redo them and merge again;
-#   3. a shard lost after the merge, redone by `babble sweep --resubmit`.
+#   3. a shard lost after the merge, redone by `babble sweep --resubmit`;
+#   4. one comparison of the study's grid (docs/curiosity/study.py with SWEEP set).
 # Everything lives in one temporary folder: the munge key and socket, slurm.conf, the
 # daemons' state, spool and logs. The daemons run in the foreground as children of this
 # script and are stopped on exit, whatever happens. Needs root (SlurmUser=root).
@@ -193,4 +194,23 @@ same "$T/vocal" "$T/vocal"
 st=$("$B" sweep --status "$T/vocal")
 grep -q "4 shards, 4 done" <<<"$st" && grep -q "^merged: " <<<"$st" || fail "status after --resubmit: $st"
 echo "test-slurm: a lost shard resubmitted by --resubmit, merge = the local compare, byte for byte"
+# --- 4. one comparison of the study's grid as a sweep (docs/curiosity/study.py, SWEEP) ---
+study() { # study RUNS [SWEEP]: the study's SAGG-RIAC with the tree model, box ×4, 2 seeds × 5 updates
+  SWEEP=${2:-} BABBLE=$B PYTHONDONTWRITEBYTECODE=1 python3 - "$1" <<'PY'
+import sys
+sys.path.insert(0, "docs/curiosity")
+import study
+study.RUNS = sys.argv[1]
+print("stored:", study.compare("t", "vocal", "tree", 4, ["sagg-riac"], 2, 0, 5))
+PY
+}
+local_run=$(study "$T/study-local" 2>/dev/null | tail -n 1)
+out=$(study "$T/study-slurm" "$T/study-sweeps" 2>/dev/null)
+[[ $out =~ merge\ job\ ([0-9]+)\ after\ it ]] && [[ $out == *"stored: None"* ]] || fail "the study's sweep printed: $out"
+wait_for "the study's merge" gone "${BASH_REMATCH[1]}"
+cluster_run=$(study "$T/study-slurm" "$T/study-sweeps" 2>/dev/null | tail -n 1)
+[ "$local_run" = "stored: $T/study-local/t-vocal-tree-x4.json" ] && [ "$cluster_run" = "stored: $T/study-slurm/t-vocal-tree-x4.json" ] ||
+  fail "the study stored: $local_run / $cluster_run"
+cmp "$T/study-local/t-vocal-tree-x4.json" "$T/study-slurm/t-vocal-tree-x4.json" || fail "the study's swept comparison differs from its local one"
+echo "test-slurm: the study's comparison swept (SWEEP) = its local run, byte for byte"
 echo "test-slurm: passed in $(($(date +%s) - started)) s"
