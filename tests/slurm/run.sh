@@ -7,7 +7,7 @@
 #   2. a sweep in which one array task fails (its output path is a folder) and one is
 #      cancelled before it starts: the merge must not run, `babble sweep --status` must
 #      name those two shards, and the line it prints must redo them and merge again;
-#   3. a shard lost after the merge, redone by `babble sweep --resubmit`;
+#   3. a shard lost after the merge, then the merge, redone by `babble sweep --resubmit`;
 #   4. one comparison of the study's grid (docs/curiosity/study.py with SWEEP set).
 # Everything lives in one temporary folder: the munge key and socket, slurm.conf, the
 # daemons' state, spool and logs. The daemons run in the foreground as children of this
@@ -193,7 +193,12 @@ wait_for "merge after --resubmit" gone "${BASH_REMATCH[2]}"
 same "$T/vocal" "$T/vocal"
 st=$("$B" sweep --status "$T/vocal")
 grep -q "4 shards, 4 done" <<<"$st" && grep -q "^merged: " <<<"$st" || fail "status after --resubmit: $st"
-echo "test-slurm: a lost shard resubmitted by --resubmit, merge = the local compare, byte for byte"
+rm "$T/vocal/compare.json" # every shard there, the merge lost: --resubmit merges again
+out=$("$B" sweep --resubmit "$T/vocal" | tail -n 1)
+[[ $out =~ ^resubmitted:\ merge\ job\ ([0-9]+)$ ]] || fail "--resubmit of a merge printed: $out"
+wait_for "merge after --resubmit" gone "${BASH_REMATCH[1]}"
+same "$T/vocal" "$T/vocal"
+echo "test-slurm: a lost shard, then a lost merge, resubmitted by --resubmit, merge = the local compare, byte for byte"
 # --- 4. one comparison of the study's grid as a sweep (docs/curiosity/study.py, SWEEP) ---
 study() { # study RUNS [SWEEP]: the study's SAGG-RIAC with the tree model, box ×4, 2 seeds × 5 updates
   SWEEP=${2:-} BABBLE=$B PYTHONDONTWRITEBYTECODE=1 python3 - "$1" <<'PY'

@@ -376,11 +376,16 @@ fn submit(dir: &Path, array: &str, old_merges: &[&str]) -> Result<(String, Strin
     let merge = dir.join("merge.sbatch").to_string_lossy().into_owned();
     let a = sbatch(&[&format!("--array={array}"), &shard])?;
     let m = sbatch(&[&format!("--dependency=afterok:{a}"), &merge])?;
-    let mut jobs = std::fs::read_to_string(dir.join("jobs")).unwrap_or_default();
-    let _ = writeln!(jobs, "shards {a} {array}\nmerge {m}");
-    std::fs::write(dir.join("jobs"), jobs)
-        .map_err(|e| CliError::failed(format!("cannot write {}/jobs: {e}", dir.display())))?;
+    record(dir, &format!("shards {a} {array}\nmerge {m}"))?;
     Ok((a, m))
+}
+
+/// Appends `lines` to `dir/jobs`.
+fn record(dir: &Path, lines: &str) -> Result<(), CliError> {
+    let mut jobs = std::fs::read_to_string(dir.join("jobs")).unwrap_or_default();
+    let _ = writeln!(jobs, "{lines}");
+    std::fs::write(dir.join("jobs"), jobs)
+        .map_err(|e| CliError::failed(format!("cannot write {}/jobs: {e}", dir.display())))
 }
 
 /// `sbatch --parsable ARGS`: the job id.
@@ -566,11 +571,15 @@ fn status(dir: &Path, resubmit: bool) -> Result<(), CliError> {
         if dir.join("compare.json").exists() {
             println!("merged: {}", dir.join("compare.json").display());
         } else if queued == 0 && merges.is_empty() {
-            println!("every shard is done; to merge them:");
-            println!(
-                "sbatch {}",
-                quote(&dir.join("merge.sbatch").to_string_lossy())
-            );
+            let merge = dir.join("merge.sbatch").to_string_lossy().into_owned();
+            if resubmit {
+                let id = sbatch(&[&merge])?;
+                record(&dir, &format!("merge {id}"))?;
+                println!("resubmitted: merge job {id}");
+            } else {
+                println!("every shard is done; to merge them:");
+                println!("sbatch {}", quote(&merge));
+            }
         }
         return Ok(());
     }
