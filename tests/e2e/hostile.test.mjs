@@ -123,6 +123,12 @@ function hostileLinks() {
   for (const [key, a, b] of [['env', 'arm', 'vocal'], ['k_sm', '10', '12'], ['seed', '1', '2'], ['strategy', 'sagg-riac', MARKUP[0]], ['k_sm', '10', MARKUP[1]]]) {
     links.push([q([[key, a], [key, b], ['k_i', '6']]), [key], ['k_i=6']]);
   }
+  // The presets' keys: a preset the page does not have, a run length out of range, play not 1 or 0.
+  for (const [key, v] of [['preset', 'fig3'], ['preset', 'FIG1'], ['preset', MARKUP[0]], ['updates', '0'], ['updates', '1.5'],
+    ['updates', '100001'], ['updates', '-3'], ['updates', MARKUP[1]], ['play', '2'], ['play', 'yes']]) {
+    links.push([q([[key, v], ['k_i', '6'], ['seed', '8']]), [key], ['k_i=6', 'seed=8']]);
+  }
+  links.push([q([['preset', 'fig3'], ['updates', '300'], ['seed', '8']]), ['preset'], ['updates=300', 'seed=8']]);
   // Unknown keys: a typo is refused, not silently ignored.
   for (const key of ['k_smm', 'K_SM', 'seeds', 'envv', '__proto__', 'constructor']) {
     links.push([q([[key, '5'], ['k_i', '6']]), [key], ['k_i=6']]);

@@ -1,6 +1,7 @@
 // The run lives in the URL, so that a link reproduces it:
 // ?env=vocal&strategy=sagg-riac&seed=7&speed=400&k_sm=28… (a field only when it differs
-// from the paper's value). Any key of the core's table of fields is read.
+// from the paper's value). Any key of the core's table of fields is read. `updates` is the
+// run length (the run pauses there), `preset` one of the paper's figures (js/presets.js).
 
 /**
  * @typedef {import('./state.js').Settings} Settings
@@ -8,7 +9,7 @@
  */
 
 /** The page's own keys besides the core's fields (a key outside both is refused). */
-export const PAGE_KEYS = ['env', 'strategy', 'seed', 'speed', 'embed', 'play'];
+export const PAGE_KEYS = ['env', 'strategy', 'seed', 'speed', 'updates', 'preset', 'embed', 'play'];
 
 /** A decimal number as a person writes it (no hex, no Infinity, no spaces). */
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
@@ -22,14 +23,14 @@ export function shownValue(value) {
 /**
  * Reads the query string. A value the page cannot use is refused — the key then keeps its
  * default, and the refusal (key, value, why) is listed for the page to show: an unknown key, a
- * key given twice, an environment or strategy the page does not have, a seed or speed that is
- * not a whole number in range, a field's value that is not a decimal number or not one of the
- * field's names. The core checks the numbers' ranges later (acceptUrlParams). No value read
+ * key given twice, an environment, strategy or preset the page does not have, a seed, speed or
+ * run length (`updates`) that is not a whole number in range, an `embed` or `play` not 1 or 0,
+ * a field's value that is not a decimal number or not one of the field's names. The core checks the numbers' ranges later (acceptUrlParams). No value read
  * here is ever written into the page as HTML: the page shows them as text.
  * @param {string} search  `location.search`
- * @param {{envs: string[], strategies: string[], fields: FieldInfo[]}} known  what the page accepts
+ * @param {{envs: string[], strategies: string[], fields: FieldInfo[], presets: string[]}} known  what the page accepts
  * @returns {{env: string | null, strategy: string | null, seed: number | null, speed: number | null,
- *   params: Record<string, number>, embed: boolean, play: boolean,
+ *   until: number | null, preset: string | null, params: Record<string, number>, embed: boolean, play: boolean,
  *   refused: {key: string, value: string, reason: string}[]}}
  */
 export function readUrlState(search, known) {
@@ -71,12 +72,16 @@ export function readUrlState(search, known) {
   const strategy = read('strategy', (x) => known.strategies.includes(x), `use one of ${known.strategies.join(', ')}`);
   const seed = read('seed', whole(0, Number.MAX_SAFE_INTEGER), 'give a whole number between 0 and 2^53 - 1');
   const speed = read('speed', whole(1, 5000), 'give a whole number of iterations per frame between 1 and 5000');
+  const until = read('updates', whole(1, 100000), 'give a whole number of updates between 1 and 100000');
+  const preset = read('preset', (x) => known.presets.includes(x), `use one of ${known.presets.join(', ')}`);
   const flag = (key) => read(key, (x) => x === '0' || x === '1', 'give 1 or 0') === '1';
   return {
     env,
     strategy,
     seed: seed === null ? null : Number(seed),
     speed: speed === null ? null : Number(speed),
+    until: until === null ? null : Number(until),
+    preset,
     params,
     embed: flag('embed'),
     play: flag('play'),
@@ -171,10 +176,12 @@ export function showRefused(refused) {
  */
 export function writeUrlState(s, fields, defaults) {
   const q = new URLSearchParams();
+  if (s.preset) q.set('preset', s.preset);
   q.set('env', s.env);
   q.set('strategy', s.strategy);
   q.set('seed', String(s.seed));
   q.set('speed', String(s.speed));
+  if (s.until) q.set('updates', String(s.until));
   for (const { key } of fields) {
     if (s.params[key] !== undefined && s.params[key] !== defaults[key]) q.set(key, String(s.params[key]));
   }
