@@ -15,6 +15,7 @@ pub mod vocal;
 pub use arm::{Arm, ArmConfig, MAX_JOINTS};
 pub use vocal::acoustics;
 pub use vocal::acoustics::Acoustic;
+pub use vocal::sound::Voice;
 pub use vocal::{Synthesis, VocalConfig, VocalTract};
 
 /// The planar vector type of the arm's geometry (re-exported from `glam`).

@@ -13,6 +13,7 @@
 
 pub mod acoustics;
 pub mod articulatory;
+pub mod sound;
 
 use alloc::vec;
 use alloc::vec::Vec;
@@ -167,6 +168,20 @@ impl VocalTract {
         if self.config.acoustic == Acoustic::Full {
             acoustics::wall_correct(out);
         }
+    }
+
+    /// The sound of `m` (clamped into [−1, 1]⁷; NaN → 0) voiced by `voice`:
+    /// `voice.n_samples()` samples in [−1, 1] from the tract's own area
+    /// function and tube acoustics ([`sound`]). Errors name the bad field of
+    /// `voice`.
+    ///
+    /// # Panics
+    /// If `m.len() != 7`.
+    pub fn sound(&self, m: &[f64], voice: &sound::Voice) -> Result<Vec<f32>, Error> {
+        let n = self.config.n_sections;
+        let mut areas = [0.0; MAX_SECTIONS];
+        let l = articulatory::area_function(&clamped(m), &mut areas[..n]);
+        sound::from_areas(&areas[..n], l, voice)
     }
 
     /// `[s₁, s₂] = [(F1 − 500)/300, (F2 − 1600)/900]` (F1 200–800 Hz and F2
