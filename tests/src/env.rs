@@ -7,6 +7,7 @@
 //! geometry (Section V-A) against hand-computed poses.
 
 use babble::env::acoustics::{self, Acoustic};
+use babble::env::vocal::search;
 use babble::env::{AnyEnv, Arm, ArmConfig, DVec2, Environment, VocalConfig, VocalTract};
 use rand::RngExt;
 use std::f64::consts::PI;
@@ -576,62 +577,9 @@ fn vt07_monotonic_effects() {
     assert!(ok >= 270, "larynx lowering lowers F1 at {ok}/300");
 }
 
-/// Nelder–Mead on `[−1, 1]⁷` (points clamped into the bounds).
-fn nelder_mead(
-    f: &dyn Fn(&[f64; 7]) -> f64,
-    x0: [f64; 7],
-    step: f64,
-    iters: usize,
-) -> ([f64; 7], f64) {
-    let clamp = |x: [f64; 7]| x.map(|v| v.clamp(-1.0, 1.0));
-    let mut simplex: Vec<([f64; 7], f64)> = vec![(x0, f(&x0))];
-    for i in 0..7 {
-        let mut x = x0;
-        x[i] = if x[i] + step <= 1.0 {
-            x[i] + step
-        } else {
-            x[i] - step
-        };
-        simplex.push((x, f(&x)));
-    }
-    for _ in 0..iters {
-        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
-        let mut c = [0.0; 7];
-        for s in &simplex[..7] {
-            for (ci, xi) in c.iter_mut().zip(&s.0) {
-                *ci += xi / 7.0;
-            }
-        }
-        let w = simplex[7].0;
-        let pt = |t: f64| clamp(std::array::from_fn(|i| c[i] + t * (w[i] - c[i])));
-        let xr = pt(-1.0);
-        let fr = f(&xr);
-        if fr < simplex[0].1 {
-            let xe = pt(-2.0);
-            let fe = f(&xe);
-            simplex[7] = if fe < fr { (xe, fe) } else { (xr, fr) };
-        } else if fr < simplex[6].1 {
-            simplex[7] = (xr, fr);
-        } else {
-            let xc = pt(0.5);
-            let fc = f(&xc);
-            if fc < simplex[7].1 {
-                simplex[7] = (xc, fc);
-            } else {
-                let b = simplex[0].0;
-                for s in simplex.iter_mut().skip(1) {
-                    s.0 = std::array::from_fn(|i| b[i] + 0.5 * (s.0[i] - b[i]));
-                    s.1 = f(&s.0);
-                }
-            }
-        }
-    }
-    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
-    simplex[0]
-}
-
 /// §5.8: /i/, /a/, /u/ (Peterson & Barney 1952) are reachable within 5 % on
-/// F1 and F2 by random restarts + Nelder–Mead inside the motor bounds.
+/// F1 and F2 by random restarts + Nelder–Mead inside the motor bounds
+/// (`babble::env::vocal::search`, which `babble say --vowel` uses).
 #[test]
 fn vt08_corner_vowels_are_reachable() {
     let vt = vt();
@@ -641,17 +589,7 @@ fn vt08_corner_vowels_are_reachable() {
         ("a", 730.0, 1090.0),
         ("u", 300.0, 870.0),
     ] {
-        let obj = |m: &[f64; 7]| {
-            let f = vt.formants_hz(m);
-            (f[0] / t1 - 1.0).powi(2) + (f[1] / t2 - 1.0).powi(2)
-        };
-        let mut best = ([0.0; 7], f64::INFINITY);
-        for _ in 0..12 {
-            let r = nelder_mead(&obj, uniform_m(&mut rng, 1.0), 0.3, 300);
-            if r.1 < best.1 {
-                best = r;
-            }
-        }
+        let best = search::reach(&vt, [t1, t2], search::RESTARTS, &mut rng);
         assert!(best.0.iter().all(|v| (-1.0..=1.0).contains(v)));
         let f = vt.formants_hz(&best.0);
         let (e1, e2) = (f[0] / t1 - 1.0, f[1] / t2 - 1.0);

@@ -4,3 +4,4 @@ mod env;
 mod explore;
 mod gmm;
 mod paper;
+mod sound;

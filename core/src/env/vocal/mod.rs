@@ -13,6 +13,7 @@
 
 pub mod acoustics;
 pub mod articulatory;
+pub mod search;
 pub mod sound;
 
 use alloc::vec;
