@@ -12,6 +12,7 @@ use clap::{Parser, Subcommand};
 mod env_cmds;
 mod error;
 mod explore_cmd;
+mod say_cmd;
 
 /// Curiosity-driven exploration (Moulin-Frier & Oudeyer 2013): environments,
 /// exploration runs and figures.
@@ -26,6 +27,8 @@ struct Cli {
 enum Command {
     /// Vocal tract: articulation → formants, normalised sound, area function.
     Synth(env_cmds::SynthArgs),
+    /// Vocal tract: the sound of an articulation or a reference vowel, as WAV.
+    Say(say_cmd::SayArgs),
     /// Formants of an area function given glottis → lips in equal sections.
     Formants(env_cmds::FormantsArgs),
     /// Planar 7-joint arm: joint angles → hand and joint positions.
@@ -54,6 +57,7 @@ fn main() -> ExitCode {
     };
     let result = match &cli.command {
         Command::Synth(a) => env_cmds::synth(a).map(|json| println!("{json}")),
+        Command::Say(a) => say_cmd::say(a).map(|json| println!("{json}")),
         Command::Formants(a) => env_cmds::formants(a).map(|json| println!("{json}")),
         Command::Arm(a) => env_cmds::arm(a).map(|json| println!("{json}")),
         Command::Run(a) => explore_cmd::run(a),

@@ -1,5 +1,6 @@
 //! Speed of the environments: one vocal-tract call (articulation → F1, F2;
-//! target ≤ 5 µs natively, `docs/tube-reference.md` §5) and one arm call.
+//! target ≤ 5 µs natively, `docs/tube-reference.md` §5), one sound (0.5 s at
+//! 16 kHz; target ≤ 5 ms) and one arm call.
 //!
 //! `cargo bench -p babble --bench env`
 use std::hint::black_box;
@@ -41,6 +42,13 @@ fn vocal(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & 1023;
             black_box(vt.area_function(black_box(&ms[i]), &mut areas))
+        })
+    });
+    let voice = babble::env::Voice::default();
+    c.bench_function("vocal sound (m -> 0.5 s at 16 kHz, F0 120 Hz)", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            black_box(vt.sound(black_box(&ms[i]), &voice).unwrap())
         })
     });
     let uniform = vec![3.0; 36];
