@@ -735,6 +735,84 @@ impl Lab {
         Ok(Float64Array::from(v.as_slice()))
     }
 
+    /// The last motor command (the rest position, all zeros, before the
+    /// first): the articulation the speaker button plays.
+    pub fn motor(&self) -> Float64Array {
+        let explorer = self.session.explorer();
+        match explorer.last() {
+            Some(l) => Float64Array::from(l.m.as_slice()),
+            None => Float64Array::from(vec![0.0; explorer.env().motor_dim()].as_slice()),
+        }
+    }
+
+    /// The motor command the agent's sensorimotor model infers for the sensory
+    /// point `s` (`[s₀, s₁]`, the coordinates of [`Lab::sensory_bounds`]): the
+    /// Gaussian mixture regression `E[m | s, ω_SM]` (Section IV), clamped into
+    /// the motor bounds, and what it reaches: `{m, s}`; `null` before the
+    /// first sensorimotor update (no model yet). Throws for an `s` of the
+    /// wrong length or not finite, or one so far from every component that
+    /// the model says nothing.
+    #[wasm_bindgen(js_name = inferMotor)]
+    pub fn infer_motor(&self, s: &[f64]) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Inferred {
+            m: Vec<f64>,
+            s: Vec<f64>,
+        }
+        let explorer = self.session.explorer();
+        let env = explorer.env();
+        let (md, sd) = (env.motor_dim(), env.sensory_dim());
+        if s.len() != sd || s.iter().any(|v| !v.is_finite()) {
+            return Err(JsError::new(&format!(
+                "invalid `s`: give {sd} finite sensory coordinates"
+            )));
+        }
+        let Some(gmm) = explorer.sensorimotor() else {
+            return Ok(JsValue::NULL);
+        };
+        let given: Vec<usize> = (md..md + sd).collect();
+        let mut cond = gmm.conditioner(&given).map_err(js_err)?;
+        let mut m = vec![0.0; md];
+        cond.try_predict(s, &mut m).map_err(js_err)?;
+        for (v, &(lo, hi)) in m.iter_mut().zip(env.motor_bounds()) {
+            *v = v.clamp(lo, hi);
+        }
+        let mut reached = vec![0.0; sd];
+        env.execute(&m, &mut reached, None);
+        to_js(&Inferred { m, s: reached })
+    }
+
+    /// The vocal tract's sound for the articulation `m` (7 values, clamped
+    /// into [−1, 1]): `round(seconds · sampleRate)` samples in [−1, 1], F0
+    /// `f0` Hz (the core's source–filter synthesizer, `babble say`'s).
+    /// Throws an `Error` naming the bad argument.
+    #[wasm_bindgen(js_name = vocalSound)]
+    pub fn vocal_sound(
+        m: &[f64],
+        f0: f64,
+        seconds: f64,
+        sample_rate: f64,
+    ) -> Result<Float32Array, JsError> {
+        if m.len() != 7 || m.iter().any(|v| !v.is_finite()) {
+            return Err(JsError::new(
+                "invalid `m`: give 7 finite articulatory parameters",
+            ));
+        }
+        if !(sample_rate.fract() == 0.0 && (1.0..=1e6).contains(&sample_rate)) {
+            return Err(JsError::new(&format!(
+                "invalid `sample_rate`: {sample_rate}: give a whole number of Hz"
+            )));
+        }
+        let voice = babble::env::Voice {
+            f0_hz: f0,
+            seconds,
+            sample_rate: sample_rate as u32,
+        };
+        let vt = VocalTract::new(babble::env::VocalConfig::default()).map_err(js_err)?;
+        let samples = vt.sound(m, &voice).map_err(js_err)?;
+        Ok(Float32Array::from(samples.as_slice()))
+    }
+
     /// The vocal tract's area function (cm², glottis to lips) for the last
     /// motor command (the neutral one before the first); empty for the arm.
     #[wasm_bindgen(js_name = areaFunction)]
