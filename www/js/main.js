@@ -12,6 +12,7 @@ import { $, showError, errorMessage } from './dom.js';
 import { installTestHook } from './testhook.js';
 import { drawView, drawAreaFunction, drawCurves } from './draw.js';
 import { syncFig2Strip } from './fig2.js';
+import { installAudio, audioOnView, audioOnArticulation, audioOnReset } from './audio.js';
 
 /**
  * @typedef {import('./state.js').Lab} Lab
@@ -21,7 +22,7 @@ import { syncFig2Strip } from './fig2.js';
 const MAX_AREA_CM2 = 10; // the widest section the area-function view shows at full width
 const CAPTIONS = {
   arm: 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross) and arm.',
-  vocal: 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue).',
+  vocal: 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue). Click the chart to hear what the agent says there.',
 };
 
 installTestHook(state);
@@ -155,6 +156,7 @@ function startRun(config) {
   const settings = state.settings;
   const run = freshRun(settings.env);
   state.run = run;
+  audioOnReset();
   document.body.dataset.env = settings.env; // the stylesheet shows the area function for the vocal tract only
   $('view-caption').textContent = CAPTIONS[settings.env] || '';
   drawCurve(true);
@@ -189,6 +191,7 @@ function onRunnerMessage(m) {
     Object.assign(run.fig2, { available: m.fig2, every: m.fig2Every, max: m.fig2Max });
     showFig2();
   }
+  else if (m.type === 'articulation') audioOnArticulation(m);
   else if (m.type === 'failed') runFailed(m.message);
 }
 
@@ -211,6 +214,7 @@ function onView(v) {
   }
   run.snap = v.snap;
   run.stats = v.stats;
+  audioOnView(v);
   run.dirty = true;
   run.idle = v.idle && v.seq === run.seq;
   const snap = v.snap;
@@ -528,6 +532,7 @@ function wire() {
     fillParamInputs(commonFields(), state.settings.params);
     reset();
   });
+  installAudio(state, (message) => { if (state.run.runner) state.run.runner.postMessage(message); });
   $('compare').addEventListener('click', startCompare);
   $('cancel').addEventListener('click', cancelCompare);
   $('export-png').addEventListener('click', () => $('view').toBlob((b) => download(`${baseName()}.png`, b), 'image/png'));

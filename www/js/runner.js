@@ -36,10 +36,11 @@
 //
 // Messages in: { type: 'start', module, env, config, seed, evalEvery, seq },
 // { type: 'play' | 'pause', seq }, { type: 'budget', n }, { type: 'step', n, seq },
-// { type: 'view' }. Out: { type: 'started', seq, config, fig2 (the run captures
+// { type: 'view' }, { type: 'infer', id, s: [s0, s1] } (the articulation the agent would use for s).
+// Out: { type: 'articulation', id, result: {m, s} | null, error? }, { type: 'started', seq, config, fig2 (the run captures
 // Fig. 2 panels), fig2Every, fig2Max },
 // { type: 'view', seq, idle, snap, evals: [[updates, error], …], stats, density?,
-// joints?, area?, interest?, ellipses?, reachable?, bounds?, sensoryBounds?, axes?,
+// joints?, area?, motor? (the last articulation), interest?, ellipses?, reachable?, bounds?, sensoryBounds?, axes?,
 // fig2?: [{ from, to, interest: {rgba, w, h, bounds}, density: {rgba, w, h, bounds} }, …] },
 // { type: 'failed', message, starting }. `seq` is the last command seen, so
 // that the page knows when a view reflects all its commands (`idle`: paused
@@ -182,6 +183,7 @@ function sendView() {
       view.density = { rgba: transferable(lab.densityRgba(), transfer), w: lab.densityWidth(), h: lab.densityHeight() };
       view.joints = transferable(lab.joints(), transfer);
       view.area = transferable(lab.areaFunction(), transfer);
+      view.motor = transferable(lab.motor(), transfer);
     }
     const now = performance.now();
     if (run.layers || (snap.updates !== run.sentUpdates && (!run.playing || now - run.modelAt > MODEL_EVERY_MS))) {
@@ -250,6 +252,14 @@ function handle(m) {
   switch (m.type) {
     case 'view':
       run.viewWanted = true;
+      break;
+    case 'infer':
+      // The articulation the agent would use for the sensory point m.s (null: no model yet).
+      try {
+        self.postMessage({ type: 'articulation', id: m.id, result: run.lab.inferMotor(Float64Array.from(m.s)) });
+      } catch (e) {
+        self.postMessage({ type: 'articulation', id: m.id, error: errorMessage(e) });
+      }
       break;
     case 'play':
       run.playing = true;

@@ -1,6 +1,8 @@
 // The one door of the end-to-end tests (tests/e2e/) into the page: a read-only summary
 // of the page's state, computed when asked. The page itself never reads it.
 
+import { audioProbe } from './audio.js';
+
 /** @typedef {typeof import('./state.js').state} PageState */
 
 /**
@@ -11,7 +13,8 @@
  * `frames` and `views` (animation frames while playing, and those that drew a new view),
  * `drawMs` (ms per frame that drew, over the last second), the runner's cumulative
  * `runnerStepMs` and `runnerBusyMs`, `fig2Panels` (the Fig. 2 panels captured in the run),
- * and the comparison's `compare` status and `compareCurves` (series drawn).
+ * the comparison's `compare` status and `compareCurves` (series drawn), and the sound's
+ * `soundsPlayed` (sounds started) and `audioContext` (null until a gesture asks for sound).
  * @param {PageState} state
  */
 export function installTestHook(state) {
@@ -34,7 +37,13 @@ export function installTestHook(state) {
         fig2Panels: run.fig2.panels.length,
         compare: compare.status,
         compareCurves: compare.result ? compare.result.series.length : 0,
+        soundsPlayed: audioProbe().played,
+        audioContext: audioProbe().context,
       };
+    },
+    /** Where the Peterson & Barney vowel `name` ('i', 'ɑ', …) is on the main view, CSS px from its corner (null before the first view). */
+    vowelPixel(name) {
+      return audioProbe().vowelPixel(name);
     },
   });
 }
