@@ -69,7 +69,7 @@ test-wasm: setup-web
 
 # The page end to end in Debian's Chromium (playwright-core); screenshots in tests/e2e/screenshots/.
 test-e2e: setup-web dist
-	cd tests/e2e && node --test --test-concurrency=1 e2e.test.mjs
+	cd tests/e2e && node --test --test-concurrency=1 e2e.test.mjs audio.test.mjs
 
 test-web: test-wasm test-e2e
 

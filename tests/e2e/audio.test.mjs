@@ -1,0 +1,157 @@
+// End-to-end tests of the page's sound (www/js/audio.js) in Debian's Chromium: a spy on the
+// real Web Audio API (installed before the page's scripts) records every AudioContext made
+// and every buffer started, with its samples. Run: `make test-e2e`.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile, stat } from 'node:fs/promises';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { launch, withPage, until, settle, probe, root } from './harness.mjs';
+
+let env;
+let fixture;
+
+before(async () => {
+  await stat(join(root, 'www/pkg/babble_web_bg.wasm')).catch(() => {
+    throw new Error('www/pkg is missing: run `make wasm` (or `make test-e2e`) first');
+  });
+  fixture = JSON.parse(await readFile(join(root, 'web/tests/fixtures/sound.json'), 'utf8'));
+  env = await launch();
+});
+
+after(async () => {
+  await env?.close();
+});
+
+/** The spy: counts AudioContexts, records each buffer started (length, rate, samples). */
+function spy() {
+  const played = [];
+  let made = 0;
+  const Original = window.AudioContext;
+  window.AudioContext = class extends Original {
+    constructor(...args) {
+      super(...args);
+      made++;
+    }
+  };
+  const start = AudioBufferSourceNode.prototype.start;
+  AudioBufferSourceNode.prototype.start = function (...args) {
+    const b = this.buffer;
+    played.push({ length: b.length, rate: b.sampleRate, channels: b.numberOfChannels, data: Array.from(b.getChannelData(0)) });
+    return start.apply(this, args);
+  };
+  window.__audioSpy = { played, made: () => made };
+}
+
+const spied = (page) => page.evaluate(() => ({ made: window.__audioSpy.made(), played: window.__audioSpy.played.length }));
+const lastPlayed = (page) => page.evaluate(() => window.__audioSpy.played[window.__audioSpy.played.length - 1]);
+const waitPlayed = (page, n) => page.waitForFunction((k) => window.__audioSpy.played.length >= k, n, { timeout: 20000 });
+
+/** Largest |sample − fixture sample| (the fixture's numbers as the f32 the buffer holds). */
+function maxDiff(data) {
+  let worst = 0;
+  for (let i = 0; i < data.length; i++) worst = Math.max(worst, Math.abs(data[i] - Math.fround(fixture.samples[i])));
+  return worst;
+}
+
+const VOCAL = '/?env=vocal&seed=6&speed=200&sm_step=40&k_sm=6&k_i=4&im_step=4';
+
+test('silent until asked; the speaker button and the key s play the rest articulation, sample for sample the native fixture', async () => {
+  await withPage(env, 'audio-speaker', VOCAL, { init: spy }, async (t) => {
+    await t.page.waitForTimeout(500);
+    assert.deepEqual(await spied(t.page), { made: 0, played: 0 }, 'no AudioContext before the user acts');
+    assert.equal((await probe(t.page)).audioContext, null);
+    await t.page.click('#speak');
+    await waitPlayed(t.page, 1);
+    const b = await lastPlayed(t.page);
+    assert.equal(b.channels, 1);
+    assert.equal(b.rate, fixture.sample_rate);
+    assert.equal(b.length, Math.round(fixture.seconds * fixture.sample_rate));
+    assert.equal(b.length, fixture.samples.length);
+    const d = maxDiff(b.data);
+    console.log(`speaker: ${b.length} samples at ${b.rate} Hz, largest difference from the native fixture ${d}`);
+    assert.ok(d <= 1e-6, `the page's sound differs from the native one by ${d}`);
+    await t.page.keyboard.press('s');
+    await waitPlayed(t.page, 2);
+    assert.ok(maxDiff((await lastPlayed(t.page)).data) <= 1e-6, 'the key s plays the same sound');
+    assert.equal((await spied(t.page)).made, 1, 'one AudioContext for the page');
+  });
+});
+
+test('clicking a vowel on the chart plays the articulation the agent infers for it', async () => {
+  await withPage(env, 'audio-chart', VOCAL, { init: spy }, async (t) => {
+    const { page } = t;
+    const at = async (v) => {
+      const p = await page.evaluate((name) => window.__babbleTestHook.vowelPixel(name), v);
+      assert.ok(p, `the vowel /${v}/ is on the chart`);
+      return p;
+    };
+    // Before the first update the agent has no model: it says so, and plays nothing.
+    await page.click('#view', { position: await at('i') });
+    await page.waitForFunction(() => /no sensorimotor model yet/.test(document.getElementById('say-status').textContent), null, { timeout: 10000 });
+    assert.equal((await spied(page)).played, 0);
+    await page.click('#play');
+    await until(page, (s) => s.updates >= 6);
+    await page.click('#play');
+    await settle(page);
+    const sounds = [];
+    for (const v of ['i', 'ɑ']) {
+      const before = (await spied(page)).played;
+      await page.click('#view', { position: await at(v) });
+      await waitPlayed(page, before + 1);
+      const status = await page.textContent('#say-status');
+      assert.match(status, new RegExp(`/${v}/: the agent says F1 \\d+ Hz, F2 \\d+ Hz`));
+      const b = await lastPlayed(page);
+      assert.equal(b.length, fixture.samples.length);
+      assert.equal(b.rate, fixture.sample_rate);
+      const peak = b.data.reduce((m, x) => Math.max(m, Math.abs(x)), 0);
+      assert.ok(peak > 0.5 && peak <= 1, `peak ${peak}`);
+      assert.ok(maxDiff(b.data) > 1e-3, 'not the rest articulation');
+      sounds.push(b.data);
+    }
+    assert.ok(sounds[0].some((x, i) => Math.abs(x - sounds[1][i]) > 1e-3), '/i/ and /ɑ/ sound different');
+  });
+});
+
+test('"listen to the babbling" plays one short sound per update while the run goes, and stops when unchecked', async () => {
+  await withPage(env, 'audio-babble', VOCAL, { init: spy }, async (t) => {
+    const { page } = t;
+    await page.check('#listen');
+    await page.click('#play');
+    await page.waitForFunction(() => window.__audioSpy.played.length >= 3, null, { timeout: 60000 });
+    await page.uncheck('#listen');
+    await page.click('#play');
+    await settle(page);
+    const n = (await spied(page)).played;
+    const all = await page.evaluate(() => window.__audioSpy.played.map((b) => b.length));
+    assert.ok(all.every((len) => len === 0.15 * fixture.sample_rate), `babbles of 0.15 s: ${all}`);
+    const { updates } = await probe(page);
+    assert.ok(n <= updates, `at most one sound per update (${n} sounds, ${updates} updates)`);
+    await page.click('#step');
+    await settle(page);
+    await page.waitForTimeout(300);
+    assert.equal((await spied(page)).played, n, 'no babble once unchecked');
+  });
+});
+
+test('the arm has no voice: the speaker and the toggle are disabled', async () => {
+  await withPage(env, 'audio-arm', '/?env=arm&seed=2', { init: spy }, async (t) => {
+    assert.equal(await t.page.isDisabled('#speak'), true);
+    assert.equal(await t.page.isDisabled('#listen'), true);
+    await t.page.keyboard.press('s');
+    await t.page.waitForTimeout(200);
+    assert.deepEqual(await spied(t.page), { made: 0, played: 0 });
+  });
+});
+
+test('the single-file build plays the same sound from file://', async () => {
+  const file = join(root, 'dist/babble.html');
+  await stat(file).catch(() => { throw new Error('dist/babble.html is missing: run `make dist`'); });
+  await withPage(env, 'audio-single-file', '', { url: `${pathToFileURL(file).href}?env=vocal&seed=6`, init: spy }, async (t) => {
+    await t.page.click('#speak');
+    await waitPlayed(t.page, 1);
+    const b = await lastPlayed(t.page);
+    assert.equal(b.length, fixture.samples.length);
+    assert.ok(maxDiff(b.data) <= 1e-6);
+  });
+});
