@@ -305,3 +305,51 @@ fn matches_the_native_run() {
         assert_eq!(curve, case["curve"], "{}: learning curve", case["name"]);
     }
 }
+
+/// The sound: the speaker's samples are the native fixture's (`sound_fixture.rs`),
+/// bad arguments are exceptions; the inference: `null` before the first update,
+/// then 7 motor values in the bounds; bad points are exceptions.
+#[wasm_bindgen_test]
+fn sound_and_inference() {
+    let fixture: serde_json::Value =
+        serde_json::from_str(include_str!("fixtures/sound.json")).unwrap();
+    let got = Lab::vocal_sound(&[0.0; 7], 120.0, 0.5, 16000.0)
+        .unwrap()
+        .to_vec();
+    let want: Vec<f32> = fixture["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap() as f32)
+        .collect();
+    assert_eq!(
+        got, want,
+        "the wasm's sound is the native one, sample for sample"
+    );
+    assert!(Lab::vocal_sound(&[0.0; 3], 120.0, 0.5, 16000.0).is_err());
+    assert!(Lab::vocal_sound(&[f64::NAN; 7], 120.0, 0.5, 16000.0).is_err());
+    assert!(Lab::vocal_sound(&[0.0; 7], 0.0, 0.5, 16000.0).is_err());
+    assert!(Lab::vocal_sound(&[0.0; 7], 120.0, -1.0, 16000.0).is_err());
+    assert!(Lab::vocal_sound(&[0.0; 7], 120.0, 0.5, 44100.5).is_err());
+    let config = obj(&[
+        ("sm_step", JsValue::from_f64(20.0)),
+        ("k_sm", JsValue::from_f64(4.0)),
+        ("k_i", JsValue::from_f64(3.0)),
+        ("im_step", JsValue::from_f64(4.0)),
+    ]);
+    let mut lab = Lab::new("vocal", config, 4.0, None).unwrap();
+    assert_eq!(lab.motor().to_vec(), vec![0.0; 7]);
+    assert!(lab.infer_motor(&[0.0, 0.0]).unwrap().is_null());
+    lab.step(60).unwrap();
+    assert_eq!(lab.motor().length(), 7);
+    let r = lab.infer_motor(&[-0.5, 0.8]).unwrap();
+    let m: Vec<f64> = js_sys::Array::from(&get(&r, "m"))
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(m.len(), 7);
+    assert!(m.iter().all(|v| (-1.0..=1.0).contains(v)), "{m:?}");
+    assert_eq!(js_sys::Array::from(&get(&r, "s")).length(), 2);
+    assert!(lab.infer_motor(&[0.0]).is_err());
+    assert!(lab.infer_motor(&[f64::NAN, 0.0]).is_err());
+}
