@@ -364,20 +364,29 @@ pub fn from_areas_into(
         *c = pulse_derivative_coefficient(h).mul(tube.h(h as f64 * voice.f0_hz));
     }
     // p[n] = Re Σₕ cₕ zⁿʰ, z = e^{j 2π F0/fs}: Horner in z^n (the phase kept in
-    // [0, 1) periods so that long sounds lose no precision).
+    // [0, 1) periods so that long sounds lose no precision). Four samples at a
+    // time: four independent Horner chains overlap in the processor; each
+    // sample's arithmetic is the same as alone, so are its bits.
+    const LANES: usize = 4;
     let step = voice.f0_hz / f64::from(voice.sample_rate);
     let coef = &coef[..n_h];
     let mut peak = 0.0f64;
-    for (n, o) in out.iter_mut().enumerate() {
-        let phase = step * n as f64;
-        let z = C::cis(2.0 * PI * (phase - libm::floor(phase)));
-        let mut acc = C(0.0, 0.0);
+    for (k, chunk) in out.chunks_mut(LANES).enumerate() {
+        let z: [C; LANES] = core::array::from_fn(|j| {
+            let phase = step * (k * LANES + j) as f64;
+            C::cis(2.0 * PI * (phase - libm::floor(phase)))
+        });
+        let mut acc = [C(0.0, 0.0); LANES];
         for c in coef.iter().rev() {
-            acc = acc.add(*c).mul(z);
+            for j in 0..LANES {
+                acc[j] = acc[j].add(*c).mul(z[j]);
+            }
         }
-        let v = acc.0;
-        peak = peak.max(v.abs());
-        *o = v as f32;
+        for (o, a) in chunk.iter_mut().zip(&acc) {
+            let v = a.0;
+            peak = peak.max(v.abs());
+            *o = v as f32;
+        }
     }
     let gain = if peak > 0.0 && peak.is_finite() {
         PEAK / peak
