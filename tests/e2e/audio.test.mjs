@@ -6,22 +6,15 @@ import assert from 'node:assert/strict';
 import { readFile, stat } from 'node:fs/promises';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { launch, withPage, until, settle, probe, root } from './harness.mjs';
+import { startHarness, stopHarness, withPage, until, waitFor, settle, probe, root } from './harness.mjs';
 
-let env;
 let fixture;
 
 before(async () => {
-  await stat(join(root, 'www/pkg/babble_web_bg.wasm')).catch(() => {
-    throw new Error('www/pkg is missing: run `make wasm` (or `make test-e2e`) first');
-  });
   fixture = JSON.parse(await readFile(join(root, 'web/tests/fixtures/sound.json'), 'utf8'));
-  env = await launch();
+  await startHarness();
 });
-
-after(async () => {
-  await env?.close();
-});
+after(stopHarness);
 
 /** The spy: counts AudioContexts, records each buffer started (length, rate, samples). */
 function spy() {
@@ -45,7 +38,8 @@ function spy() {
 
 const spied = (page) => page.evaluate(() => ({ made: window.__audioSpy.made(), played: window.__audioSpy.played.length }));
 const lastPlayed = (page) => page.evaluate(() => window.__audioSpy.played[window.__audioSpy.played.length - 1]);
-const waitPlayed = (page, n) => page.waitForFunction((k) => window.__audioSpy.played.length >= k, n, { timeout: 20000 });
+/** Waits until `n` sounds have started (polled with page.evaluate: the page's CSP refuses page.waitForFunction). */
+const waitPlayed = (page, n, timeout = 20000) => waitFor(async () => (await spied(page)).played >= n, timeout, `${n} sounds played`);
 
 /** Largest |sample − fixture sample| (the fixture's numbers as the f32 the buffer holds). */
 function maxDiff(data) {
@@ -57,7 +51,7 @@ function maxDiff(data) {
 const VOCAL = '/?env=vocal&seed=6&speed=200&sm_step=40&k_sm=6&k_i=4&im_step=4';
 
 test('silent until asked; the speaker button and the key s play the rest articulation, sample for sample the native fixture', async () => {
-  await withPage(env, 'audio-speaker', VOCAL, { init: spy }, async (t) => {
+  await withPage('audio-speaker', VOCAL, { init: spy }, async (t) => {
     await t.page.waitForTimeout(500);
     assert.deepEqual(await spied(t.page), { made: 0, played: 0 }, 'no AudioContext before the user acts');
     assert.equal((await probe(t.page)).audioContext, null);
@@ -79,7 +73,7 @@ test('silent until asked; the speaker button and the key s play the rest articul
 });
 
 test('clicking a vowel on the chart plays the articulation the agent infers for it', async () => {
-  await withPage(env, 'audio-chart', VOCAL, { init: spy }, async (t) => {
+  await withPage('audio-chart', VOCAL, { init: spy }, async (t) => {
     const { page } = t;
     const at = async (v) => {
       const p = await page.evaluate((name) => window.__babbleTestHook.vowelPixel(name), v);
@@ -88,7 +82,7 @@ test('clicking a vowel on the chart plays the articulation the agent infers for 
     };
     // Before the first update the agent has no model: it says so, and plays nothing.
     await page.click('#view', { position: await at('i') });
-    await page.waitForFunction(() => /no sensorimotor model yet/.test(document.getElementById('say-status').textContent), null, { timeout: 10000 });
+    await waitFor(async () => /no sensorimotor model yet/.test(await page.textContent('#say-status')), 10000, 'the "no model yet" status');
     assert.equal((await spied(page)).played, 0);
     await page.click('#play');
     await until(page, (s) => s.updates >= 6);
@@ -114,11 +108,11 @@ test('clicking a vowel on the chart plays the articulation the agent infers for 
 });
 
 test('"listen to the babbling" plays one short sound per update while the run goes, and stops when unchecked', async () => {
-  await withPage(env, 'audio-babble', VOCAL, { init: spy }, async (t) => {
+  await withPage('audio-babble', VOCAL, { init: spy }, async (t) => {
     const { page } = t;
     await page.check('#listen');
     await page.click('#play');
-    await page.waitForFunction(() => window.__audioSpy.played.length >= 3, null, { timeout: 60000 });
+    await waitPlayed(page, 3, 60000);
     await page.uncheck('#listen');
     await page.click('#play');
     await settle(page);
@@ -135,7 +129,7 @@ test('"listen to the babbling" plays one short sound per update while the run go
 });
 
 test('the arm has no voice: the speaker and the toggle are disabled', async () => {
-  await withPage(env, 'audio-arm', '/?env=arm&seed=2', { init: spy }, async (t) => {
+  await withPage('audio-arm', '/?env=arm&seed=2', { init: spy }, async (t) => {
     assert.equal(await t.page.isDisabled('#speak'), true);
     assert.equal(await t.page.isDisabled('#listen'), true);
     await t.page.keyboard.press('s');
@@ -147,7 +141,7 @@ test('the arm has no voice: the speaker and the toggle are disabled', async () =
 test('the single-file build plays the same sound from file://', async () => {
   const file = join(root, 'dist/babble.html');
   await stat(file).catch(() => { throw new Error('dist/babble.html is missing: run `make dist`'); });
-  await withPage(env, 'audio-single-file', '', { url: `${pathToFileURL(file).href}?env=vocal&seed=6`, init: spy }, async (t) => {
+  await withPage('audio-single-file', '', { url: `${pathToFileURL(file).href}?env=vocal&seed=6`, init: spy }, async (t) => {
     await t.page.click('#speak');
     await waitPlayed(t.page, 1);
     const b = await lastPlayed(t.page);

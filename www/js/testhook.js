@@ -13,14 +13,17 @@ import { audioProbe } from './audio.js';
  * `frames` and `views` (animation frames while playing, and those that drew a new view),
  * `drawMs` (ms per frame that drew, over the last second), the runner's cumulative
  * `runnerStepMs` and `runnerBusyMs`, `fig2Panels` (the Fig. 2 panels captured in the run),
- * the comparison's `compare` status and `compareCurves` (series drawn), and the sound's
- * `soundsPlayed` (sounds started) and `audioContext` (null until a gesture asks for sound).
+ * `fig2Open` (the Fig. 2 strip is shown), the comparison's `compare` status and
+ * `compareCurves` (series drawn), the settings: `strategy`, `seed`, `speed`, `until`
+ * (the run length, null: never), `preset` (the paper's figure the settings are, or null),
+ * `playing`, and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
+ * until a gesture asks for sound).
  * @param {PageState} state
  */
 export function installTestHook(state) {
   globalThis.__babbleTestHook = Object.freeze({
     snapshot() {
-      const { run, view, compare } = state;
+      const { run, view, compare, settings } = state;
       const snap = run.snap;
       return {
         ready: state.status,
@@ -35,8 +38,15 @@ export function installTestHook(state) {
         runnerStepMs: run.stats.stepMs,
         runnerBusyMs: run.stats.busyMs,
         fig2Panels: run.fig2.panels.length,
+        fig2Open: view.fig2Open && run.fig2.available,
         compare: compare.status,
         compareCurves: compare.result ? compare.result.series.length : 0,
+        strategy: settings ? settings.strategy : null,
+        seed: settings ? settings.seed : null,
+        speed: settings ? settings.speed : null,
+        until: settings ? settings.until : null,
+        preset: settings ? settings.preset : null,
+        playing: view.playing,
         soundsPlayed: audioProbe().played,
         audioContext: audioProbe().context,
       };
