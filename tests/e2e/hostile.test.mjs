@@ -255,6 +255,15 @@ test('the Lab through the page\'s own wasm glue: bad arguments throw Errors nami
       lab.step(10);
       for (const v of [...bad, 1e6 + 1, 2 ** 32 - 1]) refused(`step(${show(v)})`, 'n', () => lab.step(v));
       for (const v of bad) if (v !== undefined && v !== null) refused(`curve(${show(v)})`, 'from', () => lab.curve(v));
+      // The sound's arguments (www/js/audio.js, the runner's inference).
+      const rest = new Float64Array(7);
+      for (const v of bad) {
+        refused(`vocalSound(m = ${show(v)})`, 'm', () => Lab.vocalSound(v, 120, 0.5, 16000));
+        refused(`vocalSound(f0 = ${show(v)})`, 'f0', () => Lab.vocalSound(rest, v, 0.5, 16000));
+        if (v !== 0.5) refused(`vocalSound(seconds = ${show(v)})`, 'seconds', () => Lab.vocalSound(rest, 120, v, 16000));
+        refused(`vocalSound(sampleRate = ${show(v)})`, 'sampleRate', () => Lab.vocalSound(rest, 120, 0.5, v));
+        refused(`inferMotor(${show(v)})`, 's', () => lab.inferMotor(v));
+      }
       const iteration = lab.snapshot().iteration;
       lab.step(5);
       const after = lab.snapshot().iteration;
