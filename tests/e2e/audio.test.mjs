@@ -55,6 +55,9 @@ test('silent until asked; the speaker button and the key s play the rest articul
     await t.page.waitForTimeout(500);
     assert.deepEqual(await spied(t.page), { made: 0, played: 0 }, 'no AudioContext before the user acts');
     assert.equal((await probe(t.page)).audioContext, null);
+    for (const id of ['#speak', '#listen']) {
+      assert.ok(await t.page.isVisible(`.column .bar ${id}`), `${id} is in the control column's bar`);
+    }
     await t.page.click('#speak');
     await waitPlayed(t.page, 1);
     const b = await lastPlayed(t.page);
@@ -128,10 +131,12 @@ test('"listen to the babbling" plays one short sound per update while the run go
   });
 });
 
-test('the arm has no voice: the speaker and the toggle are disabled', async () => {
+test('the arm has no voice: the speaker and the toggle are disabled and hidden', async () => {
   await withPage('audio-arm', '/?env=arm&seed=2', { init: spy }, async (t) => {
     assert.equal(await t.page.isDisabled('#speak'), true);
     assert.equal(await t.page.isDisabled('#listen'), true);
+    assert.equal(await t.page.isVisible('#speak'), false, 'the arm shows no Say button');
+    assert.equal(await t.page.isVisible('#listen'), false, 'nor the listen toggle');
     await t.page.keyboard.press('s');
     await t.page.waitForTimeout(200);
     assert.deepEqual(await spied(t.page), { made: 0, played: 0 });
