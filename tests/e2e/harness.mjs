@@ -95,7 +95,8 @@ export async function stopHarness() {
 /**
  * What the page shows, as plain values, read through its one test hook
  * (`window.__babbleTestHook.snapshot()`, www/js/testhook.js): ready, env, iteration, updates,
- * coverage, idle, frames, views, drawMs, runnerStepMs, runnerBusyMs, fig2Panels, compare, compareCurves.
+ * coverage, idle, frames, views, drawMs, runnerStepMs, runnerBusyMs, fig2Panels, compare, compareCurves,
+ * the settings, soundsPlayed and audioContext.
  */
 export const probe = (page) => page.evaluate(() => window.__babbleTestHook.snapshot());
 
@@ -107,9 +108,13 @@ export function until(page, predicate, arg = null, timeout = 60000) {
   return waitFor(() => probe(page).then((s) => predicate(s, arg)), timeout, String(predicate));
 }
 
-/** A page that records console errors, page errors and foreign requests. */
-export async function open(path, { viewport = { width: 1280, height: 1000 }, dpr = 1, url } = {}) {
+/**
+ * A page that records console errors, page errors and foreign requests; `init` (a function)
+ * runs in the page before its scripts (a spy on a browser API, for example).
+ */
+export async function open(path, { viewport = { width: 1280, height: 1000 }, dpr = 1, url, init } = {}) {
   const context = await browser.newContext({ viewport, deviceScaleFactor: dpr, acceptDownloads: true });
+  if (init) await context.addInitScript(init);
   const page = await context.newPage();
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });

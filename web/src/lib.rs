@@ -201,6 +201,57 @@ fn read_whole(v: &JsValue, what: &str, min: f64, max: f64, hint: &str) -> Result
     }
 }
 
+/// A finite JS number in `[min, max]`, or an error naming `what`.
+fn read_real(v: &JsValue, what: &str, min: f64, max: f64, hint: &str) -> Result<f64, JsError> {
+    match v.as_f64() {
+        Some(x) if x.is_finite() && x >= min && x <= max => Ok(x),
+        _ => Err(JsError::new(&format!(
+            "invalid `{what}`: {}: {hint}",
+            shown(v)
+        ))),
+    }
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// `ArrayBuffer.isView` (a typed array or a DataView), which reads no property.
+    #[wasm_bindgen(catch, js_namespace = ArrayBuffer, js_name = isView)]
+    fn is_view(o: &JsValue) -> Result<bool, JsValue>;
+}
+
+/// A point of `n` finite numbers from JS, an array or a typed array (read
+/// element by element, so that a Proxy or a getter cannot throw past here), or
+/// an error naming `what`.
+fn read_point(v: &JsValue, what: &str, n: usize, hint: &str) -> Result<Vec<f64>, JsError> {
+    let listed = is_array(v).map_err(|e| threw(what, &e))? || is_view(v).unwrap_or(false);
+    if !listed {
+        return Err(JsError::new(&format!(
+            "invalid `{what}`: {}: {hint}",
+            shown(v)
+        )));
+    }
+    let len = Reflect::get(v, &JsValue::from_str("length")).map_err(|e| threw(what, &e))?;
+    if len.as_f64() != Some(n as f64) {
+        return Err(JsError::new(&format!(
+            "invalid `{what}`: {} values: {hint}",
+            shown(&len)
+        )));
+    }
+    (0..n)
+        .map(|i| {
+            let p = format!("{what}[{i}]");
+            let x = Reflect::get_u32(v, i as u32).map_err(|e| threw(&p, &e))?;
+            match x.as_f64() {
+                Some(x) if x.is_finite() => Ok(x),
+                _ => Err(JsError::new(&format!(
+                    "invalid `{p}`: {}: {hint}",
+                    shown(&x)
+                ))),
+            }
+        })
+        .collect()
+}
+
 /// A seed from JS: a whole number in [0, 2⁵³) (a `u64` would be a BigInt in JS,
 /// so seeds cross as numbers).
 fn read_seed(seed: &JsValue) -> Result<u64, JsError> {
@@ -1129,6 +1180,121 @@ impl Lab {
         let joints = arm.try_forward(m).map_err(js_err)?;
         let v: Vec<f64> = joints.iter().flat_map(|p| [p.x, p.y]).collect();
         Ok(Float64Array::from(v.as_slice()))
+    }
+
+    /// The last motor command (the rest position, all zeros, before the
+    /// first): the articulation the speaker button plays.
+    pub fn motor(&self) -> Float64Array {
+        let explorer = self.session.explorer();
+        match explorer.last() {
+            Some(l) => Float64Array::from(l.m.as_slice()),
+            None => Float64Array::from(vec![0.0; explorer.env().motor_dim()].as_slice()),
+        }
+    }
+
+    /// The motor command the agent's sensorimotor model infers for the sensory
+    /// point `s` (`[s₀, s₁]`, an array or a `Float64Array` in the coordinates
+    /// of [`Lab::sensory_bounds`]): the Gaussian mixture regression
+    /// `E[m | s, ω_SM]` (Section IV), clamped into the motor bounds, and what
+    /// it reaches: `{m, s}`; `null` before the first sensorimotor update (no
+    /// model yet). Throws an `Error` naming `s` for a point of the wrong
+    /// length, type or not finite, or one so far from every component that
+    /// the model says nothing.
+    #[wasm_bindgen(js_name = inferMotor)]
+    pub fn infer_motor(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number[] | Float64Array")] s: JsValue,
+    ) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Inferred {
+            m: Vec<f64>,
+            s: Vec<f64>,
+        }
+        let explorer = self.session.explorer();
+        let env = explorer.env();
+        let (md, sd) = (env.motor_dim(), env.sensory_dim());
+        let s = read_point(
+            &s,
+            "s",
+            sd,
+            &format!("give {sd} finite sensory coordinates, as [s0, s1]"),
+        )?;
+        let Some(gmm) = explorer.sensorimotor() else {
+            return Ok(JsValue::NULL);
+        };
+        let given: Vec<usize> = (md..md + sd).collect();
+        let mut cond = gmm.conditioner(&given).map_err(js_err)?;
+        let mut m = vec![0.0; md];
+        cond.try_predict(&s, &mut m).map_err(|e| match e {
+            babble::Error::InvalidData(_) => JsError::new(&format!(
+                "invalid `s`: {s:?} is so far from every component of the sensorimotor model that it says nothing there: give a point within the sensory bounds"
+            )),
+            e => js_err(e),
+        })?;
+        for (v, &(lo, hi)) in m.iter_mut().zip(env.motor_bounds()) {
+            *v = v.clamp(lo, hi);
+        }
+        let mut reached = vec![0.0; sd];
+        env.execute(&m, &mut reached, None);
+        to_js(&Inferred { m, s: reached })
+    }
+
+    /// The vocal tract's sound for the articulation `m` (7 finite values, an
+    /// array or a `Float64Array`, clamped into [−1, 1]): `round(seconds ·
+    /// sampleRate)` samples in [−1, 1], F0 `f0` Hz (the core's source–filter
+    /// synthesizer, `babble say`'s). `f0` in [40, 1000] Hz, `seconds` in
+    /// (0, 60], `sampleRate` a whole number of Hz in [8000, 192000] (the
+    /// core's limits). Throws an `Error` naming the bad argument.
+    #[wasm_bindgen(js_name = vocalSound)]
+    pub fn vocal_sound(
+        #[wasm_bindgen(unchecked_param_type = "number[] | Float64Array")] m: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] f0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seconds: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] sample_rate: JsValue,
+    ) -> Result<Float32Array, JsError> {
+        use babble::env::vocal::sound::{F0_RANGE_HZ, MAX_SECONDS, RATE_RANGE_HZ};
+        let m = read_point(
+            &m,
+            "m",
+            7,
+            "give 7 finite articulatory parameters (in [-1, 1])",
+        )?;
+        let (lo, hi) = F0_RANGE_HZ;
+        let f0 = read_real(
+            &f0,
+            "f0",
+            lo,
+            hi,
+            &format!("give a fundamental frequency from {lo} to {hi} Hz"),
+        )?;
+        let seconds = read_real(
+            &seconds,
+            "seconds",
+            f64::MIN_POSITIVE,
+            MAX_SECONDS,
+            &format!("give a duration above 0 and at most {MAX_SECONDS} s"),
+        )?;
+        let (lo, hi) = RATE_RANGE_HZ;
+        let rate = read_whole(
+            &sample_rate,
+            "sampleRate",
+            f64::from(lo),
+            f64::from(hi),
+            &format!("give a whole number of Hz from {lo} to {hi}"),
+        )? as u32;
+        let voice = babble::env::Voice {
+            f0_hz: f0,
+            seconds,
+            sample_rate: rate,
+        };
+        if voice.n_samples() == 0 {
+            return Err(JsError::new(&format!(
+                "invalid `seconds`: {seconds}: shorter than one sample at {rate} Hz"
+            )));
+        }
+        let vt = VocalTract::new(babble::env::VocalConfig::default()).map_err(js_err)?;
+        let samples = vt.sound(&m, &voice).map_err(js_err)?;
+        Ok(Float32Array::from(samples.as_slice()))
     }
 
     /// The vocal tract's area function (cm², glottis to lips) for the last

@@ -74,6 +74,22 @@ export function run(strategy, updates, meanError, coverage) {
   return { strategy, curve: { updates, mean_error: meanError, coverage } };
 }
 export function inheritedCurve() { return Object.create({ strategy: 'sagg-random', curve: goodRun().curve }); }
+export function badPoints(n) {
+  const zeros = (k) => new Array(k).fill(0);
+  const getter = zeros(n);
+  Object.defineProperty(getter, 0, { get() { throw new Error('element says no'); } });
+  const r = Proxy.revocable(zeros(n), {});
+  r.revoke();
+  return [
+    ['too short', zeros(n - 1)], ['too long', zeros(n + 1)], ['empty Float64Array', new Float64Array(0)],
+    ['a NaN element', [NaN, ...zeros(n - 1)]], ['an Infinity element', Float64Array.from([...zeros(n - 1), Infinity])],
+    ['a string element', ['0', ...zeros(n - 1)]], ['a null element', [...zeros(n - 1), null]],
+    ['a hole', new Array(n)], ['a BigInt64Array', new BigInt64Array(n)], ['a DataView', new DataView(new ArrayBuffer(8 * n))],
+    ['a throwing element', getter], ['a revoked Proxy', r.proxy],
+    ['a Proxy whose get throws', new Proxy(zeros(n), { get() { throw new Error('no'); } })],
+    ['an array-like object', Object.assign({ length: n }, zeros(n))], ['a huge array', new Array(2 ** 32 - 1)],
+  ];
+}
 "#)]
 extern "C" {
     #[wasm_bindgen(js_name = badScalars)]
@@ -110,6 +126,8 @@ extern "C" {
     ) -> JsValue;
     #[wasm_bindgen(js_name = inheritedCurve)]
     fn inherited_curve() -> JsValue;
+    #[wasm_bindgen(js_name = badPoints)]
+    fn bad_points(n: u32) -> Array;
 }
 
 /// The bad inputs tried and the ones that were not refused as they must be.
@@ -700,4 +718,113 @@ fn summarise_refuses_bad_runs_by_name() {
         );
     }
     t.done("summarise");
+}
+
+/// The sound's arguments: `Lab.vocalSound(m, f0, seconds, sampleRate)` and
+/// `lab.inferMotor(s)`, with every bad scalar, points of the wrong length or
+/// with bad, throwing or missing elements, and values past the core's limits.
+#[wasm_bindgen_test]
+fn sound_arguments_refuse_bad_values_by_name() {
+    let mut t = Tally::default();
+    let m = || -> JsValue { js_sys::Float64Array::new_with_length(7).into() };
+    let sound = |m: JsValue, f0: f64, seconds: f64, rate: f64| {
+        Lab::vocal_sound(m, f0.into(), seconds.into(), rate.into())
+    };
+    let scalars = labelled(bad_scalars());
+    for (label, v) in &scalars {
+        t.refused(
+            &format!("vocalSound(m = {label})"),
+            Lab::vocal_sound(v.clone(), 120.into(), 0.5.into(), 16000.into()),
+            "m",
+        );
+        t.refused(
+            &format!("vocalSound(f0 = {label})"),
+            Lab::vocal_sound(m(), v.clone(), 0.5.into(), 16000.into()),
+            "f0",
+        );
+        if v.as_f64() != Some(0.5) {
+            t.refused(
+                &format!("vocalSound(seconds = {label})"),
+                Lab::vocal_sound(m(), 120.into(), v.clone(), 16000.into()),
+                "seconds",
+            );
+        }
+        t.refused(
+            &format!("vocalSound(sampleRate = {label})"),
+            Lab::vocal_sound(m(), 120.into(), 0.5.into(), v.clone()),
+            "sampleRate",
+        );
+    }
+    for (label, v) in labelled(bad_points(7)) {
+        t.refused(
+            &format!("vocalSound(m = {label})"),
+            Lab::vocal_sound(v, 120.into(), 0.5.into(), 16000.into()),
+            "m",
+        );
+    }
+    for (label, f0) in [("39", 39.0), ("1000.5", 1000.5), ("0", 0.0)] {
+        t.refused(
+            &format!("vocalSound(f0 = {label})"),
+            sound(m(), f0, 0.5, 16000.0),
+            "f0",
+        );
+    }
+    for (label, seconds) in [("0", 0.0), ("-0", -0.0), ("60.001", 60.001), ("1e-9", 1e-9)] {
+        t.refused(
+            &format!("vocalSound(seconds = {label})"),
+            sound(m(), 120.0, seconds, 16000.0),
+            "seconds",
+        );
+    }
+    for (label, rate) in [
+        ("7999", 7999.0),
+        ("192001", 192_001.0),
+        ("44100.5", 44100.5),
+    ] {
+        t.refused(
+            &format!("vocalSound(sampleRate = {label})"),
+            sound(m(), 120.0, 0.5, rate),
+            "sampleRate",
+        );
+    }
+    // The edges that are valid still sound; an array does as a Float64Array.
+    assert_eq!(sound(m(), 40.0, 0.01, 8000.0).unwrap().length(), 80);
+    assert!(sound(m(), 1000.0, 0.01, 192_000.0).is_ok());
+    let zeros: Array = (0..7).map(|_| JsValue::from(0.0)).collect();
+    assert_eq!(
+        sound(zeros.into(), 120.0, 0.5, 16000.0).unwrap().to_vec(),
+        sound(m(), 120.0, 0.5, 16000.0).unwrap().to_vec()
+    );
+
+    // inferMotor(s): refused before the first update as after it.
+    let undef = JsValue::UNDEFINED;
+    let mut lab = new_lab(&"arm".into(), &small(), &3.0.into(), &undef).unwrap();
+    for updated in [false, true] {
+        if updated {
+            lab.step(25.into()).unwrap();
+        }
+        for (label, v) in scalars.iter().cloned().chain(labelled(bad_points(2))) {
+            t.refused(
+                &format!("inferMotor({label}), updated: {updated}"),
+                lab.infer_motor(v),
+                "s",
+            );
+        }
+    }
+    t.refused(
+        "inferMotor([1e300, -1e300]) (far from every component)",
+        lab.infer_motor(js_sys::Float64Array::from(&[1e300, -1e300][..]).into()),
+        "s",
+    );
+    assert_eq!(
+        iteration(&lab),
+        25.0,
+        "a refused inferMotor changed the run"
+    );
+    let ok = lab
+        .infer_motor(js_sys::Float64Array::from(&[0.1, 0.2][..]).into())
+        .unwrap();
+    assert!(ok.is_object(), "a point inside the bounds is inferred");
+    let n = t.done("sound");
+    assert!(n >= 150, "{n}");
 }

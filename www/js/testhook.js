@@ -1,6 +1,8 @@
 // The one door of the end-to-end tests (tests/e2e/) into the page: a read-only summary
 // of the page's state, computed when asked. The page itself never reads it.
 
+import { audioProbe } from './audio.js';
+
 /** @typedef {typeof import('./state.js').state} PageState */
 
 /**
@@ -12,9 +14,10 @@
  * `drawMs` (ms per frame that drew, over the last second), the runner's cumulative
  * `runnerStepMs` and `runnerBusyMs`, `fig2Panels` (the Fig. 2 panels captured in the run),
  * `fig2Open` (the Fig. 2 strip is shown), the comparison's `compare` status and
- * `compareCurves` (series drawn), and the settings: `strategy`, `seed`, `speed`, `until`
+ * `compareCurves` (series drawn), the settings: `strategy`, `seed`, `speed`, `until`
  * (the run length, null: never), `preset` (the paper's figure the settings are, or null),
- * `playing`.
+ * `playing`, and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
+ * until a gesture asks for sound).
  * @param {PageState} state
  */
 export function installTestHook(state) {
@@ -44,7 +47,13 @@ export function installTestHook(state) {
         until: settings ? settings.until : null,
         preset: settings ? settings.preset : null,
         playing: view.playing,
+        soundsPlayed: audioProbe().played,
+        audioContext: audioProbe().context,
       };
+    },
+    /** Where the Peterson & Barney vowel `name` ('i', 'ɑ', …) is on the main view, CSS px from its corner (null before the first view). */
+    vowelPixel(name) {
+      return audioProbe().vowelPixel(name);
     },
   });
 }
