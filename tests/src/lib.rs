@@ -2,5 +2,6 @@
 
 mod env;
 mod explore;
+mod fuzz;
 mod gmm;
 mod paper;

@@ -321,6 +321,29 @@ impl Default for InterestConfig {
     }
 }
 
+/// The least `sm_reg_covar` a run accepts. Below it a component fitted on a
+/// single point of a lot (K_SM = sm_step, or a collapsed cluster) has a
+/// covariance of rounding noise (10⁻²³ was seen at 0): the fit succeeds but the
+/// mixture cannot be conditioned, and the run fails at its first evaluation.
+pub const MIN_SM_REG_COVAR: f64 = 1e-10;
+
+/// The largest `sm_step` (the paper: 400). The lot of a sensorimotor update
+/// is allocated up front; a count near `usize::MAX` made that allocation panic.
+pub const MAX_SM_STEP: usize = 100_000;
+/// The most tuples the interest window may hold (`sm_step · im_step`; the paper: 4,800).
+pub const MAX_INTEREST_WINDOW: usize = 1_000_000;
+/// The largest `sm_max_iter` and `im_max_iter`: with a tolerance of 0 an EM
+/// runs all its iterations, so a count near `usize::MAX` would never return.
+pub const MAX_EM_ITER: usize = 100_000;
+/// The largest `interest_max_draws` (the same reason).
+pub const MAX_DRAWS: usize = 1_000_000;
+
+/// The factors `choice_scale` accepts. Far beyond them a goal is so far from
+/// every component of the sensorimotor mixture that p(y | x) overflows (a
+/// factor of 10³⁰⁰ made the run fail at its first goal); far below, the box
+/// of X collapses to its centre.
+pub const CHOICE_SCALE_RANGE: (f64, f64) = (1e-6, 1e6);
+
 /// The uniform share of babble's default interest model.
 pub const DEFAULT_UNIFORM_MIX: f64 = 0.2;
 
@@ -447,7 +470,7 @@ pub const FIELDS: &[Field] = {
             "sensorimotor.reg_covar",
             Real,
             "reg_covar (SM)",
-            "covariance regularisation of the sensorimotor mixture [1e-6]",
+            "covariance regularisation of the sensorimotor mixture, ≥ 1e-10 [1e-6]",
             false,
         ),
         field(
@@ -736,9 +759,21 @@ impl Config {
         positive("im_step", i.im_step)?;
         positive("im_max_iter", i.max_iter)?;
         positive("interest_max_draws", i.max_draws)?;
+        at_most("sm_step", s.sm_step, MAX_SM_STEP)?;
+        at_most("sm_max_iter", s.max_iter, MAX_EM_ITER)?;
+        at_most("im_max_iter", i.max_iter, MAX_EM_ITER)?;
+        at_most("interest_max_draws", i.max_draws, MAX_DRAWS)?;
         rate("alpha_start", s.alpha_start)?;
         rate("alpha_end", s.alpha_end)?;
-        non_negative("sm_reg_covar", s.reg_covar)?;
+        if !(s.reg_covar.is_finite() && s.reg_covar >= MIN_SM_REG_COVAR) {
+            return Err(Error::param(
+                "sm_reg_covar",
+                format!(
+                    "is {}: the sensorimotor mixture needs ≥ {MIN_SM_REG_COVAR:e} (a lot can give a component a single point, whose covariance is 0; default 1e-6)",
+                    s.reg_covar
+                ),
+            ));
+        }
         non_negative("im_reg_covar", i.reg_covar)?;
         non_negative("im_tol", i.tol)?;
         if !(0.0..=1.0).contains(&i.uniform_mix) {
@@ -747,18 +782,24 @@ impl Config {
                 format!("is {}: a probability must lie in [0, 1]", i.uniform_mix),
             ));
         }
-        if !(self.choice_scale.is_finite() && self.choice_scale > 0.0) {
+        if !(CHOICE_SCALE_RANGE.0..=CHOICE_SCALE_RANGE.1).contains(&self.choice_scale) {
             return Err(Error::param(
                 "choice_scale",
-                format!("is {}: use a finite factor > 0", self.choice_scale),
+                format!(
+                    "is {}: use a factor in [{:e}, {:e}]",
+                    self.choice_scale, CHOICE_SCALE_RANGE.0, CHOICE_SCALE_RANGE.1
+                ),
             ));
         }
         i.tree.validate()?;
         i.discretized.validate()?;
-        if s.sm_step.checked_mul(i.im_step).is_none() {
+        if s.sm_step.saturating_mul(i.im_step) > MAX_INTEREST_WINDOW {
             return Err(Error::param(
                 "im_step",
-                "sm_step · im_step overflows: use smaller values",
+                format!(
+                    "is {}: the interest window of sm_step · im_step tuples would hold more than {MAX_INTEREST_WINDOW}: use smaller values",
+                    i.im_step
+                ),
             ));
         }
         // The batch EM of the first lot needs at least one point per component.
@@ -946,6 +987,14 @@ impl TryFrom<ConfigRepr> for Config {
     }
 }
 
+fn at_most(field: &'static str, v: usize, max: usize) -> Result<(), Error> {
+    if v > max {
+        Err(Error::param(field, format!("is {v}: must be ≤ {max}")))
+    } else {
+        Ok(())
+    }
+}
+
 fn positive(field: &'static str, v: usize) -> Result<(), Error> {
     if v == 0 {
         Err(Error::param(field, "is 0: must be ≥ 1"))
@@ -1019,11 +1068,22 @@ mod tests {
             (with("alpha_end", f64::NAN), "alpha_end"),
             (with("alpha_end", -0.1), "alpha_end"),
             (with("sm_reg_covar", -1.0), "sm_reg_covar"),
+            (with("sm_reg_covar", 0.0), "sm_reg_covar"),
+            (with("sm_reg_covar", 1e-11), "sm_reg_covar"),
             (with("interest_max_draws", 0.0), "interest_max_draws"),
             (with("k_sm", 100_000.0), "k_sm"),
             (with("sm_step", 1.0), "k_sm"),
             (with("choice_scale", 0.0), "choice_scale"),
             (with("choice_scale", f64::INFINITY), "choice_scale"),
+            (with("choice_scale", 1e300), "choice_scale"),
+            (with("sm_step", 1.8446744073709552e19), "sm_step"),
+            (with("sm_step", 100_001.0), "sm_step"),
+            (with("im_step", 1e6), "im_step"),
+            (with("im_max_iter", 1e12), "im_max_iter"),
+            (with("sm_max_iter", 1e12), "sm_max_iter"),
+            (with("interest_max_draws", 1e12), "interest_max_draws"),
+            (with("choice_scale", 1e-300), "choice_scale"),
+            (with("choice_scale", f64::NAN), "choice_scale"),
             (
                 Config {
                     choice_space: Some(vec![]),

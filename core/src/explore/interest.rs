@@ -333,7 +333,7 @@ impl InterestModel {
     ) -> Result<(), Error> {
         let d = self.window.width();
         let n = self.window.len();
-        if n <= sm_step || n < k_i * (d + 1) {
+        if n <= sm_step || n < k_i.saturating_mul(d + 1) {
             self.interest = None;
             return Ok(());
         }

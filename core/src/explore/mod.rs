@@ -77,8 +77,8 @@ mod window;
 
 pub use competence::competence;
 pub use config::{
-    Config, FIELDS, Field, FieldKind, INTEREST_NAMES, InterestConfig, InterestModelKind,
-    SensorimotorConfig, Strategy, ValidConfig, field_of,
+    CHOICE_SCALE_RANGE, Config, FIELDS, Field, FieldKind, INTEREST_NAMES, InterestConfig,
+    InterestModelKind, MIN_SM_REG_COVAR, SensorimotorConfig, Strategy, ValidConfig, field_of,
 };
 pub use interest::InterestCounters;
 pub use interest::{GmmProgressOptions, ProgressTime, ProgressWeights};
