@@ -343,3 +343,271 @@ fn babble_run_gives_the_pages_curve() {
         assert_eq!(got["coverage"], want["coverage"], "{}", case["name"]);
     }
 }
+
+/// A sweep long enough to be killed in the middle: 8 runs of 60 updates.
+const SWEEP: &[&str] = &[
+    "compare",
+    "--env",
+    "arm",
+    "--seeds",
+    "4",
+    "--strategies",
+    "actuator-random,sagg-random",
+    "--updates",
+    "60",
+    "--sm-step",
+    "150",
+    "--k-sm",
+    "4",
+    "--test-samples",
+    "3000",
+    "--test-bins",
+    "10",
+    "--test-goals",
+    "5",
+    "--eval-every",
+    "5",
+];
+
+fn json_files(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .map(|d| d.map(|e| e.unwrap().path()).collect())
+        .unwrap_or_default();
+    v.retain(|p| p.extension().is_some_and(|e| e == "json"));
+    v.sort();
+    v
+}
+
+#[test]
+fn an_interrupted_sweep_resumes_to_the_same_bytes() {
+    let (full, cut, full_svg, cut_svg) = (
+        tmp("sweep-full.json"),
+        tmp("sweep-cut.json"),
+        tmp("sweep-full.svg"),
+        tmp("sweep-cut.svg"),
+    );
+    let runs_dir = std::path::PathBuf::from(format!("{cut}.runs"));
+    let _ = std::fs::remove_dir_all(&runs_dir);
+    let _ = std::fs::remove_file(&cut);
+    let mut args = SWEEP.to_vec();
+    args.extend(["--jobs", "2", "--out", &full, "--svg", &full_svg]);
+    let o = babble(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        !std::path::Path::new(&format!("{full}.runs")).exists(),
+        "the runs directory is removed once the output is written"
+    );
+
+    // The same sweep on one thread, killed as soon as its first run is kept.
+    let mut args = SWEEP.to_vec();
+    args.extend(["--jobs", "1", "--out", &cut, "--svg", &cut_svg]);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(&args)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while json_files(&runs_dir).is_empty() {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the sweep ended before it was killed"
+        );
+        assert!(t0.elapsed().as_secs() < 120, "no run was kept");
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let kept = json_files(&runs_dir);
+    assert!(
+        !kept.is_empty() && kept.len() < 8,
+        "{} runs kept",
+        kept.len()
+    );
+    assert!(
+        !std::path::Path::new(&cut).exists(),
+        "no output before the sweep ends"
+    );
+    for p in &kept {
+        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap())
+            .unwrap_or_else(|e| panic!("{} is not whole: {e}", p.display()));
+        assert!(v["run"]["curves"]["mean_error"].is_array());
+    }
+    // What a kill in the middle of a write leaves: a temporary file, never read.
+    std::fs::write(
+        runs_dir.join(".sagg-random-seed3.json.1.tmp"),
+        "{\"babble\":",
+    )
+    .unwrap();
+
+    let mut args = SWEEP.to_vec();
+    args.extend(["--jobs", "1", "--out", &cut, "--svg", &cut_svg, "--resume"]);
+    let o = babble(&args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains(&format!("resuming: {} of 8 runs", kept.len())),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read(&cut).unwrap(),
+        std::fs::read(&full).unwrap(),
+        "the resumed sweep differs from the uninterrupted one"
+    );
+    assert_eq!(
+        std::fs::read(&cut_svg).unwrap(),
+        std::fs::read(&full_svg).unwrap()
+    );
+    assert!(json_files(&runs_dir).is_empty());
+}
+
+#[test]
+fn resume_refuses_runs_of_another_sweep() {
+    let dir = tmp("other-sweep.runs");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = tmp("other-sweep-run.json");
+    let mut args = vec![
+        "run",
+        "--env",
+        "arm",
+        "--strategy",
+        "sagg-random",
+        "--out",
+        &run,
+    ];
+    args.extend_from_slice(TINY);
+    assert!(babble(&args).status.success());
+    let record: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
+    let file = serde_json::json!({"babble": env!("CARGO_PKG_VERSION"), "run": record});
+    std::fs::write(format!("{dir}/sagg-random-seed0.json"), file.to_string()).unwrap();
+    let compare = |extra: &[&str]| {
+        let mut args = vec![
+            "compare",
+            "--env",
+            "arm",
+            "--seeds",
+            "1",
+            "--strategies",
+            "sagg-random",
+            "--runs-dir",
+            &dir,
+            "--resume",
+            "--out",
+            "-",
+        ];
+        args.extend_from_slice(TINY);
+        args.extend_from_slice(extra);
+        babble(&args)
+    };
+    for (extra, named) in [
+        (
+            &["--alpha-start", "0.5"][..],
+            "--alpha-start 0.1 against 0.5",
+        ),
+        (&["--test-seed", "7"][..], "--test-seed 2013 against 7"),
+    ] {
+        let o = compare(extra);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains("--resume") && err.contains(named), "{err}");
+    }
+    // The same arguments: the kept run is used as it is.
+    let o = compare(&[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("resuming: 1 of 1 runs"), "{err}");
+    let out: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(out["runs"][0]["curves"], record["curves"]);
+}
+
+#[test]
+fn merge_refuses_shards_of_different_sweeps() {
+    let shard = |name: &str, extra: &[&str]| {
+        let out = tmp(name);
+        let i = if extra == ["--shard", "1/2"] {
+            &[][..]
+        } else {
+            &["--shard", "0/2"][..]
+        };
+        let mut args = vec![
+            "compare",
+            "--env",
+            "arm",
+            "--seeds",
+            "1",
+            "--strategies",
+            "sagg-random,actuator-random",
+            "--out",
+            &out,
+        ];
+        args.extend_from_slice(i);
+        args.extend_from_slice(TINY);
+        args.extend_from_slice(extra);
+        let o = babble(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        out
+    };
+    let base = shard("m-base.json", &["--shard", "1/2"]);
+    let cases = [
+        (
+            shard("m-alpha.json", &["--alpha-end", "0.05"]),
+            "--alpha-end 0.05 against 0.01",
+        ),
+        (
+            shard("m-interest.json", &["--interest", "tree"]),
+            "--interest-model tree against gmm-progress",
+        ),
+        (
+            shard("m-test.json", &["--test-goals", "4"]),
+            "--test-goals 4 against 30",
+        ),
+        (
+            shard("m-space.json", &["--choice-space", "0,8"]),
+            "--choice-space 0,8 against the strategy's",
+        ),
+    ];
+    let vocal = tmp("m-vocal.json");
+    {
+        let mut args = vec![
+            "compare",
+            "--env",
+            "vocal",
+            "--seeds",
+            "1",
+            "--strategies",
+            "sagg-random",
+            "--out",
+            &vocal,
+        ];
+        args.extend_from_slice(TINY);
+        assert!(babble(&args).status.success());
+    }
+    let old = tmp("m-old.json");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(shard("m-same.json", &[])).unwrap()).unwrap();
+    v["babble"] = "0.0.9".into();
+    std::fs::write(&old, v.to_string()).unwrap();
+    let cases = cases.into_iter().chain([
+        (vocal, "env/updates/eval-every vocal"),
+        (old, "babble version 0.0.9 against"),
+    ]);
+    for (other, named) in cases {
+        let o = babble(&["merge", &base, &other, "--out", &tmp("m-out.json")]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{other}: {err}");
+        assert!(
+            err.contains(named) && err.contains(&other),
+            "{other}: `{err}` should name {named}"
+        );
+    }
+    // The two halves of one sweep merge.
+    let o = babble(&[
+        "merge",
+        &base,
+        &shard("m-same2.json", &[]),
+        "--out",
+        &tmp("m-out.json"),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}

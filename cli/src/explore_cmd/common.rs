@@ -322,15 +322,50 @@ pub fn parallel_map<T: Send>(n: usize, jobs: usize, f: impl Fn(usize) -> T + Syn
         .collect()
 }
 
-/// Writes `text` to `path` (`-` = stdout).
+/// Writes `text` to `path` (`-` = stdout), atomically ([`write_atomic`]).
 pub fn write_out(path: &str, text: &str) -> Result<(), CliError> {
+    write_file("--out", path, text)
+}
+
+/// Writes `text` to `path` (`-` = stdout) for the option `flag`, atomically
+/// ([`write_atomic`]); an error names the flag.
+pub fn write_file(flag: &str, path: &str, text: &str) -> Result<(), CliError> {
     if path == "-" {
         println!("{text}");
         Ok(())
     } else {
-        std::fs::write(path, text)
-            .map_err(|e| CliError::arg("--out", format!("cannot write {path}: {e}")))
+        write_atomic(std::path::Path::new(path), text.as_bytes())
+            .map_err(|e| CliError::arg(flag, format!("cannot write {path}: {e}")))
     }
+}
+
+/// The temporary file [`write_atomic`] writes before renaming it to `path`:
+/// `.NAME.PID.tmp` in the same directory (a rename is atomic only within one
+/// file system).
+pub fn temporary_path(path: &std::path::Path) -> std::path::PathBuf {
+    let name = path
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+}
+
+/// Writes `bytes` to `path` so that `path` holds either its old content or
+/// all of the new one, never a part: the bytes go to [`temporary_path`], are
+/// flushed to the disk, and the file is renamed over `path`.
+pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let tmp = temporary_path(path);
+    let written = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        drop(f);
+        std::fs::rename(&tmp, path)
+    })();
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
 }
 
 /// A progress bar on stderr (hidden when stderr is not a terminal).

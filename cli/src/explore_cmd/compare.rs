@@ -1,14 +1,15 @@
 //! `babble compare` (the four strategies × seeds, Fig. 4) and `babble merge`.
 use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 
 use babble::experiment::{Summary, summarise};
-use babble::explore::Strategy;
+use babble::explore::{Config, FIELDS, Strategy};
 use clap::Args;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
     CliError, EnvName, ModelArgs, RunRecord, TestArgs, parallel_map, progress, schedule, simulate,
-    write_out,
+    write_atomic, write_file, write_out,
 };
 use super::svg::{Panel, Svg};
 
@@ -48,6 +49,14 @@ pub struct CompareArgs {
     /// Also write the per-strategy summary alone (no per-run curves) as JSON
     #[arg(long)]
     pub summary: Option<String>,
+    /// Keep each finished run in DIR (one JSON file per run, written atomically)
+    /// [default: OUT.runs when --out is a file]; removed once the outputs are written
+    #[arg(long, value_name = "DIR")]
+    pub runs_dir: Option<String>,
+    /// Continue an interrupted sweep: read the runs already in the runs directory
+    /// (refused if they were made with other arguments) and run only the others
+    #[arg(long)]
+    pub resume: bool,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
@@ -74,6 +83,9 @@ pub struct MergeArgs {
 /// The JSON of `babble compare` / `babble merge`.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct CompareRecord {
+    /// The babble version that wrote it (`None` in files of earlier versions).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub babble: Option<String>,
     /// Environment.
     pub env: EnvName,
     /// Updates per run.
@@ -86,6 +98,112 @@ pub struct CompareRecord {
     pub summary: Vec<Summary>,
     /// Every run, sorted by (strategy, seed).
     pub runs: Vec<RunRecord>,
+}
+
+/// This build's version, written into every record and compared by `merge` and `--resume`.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// One finished run of a sweep, as kept in the runs directory.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct RunFile {
+    /// The babble version that made the run.
+    pub babble: String,
+    /// The run.
+    pub run: RunRecord,
+}
+
+/// The file of the run (`strategy`, `seed`) in the runs directory.
+fn run_file(dir: &Path, strategy: Strategy, seed: u64) -> PathBuf {
+    dir.join(format!("{}-seed{seed}.json", strategy.name()))
+}
+
+/// What makes two runs parts of different sweeps, said in the flags' words:
+/// `None` if `a` and `b` (from `a_version`, `b_version`) may sit in one
+/// comparison — same babble version, environment, schedule, test set and
+/// configuration (the strategy aside).
+pub fn sweep_difference(
+    (a, a_version): (&RunRecord, Option<&str>),
+    (b, b_version): (&RunRecord, Option<&str>),
+) -> Option<String> {
+    let unknown = "an unknown version (older than 0.1.0)";
+    if a_version != b_version {
+        return Some(format!(
+            "babble version {} against {}",
+            a_version.unwrap_or(unknown),
+            b_version.unwrap_or(unknown)
+        ));
+    }
+    if a.env != b.env {
+        return Some(format!("--env {} against {}", a.env.name(), b.env.name()));
+    }
+    if a.updates != b.updates {
+        return Some(format!("--updates {} against {}", a.updates, b.updates));
+    }
+    if a.eval_every != b.eval_every {
+        return Some(format!(
+            "--eval-every {} against {}",
+            a.eval_every, b.eval_every
+        ));
+    }
+    let (ta, tb) = (&a.test, &b.test);
+    for (flag, x, y) in [
+        ("--test-samples", ta.samples as u64, tb.samples as u64),
+        ("--test-bins", ta.bins as u64, tb.bins as u64),
+        ("--test-goals", ta.n_goals as u64, tb.n_goals as u64),
+        ("--test-seed", ta.seed, tb.seed),
+    ] {
+        if x != y {
+            return Some(format!("the test set: {flag} {x} against {y}"));
+        }
+    }
+    if a.test_goals.len() != b.test_goals.len()
+        || a.test_goals
+            .iter()
+            .zip(&b.test_goals)
+            .any(|(x, y)| x.to_bits() != y.to_bits())
+    {
+        return Some("the test set: other test goals for the same test flags".into());
+    }
+    config_difference(&a.config, &b.config)
+}
+
+/// The first flag on which two configurations differ, the strategy aside.
+fn config_difference(a: &Config, b: &Config) -> Option<String> {
+    for f in FIELDS {
+        let flag = f.key.replace('_', "-");
+        if let (Some(x), Some(y)) = (a.get(f.key), b.get(f.key))
+            && x.to_bits() != y.to_bits()
+        {
+            return Some(format!("the configuration: --{flag} {x} against {y}"));
+        }
+        if let (Some(x), Some(y)) = (a.get_choice(f.key), b.get_choice(f.key))
+            && x != y
+        {
+            return Some(format!("the configuration: --{flag} {x} against {y}"));
+        }
+    }
+    let dims = |c: &Config| {
+        c.choice_space.as_ref().map_or_else(
+            || "the strategy's".to_string(),
+            |d| {
+                d.iter()
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+                    .join(",")
+            },
+        )
+    };
+    if a.choice_space != b.choice_space {
+        return Some(format!(
+            "the configuration: --choice-space {} against {}",
+            dims(a),
+            dims(b)
+        ));
+    }
+    let mut b = b.clone();
+    b.strategy = a.strategy;
+    (format!("{a:?}") != format!("{b:?}"))
+        .then(|| "the configuration: the interest models' settings differ".into())
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
@@ -141,19 +259,98 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         .filter(|(p, _)| shard.is_none_or(|(i, n)| p % n == i))
         .map(|(_, x)| x)
         .collect();
+    let runs_dir = match (&args.runs_dir, args.out.as_str()) {
+        (Some(d), _) => Some(PathBuf::from(d)),
+        (None, "-") => None,
+        (None, out) => Some(PathBuf::from(format!("{out}.runs"))),
+    };
+    if args.resume && runs_dir.is_none() {
+        return Err(CliError::arg(
+            "--resume",
+            "the runs are kept next to --out FILE or in --runs-dir DIR: give one of them",
+        ));
+    }
+    // The runs a resumed sweep already has, checked against this sweep's arguments.
+    let mut done: Vec<Option<RunRecord>> = vec![None; pairs.len()];
+    if let (true, Some(dir)) = (args.resume, &runs_dir) {
+        for (j, &(strategy, seed)) in pairs.iter().enumerate() {
+            let path = run_file(dir, strategy, seed);
+            let Ok(text) = std::fs::read_to_string(&path) else {
+                continue;
+            };
+            let file: RunFile = serde_json::from_str(&text).map_err(|e| {
+                CliError::arg(
+                    "--resume",
+                    format!(
+                        "{} is not a run of `babble compare`: {e}; remove it to run it again",
+                        path.display()
+                    ),
+                )
+            })?;
+            let mine = RunRecord {
+                env: args.env,
+                updates: args.updates,
+                eval_every: args.eval_every,
+                config: configs
+                    .iter()
+                    .find(|(s, _)| *s == strategy)
+                    .map(|(_, c)| c.clone())
+                    .expect("a configuration per strategy"),
+                test: test_config.clone(),
+                test_goals: test.goals.clone(),
+                ..file.run.clone()
+            };
+            if let Some(d) =
+                sweep_difference((&file.run, Some(&file.babble)), (&mine, Some(VERSION)))
+            {
+                return Err(CliError::arg(
+                    "--resume",
+                    format!(
+                        "{} belongs to another sweep ({d} here): resume with that sweep's arguments, or remove {}",
+                        path.display(),
+                        dir.display()
+                    ),
+                ));
+            }
+            if (file.run.strategy, file.run.seed) != (strategy, seed) {
+                return Err(CliError::arg(
+                    "--resume",
+                    format!("{} holds another run: remove it", path.display()),
+                ));
+            }
+            done[j] = Some(file.run);
+        }
+    }
+    if let Some(dir) = &runs_dir {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            CliError::arg(
+                "--runs-dir",
+                format!("cannot create {}: {e}", dir.display()),
+            )
+        })?;
+    }
+    let todo: Vec<usize> = (0..pairs.len()).filter(|&j| done[j].is_none()).collect();
+    if args.resume {
+        eprintln!(
+            "resuming: {} of {} runs read from {}",
+            pairs.len() - todo.len(),
+            pairs.len(),
+            runs_dir.as_ref().expect("checked above").display()
+        );
+    }
     let bar = progress(
-        (pairs.len() * args.updates) as u64,
-        &format!("{} runs", pairs.len()),
+        (todo.len() * args.updates) as u64,
+        &format!("{} runs", todo.len()),
     );
     let start = std::time::Instant::now();
-    let results = parallel_map(pairs.len(), args.jobs, |j| {
-        let (strategy, seed) = pairs[j];
+    let results = parallel_map(todo.len(), args.jobs, |t| {
+        let (strategy, seed) = pairs[todo[t]];
         let config = configs
             .iter()
             .find(|(s, _)| *s == strategy)
             .map(|(_, c)| c.clone())
             .expect("a configuration per strategy");
-        simulate(
+        let run = simulate(
             args.env,
             env.clone(),
             config,
@@ -164,17 +361,42 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
             &test_config,
             |_| bar.inc(1),
             None,
-        )
+        )?;
+        if let Some(dir) = &runs_dir {
+            // Kept at once, so that an interrupted sweep loses only the runs in progress.
+            let file = RunFile {
+                babble: VERSION.into(),
+                run,
+            };
+            let json = serde_json::to_string_pretty(&file).map_err(CliError::failed)?;
+            let path = run_file(dir, strategy, seed);
+            write_atomic(&path, json.as_bytes()).map_err(|e| {
+                CliError::arg(
+                    "--runs-dir",
+                    format!("cannot write {}: {e}", path.display()),
+                )
+            })?;
+            Ok(file.run)
+        } else {
+            Ok(run)
+        }
     });
     bar.finish_and_clear();
-    let runs = results.into_iter().collect::<Result<Vec<_>, _>>()?;
+    for (t, r) in results.into_iter().enumerate() {
+        done[todo[t]] = Some(r?);
+    }
+    let runs: Vec<RunRecord> = done
+        .into_iter()
+        .map(|r| r.expect("every run done or read"))
+        .collect();
     eprintln!(
         "{} runs in {:.1} s ({} threads)",
-        runs.len(),
+        todo.len(),
         start.elapsed().as_secs_f64(),
         args.jobs
     );
     let record = CompareRecord {
+        babble: Some(VERSION.into()),
         env: args.env,
         updates: args.updates,
         eval_every: args.eval_every,
@@ -187,7 +409,15 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         &args.out,
         args.svg.as_deref(),
         args.summary.as_deref(),
-    )
+    )?;
+    // Every run is in the output now: the runs directory has served.
+    if let Some(dir) = &runs_dir {
+        for &(strategy, seed) in &pairs {
+            let _ = std::fs::remove_file(run_file(dir, strategy, seed));
+        }
+        let _ = std::fs::remove_dir(dir);
+    }
+    Ok(())
 }
 
 fn finish(
@@ -215,12 +445,10 @@ fn finish(
             "summary": record.summary,
         });
         let text = serde_json::to_string_pretty(&short).map_err(CliError::failed)?;
-        std::fs::write(path, text)
-            .map_err(|e| CliError::arg("--summary", format!("cannot write {path}: {e}")))?;
+        write_file("--summary", path, &text)?;
     }
     if let Some(path) = svg {
-        std::fs::write(path, fig4(record))
-            .map_err(|e| CliError::arg("--svg", format!("cannot write {path}: {e}")))?;
+        write_file("--svg", path, &fig4(record))?;
     }
     for s in &record.summary {
         let last = s.error_mean.len().saturating_sub(1);
@@ -240,10 +468,12 @@ fn finish(
     Ok(())
 }
 
-/// Runs `babble merge`.
+/// Runs `babble merge`: refuses files of different sweeps (another babble
+/// version, environment, schedule, test set or configuration), naming the
+/// difference and the file.
 pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
     let mut all: BTreeMap<(Strategy, u64), RunRecord> = BTreeMap::new();
-    let mut head: Option<(EnvName, usize, usize)> = None;
+    let mut head: Option<(String, CompareRecord)> = None;
     for path in &args.inputs {
         let text = std::fs::read_to_string(path)
             .map_err(|e| CliError::arg("INPUTS", format!("cannot read {path}: {e}")))?;
@@ -253,20 +483,48 @@ pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
                 format!("{path} is not a `babble compare` file: {e}"),
             )
         })?;
+        let (first_path, first) = head.get_or_insert_with(|| (path.clone(), rec.clone()));
         let h = (rec.env, rec.updates, rec.eval_every);
-        match head {
-            None => head = Some(h),
-            Some(h0) if h0 != h => {
-                return Err(CliError::arg(
-                    "INPUTS",
-                    format!(
-                        "{path} has env/updates/eval-every {h:?}, the first file {h0:?}: merge runs of one sweep only"
-                    ),
-                ));
-            }
-            _ => {}
+        let h0 = (first.env, first.updates, first.eval_every);
+        let differ = |d: String| {
+            CliError::arg(
+                "INPUTS",
+                format!(
+                    "{path} and {first_path} are not parts of one sweep: {d}: merge the shards of one sweep only"
+                ),
+            )
+        };
+        if rec.babble != first.babble {
+            let v = |r: &CompareRecord| {
+                r.babble
+                    .clone()
+                    .unwrap_or_else(|| "an unknown version (older than 0.1.0)".into())
+            };
+            return Err(differ(format!(
+                "babble version {} against {}",
+                v(&rec),
+                v(first)
+            )));
         }
+        if h != h0 {
+            return Err(differ(format!(
+                "env/updates/eval-every {} {} {} against {} {} {}",
+                h.0.name(),
+                h.1,
+                h.2,
+                h0.0.name(),
+                h0.1,
+                h0.2
+            )));
+        }
+        let reference = first.runs.first().or(rec.runs.first()).cloned();
         for r in rec.runs {
+            if let Some(r0) = &reference {
+                let v = rec.babble.as_deref();
+                if let Some(d) = sweep_difference((&r, v), (r0, v)) {
+                    return Err(differ(format!("{} seed {}: {d}", r.strategy, r.seed)));
+                }
+            }
             let key = (r.strategy, r.seed);
             if all.get(&key).is_some_and(|old| old.curves != r.curves) {
                 return Err(CliError::arg(
@@ -280,12 +538,13 @@ pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
             all.insert(key, r);
         }
     }
-    let (env, updates, eval_every) = head.expect("at least one input (clap: required)");
+    let (_, first) = head.expect("at least one input (clap: required)");
     let runs: Vec<RunRecord> = all.into_values().collect();
     let record = CompareRecord {
-        env,
-        updates,
-        eval_every,
+        babble: first.babble,
+        env: first.env,
+        updates: first.updates,
+        eval_every: first.eval_every,
         shard: None,
         summary: summary_of(&runs)?,
         runs,
