@@ -1,6 +1,6 @@
 # babble — the two commands of the README are `make serve` and `make test`.
 SHELL := /bin/bash
-.PHONY: serve test setup-rust setup-web check-static test-native test-slow test-web test-wasm test-e2e bench wasm dist test-not-reproduced
+.PHONY: serve test setup-rust setup-web check-static test-native test-slow test-web test-wasm test-e2e bench wasm dist test-not-reproduced fuzz soak
 
 # The wasm-bindgen CLI must be the exact version of the wasm-bindgen crate in Cargo.lock.
 WBG_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/{getline; gsub(/version = |"/,""); print; exit}' Cargo.lock)
@@ -77,3 +77,18 @@ test: check-static test-native test-slow test-web
 
 bench:
 	cargo bench -p babble
+
+# The core's public API under random configurations and calls (tests/src/fuzz.rs), in
+# release mode: FUZZ_CASES cases of each property or FUZZ_SECONDS, whichever comes first.
+# (`make test` runs a few hundred cases of the same properties.)
+FUZZ_CASES ?= 1000000
+FUZZ_SECONDS ?= 1800
+fuzz:
+	PROPTEST_CASES=$(FUZZ_CASES) BABBLE_FUZZ_SECONDS=$(FUZZ_SECONDS) \
+	  cargo test --release -p babble-tests fuzz -- --nocapture
+
+# Each strategy on each environment for SOAK_ITERATIONS iterations, every output checked,
+# the counters and the peak memory reported (tests/examples/soak.rs; `make test` runs 10^5).
+SOAK_ITERATIONS ?= 10000000
+soak:
+	cargo run --release -p babble-tests --example soak -- $(SOAK_ITERATIONS)

@@ -5,3 +5,4 @@ mod explore;
 mod fuzz;
 mod gmm;
 mod paper;
+mod soak;
