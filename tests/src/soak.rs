@@ -87,7 +87,7 @@ pub fn soak(env: &'static str, strategy: Strategy, iterations: usize, seed: u64)
         }
         report.iterations = agent.iteration();
         report.counters = agent.counters();
-        report.reached_bytes = agent.reached().len() * std::mem::size_of::<f64>();
+        report.reached_bytes = std::mem::size_of_val(agent.reached());
         assert_eq!(
             agent.reached().len(),
             agent.iteration() * agent.env().sensory_dim()
