@@ -972,3 +972,36 @@ fn regression_counts_that_size_buffers_and_loops() {
     );
     check_outputs(&s, &goals).unwrap();
 }
+
+/// Found by the fuzzing (after 26,000 cases of `make fuzz`): with an interest
+/// `reg_covar` of 0, z-scoring and a mixed choice space, the interest EM
+/// converged to a covariance that could not be conditioned on τ⁺; the error
+/// escaped the interest model (whose failed fits fall back to uniform) and
+/// failed the run at its 7th update. Such a fit now counts as a failed fit.
+#[test]
+fn regression_an_interest_fit_too_degenerate_to_condition() {
+    let env = AnyEnv::Vocal(
+        VocalTract::new(VocalConfig {
+            n_sections: 128,
+            ..VocalConfig::default()
+        })
+        .unwrap(),
+    );
+    let mut c = Config::for_strategy(Explore::ActuatorRiac);
+    c.choice_space = Some(vec![7, 5, 2, 0]);
+    let s = &mut c.sensorimotor;
+    (s.k_sm, s.sm_step, s.alpha_start, s.alpha_end) = (5, 9, 0.8515057256845378, 1.0);
+    (s.planned_updates, s.reg_covar, s.max_iter) = (1, 1.0, 2);
+    c.set_choice("zscore", "on").unwrap();
+    let i = &mut c.interest;
+    (i.k_i, i.im_step, i.tol, i.max_iter, i.reg_covar) = (4, 4, 1e-3, 1, 0.0);
+    (i.max_draws, i.uniform_mix) = (1, 0.0);
+    let mut agent = babble::explore::Explorer::new(env, c, 4622753237813105639).unwrap();
+    agent.run(9 * 30).unwrap();
+    let counters = agent.counters().interest;
+    assert!(
+        counters.fit_failures > 0,
+        "the degenerate fit is met and counted: {counters:?}"
+    );
+    assert!(agent.reached().iter().all(|v| v.is_finite()));
+}

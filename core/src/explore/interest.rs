@@ -57,8 +57,9 @@
 //!   weight until it is re-seeded at the next update (measured on the vocal
 //!   tract, seed 0, 150 updates: 0.0 % of the interest for SAGG-RIAC, 0.3 %
 //!   for ACTUATOR-RIAC).
-//! - If EM fails even from k-means (an ill-defined covariance), the interest
-//!   is uniform until the next update and the failure is counted. When no
+//! - If EM fails even from k-means (an ill-defined covariance), or its fit is
+//!   too degenerate to condition on τ⁺, the interest is uniform until the next
+//!   update and the failure is counted. When no
 //!   component has Σ_tc > 0 the interest is uniform (counted as a *uniform
 //!   fallback*).
 use alloc::vec;
@@ -367,9 +368,14 @@ impl InterestModel {
             _ => None,
         };
         if let Some(w) = &warm {
-            if let Some((init, dead)) = reseed_dead(w, data, rng)? {
-                self.counters.reseeds += dead;
-                warm = Some(init);
+            match reseed_dead(w, data, rng) {
+                Ok(Some((init, dead))) => {
+                    self.counters.reseeds += dead;
+                    warm = Some(init);
+                }
+                Ok(None) => {}
+                // No warm start from a start that cannot be re-seeded: k-means instead.
+                Err(_) => warm = None,
             }
         }
         let mut iters = 0;
@@ -405,18 +411,31 @@ impl InterestModel {
                     }),
                     ProgressTime::Marginal => None,
                 };
-                let interest = interest_from_fit_with(&g, self.options.weights, t)?;
-                self.interest = match (&zstats, interest) {
-                    (Some((m, sd)), Some(z)) => {
-                        Some(unstandardise(&z, &m[1..d - 1], &sd[1..d - 1])?)
+                let derived = interest_from_fit_with(&g, self.options.weights, t).and_then(
+                    |interest| match (&zstats, interest) {
+                        (Some((m, sd)), Some(z)) => {
+                            unstandardise(&z, &m[1..d - 1], &sd[1..d - 1]).map(Some)
+                        }
+                        (_, i) => Ok(i),
+                    },
+                );
+                match derived {
+                    Ok(interest) => {
+                        self.interest = interest;
+                        self.zstats = zstats;
+                        if self.interest.is_none() {
+                            self.counters.uniform_fallbacks += 1;
+                        }
+                        self.fit = Some(g);
                     }
-                    (_, i) => i,
-                };
-                self.zstats = zstats;
-                if self.interest.is_none() {
-                    self.counters.uniform_fallbacks += 1;
+                    // A fit too degenerate to condition (an interest `reg_covar` of 0
+                    // can leave a covariance of rounding noise): a failed fit.
+                    Err(_) => {
+                        self.counters.fit_failures += 1;
+                        self.interest = None;
+                        self.fit = None;
+                    }
                 }
-                self.fit = Some(g);
             }
             Err(_) => {
                 self.counters.fit_failures += 1;
