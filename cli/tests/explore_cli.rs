@@ -344,7 +344,7 @@ fn babble_run_gives_the_pages_curve() {
     }
 }
 
-/// A sweep long enough to be killed in the middle: 8 runs of 60 updates.
+/// A sweep long enough to be killed in the middle: 8 runs of 200 updates.
 const SWEEP: &[&str] = &[
     "compare",
     "--env",
@@ -354,7 +354,7 @@ const SWEEP: &[&str] = &[
     "--strategies",
     "actuator-random,sagg-random",
     "--updates",
-    "60",
+    "200",
     "--sm-step",
     "150",
     "--k-sm",
@@ -366,7 +366,7 @@ const SWEEP: &[&str] = &[
     "--test-goals",
     "5",
     "--eval-every",
-    "5",
+    "20",
 ];
 
 fn json_files(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
