@@ -16,6 +16,9 @@
 //! - a failed call leaves the observable state as it was;
 //! - a reset replaying the same calls gives the same state, bit for bit.
 //!
+//! Two smaller properties cover the ways a configuration is made: `Config::set`
+//! with any key and any number, and a `Config` read from any JSON object.
+//!
 //! `cargo test` runs [`DEFAULT_CASES`] cases of each property. `make fuzz` runs
 //! the same properties in release mode with `PROPTEST_CASES` cases (10⁶) or
 //! until `BABBLE_FUZZ_SECONDS` have passed (1800), and prints the count.
@@ -1004,4 +1007,62 @@ fn regression_an_interest_fit_too_degenerate_to_condition() {
         "the degenerate fit is met and counted: {counters:?}"
     );
     assert!(agent.reached().iter().all(|v| v.is_finite()));
+}
+
+/// Any JSON value a configuration field may be given (numbers, names, the
+/// wrong types).
+fn any_json() -> impl Strategy<Value = serde_json::Value> {
+    use serde_json::Value;
+    prop_oneof![
+        any_number().prop_map(|x| serde_json::json!(x)),
+        proptest::sample::select(INTEREST_NAMES).prop_map(Value::from),
+        "[a-z-]{0,10}".prop_map(Value::from),
+        Just(Value::Null),
+        any::<bool>().prop_map(Value::from),
+        proptest::collection::vec(0u64..12, 0..4).prop_map(|v| serde_json::json!(v)),
+        Just(serde_json::json!({"k_sm": 3})),
+    ]
+}
+
+fn any_json_key() -> impl Strategy<Value = String> {
+    prop_oneof![
+        4 => proptest::sample::select(FIELDS.iter().map(|f| f.key).collect::<Vec<_>>())
+            .prop_map(String::from),
+        1 => proptest::sample::select(
+            &["strategy", "choice_space", "choice_scale", "sensorimotor", "interest"][..]
+        )
+        .prop_map(String::from),
+        1 => "[a-z_]{1,8}",
+    ]
+}
+
+/// A configuration read from any JSON object (the flat keys of earlier
+/// versions, the nested form, wrong types): `Ok` or an error, never a
+/// panic; what is read validates or is refused naming a field.
+fn json_case(fields: Vec<(String, serde_json::Value)>) -> Result<(), TestCaseError> {
+    let object: serde_json::Map<String, serde_json::Value> = fields.into_iter().collect();
+    let text = serde_json::Value::Object(object).to_string();
+    match serde_json::from_str::<Config>(&text) {
+        Ok(c) => {
+            if let Err(e) = c.validate_for(7, 2) {
+                names_what_to_change(&e)?;
+            }
+        }
+        Err(e) => prop_assert!(!e.to_string().is_empty()),
+    }
+    Ok(())
+}
+
+#[test]
+fn reading_a_configuration_from_any_json_object() {
+    let (cases, secs) = cases_and_time();
+    let object = proptest::collection::vec((any_json_key(), any_json()), 0..6);
+    let n = fuzz(
+        "config from JSON",
+        object,
+        cases.saturating_mul(4),
+        secs,
+        json_case,
+    );
+    assert!(n >= 1);
 }
