@@ -120,7 +120,7 @@ fn the_scripts_hold_the_options() {
          i=${{SLURM_ARRAY_TASK_ID:-${{1:?give the array task index}}}}\n\
          exec {bin} compare --env vocal --seeds 3 --first-seed 0 --updates 50 --eval-every 10 \
          --strategies sagg-random,sagg-riac --alpha-end=0.25 --interest-model=tree \
-         --test-samples 2000 --test-bins 50 --test-goals 30 --test-seed 2013 \\\n  \
+         --test-samples 2000 --test-bins 50 --test-goals 30 --test-seed 2013 --resume \\\n  \
          --shard \"$i/5\" --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" --out \"shards/$i.json\"\n"
     );
     assert_eq!(shard, expected);

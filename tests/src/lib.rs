@@ -2,6 +2,8 @@
 
 mod env;
 mod explore;
+mod fuzz;
 mod gmm;
 mod paper;
+mod soak;
 mod sound;

@@ -231,7 +231,13 @@ pub fn plan(spec: &CompareSpec, args: &SweepArgs) -> Result<Manifest, CliError> 
         updates: spec.updates,
         eval_every: spec.eval_every,
         throttle: args.throttle,
-        compare: spec.to_args(),
+        // Every task continues from the runs it kept (`shards/I.json.runs/`), so a
+        // task killed or resubmitted redoes only the runs in progress.
+        compare: CompareSpec {
+            resume: true,
+            ..spec.clone()
+        }
+        .to_args(),
     })
 }
 
