@@ -273,9 +273,13 @@ fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
             &occupancy(agent.reached(), &panel, 150),
             |v| (v > 0.0).then(|| "#f2d03b".into()),
         );
-        let gmm = agent.sensorimotor().expect("at least one update");
+        // A non-parametric sensorimotor model (--sm-model nn, …) has no ellipses to draw.
+        let es = match agent.sensorimotor() {
+            Some(gmm) => ellipses(gmm, [md, md + 1]).map_err(CliError::failed)?,
+            None => Vec::new(),
+        };
         let (sx, _) = panel.scale();
-        for e in ellipses(gmm, [md, md + 1]).map_err(CliError::failed)? {
+        for e in es {
             let (cx, cy) = panel.map(e.centre[0], e.centre[1]);
             svg.ellipse(
                 cx,

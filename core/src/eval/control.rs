@@ -57,6 +57,33 @@ pub fn control_error<E: Environment>(
     }
     let given: Vec<usize> = (md..md + sd).collect();
     let mut cond = sensorimotor.conditioner(&given)?;
+    control_error_with(env, test, draws, |goal, m| cond.try_sample(goal, rng, m))
+}
+
+/// The control error of any inverse: for each goal s_g, `draws` commands
+/// `inverse(s_g, m)`, clipped to the motor bounds and executed without
+/// noise; e_g = mean_d ‖f(m) − s_g‖₂, E = mean_g e_g ([`control_error`] with
+/// the mixture's draws).
+pub fn control_error_with<E: Environment>(
+    env: &E,
+    test: &TestSet,
+    draws: usize,
+    mut inverse: impl FnMut(&[f64], &mut [f64]) -> Result<(), Error>,
+) -> Result<ControlError, Error> {
+    let (md, sd) = (env.motor_dim(), env.sensory_dim());
+    if draws == 0 {
+        return Err(Error::param(
+            "draws",
+            "is 0: draw at least 1 motor command per goal",
+        ));
+    }
+    if test.dim != sd || test.is_empty() {
+        return Err(Error::InvalidData(alloc::format!(
+            "the test set has {} goals of dimension {}: need ≥ 1 goal of dimension {sd}",
+            test.len(),
+            test.dim
+        )));
+    }
     let mut m = vec![0.0; md];
     let mut s = vec![0.0; sd];
     let mut per_goal = Vec::with_capacity(test.len());
@@ -64,7 +91,7 @@ pub fn control_error<E: Environment>(
         let goal = test.goal(g);
         let mut sum = 0.0;
         for _ in 0..draws {
-            cond.try_sample(goal, rng, &mut m)?;
+            inverse(goal, &mut m)?;
             for (v, &(lo, hi)) in m.iter_mut().zip(env.motor_bounds()) {
                 *v = if v.is_nan() {
                     0.5 * (lo + hi)

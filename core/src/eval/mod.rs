@@ -23,7 +23,7 @@ pub mod raster;
 mod reachable;
 mod summary;
 
-pub use control::{ControlError, control_error, distance};
+pub use control::{ControlError, control_error, control_error_with, distance};
 pub use coverage::Coverage;
 pub use ellipse::{Ellipse, ellipse_of, ellipses};
 pub use grid::{Grid, MAX_CELLS};
@@ -99,13 +99,22 @@ impl Evaluator {
         let reached = explorer.reached();
         self.coverage.add(&reached[self.seen.min(reached.len())..]);
         self.seen = reached.len();
-        let gmm = explorer.sensorimotor().ok_or_else(|| {
-            Error::InvalidData(
+        let model = explorer.sensorimotor_model();
+        let e = if let Some(gmm) = model.gmm() {
+            control_error(explorer.env(), gmm, &self.test, self.draws, &mut self.rng)?
+        } else if model.is_fitted() {
+            // A non-parametric inverse is deterministic in evaluation: one draw is all draws.
+            control_error_with(explorer.env(), &self.test, 1, |goal, m| {
+                model
+                    .evaluation_inverse(goal, m)
+                    .expect("a non-parametric model")
+            })?
+        } else {
+            return Err(Error::InvalidData(
                 "the explorer has no sensorimotor model yet: evaluate after its first update"
                     .into(),
-            )
-        })?;
-        let e = control_error(explorer.env(), gmm, &self.test, self.draws, &mut self.rng)?;
+            ));
+        };
         let e = Evaluation {
             updates: explorer.updates(),
             mean_error: e.mean,

@@ -179,7 +179,55 @@ pub struct SensorimotorConfig {
     /// Maximum EM iterations of the first (batch) fit (default 100,
     /// scikit-learn's). Key `sm_max_iter`.
     pub max_iter: usize,
+    /// Which sensorimotor model learns (M, S): the paper's mixture (default)
+    /// or one of the field's non-parametric baselines (key `sm_model`). The
+    /// other models ignore the mixture's fields (`k_sm`, the α schedule,
+    /// `reg_covar`, `max_iter`); `sm_step` still sets when ω_I is refitted and
+    /// what an "update" counts.
+    pub model: SmModelKind,
 }
+
+/// The sensorimotor models ([`SensorimotorModel`](super::SensorimotorModel)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum SmModelKind {
+    /// The paper's Gaussian mixture over M × S, learnt by incremental EM on lots.
+    #[default]
+    Gmm,
+    /// Nearest neighbour: y is the Y part of the stored point nearest to x in X.
+    Nn,
+    /// Weighted nearest neighbours: the mean of the Y parts of the k = 20
+    /// nearest points, weighted by a Gaussian of their distance (σ = 0.1).
+    Wnn,
+    /// Locally weighted linear regression on the k = 10 nearest points
+    /// (forward); the inverse minimises the forward model's error.
+    Lwlr,
+}
+
+impl SmModelKind {
+    /// All four, the default first.
+    pub const ALL: [SmModelKind; 4] = [
+        SmModelKind::Gmm,
+        SmModelKind::Nn,
+        SmModelKind::Wnn,
+        SmModelKind::Lwlr,
+    ];
+
+    /// The model's name (`gmm`, `nn`, `wnn`, `lwlr`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            SmModelKind::Gmm => "gmm",
+            SmModelKind::Nn => "nn",
+            SmModelKind::Wnn => "wnn",
+            SmModelKind::Lwlr => "lwlr",
+        }
+    }
+}
+
+/// The names the `sm_model` key takes.
+pub const SM_MODEL_NAMES: &[&str] = &["gmm", "nn", "wnn", "lwlr"];
 
 impl Default for SensorimotorConfig {
     fn default() -> Self {
@@ -191,6 +239,7 @@ impl Default for SensorimotorConfig {
             planned_updates: 500,
             reg_covar: 1e-6,
             max_iter: 100,
+            model: SmModelKind::Gmm,
         }
     }
 }
@@ -398,7 +447,7 @@ const fn field(
 }
 
 /// Every numeric field of [`Config`], sensorimotor model first, in the order
-/// the front ends show them.
+/// the front ends show them (the choice of sensorimotor model last).
 pub const FIELDS: &[Field] = {
     use FieldKind::{Choice, Count, Real};
     &[
@@ -555,6 +604,14 @@ pub const FIELDS: &[Field] = {
             "the bounds of X scaled around their centre (a study factor, not in the paper) [1]",
             true,
         ),
+        field(
+            "sm_model",
+            "sensorimotor.model",
+            Choice(SM_MODEL_NAMES),
+            "sensorimotor model",
+            "gmm (the paper's mixture), nn (nearest neighbour), wnn (20 weighted neighbours), lwlr (locally weighted linear regression) [paper: gmm]",
+            false,
+        ),
     ]
 };
 
@@ -622,6 +679,7 @@ impl Config {
     pub fn get_choice(&self, key: &str) -> Option<&'static str> {
         let g = &self.interest.gmm;
         Some(match key {
+            "sm_model" => self.sensorimotor.model.name(),
             "interest_model" => self.interest.model.name(),
             "progress_weights" => g.weights.name(),
             "progress_time" => g.time.name(),
@@ -647,6 +705,12 @@ impl Config {
         }
         let i = &mut self.interest;
         match (f.key, name) {
+            ("sm_model", n) => {
+                self.sensorimotor.model = SmModelKind::ALL
+                    .into_iter()
+                    .find(|m| m.name() == n)
+                    .expect("listed")
+            }
             ("interest_model", "gmm-progress") => i.model = InterestModelKind::GmmProgress,
             ("interest_model", "tree") => i.model = InterestModelKind::Tree,
             ("interest_model", "discretized") => i.model = InterestModelKind::Discretized,
@@ -762,7 +826,7 @@ impl Config {
             ));
         }
         // The batch EM of the first lot needs at least one point per component.
-        if s.k_sm > s.sm_step {
+        if s.model == SmModelKind::Gmm && s.k_sm > s.sm_step {
             return Err(Error::param(
                 "k_sm",
                 format!(

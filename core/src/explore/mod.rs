@@ -69,6 +69,7 @@ mod competence;
 mod config;
 pub mod discretized;
 pub mod interest;
+pub mod local;
 mod progress;
 mod schedule;
 mod sensorimotor;
@@ -78,7 +79,7 @@ mod window;
 pub use competence::competence;
 pub use config::{
     Config, FIELDS, Field, FieldKind, INTEREST_NAMES, InterestConfig, InterestModelKind,
-    SensorimotorConfig, Strategy, ValidConfig, field_of,
+    SM_MODEL_NAMES, SensorimotorConfig, SmModelKind, Strategy, ValidConfig, field_of,
 };
 pub use interest::InterestCounters;
 pub use interest::{GmmProgressOptions, ProgressTime, ProgressWeights};
@@ -250,7 +251,12 @@ impl<E: Environment> Explorer<E> {
         interest.options = config.interest.gmm;
         Ok(Explorer {
             active: config.strategy.is_active(),
-            sensorimotor: SensorimotorModel::new(config.sensorimotor.clone(), total),
+            sensorimotor: SensorimotorModel::new(
+                config.sensorimotor.clone(),
+                &motor_bounds,
+                sensory_dim,
+                &x_dims,
+            ),
             reached: Vec::new(),
             joint: vec![0.0; total],
             tuple: vec![0.0; x_dims.len() + 2],
@@ -284,8 +290,8 @@ impl<E: Environment> Explorer<E> {
             }
         } else {
             self.draw_choice();
-            let cond = self.sensorimotor.conditioner().expect("checked above");
-            cond.try_sample(&self.step.x, &mut self.rng, &mut self.step.y)?;
+            self.sensorimotor
+                .sample(&self.step.x, &mut self.rng, &mut self.step.y)?;
             for (i, &d) in self.x_dims.iter().enumerate() {
                 self.joint[d] = self.step.x[i];
             }
@@ -407,8 +413,7 @@ impl<E: Environment> Explorer<E> {
     /// conditioner), refit ω_I.
     fn update(&mut self) -> Result<(), Error> {
         let u = self.counters.updates + 1;
-        self.sensorimotor
-            .update(u, &self.x_dims, &mut self.fit_rng)?;
+        self.sensorimotor.update(u, &mut self.fit_rng)?;
         self.counters.updates = u;
         self.counters.reseeds = self.sensorimotor.reseeds();
         if self.active && self.region.is_none() {
@@ -468,6 +473,12 @@ impl<E: Environment> Explorer<E> {
     #[must_use]
     pub fn sensorimotor(&self) -> Option<&Gmm> {
         self.sensorimotor.gmm()
+    }
+
+    /// The sensorimotor model ω_SM, whichever it is ([`SmModelKind`]).
+    #[must_use]
+    pub fn sensorimotor_model(&self) -> &SensorimotorModel {
+        &self.sensorimotor
     }
 
     /// The current interest distribution p(X | ω_I) over the choice space
