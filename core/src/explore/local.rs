@@ -52,7 +52,7 @@ pub const LWLR_SIGMA: f64 = 0.1;
 pub const LWLR_MAX_EVALS: usize = 50;
 /// The exploration noise on inferred motor values: σ = this × the motor range.
 pub const EXPLORATION_RATIO: f64 = 0.1;
-/// Ridge on the local fit's slopes, relative to the total weight.
+/// Ridge on the local fit's slopes, relative to each slope's diagonal term.
 const RIDGE: f64 = 1e-12;
 
 /// One stored point, projected on an index's dimensions.
@@ -361,7 +361,10 @@ impl Local {
             }
         }
         for r in 1..p {
-            a[r * p + r] += RIDGE;
+            // Relative ridge; a coordinate constant over the neighbours (a joint at its
+            // limit) gets no slope instead of a singular system.
+            let d = a[r * p + r];
+            a[r * p + r] += if d > 0.0 { RIDGE * d } else { 1.0 };
         }
         let mut l = vec![0.0; p * p];
         let solved = crate::gmm::linalg::cholesky(p, &a, &mut l);
@@ -474,32 +477,63 @@ impl Local {
         let mut a = vec![0.0; nu * nu];
         let mut l = vec![0.0; nu * nu];
         let mut g = vec![0.0; nu];
+        let mut step = vec![0.0; nu];
+        let mut free = vec![true; nu];
         while evals < LWLR_MAX_EVALS && err > 0.0 {
-            // J[t][u] = slopes[unknown[u] * nt + t]; a = JᵀJ + μ diag, g = Jᵀr.
-            for (u, &du) in unknown.iter().enumerate() {
-                g[u] = (0..nt)
-                    .map(|t| slopes[du * nt + t] * (targets[t].1 - pred[t]))
-                    .sum();
-                for (v, &dv) in unknown.iter().enumerate().take(u + 1) {
-                    a[u * nu + v] = (0..nt)
-                        .map(|t| slopes[du * nt + t] * slopes[dv * nt + t])
-                        .sum();
+            // The step over the free values; a value the step would push past a
+            // bound is held there and the step recomputed without it.
+            free.fill(true);
+            let mut singular = false;
+            loop {
+                // J[t][u] = slopes[unknown[u] * nt + t]; a = JᵀJ + μ·max diag, g = Jᵀr.
+                for (u, &du) in unknown.iter().enumerate() {
+                    g[u] = if free[u] {
+                        (0..nt)
+                            .map(|t| slopes[du * nt + t] * (targets[t].1 - pred[t]))
+                            .sum()
+                    } else {
+                        0.0
+                    };
+                    for (v, &dv) in unknown.iter().enumerate().take(u + 1) {
+                        a[u * nu + v] = if free[u] && free[v] {
+                            (0..nt)
+                                .map(|t| slopes[du * nt + t] * slopes[dv * nt + t])
+                                .sum()
+                        } else {
+                            0.0
+                        };
+                    }
+                }
+                let scale = (0..nu).map(|u| a[u * nu + u]).fold(0.0, f64::max);
+                if scale == 0.0 {
+                    singular = true;
+                    break;
+                }
+                for u in 0..nu {
+                    a[u * nu + u] += if free[u] { mu * scale } else { 1.0 };
+                }
+                if !crate::gmm::linalg::cholesky(nu, &a, &mut l) {
+                    singular = true;
+                    break;
+                }
+                step.copy_from_slice(&g);
+                cholesky_solve(nu, &l, &mut step);
+                let mut held = false;
+                for (u, &du) in unknown.iter().enumerate() {
+                    let (lo, hi) = self.motor_bounds[du];
+                    let v = m[du] + step[u];
+                    if free[u] && !(lo..=hi).contains(&v) {
+                        free[u] = false;
+                        held = true;
+                    }
+                }
+                if !held {
+                    break;
                 }
             }
-            let scale = (0..nu).map(|u| a[u * nu + u]).fold(0.0, f64::max);
-            if scale == 0.0 {
+            if singular {
                 break;
             }
-            for u in 0..nu {
-                a[u * nu + u] += mu * scale;
-            }
-            if !crate::gmm::linalg::cholesky(nu, &a, &mut l) {
-                mu *= 10.0;
-                evals += 1;
-                continue;
-            }
-            let mut step = g.clone();
-            cholesky_solve(nu, &l, &mut step);
             trial.copy_from_slice(m);
             for (&du, st) in unknown.iter().zip(&step) {
                 let (lo, hi) = self.motor_bounds[du];
@@ -578,4 +612,204 @@ pub(crate) fn brute_force(
     }
     out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     out.truncate(k);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::prng;
+    use rand::RngExt;
+
+    fn filled(
+        kind: SmModelKind,
+        n: usize,
+        md: usize,
+        sd: usize,
+        f: impl Fn(&[f64], &mut [f64]),
+        seed: u64,
+    ) -> Local {
+        let bounds = vec![(-1.0, 1.0); md];
+        let mixed: Vec<usize> = vec![0, md];
+        let mut l = Local::new(kind, &bounds, sd, &[&mixed]);
+        let mut rng = prng(seed);
+        let mut m = vec![0.0; md];
+        let mut s = vec![0.0; sd];
+        for _ in 0..n {
+            for v in &mut m {
+                *v = rng.random::<f64>() * 2.0 - 1.0;
+            }
+            f(&m, &mut s);
+            l.push(&m, &s);
+        }
+        l
+    }
+
+    fn nonlinear(m: &[f64], s: &mut [f64]) {
+        s[0] = m.iter().map(|v| libm::cos(*v)).sum::<f64>() / m.len() as f64;
+        s[1] = m
+            .iter()
+            .enumerate()
+            .map(|(i, v)| libm::sin(*v) / (i + 1) as f64)
+            .sum();
+    }
+
+    #[test]
+    fn the_trees_find_exactly_the_brute_force_neighbours() {
+        let (md, sd) = (7, 2);
+        let l = filled(SmModelKind::Nn, 3000, md, sd, nonlinear, 3);
+        let mut rng = prng(9);
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        assert_eq!(l.indexes.len(), 3, "M, S and the mixed space");
+        for ix in &l.indexes {
+            for _ in 0..200 {
+                let x: Vec<f64> = ix
+                    .dims
+                    .iter()
+                    .map(|_| rng.random::<f64>() * 2.4 - 1.2)
+                    .collect();
+                for k in [1, 10, 20] {
+                    ix.k_nearest(&x, k, &mut a);
+                    brute_force(&l.data, l.dim, &ix.dims, &x, k, &mut b);
+                    assert_eq!(a.len(), k);
+                    // Same distances, bit for bit (the same sum in the same order), and the same points.
+                    let da: Vec<u64> = a.iter().map(|n| n.0.to_bits()).collect();
+                    let db: Vec<u64> = b.iter().map(|n| n.0.to_bits()).collect();
+                    assert_eq!(da, db, "dims {:?}", ix.dims);
+                    let mut ia: Vec<usize> = a.iter().map(|n| n.1).collect();
+                    let mut ib: Vec<usize> = b.iter().map(|n| n.1).collect();
+                    ia.sort_unstable();
+                    ib.sort_unstable();
+                    assert_eq!(ia, ib);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn nn_returns_the_stored_neighbour_and_a_scan_agrees_with_the_tree() {
+        let (md, sd) = (3, 2);
+        let l = filled(SmModelKind::Nn, 500, md, sd, nonlinear, 5);
+        let mut rng = prng(2);
+        for _ in 0..100 {
+            let s = [rng.random::<f64>(), rng.random::<f64>() * 0.5];
+            let mut m = [0.0; 3];
+            l.infer(&[3, 4], &s, &[0, 1, 2], &mut m).unwrap();
+            let mut b = Vec::new();
+            brute_force(&l.data, l.dim, &[3, 4], &s, 1, &mut b);
+            assert_eq!(m, l.point(b[0].1)[..3]);
+            // The forward direction, and a space with no index (a scan).
+            let mut y = [0.0; 2];
+            l.infer(&[0, 1, 2], &m, &[3, 4], &mut y).unwrap();
+            brute_force(&l.data, l.dim, &[0, 1, 2], &m, 1, &mut b);
+            assert_eq!(y, l.point(b[0].1)[3..]);
+            let mut z = [0.0; 3];
+            l.infer(&[1, 4], &[m[1], s[1]], &[0, 2, 3], &mut z).unwrap();
+            brute_force(&l.data, l.dim, &[1, 4], &[m[1], s[1]], 1, &mut b);
+            let p = l.point(b[0].1);
+            assert_eq!(z, [p[0], p[2], p[3]]);
+        }
+    }
+
+    #[test]
+    fn lwlr_is_exact_on_a_linear_map() {
+        let (md, sd) = (4, 2);
+        let a = [[0.3, -0.2, 0.5, 0.1], [-0.4, 0.25, 0.05, 0.2]];
+        let f = |m: &[f64], s: &mut [f64]| {
+            for (j, row) in a.iter().enumerate() {
+                s[j] = 0.1 * (j as f64 + 1.0) + row.iter().zip(m).map(|(r, v)| r * v).sum::<f64>();
+            }
+        };
+        let l = filled(SmModelKind::Lwlr, 400, md, sd, f, 11);
+        let mut rng = prng(4);
+        let m_dims = [0, 1, 2, 3];
+        for _ in 0..50 {
+            let m: Vec<f64> = (0..md).map(|_| rng.random::<f64>() * 1.6 - 0.8).collect();
+            let mut want = [0.0; 2];
+            f(&m, &mut want);
+            let mut got = [0.0; 2];
+            l.infer(&m_dims, &m, &[4, 5], &mut got).unwrap();
+            for j in 0..2 {
+                assert!((got[j] - want[j]).abs() < 1e-9, "forward {got:?} {want:?}");
+            }
+            // The inverse reaches a reachable goal (the map is linear, the forward exact).
+            let mut mi = [0.0; 4];
+            l.infer(&[4, 5], &want, &m_dims, &mut mi).unwrap();
+            let mut reached = [0.0; 2];
+            f(&mi, &mut reached);
+            assert!(mi.iter().all(|v| v.abs() <= 1.0), "in the bounds");
+            for j in 0..2 {
+                // Near the data's edge a few neighbours carry the fit: close, not to rounding.
+                assert!(
+                    (reached[j] - want[j]).abs() < 1e-5,
+                    "inverse {reached:?} {want:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn wnn_averages_and_models_are_deterministic() {
+        let (md, sd) = (3, 2);
+        for kind in [SmModelKind::Nn, SmModelKind::Wnn, SmModelKind::Lwlr] {
+            let a = filled(kind, 300, md, sd, nonlinear, 8);
+            let mut b = a.clone();
+            let mut c = filled(kind, 300, md, sd, nonlinear, 8);
+            let (mut r1, mut r2) = (prng(1), prng(1));
+            for i in 0..20 {
+                let s = [0.5 + 0.01 * i as f64, 0.2];
+                let (mut y1, mut y2, mut y3) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+                a.infer(&[3, 4], &s, &[0, 1, 2], &mut y1).unwrap();
+                c.infer(&[3, 4], &s, &[0, 1, 2], &mut y3).unwrap();
+                assert_eq!(y1.map(f64::to_bits), y3.map(f64::to_bits), "{kind:?}");
+                b.explore(&[3, 4], &s, &[0, 1, 2], &mut r1, &mut y2)
+                    .unwrap();
+                c.explore(&[3, 4], &s, &[0, 1, 2], &mut r2, &mut y3)
+                    .unwrap();
+                assert_eq!(
+                    y2.map(f64::to_bits),
+                    y3.map(f64::to_bits),
+                    "{kind:?} (a clone)"
+                );
+                assert_ne!(y1, y2, "exploration adds noise");
+                assert!(y1.iter().all(|v| v.is_finite()));
+            }
+        }
+        // wnn: a weighted mean of the 20 neighbours, between their extremes.
+        let l = filled(SmModelKind::Wnn, 300, md, sd, nonlinear, 8);
+        let mut y = [0.0; 2];
+        let m = [0.1, 0.2, 0.3];
+        l.infer(&[0, 1, 2], &m, &[3, 4], &mut y).unwrap();
+        let mut nb = Vec::new();
+        brute_force(&l.data, l.dim, &[0, 1, 2], &m, WNN_K, &mut nb);
+        for j in 0..2 {
+            let vals: Vec<f64> = nb.iter().map(|n| l.point(n.1)[3 + j]).collect();
+            let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            assert!(lo <= y[j] && y[j] <= hi && lo < hi);
+        }
+    }
+
+    #[test]
+    fn ready_after_two_distinct_outcomes_and_bad_queries_are_errors() {
+        let mut l = Local::new(SmModelKind::Nn, &[(-1.0, 1.0)], 1, &[]);
+        let mut y = [0.0];
+        assert!(l.infer(&[1], &[0.0], &[0], &mut y).is_err(), "no data");
+        l.push(&[0.1], &[0.5]);
+        l.push(&[0.2], &[0.5]);
+        assert!(!l.is_ready());
+        l.push(&[0.3], &[0.6]);
+        assert!(l.is_ready());
+        assert!(
+            l.infer(&[1], &[0.0], &[1], &mut y).is_err(),
+            "given and inferred"
+        );
+        assert!(l.infer(&[2], &[0.0], &[0], &mut y).is_err(), "out of range");
+        assert!(
+            l.infer(&[1], &[f64::NAN], &[0], &mut y).is_err(),
+            "not finite"
+        );
+        assert!(l.infer(&[1], &[0.0, 1.0], &[0], &mut y).is_err(), "lengths");
+        l.infer(&[1], &[0.59], &[0], &mut y).unwrap();
+        assert_eq!(y, [0.3]);
+    }
 }
