@@ -781,11 +781,11 @@ mod tests {
         l.infer(&[0, 1, 2], &m, &[3, 4], &mut y).unwrap();
         let mut nb = Vec::new();
         brute_force(&l.data, l.dim, &[0, 1, 2], &m, WNN_K, &mut nb);
-        for j in 0..2 {
+        for (j, yj) in y.iter().enumerate() {
             let vals: Vec<f64> = nb.iter().map(|n| l.point(n.1)[3 + j]).collect();
             let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
             let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            assert!(lo <= y[j] && y[j] <= hi && lo < hi);
+            assert!(lo <= *yj && *yj <= hi && lo < hi);
         }
     }
 
