@@ -1,6 +1,6 @@
 # babble — the two commands of the README are `make serve` and `make test`.
 SHELL := /bin/bash
-.PHONY: serve test setup-rust setup-web check-static test-native test-slow test-web test-wasm test-e2e bench wasm dist test-not-reproduced
+.PHONY: serve test setup-rust setup-web check-static test-native test-slow test-web test-wasm test-e2e bench wasm dist test-not-reproduced oracle-explauto
 
 # The wasm-bindgen CLI must be the exact version of the wasm-bindgen crate in Cargo.lock.
 WBG_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/{getline; gsub(/version = |"/,""); print; exit}' Cargo.lock)
@@ -77,3 +77,9 @@ test: check-static test-native test-slow test-web
 
 bench:
 	cargo bench -p babble
+
+# babble's nearest-neighbour model beside Explauto 1.4 on the same arm (on demand, not in CI):
+# installs Explauto in its own venv (target/explauto-venv, Python 3.11), prints both learning
+# curves and the time per iteration, and rewrites tests/fixtures/explauto_nn.json.
+oracle-explauto:
+	python3 tests/oracles/explauto.py --write
