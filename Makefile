@@ -82,4 +82,4 @@ bench:
 # installs Explauto in its own venv (target/explauto-venv, Python 3.11), prints both learning
 # curves and the time per iteration, and rewrites tests/fixtures/explauto_nn.json.
 oracle-explauto:
-	python3 tests/oracles/explauto.py --write
+	python3 tests/oracles/explauto_oracle.py --write

@@ -5,7 +5,7 @@
 //!
 //! ```text
 //! cargo bench -p babble --bench sensorimotor            # the table
-//! cargo bench -p babble --bench sensorimotor -- --json  # one JSON line (read by tests/oracles/explauto.py)
+//! cargo bench -p babble --bench sensorimotor -- --json  # one JSON line (read by tests/oracles/explauto_oracle.py)
 //! ```
 use std::hint::black_box;
 use std::time::Instant;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """babble's nearest-neighbour model beside Explauto's, on the same arm, the same goals.
 
-    make oracle-explauto        # or: python3 tests/oracles/explauto.py [--write]
+    make oracle-explauto        # or: python3 tests/oracles/explauto_oracle.py [--write]
 
 Explauto (Moulin-Frier, Rouanet, Forestier et al., GPL-3) is installed from PyPI in its own
 virtual environment (target/explauto-venv, Python 3.11), with the pins it still runs under
