@@ -30,6 +30,31 @@ fn cases() -> Vec<Value> {
         config["strategy"] = json!(strategy);
         cases.push(json!({"name": name, "env": env, "seed": seed, "iterations": iterations, "eval_every": 2, "config": config}));
     }
+    // The non-parametric sensorimotor models (k-d trees, exploration noise, lwlr's inverse).
+    for (name, env, strategy, seed, iterations, model) in [
+        (
+            "arm-sagg-random-nn",
+            "arm",
+            "sagg-random",
+            10u64,
+            400u32,
+            "nn",
+        ),
+        (
+            "vocal-actuator-random-wnn",
+            "vocal",
+            "actuator-random",
+            11,
+            300,
+            "wnn",
+        ),
+        ("arm-sagg-riac-lwlr", "arm", "sagg-riac", 12, 300, "lwlr"),
+    ] {
+        let mut config = small.clone();
+        config["strategy"] = json!(strategy);
+        config["sm_model"] = json!(model);
+        cases.push(json!({"name": name, "env": env, "seed": seed, "iterations": iterations, "eval_every": 2, "config": config}));
+    }
     cases
 }
 
