@@ -28,7 +28,7 @@ babble's from `cargo bench -p babble --bench sensorimotor -- --json`, same machi
 also LWLR (Explauto's `LWLR-BFGS`, 500 iterations) against babble's `lwlr`.
 
 --write stores the result as tests/fixtures/explauto_nn.json, which the native test
-`explauto::nn_curves_agree_with_explauto` (tests/src/explauto.rs) checks babble's curves against.
+`explauto::nn_goal_babbling_agrees_with_explauto` (and, ignored, the motor babbling one) (tests/src/explauto.rs) checks babble's curves against.
 """
 import json
 import os
