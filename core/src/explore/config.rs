@@ -610,7 +610,7 @@ pub const FIELDS: &[Field] = {
             Choice(SM_MODEL_NAMES),
             "sensorimotor model",
             "gmm (the paper's mixture), nn (nearest neighbour), wnn (20 weighted neighbours), lwlr (locally weighted linear regression) [paper: gmm]",
-            false,
+            true,
         ),
     ]
 };
