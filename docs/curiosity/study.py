@@ -6,6 +6,7 @@
     python3 docs/curiosity/study.py confirm V… # the variants V, 10 seeds x 500 updates (seeds 0-9), box x1 and x4
     python3 docs/curiosity/study.py fresh V    # the chosen default on fresh seeds 10-19, box x1 and x4
     python3 docs/curiosity/study.py svg V…     # Fig. 4-style SVGs of the confirmation (random + V)
+    python3 docs/curiosity/study.py model [E…] # the model factor: random and default active strategies with nn, 10 seeds x 500 updates, box x1 (env E: default both)
     python3 docs/curiosity/study.py report     # the tables of docs/curiosity.md from the JSON
 
 Each `babble compare` call writes docs/curiosity/runs/<stage>-<env>-<variant>-x<scale>.json
@@ -43,6 +44,9 @@ VARIANTS = {
     "marginal-mix20": ["--interest", "paper", "--progress-time", "marginal", "--interest-uniform-mix", "0.2"],
     "pos-corr-mix20": ["--interest", "paper", "--progress-weights", "positive-correlation", "--interest-uniform-mix", "0.2"],
     "authors-mix20": ["--interest", "authors-2014", "--interest-uniform-mix", "0.2"],
+    # the model factor: the random strategies and the default (mix20) with the nearest-neighbour model
+    "random-nn": ["--sm-model", "nn"],
+    "mix20-nn": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--sm-model", "nn"],
 }
 ROUND1 = ["paper", "authors-2014", "abs-cov", "pos-corr", "window-end", "marginal", "zscore", "mix30", "tree", "discretized"]
 ROUND2 = ["mix20", "marginal-mix20", "pos-corr-mix20", "authors-mix20"]
@@ -182,6 +186,36 @@ def compact(stage, variants, updates):
     return "\n".join(lines)
 
 
+def model_table():
+    """The model factor: final errors (500 updates, seeds 0-9, box x1) with gmm (the
+    confirmation's runs) and nn (stage `model`), and each active strategy's paired difference
+    from its random one. Rows whose runs are missing show –."""
+    lines = ["| env | box | strategy | gmm error | nn error | gmm: Δ vs random (95 % CI) | nn: Δ vs random (95 % CI) |",
+             "|---|---|---|---|---|---|---|"]
+    for env in ENVS:
+        for scale in (1,):
+            runs = {"gmm": (load("confirm", env, "random", scale), load("confirm", env, "mix20", scale)),
+                    "nn": (load("model", env, "random-nn", scale), load("model", env, "mix20-nn", scale))}
+            strats = ["actuator-random", "actuator-riac", "sagg-random", "sagg-riac"] if scale == 1 else ["sagg-random", "sagg-riac"]
+            for s in strats:
+                cells = [env, f"×{scale}", s.upper()]
+                deltas = []
+                for m in ("gmm", "nn"):
+                    rand, act = runs[m]
+                    mine = {k[1]: r for k, r in (act if "riac" in s else rand).items() if k[0] == s}
+                    fin = [at(mine[k], 500) for k in sorted(mine)]
+                    cells.append(f"{sum(fin)/len(fin):.4f}" if fin else "–")
+                    if "riac" in s and mine:
+                        ref = s.replace("riac", "random")
+                        rb = {k[1]: r for k, r in rand.items() if k[0] == ref}
+                        d = [at(mine[k], 500) - at(rb[k], 500) for k in sorted(mine) if k in rb]
+                        deltas.append(fmt(*mean_ci(d)) if d else "–")
+                    else:
+                        deltas.append("–")
+                lines.append("| " + " | ".join(cells + deltas) + " |")
+    return "\n".join(lines)
+
+
 def main():
     what = sys.argv[1] if len(sys.argv) > 1 else "report"
     if what == "screen":
@@ -192,6 +226,14 @@ def main():
         stage_runs("confirm", sys.argv[2:], 10, 0, 500, scales=[1, 4])
     elif what == "fresh":
         stage_runs("fresh", sys.argv[2:], 10, 10, 500, scales=[1, 4])
+    elif what == "model":
+        for env in sys.argv[2:] or ENVS:
+            for scale in (1,):
+                rand = ["sagg-random"] if scale != 1 else ["actuator-random", "sagg-random"]
+                act = ["sagg-riac"] if scale != 1 else ["actuator-riac", "sagg-riac"]
+                compare("model", env, "random-nn", scale, rand, 10, 0, 500)
+                compare("model", env, "mix20-nn", scale, act, 10, 0, 500)
+        print(model_table())
     elif what == "svg":
         # Fig. 4-style plots of the confirmation: the random strategies with each variant.
         for env in ENVS:
@@ -214,6 +256,9 @@ def main():
             print(compact(st, vs, u))
         for st, vs, u in stages:
             print(table(st, vs, u))
+        if os.path.isdir(RUNS) and any(f.startswith("model-") for f in os.listdir(RUNS)):
+            print("\n### the model factor: gmm against nn (box ×1, 10 seeds × 500 updates)\n")
+            print(model_table())
     else:
         sys.exit(__doc__)
 
