@@ -480,6 +480,18 @@ test('the controls come from the core: its strategies, its common fields, and an
   });
 });
 
+test('a non-parametric sensorimotor model from the URL runs in the page, shown in the Advanced fold', async () => {
+  await withPage('sm-model', '/?env=arm&strategy=sagg-random&seed=3&speed=400&sm_step=100&sm_model=nn', {}, async (t) => {
+    assert.equal(await t.page.inputValue('#p-sm_model'), 'nn');
+    for (let i = 0; i < 3; i++) await t.page.click('#step');
+    await settle(t.page);
+    const a = await exportJson(t.page);
+    assert.equal(a.config.sensorimotor.model, 'nn');
+    assert.ok(a.snapshot.iteration >= 300, `only ${a.snapshot.iteration} iterations`);
+    assert.match(await t.page.evaluate(() => location.search), /sm_model=nn/);
+  });
+});
+
 test('the single-file build dist/babble.html loads from file:// and runs the comparison', async () => {
   const file = join(root, 'dist/babble.html');
   await stat(file).catch(() => { throw new Error('dist/babble.html is missing: run `make dist`'); });
