@@ -308,7 +308,7 @@ fn babble_run_gives_the_pages_curve() {
         let updates = case["iterations"].as_u64().unwrap() / sm_step;
         let out = tmp(&format!("page-{}.json", case["name"].as_str().unwrap()));
         let s = |v: &serde_json::Value| v.to_string();
-        let args = [
+        let mut args = vec![
             "run".to_string(),
             "--env".into(),
             case["env"].as_str().unwrap().into(),
@@ -333,6 +333,9 @@ fn babble_run_gives_the_pages_curve() {
             "--out".into(),
             out.clone(),
         ];
+        if let Some(m) = c["sm_model"].as_str() {
+            args.extend(["--sm-model".into(), m.into()]);
+        }
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let o = babble(&args);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
