@@ -1,6 +1,6 @@
 # babble — the two commands of the README are `make serve` and `make test`.
 SHELL := /bin/bash
-.PHONY: serve test setup-serve setup-rust setup-web setup-slurm check-static test-native test-slow test-web test-wasm test-e2e test-slurm bench wasm dist test-not-reproduced fuzz soak
+.PHONY: serve test setup-serve setup-rust setup-web setup-slurm check-static test-native test-slow test-web test-wasm test-e2e test-slurm bench wasm dist test-not-reproduced fuzz soak oracle-explauto
 
 # The wasm-bindgen CLI must be the exact version of the wasm-bindgen crate in Cargo.lock.
 WBG_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/{getline; gsub(/version = |"/,""); print; exit}' Cargo.lock)
@@ -118,3 +118,9 @@ fuzz:
 SOAK_ITERATIONS ?= 10000000
 soak:
 	cargo run --release -p babble-tests --example soak -- $(SOAK_ITERATIONS)
+
+# babble's nearest-neighbour model beside Explauto 1.4 on the same arm (on demand, not in CI):
+# installs Explauto in its own venv (target/explauto-venv, Python 3.11), prints both learning
+# curves and the time per iteration, and rewrites tests/fixtures/explauto_nn.json.
+oracle-explauto:
+	python3 tests/oracles/explauto_oracle.py --write

@@ -28,7 +28,9 @@ use babble::Error;
 use babble::env::{Acoustic, AnyEnv, Arm, ArmConfig, Environment, VocalConfig, VocalTract};
 use babble::eval::{Evaluator, Reachable, ReachableConfig, ellipses, interest_histogram};
 use babble::experiment::{Schedule, Session};
-use babble::explore::{Config, FIELDS, FieldKind, INTEREST_NAMES, Strategy as Explore};
+use babble::explore::{
+    Config, FIELDS, FieldKind, INTEREST_NAMES, SM_MODEL_NAMES, Strategy as Explore,
+};
 use babble::gmm::Gmm;
 use proptest::prelude::*;
 use proptest::test_runner::{Config as RunnerConfig, TestCaseError, TestError, TestRunner};
@@ -171,6 +173,7 @@ fn config(total: usize) -> impl Strategy<Value = Config> {
         1usize..=1000,
         sm_reg(),
         1usize..=100,
+        proptest::sample::select(SM_MODEL_NAMES),
     );
     let interest = (
         1usize..=5,
@@ -214,6 +217,7 @@ fn config(total: usize) -> impl Strategy<Value = Config> {
                 FieldKind::Choice(names) => names,
                 _ => unreachable!("a choice field"),
             };
+            c.set_choice("sm_model", sm.7).unwrap();
             c.set_choice("interest_model", model).unwrap();
             c.set_choice("progress_weights", choice("progress_weights")[w % 4])
                 .unwrap();
@@ -673,15 +677,18 @@ fn apply(
         }
         Call::Evaluate => {
             let mut ev = Evaluator::new(reachable, test.clone(), 99);
+            // A mixture after its first update, or a non-parametric model with a point.
+            let x = session.explorer();
+            let has_model = x.sensorimotor().is_some() || x.sensorimotor_model().stored() > 0;
             match ev.evaluate(session.explorer()) {
                 Ok(e) => {
-                    prop_assert!(session.explorer().sensorimotor().is_some());
+                    prop_assert!(has_model);
                     finite("evaluation", &e.per_goal)?;
                     finite("evaluation", &[e.mean_error, e.coverage])?;
                     None
                 }
                 Err(e) => {
-                    prop_assert!(session.explorer().sensorimotor().is_none(), "{e}");
+                    prop_assert!(!has_model, "{e}");
                     names_what_to_change(&e)?;
                     None
                 }
@@ -816,6 +823,38 @@ fn setting_any_field_to_any_number() {
         |(k, v)| set_case(&k, v),
     );
     assert!(n >= 1);
+}
+
+/// A non-parametric model with one stored (m, s) after its first update
+/// (sm_step = 1) was not yet "fitted" (two distinct s are needed to leave the
+/// random bootstrap), so the run's first evaluation failed half-way through
+/// `step`; it now infers from the points stored.
+#[test]
+fn regression_a_local_model_is_evaluated_after_its_first_update() {
+    let env = AnyEnv::Arm(
+        Arm::new(ArmConfig {
+            n_joints: 2,
+            ..ArmConfig::default()
+        })
+        .unwrap(),
+    );
+    let test = ReachableConfig {
+        samples: 20,
+        bins: 2,
+        n_goals: 2,
+        seed: 0,
+    };
+    let (reachable, goals) = Reachable::paper_test_set(&env, &test).unwrap();
+    for model in SM_MODEL_NAMES.iter().filter(|&&m| m != "gmm") {
+        let mut c = Config::for_strategy(Explore::ActuatorRandom);
+        (c.sensorimotor.k_sm, c.sensorimotor.sm_step) = (1, 1);
+        c.set_choice("sm_model", model).unwrap();
+        let schedule = Schedule::new(3, 1).unwrap();
+        let mut s = Session::new(env.clone(), c, 0, &reachable, goals.clone(), schedule).unwrap();
+        s.run().unwrap();
+        assert_eq!(s.curve().updates, [1, 2, 3], "{model}");
+        check_outputs(&s, &goals).unwrap();
+    }
 }
 
 /// Found by the fuzzing: with `sm_reg_covar` = 0, K_SM = sm_step = 1 fitted a
@@ -1016,6 +1055,7 @@ fn any_json() -> impl Strategy<Value = serde_json::Value> {
     prop_oneof![
         any_number().prop_map(|x| serde_json::json!(x)),
         proptest::sample::select(INTEREST_NAMES).prop_map(Value::from),
+        proptest::sample::select(SM_MODEL_NAMES).prop_map(Value::from),
         "[a-z-]{0,10}".prop_map(Value::from),
         Just(Value::Null),
         any::<bool>().prop_map(Value::from),

@@ -23,7 +23,7 @@ pub mod raster;
 mod reachable;
 mod summary;
 
-pub use control::{ControlError, control_error, distance};
+pub use control::{ControlError, control_error, control_error_with, distance};
 pub use coverage::Coverage;
 pub use ellipse::{Ellipse, ellipse_of, ellipses};
 pub use grid::{Grid, MAX_CELLS};
@@ -96,16 +96,29 @@ impl Evaluator {
         &mut self,
         explorer: &Explorer<E>,
     ) -> Result<Evaluation, Error> {
+        let model = explorer.sensorimotor_model();
+        let e = if let Some(gmm) = model.gmm() {
+            control_error(explorer.env(), gmm, &self.test, self.draws, &mut self.rng)?
+        } else if model.stored() > 0 {
+            // One stored (m, s) is enough to infer from (the explorer still draws at
+            // random until two distinct s, but the run's first evaluation is due
+            // after its first update, whatever sm_step is).
+            // A non-parametric inverse is deterministic in evaluation: one draw is all draws.
+            control_error_with(explorer.env(), &self.test, 1, |goal, m| {
+                model
+                    .evaluation_inverse(goal, m)
+                    .expect("a non-parametric model")
+            })?
+        } else {
+            return Err(Error::InvalidData(
+                "the explorer has no sensorimotor model yet: evaluate after its first update"
+                    .into(),
+            ));
+        };
+        // The coverage last: a failed evaluation changes nothing.
         let reached = explorer.reached();
         self.coverage.add(&reached[self.seen.min(reached.len())..]);
         self.seen = reached.len();
-        let gmm = explorer.sensorimotor().ok_or_else(|| {
-            Error::InvalidData(
-                "the explorer has no sensorimotor model yet: evaluate after its first update"
-                    .into(),
-            )
-        })?;
-        let e = control_error(explorer.env(), gmm, &self.test, self.draws, &mut self.rng)?;
         let e = Evaluation {
             updates: explorer.updates(),
             mean_error: e.mean,
