@@ -415,8 +415,8 @@ fn every_configuration_field_refuses_bad_values_by_name() {
     }
     // What a page's memory cannot hold (the buffers these sizes allocate).
     for (label, c, field) in [
-        // sm_step · im_step overflows a wasm32 count: the core names im_step.
-        ("sm_step = 1e9", numbers(&[("sm_step", 1e9)]), "im_step"),
+        // Beyond the core's bound on sm_step (10⁵), which names it.
+        ("sm_step = 1e9", numbers(&[("sm_step", 1e9)]), "sm_step"),
         (
             "sm_step = im_step = 1e5",
             numbers(&[("sm_step", 1e5), ("im_step", 1e5)]),
@@ -431,9 +431,10 @@ fn every_configuration_field_refuses_bad_values_by_name() {
             "im_step",
         ),
         ("im_step = 1e7", numbers(&[("im_step", 1e7)]), "im_step"),
+        // (im_step = 1: within the core's bound on the interest window, 10⁶ tuples.)
         (
             "k_sm = sm_step = 1e5",
-            numbers(&[("sm_step", 1e5), ("k_sm", 1e5)]),
+            numbers(&[("sm_step", 1e5), ("k_sm", 1e5), ("im_step", 1.0)]),
             "k_sm",
         ),
         (
