@@ -42,19 +42,7 @@ pub fn control_error<E: Environment>(
             sensorimotor.dim()
         )));
     }
-    if draws == 0 {
-        return Err(Error::param(
-            "draws",
-            "is 0: draw at least 1 motor command per goal",
-        ));
-    }
-    if test.dim != sd || test.is_empty() {
-        return Err(Error::InvalidData(alloc::format!(
-            "the test set has {} goals of dimension {}: need ≥ 1 goal of dimension {sd}",
-            test.len(),
-            test.dim
-        )));
-    }
+    // `control_error_with` checks `draws` and the test set.
     let given: Vec<usize> = (md..md + sd).collect();
     let mut cond = sensorimotor.conditioner(&given)?;
     control_error_with(env, test, draws, |goal, m| cond.try_sample(goal, rng, m))
