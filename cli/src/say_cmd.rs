@@ -107,7 +107,9 @@ fn voice(args: &SayArgs) -> Result<Voice, CliError> {
     Ok(v)
 }
 
-/// Writes `samples` (in [−1, 1]) as 16-bit PCM mono at `rate`.
+/// Writes `samples` (in [−1, 1]) as 16-bit PCM mono at `rate`: the WAV is made
+/// in memory and written at once, atomically (`explore_cmd::common::write_atomic`),
+/// so `path` never holds a part of a file.
 pub fn write_wav(path: &Path, samples: &[f32], rate: u32) -> Result<(), CliError> {
     let spec = hound::WavSpec {
         channels: 1,
@@ -116,11 +118,14 @@ pub fn write_wav(path: &Path, samples: &[f32], rate: u32) -> Result<(), CliError
         sample_format: hound::SampleFormat::Int,
     };
     let fail = |e: hound::Error| CliError::failed(format!("{}: {e}", path.display()));
-    let mut w = hound::WavWriter::create(path, spec).map_err(fail)?;
+    let mut bytes = std::io::Cursor::new(Vec::with_capacity(44 + 2 * samples.len()));
+    let mut w = hound::WavWriter::new(&mut bytes, spec).map_err(fail)?;
     for &s in samples {
         w.write_sample(pcm16(s)).map_err(fail)?;
     }
-    w.finalize().map_err(fail)
+    w.finalize().map_err(fail)?;
+    crate::explore_cmd::common::write_atomic(path, bytes.get_ref())
+        .map_err(|e| CliError::failed(format!("{}: {e}", path.display())))
 }
 
 /// A sample in [−1, 1] as 16-bit PCM (rounded, clamped).

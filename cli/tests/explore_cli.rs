@@ -614,3 +614,76 @@ fn merge_refuses_shards_of_different_sweeps() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+/// `--out` and `--trace` name a named pipe and a symbolic link: the pipe gets
+/// the record and stays a pipe (a rename over it would have put a regular file
+/// in its place — as it would over /dev/null), the link stays a link and the
+/// file it names gets the trace.
+#[cfg(unix)]
+#[test]
+fn output_through_a_named_pipe_and_a_symbolic_link_keeps_both() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = std::path::PathBuf::from(tmp("special-paths"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let (pipe, link, target) = (
+        dir.join("out.pipe"),
+        dir.join("trace.link"),
+        dir.join("trace.jsonl"),
+    );
+    let made = Command::new("mkfifo")
+        .arg(&pipe)
+        .status()
+        .expect("mkfifo runs");
+    assert!(made.success());
+    std::fs::write(&target, "old").unwrap();
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let reader = {
+        let pipe = pipe.clone();
+        std::thread::spawn(move || std::fs::read_to_string(pipe).unwrap())
+    };
+    let mut args = vec![
+        "run",
+        "--env",
+        "arm",
+        "--strategy",
+        "sagg-random",
+        "--seed",
+        "1",
+    ];
+    let (p, l) = (
+        pipe.to_string_lossy().into_owned(),
+        link.to_string_lossy().into_owned(),
+    );
+    args.extend_from_slice(&["--out", &p, "--trace", &l]);
+    args.extend_from_slice(TINY);
+    let o = babble(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The kinds first: were the pipe replaced, its reader would wait forever.
+    assert!(
+        std::fs::symlink_metadata(&pipe)
+            .unwrap()
+            .file_type()
+            .is_fifo()
+    );
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    let record: serde_json::Value = serde_json::from_str(&reader.join().unwrap()).unwrap();
+    assert_eq!(record["seed"], 1, "{record}");
+    let trace = std::fs::read_to_string(&target).unwrap();
+    assert_eq!(
+        trace.lines().count(),
+        3 * 50,
+        "one line per iteration: {trace:.200}"
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+}

@@ -1,6 +1,7 @@
 //! What `run`, `compare` and `figure` share: the environment, the configuration
 //! flags (derived from the core's one table of fields), one simulation as a
 //! record, the thread pool, output.
+use std::io::Write as _;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -373,7 +374,7 @@ pub fn write_file(flag: &str, path: &str, text: &str) -> Result<(), CliError> {
     }
 }
 
-/// The temporary file [`write_atomic`] writes before renaming it to `path`:
+/// The temporary file an [`AtomicFile`] writes before renaming it to `path`:
 /// `.NAME.PID.tmp` in the same directory (a rename is atomic only within one
 /// file system).
 pub fn temporary_path(path: &std::path::Path) -> std::path::PathBuf {
@@ -383,23 +384,84 @@ pub fn temporary_path(path: &std::path::Path) -> std::path::PathBuf {
     path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
 }
 
-/// Writes `bytes` to `path` so that `path` holds either its old content or
-/// all of the new one, never a part: the bytes go to [`temporary_path`], are
-/// flushed to the disk, and the file is renamed over `path`.
+/// A file written so that its path holds either its old content or all of the
+/// new one, never a part: the bytes go to [`temporary_path`] and, on
+/// [`AtomicFile::commit`], are flushed to the disk and the file is renamed over
+/// the path. Dropped without a commit, the temporary file is removed and the
+/// path is untouched.
+///
+/// Two kinds of path are not replaced: a symbolic link is followed (the file
+/// it names is replaced, the link stays), and a path that is not a regular
+/// file — a device such as `/dev/null`, a named pipe, a socket — is written in
+/// place, since renaming over it would replace the device with a regular file.
+#[derive(Debug)]
+pub struct AtomicFile {
+    file: std::fs::File,
+    /// The temporary file and the path it replaces; `None` when written in place.
+    rename: Option<(std::path::PathBuf, std::path::PathBuf)>,
+}
+
+impl AtomicFile {
+    /// Opens the temporary file for `path` (or `path` itself, when it is not a
+    /// regular file).
+    pub fn create(path: &std::path::Path) -> std::io::Result<Self> {
+        // A path that does not exist yet (or a dangling link) is taken as given.
+        let dest = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+        let in_place = std::fs::metadata(&dest).is_ok_and(|m| !m.is_file());
+        if in_place {
+            let file = std::fs::OpenOptions::new().write(true).open(&dest)?;
+            return Ok(Self { file, rename: None });
+        }
+        let tmp = temporary_path(&dest);
+        let file = std::fs::File::create(&tmp)?;
+        Ok(Self {
+            file,
+            rename: Some((tmp, dest)),
+        })
+    }
+
+    /// Flushes the bytes to the disk and puts them at the path.
+    pub fn commit(mut self) -> std::io::Result<()> {
+        match self.rename.take() {
+            None => self.file.flush(),
+            Some((tmp, dest)) => {
+                let done = self
+                    .file
+                    .sync_all()
+                    .and_then(|()| std::fs::rename(&tmp, &dest));
+                if done.is_err() {
+                    let _ = std::fs::remove_file(&tmp);
+                }
+                done
+            }
+        }
+    }
+}
+
+impl std::io::Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.file.write(buf)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file.flush()
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if let Some((tmp, _)) = &self.rename {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+}
+
+/// Writes `bytes` to `path` through an [`AtomicFile`].
 pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
     use std::io::Write;
-    let tmp = temporary_path(path);
-    let written = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        drop(f);
-        std::fs::rename(&tmp, path)
-    })();
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    written
+    let mut f = AtomicFile::create(path)?;
+    f.write_all(bytes)?;
+    f.commit()
 }
 
 /// A progress bar on stderr (hidden when stderr is not a terminal).

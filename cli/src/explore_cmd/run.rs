@@ -3,7 +3,7 @@ use babble::explore::Strategy;
 use clap::Args;
 
 use super::common::{
-    CliError, EnvName, ModelArgs, TestArgs, progress, schedule, simulate, temporary_path, write_out,
+    AtomicFile, CliError, EnvName, ModelArgs, TestArgs, progress, schedule, simulate, write_out,
 };
 
 /// Arguments of `babble run`.
@@ -54,15 +54,12 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let bar = progress(args.updates as u64, args.strategy.name());
     // The trace goes to a temporary file renamed when the run is done, so the
     // file named by --trace is never a part of a trace.
-    let trace_tmp = args
-        .trace
-        .as_ref()
-        .map(|p| temporary_path(std::path::Path::new(p)));
-    let mut trace = match &trace_tmp {
+    let mut trace = match &args.trace {
         None => None,
-        Some(p) => Some(std::io::BufWriter::new(std::fs::File::create(p).map_err(
-            |e| CliError::arg("--trace", format!("cannot write {}: {e}", p.display())),
-        )?)),
+        Some(p) => Some(std::io::BufWriter::new(
+            AtomicFile::create(std::path::Path::new(p))
+                .map_err(|e| CliError::arg("--trace", format!("cannot write {p}: {e}")))?,
+        )),
     };
     let record = simulate(
         args.env,
@@ -77,12 +74,10 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         trace.as_mut().map(|w| w as &mut dyn std::io::Write),
     )?;
     bar.finish_and_clear();
-    if let (Some(w), Some(tmp), Some(p)) = (trace.take(), &trace_tmp, &args.trace) {
-        let file = w
-            .into_inner()
-            .map_err(|e| CliError::arg("--trace", format!("cannot write {p}: {e}")))?;
-        file.sync_all()
-            .and_then(|()| std::fs::rename(tmp, p))
+    if let (Some(w), Some(p)) = (trace.take(), &args.trace) {
+        w.into_inner()
+            .map_err(|e| e.into_error())
+            .and_then(AtomicFile::commit)
             .map_err(|e| CliError::arg("--trace", format!("cannot write {p}: {e}")))?;
     }
     let json = serde_json::to_string_pretty(&record).map_err(CliError::failed)?;

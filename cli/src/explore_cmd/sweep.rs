@@ -141,7 +141,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         .clone()
         .unwrap_or_else(|| format!("babble-{}", spec.env.name()));
     let write = |file: &str, text: &str| {
-        std::fs::write(dir.join(file), text).map_err(|e| {
+        super::common::write_atomic(&dir.join(file), text.as_bytes()).map_err(|e| {
             CliError::arg(
                 "--dir",
                 format!("cannot write {}: {e}", dir.join(file).display()),
@@ -390,7 +390,7 @@ fn submit(dir: &Path, array: &str, old_merges: &[&str]) -> Result<(String, Strin
 fn record(dir: &Path, lines: &str) -> Result<(), CliError> {
     let mut jobs = std::fs::read_to_string(dir.join("jobs")).unwrap_or_default();
     let _ = writeln!(jobs, "{lines}");
-    std::fs::write(dir.join("jobs"), jobs)
+    super::common::write_atomic(&dir.join("jobs"), jobs.as_bytes())
         .map_err(|e| CliError::failed(format!("cannot write {}/jobs: {e}", dir.display())))
 }
 
