@@ -110,6 +110,43 @@ test('clicking a vowel on the chart plays the articulation the agent infers for 
   });
 });
 
+test('the test goals are drawn on the vowel chart, and clicking one plays what the agent says for it', async () => {
+  await withPage('audio-test-goal', VOCAL, { init: spy }, async (t) => {
+    const { page } = t;
+    await page.click('#play');
+    await until(page, (s) => s.updates >= 6);
+    await page.click('#play');
+    await settle(page);
+    const goals = await page.evaluate(() => window.__babbleTestHook.testGoalPixels());
+    assert.equal(goals.length, 30, 'the 30 goals of the paper\'s test set');
+    const vowels = await page.evaluate(() => ['i', 'ɪ', 'ɛ', 'æ', 'ʌ', 'ɑ', 'ɔ', 'ʊ', 'u', 'ɝ'].map((v) => window.__babbleTestHook.vowelPixel(v)).filter(Boolean));
+    const box = await page.$eval('#view', (c) => ({ w: c.clientWidth, h: c.clientHeight }));
+    // A goal inside the view and away from every vowel (a click near a vowel takes the vowel).
+    const far = goals
+      .map((g, i) => ({ ...g, i, gap: Math.min(...vowels.map((v) => Math.hypot(v.x - g.x, v.y - g.y))) }))
+      .filter((g) => g.x > 60 && g.x < box.w - 20 && g.y > 20 && g.y < box.h - 45)
+      .sort((a, b) => b.gap - a.gap)[0];
+    assert.ok(far && far.gap > 20, `a test goal away from the vowels: ${JSON.stringify(far)}`);
+    // The square is drawn there: the pixels around the goal hold its violet.
+    const violet = await page.evaluate(({ x, y }) => {
+      const c = document.getElementById('view');
+      const k = c.width / c.clientWidth;
+      const d = c.getContext('2d').getImageData(Math.round((x - 4) * k), Math.round((y - 4) * k), Math.round(9 * k), Math.round(9 * k)).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 0xd0) < 24 && Math.abs(d[i + 1] - 0x8c) < 24 && Math.abs(d[i + 2] - 0xff) < 24) n++;
+      return n;
+    }, far);
+    assert.ok(violet >= 4, `the square of test goal ${far.i + 1} is drawn (${violet} violet pixels)`);
+    const before = (await spied(page)).played;
+    await page.click('#view', { position: { x: far.x, y: far.y } });
+    await waitPlayed(page, before + 1);
+    assert.match(await page.textContent('#say-status'), new RegExp(`test goal ${far.i + 1} \\(F1 \\d+ Hz, F2 \\d+ Hz\\): the agent says F1 \\d+ Hz, F2 \\d+ Hz`));
+    const b = await lastPlayed(page);
+    assert.equal(b.length, fixture.samples.length);
+    assert.ok(maxDiff(b.data) > 1e-3, 'not the rest articulation');
+  });
+});
+
 test('"listen to the babbling" plays one short sound per update while the run goes, and stops when unchecked', async () => {
   await withPage('audio-babble', VOCAL, { init: spy }, async (t) => {
     const { page } = t;

@@ -1039,6 +1039,14 @@ impl Lab {
         to_js(&axes)
     }
 
+    /// The goals of the evaluation (the paper's test set: one goal drawn in each
+    /// of the reachable cells, as `babble run` draws them), row-major in S (2 per
+    /// goal): the points the learning curve's error is measured at.
+    #[wasm_bindgen(js_name = testGoals)]
+    pub fn test_goals(&self) -> Float64Array {
+        Float64Array::from(self.data.test.goals.as_slice())
+    }
+
     /// All sensory points reached so far, row-major (2 per point).
     pub fn reached(&self) -> Float64Array {
         Float64Array::from(self.session.explorer().reached())

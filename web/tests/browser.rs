@@ -382,3 +382,26 @@ fn vocal_sound(m: &[f64], f0: f64, seconds: f64, rate: f64) -> Result<Float32Arr
 fn infer(lab: &Lab, s: &[f64]) -> Result<JsValue, JsError> {
     lab.infer_motor(Float64Array::from(s).into())
 }
+
+/// `testGoals()` hands the page the paper's test set of each environment: the
+/// goals the core's evaluation measures the learning curve at (30 goals in S).
+#[wasm_bindgen_test]
+fn test_goals_are_the_evaluations_goals() {
+    use babble::env::AnyEnv;
+    use babble::eval::{Reachable, ReachableConfig};
+    for env in ["arm", "vocal"] {
+        let lab = new_lab(env, JsValue::UNDEFINED, 1.0, None).unwrap();
+        let goals = lab.test_goals().to_vec();
+        let e = AnyEnv::by_name(env).unwrap();
+        let (_, test) = Reachable::paper_test_set(&e, &ReachableConfig::default()).unwrap();
+        assert_eq!(goals.len(), 2 * ReachableConfig::default().n_goals, "{env}");
+        assert_eq!(goals, test.goals, "{env}");
+        let b = lab.sensory_bounds().to_vec();
+        for g in goals.chunks(2) {
+            assert!(
+                g[0] >= b[0] && g[0] <= b[1] && g[1] >= b[2] && g[1] <= b[3],
+                "{env}: {g:?} outside {b:?}"
+            );
+        }
+    }
+}

@@ -5,7 +5,8 @@
 //   command of the run, the rest position before the first);
 // - clicking the vowel chart plays what the agent would say for that point: the runner's
 //   Lab infers the articulation from its sensorimotor model (Lab.inferMotor, E[m | s]);
-//   a click near a Peterson & Barney vowel takes the vowel's own formants;
+//   a click near a Peterson & Barney vowel takes the vowel's own formants, one near a test
+//   goal of the evaluation (a hollow square) the goal;
 // - "listen to the babbling" plays one short sound per update of a running vocal tract,
 //   the articulation the update ended with, dropping updates while a sound still plays.
 // Silent until the user acts: the AudioContext is made (or resumed) inside the first
@@ -18,6 +19,7 @@ export const AUDIO_F0 = 120; // Hz
 export const SAY_SECONDS = 0.5; // the speaker button and the chart
 export const BABBLE_SECONDS = 0.15; // one babble per update
 const VOWEL_SNAP_PX = 14; // a click this close to a vowel takes the vowel's formants
+const TEST_GOAL_SNAP_PX = 8; // … this close to a test goal, the goal
 
 const audio = {
   /** @type {AudioContext | null} */
@@ -116,6 +118,15 @@ function chartPointAt(event) {
   }
   if (best) return best;
   const hz = (i, s) => Math.round(ax[i].center + ax[i].scale * s);
+  const goals = c.testGoals || [];
+  for (let i = 0; i + 1 < goals.length; i += 2) {
+    const p = [goals[i], goals[i + 1]];
+    const dist = Math.hypot(a * p[0] + cc * p[1] + e - x, b * p[0] + d * p[1] + f - y);
+    if (dist <= TEST_GOAL_SNAP_PX && (!best || dist < best.dist)) {
+      best = { dist, s: p, label: `test goal ${i / 2 + 1} (F1 ${hz(0, p[0])} Hz, F2 ${hz(1, p[1])} Hz)` };
+    }
+  }
+  if (best) return best;
   return { s: [s0, s1], label: `F1 ${hz(0, s0)} Hz, F2 ${hz(1, s1)} Hz` };
 }
 
@@ -167,6 +178,15 @@ export function audioOnReset() {
 }
 
 /** What the end-to-end tests read: sounds started, and where a vowel is on the chart (CSS px in #view). */
+/** Where the sensory point (s₀, s₁) is on the vocal view, CSS px from its corner (null before the first view). */
+function chartPixel(s0, s1) {
+  const c = audio.state.run.layers;
+  if (!c.bounds || !c.axes) return null;
+  const rect = $('view').getBoundingClientRect();
+  const g = viewGeometry('vocal', c.bounds, Math.max(50, Math.round(rect.width)), Math.max(50, Math.round(rect.height)), c.axes);
+  return { x: g.m[0] * s0 + g.m[2] * s1 + g.m[4], y: g.m[1] * s0 + g.m[3] * s1 + g.m[5] };
+}
+
 export function audioProbe() {
   return {
     played: audio.played,
@@ -174,12 +194,14 @@ export function audioProbe() {
     vowelPixel(name) {
       const c = audio.state.run.layers;
       const v = PB_VOWELS.find((p) => p[0] === name);
-      if (!v || !c.bounds || !c.axes) return null;
-      const rect = $('view').getBoundingClientRect();
-      const g = viewGeometry('vocal', c.bounds, Math.max(50, Math.round(rect.width)), Math.max(50, Math.round(rect.height)), c.axes);
-      const s0 = (v[1] - c.axes[0].center) / c.axes[0].scale;
-      const s1 = (v[2] - c.axes[1].center) / c.axes[1].scale;
-      return { x: g.m[0] * s0 + g.m[2] * s1 + g.m[4], y: g.m[1] * s0 + g.m[3] * s1 + g.m[5] };
+      if (!v || !c.axes) return null;
+      return chartPixel((v[1] - c.axes[0].center) / c.axes[0].scale, (v[2] - c.axes[1].center) / c.axes[1].scale);
+    },
+    testGoalPixels() {
+      const goals = audio.state.run.layers.testGoals || [];
+      const out = [];
+      for (let i = 0; i + 1 < goals.length; i += 2) out.push(chartPixel(goals[i], goals[i + 1]));
+      return out.includes(null) ? null : out;
     },
   };
 }

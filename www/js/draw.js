@@ -5,6 +5,9 @@
 // strategies' labels and colours come with the series (from Lab.strategies()).
 
 /** Peterson & Barney (1952), adult male averages, F1/F2 in Hz. @type {[string, number, number][]} */
+/** The colour of the evaluation's test goals (hollow squares). */
+export const TEST_GOAL_COLOR = '#d08cff';
+
 export const PB_VOWELS = [
   ['i', 270, 2290], ['ɪ', 390, 1990], ['ɛ', 530, 1840], ['æ', 660, 1720], ['ɑ', 730, 1090],
   ['ɔ', 570, 840], ['ʊ', 440, 1020], ['u', 300, 870], ['ʌ', 640, 1190],
@@ -165,7 +168,8 @@ function cross(ctx, x, y, r, color) {
 
 /**
  * Draws the main view. `d` holds: env, bounds, axes, density {rgba,w,h}, interest {rgba,w,h}|null,
- * reachable {rgba,w,h}|null, ellipses (Float64Array, 6 per component), joints, goal, reached.
+ * reachable {rgba,w,h}|null, ellipses (Float64Array, 6 per component), joints, goal, reached,
+ * testGoals (Float64Array, 2 per goal: the evaluation's test set in S).
  */
 export function drawView(canvas, d) {
   const { ctx, w, h } = fitCanvas(canvas);
@@ -196,6 +200,14 @@ export function drawView(canvas, d) {
       ctx.ellipse(cx, cy, Math.max(a, 1e-6), Math.max(b, 1e-6), angle, 0, 2 * Math.PI);
       ctx.restore();
       ctx.stroke();
+    }
+  }
+  if (d.testGoals && d.testGoals.length) {
+    ctx.strokeStyle = TEST_GOAL_COLOR;
+    ctx.lineWidth = 1.5;
+    for (let i = 0; i + 1 < d.testGoals.length; i += 2) {
+      const [x, y] = apply(g.m, d.testGoals[i], d.testGoals[i + 1]);
+      ctx.strokeRect(x - 3, y - 3, 6, 6);
     }
   }
   if (d.env === 'vocal') {
@@ -259,6 +271,7 @@ export function drawView(canvas, d) {
   if (d.goal) items.push(['#3cff8f', d.goalLabel || 'goal']);
   if (d.ellipses && d.ellipses.length) items.push(['#ffd23f', 'mixture, 1 σ']);
   if (d.interest) items.push(['#ff9900', 'interest']);
+  if (d.testGoals && d.testGoals.length) items.push([TEST_GOAL_COLOR, 'test goals (the error is measured there)']);
   let y = g.box.y + 12;
   for (const [c, label] of items) {
     ctx.fillStyle = 'rgba(0,0,0,0.6)';

@@ -22,8 +22,8 @@ import { PRESETS, presetNamed, presetOf } from './presets.js';
 
 const MAX_AREA_CM2 = 10; // the widest section the area-function view shows at full width
 const CAPTIONS = {
-  arm: 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross) and arm.',
-  vocal: 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue). Click the chart to hear what the agent says there.',
+  arm: 'Hand positions reached (white density), interest distribution over goals (heat map, Fig. 2), current goal (green cross), the test goals the error is measured at (violet squares) and arm.',
+  vocal: 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue), the test goals the error is measured at (violet squares). Click the chart to hear what the agent says there.',
 };
 
 installTestHook(state);
@@ -221,7 +221,7 @@ function onView(v) {
   const run = state.run;
   run.runner.postMessage({ type: 'view' });
   const c = run.layers;
-  for (const k of ['density', 'joints', 'area', 'interest', 'ellipses', 'reachable', 'bounds', 'sensoryBounds', 'axes']) {
+  for (const k of ['density', 'joints', 'area', 'interest', 'ellipses', 'reachable', 'bounds', 'sensoryBounds', 'axes', 'testGoals']) {
     if (v[k] !== undefined) c[k] = v[k];
   }
   if (v.fig2) {
@@ -353,6 +353,7 @@ function render() {
     goal: snap.goal && snap.competence !== null && (info.goal || info.active) ? snap.goal : null,
     goalLabel: info.goal ? 'current goal' : 'prediction of s',
     reached: snap.reached,
+    testGoals: c.testGoals,
   });
   if (snap.env === 'vocal') drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
   drawCurve(false);

@@ -213,6 +213,7 @@ function sendView() {
       view.bounds = lab.displayBounds();
       view.sensoryBounds = lab.sensoryBounds();
       view.axes = lab.sensoryAxes();
+      view.testGoals = lab.testGoals();
       run.statics = false;
     }
     if (run.fig2Pending.length) {

@@ -55,5 +55,9 @@ export function installTestHook(state) {
     vowelPixel(name) {
       return audioProbe().vowelPixel(name);
     },
+    /** Where the evaluation's test goals are on the vocal view, CSS px (null before the first view). */
+    testGoalPixels() {
+      return audioProbe().testGoalPixels();
+    },
   });
 }
