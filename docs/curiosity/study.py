@@ -222,7 +222,7 @@ def model_table():
     lines = ["| env | box | strategy | gmm error | nn error | gmm: Δ vs random (95 % CI) | nn: Δ vs random (95 % CI) |",
              "|---|---|---|---|---|---|---|"]
     for env in ENVS:
-        for scale in (1,):
+        for scale in (1, 4):
             runs = {"gmm": (load("confirm", env, "random", scale), load("confirm", env, "mix20", scale)),
                     "nn": (load("model", env, "random-nn", scale), load("model", env, "mix20-nn", scale))}
             strats = ["actuator-random", "actuator-riac", "sagg-random", "sagg-riac"] if scale == 1 else ["sagg-random", "sagg-riac"]
@@ -257,7 +257,7 @@ def main():
         stage_runs("fresh", sys.argv[2:], 10, 10, 500, scales=[1, 4])
     elif what == "model":
         for env in sys.argv[2:] or ENVS:
-            for scale in (1,):
+            for scale in (1, 4):
                 rand = ["sagg-random"] if scale != 1 else ["actuator-random", "sagg-random"]
                 act = ["sagg-riac"] if scale != 1 else ["actuator-riac", "sagg-riac"]
                 compare("model", env, "random-nn", scale, rand, 10, 0, 500)
