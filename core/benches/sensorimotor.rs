@@ -37,30 +37,39 @@ fn per_iteration(model: &str, strategy: Strategy, repeats: usize) -> f64 {
 }
 
 /// µs per nearest-neighbour inverse query with `n` points stored: through the
-/// tree on S, and by a scan (a query space with no tree: one motor and one sensory dimension).
-fn query(n: usize) -> (f64, f64) {
+/// tree on S for goals among the points and for goals far outside them (on a
+/// circle of radius 3.2, four times the first: a choice box ×4), and by a scan
+/// (a query space with no tree: one motor and one sensory dimension).
+fn query(n: usize) -> (f64, f64, f64) {
     let mut e = explorer("nn", Strategy::ActuatorRandom, 7);
     e.run(n).unwrap();
     let model = e.sensorimotor_model();
     let md = e.env().motor_dim();
     let s_dims = [md, md + 1];
     let m_dims: Vec<usize> = (0..md).collect();
-    let goals: Vec<[f64; 2]> = (0..1000)
-        .map(|i| {
-            let t = i as f64 / 1000.0;
-            [0.8 * (7.0 * t).cos(), 0.8 * (5.0 * t).sin()]
-        })
-        .collect();
+    let circle = |r: f64| -> Vec<[f64; 2]> {
+        (0..1000)
+            .map(|i| {
+                let t = i as f64 / 1000.0;
+                [r * (7.0 * t).cos(), r * (5.0 * t).sin()]
+            })
+            .collect()
+    };
+    let goals = circle(0.8);
     let mut m = vec![0.0; md];
-    let reps = 5;
-    let t = Instant::now();
-    for _ in 0..reps {
-        for g in &goals {
-            model.infer(&s_dims, g, &m_dims, &mut m).unwrap();
-            black_box(&m);
+    let mut through_tree = |goals: &[[f64; 2]]| {
+        let reps = 5;
+        let t = Instant::now();
+        for _ in 0..reps {
+            for g in goals {
+                model.infer(&s_dims, g, &m_dims, &mut m).unwrap();
+                black_box(&m);
+            }
         }
-    }
-    let tree = t.elapsed().as_secs_f64() * 1e6 / (reps * goals.len()) as f64;
+        t.elapsed().as_secs_f64() * 1e6 / (reps * goals.len()) as f64
+    };
+    let tree = through_tree(&goals);
+    let far = through_tree(&circle(3.2));
     let scan_dims = [0, md];
     let out: Vec<usize> = (1..md).chain([md + 1]).collect();
     let mut y = vec![0.0; out.len()];
@@ -70,7 +79,7 @@ fn query(n: usize) -> (f64, f64) {
         model.infer(&scan_dims, g, &out, &mut y).unwrap();
         black_box(&y);
     }
-    (tree, t.elapsed().as_secs_f64() * 1e6 / scans as f64)
+    (tree, far, t.elapsed().as_secs_f64() * 1e6 / scans as f64)
 }
 
 fn main() {
@@ -84,11 +93,11 @@ fn main() {
         })
         .map(|(m, s)| (m, s, per_iteration(m, s, if m == "lwlr" { 1 } else { 3 })))
         .collect();
-    let queries: Vec<(usize, f64, f64)> = [1_000, 10_000, 100_000]
+    let queries: Vec<(usize, f64, f64, f64)> = [1_000, 10_000, 100_000]
         .into_iter()
         .map(|n| {
-            let (t, s) = query(n);
-            (n, t, s)
+            let (t, f, s) = query(n);
+            (n, t, f, s)
         })
         .collect();
     if json {
@@ -98,7 +107,7 @@ fn main() {
             .collect();
         let q: Vec<String> = queries
             .iter()
-            .map(|(n, t, s)| format!("\"{n}\":[{t},{s}]"))
+            .map(|(n, t, _, s)| format!("\"{n}\":[{t},{s}]"))
             .collect();
         println!(
             "{{\"us_per_iteration\":{{{}}},\"nn_query_us\":{{{}}}}}",
@@ -113,8 +122,11 @@ fn main() {
         println!("{m:<6} {:<16} {t:>13.2}", s.paper_name());
     }
     println!("nearest-neighbour inverse query, arm data (µs)");
-    println!("{:>8} {:>10} {:>10}", "points", "k-d tree", "scan");
-    for (n, t, s) in &queries {
-        println!("{n:>8} {t:>10.3} {s:>10.1}");
+    println!(
+        "{:>8} {:>10} {:>16} {:>10}",
+        "points", "k-d tree", "tree, far goals", "scan"
+    );
+    for (n, t, f, s) in &queries {
+        println!("{n:>8} {t:>10.3} {f:>16.3} {s:>10.1}");
     }
 }
