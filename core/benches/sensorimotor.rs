@@ -68,6 +68,7 @@ fn query(n: usize) -> (f64, f64, f64) {
         }
         t.elapsed().as_secs_f64() * 1e6 / (reps * goals.len()) as f64
     };
+    through_tree(&goals[..1]); // the first query builds the tree (the model builds it when first asked)
     let tree = through_tree(&goals);
     let far = through_tree(&circle(3.2));
     let scan_dims = [0, md];

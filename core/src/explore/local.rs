@@ -25,11 +25,14 @@
 //! Neighbours come from exact k-d trees with a bounding box on every node
 //! ([`Index`]), one per set of query dimensions the explorer and the evaluator
 //! use (M, S and the choice space), grown by insertion (the logarithmic method:
-//! trees of 32 × 2ʲ points, merged two by two). A query on another set of
+//! trees of 32 × 2ʲ points, merged two by two) and brought up to date when
+//! queried, so that a tree nobody asks for — M under goal babbling — is never
+//! built. A query on another set of
 //! dimensions scans all points; both are exact and order the neighbours by
 //! distance, then by index.
 use alloc::vec;
 use alloc::vec::Vec;
+use core::cell::{RefCell, RefMut};
 
 use super::config::SmModelKind;
 use crate::{Error, Prng, fill_standard_normal};
@@ -131,11 +134,16 @@ impl Tree {
         // Split on the axes in turn, at the median.
         let axis = depth % d;
         let mid = lo + (hi - lo) / 2;
-        order[lo..hi].select_nth_unstable_by(mid - lo, |&x, &y| {
-            coords[x * d + axis]
-                .total_cmp(&coords[y * d + axis])
-                .then(ids[x].cmp(&ids[y]))
-        });
+        // The median by (coordinate, index), selected among contiguous keys.
+        let mut keys: Vec<(f64, usize, usize)> = order[lo..hi]
+            .iter()
+            .map(|&i| (coords[i * d + axis], ids[i], i))
+            .collect();
+        keys.select_nth_unstable_by(mid - lo, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        for (o, k) in order[lo..hi].iter_mut().zip(&keys) {
+            *o = k.2;
+        }
+        drop(keys);
         let l = self.split(coords, ids, order, (lo, mid), depth + 1);
         let r = self.split(coords, ids, order, (mid, hi), depth + 1);
         self.nodes[node].children = Some((l, r));
@@ -230,6 +238,8 @@ struct Index {
     buffer_ids: Vec<usize>,
     /// Largest first.
     trees: Vec<Tree>,
+    /// Points inserted.
+    count: usize,
 }
 
 impl Index {
@@ -239,10 +249,12 @@ impl Index {
             buffer: Vec::new(),
             buffer_ids: Vec::new(),
             trees: Vec::new(),
+            count: 0,
         }
     }
 
     fn push(&mut self, point: &[f64], index: usize) {
+        self.count += 1;
         let d = self.dims.len();
         self.buffer.extend(self.dims.iter().map(|&a| point[a]));
         self.buffer_ids.push(index);
@@ -291,7 +303,9 @@ pub(crate) struct Local {
     sigma_explo: Vec<f64>,
     motor_bounds: Vec<(f64, f64)>,
     data: Vec<f64>,
-    indexes: Vec<Index>,
+    /// Built when first asked (a model queried only on S never builds its tree on M),
+    /// then kept up to date at each query.
+    indexes: Vec<RefCell<Index>>,
     ready: bool,
     noise: Vec<f64>,
 }
@@ -306,7 +320,10 @@ impl Clone for Local {
             &self
                 .indexes
                 .iter()
-                .map(|i| i.dims.as_slice())
+                .map(|i| i.borrow().dims.clone())
+                .collect::<Vec<_>>()
+                .iter()
+                .map(Vec::as_slice)
                 .collect::<Vec<_>>(),
         );
         for p in self.data.chunks_exact(self.dim) {
@@ -328,13 +345,13 @@ impl Local {
         let dim = motor_dim + sensory_dim;
         let m: Vec<usize> = (0..motor_dim).collect();
         let s: Vec<usize> = (motor_dim..dim).collect();
-        let mut indexes: Vec<Index> = Vec::new();
+        let mut indexes: Vec<RefCell<Index>> = Vec::new();
         for dims in [m.as_slice(), s.as_slice()]
             .into_iter()
             .chain(index_dims.iter().copied())
         {
-            if !indexes.iter().any(|i| i.dims == dims) {
-                indexes.push(Index::new(dims));
+            if !indexes.iter().any(|i| i.borrow().dims == dims) {
+                indexes.push(RefCell::new(Index::new(dims)));
             }
         }
         Local {
@@ -366,10 +383,6 @@ impl Local {
         }
         self.data.extend_from_slice(m);
         self.data.extend_from_slice(s);
-        let p = &self.data[n * self.dim..];
-        for ix in &mut self.indexes {
-            ix.push(p, n);
-        }
     }
 
     /// `true` once two distinct s have been observed.
@@ -381,11 +394,20 @@ impl Local {
         &self.data[i * self.dim..(i + 1) * self.dim]
     }
 
+    /// `ix` with every stored point inserted.
+    fn caught_up<'a>(&self, ix: &'a RefCell<Index>) -> RefMut<'a, Index> {
+        let mut ix = ix.borrow_mut();
+        for i in ix.count..self.len() {
+            ix.push(self.point(i), i);
+        }
+        ix
+    }
+
     /// Up to `k` neighbours of `x` (on `in_dims`), nearest first: through
     /// the index on those dimensions, or a scan of every point.
     fn neighbours(&self, in_dims: &[usize], x: &[f64], k: usize, out: &mut Vec<(f64, usize)>) {
-        if let Some(ix) = self.indexes.iter().find(|i| i.dims == in_dims) {
-            ix.k_nearest(x, k, out);
+        if let Some(ix) = self.indexes.iter().find(|i| i.borrow().dims == in_dims) {
+            self.caught_up(ix).k_nearest(x, k, out);
         } else {
             brute_force(&self.data, self.dim, in_dims, x, k, out);
         }
@@ -825,6 +847,7 @@ mod tests {
         let (mut a, mut b) = (Vec::new(), Vec::new());
         assert_eq!(l.indexes.len(), 3, "M, S and the mixed space");
         for ix in &l.indexes {
+            let ix = l.caught_up(ix);
             for _ in 0..200 {
                 let x: Vec<f64> = ix
                     .dims
