@@ -825,15 +825,12 @@ fn setting_any_field_to_any_number() {
     assert!(n >= 1);
 }
 
-/// A non-parametric model with one stored (m, s) after its first update
-/// (sm_step = 1) was not yet "fitted" (two distinct s are needed to leave the
-/// random bootstrap), so the run's first evaluation failed half-way through
-/// `step`; it now infers from the points stored.
-#[test]
-fn regression_a_local_model_is_evaluated_after_its_first_update() {
+/// An arm of `joints` joints and a test set of `n_goals` goals from 20
+/// random commands on a 2 × 2 grid: the smallest task of the regressions.
+fn small_arm_task(joints: usize, n_goals: usize) -> (AnyEnv, Reachable, babble::eval::TestSet) {
     let env = AnyEnv::Arm(
         Arm::new(ArmConfig {
-            n_joints: 2,
+            n_joints: joints,
             ..ArmConfig::default()
         })
         .unwrap(),
@@ -841,10 +838,20 @@ fn regression_a_local_model_is_evaluated_after_its_first_update() {
     let test = ReachableConfig {
         samples: 20,
         bins: 2,
-        n_goals: 2,
+        n_goals,
         seed: 0,
     };
     let (reachable, goals) = Reachable::paper_test_set(&env, &test).unwrap();
+    (env, reachable, goals)
+}
+
+/// A non-parametric model with one stored (m, s) after its first update
+/// (sm_step = 1) was not yet "fitted" (two distinct s are needed to leave the
+/// random bootstrap), so the run's first evaluation failed half-way through
+/// `step`; it now infers from the points stored.
+#[test]
+fn regression_a_local_model_is_evaluated_after_its_first_update() {
+    let (env, reachable, goals) = small_arm_task(2, 2);
     for model in SM_MODEL_NAMES.iter().filter(|&&m| m != "gmm") {
         let mut c = Config::for_strategy(Explore::ActuatorRandom);
         (c.sensorimotor.k_sm, c.sensorimotor.sm_step) = (1, 1);
@@ -863,20 +870,7 @@ fn regression_a_local_model_is_evaluated_after_its_first_update() {
 /// refused by the configuration, and the smallest accepted value runs.
 #[test]
 fn regression_one_point_components_need_a_regularisation() {
-    let env = AnyEnv::Arm(
-        Arm::new(ArmConfig {
-            n_joints: 1,
-            ..ArmConfig::default()
-        })
-        .unwrap(),
-    );
-    let test = ReachableConfig {
-        samples: 20,
-        bins: 2,
-        n_goals: 1,
-        seed: 0,
-    };
-    let (reachable, goals) = Reachable::paper_test_set(&env, &test).unwrap();
+    let (env, reachable, goals) = small_arm_task(1, 1);
     let mut c = Config::for_strategy(Explore::ActuatorRandom);
     (c.sensorimotor.k_sm, c.sensorimotor.sm_step) = (1, 1);
     c.sensorimotor.reg_covar = 0.0;
@@ -908,20 +902,7 @@ fn regression_one_point_components_need_a_regularisation() {
 /// the factor must lie in `CHOICE_SCALE_RANGE`, whose ends run.
 #[test]
 fn regression_a_choice_box_too_wide_to_condition_on() {
-    let env = AnyEnv::Arm(
-        Arm::new(ArmConfig {
-            n_joints: 1,
-            ..ArmConfig::default()
-        })
-        .unwrap(),
-    );
-    let test = ReachableConfig {
-        samples: 20,
-        bins: 2,
-        n_goals: 1,
-        seed: 0,
-    };
-    let (reachable, goals) = Reachable::paper_test_set(&env, &test).unwrap();
+    let (env, reachable, goals) = small_arm_task(1, 1);
     let (lo, hi) = babble::explore::CHOICE_SCALE_RANGE;
     let schedule = Schedule::new(4, 1).unwrap();
     for strategy in [Explore::ActuatorRandom, Explore::SaggRiac] {

@@ -92,7 +92,8 @@ impl Tree {
             nodes: Vec::new(),
             boxes: Vec::new(),
         };
-        t.split(coords, ids, &mut order, (0, ids.len()), 0);
+        let mut keys = Vec::with_capacity(ids.len());
+        t.split(coords, ids, &mut order, &mut keys, (0, ids.len()), 0);
         for &i in &order {
             t.coords.extend_from_slice(&coords[i * d..(i + 1) * d]);
             t.ids.push(ids[i]);
@@ -101,11 +102,13 @@ impl Tree {
     }
 
     /// Makes the node of `order[lo..hi]` (and its subtree); returns its number.
+    /// `keys` is room for the median's selection, reused by every node.
     fn split(
         &mut self,
         coords: &[f64],
         ids: &[usize],
         order: &mut [usize],
+        keys: &mut Vec<(f64, usize, usize)>,
         (lo, hi): (usize, usize),
         depth: usize,
     ) -> usize {
@@ -135,17 +138,18 @@ impl Tree {
         let axis = depth % d;
         let mid = lo + (hi - lo) / 2;
         // The median by (coordinate, index), selected among contiguous keys.
-        let mut keys: Vec<(f64, usize, usize)> = order[lo..hi]
-            .iter()
-            .map(|&i| (coords[i * d + axis], ids[i], i))
-            .collect();
+        keys.clear();
+        keys.extend(
+            order[lo..hi]
+                .iter()
+                .map(|&i| (coords[i * d + axis], ids[i], i)),
+        );
         keys.select_nth_unstable_by(mid - lo, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-        for (o, k) in order[lo..hi].iter_mut().zip(&keys) {
+        for (o, k) in order[lo..hi].iter_mut().zip(keys.iter()) {
             *o = k.2;
         }
-        drop(keys);
-        let l = self.split(coords, ids, order, (lo, mid), depth + 1);
-        let r = self.split(coords, ids, order, (mid, hi), depth + 1);
+        let l = self.split(coords, ids, order, keys, (lo, mid), depth + 1);
+        let r = self.split(coords, ids, order, keys, (mid, hi), depth + 1);
         self.nodes[node].children = Some((l, r));
         // An inner node's box: the union of its children's.
         for a in 0..d {
