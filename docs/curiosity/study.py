@@ -8,6 +8,9 @@
     python3 docs/curiosity/study.py svg V…     # Fig. 4-style SVGs of the confirmation (random + V)
     python3 docs/curiosity/study.py model [E…] # the model factor: random and default active strategies with nn, 10 seeds x 500 updates, box x1 (env E: default both)
     python3 docs/curiosity/study.py report     # the tables of docs/curiosity.md from the JSON
+    python3 docs/curiosity/study.py choose V…  # the protocol's choice: V and random, seeds 0-19 x 500 updates, box x1, x2, x4
+    python3 docs/curiosity/study.py holdout V… # the protocol's confirmation on fresh seeds 20-39, box x1 and x4
+    python3 docs/curiosity/study.py protocol STAGE V…  # the protocol's table of a stage from the stored runs
 
 Each `babble compare` call writes docs/curiosity/runs/<stage>-<env>-<variant>-x<scale>.json
 (summaries and per-run curves are regenerated bit for bit by the same command). Paired
@@ -57,14 +60,23 @@ VARIANTS = {
     # the model factor: the random strategies and the default (mix20) with the nearest-neighbour model
     "random-nn": ["--sm-model", "nn"],
     "mix20-nn": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--sm-model", "nn"],
+    # the reach gate (docs/explore.md): the competence of a goal far from every reached cell is 0
+    "reach25": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--reach-cells", "25", "--reach-radius", "1"],
+    "reach50": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--reach-cells", "50", "--reach-radius", "1"],
+    "reach100": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--reach-cells", "100", "--reach-radius", "1"],
+    "reach50-r0": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--reach-cells", "50", "--reach-radius", "0"],
+    "reach50-paper": ["--interest", "paper", "--reach-cells", "50", "--reach-radius", "1"],
 }
+# The variants that change nothing when X = M (the reach gate gates the sensory part of X):
+# their motor runs would be the default's bit for bit, so only SAGG-RIAC is run.
+GOAL_ONLY = {"reach25", "reach50", "reach100", "reach50-r0", "reach50-paper"}
 ROUND1 = ["paper", "authors-2014", "abs-cov", "pos-corr", "window-end", "marginal", "zscore", "mix30", "tree", "discretized"]
 ROUND2 = ["mix20", "marginal-mix20", "pos-corr-mix20", "authors-mix20"]
 ENVS = ["arm", "vocal"]
 SCALES = [1, 2, 4]
 # t quantiles (0.975) for n - 1 degrees of freedom
 T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
-        10: 2.228, 14: 2.145, 19: 2.093}
+        10: 2.228, 14: 2.145, 19: 2.093, 29: 2.045, 39: 2.023}
 
 
 def path(stage, env, variant, scale):
@@ -245,6 +257,113 @@ def model_table():
     return "\n".join(lines)
 
 
+# The protocol (docs/curiosity.md, "How claims are tested"): the seed is the unit, a claim is
+# a paired difference with its 95 % interval over 20 seeds; variants are chosen on seeds 0-19
+# (stage `choose`) and the choice is confirmed once on fresh seeds 20-39 (stage `holdout`).
+PROTOCOL = {"choose": (20, 0), "holdout": (20, 20)}
+MARGIN = 0.05  # non-inferiority: the interval's upper end below 5 % of the random strategy's error
+
+
+def protocol_runs(stage, variants, scales):
+    seeds, first = PROTOCOL[stage]
+    for env in ENVS:
+        for scale in scales:
+            strat = ["actuator-random", "sagg-random"] if scale == 1 else ["sagg-random"]
+            compare(stage, env, "random", scale, strat, seeds, first, 500)
+            for v in variants:
+                goal_only = v in GOAL_ONLY or scale != 1
+                strat = ["sagg-riac"] if goal_only else ["actuator-riac", "sagg-riac"]
+                compare(stage, env, v, scale, strat, seeds, first, 500)
+
+
+def verdict(d, ref):
+    """better / worse / not worse / inconclusive, for paired differences d (active - random)
+    and the random strategy's mean error ref."""
+    m, h = mean_ci(d)
+    if m + h < 0:
+        return "better"
+    if m - h > 0:
+        return "worse"
+    if m + h < MARGIN * ref:
+        return "not worse"
+    return "inconclusive"
+
+
+def per_seed(mine, base, f):
+    """[f(active run) - f(random run)] over the seeds both have."""
+    return [f(mine[k]) - f(base[k]) for k in sorted(mine) if k in base]
+
+
+def goal_shares(run):
+    """(reachable share, x<0 share in updates 1-100, x<0 share in updates 301-500) of a run's goals."""
+    g = run.get("goals")
+    if not g or not sum(g["goals"]):
+        return None
+    late_n = sum(g["goals"][3:5])
+    return (sum(g["reachable"]) / sum(g["goals"]),
+            g["first_below_zero"][0] / max(1, g["goals"][0]),
+            sum(g["first_below_zero"][3:5]) / max(1, late_n))
+
+
+def protocol_table(stage, variants):
+    seeds, first = PROTOCOL[stage]
+    out = [f"Seeds {first}–{first + seeds - 1}, 500 updates; Δ = active − random on the same seed, "
+           f"mean ± 95 % half-interval; verdict: better (interval < 0), worse (> 0), not worse "
+           f"(upper end < {MARGIN:.0%} of the random error), else inconclusive.\n",
+           "| env | box | variant | strategy | random error | active error | Δ final | verdict | Δ at 100 | verdict at 100 | Δ coverage | goals reachable: active / random (Δ) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for env in ENVS:
+        for scale in SCALES:
+            base = load(stage, env, "random", scale)
+            if not base:
+                continue
+            for v in variants:
+                runs = load(stage, env, v, scale)
+                for s in ("actuator-riac", "sagg-riac"):
+                    ref = s.replace("riac", "random")
+                    mine = {k[1]: r for k, r in runs.items() if k[0] == s}
+                    rb = {k[1]: r for k, r in base.items() if k[0] == ref}
+                    if not mine or not rb:
+                        continue
+                    e_r = sum(at(rb[k], 500) for k in rb) / len(rb)
+                    e_a = sum(at(mine[k], 500) for k in mine) / len(mine)
+                    e100 = sum(at(rb[k], 100) for k in rb) / len(rb)
+                    d = per_seed(mine, rb, lambda r: at(r, 500))
+                    d100 = per_seed(mine, rb, lambda r: at(r, 100))
+                    dc = per_seed(mine, rb, lambda r: r["curves"]["coverage"][-1])
+                    cells = [env, f"×{scale}", v, s.upper(), f"{e_r:.4f}", f"{e_a:.4f}",
+                             fmt(*mean_ci(d)), verdict(d, e_r), fmt(*mean_ci(d100)), verdict(d100, e100),
+                             fmt(*mean_ci(dc))]
+                    if s == "sagg-riac" and goal_shares(next(iter(mine.values()))):
+                        ga = [goal_shares(mine[k])[0] for k in sorted(mine)]
+                        gr = [goal_shares(rb[k])[0] for k in sorted(rb)]
+                        dg = per_seed(mine, rb, lambda r: goal_shares(r)[0])
+                        cells.append(f"{sum(ga)/len(ga):.3f} / {sum(gr)/len(gr):.3f} ({fmt(*mean_ci(dg))})")
+                    else:
+                        cells.append("–")
+                    out.append("| " + " | ".join(cells) + " |")
+    # Fig. 2 on the arm: where the goals go, per seed.
+    out += ["\nFig. 2 on the arm (box ×1): the share of SAGG-RIAC's goals with x < 0 (behind the base), "
+            "per seed: in updates 1–100 minus SAGG-RANDOM's (uniform goals), and its rise from updates "
+            "1–100 to 301–500.\n",
+            "| variant | x<0 in 1–100: active / random | Δ vs random in 1–100 | x<0 in 301–500 | rise 1–100 → 301–500 | seeds that rise |",
+            "|---|---|---|---|---|---|"]
+    base = load(stage, "arm", "random", 1)
+    rb = {k[1]: r for k, r in base.items() if k[0] == "sagg-random"}
+    for v in variants:
+        mine = {k[1]: r for k, r in load(stage, "arm", v, 1).items() if k[0] == "sagg-riac"}
+        if not mine or not rb:
+            continue
+        early = [goal_shares(mine[k])[1] for k in sorted(mine)]
+        late = [goal_shares(mine[k])[2] for k in sorted(mine)]
+        early_r = [goal_shares(rb[k])[1] for k in sorted(rb)]
+        de = per_seed(mine, rb, lambda r: goal_shares(r)[1])
+        rise = [b - a for a, b in zip(early, late)]
+        out.append(f"| {v} | {sum(early)/len(early):.3f} / {sum(early_r)/len(early_r):.3f} | {fmt(*mean_ci(de))} | "
+                   f"{sum(late)/len(late):.3f} | {fmt(*mean_ci(rise))} | {sum(1 for r in rise if r > 0)} of {len(rise)} |")
+    return "\n".join(out)
+
+
 def main():
     what = sys.argv[1] if len(sys.argv) > 1 else "report"
     if what == "screen":
@@ -263,6 +382,13 @@ def main():
                 compare("model", env, "random-nn", scale, rand, 10, 0, 500)
                 compare("model", env, "mix20-nn", scale, act, 10, 0, 500)
         print(model_table())
+    elif what in PROTOCOL:
+        # choose V... / holdout V...: the protocol's stages (box x1, x2, x4; x2 only when choosing)
+        protocol_runs(what, sys.argv[2:], SCALES if what == "choose" else [1, 4])
+        print(protocol_table(what, sys.argv[2:]))
+    elif what == "protocol":
+        # protocol STAGE V...: the protocol's table from the stored runs
+        print(protocol_table(sys.argv[2], sys.argv[3:]))
     elif what == "svg":
         # Fig. 4-style plots of the confirmation: the random strategies with each variant.
         for env in ENVS:

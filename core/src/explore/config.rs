@@ -281,6 +281,16 @@ pub struct InterestConfig {
     /// draws x uniformly in the bounds of X instead of from p(X | ω_I) — the random-exploration share that SAGG-RIAC
     /// implementations (Baranes & Oudeyer 2013) mix in. In [0, 1]. Key `interest_uniform_mix`.
     pub uniform_mix: f64,
+    /// **Not in the paper** (the paper: 0 = off): the reach gate's cells per
+    /// sensory dimension of X ([`reach`](super::reach)). With `n` > 0 a grid of
+    /// n cells per dimension over the goal box records every observed s, and
+    /// a goal with no reached cell within `reach_radius` cells enters the
+    /// interest model with competence 0. Ignored when X has no sensory
+    /// dimension. Key `reach_cells`.
+    pub reach_cells: usize,
+    /// The reach gate's radius in cells (Chebyshev distance; 1 = the goal's
+    /// cell and its neighbours). Key `reach_radius`.
+    pub reach_radius: usize,
 }
 
 /// The interest models of the active strategies.
@@ -342,6 +352,7 @@ impl InterestConfig {
             model: InterestModelKind::GmmProgress,
             gmm: GmmProgressOptions::default(),
             uniform_mix: 0.0,
+            reach_cells: 0,
             ..InterestConfig::default()
         }
     }
@@ -366,6 +377,8 @@ impl Default for InterestConfig {
             reg_covar: 1e-6,
             max_draws: 100,
             uniform_mix: DEFAULT_UNIFORM_MIX,
+            reach_cells: DEFAULT_REACH_CELLS,
+            reach_radius: 1,
         }
     }
 }
@@ -395,6 +408,12 @@ pub const CHOICE_SCALE_RANGE: (f64, f64) = (1e-6, 1e6);
 
 /// The uniform share of babble's default interest model.
 pub const DEFAULT_UNIFORM_MIX: f64 = 0.2;
+
+/// The reach gate's cells per dimension in babble's default (0: off).
+pub const DEFAULT_REACH_CELLS: usize = 0;
+
+/// The most cells per dimension `reach_cells` accepts.
+pub const MAX_REACH_CELLS: usize = 100_000;
 
 impl Default for Config {
     fn default() -> Self {
@@ -587,6 +606,22 @@ pub const FIELDS: &[Field] = {
             false,
         ),
         field(
+            "reach_cells",
+            "interest.reach_cells",
+            Count,
+            "reach cells",
+            "reach gate: cells per sensory dimension of the goal box; a goal with no reached cell nearby has competence 0 for the interest model [paper: 0 = off]",
+            false,
+        ),
+        field(
+            "reach_radius",
+            "interest.reach_radius",
+            Count,
+            "reach radius",
+            "reach gate: how many cells around a goal's cell count as near [1]",
+            false,
+        ),
+        field(
             "interest_model",
             "interest.model",
             Choice(INTEREST_NAMES),
@@ -692,6 +727,8 @@ impl Config {
             "im_reg_covar" => i.reg_covar,
             "interest_max_draws" => i.max_draws as f64,
             "interest_uniform_mix" => i.uniform_mix,
+            "reach_cells" => i.reach_cells as f64,
+            "reach_radius" => i.reach_radius as f64,
             "choice_scale" => self.choice_scale,
             _ => return None,
         })
@@ -739,7 +776,8 @@ impl Config {
             ("interest_model", "discretized") => i.model = InterestModelKind::Discretized,
             ("interest_model", "paper") => {
                 let p = InterestConfig::paper();
-                (i.model, i.gmm, i.uniform_mix) = (p.model, p.gmm, p.uniform_mix);
+                (i.model, i.gmm, i.uniform_mix, i.reach_cells) =
+                    (p.model, p.gmm, p.uniform_mix, p.reach_cells);
             }
             ("interest_model", _) => {
                 i.model = InterestModelKind::GmmProgress;
@@ -798,6 +836,8 @@ impl Config {
             "im_reg_covar" => i.reg_covar = value,
             "interest_max_draws" => i.max_draws = count()?,
             "interest_uniform_mix" => i.uniform_mix = value,
+            "reach_cells" => i.reach_cells = count()?,
+            "reach_radius" => i.reach_radius = count()?,
             "choice_scale" => self.choice_scale = value,
             _ => return Err(Error::param(f.key, "give a name, not a number")),
         }
@@ -827,6 +867,16 @@ impl Config {
         at_most("sm_max_iter", s.max_iter, MAX_EM_ITER)?;
         at_most("im_max_iter", i.max_iter, MAX_EM_ITER)?;
         at_most("interest_max_draws", i.max_draws, MAX_DRAWS)?;
+        at_most("reach_cells", i.reach_cells, MAX_REACH_CELLS)?;
+        if i.reach_cells > 0 && i.reach_radius >= i.reach_cells {
+            return Err(Error::param(
+                "reach_radius",
+                format!(
+                    "is {}: the radius must be smaller than reach_cells = {} (a radius that spans the grid gates nothing)",
+                    i.reach_radius, i.reach_cells
+                ),
+            ));
+        }
         rate("alpha_start", s.alpha_start)?;
         rate("alpha_end", s.alpha_end)?;
         if !(s.reg_covar.is_finite() && s.reg_covar >= MIN_SM_REG_COVAR) {
@@ -927,6 +977,10 @@ impl Config {
             }
         }
         let x_dims = self.choice_dims(motor_dim, sensory_dim);
+        if self.interest.reach_cells > 0 {
+            let gated = x_dims.iter().filter(|&&d| d >= motor_dim).count();
+            super::reach::check_size(self.interest.reach_cells, gated)?;
+        }
         Ok(ValidConfig {
             config: self,
             motor_dim,

@@ -25,7 +25,7 @@
 //!   mixture p(X | ω_I) (see [`interest`]). A draw outside the bounds of X is
 //!   redrawn, at most [`InterestConfig::max_draws`] times in total, then the
 //!   last draw is clipped (both counted in [`InterestCounters`]).
-//!   [`InterestConfig::uniform_mix`] (default 0, not in the paper) replaces
+//!   [`InterestConfig::uniform_mix`] (default 0.2, not in the paper) replaces
 //!   that share of the active strategies' draws by uniform ones.
 //! - Line 4: y is *sampled* (not the regression mean) from the conditional
 //!   mixture p(Y | x, ω_SM), through a [`Conditioner`] precomputed once per
@@ -41,7 +41,9 @@
 //!   update with α = [`learning_rate`]`(α_start, α_end, planned_updates, u)`
 //!   ([`SensorimotorModel`]).
 //! - Line 8: (t, x, c) is appended to the interest window; after each
-//!   sensorimotor update the active strategies refit ω_I.
+//!   sensorimotor update the active strategies refit ω_I. With the reach
+//!   gate ([`reach`], `reach_cells` > 0; not in the paper) the c of a goal
+//!   far from every reached cell is 0 there.
 //!
 //! # Bootstrap (our choice; the paper is silent)
 //! Before the first sensorimotor update there is no model to infer y from.
@@ -71,6 +73,7 @@ pub mod discretized;
 pub mod interest;
 pub mod local;
 mod progress;
+pub mod reach;
 mod schedule;
 mod sensorimotor;
 pub mod tree;
@@ -178,6 +181,9 @@ pub struct Explorer<E: Environment> {
     /// The region-based interest model (`tree`, `discretized`), which learns from
     /// every outcome instead of after each update.
     region: Option<alloc::boxed::Box<dyn RegionInterest>>,
+    /// The reach gate of the competence the interest model learns from
+    /// (`reach_cells` > 0, active strategies with a sensory part in X).
+    reach: Option<reach::ReachGrid>,
     reached: Vec<f64>,
     step: Step,
     has_step: bool,
@@ -243,6 +249,17 @@ impl<E: Environment> Explorer<E> {
                 )?,
             )),
         };
+        let reach = if config.strategy.is_active() {
+            reach::ReachGrid::new(
+                &x_dims,
+                &x_bounds,
+                motor_dim,
+                config.interest.reach_cells,
+                config.interest.reach_radius,
+            )?
+        } else {
+            None
+        };
         let mut master = prng(seed);
         let rng = prng(master.random::<u64>());
         let noise_rng = prng(master.random::<u64>());
@@ -274,6 +291,7 @@ impl<E: Environment> Explorer<E> {
             counters: Counters::default(),
             interest,
             region,
+            reach,
             step,
             has_step: false,
         })
@@ -334,8 +352,16 @@ impl<E: Environment> Explorer<E> {
         };
         self.has_step = true;
         self.reached.extend_from_slice(&self.step.s);
-        // Line 8 (data part): the tuple (t, x, c), t in sensorimotor updates.
+        if let Some(g) = &mut self.reach {
+            g.record(&self.step.s);
+        }
+        // Line 8 (data part): the tuple (t, x, c), t in sensorimotor updates;
+        // c through the reach gate, if there is one.
         if let Some(c) = self.step.competence {
+            let c = match &mut self.reach {
+                Some(g) => g.gate(&self.step.x, c),
+                None => c,
+            };
             let nx = self.x_dims.len();
             self.tuple[0] = (it + 1) as f64 / self.config.sensorimotor.sm_step as f64;
             self.tuple[1..=nx].copy_from_slice(&self.step.x);
