@@ -303,51 +303,119 @@ mod tests {
         }
     }
 
-    /// The share of SAGG-RIAC's goals in the reachable half (s₀ ≤ 0) over updates
-    /// 11–60, pooled over seeds 1–3, with Section IV's model (no uniform share).
-    fn reachable_share(reach_cells: usize) -> (f64, Vec<f64>) {
-        use crate::explore::{Config, Explorer, Strategy};
-        let env = || HalfReach {
-            bounds: [(-1.0, 1.0); 2],
-        };
-        let mut shares = alloc::vec::Vec::new();
-        let (mut inside, mut all) = (0usize, 0usize);
-        for seed in 1..=3 {
-            let config = Config::paper(Strategy::SaggRiac)
-                .with("k_sm", 6.0)
-                .and_then(|c| c.with("sm_step", 100.0))
-                .and_then(|c| c.with("k_i", 4.0))
-                .and_then(|c| c.with("im_step", 4.0))
-                .and_then(|c| c.with("planned_updates", 60.0))
-                .and_then(|c| c.with("reach_cells", reach_cells as f64))
-                .unwrap();
-            let mut e = Explorer::new(env(), config, seed).unwrap();
-            e.run(10 * 100).unwrap();
-            let (mut i, mut n) = (0usize, 0usize);
-            for _ in 0..50 * 100 {
-                e.step().unwrap();
-                let x = &e.last().unwrap().x;
-                i += usize::from(x[0] <= 0.0);
-                n += 1;
+    /// Section IV's model fitted on one window of 4 updates × 300 tuples (t, x, c), x uniform
+    /// in [−1, 1]², in three regions: A (x₀ ≤ 0, x₁ ≤ 0) learnt, its competence saturated
+    /// at 0.95; C (x₀ ≤ 0, x₁ > 0) being learnt, 0.4 + 0.1·t; U (x₀ > 0) unreachable, whose
+    /// competence rises slowly, 0.05 + 0.01·t, as reaching the border improves — or is 0
+    /// through the gate. Returns the share of 4,000 draws of p(X | ω_I) in U and in C.
+    fn interest_shares(gated: bool, seed: u64) -> (f64, f64) {
+        use crate::explore::interest::InterestModel;
+        use rand::RngExt;
+        let mut rng = crate::prng(seed);
+        let (sm_step, im_step, k_i) = (300, 4, 6);
+        let mut model = InterestModel::new(2, sm_step * im_step);
+        for t in 1..=im_step {
+            for _ in 0..sm_step {
+                let x = [
+                    rng.random::<f64>() * 2.0 - 1.0,
+                    rng.random::<f64>() * 2.0 - 1.0,
+                ];
+                let noise = 0.01 * crate::standard_normal(&mut rng);
+                let c = match (x[0] > 0.0, x[1] > 0.0) {
+                    (true, _) if gated => 0.0,
+                    (true, _) => 0.05 + 0.01 * t as f64 + noise,
+                    (false, false) => 0.95 + noise,
+                    (false, true) => 0.4 + 0.1 * t as f64 + noise,
+                };
+                model.window.push(&[t as f64, x[0], x[1], c]);
             }
-            shares.push(i as f64 / n as f64);
-            inside += i;
-            all += n;
         }
-        (inside as f64 / all as f64, shares)
+        let em = crate::gmm::EmConfig {
+            n_components: k_i,
+            ..crate::gmm::EmConfig::default()
+        };
+        model
+            .refit(im_step, sm_step, k_i, im_step, &em, &mut rng)
+            .unwrap();
+        let g = model.interest.expect("a fit");
+        let (mut u, mut c) = (0usize, 0usize);
+        let mut x = [0.0; 2];
+        for _ in 0..4000 {
+            g.sample(&mut rng, &mut x);
+            u += usize::from(x[0] > 0.0);
+            c += usize::from(x[0] <= 0.0 && x[1] > 0.0);
+        }
+        (u as f64 / 4000.0, c as f64 / 4000.0)
     }
 
     #[test]
-    fn the_gate_keeps_curiosity_on_the_reachable_half() {
-        let (gated, per_seed) = reachable_share(20);
-        let (open, open_seeds) = reachable_share(0);
-        // Uniform goals fall in the reachable half half of the time. With the gate the
-        // unreachable half has a constant competence, 0, hence no progress: each seed's
-        // goals must go mostly to the reachable half, and more than without the gate.
+    fn the_gate_takes_the_interest_off_what_cannot_be_reached() {
+        for seed in 1..=3 {
+            let (u_open, c_open) = interest_shares(false, seed);
+            let (u_gated, c_gated) = interest_shares(true, seed);
+            let what = alloc::format!(
+                "seed {seed}: open U {u_open} C {c_open}; gated U {u_gated} C {c_gated}"
+            );
+            // Without the gate the slow rise in U is progress and draws interest there;
+            // through the gate U has a constant competence, 0, and keeps next to none
+            // (the draws of C's components that spill over the border x₀ = 0 excepted).
+            assert!(u_open > 0.08, "{what}");
+            assert!(u_gated < 0.5 * u_open && u_gated < 0.06, "{what}");
+            assert!(c_gated > c_open && c_gated > 0.85, "{what}");
+        }
+    }
+
+    #[test]
+    fn the_explorer_learns_from_gated_competences() {
+        use crate::explore::{Config, Explorer, Strategy};
+        let run = |cells: usize| {
+            let config = Config::for_strategy(Strategy::SaggRiac)
+                .with("k_sm", 6.0)
+                .and_then(|c| c.with("sm_step", 100.0))
+                .and_then(|c| c.with("k_i", 3.0))
+                .and_then(|c| c.with("im_step", 3.0))
+                .and_then(|c| c.with("reach_cells", cells as f64))
+                .unwrap();
+            let env = HalfReach {
+                bounds: [(-1.0, 1.0); 2],
+            };
+            let mut e = Explorer::new(env, config, 5).unwrap();
+            e.run(600).unwrap();
+            // The window's (t, x₀, x₁, c): goals beyond the border's neighbour cells
+            // (x₀ > 0.25 with 20 cells of 0.1) and goals well inside (x₀ < −0.25).
+            let far: alloc::vec::Vec<f64> = e
+                .window()
+                .rows()
+                .filter(|r| r[1] > 0.25)
+                .map(|r| r[3])
+                .collect();
+            let near: alloc::vec::Vec<f64> = e
+                .window()
+                .rows()
+                .filter(|r| r[1] < -0.25)
+                .map(|r| r[3])
+                .collect();
+            // The steps themselves keep the paper's competence.
+            assert!(e.last().unwrap().competence.unwrap() > 0.0);
+            (far, near)
+        };
+        let (far, near) = run(20);
         assert!(
-            per_seed.iter().all(|&s| s > 0.6),
-            "gated: {per_seed:?}; without the gate: {open_seeds:?}"
+            far.len() > 20 && near.len() > 20,
+            "{} far, {} near",
+            far.len(),
+            near.len()
         );
-        assert!(gated > open, "gated {gated}, without the gate {open}");
+        assert!(
+            far.iter().all(|&c| c == 0.0),
+            "gated far goals: {:?}",
+            &far[..5]
+        );
+        assert!(near.iter().filter(|&&c| c > 0.0).count() > near.len() * 9 / 10);
+        let (far_open, _) = run(0);
+        assert!(
+            far_open.iter().all(|&c| c > 0.0),
+            "without the gate every c is exp(−d) > 0"
+        );
     }
 }
