@@ -20,13 +20,17 @@
 //! (M, S or mixed), Y its complement, both in increasing order.
 //!
 //! # One iteration
-//! - Line 3: x is drawn uniformly in the bounds of X (random strategies, and
-//!   active ones while their interest model has no fit), or from the interest
-//!   mixture p(X | ω_I) (see [`interest`]). A draw outside the bounds of X is
+//! - Line 3: x is drawn by the run's [`Interest`]: uniformly in the bounds
+//!   of X (random strategies), or by the active strategies' interest model
+//!   (see [`interest`]): from the mixture p(X | ω_I) of `gmm-progress`
+//!   (uniform while it has no fit; a draw outside the bounds of X is
 //!   redrawn, at most [`InterestConfig::max_draws`] times in total, then the
-//!   last draw is clipped (both counted in [`InterestCounters`]).
-//!   [`InterestConfig::uniform_mix`] (default 0, not in the paper) replaces
-//!   that share of the active strategies' draws by uniform ones.
+//!   last draw is clipped, both counted in [`InterestCounters`]), or from a
+//!   region model (`tree`, `discretized`). [`InterestConfig::uniform_mix`]
+//!   P (not in the paper: the paper's 0, babble's default 0.2) is the share
+//!   of the active strategies' choices drawn uniformly in X, for every model
+//!   (the region models' own uniform modes are that share, not applied on
+//!   top: [`interest`]'s "The uniform share").
 //! - Line 4: y is *sampled* (not the regression mean) from the conditional
 //!   mixture p(Y | x, ω_SM), through a [`Conditioner`] precomputed once per
 //!   sensorimotor update (no allocation per iteration).
@@ -40,8 +44,10 @@
 //!   initialisation, K_SM components), each next lot by one incremental EM
 //!   update with α = [`learning_rate`]`(α_start, α_end, planned_updates, u)`
 //!   ([`SensorimotorModel`]).
-//! - Line 8: (t, x, c) is appended to the interest window; after each
-//!   sensorimotor update the active strategies refit ω_I.
+//! - Line 8: (x, c) goes to the interest family ([`Interest::observe`]):
+//!   the tuple (t, x, c) enters the interest window, the region models learn
+//!   from it at once; after each sensorimotor update `gmm-progress` refits
+//!   ω_I ([`Interest::after_update`]).
 //!
 //! # Bootstrap (our choice; the paper is silent)
 //! Before the first sensorimotor update there is no model to infer y from.
@@ -62,19 +68,15 @@ use alloc::vec::Vec;
 use rand::RngExt;
 
 use crate::env::{Environment, clamp_or_mid};
-use crate::gmm::{EmConfig, Gmm};
+use crate::gmm::Gmm;
 use crate::{Error, Prng, prng};
 
 mod competence;
 mod config;
-pub mod discretized;
 pub mod interest;
 pub mod local;
-mod progress;
 mod schedule;
 mod sensorimotor;
-pub mod tree;
-mod window;
 
 pub use competence::competence;
 pub use config::{
@@ -82,14 +84,12 @@ pub use config::{
     InterestModelKind, MIN_SM_REG_COVAR, SM_MODEL_NAMES, SensorimotorConfig, SmModelKind, Strategy,
     ValidConfig, field_of,
 };
-pub use interest::InterestCounters;
-pub use interest::{GmmProgressOptions, ProgressTime, ProgressWeights};
+pub use interest::{
+    GmmProgressOptions, Interest, InterestCounters, ProgressTime, ProgressWeights, Window,
+    discretized, tree,
+};
 pub use schedule::learning_rate;
 pub use sensorimotor::SensorimotorModel;
-pub use window::Window;
-
-use interest::InterestModel;
-use progress::RegionInterest;
 
 /// What happened in one iteration of Algorithm 1.
 #[derive(Debug, Clone, PartialEq)]
@@ -168,21 +168,17 @@ pub struct Explorer<E: Environment> {
     y_dims: Vec<usize>,
     x_bounds: Vec<(f64, f64)>,
     motor_bounds: Vec<(f64, f64)>,
-    active: bool,
     rng: Prng,
     noise_rng: Prng,
     fit_rng: Prng,
     counters: Counters,
     sensorimotor: SensorimotorModel,
-    interest: InterestModel,
-    /// The region-based interest model (`tree`, `discretized`), which learns from
-    /// every outcome instead of after each update.
-    region: Option<alloc::boxed::Box<dyn RegionInterest>>,
+    /// The interest family ω_I (lines 3 and 8).
+    interest: Interest,
     reached: Vec<f64>,
     step: Step,
     has_step: bool,
     joint: Vec<f64>,
-    tuple: Vec<f64>,
 }
 
 impl<E: Environment> Explorer<E> {
@@ -229,29 +225,13 @@ impl<E: Environment> Explorer<E> {
                 (c - h, c + h)
             })
             .collect();
-        let region: Option<alloc::boxed::Box<dyn RegionInterest>> = match config.interest.model {
-            _ if !config.strategy.is_active() => None,
-            InterestModelKind::GmmProgress => None,
-            InterestModelKind::Tree => Some(alloc::boxed::Box::new(tree::TreeInterest::new(
-                &x_bounds,
-                config.interest.tree.clone(),
-            )?)),
-            InterestModelKind::Discretized => Some(alloc::boxed::Box::new(
-                discretized::DiscretizedInterest::new(
-                    &x_bounds,
-                    config.interest.discretized.clone(),
-                )?,
-            )),
-        };
+        let interest = Interest::new(&config, &x_bounds)?;
         let mut master = prng(seed);
         let rng = prng(master.random::<u64>());
         let noise_rng = prng(master.random::<u64>());
         let fit_rng = prng(master.random::<u64>());
         let step = Step::new(x_dims.len(), y_dims.len(), motor_dim, sensory_dim);
-        let mut interest = InterestModel::new(x_dims.len(), config.interest_window());
-        interest.options = config.interest.gmm;
         Ok(Explorer {
-            active: config.strategy.is_active(),
             sensorimotor: SensorimotorModel::new(
                 config.sensorimotor.clone(),
                 &motor_bounds,
@@ -260,7 +240,6 @@ impl<E: Environment> Explorer<E> {
             ),
             reached: Vec::new(),
             joint: vec![0.0; total],
-            tuple: vec![0.0; x_dims.len() + 2],
             env,
             config,
             motor_dim,
@@ -273,7 +252,6 @@ impl<E: Environment> Explorer<E> {
             fit_rng,
             counters: Counters::default(),
             interest,
-            region,
             step,
             has_step: false,
         })
@@ -290,7 +268,8 @@ impl<E: Environment> Explorer<E> {
                 self.joint[j] = uniform(&mut self.rng, lo, hi);
             }
         } else {
-            self.draw_choice();
+            // Line 3: x ~ p(X | ω_I), inside the bounds of X.
+            self.interest.sample(&mut self.rng, &mut self.step.x);
             self.sensorimotor
                 .sample(&self.step.x, &mut self.rng, &mut self.step.y)?;
             for (i, &d) in self.x_dims.iter().enumerate() {
@@ -334,16 +313,9 @@ impl<E: Environment> Explorer<E> {
         };
         self.has_step = true;
         self.reached.extend_from_slice(&self.step.s);
-        // Line 8 (data part): the tuple (t, x, c), t in sensorimotor updates.
+        // Line 8 (data part): the outcome (x, c) to the interest family.
         if let Some(c) = self.step.competence {
-            let nx = self.x_dims.len();
-            self.tuple[0] = (it + 1) as f64 / self.config.sensorimotor.sm_step as f64;
-            self.tuple[1..=nx].copy_from_slice(&self.step.x);
-            self.tuple[nx + 1] = c;
-            self.interest.window.push(&self.tuple);
-            if let Some(r) = &mut self.region {
-                r.observe(&self.step.x, c);
-            }
+            self.interest.observe(it, &self.step.x, c);
         }
         // Line 7 (data part): the lot of (m, s).
         self.sensorimotor.push(&self.step.m, &self.step.s);
@@ -370,46 +342,6 @@ impl<E: Environment> Explorer<E> {
         self.run(left)
     }
 
-    /// Line 3: x ~ p(X | ω_I), kept inside the bounds of X.
-    fn draw_choice(&mut self) {
-        let mix = self.config.interest.uniform_mix;
-        // No draw at all when the mix is 0 or the strategy is random, so those runs keep their stream.
-        let uniform_now = self.active && mix > 0.0 && self.rng.random::<f64>() < mix;
-        if let (false, Some(r)) = (uniform_now, &self.region) {
-            r.sample(&mut self.rng, &mut self.step.x);
-            return;
-        }
-        match (self.active && !uniform_now, &self.interest.interest) {
-            (true, Some(g)) => {
-                let max = self.config.interest.max_draws;
-                for attempt in 1..=max {
-                    g.sample(&mut self.rng, &mut self.step.x);
-                    let inside = self
-                        .step
-                        .x
-                        .iter()
-                        .zip(&self.x_bounds)
-                        .all(|(v, &(lo, hi))| *v >= lo && *v <= hi);
-                    if inside {
-                        return;
-                    }
-                    if attempt < max {
-                        self.interest.counters.redraws += 1;
-                    }
-                }
-                self.interest.counters.clipped_draws += 1;
-                for (v, &(lo, hi)) in self.step.x.iter_mut().zip(&self.x_bounds) {
-                    *v = clamp_or_mid(*v, lo, hi);
-                }
-            }
-            _ => {
-                for (v, &(lo, hi)) in self.step.x.iter_mut().zip(&self.x_bounds) {
-                    *v = uniform(&mut self.rng, lo, hi);
-                }
-            }
-        }
-    }
-
     /// Lines 7–8 (model part): update ω_SM on the lot (which recomputes the
     /// conditioner), refit ω_I.
     fn update(&mut self) -> Result<(), Error> {
@@ -417,25 +349,7 @@ impl<E: Environment> Explorer<E> {
         self.sensorimotor.update(u, &mut self.fit_rng)?;
         self.counters.updates = u;
         self.counters.reseeds = self.sensorimotor.reseeds();
-        if self.active && self.region.is_none() {
-            let c = &self.config.interest;
-            let em = EmConfig {
-                n_components: c.k_i,
-                tol: c.tol,
-                max_iter: c.max_iter,
-                reg_covar: c.reg_covar,
-                ..EmConfig::default()
-            };
-            self.interest.refit(
-                u,
-                self.config.sensorimotor.sm_step,
-                c.k_i,
-                c.im_step,
-                &em,
-                &mut self.fit_rng,
-            )?;
-        }
-        Ok(())
+        self.interest.after_update(u, &mut self.fit_rng)
     }
 
     /// Iterations done.
@@ -454,7 +368,7 @@ impl<E: Environment> Explorer<E> {
     #[must_use]
     pub fn counters(&self) -> Counters {
         let mut c = self.counters;
-        c.interest = self.interest.counters;
+        c.interest = self.interest.counters();
         c
     }
 
@@ -486,14 +400,21 @@ impl<E: Environment> Explorer<E> {
     /// (`None` = uniform: random strategies, before the first fit, or a fallback).
     #[must_use]
     pub fn interest(&self) -> Option<&Gmm> {
-        self.interest.interest.as_ref()
+        self.interest.mixture()
+    }
+
+    /// The interest family ω_I: its model (`tree`'s leaves, `discretized`'s
+    /// cells, `gmm-progress`'s fit), its window, its uniform share.
+    #[must_use]
+    pub fn interest_model(&self) -> &Interest {
+        &self.interest
     }
 
     /// The last raw fit of p(T X C | ω_TXC) over (τ, x, c) before the weights
     /// were replaced (see [`interest`]); `None` for random strategies / before the first fit.
     #[must_use]
     pub fn interest_fit(&self) -> Option<&Gmm> {
-        self.interest.fit.as_ref()
+        self.interest.fit()
     }
 
     /// The chosen points x of the interest window (the last `sm_step · im_step`
@@ -501,8 +422,9 @@ impl<E: Environment> Explorer<E> {
     #[must_use]
     pub fn window_points(&self) -> Vec<f64> {
         let nx = self.x_dims.len();
-        let mut out = Vec::with_capacity(self.interest.window.len() * nx);
-        for r in self.interest.window.rows() {
+        let window = self.interest.window();
+        let mut out = Vec::with_capacity(window.len() * nx);
+        for r in window.rows() {
             out.extend_from_slice(&r[1..=nx]);
         }
         out
@@ -511,7 +433,7 @@ impl<E: Environment> Explorer<E> {
     /// The interest window of tuples (t, x, c), t in sensorimotor updates (not normalised).
     #[must_use]
     pub fn window(&self) -> &Window {
-        &self.interest.window
+        self.interest.window()
     }
 
     /// The choice space X (dimensions of M × S, increasing).

@@ -11,7 +11,9 @@
 //! its children inherit its points. The interest of a leaf is the absolute
 //! progress of the competences of its most recent points; draws choose a
 //! leaf by interest and a goal inside it, or a goal anywhere, or a goal near
-//! the worst recent point of a leaf chosen by interest.
+//! the worst recent point of a leaf chosen by interest. The goal anywhere
+//! (mode 2) is the interest family's uniform share, drawn by
+//! [`Interest::sample`](super::Interest::sample); this type draws modes 1 and 3.
 //!
 //! # Choices (formula, then source)
 //! - **Interest of a region.** With γ₁ … γ_k the competences of its last
@@ -52,15 +54,22 @@
 //!   *density*: without it a much-split (much-sampled) area has many leaves
 //!   and gets more draws for that reason alone; with it, zero interest
 //!   everywhere gives uniform goals.
-//! - **Modes** (the article's shares, also Explauto's): mode 1 (p = 0.7,
-//!   `interest_share`): a leaf by interest, then a goal uniform inside it;
-//!   mode 2 (p = 0.2, `uniform_share`): a goal uniform in the whole space;
-//!   mode 3 (p = 0.1, `local_share`): a leaf by interest, then a goal near
-//!   the point with the lowest competence among its last ζ points (the
-//!   earliest of equal ones): that point plus N(0, (σ·w_j)²) per dimension,
-//!   w_j the leaf's width, σ = `local_sigma` (default 0.1, our choice, the
-//!   article says only "close to"), clipped to the leaf. A leaf with no point
-//!   gives a uniform goal in it.
+//! - **Modes** (the article's shares, also Explauto's: 0.7, 0.2, 0.1): mode 1
+//!   (`interest_share`): a leaf by interest, then a goal uniform inside it;
+//!   mode 2: a goal uniform in the whole space; mode 3 (`local_share`): a
+//!   leaf by interest, then a goal near the point with the lowest competence
+//!   among its last ζ points (the earliest of equal ones): that point plus
+//!   N(0, (σ·w_j)²) per dimension, w_j the leaf's width, σ = `local_sigma`
+//!   (default 0.1, our choice, the article says only "close to"), clipped to
+//!   the leaf. A leaf with no point gives a uniform goal in it.
+//!   **Mode 2 is the uniform share P = `interest_uniform_mix`** of the
+//!   interest family, the one rule for every model (our choice, so that the
+//!   share of uniform goals means one thing whatever the model; see
+//!   [`interest`](super)): [`Interest::sample`](super::Interest::sample)
+//!   draws it, and [`TreeInterest::sample`] draws mode 1 or 3 in the ratio
+//!   a : b = `interest_share` : `local_share`. The three modes then have
+//!   probabilities (1 − P)·a/(a + b), P, (1 − P)·b/(a + b): with the defaults
+//!   a = 0.7, b = 0.1 and babble's P = 0.2, the article's 0.7, 0.2, 0.1.
 //! - **Observations**: x is clipped to the bounds; an observation with a
 //!   non-finite x or c is ignored.
 //!
@@ -80,7 +89,7 @@ use alloc::vec::Vec;
 
 use rand::RngExt;
 
-use super::progress::{Segments, half_progress};
+use super::progress::{Segments, half_progress, uniform_in};
 use crate::{Error, Prng, fill_standard_normal};
 
 /// Bound on |log| of the rejection step's acceptance (see the module doc).
@@ -109,11 +118,14 @@ pub struct TreeConfig {
     pub temperature: f64,
     /// Multiply each leaf's softmax weight by its volume (default `true`).
     pub volume_weighting: bool,
-    /// Share of mode 1: a leaf by interest, a goal uniform in it (default 0.7).
+    /// Weight a of mode 1, a leaf by interest and a goal uniform in it (default
+    /// 0.7, the article's share): mode 1 is a/(a + b) of this model's draws,
+    /// (1 − P)·a/(a + b) of all choices with P the uniform share (mode 2,
+    /// `interest_uniform_mix`). Finite, ≥ 0.
     pub interest_share: f64,
-    /// Share of mode 2: a goal uniform in the whole space (default 0.2).
-    pub uniform_share: f64,
-    /// Share of mode 3: a leaf by interest, a goal near its worst recent point (default 0.1).
+    /// Weight b of mode 3, a leaf by interest and a goal near its worst recent
+    /// point (default 0.1, the article's share): b/(a + b) of this model's
+    /// draws. Finite, ≥ 0; a + b > 0.
     pub local_share: f64,
     /// Mode 3's standard deviation per dimension, as a fraction of the leaf's
     /// width in that dimension (default 0.1; finite, > 0).
@@ -130,7 +142,6 @@ impl Default for TreeConfig {
             temperature: 0.2,
             volume_weighting: true,
             interest_share: 0.7,
-            uniform_share: 0.2,
             local_share: 0.1,
             local_sigma: 0.1,
         }
@@ -165,7 +176,6 @@ impl TreeConfig {
         positive("local_sigma", self.local_sigma)?;
         check_shares(&[
             ("interest_share", self.interest_share),
-            ("uniform_share", self.uniform_share),
             ("local_share", self.local_share),
         ])?;
         Ok(())
@@ -184,33 +194,35 @@ pub(crate) fn positive(field: &'static str, v: f64) -> Result<(), Error> {
     }
 }
 
-/// Requires each share finite in [0, 1] and their sum within 1e-9 of 1.
+/// Requires each weight finite and ≥ 0, and their sum > 0.
 fn check_shares(shares: &[(&'static str, f64)]) -> Result<(), Error> {
     for &(field, v) in shares {
-        if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+        if !(v.is_finite() && v >= 0.0) {
             return Err(Error::param(
                 field,
-                alloc::format!("is {v}: a share must be finite, in [0, 1]"),
+                alloc::format!("is {v}: a mode's weight must be finite, ≥ 0"),
             ));
         }
     }
     let sum: f64 = shares.iter().map(|s| s.1).sum();
-    if libm::fabs(sum - 1.0) > 1e-9 {
+    if sum <= 0.0 {
         return Err(Error::param(
-            "interest_share + uniform_share + local_share",
-            alloc::format!("sum to {sum}: the three shares must sum to 1"),
+            "interest_share + local_share",
+            alloc::format!(
+                "sum to {sum}: modes 1 and 3 need a positive total weight (the uniform mode 2 is `interest_uniform_mix`)"
+            ),
         ));
     }
     Ok(())
 }
 
-/// Which of the three modes produced a draw.
+/// Which of the tree's modes produced a draw (mode 2, uniform in the whole
+/// space, is the family's uniform share, drawn by
+/// [`Interest::sample`](super::Interest::sample)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
     /// Mode 1: a leaf chosen by interest, a goal uniform inside it.
     Interest,
-    /// Mode 2: a goal uniform in the whole space.
-    Uniform,
     /// Mode 3: a leaf chosen by interest, a goal near its worst recent point.
     Local,
 }
@@ -367,7 +379,9 @@ impl TreeInterest {
         self.refresh();
     }
 
-    /// One choice x ∈ bounds, written into `out`.
+    /// One choice x ∈ bounds, written into `out`: mode 1 or mode 3 in the
+    /// ratio `interest_share` : `local_share` (the uniform mode 2 is the
+    /// family's uniform share, see the [module doc](self)).
     ///
     /// # Panics
     /// If `out.len()` is not the dimension of the bounds.
@@ -384,20 +398,15 @@ impl TreeInterest {
         let d = self.bounds.len();
         assert_eq!(out.len(), d, "sample: out has the wrong dimension");
         let cfg = &self.config;
-        let total = cfg.interest_share + cfg.uniform_share + cfg.local_share;
+        let total = cfg.interest_share + cfg.local_share;
         let u = rng.random::<f64>() * total;
         let mode = if u < cfg.interest_share {
             Mode::Interest
-        } else if u < cfg.interest_share + cfg.uniform_share {
-            Mode::Uniform
         } else {
             Mode::Local
         };
-        let slot = match mode {
-            Mode::Uniform => None,
-            _ => self.pick_leaf(rng),
-        };
-        let Some(slot) = slot else {
+        // No leaf has a positive weight (underflowed volumes): a goal anywhere.
+        let Some(slot) = self.pick_leaf(rng) else {
             uniform_in(rng, self.bounds.iter().copied(), out);
             return mode;
         };
@@ -703,49 +712,36 @@ fn sides(xs: &[f64], cs: &[f64], d: usize, j: usize, cut: f64, w: usize) -> (usi
     (nl, l.progress(), r.progress())
 }
 
-/// A point uniform in the box, clipped against rounding.
-pub(crate) fn uniform_in(
-    rng: &mut Prng,
-    bounds: impl Iterator<Item = (f64, f64)>,
-    out: &mut [f64],
-) {
-    for (o, (lo, hi)) in out.iter_mut().zip(bounds) {
-        *o = (lo + (hi - lo) * rng.random::<f64>()).clamp(lo, hi);
-    }
-}
-
-impl super::progress::RegionInterest for TreeInterest {
-    fn observe(&mut self, x: &[f64], c: f64) {
-        TreeInterest::observe(self, x, c);
-    }
-    fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
-        TreeInterest::sample(self, rng, out);
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::super::progress::testing::{
-        assert_draws_inside, babble_in, corner_share, draws_of, long_run, square, train, u,
+        Region, corner_share, region_model_tests, square, train, u,
     };
     use super::*;
     use crate::prng;
 
-    #[test]
-    fn draws_concentrate_where_competence_moves_either_way() {
-        for sign in [1.0, -1.0] {
-            let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
-            let mut rng = prng(3);
-            train(&mut t, &mut rng, 4000, sign);
-            let share = corner_share(&t, &mut rng, 20_000);
-            // Uniform would give 0.09.
-            assert!(
-                share > 0.3,
-                "sign {sign}: share of draws in the corner {share}"
-            );
-            assert!(t.interest_at(&[-0.8, -0.8]) > 5.0 * t.interest_at(&[0.5, 0.5]));
+    impl Region for TreeInterest {
+        fn over(bounds: &[(f64, f64)]) -> Result<Self, Error> {
+            TreeInterest::new(bounds, TreeConfig::default())
+        }
+        fn observe(&mut self, x: &[f64], c: f64) {
+            TreeInterest::observe(self, x, c);
+        }
+        fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
+            TreeInterest::sample(self, rng, out);
+        }
+        fn interest_at(&self, x: &[f64]) -> f64 {
+            TreeInterest::interest_at(self, x)
+        }
+        fn regions(&self) -> Vec<(Vec<f64>, Vec<f64>, usize, f64)> {
+            self.leaves()
+                .into_iter()
+                .map(|l| (l.lo, l.hi, l.points, l.interest))
+                .collect()
         }
     }
+
+    region_model_tests!(TreeInterest);
 
     /// 101 points uniform in the square, competence rising in time where
     /// x_dim < 0 and flat (exactly 0.5) elsewhere: the 101st point splits the
@@ -865,6 +861,9 @@ mod tests {
         assert!(libm::fabs(t.interest_at(&x) - 0.6) < 1e-15);
     }
 
+    /// Modes 1 and 3 in the ratio interest_share : local_share (with the
+    /// uniform share P = 0.2 of the family, the article's 0.7 and 0.1 of all
+    /// choices: here 0.7/0.8 and 0.1/0.8 of the tree's own draws).
     #[test]
     fn mode_shares_are_the_published_ones() {
         let mut t = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
@@ -872,25 +871,25 @@ mod tests {
         train(&mut t, &mut rng, 3000, 1.0);
         let mut x = [0.0; 2];
         let n = 200_000;
-        let mut counts = [0usize; 3];
-        for _ in 0..n {
-            let m = t.sample_mode(&mut rng, &mut x);
-            counts[m as usize] += 1;
-        }
-        let share = counts.map(|c| c as f64 / n as f64);
-        for (got, want) in share.iter().zip([0.7, 0.2, 0.1]) {
-            assert!(libm::fabs(got - want) < 0.005, "{share:?}");
-        }
-        // Mode 2 alone: uniform over the square.
+        let local = (0..n)
+            .filter(|_| t.sample_mode(&mut rng, &mut x) == Mode::Local)
+            .count();
+        let share = local as f64 / n as f64;
+        let want = 0.1 / 0.8;
+        let margin = 5.0 * libm::sqrt(want * (1.0 - want) / n as f64);
+        assert!(libm::fabs(share - want) < margin, "{share}");
+        // Mode 3 alone: every draw near a worst point, none in a leaf drawn uniformly.
         let cfg = TreeConfig {
             interest_share: 0.0,
-            uniform_share: 1.0,
-            local_share: 0.0,
+            local_share: 1.0,
             ..TreeConfig::default()
         };
-        let mut t2 = TreeInterest::new(&square(), cfg).unwrap();
-        train(&mut t2, &mut rng, 3000, 1.0);
-        let s = corner_share(&t2, &mut rng, 50_000);
+        let mut t3 = TreeInterest::new(&square(), cfg).unwrap();
+        train(&mut t3, &mut rng, 3000, 1.0);
+        assert!((0..1000).all(|_| t3.sample_mode(&mut rng, &mut x) == Mode::Local));
+        // Zero interest everywhere: mode 1 is uniform by volume.
+        let flat = TreeInterest::new(&square(), TreeConfig::default()).unwrap();
+        let s = corner_share(&flat, &mut rng, 50_000);
         assert!(libm::fabs(s - 0.09) < 0.006, "{s}");
     }
 
@@ -979,39 +978,6 @@ mod tests {
     }
 
     #[test]
-    fn same_seed_same_draws_bit_for_bit() {
-        let run = |seed: u64| {
-            draws_of(
-                || TreeInterest::new(&square(), TreeConfig::default()).unwrap(),
-                TreeInterest::leaves,
-                seed,
-            )
-        };
-        let (a, la) = run(21);
-        let (b, lb) = run(21);
-        assert_eq!(a, b);
-        assert_eq!(la, lb);
-        assert_ne!(a, run(22).0);
-    }
-
-    #[test]
-    fn draws_stay_inside_the_bounds() {
-        let b2 = vec![(0.0, 3.0), (-2.0, -1.0)];
-        let b7: Vec<(f64, f64)> = (0..7).map(|i| (-1.0 - i as f64, 0.5 + i as f64)).collect();
-        for bounds in [b2, b7] {
-            let d = bounds.len();
-            let mut t = TreeInterest::new(&bounds, TreeConfig::default()).unwrap();
-            let mut rng = prng(14);
-            let x = babble_in(&mut t, &bounds, &mut rng);
-            t.observe(&vec![1e9; d], 0.5); // outside: clipped, not an error
-            t.observe(&vec![f64::NAN; d], 0.5); // ignored
-            t.observe(&x, f64::NAN); // ignored
-            assert_eq!(t.leaves().iter().map(|l| l.points).sum::<usize>(), 6001);
-            assert_draws_inside(&t, &bounds, &mut rng);
-        }
-    }
-
-    #[test]
     fn bad_configs_name_their_field() {
         let field = |c: TreeConfig| match TreeInterest::new(&square(), c) {
             Err(Error::InvalidParameter { field, .. }) => field,
@@ -1071,10 +1037,10 @@ mod tests {
             ),
             (
                 TreeConfig {
-                    uniform_share: f64::NAN,
+                    interest_share: f64::NAN,
                     ..d()
                 },
-                "uniform_share",
+                "interest_share",
             ),
             (
                 TreeConfig {
@@ -1086,14 +1052,15 @@ mod tests {
             ),
             (
                 TreeConfig {
-                    interest_share: 0.6,
+                    interest_share: 0.0,
+                    local_share: 0.0,
                     ..d()
                 },
-                "interest_share + uniform_share + local_share",
+                "interest_share + local_share",
             ),
             (
                 TreeConfig {
-                    interest_share: 1.5,
+                    interest_share: f64::INFINITY,
                     ..d()
                 },
                 "interest_share",
@@ -1101,27 +1068,6 @@ mod tests {
         ];
         for (c, want) in cases {
             assert_eq!(field(c), want);
-        }
-        for bounds in [vec![], vec![(0.0, 0.0)], vec![(0.0, 1.0), (f64::NAN, 1.0)]] {
-            assert!(matches!(
-                TreeInterest::new(&bounds, d()),
-                Err(Error::InvalidParameter {
-                    field: "bounds",
-                    ..
-                })
-            ));
-        }
-    }
-
-    /// 200 000 observe + sample in 2-D and 7-D: every operation is O(log n)
-    /// or amortised (the speed is the explore benchmark's).
-    #[test]
-    fn cost_of_200k_steps() {
-        for d in [2, 7] {
-            let bounds = vec![(-1.0, 1.0); d];
-            let mut t = TreeInterest::new(&bounds, TreeConfig::default()).unwrap();
-            long_run(&mut t, d);
-            assert_eq!(t.leaves().iter().map(|l| l.points).sum::<usize>(), 200_000);
         }
     }
 }

@@ -1,5 +1,5 @@
-//! The interest model ω_I of the active strategies: competence progress as the
-//! covariance of time and competence (Section IV).
+//! `gmm-progress`, the interest model of Section IV: competence progress as
+//! the covariance of time and competence in a Gaussian mixture over (t, x, c).
 //!
 //! Paper, Section IV: "each episode is associated with a tuple (t, x, c),
 //! where t is the (normalized) time index of the iteration. We then consider
@@ -67,9 +67,12 @@ use alloc::vec::Vec;
 
 use rand::RngExt;
 
+use super::InterestCounters;
+use super::progress::uniform_in;
 use super::window::Window;
 use crate::Error;
 use crate::Prng;
+use crate::env::clamp_or_mid;
 use crate::gmm::{EmConfig, Gmm, Init, fit_em};
 
 /// τ = (t − U) / im_step: the normalised time of a tuple with time `t`
@@ -80,7 +83,7 @@ pub fn normalised_time(t: f64, current_update: usize, im_step: usize) -> f64 {
     (t - current_update as f64) / im_step as f64
 }
 
-/// How [`InterestModel`]'s refit replaces the weights of the fitted
+/// How [`GmmProgress`]'s refit replaces the weights of the fitted
 /// p(T X C | ω_TXC) — the measure of competence progress of each component.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -269,62 +272,105 @@ pub fn interest_from_fit(fit: &Gmm, t_plus: f64) -> Result<Option<Gmm>, Error> {
     interest_from_fit_with(fit, ProgressWeights::PositiveCovariance, Some(t_plus))
 }
 
-/// Counters of the interest model (reported by the explorer).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(default))]
-pub struct InterestCounters {
-    /// Fits done.
-    pub fits: usize,
-    /// Fits after which no component had Σ_tc > 0, so the interest fell back to uniform.
-    pub uniform_fallbacks: usize,
-    /// Fits where EM failed even from k-means (interest uniform until the next update).
-    pub fit_failures: usize,
-    /// Draws of p(X | ω_I) that stayed outside the choice-space bounds after
-    /// `interest_max_draws` attempts and were clipped.
-    pub clipped_draws: usize,
-    /// Draws of p(X | ω_I) that fell outside the bounds and were redrawn.
-    pub redraws: usize,
-    /// Interest components re-seeded because fewer than dim + 1 tuples supported them.
-    pub reseeds: usize,
-    /// EM iterations run by all the fits (the cost of the interest model).
-    pub em_iterations: usize,
-}
-
-/// The state of the interest model: the window of tuples and the current fit.
+/// The state of `gmm-progress`: the current fit and the interest mixture it
+/// gives (the window of tuples it is fitted on is the family's,
+/// [`Interest::window`](super::Interest::window)).
 #[derive(Debug, Clone)]
-pub(crate) struct InterestModel {
-    /// (t, x, c) rows with t in sensorimotor updates (not normalised).
-    pub window: Window,
+pub struct GmmProgress {
     /// The last raw EM fit over (τ, x, c), in the τ of its own update.
-    pub fit: Option<Gmm>,
+    fit: Option<Gmm>,
     /// p(X | τ⁺) with the competence-progress weights, `None` = uniform.
-    pub interest: Option<Gmm>,
-    pub counters: InterestCounters,
+    interest: Option<Gmm>,
+    counters: InterestCounters,
     /// The model's options (the paper's by default).
-    pub options: GmmProgressOptions,
+    options: GmmProgressOptions,
     /// Column means and standard deviations of the last fitted window when
     /// z-scored (the fit is then in standardised units).
-    pub zstats: Option<(Vec<f64>, Vec<f64>)>,
+    zstats: Option<(Vec<f64>, Vec<f64>)>,
     scratch: Vec<f64>,
 }
 
-impl InterestModel {
-    pub fn new(choice_dim: usize, capacity: usize) -> Self {
-        InterestModel {
-            window: Window::new(choice_dim + 2, capacity),
+impl GmmProgress {
+    /// No fit yet (the interest is uniform until the first one).
+    #[must_use]
+    pub fn new(options: GmmProgressOptions) -> Self {
+        GmmProgress {
             fit: None,
             interest: None,
             counters: InterestCounters::default(),
-            options: GmmProgressOptions::default(),
+            options,
             zstats: None,
             scratch: Vec::new(),
         }
     }
 
-    /// Refits after the `update`-th sensorimotor update (`sm_step` iterations per lot).
+    /// The options.
+    #[must_use]
+    pub fn options(&self) -> GmmProgressOptions {
+        self.options
+    }
+
+    /// p(X | ω_I): the interest mixture over X (`None` = uniform: before the
+    /// first fit, after a uniform fallback or a failed fit).
+    #[must_use]
+    pub fn interest(&self) -> Option<&Gmm> {
+        self.interest.as_ref()
+    }
+
+    /// The last raw fit of p(T X C | ω_TXC) over (τ, x, c), before its
+    /// weights were replaced (`None` before the first fit or after a failed one).
+    #[must_use]
+    pub fn fit(&self) -> Option<&Gmm> {
+        self.fit.as_ref()
+    }
+
+    /// The counters (fits, fallbacks, failures, re-seeds, EM iterations,
+    /// redraws and clipped draws).
+    #[must_use]
+    pub fn counters(&self) -> InterestCounters {
+        self.counters
+    }
+
+    /// One choice x inside `bounds`, written into `out`: a draw of p(X | ω_I)
+    /// redrawn while it falls outside the bounds, at most `max_draws` draws in
+    /// total, then the last one clipped (both counted); uniform in the bounds
+    /// while there is no interest mixture.
+    pub fn sample(
+        &mut self,
+        rng: &mut Prng,
+        bounds: &[(f64, f64)],
+        max_draws: usize,
+        out: &mut [f64],
+    ) {
+        let Some(g) = &self.interest else {
+            uniform_in(rng, bounds.iter().copied(), out);
+            return;
+        };
+        for attempt in 1..=max_draws {
+            g.sample(rng, out);
+            let inside = out
+                .iter()
+                .zip(bounds)
+                .all(|(v, &(lo, hi))| *v >= lo && *v <= hi);
+            if inside {
+                return;
+            }
+            if attempt < max_draws {
+                self.counters.redraws += 1;
+            }
+        }
+        self.counters.clipped_draws += 1;
+        for (v, &(lo, hi)) in out.iter_mut().zip(bounds) {
+            *v = clamp_or_mid(*v, lo, hi);
+        }
+    }
+
+    /// Refits on `window` (tuples (t, x, c), t in sensorimotor updates)
+    /// after the `update`-th sensorimotor update (`sm_step` iterations per lot).
+    #[allow(clippy::too_many_arguments)]
     pub fn refit(
         &mut self,
+        window: &Window,
         update: usize,
         sm_step: usize,
         k_i: usize,
@@ -332,13 +378,13 @@ impl InterestModel {
         em: &EmConfig,
         rng: &mut Prng,
     ) -> Result<(), Error> {
-        let d = self.window.width();
-        let n = self.window.len();
+        let d = window.width();
+        let n = window.len();
         if n <= sm_step || n < k_i.saturating_mul(d + 1) {
             self.interest = None;
             return Ok(());
         }
-        self.window.copy_chronological(&mut self.scratch);
+        window.copy_chronological(&mut self.scratch);
         for row in self.scratch.chunks_exact_mut(d) {
             row[0] = normalised_time(row[0], update, im_step);
         }
@@ -641,8 +687,8 @@ mod tests {
 
     fn share_of_progressing_half_with(sign: f64, options: GmmProgressOptions) -> f64 {
         let (sm_step, im_step, k_i, update) = (100, 12, 12, 13);
-        let mut m = InterestModel::new(2, sm_step * im_step);
-        m.options = options;
+        let mut m = GmmProgress::new(options);
+        let mut window = Window::new(4, sm_step * im_step);
         let mut rng = crate::prng(11);
         // Lots after updates 1 … 12: iterations 100 … 1299, t = (i + 1) / sm_step ∈ (1, 13].
         for i in sm_step..(update * sm_step) {
@@ -655,7 +701,7 @@ mod tests {
                 0.0
             };
             let c = 0.5 + progress + 0.02 * (rng.random::<f64>() - 0.5);
-            m.window.push(&[t, x1, x2, c]);
+            window.push(&[t, x1, x2, c]);
         }
         let em = EmConfig {
             n_components: k_i,
@@ -664,7 +710,7 @@ mod tests {
             reg_covar: 1e-6,
             ..EmConfig::default()
         };
-        m.refit(update, sm_step, k_i, im_step, &em, &mut rng)
+        m.refit(&window, update, sm_step, k_i, im_step, &em, &mut rng)
             .unwrap();
         let g = m.interest.expect("some component has Σ_tc > 0");
         let mut x = [0.0; 2];

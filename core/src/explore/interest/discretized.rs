@@ -5,9 +5,9 @@
 //! After Explauto's `discretized_progress` interest model (its idea only; no
 //! code was looked at): the box X is split into `b` equal bins per
 //! dimension; each cell keeps a queue of its last `window` competences;
-//! a draw is, with probability `random_share`, uniform in the whole space,
-//! otherwise uniform inside a cell chosen with probability proportional to
-//! its progress. Unlike [`tree`](super::tree) the regions never adapt, so
+//! a draw is, with a probability (Explauto's random share), uniform in the
+//! whole space, otherwise uniform inside a cell chosen with probability
+//! proportional to its progress. Unlike [`tree`](super::tree) the regions never adapt, so
 //! the grid must stay small: its size is bounded by a documented rule.
 //!
 //! # Choices (formula, then source)
@@ -20,10 +20,14 @@
 //! - **`window`** default 20 (10 per half; our choice: a cell gets far fewer
 //!   points than a tree region, which holds ≤ 100, so a shorter window than
 //!   the tree's 50).
-//! - **Choice.** With probability `random_share` (default 0.2, the share of
-//!   SAGG-RIAC's uniform mode, Baranes & Oudeyer 2013) a point uniform in the
-//!   whole space; otherwise a cell with P ∝ progress (uniform over the cells
-//!   when every progress is 0), then a point uniform in it.
+//! - **Choice.** With probability P a point uniform in the whole space;
+//!   otherwise a cell with P ∝ progress (uniform over the cells when every
+//!   progress is 0), then a point uniform in it. P, Explauto's random share,
+//!   is the interest family's uniform share `interest_uniform_mix` (babble's
+//!   default 0.2, the share of SAGG-RIAC's uniform mode, Baranes & Oudeyer
+//!   2013), drawn by [`Interest::sample`](super::Interest::sample), the one
+//!   rule for every model (see [`interest`](super)); this type draws the
+//!   cells.
 //! - **Grid size.** The number of bins per dimension is the largest
 //!   b ≤ `bins` with b^d ≤ `max_cells` ([`DiscretizedConfig::bins_for`]);
 //!   with the defaults (`bins` 10, `max_cells` 1024, our choice) a 2-D or
@@ -46,7 +50,6 @@ use alloc::vec::Vec;
 use rand::RngExt;
 
 use super::progress::{Segments, half_progress_ring};
-use super::tree::uniform_in;
 use crate::{Error, Prng};
 
 /// The largest grid allowed (cells), whatever `max_cells` says: 2²⁰.
@@ -64,8 +67,6 @@ pub struct DiscretizedConfig {
     pub max_cells: usize,
     /// Competences kept per cell for its progress (default 20; ≥ 2).
     pub window: usize,
-    /// Share of draws uniform in the whole space (default 0.2; in [0, 1]).
-    pub random_share: f64,
 }
 
 impl Default for DiscretizedConfig {
@@ -74,7 +75,6 @@ impl Default for DiscretizedConfig {
             bins: 10,
             max_cells: 1024,
             window: 20,
-            random_share: 0.2,
         }
     }
 }
@@ -104,13 +104,6 @@ impl DiscretizedConfig {
             return Err(Error::param(
                 "window",
                 alloc::format!("is {}: need ≥ 2 (an older and a recent half)", self.window),
-            ));
-        }
-        let r = self.random_share;
-        if !(r.is_finite() && (0.0..=1.0).contains(&r)) {
-            return Err(Error::param(
-                "random_share",
-                alloc::format!("is {r}: need a finite share in [0, 1]"),
             ));
         }
         Ok(())
@@ -259,16 +252,14 @@ impl DiscretizedInterest {
         self.weights.set(cell, p, 0.0);
     }
 
-    /// One choice x ∈ bounds, written into `out`.
+    /// One choice x ∈ bounds, written into `out`: a cell with probability
+    /// ∝ progress (uniform over the cells while every progress is 0), a point
+    /// uniform in it (the uniform share is the family's, see the [module doc](self)).
     ///
     /// # Panics
     /// If `out.len()` is not the dimension of the bounds.
     pub fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
         assert_eq!(out.len(), self.bounds.len(), "sample: wrong dimension");
-        if rng.random::<f64>() < self.config.random_share {
-            uniform_in(rng, self.bounds.iter().copied(), out);
-            return;
-        }
         let total = self.weights.total();
         let n = self.n_cells();
         let cell = if total > 0.0 {
@@ -357,42 +348,46 @@ fn cell_edges(lo: f64, hi: f64, i: usize, b: usize) -> (f64, f64) {
     (at(i), at(i + 1))
 }
 
-impl super::progress::RegionInterest for DiscretizedInterest {
-    fn observe(&mut self, x: &[f64], c: f64) {
-        DiscretizedInterest::observe(self, x, c);
-    }
-    fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
-        DiscretizedInterest::sample(self, rng, out);
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::super::progress::testing::{
-        assert_draws_inside, babble_in, corner_share, draws_of, in_corner, long_run, square, train,
-    };
+    use super::super::progress::testing::{Region, in_corner, region_model_tests, square};
     use super::*;
     use crate::prng;
 
-    #[test]
-    fn draws_concentrate_where_competence_moves_either_way() {
-        for sign in [1.0, -1.0] {
-            let mut g = DiscretizedInterest::new(&square(), DiscretizedConfig::default()).unwrap();
-            let mut rng = prng(3);
-            train(&mut g, &mut rng, 4000, sign);
-            let share = corner_share(&g, &mut rng, 20_000);
-            // Uniform would give 0.09.
-            assert!(share > 0.3, "sign {sign}: share in the corner {share}");
+    impl Region for DiscretizedInterest {
+        fn over(bounds: &[(f64, f64)]) -> Result<Self, Error> {
+            DiscretizedInterest::new(bounds, DiscretizedConfig::default())
+        }
+        fn observe(&mut self, x: &[f64], c: f64) {
+            DiscretizedInterest::observe(self, x, c);
+        }
+        fn sample(&self, rng: &mut Prng, out: &mut [f64]) {
+            DiscretizedInterest::sample(self, rng, out);
+        }
+        fn interest_at(&self, x: &[f64]) -> f64 {
+            DiscretizedInterest::interest_at(self, x)
+        }
+        fn regions(&self) -> Vec<(Vec<f64>, Vec<f64>, usize, f64)> {
+            self.cells()
+                .into_iter()
+                .map(|c| (c.lo, c.hi, c.points, c.progress))
+                .collect()
         }
     }
 
-    /// One cell with progress, all others 0: the draws fall in it with
-    /// probability (1 − r) + r / cells, and the rest spread uniformly.
+    region_model_tests!(DiscretizedInterest);
+
+    /// Two cells with progress 0.2 and 0.1, all others 0: the draws fall in
+    /// them in the ratio 2 : 1 and nowhere else; all progress 0: uniform over
+    /// the cells.
     #[test]
-    fn random_share_and_proportional_choice() {
+    fn cells_are_chosen_in_proportion_to_their_progress() {
         let mut g = DiscretizedInterest::new(&square(), DiscretizedConfig::default()).unwrap();
         for c in [0.1, 0.2, 0.3, 0.4] {
-            g.observe(&[0.55, -0.95], c); // cell (7, 0)
+            g.observe(&[0.55, -0.95], c); // cell (7, 0): progress 0.2
+        }
+        for c in [0.3, 0.4] {
+            g.observe(&[-0.95, 0.95], c); // cell (0, 9): progress 0.1
         }
         for c in [0.5, 0.5, 0.5] {
             g.observe(&[0.0, 0.0], c); // flat: progress 0
@@ -401,21 +396,19 @@ mod tests {
         let mut rng = prng(4);
         let mut x = [0.0; 2];
         let n = 200_000;
-        let (mut inside, mut right_half_of_rest, mut rest) = (0, 0, 0);
+        let (mut a, mut b) = (0, 0);
         for _ in 0..n {
             g.sample(&mut rng, &mut x);
             if (0.4..0.6).contains(&x[0]) && (-1.0..-0.8).contains(&x[1]) {
-                inside += 1;
-            } else {
-                rest += 1;
-                right_half_of_rest += usize::from(x[0] > 0.0);
+                a += 1;
+            } else if (-1.0..-0.8).contains(&x[0]) && (0.8..=1.0).contains(&x[1]) {
+                b += 1;
             }
         }
-        let share = inside as f64 / n as f64;
-        assert!(libm::fabs(share - (0.8 + 0.2 / 100.0)) < 0.004, "{share}");
-        // The other 99 cells: 50 − 1 = 49 of them on x₀ > 0.
-        let right = right_half_of_rest as f64 / rest as f64;
-        assert!(libm::fabs(right - 49.0 / 99.0) < 0.01, "{right}");
+        assert_eq!(a + b, n, "a draw outside the cells with progress");
+        let share = a as f64 / n as f64;
+        let margin = 5.0 * libm::sqrt(2.0 / 9.0 / n as f64);
+        assert!(libm::fabs(share - 2.0 / 3.0) < margin, "{share}");
         // All progress 0: uniform over the cells.
         let flat = DiscretizedInterest::new(&square(), DiscretizedConfig::default()).unwrap();
         let hits = (0..n)
@@ -481,38 +474,6 @@ mod tests {
     }
 
     #[test]
-    fn same_seed_same_draws_bit_for_bit() {
-        let run = |seed: u64| {
-            draws_of(
-                || DiscretizedInterest::new(&square(), DiscretizedConfig::default()).unwrap(),
-                DiscretizedInterest::cells,
-                seed,
-            )
-        };
-        let (a, ca) = run(21);
-        let (b, cb) = run(21);
-        assert_eq!(a, b);
-        assert_eq!(ca, cb);
-        assert_ne!(a, run(22).0);
-    }
-
-    #[test]
-    fn draws_stay_inside_the_bounds() {
-        let b2 = vec![(0.0, 3.0), (-2.0, -1.0)];
-        let b7: Vec<(f64, f64)> = (0..7).map(|i| (-1.0 - i as f64, 0.5 + i as f64)).collect();
-        for bounds in [b2, b7] {
-            let d = bounds.len();
-            let mut g = DiscretizedInterest::new(&bounds, DiscretizedConfig::default()).unwrap();
-            let mut rng = prng(14);
-            let x = babble_in(&mut g, &bounds, &mut rng);
-            g.observe(&vec![f64::NAN; d], 0.5); // ignored
-            g.observe(&x, f64::INFINITY); // ignored
-            assert_eq!(g.cells().iter().map(|c| c.points).sum::<usize>(), 6000);
-            assert_draws_inside(&g, &bounds, &mut rng);
-        }
-    }
-
-    #[test]
     fn bad_configs_name_their_field() {
         let d = DiscretizedConfig::default;
         assert!(d().validate().is_ok());
@@ -533,46 +494,12 @@ mod tests {
                 "max_cells",
             ),
             (DiscretizedConfig { window: 1, ..d() }, "window"),
-            (
-                DiscretizedConfig {
-                    random_share: f64::NAN,
-                    ..d()
-                },
-                "random_share",
-            ),
-            (
-                DiscretizedConfig {
-                    random_share: 1.2,
-                    ..d()
-                },
-                "random_share",
-            ),
         ];
         for (c, want) in cases {
             match DiscretizedInterest::new(&square(), c) {
                 Err(Error::InvalidParameter { field, .. }) => assert_eq!(field, want),
                 other => panic!("expected an invalid `{want}`, got {other:?}"),
             }
-        }
-        for bounds in [vec![], vec![(1.0, 0.0)], vec![(0.0, f64::INFINITY)]] {
-            assert!(matches!(
-                DiscretizedInterest::new(&bounds, d()),
-                Err(Error::InvalidParameter {
-                    field: "bounds",
-                    ..
-                })
-            ));
-        }
-    }
-
-    /// 200 000 observe + sample in 2-D and 7-D (the speed is the explore benchmark's).
-    #[test]
-    fn cost_of_200k_steps() {
-        for d in [2, 7] {
-            let bounds = vec![(-1.0, 1.0); d];
-            let mut g = DiscretizedInterest::new(&bounds, DiscretizedConfig::default()).unwrap();
-            long_run(&mut g, d);
-            assert_eq!(g.cells().iter().map(|c| c.points).sum::<usize>(), 200_000);
         }
     }
 }
