@@ -365,11 +365,9 @@ const KNOWN_FIELDS: &[&str] = &[
     "temperature",
     "local_sigma",
     "interest_share",
-    "uniform_share",
     "local_share",
     "max_cells",
     "window",
-    "random_share",
 ];
 
 fn finite(what: &str, v: &[f64]) -> Result<(), TestCaseError> {

@@ -278,8 +278,11 @@ pub struct InterestConfig {
     pub max_draws: usize,
     /// **Not in the paper** (the paper: 0; babble's default: 0.2, see
     /// [`InterestConfig::default`]): the probability that an active strategy
-    /// draws x uniformly in the bounds of X instead of from p(X | ω_I) — the random-exploration share that SAGG-RIAC
-    /// implementations (Baranes & Oudeyer 2013) mix in. In [0, 1]. Key `interest_uniform_mix`.
+    /// draws x uniformly in the bounds of X instead of from its interest model,
+    /// the same for every model — the random-exploration share that SAGG-RIAC
+    /// implementations (Baranes & Oudeyer 2013) mix in. `tree`'s uniform mode 2
+    /// and `discretized`'s random share are this share, not applied on top
+    /// ([`Interest`](super::Interest)). In [0, 1]. Key `interest_uniform_mix`.
     pub uniform_mix: f64,
 }
 

@@ -10,8 +10,7 @@ const SQUARE: [(f64, f64); 2] = [(-1.0, 1.0); 2];
 /// The family of SAGG-RIAC (X = S of a 3-joint arm: 2-D) with `model` and the
 /// uniform share `mix`, `edit` applied to its configuration.
 fn family(model: &str, mix: f64, edit: impl Fn(&mut Config)) -> Interest {
-    let mut c = Config::default();
-    c.strategy = Strategy::SaggRiac;
+    let mut c = Config::for_strategy(Strategy::SaggRiac);
     c.set_choice("interest_model", model).unwrap();
     c.set("interest_uniform_mix", mix).unwrap();
     edit(&mut c);
@@ -118,8 +117,7 @@ fn tree_draws_the_documented_uniform_share() {
 #[test]
 fn the_random_strategies_ignore_the_share() {
     let draws = |mix: f64| {
-        let mut c = Config::default();
-        c.strategy = Strategy::SaggRandom;
+        let mut c = Config::for_strategy(Strategy::SaggRandom);
         c.set("interest_uniform_mix", mix).unwrap();
         let mut i = Interest::new(&c.validate_for(3, 2).unwrap(), &SQUARE).unwrap();
         assert_eq!(i.uniform_mix(), 0.0);
