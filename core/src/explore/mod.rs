@@ -397,7 +397,9 @@ impl<E: Environment> Explorer<E> {
     }
 
     /// The current interest distribution p(X | ω_I) over the choice space
-    /// (`None` = uniform: random strategies, before the first fit, or a fallback).
+    /// of `gmm-progress` (`None` = uniform: random strategies, before the first
+    /// fit, or a fallback; also `None` for the region models, see
+    /// [`interest_model`](Self::interest_model)).
     #[must_use]
     pub fn interest(&self) -> Option<&Gmm> {
         self.interest.mixture()
