@@ -309,11 +309,12 @@ mod tests {
     /// competence rises slowly, 0.05 + 0.01·t, as reaching the border improves — or is 0
     /// through the gate. Returns the share of 4,000 draws of p(X | ω_I) in U and in C.
     fn interest_shares(gated: bool, seed: u64) -> (f64, f64) {
-        use crate::explore::interest::InterestModel;
+        use crate::explore::interest::{GmmProgress, GmmProgressOptions, Window};
         use rand::RngExt;
         let mut rng = crate::prng(seed);
         let (sm_step, im_step, k_i) = (300, 4, 6);
-        let mut model = InterestModel::new(2, sm_step * im_step);
+        let mut window = Window::new(4, sm_step * im_step);
+        let mut model = GmmProgress::new(GmmProgressOptions::default());
         for t in 1..=im_step {
             for _ in 0..sm_step {
                 let x = [
@@ -327,7 +328,7 @@ mod tests {
                     (false, false) => 0.95 + noise,
                     (false, true) => 0.4 + 0.1 * t as f64 + noise,
                 };
-                model.window.push(&[t as f64, x[0], x[1], c]);
+                window.push(&[t as f64, x[0], x[1], c]);
             }
         }
         let em = crate::gmm::EmConfig {
@@ -335,9 +336,9 @@ mod tests {
             ..crate::gmm::EmConfig::default()
         };
         model
-            .refit(im_step, sm_step, k_i, im_step, &em, &mut rng)
+            .refit(&window, im_step, sm_step, k_i, im_step, &em, &mut rng)
             .unwrap();
-        let g = model.interest.expect("a fit");
+        let g = model.interest().expect("a fit");
         let (mut u, mut c) = (0usize, 0usize);
         let mut x = [0.0; 2];
         for _ in 0..4000 {
