@@ -42,11 +42,9 @@ fn babble_curve(strategy: Strategy, seed: u64, test: &TestSet, checkpoints: &[us
     let mut out = Vec::new();
     for &at in checkpoints {
         e.run(at - e.iteration()).unwrap();
-        let model = e.sensorimotor_model();
-        let ce = control_error_with(e.env(), test, 1, |g, m| {
-            model.evaluation_inverse(g, m).expect("nn")
-        })
-        .unwrap();
+        let mut inverse = e.sensorimotor_model().inverse().unwrap();
+        assert!(inverse.is_deterministic(), "nn");
+        let ce = control_error_with(e.env(), test, 1, |g, m| inverse.estimate(g, m)).unwrap();
         out.push(ce.mean);
     }
     out

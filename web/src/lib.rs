@@ -1202,12 +1202,15 @@ impl Lab {
 
     /// The motor command the agent's sensorimotor model infers for the sensory
     /// point `s` (`[s₀, s₁]`, an array or a `Float64Array` in the coordinates
-    /// of [`Lab::sensory_bounds`]): the Gaussian mixture regression
-    /// `E[m | s, ω_SM]` (Section IV), clamped into the motor bounds, and what
-    /// it reaches: `{m, s}`; `null` before the first sensorimotor update (no
-    /// model yet). Throws an `Error` naming `s` for a point of the wrong
-    /// length, type or not finite, or one so far from every component that
-    /// the model says nothing.
+    /// of [`Lab::sensory_bounds`]), clamped into the motor bounds, and what it
+    /// reaches: `{m, s}`. The model's inverse
+    /// ([`Inverse::estimate`](babble::explore::Inverse::estimate)), whichever
+    /// model learns: for the mixture the Gaussian mixture regression
+    /// `E[m | s, ω_SM]` (Section IV), for `nn`, `wnn` and `lwlr` the inverse
+    /// the evaluation measures. `null` before the first sensorimotor update
+    /// (no model yet). Throws an `Error` naming `s` for a point of the wrong
+    /// length, type or not finite, or one so far from every component of the
+    /// mixture that it says nothing.
     #[wasm_bindgen(js_name = inferMotor)]
     pub fn infer_motor(
         &self,
@@ -1227,13 +1230,13 @@ impl Lab {
             sd,
             &format!("give {sd} finite sensory coordinates, as [s0, s1]"),
         )?;
-        let Some(gmm) = explorer.sensorimotor() else {
+        let model = explorer.sensorimotor_model();
+        if explorer.updates() == 0 || !model.can_invert() {
             return Ok(JsValue::NULL);
-        };
-        let given: Vec<usize> = (md..md + sd).collect();
-        let mut cond = gmm.conditioner(&given).map_err(js_err)?;
+        }
+        let mut inverse = model.inverse().map_err(js_err)?;
         let mut m = vec![0.0; md];
-        cond.try_predict(&s, &mut m).map_err(|e| match e {
+        inverse.estimate(&s, &mut m).map_err(|e| match e {
             babble::Error::InvalidData(_) => JsError::new(&format!(
                 "invalid `s`: {s:?} is so far from every component of the sensorimotor model that it says nothing there: give a point within the sensory bounds"
             )),

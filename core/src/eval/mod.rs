@@ -97,24 +97,26 @@ impl Evaluator {
         explorer: &Explorer<E>,
     ) -> Result<Evaluation, Error> {
         let model = explorer.sensorimotor_model();
-        let e = if let Some(gmm) = model.gmm() {
-            control_error(explorer.env(), gmm, &self.test, self.draws, &mut self.rng)?
-        } else if model.stored() > 0 {
-            // One stored (m, s) is enough to infer from (the explorer still draws at
-            // random until two distinct s, but the run's first evaluation is due
-            // after its first update, whatever sm_step is).
-            // A non-parametric inverse is deterministic in evaluation: one draw is all draws.
-            control_error_with(explorer.env(), &self.test, 1, |goal, m| {
-                model
-                    .evaluation_inverse(goal, m)
-                    .expect("a non-parametric model")
-            })?
-        } else {
+        // The mixture after its first update; a non-parametric model from one stored
+        // (m, s) (the explorer still draws at random until two distinct s, but the run's
+        // first evaluation is due after its first update, whatever sm_step is).
+        if !model.can_invert() {
             return Err(Error::InvalidData(
                 "the explorer has no sensorimotor model yet: evaluate after its first update"
                     .into(),
             ));
+        }
+        let mut inverse = model.inverse()?;
+        // A deterministic inverse (the non-parametric models): one draw is all draws.
+        let draws = if inverse.is_deterministic() {
+            1
+        } else {
+            self.draws
         };
+        let rng = &mut self.rng;
+        let e = control_error_with(explorer.env(), &self.test, draws, |goal, m| {
+            inverse.draw(goal, rng, m)
+        })?;
         // The coverage last: a failed evaluation changes nothing.
         let reached = explorer.reached();
         self.coverage.add(&reached[self.seen.min(reached.len())..]);

@@ -171,3 +171,96 @@ fn diag(v: &[f64]) -> Vec<f64> {
     }
     m
 }
+
+/// The evaluation infers through the models' one inverse ([`SensorimotorModel::inverse`](crate::explore::SensorimotorModel::inverse)),
+/// whichever model learns: for the mixture, 10 draws of p(M | s_g) per goal from
+/// the evaluator's generator (bit for bit the mixture's own [`control_error`]);
+/// for `nn`, `wnn` and `lwlr`, their deterministic inverse, once per goal. The
+/// inverse's estimate is the model's general inference on S → M (the mixture's
+/// regression mean, the page's answer).
+#[test]
+fn every_models_inverse_is_what_the_evaluation_measures() {
+    let env = TinyArm::new(0.0);
+    let cfg = ReachableConfig {
+        samples: 20_000,
+        bins: 20,
+        n_goals: 10,
+        seed: 3,
+    };
+    let (r, t) = Reachable::paper_test_set(&env, &cfg).unwrap();
+    let (md, sd) = (env.motor_dim(), env.sensory_dim());
+    let s_dims: Vec<usize> = (md..md + sd).collect();
+    let m_dims: Vec<usize> = (0..md).collect();
+    // e_g by hand: the commands clipped, executed without noise, the mean distance.
+    let error_of = |goal: &[f64], ms: &[Vec<f64>]| -> f64 {
+        let mut s = vec![0.0; sd];
+        let mut sum = 0.0;
+        for m in ms {
+            let m: Vec<f64> = m.iter().map(|v| v.clamp(-1.0, 1.0)).collect();
+            env.execute(&m, &mut s, None);
+            sum += distance(&s, goal);
+        }
+        sum / ms.len() as f64
+    };
+    for model in ["gmm", "nn", "wnn", "lwlr"] {
+        let mut config = Config::paper(Strategy::SaggRandom)
+            .with("k_sm", 4.0)
+            .unwrap()
+            .with("sm_step", 150.0)
+            .unwrap();
+        config.set_choice("sm_model", model).unwrap();
+        let mut e = Explorer::new(TinyArm::new(0.0), config, 4).unwrap();
+        let sm = e.sensorimotor_model();
+        assert!(
+            !sm.can_invert() && sm.inverse().is_err(),
+            "{model}: nothing learnt"
+        );
+        e.run_update().unwrap();
+        e.run_update().unwrap();
+        let got = Evaluator::new(&r, t.clone(), 5).evaluate(&e).unwrap();
+        let sm = e.sensorimotor_model();
+        assert!(sm.can_invert(), "{model}");
+        let mut inverse = sm.inverse().unwrap();
+        assert_eq!(inverse.is_deterministic(), model != "gmm", "{model}");
+        let mut rng = crate::prng(5);
+        let mut m = vec![0.0; md];
+        let mut general = vec![0.0; md];
+        for g in 0..t.len() {
+            let goal = t.goal(g);
+            let draws: Vec<Vec<f64>> = if model == "gmm" {
+                (0..DRAWS_PER_GOAL)
+                    .map(|_| {
+                        inverse.draw(goal, &mut rng, &mut m).unwrap();
+                        m.clone()
+                    })
+                    .collect()
+            } else {
+                // Deterministic: a draw is the estimate, and the generator is untouched.
+                let before = rng.clone();
+                inverse.draw(goal, &mut rng, &mut m).unwrap();
+                let drawn = m.clone();
+                inverse.estimate(goal, &mut m).unwrap();
+                assert_eq!(drawn, m, "{model}: a draw is the estimate");
+                assert_eq!(before, rng, "{model}: the generator untouched");
+                vec![m.clone()]
+            };
+            assert_eq!(
+                error_of(goal, &draws).to_bits(),
+                got.per_goal[g].to_bits(),
+                "{model}, goal {g}"
+            );
+            // The estimate is the model's general inference from S to M.
+            inverse.estimate(goal, &mut m).unwrap();
+            sm.infer(&s_dims, goal, &m_dims, &mut general).unwrap();
+            assert_eq!(m, general, "{model}, goal {g}");
+        }
+        if let Some(gmm) = e.sensorimotor() {
+            // The mixture's own control error, as the evaluation computed it before one
+            // interface served every model: the same bits.
+            let ce = control_error(&env, gmm, &t, DRAWS_PER_GOAL, &mut crate::prng(5)).unwrap();
+            assert_eq!(ce.per_goal, got.per_goal, "{model}");
+        } else {
+            assert_ne!(model, "gmm");
+        }
+    }
+}

@@ -374,6 +374,11 @@ impl Local {
         }
     }
 
+    /// Which model this is.
+    pub(crate) fn kind(&self) -> SmModelKind {
+        self.kind
+    }
+
     /// Points stored.
     pub(crate) fn len(&self) -> usize {
         self.data.len() / self.dim

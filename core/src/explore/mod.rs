@@ -85,7 +85,7 @@ pub use config::{
 pub use interest::InterestCounters;
 pub use interest::{GmmProgressOptions, ProgressTime, ProgressWeights};
 pub use schedule::learning_rate;
-pub use sensorimotor::SensorimotorModel;
+pub use sensorimotor::{Inverse, LocalModel, Mixture, SensorimotorModel};
 pub use window::Window;
 
 use interest::InterestModel;
@@ -470,10 +470,14 @@ impl<E: Environment> Explorer<E> {
         &self.reached
     }
 
-    /// The current sensorimotor mixture p(M S | ω_SM) over M × S (`None` before the first update).
+    /// The current sensorimotor mixture p(M S | ω_SM) over M × S, for what only a
+    /// mixture has (its components: the ellipses of Fig. 5); `None` before the first
+    /// update and for the non-parametric models. To infer from whichever model
+    /// learns, see [`sensorimotor_model`](Self::sensorimotor_model)
+    /// ([`SensorimotorModel::inverse`], [`SensorimotorModel::infer`]).
     #[must_use]
     pub fn sensorimotor(&self) -> Option<&Gmm> {
-        self.sensorimotor.gmm()
+        self.sensorimotor.mixture()
     }
 
     /// The sensorimotor model ω_SM, whichever it is ([`SmModelKind`]).

@@ -1,7 +1,19 @@
 //! The sensorimotor model ω_SM (line 7 of Algorithm 1): the paper's Gaussian
-//! mixture over M × S, learnt on lots of `sm_step` points, or one of the
-//! field's non-parametric baselines (`nn`, `wnn`, `lwlr`: see [`local`](super::local)),
-//! which learn every point as it comes ([`SmModelKind`]).
+//! mixture over M × S, learnt on lots of `sm_step` points ([`Mixture`]), or one
+//! of the field's non-parametric baselines (`nn`, `wnn`, `lwlr`: see
+//! [`local`](super::local)), which learn every point as it comes ([`LocalModel`]).
+//!
+//! Every model answers the same three questions, whichever it is:
+//!
+//! | question | method | the mixture | a non-parametric model |
+//! |---|---|---|---|
+//! | line 4 while exploring: y ~ p(Y \| x, ω_SM) on the choice space | [`SensorimotorModel::sample`] | a draw of the conditional mixture | its inference plus exploration noise on the motor values |
+//! | any y from any x, without noise | [`SensorimotorModel::infer`] | the conditional mean (Gaussian mixture regression) | its prediction |
+//! | m from a sensory goal s: p(M \| s, ω_SM) | [`SensorimotorModel::inverse`] → [`Inverse`] | draws: the conditional mixture; estimate: its mean E[M \| s] | draws and estimate: its inverse (deterministic) |
+//!
+//! The evaluation (Fig. 4) takes [`Inverse::draw`] (10 draws per goal, or one
+//! for a deterministic inverse: [`Inverse::is_deterministic`]); the page's
+//! vowel chart takes [`Inverse::estimate`].
 //!
 //! For the mixture, the first lot is fitted by batch EM (k-means initialisation, K_SM
 //! components); each next lot updates the mixture by one incremental EM update
@@ -16,20 +28,67 @@ use super::schedule::learning_rate;
 use crate::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
 use crate::{Error, Prng};
 
-/// The state of ω_SM: the current lot, the mixture and its conditioner, or
-/// the points of a non-parametric model.
+/// The spaces a model infers between: M × S (motor dimensions first) and the
+/// choice space X with its complement Y.
 #[derive(Debug, Clone)]
-pub struct SensorimotorModel {
-    config: SensorimotorConfig,
-    dim: usize,
+struct Spaces {
     motor_dim: usize,
+    dim: usize,
     given: Vec<usize>,
     inferred: Vec<usize>,
+}
+
+impl Spaces {
+    fn new(motor_dim: usize, sensory_dim: usize, given: &[usize]) -> Self {
+        let dim = motor_dim + sensory_dim;
+        Spaces {
+            motor_dim,
+            dim,
+            given: given.to_vec(),
+            inferred: (0..dim).filter(|d| !given.contains(d)).collect(),
+        }
+    }
+
+    /// The dimensions of S in M × S.
+    fn sensory(&self) -> Vec<usize> {
+        (self.motor_dim..self.dim).collect()
+    }
+
+    /// The dimensions of M in M × S.
+    fn motor(&self) -> Vec<usize> {
+        (0..self.motor_dim).collect()
+    }
+}
+
+/// The state of ω_SM: the paper's mixture or a non-parametric model
+/// ([`SmModelKind`]), behind one interface (see the [module](self)).
+// One model per explorer, moved only when the explorer is: no box for the mixture.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone)]
+pub enum SensorimotorModel {
+    /// The paper's Gaussian mixture over M × S, learnt by incremental EM on lots.
+    Mixture(Mixture),
+    /// One of the non-parametric models `nn`, `wnn`, `lwlr`.
+    Local(LocalModel),
+}
+
+/// The paper's mixture: the current lot, the mixture and its conditioner on
+/// the choice space.
+#[derive(Debug, Clone)]
+pub struct Mixture {
+    config: SensorimotorConfig,
+    spaces: Spaces,
     lot: Vec<f64>,
     online: Option<OnlineEm>,
     conditioner: Option<Conditioner>,
     reseeds: usize,
-    local: Option<Local>,
+}
+
+/// A non-parametric model (`nn`, `wnn`, `lwlr`): every observed (m, s).
+#[derive(Debug, Clone)]
+pub struct LocalModel {
+    spaces: Spaces,
+    model: Local,
 }
 
 impl SensorimotorModel {
@@ -42,57 +101,86 @@ impl SensorimotorModel {
         sensory_dim: usize,
         given: &[usize],
     ) -> Self {
-        let motor_dim = motor_bounds.len();
-        let dim = motor_dim + sensory_dim;
-        let local = match config.model {
-            SmModelKind::Gmm => None,
-            kind => Some(Local::new(kind, motor_bounds, sensory_dim, &[given])),
-        };
-        let lot = if local.is_some() {
-            Vec::new()
-        } else {
-            Vec::with_capacity(config.sm_step * dim)
-        };
-        SensorimotorModel {
-            lot,
-            config,
-            dim,
-            motor_dim,
-            given: given.to_vec(),
-            inferred: (0..dim).filter(|d| !given.contains(d)).collect(),
-            online: None,
-            conditioner: None,
-            reseeds: 0,
-            local,
+        let spaces = Spaces::new(motor_bounds.len(), sensory_dim, given);
+        match config.model {
+            SmModelKind::Gmm => SensorimotorModel::Mixture(Mixture {
+                lot: Vec::with_capacity(config.sm_step * spaces.dim),
+                config,
+                spaces,
+                online: None,
+                conditioner: None,
+                reseeds: 0,
+            }),
+            kind => SensorimotorModel::Local(LocalModel {
+                model: Local::new(kind, motor_bounds, sensory_dim, &[given]),
+                spaces,
+            }),
         }
     }
 
     /// Which model this is.
     #[must_use]
     pub fn kind(&self) -> SmModelKind {
-        self.config.model
+        match self {
+            SensorimotorModel::Mixture(_) => SmModelKind::Gmm,
+            SensorimotorModel::Local(l) => l.model.kind(),
+        }
+    }
+
+    fn spaces(&self) -> &Spaces {
+        match self {
+            SensorimotorModel::Mixture(x) => &x.spaces,
+            SensorimotorModel::Local(l) => &l.spaces,
+        }
     }
 
     /// Observes one (m, s): appended to the mixture's current lot, or learnt
     /// at once by a non-parametric model.
     pub fn push(&mut self, m: &[f64], s: &[f64]) {
-        if let Some(l) = &mut self.local {
-            l.push(m, s);
-            return;
+        match self {
+            SensorimotorModel::Mixture(x) => {
+                x.lot.extend_from_slice(m);
+                x.lot.extend_from_slice(s);
+            }
+            SensorimotorModel::Local(l) => l.model.push(m, s),
         }
-        self.lot.extend_from_slice(m);
-        self.lot.extend_from_slice(s);
+    }
+
+    /// Learns the current lot as the `update`-th update (1-based), empties
+    /// it, and conditions the new mixture on the choice space. The
+    /// non-parametric models have learnt every point already: nothing to do.
+    pub fn update(&mut self, update: usize, rng: &mut Prng) -> Result<(), Error> {
+        match self {
+            SensorimotorModel::Mixture(x) => x.update(update, rng),
+            SensorimotorModel::Local(_) => Ok(()),
+        }
+    }
+
+    /// `true` once the model can infer on the choice space ([`sample`](Self::sample)):
+    /// the mixture after its first lot, a non-parametric model once two distinct s
+    /// have been observed (until then the explorer draws random motor commands).
+    #[must_use]
+    pub fn is_fitted(&self) -> bool {
+        match self {
+            SensorimotorModel::Mixture(x) => x.conditioner.is_some(),
+            SensorimotorModel::Local(l) => l.model.is_ready(),
+        }
     }
 
     /// Line 4 while exploring: y ~ p(Y | x, ω_SM) on the choice space — a draw
     /// of the conditional mixture, or a non-parametric model's inference plus
     /// its exploration noise on the motor values.
     pub fn sample(&mut self, x: &[f64], rng: &mut Prng, y: &mut [f64]) -> Result<(), Error> {
-        if let Some(l) = &mut self.local {
-            return l.explore(&self.given, x, &self.inferred, rng, y);
+        match self {
+            SensorimotorModel::Mixture(m) => {
+                let cond = m.conditioner.as_mut().ok_or_else(not_fitted)?;
+                cond.try_sample(x, rng, y)
+            }
+            SensorimotorModel::Local(l) => {
+                l.model
+                    .explore(&l.spaces.given, x, &l.spaces.inferred, rng, y)
+            }
         }
-        let cond = self.conditioner.as_mut().ok_or_else(not_fitted)?;
-        cond.try_sample(x, rng, y)
     }
 
     /// General conditioning without exploration noise: `out` receives the
@@ -107,10 +195,10 @@ impl SensorimotorModel {
         out_dims: &[usize],
         out: &mut [f64],
     ) -> Result<(), Error> {
-        if let Some(l) = &self.local {
-            return l.infer(in_dims, x, out_dims, out);
-        }
-        let gmm = self.gmm().ok_or_else(not_fitted)?;
+        let gmm = match self {
+            SensorimotorModel::Local(l) => return l.model.infer(in_dims, x, out_dims, out),
+            SensorimotorModel::Mixture(m) => m.gmm().ok_or_else(not_fitted)?,
+        };
         let mut cond = gmm.conditioner(in_dims)?;
         let rest = cond.inferred().to_vec();
         let mut y = alloc::vec![0.0; rest.len()];
@@ -134,24 +222,77 @@ impl SensorimotorModel {
         Ok(())
     }
 
-    /// The motor command for the goal `s` in evaluation, without exploration
-    /// noise: for a non-parametric model, its inverse (deterministic); `None`
-    /// for the mixture, which the evaluator samples itself (Fig. 4).
-    pub fn evaluation_inverse(&self, s: &[f64], m: &mut [f64]) -> Option<Result<(), Error>> {
-        let l = self.local.as_ref()?;
-        let s_dims: Vec<usize> = (self.motor_dim..self.dim).collect();
-        let m_dims: Vec<usize> = (0..self.motor_dim).collect();
-        Some(l.infer(&s_dims, s, &m_dims, m))
+    /// `true` once the model can infer motor commands from sensory goals
+    /// ([`inverse`](Self::inverse)): the mixture after its first update, a
+    /// non-parametric model from its first observed (m, s).
+    #[must_use]
+    pub fn can_invert(&self) -> bool {
+        match self {
+            SensorimotorModel::Mixture(m) => m.online.is_some(),
+            SensorimotorModel::Local(l) => l.model.len() > 0,
+        }
     }
 
-    /// Learns the current lot as the `update`-th update (1-based), empties
-    /// it, and conditions the new mixture on the choice space. The
-    /// non-parametric models have learnt every point already: nothing to do.
-    pub fn update(&mut self, update: usize, rng: &mut Prng) -> Result<(), Error> {
-        if self.local.is_some() {
-            return Ok(());
+    /// p(M | s, ω_SM): the inference of motor commands from sensory goals s,
+    /// as the evaluation (Fig. 4) and the page's vowel chart use it. Built
+    /// once for many goals (the mixture's conditioner on S is computed here).
+    /// An error while the model cannot infer yet ([`can_invert`](Self::can_invert)).
+    pub fn inverse(&self) -> Result<Inverse<'_>, Error> {
+        let spaces = self.spaces();
+        let how = match self {
+            SensorimotorModel::Mixture(m) => {
+                let gmm = m.gmm().ok_or_else(not_fitted)?;
+                How::Mixture(gmm.conditioner(&spaces.sensory())?)
+            }
+            SensorimotorModel::Local(l) => {
+                if l.model.len() == 0 {
+                    return Err(not_fitted());
+                }
+                How::Local {
+                    model: &l.model,
+                    s_dims: spaces.sensory(),
+                    m_dims: spaces.motor(),
+                }
+            }
+        };
+        Ok(Inverse { how })
+    }
+
+    /// The mixture p(M S | ω_SM), for what only a mixture has (its components:
+    /// the ellipses of Fig. 5); `None` before the first update and for the
+    /// non-parametric models. To infer from any model, see
+    /// [`infer`](Self::infer) and [`inverse`](Self::inverse).
+    #[must_use]
+    pub fn mixture(&self) -> Option<&Gmm> {
+        match self {
+            SensorimotorModel::Mixture(m) => m.gmm(),
+            SensorimotorModel::Local(_) => None,
         }
-        let given = &self.given;
+    }
+
+    /// Points a non-parametric model has stored (0 for the mixture).
+    #[must_use]
+    pub fn stored(&self) -> usize {
+        match self {
+            SensorimotorModel::Mixture(_) => 0,
+            SensorimotorModel::Local(l) => l.model.len(),
+        }
+    }
+
+    /// Components re-seeded by the incremental EM because their weight
+    /// collapsed (0 for the non-parametric models).
+    #[must_use]
+    pub fn reseeds(&self) -> usize {
+        match self {
+            SensorimotorModel::Mixture(m) => m.reseeds,
+            SensorimotorModel::Local(_) => 0,
+        }
+    }
+}
+
+impl Mixture {
+    fn update(&mut self, update: usize, rng: &mut Prng) -> Result<(), Error> {
+        let given = &self.spaces.given;
         let c = &self.config;
         match &mut self.online {
             None => {
@@ -161,7 +302,7 @@ impl SensorimotorModel {
                     reg_covar: c.reg_covar,
                     ..EmConfig::default()
                 };
-                let (g, _) = fit_em(&self.lot, self.dim, &em, Init::KMeans, rng)?;
+                let (g, _) = fit_em(&self.lot, self.spaces.dim, &em, Init::KMeans, rng)?;
                 let oc = OnlineEmConfig {
                     reg_covar: c.reg_covar,
                     ..OnlineEmConfig::default()
@@ -190,27 +331,78 @@ impl SensorimotorModel {
     pub fn conditioner(&mut self) -> Option<&mut Conditioner> {
         self.conditioner.as_mut()
     }
+}
 
-    /// `true` once the model can infer: the mixture after its first lot, a
-    /// non-parametric model once two distinct s have been observed.
+impl LocalModel {
+    /// Which of `nn`, `wnn`, `lwlr` this is.
     #[must_use]
-    pub fn is_fitted(&self) -> bool {
-        match &self.local {
-            Some(l) => l.is_ready(),
-            None => self.conditioner.is_some(),
+    pub fn kind(&self) -> SmModelKind {
+        self.model.kind()
+    }
+
+    /// Points stored.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.model.len()
+    }
+
+    /// `true` before the first observed (m, s).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.model.len() == 0
+    }
+}
+
+/// p(M | s, ω_SM) for sensory goals s ([`SensorimotorModel::inverse`]).
+#[derive(Debug)]
+pub struct Inverse<'a> {
+    how: How<'a>,
+}
+
+// One per evaluation or page query.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug)]
+enum How<'a> {
+    /// The mixture conditioned on S.
+    Mixture(Conditioner),
+    /// A non-parametric model's inverse from S to M.
+    Local {
+        model: &'a Local,
+        s_dims: Vec<usize>,
+        m_dims: Vec<usize>,
+    },
+}
+
+impl Inverse<'_> {
+    /// `true` when p(M | s, ω_SM) is one point (the non-parametric models): every
+    /// [`draw`](Self::draw) is the [`estimate`](Self::estimate), so one draw is all draws.
+    #[must_use]
+    pub fn is_deterministic(&self) -> bool {
+        matches!(self.how, How::Local { .. })
+    }
+
+    /// One m ~ p(M | s, ω_SM) into `m` (one value per motor dimension, not
+    /// clipped): a draw of the conditional mixture from `rng`, or the
+    /// non-parametric model's inverse (`rng` untouched). The evaluation's inference (Fig. 4).
+    pub fn draw(&mut self, s: &[f64], rng: &mut Prng, m: &mut [f64]) -> Result<(), Error> {
+        match &mut self.how {
+            How::Mixture(cond) => cond.try_sample(s, rng, m),
+            How::Local { .. } => self.estimate(s, m),
         }
     }
 
-    /// Points a non-parametric model has stored (0 for the mixture).
-    #[must_use]
-    pub fn stored(&self) -> usize {
-        self.local.as_ref().map_or(0, Local::len)
-    }
-
-    /// Components re-seeded by the incremental EM because their weight collapsed.
-    #[must_use]
-    pub fn reseeds(&self) -> usize {
-        self.reseeds
+    /// The point estimate of m for the goal `s` into `m` (not clipped): the
+    /// mixture's conditional mean E[M | s, ω_SM] (Gaussian mixture regression),
+    /// or the non-parametric model's inverse (the same as its [`draw`](Self::draw)).
+    pub fn estimate(&mut self, s: &[f64], m: &mut [f64]) -> Result<(), Error> {
+        match &mut self.how {
+            How::Mixture(cond) => cond.try_predict(s, m),
+            How::Local {
+                model,
+                s_dims,
+                m_dims,
+            } => model.infer(s_dims, s, m_dims, m),
+        }
     }
 }
 
