@@ -405,3 +405,74 @@ fn test_goals_are_the_evaluations_goals() {
         }
     }
 }
+
+/// `inferMotor(s)` speaks for every sensorimotor model: `null` before the first
+/// update (after some iterations as at the start), then, after one update, the
+/// model's inverse for `s` — bit for bit the core's
+/// [`Inverse::estimate`](babble::explore::Inverse::estimate) of the same run,
+/// clamped into the motor bounds — and the sound point it reaches.
+#[wasm_bindgen_test]
+fn infer_motor_answers_for_every_sensorimotor_model() {
+    use babble::env::{AnyEnv, Environment};
+    use babble::explore::{Config, Explorer};
+    let goals = [[-0.5, 0.8], [0.3, -0.2]];
+    let mut answers = Vec::new();
+    for model in ["gmm", "nn", "wnn", "lwlr"] {
+        let config = obj(&[
+            ("sm_step", JsValue::from_f64(30.0)),
+            ("k_sm", JsValue::from_f64(4.0)),
+            ("k_i", JsValue::from_f64(3.0)),
+            ("im_step", JsValue::from_f64(4.0)),
+            ("sm_model", JsValue::from_str(model)),
+        ]);
+        let mut lab = new_lab("vocal", config, 4.0, None).unwrap();
+        assert!(infer(&lab, &goals[0]).unwrap().is_null(), "{model}");
+        lab.step(29.into()).unwrap();
+        assert!(
+            infer(&lab, &goals[0]).unwrap().is_null(),
+            "{model}: no model before the first update"
+        );
+        lab.step(1.into()).unwrap();
+        // The same run in the core.
+        let mut c = Config::default()
+            .with("sm_step", 30.0)
+            .and_then(|c| c.with("k_sm", 4.0))
+            .and_then(|c| c.with("k_i", 3.0))
+            .and_then(|c| c.with("im_step", 4.0))
+            .unwrap();
+        c.set_choice("sm_model", model).unwrap();
+        let env = AnyEnv::by_name("vocal").unwrap();
+        let mut native = Explorer::new(env, c, 4).unwrap();
+        native.run_update().unwrap();
+        let mut inverse = native.sensorimotor_model().inverse().unwrap();
+        for s in goals {
+            let r = infer(&lab, &s).unwrap();
+            assert!(r.is_object(), "{model}: an answer after one update");
+            let m: Vec<f64> = js_sys::Array::from(&get(&r, "m"))
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            let reached: Vec<f64> = js_sys::Array::from(&get(&r, "s"))
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            let mut want = vec![0.0; 7];
+            inverse.estimate(&s, &mut want).unwrap();
+            for (v, &(lo, hi)) in want.iter_mut().zip(native.env().motor_bounds()) {
+                *v = v.clamp(lo, hi);
+            }
+            assert_eq!(m, want, "{model}: the model's inverse");
+            let mut at = vec![0.0; 2];
+            native.env().execute(&want, &mut at, None);
+            assert_eq!(reached, at, "{model}: what it reaches");
+            answers.push(m);
+        }
+        assert!(infer(&lab, &[0.0]).is_err(), "{model}");
+    }
+    // Four models, four different answers.
+    for (i, a) in answers.iter().enumerate() {
+        for (j, b) in answers[..i].iter().enumerate() {
+            assert_ne!(a, b, "answers {i} and {j}");
+        }
+    }
+}

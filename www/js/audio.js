@@ -4,7 +4,9 @@
 // - the speaker button (and the key `s`) plays the current articulation (the last motor
 //   command of the run, the rest position before the first);
 // - clicking the vowel chart plays what the agent would say for that point: the runner's
-//   Lab infers the articulation from its sensorimotor model (Lab.inferMotor, E[m | s]);
+//   Lab infers the articulation from its sensorimotor model (Lab.inferMotor: the model's
+//   inverse, whichever model learns — E[m | s] for the mixture, the inverse the evaluation
+//   measures for nn, wnn and lwlr; null, "no sensorimotor model yet", before the first update);
 //   a click near a Peterson & Barney vowel takes the vowel's own formants, one near a test
 //   goal of the evaluation (a hollow square) the goal;
 // - "listen to the babbling" plays one short sound per update of a running vocal tract,
