@@ -147,6 +147,70 @@ test('the test goals are drawn on the vowel chart, and clicking one plays what t
   });
 });
 
+/** The run's JSON export (the page's #export-json): its configuration, seed and snapshot. */
+async function exportJson(page) {
+  const [d] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  return JSON.parse(await readFile(await d.path(), 'utf8'));
+}
+
+for (const model of ['gmm', 'nn', 'wnn', 'lwlr']) {
+  test(`sm_model=${model}: a click on the vowel chart plays the articulation the model infers, no "no model yet" after the first update`, async () => {
+    await withPage(`audio-sm-${model}`, `${VOCAL}&sm_model=${model}`, { init: spy }, async (t) => {
+      const { page } = t;
+      assert.equal(await page.inputValue('#p-sm_model'), model);
+      // Before the first update: no model, no sound.
+      await page.click('#view', { position: await page.evaluate(() => window.__babbleTestHook.vowelPixel('i')) });
+      await waitFor(async () => /no sensorimotor model yet/.test(await page.textContent('#say-status')), 10000, 'the "no model yet" status');
+      assert.equal((await spied(page)).played, 0);
+      await page.click('#play');
+      await until(page, (s) => s.updates >= 2);
+      await page.click('#play');
+      await settle(page);
+      const run = await exportJson(page);
+      assert.equal(run.config.sensorimotor.model, model);
+      const goals = await page.evaluate(() => window.__babbleTestHook.testGoalPixels());
+      const box = await page.$eval('#view', (c) => ({ w: c.clientWidth, h: c.clientHeight }));
+      const vowels = await page.evaluate(() => ['i', 'ɪ', 'ɛ', 'æ', 'ʌ', 'ɑ', 'ɔ', 'ʊ', 'u', 'ɝ'].map((v) => window.__babbleTestHook.vowelPixel(v)).filter(Boolean));
+      // Two goals inside the view and away from the vowels (a click near a vowel takes the vowel).
+      const clear = goals
+        .map((g, i) => ({ ...g, i, gap: Math.min(...vowels.map((v) => Math.hypot(v.x - g.x, v.y - g.y))) }))
+        .filter((g) => g.x > 60 && g.x < box.w - 20 && g.y > 20 && g.y < box.h - 45 && g.gap > 20)
+        .sort((a, b) => b.gap - a.gap)
+        .slice(0, 2);
+      assert.equal(clear.length, 2, `two test goals away from the vowels: ${JSON.stringify(clear)}`);
+      const sounds = [];
+      for (const g of clear) {
+        const before = (await spied(page)).played;
+        await page.click('#view', { position: { x: g.x, y: g.y } });
+        await waitPlayed(page, before + 1);
+        assert.match(await page.textContent('#say-status'), new RegExp(`test goal ${g.i + 1} \\(F1 \\d+ Hz, F2 \\d+ Hz\\): the agent says F1 \\d+ Hz, F2 \\d+ Hz`));
+        const b = await lastPlayed(page);
+        // The same run in a Lab of the page's own glue: its inference for the goal, and that
+        // articulation's sound, are what the click played, sample for sample.
+        const want = await page.evaluate(({ run, i }) => {
+          const { Lab } = wasm_bindgen; // eslint-disable-line no-undef
+          const lab = new Lab('vocal', run.config, run.seed);
+          try {
+            lab.step(run.snapshot.iteration);
+            const goal = lab.testGoals().slice(2 * i, 2 * i + 2);
+            const r = lab.inferMotor(goal);
+            if (!r) return null;
+            return { m: Array.from(r.m), samples: Array.from(Lab.vocalSound(Float64Array.from(r.m), 120, 0.5, 16000)) };
+          } finally {
+            lab.free();
+          }
+        }, { run, i: g.i });
+        assert.ok(want, `${model}: the model infers for test goal ${g.i + 1}`);
+        assert.equal(b.length, want.samples.length);
+        assert.deepEqual(b.data, want.samples, `${model}: the click played the inferred articulation ${JSON.stringify(want.m)}`);
+        assert.ok(maxDiff(b.data) > 1e-3, 'not the rest articulation');
+        sounds.push(b.data);
+      }
+      assert.ok(sounds[0].some((x, i) => Math.abs(x - sounds[1][i]) > 1e-3), 'two goals, two sounds');
+    });
+  });
+}
+
 test('"listen to the babbling" plays one short sound per update while the run goes, and stops when unchecked', async () => {
   await withPage('audio-babble', VOCAL, { init: spy }, async (t) => {
     const { page } = t;
