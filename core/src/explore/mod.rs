@@ -69,7 +69,6 @@ mod competence;
 mod config;
 pub mod discretized;
 pub mod interest;
-pub mod local;
 mod progress;
 mod schedule;
 mod sensorimotor;
@@ -85,6 +84,7 @@ pub use config::{
 pub use interest::InterestCounters;
 pub use interest::{GmmProgressOptions, ProgressTime, ProgressWeights};
 pub use schedule::learning_rate;
+pub use sensorimotor::local;
 pub use sensorimotor::{Inverse, LocalModel, Mixture, SensorimotorModel};
 pub use window::Window;
 

@@ -1,7 +1,7 @@
 //! The sensorimotor model ω_SM (line 7 of Algorithm 1): the paper's Gaussian
 //! mixture over M × S, learnt on lots of `sm_step` points ([`Mixture`]), or one
 //! of the field's non-parametric baselines (`nn`, `wnn`, `lwlr`: see
-//! [`local`](super::local)), which learn every point as it comes ([`LocalModel`]).
+//! [`local`]), which learn every point as it comes ([`LocalModel`]).
 //!
 //! Every model answers the same three questions, whichever it is:
 //!
@@ -15,18 +15,20 @@
 //! for a deterministic inverse: [`Inverse::is_deterministic`]); the page's
 //! vowel chart takes [`Inverse::estimate`].
 //!
-//! For the mixture, the first lot is fitted by batch EM (k-means initialisation, K_SM
-//! components); each next lot updates the mixture by one incremental EM update
-//! with the learning rate α = [`learning_rate`]`(α_start, α_end,
-//! planned_updates, u)`. After each update a [`Conditioner`] on the choice
-//! space is precomputed, so that inferring y from x (line 4) allocates nothing.
+//! The mixture's lots, EM updates and conditioner: [`Mixture`]; the
+//! non-parametric models' points and k-d trees: [`local`].
 use alloc::vec::Vec;
 
 use super::config::{SensorimotorConfig, SmModelKind};
-use super::local::Local;
-use super::schedule::learning_rate;
-use crate::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
+use crate::gmm::{Conditioner, Gmm};
 use crate::{Error, Prng};
+
+mod kdtree;
+pub mod local;
+mod mixture;
+
+use local::Local;
+pub use mixture::Mixture;
 
 /// The spaces a model infers between: M × S (motor dimensions first) and the
 /// choice space X with its complement Y.
@@ -70,18 +72,6 @@ pub enum SensorimotorModel {
     Mixture(Mixture),
     /// One of the non-parametric models `nn`, `wnn`, `lwlr`.
     Local(LocalModel),
-}
-
-/// The paper's mixture: the current lot, the mixture and its conditioner on
-/// the choice space.
-#[derive(Debug, Clone)]
-pub struct Mixture {
-    config: SensorimotorConfig,
-    spaces: Spaces,
-    lot: Vec<f64>,
-    online: Option<OnlineEm>,
-    conditioner: Option<Conditioner>,
-    reseeds: usize,
 }
 
 /// A non-parametric model (`nn`, `wnn`, `lwlr`): every observed (m, s).
@@ -187,7 +177,7 @@ impl SensorimotorModel {
     /// values of `out_dims` inferred from `x` on `in_dims` (any disjoint sets
     /// of dimensions of M × S). The mixture gives the conditional mean
     /// (Gaussian mixture regression); the non-parametric models their
-    /// prediction ([`local`](super::local)).
+    /// prediction ([`local`]).
     pub fn infer(
         &self,
         in_dims: &[usize],
@@ -287,49 +277,6 @@ impl SensorimotorModel {
             SensorimotorModel::Mixture(m) => m.reseeds,
             SensorimotorModel::Local(_) => 0,
         }
-    }
-}
-
-impl Mixture {
-    fn update(&mut self, update: usize, rng: &mut Prng) -> Result<(), Error> {
-        let given = &self.spaces.given;
-        let c = &self.config;
-        match &mut self.online {
-            None => {
-                let em = EmConfig {
-                    n_components: c.k_sm,
-                    max_iter: c.max_iter,
-                    reg_covar: c.reg_covar,
-                    ..EmConfig::default()
-                };
-                let (g, _) = fit_em(&self.lot, self.spaces.dim, &em, Init::KMeans, rng)?;
-                let oc = OnlineEmConfig {
-                    reg_covar: c.reg_covar,
-                    ..OnlineEmConfig::default()
-                };
-                self.online = Some(OnlineEm::new(g, oc)?);
-            }
-            Some(online) => {
-                let alpha = learning_rate(c.alpha_start, c.alpha_end, c.planned_updates, update);
-                online.update(&self.lot, alpha, rng)?;
-            }
-        }
-        self.lot.clear();
-        let online = self.online.as_ref().expect("set above");
-        self.reseeds = online.reseeded();
-        self.conditioner = Some(online.gmm().conditioner(given)?);
-        Ok(())
-    }
-
-    /// The mixture p(M S | ω_SM) (`None` before the first update).
-    #[must_use]
-    pub fn gmm(&self) -> Option<&Gmm> {
-        self.online.as_ref().map(OnlineEm::gmm)
-    }
-
-    /// The conditioner p(Y | X, ω_SM) on the choice space (`None` before the first update).
-    pub fn conditioner(&mut self) -> Option<&mut Conditioner> {
-        self.conditioner.as_mut()
     }
 }
 
