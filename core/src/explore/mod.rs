@@ -76,7 +76,6 @@ use crate::{Error, Prng, prng};
 mod competence;
 mod config;
 pub mod interest;
-pub mod local;
 pub mod reach;
 mod schedule;
 mod sensorimotor;
@@ -92,7 +91,8 @@ pub use interest::{
     discretized, tree,
 };
 pub use schedule::learning_rate;
-pub use sensorimotor::SensorimotorModel;
+pub use sensorimotor::local;
+pub use sensorimotor::{Inverse, LocalModel, Mixture, SensorimotorModel};
 
 /// What happened in one iteration of Algorithm 1.
 #[derive(Debug, Clone, PartialEq)]
@@ -410,10 +410,14 @@ impl<E: Environment> Explorer<E> {
         &self.reached
     }
 
-    /// The current sensorimotor mixture p(M S | ω_SM) over M × S (`None` before the first update).
+    /// The current sensorimotor mixture p(M S | ω_SM) over M × S, for what only a
+    /// mixture has (its components: the ellipses of Fig. 5); `None` before the first
+    /// update and for the non-parametric models. To infer from whichever model
+    /// learns, see [`sensorimotor_model`](Self::sensorimotor_model)
+    /// ([`SensorimotorModel::inverse`], [`SensorimotorModel::infer`]).
     #[must_use]
     pub fn sensorimotor(&self) -> Option<&Gmm> {
-        self.sensorimotor.gmm()
+        self.sensorimotor.mixture()
     }
 
     /// The sensorimotor model ω_SM, whichever it is ([`SmModelKind`]).
