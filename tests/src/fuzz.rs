@@ -200,8 +200,12 @@ fn config(total: usize) -> impl Strategy<Value = Config> {
         ],
         sensorimotor,
         interest,
+        (
+            proptest::sample::select(&[0usize, 1, 2, 50, 1000][..]),
+            0usize..4,
+        ),
     )
-        .prop_map(|(strategy, choice_space, choice_scale, sm, im)| {
+        .prop_map(|(strategy, choice_space, choice_scale, sm, im, reach)| {
             let mut c = Config::for_strategy(strategy);
             c.choice_space = choice_space;
             c.choice_scale = choice_scale;
@@ -212,6 +216,9 @@ fn config(total: usize) -> impl Strategy<Value = Config> {
             let i = &mut c.interest;
             (i.k_i, i.im_step, i.tol, i.max_iter) = (im.0, im.1, im.2, im.3);
             (i.reg_covar, i.max_draws, i.uniform_mix) = (im.4, im.5, im.6);
+            // The reach gate: off, a grid of 1 cell (everything near), 2, 50, 1000 cells.
+            i.reach_cells = reach.0;
+            i.reach_radius = reach.1.min(reach.0.saturating_sub(1));
             let (model, w, t, z) = im.7;
             let choice = |key: &str| match field_of_kind(key) {
                 FieldKind::Choice(names) => names,
