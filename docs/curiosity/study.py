@@ -8,7 +8,7 @@
     python3 docs/curiosity/study.py svg V…     # Fig. 4-style SVGs of the confirmation (random + V)
     python3 docs/curiosity/study.py model [E…] # the model factor: random and default active strategies with nn, 10 seeds x 500 updates, box x1 (env E: default both)
     python3 docs/curiosity/study.py report     # the tables of docs/curiosity.md from the JSON
-    python3 docs/curiosity/study.py choose V…  # the protocol's choice: V and random, seeds 0-19 x 500 updates, box x1, x2, x4
+    python3 docs/curiosity/study.py choose V…  # the protocol's choice: V and random, seeds 0-19 x 500 updates, box x1 and x4
     python3 docs/curiosity/study.py holdout V… # the protocol's confirmation on fresh seeds 20-39, box x1 and x4
     python3 docs/curiosity/study.py protocol STAGE V…  # the protocol's table of a stage from the stored runs
 
@@ -383,8 +383,8 @@ def main():
                 compare("model", env, "mix20-nn", scale, act, 10, 0, 500)
         print(model_table())
     elif what in PROTOCOL:
-        # choose V... / holdout V...: the protocol's stages (box x1, x2, x4; x2 only when choosing)
-        protocol_runs(what, sys.argv[2:], SCALES if what == "choose" else [1, 4])
+        # choose V... / holdout V...: the protocol's stages (box x1 and x4)
+        protocol_runs(what, sys.argv[2:], [1, 4])
         print(protocol_table(what, sys.argv[2:]))
     elif what == "protocol":
         # protocol STAGE V...: the protocol's table from the stored runs

@@ -362,10 +362,13 @@ impl InterestConfig {
 }
 
 /// babble's default: Section IV's model (`gmm-progress`, the paper's options)
-/// with 20 % of the choices uniform in X — the variant the study of the active
-/// strategies supports (`docs/curiosity.md`: it ties with the random
-/// strategies when most goals are reachable and beats them when most are
-/// not, where Section IV alone collapses onto a few regions).
+/// with 20 % of the choices uniform in X and the reach gate on a grid of 100
+/// cells per sensory dimension, radius 1 ([`reach`](super::reach)) — the
+/// variant the protocol of `docs/curiosity.md` chose on seeds 0–19 (among the
+/// gate with 25, 50 and 100 cells, with and without the uniform share) and
+/// confirmed on seeds 20–39. Section IV alone collapses onto a few regions;
+/// the uniform share alone ties with the random strategies with the paper's
+/// goal box, its goals *less* often reachable than uniform ones.
 impl Default for InterestConfig {
     fn default() -> Self {
         InterestConfig {
@@ -412,8 +415,10 @@ pub const CHOICE_SCALE_RANGE: (f64, f64) = (1e-6, 1e6);
 /// The uniform share of babble's default interest model.
 pub const DEFAULT_UNIFORM_MIX: f64 = 0.2;
 
-/// The reach gate's cells per dimension in babble's default (0: off).
-pub const DEFAULT_REACH_CELLS: usize = 0;
+/// The reach gate's cells per dimension in babble's default: 100, radius 1
+/// (chosen by the protocol of `docs/curiosity.md` on seeds 0–19 among 25, 50
+/// and 100 cells, confirmed on seeds 20–39; the paper: 0, no gate).
+pub const DEFAULT_REACH_CELLS: usize = 100;
 
 /// The most cells per dimension `reach_cells` accepts.
 pub const MAX_REACH_CELLS: usize = 100_000;
