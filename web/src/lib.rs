@@ -413,7 +413,7 @@ fn plain(
         && expected.is_object()
         && let Some(key) = own.iter().find(|k| !expected_names.contains(k))
     {
-        let hint = nearest(key, expected_names.iter().map(String::as_str))
+        let hint = babble::explore::nearest_key(key, expected_names.iter().map(String::as_str))
             .map(|k| format!("did you mean `{k}`? "))
             .unwrap_or_default();
         return Err(JsError::new(&format!(
@@ -438,32 +438,6 @@ fn plain(
     Ok(out.into())
 }
 
-/// The field a typo most likely meant (at most two edits away), if any.
-fn nearest<'a>(key: &str, candidates: impl Iterator<Item = &'a str>) -> Option<&'a str> {
-    fn distance(a: &str, b: &str) -> usize {
-        let b: Vec<char> = b.chars().collect();
-        let mut row: Vec<usize> = (0..=b.len()).collect();
-        for (i, ca) in a.chars().enumerate() {
-            let mut prev = row[0];
-            row[0] = i + 1;
-            for (j, &cb) in b.iter().enumerate() {
-                let next = (row[j + 1] + 1)
-                    .min(row[j] + 1)
-                    .min(prev + usize::from(ca != cb));
-                prev = row[j + 1];
-                row[j + 1] = next;
-            }
-        }
-        row[b.len()]
-    }
-    let lower = key.to_ascii_lowercase();
-    candidates
-        .map(|c| (distance(&lower, c), c))
-        .filter(|&(d, _)| d <= 2)
-        .min_by_key(|&(d, _)| d)
-        .map(|(_, c)| c)
-}
-
 /// Reads a (possibly partial) configuration object, nested
 /// (`{strategy, choice_space, sensorimotor: {…}, interest: {…}}`) or flat with
 /// the keys of [`FIELDS`] (`{strategy, k_sm, sm_step, …}`, the page's and
@@ -484,7 +458,7 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
     }
     let defaults = to_js(&Config::default())?;
     let value = plain(value, &defaults, "", 0)?;
-    let known = ["strategy", "choice_space", "sensorimotor", "interest"];
+    let known = babble::explore::NESTED_KEYS;
     for key in Object::keys(value.unchecked_ref::<Object>())
         .iter()
         .filter_map(|k| k.as_string())
@@ -495,7 +469,7 @@ fn read_config(value: &JsValue) -> Result<Config, JsError> {
                 .copied()
                 .chain(FIELDS.iter().map(|f| f.key))
                 .collect();
-            let hint = nearest(&key, keys.iter().copied())
+            let hint = babble::explore::nearest_key(&key, keys.iter().copied())
                 .map(|k| format!("did you mean `{k}`? "))
                 .unwrap_or_default();
             let cut: String = key.chars().take(40).collect();

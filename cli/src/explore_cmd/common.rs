@@ -13,6 +13,7 @@ use babble::explore::{Config, Counters, FIELDS, FieldKind, Step, Strategy};
 use clap::{ArgMatches, Args, FromArgMatches, ValueEnum};
 use serde::{Deserialize, Serialize};
 
+pub use super::config_file::ConfigFile;
 pub use crate::error::CliError;
 
 /// The environments of the paper's two experiments.
@@ -49,11 +50,13 @@ impl EnvName {
 }
 
 /// The configuration flags of an exploration run, as optional overrides of
-/// the paper's values: one `--key` per entry of the core's
-/// [`FIELDS`](babble::explore::FIELDS) table (`k_sm` → `--k-sm`), plus
-/// `--choice-space`.
+/// the paper's values or of a `--config FILE`: one `--key` per entry of the
+/// core's [`FIELDS`](babble::explore::FIELDS) table (`k_sm` → `--k-sm`), plus
+/// `--choice-space` and `--config`.
 #[derive(Debug, Clone, Default)]
 pub struct ModelArgs {
+    /// `--config FILE`: the configuration the flags override ([`ConfigFile`]).
+    pub config_file: Option<String>,
     /// The numeric fields given, by key, in the table's order.
     pub values: Vec<(&'static str, f64)>,
     /// The named-choice fields given (`--interest tree`), in the table's order.
@@ -86,6 +89,13 @@ impl Args for ModelArgs {
             });
         }
         cmd.arg(
+            clap::Arg::new("config")
+                .long("config")
+                .value_name("FILE")
+                .help(CONFIG_HELP)
+                .help_heading("Model"),
+        )
+        .arg(
             clap::Arg::new("choice_space")
                 .long("choice-space")
                 .value_name("DIMS")
@@ -129,6 +139,9 @@ impl FromArgMatches for ModelArgs {
         if let Some(dims) = m.get_many::<usize>("choice_space") {
             self.choice_space = Some(dims.copied().collect());
         }
+        if let Some(path) = m.get_one::<String>("config") {
+            self.config_file = Some(path.clone());
+        }
         Ok(())
     }
 }
@@ -139,6 +152,9 @@ impl ModelArgs {
     /// again they give the same overrides.
     pub fn to_args(&self) -> Vec<String> {
         let mut a = Vec::new();
+        if let Some(path) = &self.config_file {
+            a.push(format!("--config={path}"));
+        }
         for f in FIELDS {
             let flag = format!("--{}", f.key.replace('_', "-"));
             if let Some((_, v)) = self.values.iter().find(|(k, _)| *k == f.key) {
@@ -155,22 +171,91 @@ impl ModelArgs {
         a
     }
 
+    /// The `--config` file, read and checked (`None` without one).
+    pub fn file(&self) -> Result<Option<ConfigFile>, CliError> {
+        self.config_file.as_deref().map(ConfigFile::read).transpose()
+    }
+
     /// The configuration of `strategy` with these overrides, for a run of
     /// `updates` updates (α decreases over the updates run unless
-    /// `--planned-updates` says otherwise), checked: an error names the flag.
+    /// `--planned-updates` or the `--config` file says otherwise), checked: an
+    /// error names the flag, or the file and the key.
     pub fn config(&self, strategy: Strategy, updates: usize) -> Result<Config, CliError> {
-        let mut c = Config::for_strategy(strategy);
-        c.choice_space = self.choice_space.clone();
-        c.sensorimotor.planned_updates = updates.max(1);
+        self.config_with(self.file()?.as_ref(), strategy, updates)
+    }
+
+    /// [`config`](Self::config) on the `--config` file already read.
+    pub fn config_with(
+        &self,
+        file: Option<&ConfigFile>,
+        strategy: Strategy,
+        updates: usize,
+    ) -> Result<Config, CliError> {
+        let mut c = file.map_or_else(Config::default, |f| f.config.clone());
+        c.strategy = strategy;
+        if !file.is_some_and(|f| f.planned_updates) {
+            c.sensorimotor.planned_updates = updates.max(1);
+        }
+        if let Some(dims) = &self.choice_space {
+            c.choice_space = Some(dims.clone());
+        }
         for (k, name) in &self.choices {
             c.set_choice(k, name).map_err(CliError::config)?;
         }
         for &(k, v) in &self.values {
             c.set(k, v).map_err(CliError::config)?;
         }
-        c.validate().map_err(CliError::config)?;
+        c.validate().map_err(|e| self.blame(file, e))?;
         Ok(c)
     }
+
+    /// A refused configuration as bad input naming where the value came from:
+    /// its flag when one was given (or there is no file), else the file and the key.
+    fn blame(&self, file: Option<&ConfigFile>, e: Error) -> CliError {
+        let (Some(file), Error::InvalidParameter { field, message }) = (file, &e) else {
+            return CliError::config(e);
+        };
+        let flagged = self.values.iter().any(|(k, _)| k == field)
+            || self.choices.iter().any(|(k, _)| k == field)
+            || (*field == "choice_space" && self.choice_space.is_some())
+            || (*field == "planned_updates" && !file.planned_updates);
+        if flagged {
+            return CliError::config(e);
+        }
+        CliError::arg(
+            &format!("--config {}", file.path),
+            format!(
+                "`{}` {message} (change it in the file, or override it with --{})",
+                file.place_of(field),
+                field.replace('_', "-")
+            ),
+        )
+    }
+}
+
+/// The help of `--config`.
+const CONFIG_HELP: &str = "Start from the configuration in FILE: a bare configuration \
+(the JSON of the page's or the library's configuration, nested or with the flat keys of these flags), \
+a record of `babble run` or the page's JSON export (its `config`), or a record of `babble compare` \
+(the configuration its runs share; when they differ in their strategy the file gives none). \
+The flags beside it override it, --strategy / --strategies included; without --env the record's \
+environment is used. The file's `planned_updates` is kept (a record's is its --updates): \
+give --planned-updates to change it. `babble run --config RUN.json --seed S --updates N` \
+repeats that run.";
+
+/// The environment: `--env` if given, else the `--config` record's; an error
+/// says what to give.
+pub fn env_of(flag: Option<EnvName>, file: Option<&ConfigFile>) -> Result<EnvName, CliError> {
+    flag.or_else(|| file.and_then(|f| f.env)).ok_or_else(|| match file {
+        Some(f) => CliError::arg(
+            "--env",
+            format!(
+                "is required: {} names no environment (a bare configuration): give --env arm or --env vocal",
+                f.path
+            ),
+        ),
+        None => CliError::arg("--env", "is required: give --env arm or --env vocal"),
+    })
 }
 
 /// How the test set is made (Fig. 4).

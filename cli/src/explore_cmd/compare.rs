@@ -8,8 +8,8 @@ use clap::Args;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
-    CliError, EnvName, ModelArgs, RunRecord, TestArgs, parallel_map, progress, schedule, simulate,
-    write_atomic, write_file, write_out,
+    CliError, ConfigFile, EnvName, ModelArgs, RunRecord, TestArgs, env_of, parallel_map, progress,
+    schedule, simulate, write_atomic, write_file, write_out,
 };
 use super::svg::{Panel, Svg};
 
@@ -18,9 +18,9 @@ use super::svg::{Panel, Svg};
 /// Shared by `babble compare` and `babble sweep`.
 #[derive(Args, Debug, Clone)]
 pub struct CompareSpec {
-    /// Environment
+    /// Environment [default: the --config record's]
     #[arg(long, value_enum)]
-    pub env: EnvName,
+    pub env: Option<EnvName>,
     /// Seeds per strategy: the runs use seeds first-seed, first-seed + 1, …
     #[arg(long, default_value_t = 10)]
     pub seeds: u64,
@@ -33,7 +33,9 @@ pub struct CompareSpec {
     /// Evaluate every E updates (and after the first and the last)
     #[arg(long, default_value_t = 10)]
     pub eval_every: usize,
-    /// Comma-separated subset of strategies [default: all four]
+    /// Comma-separated subset of strategies [default: all four]. With --config, each
+    /// strategy listed (or each of the four) replaces the file's strategy and the file gives
+    /// the rest: a file's strategy never narrows a comparison
     #[arg(long, value_delimiter = ',', value_parser = super::run::parse_strategy)]
     pub strategies: Option<Vec<Strategy>>,
     #[command(flatten)]
@@ -54,9 +56,11 @@ impl CompareSpec {
     /// These options as `babble compare` arguments (every value written out,
     /// so the command means the same whatever the defaults become).
     pub fn to_args(&self) -> Vec<String> {
-        let mut a: Vec<String> = vec![
-            "--env".into(),
-            self.env.name().into(),
+        let mut a: Vec<String> = Vec::new();
+        if let Some(env) = self.env {
+            a.extend(["--env".into(), env.name().into()]);
+        }
+        a.extend([
             "--seeds".into(),
             self.seeds.to_string(),
             "--first-seed".into(),
@@ -65,7 +69,7 @@ impl CompareSpec {
             self.updates.to_string(),
             "--eval-every".into(),
             self.eval_every.to_string(),
-        ];
+        ]);
         if let Some(s) = &self.strategies {
             let names: Vec<&str> = s.iter().map(|s| s.name()).collect();
             a.extend(["--strategies".into(), names.join(",")]);
@@ -81,10 +85,13 @@ impl CompareSpec {
         a
     }
 
-    /// The evaluation schedule and each strategy's configuration, checked (an
-    /// error names the flag to change).
-    pub fn plan(&self) -> Result<(Schedule, Vec<(Strategy, Config)>), CliError> {
+    /// The environment, the evaluation schedule and each strategy's
+    /// configuration, checked (an error names the flag to change, or the
+    /// `--config` file and its key).
+    pub fn plan(&self) -> Result<Plan, CliError> {
         let schedule = schedule(self.updates, self.eval_every)?;
+        let file = self.model.file()?;
+        let env = env_of(self.env, file.as_ref())?;
         if self.seeds == 0 {
             return Err(CliError::arg("--seeds", "is 0: use at least 1 seed"));
         }
@@ -97,9 +104,19 @@ impl CompareSpec {
         }
         let configs = strategies
             .iter()
-            .map(|&s| Ok((s, self.model.config(s, self.updates)?)))
+            .map(|&s| {
+                Ok((
+                    s,
+                    self.model.config_with(file.as_ref(), s, self.updates)?,
+                ))
+            })
             .collect::<Result<Vec<_>, CliError>>()?;
-        Ok((schedule, configs))
+        Ok(Plan {
+            env,
+            schedule,
+            configs,
+            file,
+        })
     }
 
     /// The number of (strategy, seed) pairs, the most shards a sweep can have.
@@ -110,6 +127,19 @@ impl CompareSpec {
             .map_or(Strategy::ALL.len(), Vec::len);
         strategies * self.seeds as usize
     }
+}
+
+/// A [`CompareSpec`] checked: what its runs are.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// The environment (`--env`, or the `--config` record's).
+    pub env: EnvName,
+    /// The evaluation schedule.
+    pub schedule: Schedule,
+    /// Each strategy's configuration, in the order of `--strategies`.
+    pub configs: Vec<(Strategy, Config)>,
+    /// The `--config` file, if one was given.
+    pub file: Option<ConfigFile>,
 }
 
 /// Arguments of `babble compare`.
@@ -302,12 +332,17 @@ fn summary_of(runs: &[RunRecord]) -> Result<Vec<Summary>, CliError> {
 /// Runs `babble compare`.
 pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
     let spec = &args.spec;
-    let (schedule, configs) = spec.plan()?;
+    let Plan {
+        env: env_name,
+        schedule,
+        configs,
+        ..
+    } = spec.plan()?;
     if args.jobs == 0 {
         return Err(CliError::arg("--jobs", "is 0: use at least 1 thread"));
     }
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
-    let env = spec.env.make()?;
+    let env = env_name.make()?;
     let (reachable, test) = spec.test.build(&env)?;
     let test_config = spec.test.config();
     let strategies: Vec<Strategy> = configs.iter().map(|(s, _)| *s).collect();
@@ -347,7 +382,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
                 )
             })?;
             let mine = RunRecord {
-                env: spec.env,
+                env: env_name,
                 updates: spec.updates,
                 eval_every: spec.eval_every,
                 config: configs
@@ -410,7 +445,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
             .map(|(_, c)| c.clone())
             .expect("a configuration per strategy");
         let run = simulate(
-            spec.env,
+            env_name,
             env.clone(),
             config,
             seed,
@@ -456,7 +491,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
     );
     let record = CompareRecord {
         babble: Some(VERSION.into()),
-        env: spec.env,
+        env: env_name,
         updates: spec.updates,
         eval_every: spec.eval_every,
         shard: args.shard.clone(),
@@ -751,8 +786,8 @@ mod tests {
         assert_eq!(b.runs_dir.as_deref(), Some("kept"));
         assert!(b.resume);
         let (plan_a, plan_b) = (a.plan().unwrap(), b.plan().unwrap());
-        assert_eq!(plan_a.1, plan_b.1);
-        assert_eq!(plan_a.1[0].1.choice_space, Some(vec![0, 8]));
+        assert_eq!(plan_a.configs, plan_b.configs);
+        assert_eq!(plan_a.configs[0].1.choice_space, Some(vec![0, 8]));
         // The defaults are written out too: the command does not lean on them.
         assert!(again.windows(2).any(|w| w == ["--test-samples", "100000"]));
         assert_eq!(parse(&["--env".into(), "arm".into()]).pairs(), 40);

@@ -9,6 +9,7 @@
 //! printed on one line by `error::report`, whose value is the exit code (2 for bad input).
 pub mod common;
 pub mod compare;
+pub mod config_file;
 pub mod figure;
 pub mod run;
 pub mod svg;

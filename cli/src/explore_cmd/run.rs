@@ -3,18 +3,19 @@ use babble::explore::Strategy;
 use clap::Args;
 
 use super::common::{
-    AtomicFile, CliError, EnvName, ModelArgs, TestArgs, progress, schedule, simulate, write_out,
+    AtomicFile, CliError, EnvName, ModelArgs, TestArgs, env_of, progress, schedule, simulate,
+    write_out,
 };
 
 /// Arguments of `babble run`.
 #[derive(Args, Debug, Clone)]
 pub struct RunArgs {
-    /// Environment
+    /// Environment [default: the --config record's]
     #[arg(long, value_enum)]
-    pub env: EnvName,
-    /// Exploration strategy (Table I)
+    pub env: Option<EnvName>,
+    /// Exploration strategy (Table I) [default: the --config file's, if it names one]
     #[arg(long, value_parser = parse_strategy)]
-    pub strategy: Strategy,
+    pub strategy: Option<Strategy>,
     /// Seed of the run
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -47,11 +48,30 @@ pub fn parse_strategy(s: &str) -> Result<Strategy, String> {
 /// Runs `babble run`.
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let schedule = schedule(args.updates, args.eval_every)?;
-    let config = args.model.config(args.strategy, args.updates)?;
-    let env = args.env.make()?;
+    let file = args.model.file()?;
+    let env_name = env_of(args.env, file.as_ref())?;
+    let strategy = args
+        .strategy
+        .or_else(|| file.as_ref().and_then(|f| f.strategy))
+        .ok_or_else(|| {
+            let why = match &file {
+                Some(f) => format!("{} names no strategy", f.path),
+                None => "no --config file names one".into(),
+            };
+            CliError::arg(
+                "--strategy",
+                format!(
+                    "is required ({why}): give actuator-random, actuator-riac, sagg-random or sagg-riac"
+                ),
+            )
+        })?;
+    let config = args
+        .model
+        .config_with(file.as_ref(), strategy, args.updates)?;
+    let env = env_name.make()?;
     let start = std::time::Instant::now();
     let (reachable, test) = args.test.build(&env)?;
-    let bar = progress(args.updates as u64, args.strategy.name());
+    let bar = progress(args.updates as u64, strategy.name());
     // The trace goes to a temporary file renamed when the run is done, so the
     // file named by --trace is never a part of a trace.
     let mut trace = match &args.trace {
@@ -62,7 +82,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         )),
     };
     let record = simulate(
-        args.env,
+        env_name,
         env,
         config,
         args.seed,
@@ -88,8 +108,8 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     ) {
         eprintln!(
             "{} {} seed {}: {} updates in {:.1} s, final mean error {e:.4}, coverage {c:.3}",
-            args.env.name(),
-            args.strategy,
+            env_name.name(),
+            strategy,
             args.seed,
             args.updates,
             start.elapsed().as_secs_f64()

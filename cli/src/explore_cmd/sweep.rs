@@ -5,7 +5,8 @@
 //!
 //! The sweep's folder holds `sweep.json` (what `--status` reads), the two batch
 //! scripts `shard.sbatch` and `merge.sbatch`, `shards/I.json` (one per array
-//! task), `logs/`, `jobs` (the job ids `--submit` got) and, once merged,
+//! task), `config.json` (a copy of the `--config` file's configuration, which
+//! the tasks read), `logs/`, `jobs` (the job ids `--submit` got) and, once merged,
 //! `compare.json`, `summary.json` and `fig4.svg`.
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -14,8 +15,11 @@ use std::process::Command;
 use clap::{ArgMatches, Args, FromArgMatches};
 use serde::{Deserialize, Serialize};
 
-use super::common::{CliError, EnvName};
+use super::common::{CliError, ConfigFile, EnvName};
 use super::compare::{CompareRecord, CompareSpec};
+
+/// The copy of the `--config` file's configuration in the sweep's folder.
+const CONFIG_COPY: &str = "config.json";
 
 /// Arguments of `babble sweep`.
 #[derive(Args, Debug, Clone)]
@@ -58,7 +62,7 @@ pub struct SweepArgs {
     pub resubmit: Option<String>,
 }
 
-/// The comparison's options, `None` when `--env` is not given (`--status`).
+/// The comparison's options, `None` when neither `--env` nor `--config` is given (`--status`).
 #[derive(Debug, Clone)]
 pub struct OptionalSpec(pub Option<CompareSpec>);
 
@@ -74,7 +78,8 @@ impl Args for OptionalSpec {
 
 impl FromArgMatches for OptionalSpec {
     fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
-        let present = m.contains_id("env") && m.get_one::<EnvName>("env").is_some();
+        let present = (m.contains_id("env") && m.get_one::<EnvName>("env").is_some())
+            || (m.contains_id("config") && m.get_one::<String>("config").is_some());
         Ok(OptionalSpec(if present {
             Some(CompareSpec::from_arg_matches(m)?)
         } else {
@@ -118,7 +123,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     let spec = args.spec.0.as_ref().ok_or_else(|| {
         CliError::arg(
             "--env",
-            "is required: give the comparison to sweep (the options of `babble compare`), or --status DIR",
+            "is required: give the comparison to sweep (the options of `babble compare`, or --config FILE), or --status DIR",
         )
     })?;
     let dir = args.dir.as_deref().ok_or_else(|| {
@@ -127,7 +132,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
             "is required: the folder the sweep's scripts and results go to",
         )
     })?;
-    let manifest = plan(spec, args)?;
+    let (manifest, file) = plan(spec, args)?;
     let babble = match &args.babble {
         Some(p) => p.clone(),
         None => std::env::current_exe()
@@ -139,7 +144,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     let name = args
         .job_name
         .clone()
-        .unwrap_or_else(|| format!("babble-{}", spec.env.name()));
+        .unwrap_or_else(|| format!("babble-{}", manifest.env.name()));
     let write = |file: &str, text: &str| {
         super::common::write_atomic(&dir.join(file), text.as_bytes()).map_err(|e| {
             CliError::arg(
@@ -167,6 +172,24 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
                 dir.display()
             ),
         ));
+    }
+    // The tasks read the configuration from the sweep's folder, so that the
+    // file given may change or move once the sweep is made.
+    if let Some(file) = &file {
+        let copy = serde_json::to_string_pretty(&file.object).map_err(CliError::failed)?;
+        if let Ok(old) = std::fs::read_to_string(dir.join(CONFIG_COPY))
+            && old != copy
+        {
+            return Err(CliError::arg(
+                "--dir",
+                format!(
+                    "{} holds another sweep (its {CONFIG_COPY} differs from {}): use a new folder",
+                    dir.display(),
+                    file.path
+                ),
+            ));
+        }
+        write(CONFIG_COPY, &copy)?;
     }
     let json = serde_json::to_string_pretty(&manifest).map_err(CliError::failed)?;
     write("sweep.json", &json)?;
@@ -199,9 +222,14 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Checks the comparison and the Slurm options; the manifest of the sweep.
-pub fn plan(spec: &CompareSpec, args: &SweepArgs) -> Result<Manifest, CliError> {
-    spec.plan()?;
+/// Checks the comparison and the Slurm options; the manifest of the sweep and
+/// the `--config` file, whose configuration the tasks read from the sweep's
+/// folder (`config.json`).
+pub fn plan(
+    spec: &CompareSpec,
+    args: &SweepArgs,
+) -> Result<(Manifest, Option<ConfigFile>), CliError> {
+    let checked = spec.plan()?;
     let pairs = spec.pairs();
     if args.shards == 0 || args.shards > pairs {
         return Err(CliError::arg(
@@ -222,12 +250,14 @@ pub fn plan(spec: &CompareSpec, args: &SweepArgs) -> Result<Manifest, CliError> 
         ));
     }
     // The test set's options are checked where the tasks would fail on them.
-    let env = spec.env.make()?;
+    let env = checked.env.make()?;
     spec.test.build(&env)?;
-    Ok(Manifest {
+    let mut model = spec.model.clone();
+    model.config_file = checked.file.as_ref().map(|_| CONFIG_COPY.to_string());
+    let manifest = Manifest {
         shards: args.shards,
         pairs,
-        env: spec.env,
+        env: checked.env,
         updates: spec.updates,
         eval_every: spec.eval_every,
         throttle: args.throttle,
@@ -235,10 +265,13 @@ pub fn plan(spec: &CompareSpec, args: &SweepArgs) -> Result<Manifest, CliError> 
         // task killed or resubmitted redoes only the runs in progress.
         compare: CompareSpec {
             resume: true,
+            env: Some(checked.env),
+            model,
             ..spec.clone()
         }
         .to_args(),
-    })
+    };
+    Ok((manifest, checked.file))
 }
 
 /// Creates `dir`, `dir/shards` and `dir/logs`; `dir` as an absolute path.

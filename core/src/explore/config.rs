@@ -682,10 +682,47 @@ pub fn field_of(key: &str) -> Option<&'static Field> {
     FIELDS.iter().find(|f| f.key == key)
 }
 
+/// The top-level keys of a configuration besides the flat keys of [`FIELDS`]:
+/// `strategy`, `choice_space` and the two nested models.
+pub const NESTED_KEYS: &[&str] = &["strategy", "choice_space", "sensorimotor", "interest"];
+
+/// The name a misspelt `key` most likely meant: the nearest of `candidates`
+/// at most two edits away (Levenshtein distance, `key` lower-cased), the first
+/// of the nearest on a tie. Every front end's "did you mean" hint.
+#[must_use]
+pub fn nearest_key<'a>(key: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    fn distance(a: &str, b: &str) -> usize {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, &cb) in b.iter().enumerate() {
+                let next = (row[j + 1] + 1)
+                    .min(row[j] + 1)
+                    .min(prev + usize::from(ca != cb));
+                prev = row[j + 1];
+                row[j + 1] = next;
+            }
+        }
+        row[b.len()]
+    }
+    let lower = key.to_ascii_lowercase();
+    candidates
+        .into_iter()
+        .map(|c| (distance(&lower, c), c))
+        .filter(|&(d, _)| d <= 2)
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, c)| c)
+}
+
 fn unknown_key(key: &str) -> Error {
     let keys: Vec<&str> = FIELDS.iter().map(|f| f.key).collect();
+    let hint = nearest_key(key, NESTED_KEYS.iter().copied().chain(keys.iter().copied()))
+        .map(|k| format!("did you mean `{k}`? "))
+        .unwrap_or_default();
     Error::InvalidData(format!(
-        "`{key}` is not a configuration field; the fields are strategy, choice_space, {}",
+        "`{key}` is not a configuration field; {hint}the fields are strategy, choice_space, {}",
         keys.join(", ")
     ))
 }
@@ -1284,6 +1321,14 @@ mod tests {
         }
         let mut c = Config::default();
         assert!(matches!(c.set("k_zz", 1.0), Err(Error::InvalidData(_))));
+        let Err(Error::InvalidData(m)) = c.set("k_smm", 1.0) else {
+            panic!("an unknown key is refused")
+        };
+        assert!(m.contains("did you mean `k_sm`?"), "{m}");
+        let Err(Error::InvalidData(m)) = c.set("zzzzzzzz", 1.0) else {
+            panic!("an unknown key is refused")
+        };
+        assert!(!m.contains("did you mean"), "no near key, no hint: {m}");
         assert_eq!(field_of(c.set("k_sm", 2.5).unwrap_err()), "k_sm");
         assert_eq!(field_of(c.set("sm_step", -1.0).unwrap_err()), "sm_step");
         assert_eq!(c, Config::default(), "a refused value changes nothing");
