@@ -173,7 +173,10 @@ impl ModelArgs {
 
     /// The `--config` file, read and checked (`None` without one).
     pub fn file(&self) -> Result<Option<ConfigFile>, CliError> {
-        self.config_file.as_deref().map(ConfigFile::read).transpose()
+        self.config_file
+            .as_deref()
+            .map(ConfigFile::read)
+            .transpose()
     }
 
     /// The configuration of `strategy` with these overrides, for a run of

@@ -104,12 +104,7 @@ impl CompareSpec {
         }
         let configs = strategies
             .iter()
-            .map(|&s| {
-                Ok((
-                    s,
-                    self.model.config_with(file.as_ref(), s, self.updates)?,
-                ))
-            })
+            .map(|&s| Ok((s, self.model.config_with(file.as_ref(), s, self.updates)?)))
             .collect::<Result<Vec<_>, CliError>>()?;
         Ok(Plan {
             env,

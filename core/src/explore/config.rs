@@ -690,7 +690,10 @@ pub const NESTED_KEYS: &[&str] = &["strategy", "choice_space", "sensorimotor", "
 /// at most two edits away (Levenshtein distance, `key` lower-cased), the first
 /// of the nearest on a tie. Every front end's "did you mean" hint.
 #[must_use]
-pub fn nearest_key<'a>(key: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+pub fn nearest_key<'a>(
+    key: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
     fn distance(a: &str, b: &str) -> usize {
         let b: Vec<char> = b.chars().collect();
         let mut row: Vec<usize> = (0..=b.len()).collect();

@@ -83,8 +83,8 @@ mod sensorimotor;
 pub use competence::competence;
 pub use config::{
     CHOICE_SCALE_RANGE, Config, FIELDS, Field, FieldKind, INTEREST_NAMES, InterestConfig,
-    InterestModelKind, MIN_SM_REG_COVAR, SM_MODEL_NAMES, SensorimotorConfig, SmModelKind, Strategy,
-    NESTED_KEYS, ValidConfig, field_of, nearest_key,
+    InterestModelKind, MIN_SM_REG_COVAR, NESTED_KEYS, SM_MODEL_NAMES, SensorimotorConfig,
+    SmModelKind, Strategy, ValidConfig, field_of, nearest_key,
 };
 pub use interest::{
     GmmProgressOptions, Interest, InterestCounters, ProgressTime, ProgressWeights, Window,
