@@ -244,7 +244,8 @@ a record of `babble run` or the page's JSON export (its `config`), or a record o
 The flags beside it override it, --strategy / --strategies included; without --env the record's \
 environment is used. The file's `planned_updates` is kept (a record's is its --updates): \
 give --planned-updates to change it. `babble run --config RUN.json --seed S --updates N` \
-repeats that run.";
+repeats that run byte for byte (with its --eval-every and --test-* options, which are not \
+part of a configuration).";
 
 /// The environment: `--env` if given, else the `--config` record's; an error
 /// says what to give.
