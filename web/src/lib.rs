@@ -976,40 +976,19 @@ impl Lab {
     /// for the vocal tract; the hand's coordinates for the arm).
     #[wasm_bindgen(js_name = sensoryAxes)]
     pub fn sensory_axes(&self) -> Result<JsValue, JsError> {
-        let axes = match self.session.explorer().env() {
-            AnyEnv::Vocal(_) => {
-                let c = VocalTract::denormalise(0.0, 0.0);
-                let one = VocalTract::denormalise(1.0, 1.0);
-                [
-                    Axis {
-                        label: "F1",
-                        unit: "Hz",
-                        center: c[0],
-                        scale: one[0] - c[0],
-                    },
-                    Axis {
-                        label: "F2",
-                        unit: "Hz",
-                        center: c[1],
-                        scale: one[1] - c[1],
-                    },
-                ]
-            }
-            _ => [
-                Axis {
-                    label: "x",
-                    unit: "",
-                    center: 0.0,
-                    scale: 1.0,
-                },
-                Axis {
-                    label: "y",
-                    unit: "",
-                    center: 0.0,
-                    scale: 1.0,
-                },
-            ],
-        };
+        let axes: Vec<Axis> = self
+            .session
+            .explorer()
+            .env()
+            .sensory_axes()
+            .into_iter()
+            .map(|a| Axis {
+                label: a.name,
+                unit: a.unit,
+                center: a.center,
+                scale: a.scale,
+            })
+            .collect();
         to_js(&axes)
     }
 

@@ -39,14 +39,6 @@ impl EnvName {
     pub fn make(self) -> Result<AnyEnv, CliError> {
         AnyEnv::by_name(self.name()).map_err(CliError::config)
     }
-
-    /// Axis labels of S.
-    pub fn sensory_labels(self) -> [&'static str; 2] {
-        match self {
-            EnvName::Arm => ["hand x", "hand y"],
-            EnvName::Vocal => ["s1 = (F1 − 500)/300", "s2 = (F2 − 1600)/900"],
-        }
-    }
 }
 
 /// The configuration flags of an exploration run, as optional overrides of
@@ -262,20 +254,21 @@ pub fn env_of(flag: Option<EnvName>, file: Option<&ConfigFile>) -> Result<EnvNam
     })
 }
 
-/// How the test set is made (Fig. 4).
+/// How the test set is made (Fig. 4); the defaults are the core's
+/// ([`ReachableConfig::default`]).
 #[derive(Args, Debug, Clone)]
 pub struct TestArgs {
     /// Noiseless random motor commands estimating the reachable space
-    #[arg(long, value_name = "N", default_value_t = 100_000)]
+    #[arg(long, value_name = "N", default_value_t = ReachableConfig::default().samples)]
     pub test_samples: usize,
     /// Grid cells per sensory dimension (reachable cells, coverage)
-    #[arg(long, value_name = "N", default_value_t = 50)]
+    #[arg(long, value_name = "N", default_value_t = ReachableConfig::default().bins)]
     pub test_bins: usize,
     /// Test goals
-    #[arg(long, value_name = "N", default_value_t = 30)]
+    #[arg(long, value_name = "N", default_value_t = ReachableConfig::default().n_goals)]
     pub test_goals: usize,
     /// Seed of the reachable-space sample and of the goal draw (fixed per environment)
-    #[arg(long, value_name = "SEED", default_value_t = 2013)]
+    #[arg(long, value_name = "SEED", default_value_t = ReachableConfig::default().seed)]
     pub test_seed: u64,
 }
 

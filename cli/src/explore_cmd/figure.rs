@@ -43,7 +43,7 @@ pub struct FigureArgs {
     #[arg(long, value_parser = super::run::parse_strategy, default_value = "sagg-riac")]
     pub strategy: Strategy,
     /// Random motor commands of the reachable figure
-    #[arg(long, default_value_t = 100_000)]
+    #[arg(long, default_value_t = ReachableConfig::default().samples)]
     pub samples: usize,
     /// Model figure: threads (one run per strategy)
     #[arg(long, default_value_t = 1)]
@@ -81,6 +81,12 @@ pub fn figure(args: &FigureArgs) -> Result<(), CliError> {
     write_out(&args.out, &svg)
 }
 
+/// The labels of the axes of S (the core's [`AnyEnv::sensory_axes`]).
+fn sensory_labels(env: &AnyEnv) -> [String; 2] {
+    let axes = env.sensory_axes();
+    [0, 1].map(|i| axes[i].label(i))
+}
+
 fn sensory_box(env: &AnyEnv) -> ((f64, f64), (f64, f64)) {
     let b = env.sensory_bounds();
     (b[0], b[1])
@@ -111,9 +117,8 @@ fn occupancy(points: &[f64], panel: &Panel, n: usize) -> Vec<f64> {
 fn reachable(args: &FigureArgs, env: &AnyEnv) -> Result<String, CliError> {
     let config = ReachableConfig {
         samples: args.samples,
-        bins: 50,
         n_goals: 1,
-        seed: 2013,
+        ..ReachableConfig::default()
     };
     let r = Reachable::sample(env, &config).map_err(CliError::failed)?;
     let (xr, yr) = sensory_box(env);
@@ -140,7 +145,7 @@ fn reachable(args: &FigureArgs, env: &AnyEnv) -> Result<String, CliError> {
             }
         }
     }
-    let [lx, ly] = args.env.sensory_labels();
+    let [lx, ly] = sensory_labels(env);
     let title = match args.env {
         EnvName::Arm => format!(
             "Reachable hand positions ({} random commands) and 10 poses",
@@ -151,7 +156,7 @@ fn reachable(args: &FigureArgs, env: &AnyEnv) -> Result<String, CliError> {
             args.samples
         ),
     };
-    panel.axes(&mut svg, lx, ly, &title);
+    panel.axes(&mut svg, &lx, &ly, &title);
     Ok(svg.finish())
 }
 
@@ -258,7 +263,7 @@ fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
     let pw = 260.0;
     let ph = pw * (yr.1 - yr.0) / (xr.1 - xr.0);
     let mut svg = Svg::new(40.0 + 4.0 * (pw + 50.0), ph + 110.0);
-    let [lx, ly] = args.env.sensory_labels();
+    let [lx, ly] = sensory_labels(&env);
     for (j, agent) in agents.into_iter().enumerate() {
         let agent = agent?;
         let panel = Panel {
@@ -294,8 +299,8 @@ fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
         }
         panel.axes(
             &mut svg,
-            lx,
-            if j == 0 { ly } else { "" },
+            &lx,
+            if j == 0 { &ly } else { "" },
             Strategy::ALL[j].paper_name(),
         );
     }

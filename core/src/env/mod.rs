@@ -86,6 +86,41 @@ impl Environment for AnyEnv {
     }
 }
 
+/// How a display shows one sensory dimension: its name and unit, and the map
+/// from the value `s` the agent observes to the value shown: `center + scale · s`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct SensoryAxis {
+    /// The quantity's name (`hand x`, `F1`).
+    pub name: &'static str,
+    /// Its unit (`Hz`; empty for the arm's plane, in arm lengths).
+    pub unit: &'static str,
+    /// The value shown at `s = 0`.
+    pub center: f64,
+    /// The value shown per unit of `s`.
+    pub scale: f64,
+}
+
+impl SensoryAxis {
+    /// The label of an axis of `s` itself, dimension `i` (0-based): the name
+    /// when `s` is the value shown (`hand x`), else how `s` is made from it
+    /// (`s1 = (F1 − 500)/300`).
+    #[must_use]
+    pub fn label(&self, i: usize) -> alloc::string::String {
+        if self.center == 0.0 && self.scale == 1.0 {
+            self.name.into()
+        } else {
+            alloc::format!(
+                "s{} = ({} − {})/{}",
+                i + 1,
+                self.name,
+                self.center,
+                self.scale
+            )
+        }
+    }
+}
+
 impl From<Arm> for AnyEnv {
     fn from(e: Arm) -> Self {
         AnyEnv::Arm(e)
@@ -122,6 +157,41 @@ pub(crate) fn clamp_or_mid(x: f64, lo: f64, hi: f64) -> f64 {
 }
 
 impl AnyEnv {
+    /// How displays show the sensory dimensions (one [`SensoryAxis`] per
+    /// dimension of S): the hand's coordinates for the arm, the formants in Hz
+    /// ([`VocalTract::denormalise`]) for the vocal tract.
+    #[must_use]
+    pub fn sensory_axes(&self) -> alloc::vec::Vec<SensoryAxis> {
+        match self {
+            AnyEnv::Arm(_) => ["hand x", "hand y"]
+                .map(|name| SensoryAxis {
+                    name,
+                    unit: "",
+                    center: 0.0,
+                    scale: 1.0,
+                })
+                .to_vec(),
+            AnyEnv::Vocal(_) => {
+                let c = VocalTract::denormalise(0.0, 0.0);
+                let one = VocalTract::denormalise(1.0, 1.0);
+                alloc::vec![
+                    SensoryAxis {
+                        name: "F1",
+                        unit: "Hz",
+                        center: c[0],
+                        scale: one[0] - c[0],
+                    },
+                    SensoryAxis {
+                        name: "F2",
+                        unit: "Hz",
+                        center: c[1],
+                        scale: one[1] - c[1],
+                    },
+                ]
+            }
+        }
+    }
+
     /// The names of the paper's two environments, in the order of its experiments.
     pub const NAMES: [&'static str; 2] = ["arm", "vocal"];
 
@@ -145,5 +215,27 @@ impl AnyEnv {
             AnyEnv::Arm(_) => "arm",
             AnyEnv::Vocal(_) => "vocal",
         }
+    }
+}
+
+#[cfg(test)]
+mod axes_tests {
+    use super::*;
+
+    #[test]
+    fn sensory_axes_map_s_to_the_values_shown() {
+        for name in AnyEnv::NAMES {
+            let env = AnyEnv::by_name(name).unwrap();
+            assert_eq!(env.sensory_axes().len(), env.sensory_dim(), "{name}");
+        }
+        let vocal = AnyEnv::by_name("vocal").unwrap().sensory_axes();
+        let (s1, s2) = (0.25, -0.5);
+        let hz = VocalTract::denormalise(s1, s2);
+        assert_eq!(vocal[0].center + vocal[0].scale * s1, hz[0]);
+        assert_eq!(vocal[1].center + vocal[1].scale * s2, hz[1]);
+        assert_eq!(vocal[0].label(0), "s1 = (F1 − 500)/300");
+        assert_eq!(vocal[1].label(1), "s2 = (F2 − 1600)/900");
+        let arm = AnyEnv::by_name("arm").unwrap().sensory_axes();
+        assert_eq!([arm[0].label(0), arm[1].label(1)], ["hand x", "hand y"]);
     }
 }
