@@ -132,6 +132,42 @@ impl Reachable {
         self.counts.get(c).is_some_and(|&n| n > 0)
     }
 
+    /// The share of the box `bounds` (one `(low, high)` per sensory
+    /// dimension) that lies in reachable cells: the probability that a goal
+    /// drawn uniformly in the box falls in a reachable cell, the baseline of
+    /// [`GoalStats::reachable_share`](crate::experiment::GoalStats::reachable_share).
+    /// Exact on the grid: Σ over the occupied cells of vol(cell ∩ box) / vol(box),
+    /// each volume a product of the overlaps per dimension; the part of the box
+    /// outside the sensory bounds belongs to no cell and counts as unreachable.
+    /// A goal box the environment's box scaled by `choice_scale` s around its
+    /// centre (the goal strategies' X = S) gives occupied / cells at s = 1 and
+    /// falls as 1/s^dim beyond.
+    pub fn box_share(&self, bounds: &[(f64, f64)]) -> Result<f64, Error> {
+        let dim = self.grid.dim();
+        crate::check_bounds("bounds", bounds, Some(dim))?;
+        let bins = self.grid.bins();
+        // Per dimension and bin, the share of the box's side covered by the bin.
+        let mut side = Vec::with_capacity(dim * bins);
+        for (&(glo, ghi), &(lo, hi)) in self.grid.bounds().iter().zip(bounds) {
+            let w = (ghi - glo) / bins as f64;
+            for b in 0..bins {
+                let (a, z) = (glo + b as f64 * w, glo + (b + 1) as f64 * w);
+                side.push(((z.min(hi) - a.max(lo)).max(0.0)) / (hi - lo));
+            }
+        }
+        let mut share = 0.0;
+        for &c in &self.occupied {
+            let mut rest = c;
+            let mut v = 1.0;
+            for d in 0..dim {
+                v *= side[d * bins + rest % bins];
+                rest /= bins;
+            }
+            share += v;
+        }
+        Ok(share.min(1.0))
+    }
+
     /// The test set: `n_goals` distinct occupied cells drawn uniformly
     /// (each occupied cell equally likely, whatever its sample count: the
     /// goals are uniform over the reachable *area*, not distributed like

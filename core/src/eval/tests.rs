@@ -264,3 +264,64 @@ fn every_models_inverse_is_what_the_evaluation_measures() {
         }
     }
 }
+
+#[test]
+fn box_share_is_the_reachable_share_of_uniform_goals_in_the_box() {
+    use rand::RngExt;
+    // TinyArm reaches a disc of radius 1 with joint limits: part of [−1, 1]², not all.
+    let env = TinyArm::new(0.0);
+    let cfg = ReachableConfig {
+        samples: 20_000,
+        bins: 20,
+        n_goals: 5,
+        seed: 3,
+    };
+    let r = Reachable::sample(&env, &cfg).unwrap();
+    let n_cells = r.grid().n_cells() as f64;
+    let whole = r.box_share(&[(-1.0, 1.0); 2]).unwrap();
+    assert!(
+        (whole - r.occupied().len() as f64 / n_cells).abs() < 1e-12,
+        "the sensory box itself: occupied / cells"
+    );
+    assert!(whole > 0.2 && whole < 0.95, "{whole}");
+    let mut rng = crate::prng(17);
+    // The box scaled by 0.5, 1, 2 and 4 around the centre (choice_scale), a box off the grid's
+    // edges, and a box across one edge of the sensory bounds.
+    let boxes: [[(f64, f64); 2]; 6] = [
+        [(-0.5, 0.5); 2],
+        [(-1.0, 1.0); 2],
+        [(-2.0, 2.0); 2],
+        [(-4.0, 4.0); 2],
+        [(-0.83, 0.27), (0.11, 0.96)],
+        [(0.3, 1.7), (-1.2, 0.4)],
+    ];
+    let mut shares = Vec::new();
+    for b in &boxes {
+        let exact = r.box_share(b).unwrap();
+        let n = 200_000;
+        let mut hit = 0usize;
+        let mut p = [0.0; 2];
+        for _ in 0..n {
+            for (v, &(lo, hi)) in p.iter_mut().zip(b) {
+                *v = lo + (hi - lo) * rng.random::<f64>();
+            }
+            hit += usize::from(r.grid().cell(&p).is_some_and(|c| r.is_reachable(c)));
+        }
+        let mc = hit as f64 / n as f64;
+        // 200,000 draws: the Monte-Carlo standard error is at most 0.0012.
+        assert!(
+            (exact - mc).abs() < 0.005,
+            "box {b:?}: exact {exact}, Monte Carlo {mc}"
+        );
+        shares.push(exact);
+    }
+    // Twice as wide around the centre: at most a quarter of the area is in the grid.
+    assert!((shares[2] - whole / 4.0).abs() < 1e-12, "{shares:?}");
+    assert!((shares[3] - whole / 16.0).abs() < 1e-12, "{shares:?}");
+    assert!(
+        r.box_share(&[(0.0, 1.0)]).is_err(),
+        "one pair for two dimensions"
+    );
+    assert!(r.box_share(&[(1.0, 0.0), (0.0, 1.0)]).is_err());
+    assert!(r.box_share(&[(f64::NAN, 0.0), (0.0, 1.0)]).is_err());
+}

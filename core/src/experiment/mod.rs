@@ -151,9 +151,22 @@ impl GoalStats {
     }
 }
 
+/// The share of a run's goals that fell in a reachable cell beside what
+/// uniform goals in the same goal box would give ([`Session::goal_reach`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct GoalReach {
+    /// [`GoalStats::reachable_share`] over all the goals so far (`None` before the first goal).
+    pub share: Option<f64>,
+    /// The share of the goal box in reachable cells ([`Reachable::box_share`]
+    /// of the choice bounds): the expected reachable share of uniform goals.
+    pub uniform: f64,
+}
+
 struct GoalTracker {
     grid: crate::eval::Grid,
     reachable: Vec<bool>,
+    uniform: f64,
     stats: GoalStats,
 }
 
@@ -208,16 +221,18 @@ impl<E: Environment> Session<E> {
         }
         let explorer = Explorer::new(env, config, seed)?;
         let (md, sd) = (explorer.env().motor_dim(), explorer.env().sensory_dim());
-        let goals =
-            (explorer.choice_dims() == (md..md + sd).collect::<Vec<_>>().as_slice()).then(|| {
-                GoalTracker {
-                    grid: reachable.grid().clone(),
-                    reachable: (0..reachable.grid().n_cells())
-                        .map(|c| reachable.is_reachable(c))
-                        .collect(),
-                    stats: GoalStats::default(),
-                }
-            });
+        let goals = if explorer.choice_dims() == (md..md + sd).collect::<Vec<_>>().as_slice() {
+            Some(GoalTracker {
+                grid: reachable.grid().clone(),
+                reachable: (0..reachable.grid().n_cells())
+                    .map(|c| reachable.is_reachable(c))
+                    .collect(),
+                uniform: reachable.box_share(explorer.choice_bounds())?,
+                stats: GoalStats::default(),
+            })
+        } else {
+            None
+        };
         Ok(Session {
             goals,
             evaluator: Evaluator::new(reachable, test, evaluator_seed(seed)),
@@ -303,6 +318,16 @@ impl<E: Environment> Session<E> {
     #[must_use]
     pub fn goal_stats(&self) -> Option<&GoalStats> {
         self.goals.as_ref().map(|g| &g.stats)
+    }
+
+    /// The share of the goals in a reachable cell and its uniform baseline
+    /// (`None` unless the choice space is S: the motor strategies choose no goal).
+    #[must_use]
+    pub fn goal_reach(&self) -> Option<GoalReach> {
+        self.goals.as_ref().map(|g| GoalReach {
+            share: g.stats.reachable_share(),
+            uniform: g.uniform,
+        })
     }
 
     /// The last evaluation (`None` before the first).

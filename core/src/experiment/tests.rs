@@ -201,4 +201,40 @@ fn goal_stats_count_the_goals_and_their_reachability() {
         "reachable share {near} → {far} with a 4× box"
     );
     assert!(g.first_below_zero[0] <= g.goals[0]);
+    // Beside the share, its uniform baseline: the goal box's share in reachable cells.
+    let (r, _) = test_set();
+    let reach = s.goal_reach().unwrap();
+    assert_eq!(reach.share, Some(near));
+    let box1 = s.explorer().choice_bounds().to_vec();
+    assert_eq!(reach.uniform, r.box_share(&box1).unwrap());
+    let wide = w.goal_reach().unwrap();
+    assert_eq!(wide.share, Some(far));
+    assert!(
+        (wide.uniform - reach.uniform / 16.0).abs() < 1e-12,
+        "{} → {} with a 4× box",
+        reach.uniform,
+        wide.uniform
+    );
+    assert!(a.goal_reach().is_none());
+    let fresh = session(Strategy::SaggRiac, 1, schedule);
+    assert_eq!(
+        fresh.goal_reach().map(|g| (g.share, g.uniform)),
+        Some((None, reach.uniform)),
+        "before the first goal: no share, the baseline already"
+    );
+}
+
+#[test]
+fn sagg_random_goals_are_reachable_as_often_as_uniform_goals() {
+    // SAGG-RANDOM draws its goals uniformly in the goal box: its reachable share is the
+    // box's (900 goals: the binomial standard error is at most 0.017).
+    let mut s = session(Strategy::SaggRandom, 2, Schedule::new(10, 10).unwrap());
+    s.run().unwrap();
+    let g = s.goal_reach().unwrap();
+    let share = g.share.unwrap();
+    assert!(
+        (share - g.uniform).abs() < 0.06,
+        "reachable share {share}, uniform {}",
+        g.uniform
+    );
 }
