@@ -21,7 +21,7 @@ use babble::env::vocal::VocalTract;
 use babble::env::{AnyEnv, Environment};
 use babble::eval::raster::{self, Density};
 use babble::eval::{Coverage, Reachable, ReachableConfig, TestSet};
-use babble::experiment::{Curve, Schedule, Session, summarise};
+use babble::experiment::{Curve, GoalReach, Schedule, Session, summarise};
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use js_sys::{Array, Float32Array, Float64Array, Object, Reflect, Uint8ClampedArray};
 use serde::Serialize;
@@ -608,6 +608,7 @@ struct Snapshot<'a> {
     coverage: f64,
     error: Option<f64>,
     error_updates: Option<usize>,
+    goal_reach: Option<GoalReach>,
 }
 
 /// The axis of one sensory dimension for displays: value = `center + scale · s`.
@@ -941,11 +942,12 @@ impl Lab {
     }
 
     /// `{env, strategy, iteration, updates, planned_updates, sm_step, goal,
-    /// reached, competence, coverage, error, error_updates}`: `goal` is the
+    /// reached, competence, coverage, error, error_updates, goal_reach}`: `goal` is the
     /// sensory part of (x, y) of the last iteration (the goal for SAGG, the
     /// prediction for ACTUATOR), `reached` its outcome s, `competence` its
     /// competence (`null` during the bootstrap); `coverage` the fraction of the
-    /// reachable area reached; `error` the last [`Lab::evaluate`] (`null` before).
+    /// reachable area reached; `error` the last [`Lab::evaluate`] (`null` before);
+    /// `goal_reach` as [`Lab::goal_reach`].
     pub fn snapshot(&self) -> Result<JsValue, JsError> {
         let explorer = self.session.explorer();
         let last = explorer.last();
@@ -965,7 +967,18 @@ impl Lab {
             coverage: self.coverage.fraction(),
             error: error.map(|e| e.mean_error),
             error_updates: error.map(|e| e.updates),
+            goal_reach: self.session.goal_reach(),
         })
+    }
+
+    /// Where the goals go: `{share, uniform}`, `share` the fraction of the goals
+    /// chosen so far that fell in a reachable cell of the evaluation's grid (`null`
+    /// before the first goal), `uniform` the fraction uniform goals in the same goal
+    /// box would give (the box's area in reachable cells); `null` for the motor
+    /// strategies, which choose no goal. Also in [`Lab::snapshot`] as `goal_reach`.
+    #[wasm_bindgen(js_name = goalReach)]
+    pub fn goal_reach(&self) -> Result<JsValue, JsError> {
+        to_js(&self.session.goal_reach())
     }
 
     /// The sensory bounds `[lo₀, hi₀, lo₁, hi₁]`.

@@ -476,3 +476,81 @@ fn infer_motor_answers_for_every_sensorimotor_model() {
         }
     }
 }
+
+/// `goalReach()` and the snapshot's `goal_reach`: the core session's
+/// [`Session::goal_reach`](babble::experiment::Session::goal_reach) of the same
+/// run, number for number — the goals' reachable share and the share of the goal
+/// box in reachable cells (about 55 % of the arm's box at ×1, 1/16 of that at ×4);
+/// `null` for a motor strategy.
+#[wasm_bindgen_test]
+fn goal_reach_is_the_cores() {
+    use babble::env::AnyEnv;
+    use babble::eval::{Reachable, ReachableConfig};
+    use babble::experiment::{Schedule, Session};
+    use babble::explore::{Config, Strategy};
+    let mut uniform_arm = Vec::new();
+    for (env, strategy, scale) in [
+        ("arm", Strategy::SaggRandom, 1.0),
+        ("arm", Strategy::SaggRiac, 4.0),
+        ("vocal", Strategy::SaggRandom, 1.0),
+        ("arm", Strategy::ActuatorRandom, 1.0),
+    ] {
+        let what = format!("{env} {strategy} ×{scale}");
+        let config = obj(&[
+            ("strategy", strategy.name().into()),
+            ("choice_scale", scale.into()),
+            ("sm_step", 30.into()),
+            ("k_sm", 4.into()),
+            ("k_i", 3.into()),
+            ("im_step", 4.into()),
+        ]);
+        let mut lab = new_lab(env, config, 6.0, None).unwrap();
+        let before = lab.goal_reach().unwrap();
+        lab.step(JsValue::from(150)).unwrap();
+        let c = Config::default()
+            .with("choice_scale", scale)
+            .and_then(|c| c.with("sm_step", 30.0))
+            .and_then(|c| c.with("k_sm", 4.0))
+            .and_then(|c| c.with("k_i", 3.0))
+            .and_then(|c| c.with("im_step", 4.0))
+            .map(|mut c| {
+                c.strategy = strategy;
+                c
+            })
+            .unwrap();
+        let e = AnyEnv::by_name(env).unwrap();
+        let (reachable, test) = Reachable::paper_test_set(&e, &ReachableConfig::default()).unwrap();
+        let schedule = Schedule::new(c.sensorimotor.planned_updates, 10).unwrap();
+        let mut native = Session::new(e, c, 6, &reachable, test, schedule).unwrap();
+        native.step(150).unwrap();
+        let got = lab.goal_reach().unwrap();
+        let snap = get(&lab.snapshot().unwrap(), "goal_reach");
+        match native.goal_reach() {
+            None => {
+                assert!(got.is_null(), "{what}: {got:?}");
+                assert!(before.is_null(), "{what}");
+                assert!(snap.is_null(), "{what}: the snapshot's");
+            }
+            Some(want) => {
+                let share = want.share.expect("120 goals after the bootstrap");
+                assert_eq!(get(&got, "share").as_f64(), Some(share), "{what}");
+                assert_eq!(get(&got, "uniform").as_f64(), Some(want.uniform), "{what}");
+                assert_eq!(get(&snap, "share").as_f64(), Some(share), "{what}");
+                assert_eq!(get(&snap, "uniform").as_f64(), Some(want.uniform), "{what}");
+                assert!(get(&before, "share").is_null(), "{what}: no goal yet");
+                assert_eq!(get(&before, "uniform").as_f64(), Some(want.uniform));
+                if env == "arm" {
+                    uniform_arm.push(want.uniform);
+                }
+            }
+        }
+    }
+    assert!(
+        uniform_arm[0] > 0.45 && uniform_arm[0] < 0.65,
+        "{uniform_arm:?}"
+    );
+    assert!(
+        (uniform_arm[1] - uniform_arm[0] / 16.0).abs() < 1e-12,
+        "{uniform_arm:?}"
+    );
+}
