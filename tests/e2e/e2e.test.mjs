@@ -326,6 +326,69 @@ test('the state lives in the URL: a link reproduces the run', async () => {
   });
 });
 
+test('beside the coverage, the share of goals that are reachable and what uniform goals would give; nothing for a motor strategy', async () => {
+  const SHOWN = /^goals reachable: (\d+ %|–) · uniform: (\d+) %$/;
+  /** The row as shown, checked against the hook's numbers: [share %, uniform %] as read on the page. */
+  const shown = (s) => {
+    const m = SHOWN.exec(s.goalReachShown || '');
+    assert.ok(m, `the goal row reads "${s.goalReachShown}"`);
+    assert.equal(m[2], String(Math.round(100 * s.goalReach.uniform)), 'the uniform share shown');
+    assert.equal(m[1], s.goalReach.share === null ? '–' : `${Math.round(100 * s.goalReach.share)} %`, 'the share shown');
+    return [parseInt(m[1], 10), Number(m[2])];
+  };
+  // SAGG-RANDOM draws its goals uniformly in the goal box: after 4 updates (1,200 goals past the
+  // bootstrap, a binomial standard error below 1.5 %) its share is the box's within a few %.
+  let uniform;
+  await withPage('goal-reach-random', '/?env=arm&strategy=sagg-random&seed=4&speed=2000&updates=4', {}, async (t) => {
+    await t.page.click('#play');
+    await until(t.page, (s) => s.updates >= 4 && s.idle);
+    const s = await probe(t.page);
+    assert.ok(s.goalReach && s.goalReach.share !== null, 'no reachable share after 4 updates');
+    uniform = s.goalReach.uniform;
+    assert.ok(uniform > 0.45 && uniform < 0.65, `the arm's box at ×1 is ${uniform} reachable`);
+    assert.ok(Math.abs(s.goalReach.share - uniform) < 0.05, `SAGG-RANDOM: ${s.goalReach.share} of the goals reachable, uniform ${uniform}`);
+    const [a, b] = shown(s);
+    assert.ok(Math.abs(a - b) <= 5, `shown: ${s.goalReachShown}`);
+    assert.ok(await t.page.isVisible('#s-goals-row'), 'the row is not visible');
+    assert.equal(await t.page.textContent('#s-goals'), s.goalReachShown.replace('goals reachable: ', ''));
+  });
+  // SAGG-RIAC: the same goal box, so the same baseline; both numbers shown. Then ACTUATOR-RANDOM
+  // (no goal): the row goes, nothing of it stays on the page.
+  await withPage('goal-reach-riac', '/?env=arm&strategy=sagg-riac&seed=4&speed=2000&updates=2', {}, async (t) => {
+    await t.page.click('#play');
+    await until(t.page, (s) => s.updates >= 2 && s.idle);
+    const s = await probe(t.page);
+    assert.equal(s.goalReach.uniform, uniform, 'SAGG-RIAC in the same box: the same uniform share');
+    assert.ok(s.goalReach.share !== null && s.goalReach.share >= 0 && s.goalReach.share <= 1, `${s.goalReach.share}`);
+    shown(s);
+    await t.page.selectOption('#strategy', 'actuator-random');
+    await until(t.page, (x) => x.strategy === 'actuator-random' && x.idle);
+    for (let i = 0; i < 3; i++) await t.page.click('#step');
+    await settle(t.page);
+    const m = await probe(t.page);
+    assert.equal(m.iteration, 3 * 2000, 'the new run made its three steps');
+    assert.equal(m.goalReach, null, 'a motor strategy has no goal to be reachable');
+    assert.equal(m.goalReachShown, null, 'the goal row is shown for a motor strategy');
+    assert.equal(await t.page.isVisible('#s-goals-row'), false);
+    assert.doesNotMatch(await t.page.innerText('.stats'), /uniform|goals reachable/);
+  });
+  // A goal box 4 times as wide (choice_scale): the uniform share falls to 1/16 of the arm's. During
+  // the bootstrap (motor babbling, no goal yet) the share is '–', the baseline already shown.
+  await withPage('goal-reach-wide', '/?env=arm&strategy=sagg-random&seed=4&speed=400&choice_scale=4', {}, async (t) => {
+    await t.page.click('#step');
+    await settle(t.page);
+    const s = await probe(t.page);
+    assert.equal(s.goalReach.share, null, 'a goal during the bootstrap');
+    assert.ok(Math.abs(s.goalReach.uniform - uniform / 16) < 1e-9, `×4: ${s.goalReach.uniform}, ×1: ${uniform}`);
+    shown(s);
+    await t.page.click('#step');
+    await settle(t.page);
+    const w = await probe(t.page);
+    assert.ok(w.goalReach.share !== null && w.goalReach.share < 0.2, `×4: ${w.goalReach.share} of the goals reachable`);
+    shown(w);
+  });
+});
+
 test('the controls come from the core: its strategies, its common fields, and any field from the URL', async () => {
   await withPage('fields', '/?env=arm&strategy=sagg-random&seed=12&speed=50&k_sm=10&sm_max_iter=50', {}, async (t) => {
     const { strategies, fields } = await t.page.evaluate(() => ({ strategies: wasm_bindgen.Lab.strategies(), fields: wasm_bindgen.Lab.fields() })); // eslint-disable-line no-undef

@@ -95,7 +95,7 @@ export async function stopHarness() {
 /**
  * What the page shows, as plain values, read through its one test hook
  * (`window.__babbleTestHook.snapshot()`, www/js/testhook.js): ready, env, iteration, updates,
- * coverage, idle, frames, views, drawMs, runnerStepMs, runnerBusyMs, fig2Panels, compare, compareCurves,
+ * coverage, goalReach, goalReachShown, idle, frames, views, drawMs, runnerStepMs, runnerBusyMs, fig2Panels, compare, compareCurves,
  * the settings, soundsPlayed and audioContext.
  */
 export const probe = (page) => page.evaluate(() => window.__babbleTestHook.snapshot());

@@ -243,6 +243,10 @@ function onView(v) {
   $('s-updates').textContent = String(snap.updates);
   $('s-competence').textContent = fmt(snap.competence);
   $('s-coverage').textContent = `${(100 * snap.coverage).toFixed(1)} %`;
+  // The goal strategies only: the motor strategies choose no goal (goal_reach is null).
+  const reach = goalReachText(snap.goal_reach);
+  $('s-goals-row').hidden = reach === null;
+  $('s-goals').textContent = reach === null ? '–' : reach;
   $('s-error').textContent = fmt(snap.error);
   // The run length: the runner stops there; the page shows it paused.
   if (state.view.playing && state.settings.until && snap.updates >= state.settings.until && v.idle) setPlaying(false);
@@ -275,6 +279,17 @@ function setUntil(until) {
   command({ type: 'stopAt', updates: until || 0 });
   writeUrl();
   showPresets();
+}
+
+/**
+ * The goals' reachable share beside its uniform baseline, `79 % · uniform: 61 %` ('–' before
+ * the first goal); null when the strategy chooses no goal.
+ * @param {{share: number | null, uniform: number} | null} r
+ */
+function goalReachText(r) {
+  if (!r) return null;
+  const pct = (v) => (v === null || v === undefined ? '–' : `${Math.round(100 * v)} %`);
+  return `${pct(r.share)} · uniform: ${pct(r.uniform)}`;
 }
 
 function fmt(v, digits = 3) {

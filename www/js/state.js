@@ -14,8 +14,10 @@
  *   `goal` for goal babbling (SAGG), `active` for an interest model (RIAC).
  * @typedef {{env: string, strategy: string, iteration: number, eval_every: number, updates: number,
  *   planned_updates: number, sm_step: number, goal: number[] | null, reached: number[] | null,
- *   competence: number | null, coverage: number, error: number | null, error_updates: number | null}} Snapshot
- *   What `lab.snapshot()` returns.
+ *   competence: number | null, coverage: number, error: number | null, error_updates: number | null,
+ *   goal_reach: {share: number | null, uniform: number} | null}} Snapshot
+ *   What `lab.snapshot()` returns: `goal_reach` the share of the goals in a reachable cell and the
+ *   share uniform goals in the goal box would give (null for the motor strategies).
  * @typedef {{env: string, strategy: string, seed: number, speed: number, until: number | null, preset: string | null,
  *   params: Record<string, number>, embed: boolean}} Settings
  *   The run the URL holds: `params` has every common field and the other fields the URL gave;

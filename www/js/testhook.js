@@ -5,11 +5,22 @@ import { audioProbe } from './audio.js';
 
 /** @typedef {typeof import('./state.js').state} PageState */
 
+/** The numbers column's goal row as the reader sees it ("goals reachable: 79 % · uniform: 61 %"), null when hidden. */
+function goalReachShown() {
+  const row = document.getElementById('s-goals-row');
+  if (!row || row.hidden || row.getClientRects().length === 0) return null;
+  return [...row.children].map((e) => e.textContent.trim()).join(' ');
+}
+
 /**
  * Installs `window.__babbleTestHook`: `snapshot()` returns plain values —
  * `ready` ('starting' | 'ready' once the first view is shown | 'error'), the `env` of the
  * run started, the `iteration`, `updates` and `coverage` of the view shown (0 before the
- * first), `idle` (the runner has done all the page asked and the page shows it), the clock's
+ * first), `goalReach` (`{share, uniform}` of the view shown: the share of the goals in a
+ * reachable cell and what uniform goals in the goal box would give; null before the first view
+ * and for the motor strategies) and `goalReachShown` (the numbers column's text for it, null
+ * while the row is hidden), `idle` (the runner has done all the page asked and the page
+ * shows it), the clock's
  * `frames` and `views` (animation frames while playing, and those that drew a new view),
  * `drawMs` (ms per frame that drew, over the last second), the runner's cumulative
  * `runnerStepMs` and `runnerBusyMs`, `fig2Panels` (the Fig. 2 panels captured in the run),
@@ -31,6 +42,8 @@ export function installTestHook(state) {
         iteration: snap ? snap.iteration : 0,
         updates: snap ? snap.updates : 0,
         coverage: snap ? snap.coverage : 0,
+        goalReach: snap && snap.goal_reach ? { share: snap.goal_reach.share, uniform: snap.goal_reach.uniform } : null,
+        goalReachShown: goalReachShown(),
         idle: run.idle,
         frames: view.totals.frames,
         views: view.totals.views,
