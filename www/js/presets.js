@@ -38,7 +38,7 @@ export const PRESETS = [
     fig2: true,
     compare: null,
     note: 'Fig. 2: the arm chooses its own goals where it makes progress (SAGG-RIAC) for 600 updates, and the strip below the view keeps one picture every 100 updates. '
-      + 'Look at the warm colours, where it sets its goals: the paper sees them start at easy places in front of the arm and spread to harder ones behind it (in this implementation the shift is small; the README gives the figures).',
+      + 'Look at the warm colours, where it sets its goals: they start at easy places in front of the arm (a fifth behind the base, against a third for random goals) and spread to harder ones behind it, as in the paper.',
   },
   {
     key: 'fig4',
