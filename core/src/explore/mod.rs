@@ -32,7 +32,7 @@
 //!   (the region models' own uniform modes are that share, not applied on
 //!   top: [`interest`]'s "The uniform share").
 //! - Line 4: y is *sampled* (not the regression mean) from the conditional
-//!   mixture p(Y | x, ω_SM), through a [`Conditioner`] precomputed once per
+//!   mixture p(Y | x, ω_SM), through a [`Conditioner`](crate::gmm::Conditioner) precomputed once per
 //!   sensorimotor update (no allocation per iteration).
 //! - Line 5: m is the motor part of (x, y), clipped to the motor bounds (the
 //!   mixture's tails can leave them; a real motor cannot).

@@ -6,7 +6,7 @@
 //! `T_p = 0.40 T₀`, falls as `cos(π (t − T_p)/(2 T_n))` for `T_n = 0.16 T₀`,
 //! and is zero (closed glottis) for the rest of the period.
 //!
-//! **Filter: the tube of [`acoustics`](super::acoustics) with losses.** The
+//! **Filter: the tube of [`acoustics`] with losses.** The
 //! volume-velocity transfer function `H = U_lips/U_glottis` comes from the
 //! same chain matrices, `[P_g, U_g]ᵀ = K₁ ⋯ K_N [P_l, U_l]ᵀ`, evaluated at the
 //! complex frequency `s′ = σ + jω`:

@@ -20,10 +20,10 @@
 //! While exploring, each inferred motor value gets Gaussian noise of
 //! σ = 0.1 × its range (Explauto's default `sigma_explo_ratio`); evaluation
 //! has none. Until two distinct s have been observed the explorer draws random
-//! motor commands ([`Local::is_ready`]).
+//! motor commands (`is_ready`).
 //!
 //! Neighbours come from exact k-d trees with a bounding box on every node
-//! ([`Index`], in [`kdtree`](super::kdtree)), one per set of query dimensions the explorer and the evaluator
+//! (`Index`, in the `kdtree` module), one per set of query dimensions the explorer and the evaluator
 //! use (M, S and the choice space), grown by insertion (the logarithmic method:
 //! trees of 32 × 2ʲ points, merged two by two) and brought up to date when
 //! queried, so that a tree nobody asks for — M under goal babbling — is never

@@ -63,7 +63,7 @@ impl Spaces {
 }
 
 /// The state of ω_SM: the paper's mixture or a non-parametric model
-/// ([`SmModelKind`]), behind one interface (see the [module](self)).
+/// ([`SmModelKind`]), behind one interface (see the `explore::sensorimotor` module).
 // One model per explorer, moved only when the explorer is: no box for the mixture.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
