@@ -11,6 +11,8 @@
     python3 docs/curiosity/study.py choose V…  # the protocol's choice: V and random, seeds 0-19 x 500 updates, box x1 and x4
     python3 docs/curiosity/study.py holdout V… # the protocol's confirmation on fresh seeds 20-39, box x1 and x4
     python3 docs/curiosity/study.py protocol STAGE V…  # the protocol's table of a stage from the stored runs
+    python3 docs/curiosity/study.py equivalence STAGE OLD NEW [MARGIN]  # TOST: NEW within +-MARGIN (default 5 %) of OLD, per measure
+    python3 docs/curiosity/study.py forget     # Section IV as written with nn against the random strategies with nn (seeds 0-19)
 
 Each `babble compare` call writes docs/curiosity/runs/<stage>-<env>-<variant>-x<scale>.json
 (summaries and per-run curves are regenerated bit for bit by the same command). Paired
@@ -66,6 +68,9 @@ VARIANTS = {
     "reach100": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--reach-cells", "100", "--reach-radius", "1"],
     "reach50-r0": ["--interest", "paper", "--interest-uniform-mix", "0.2", "--reach-cells", "50", "--reach-radius", "0"],
     "reach50-paper": ["--interest", "paper", "--reach-cells", "50", "--reach-radius", "1"],
+    # focusing against forgetting: Section IV as written with a model that forgets nothing
+    "paper-nn": ["--interest", "paper", "--sm-model", "nn"],
+    "paper-gmm": ["--interest", "paper"],
 }
 # The variants that change nothing when X = M (the reach gate gates the sensory part of X):
 # their motor runs would be the default's bit for bit, so only SAGG-RIAC is run.
@@ -364,6 +369,63 @@ def protocol_table(stage, variants):
     return "\n".join(out)
 
 
+def forget_table():
+    """Section IV as written, Δ against the random strategies with the same model (seeds 0-19, x1):
+    the mixture (stage choose's random runs and confirm+fresh paper runs are not 20 seeds, so the
+    mixture's rows come from `paper-gmm` runs when present) and nn."""
+    out = ["| env | model | strategy | random error | Section IV error | Δ (95 % CI) | ratio |", "|---|---|---|---|---|---|---|"]
+    for env in ENVS:
+        for model, rand, act in (("gmm", ("choose", "random"), ("forget", "paper-gmm")), ("nn", ("forget", "random-nn"), ("forget", "paper-nn"))):
+            base, runs = load(rand[0], env, rand[1], 1), load(act[0], env, act[1], 1)
+            for s in ("actuator-riac", "sagg-riac"):
+                ref = s.replace("riac", "random")
+                mine = {k[1]: r for k, r in runs.items() if k[0] == s}
+                rb = {k[1]: r for k, r in base.items() if k[0] == ref}
+                if not mine or not rb:
+                    continue
+                e_r = sum(at(rb[k], 500) for k in mine) / len(mine)
+                e_a = sum(at(mine[k], 500) for k in mine) / len(mine)
+                d = per_seed(mine, rb, lambda r: at(r, 500))
+                out.append(f"| {env} | {model} | {s.upper()} | {e_r:.4f} | {e_a:.4f} | {fmt(*mean_ci(d))} | {e_a / e_r:.2f} |")
+    return "\n".join(out)
+
+
+# t quantiles (0.95, one-sided) for the two one-sided tests of `equivalence`
+T95 = {9: 1.833, 19: 1.729, 29: 1.699, 39: 1.685}
+
+
+def equivalence(stage, old, new, margin=0.05):
+    """Two one-sided tests (TOST, alpha = 0.05 each): the change is equivalent on a measure when
+    the 90 % interval of the paired difference new - old lies inside +- margin, stated before the
+    run: `margin` times old's mean for the errors, absolute 0.01 for coverage and the reachable
+    share of goals. Returns the table and whether every measure passed."""
+    rows = ["| env | box | strategy | measure | old | new | Δ (90 % CI) | margin | equivalent |", "|---|---|---|---|---|---|---|---|---|"]
+    ok = True
+    measures = [("final error", lambda r: at(r, 500), None), ("error at 100", lambda r: at(r, 100), None),
+                ("coverage", lambda r: r["curves"]["coverage"][-1], 0.01),
+                ("goals reachable", lambda r: goal_shares(r)[0] if goal_shares(r) else None, 0.01)]
+    for env in ENVS:
+        for scale in SCALES:
+            a, b = load(stage, env, old, scale), load(stage, env, new, scale)
+            for s in sorted({k[0] for k in a} & {k[0] for k in b}):
+                ra = {k[1]: r for k, r in a.items() if k[0] == s}
+                rb = {k[1]: r for k, r in b.items() if k[0] == s}
+                seeds = sorted(set(ra) & set(rb))
+                for name, f, absolute in measures:
+                    if f(ra[seeds[0]]) is None:
+                        continue
+                    d = [f(rb[k]) - f(ra[k]) for k in seeds]
+                    n, m = len(d), sum(d) / len(d)
+                    sd = math.sqrt(sum((x - m) ** 2 for x in d) / (n - 1))
+                    h = T95.get(n - 1, 1.645) * sd / math.sqrt(n)
+                    ref = sum(f(ra[k]) for k in seeds) / n
+                    mg = absolute if absolute is not None else margin * ref
+                    eq = -mg < m - h and m + h < mg
+                    ok &= eq
+                    rows.append(f"| {env} | ×{scale} | {s.upper()} | {name} | {ref:.4f} | {ref + m:.4f} | {m:+.4f} ± {h:.4f} | ± {mg:.4f} | {'yes' if eq else '**no**'} |")
+    return "\n".join(rows), ok
+
+
 def main():
     what = sys.argv[1] if len(sys.argv) > 1 else "report"
     if what == "screen":
@@ -386,6 +448,19 @@ def main():
         # choose V... / holdout V...: the protocol's stages (box x1 and x4)
         protocol_runs(what, sys.argv[2:], [1, 4])
         print(protocol_table(what, sys.argv[2:]))
+    elif what == "forget":
+        # Section IV as written with the mixture and with nn, against the random strategies
+        # with the same model, seeds 0-19, box x1 (stage `forget`)
+        for env in ENVS:
+            compare("forget", env, "random-nn", 1, ["actuator-random", "sagg-random"], 20, 0, 500)
+            compare("forget", env, "paper-nn", 1, ["actuator-riac", "sagg-riac"], 20, 0, 500)
+        print(forget_table())
+    elif what == "equivalence":
+        # equivalence STAGE OLD NEW [MARGIN]: is NEW equivalent to OLD on the stored runs?
+        table, ok = equivalence(sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5]) if len(sys.argv) > 5 else 0.05)
+        print(table)
+        print("\nequivalent on every measure" if ok else "\nNOT equivalent on every measure")
+        sys.exit(0 if ok else 1)
     elif what == "protocol":
         # protocol STAGE V...: the protocol's table from the stored runs
         print(protocol_table(sys.argv[2], sys.argv[3:]))
