@@ -294,6 +294,13 @@ def verdict(d, ref):
     return "inconclusive"
 
 
+def pair(runs, base, strategy):
+    """The runs of an active `strategy` and of its random counterpart in `base`, by seed."""
+    ref = strategy.replace("riac", "random")
+    return ({k[1]: r for k, r in runs.items() if k[0] == strategy},
+            {k[1]: r for k, r in base.items() if k[0] == ref})
+
+
 def per_seed(mine, base, f):
     """[f(active run) - f(random run)] over the seeds both have."""
     return [f(mine[k]) - f(base[k]) for k in sorted(mine) if k in base]
@@ -325,9 +332,7 @@ def protocol_table(stage, variants):
             for v in variants:
                 runs = load(stage, env, v, scale)
                 for s in ("actuator-riac", "sagg-riac"):
-                    ref = s.replace("riac", "random")
-                    mine = {k[1]: r for k, r in runs.items() if k[0] == s}
-                    rb = {k[1]: r for k, r in base.items() if k[0] == ref}
+                    mine, rb = pair(runs, base, s)
                     if not mine or not rb:
                         continue
                     e_r = sum(at(rb[k], 500) for k in rb) / len(rb)
@@ -378,9 +383,7 @@ def forget_table():
         for model, rand, act in (("gmm", ("choose", "random"), ("forget", "paper-gmm")), ("nn", ("forget", "random-nn"), ("forget", "paper-nn"))):
             base, runs = load(rand[0], env, rand[1], 1), load(act[0], env, act[1], 1)
             for s in ("actuator-riac", "sagg-riac"):
-                ref = s.replace("riac", "random")
-                mine = {k[1]: r for k, r in runs.items() if k[0] == s}
-                rb = {k[1]: r for k, r in base.items() if k[0] == ref}
+                mine, rb = pair(runs, base, s)
                 if not mine or not rb:
                     continue
                 e_r = sum(at(rb[k], 500) for k in mine) / len(mine)
