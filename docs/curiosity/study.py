@@ -84,6 +84,7 @@ VARIANTS = {
     # changes that move bits, judged by the equivalence test (docs/equivalence.md): the default plus one flag
     "tol1e-2": ["--im-tol", "0.01"],
     "tol3e-3": ["--im-tol", "0.003"],
+    "squarem": ["--im-accel", "squarem"],
 }
 # The variants that change nothing when X = M (the reach gate gates the sensory part of X):
 # their motor runs would be the default's bit for bit, so only SAGG-RIAC is run.

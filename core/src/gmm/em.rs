@@ -17,6 +17,7 @@ use super::kernel::{Estep, component_stats, transpose};
 use super::kmeans;
 use super::linalg::{self, block_mut};
 use super::mixture::{check_data, check_reg};
+use super::squarem::{EmAccel, fit_squarem};
 use crate::{Error, Prng};
 
 /// Batch EM settings. [`Default`] is scikit-learn's: `tol = 1e-3`,
@@ -37,6 +38,10 @@ pub struct EmConfig {
     /// bound is kept (≥ 1). With [`Init::Given`] all initialisations would be
     /// the same run, so it runs once.
     pub n_init: usize,
+    /// Plain EM (the default, scikit-learn's) or SQUAREM's extrapolation
+    /// ([`EmAccel`]; not in scikit-learn).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub accel: EmAccel,
 }
 
 impl Default for EmConfig {
@@ -47,6 +52,7 @@ impl Default for EmConfig {
             max_iter: 100,
             reg_covar: 1e-6,
             n_init: 1,
+            accel: EmAccel::None,
         }
     }
 }
@@ -85,7 +91,14 @@ pub struct EmReport {
 /// M-step from responsibilities (component-major `k × n`) on dimension-major
 /// data `xt`: `n_k = Σ_i r_ik + 10ε`, `μ_k = Σ r_ik x_i / n_k`,
 /// `Σ_k = Σ r_ik (x_i − μ_k)(x_i − μ_k)ᵀ / n_k + reg·I`, `π_k = n_k / Σ_j n_j`.
-fn m_step(xt: &[f64], n: usize, d: usize, k: usize, resp: &[f64], reg: f64) -> Result<Gmm, Error> {
+pub(super) fn m_step(
+    xt: &[f64],
+    n: usize,
+    d: usize,
+    k: usize,
+    resp: &[f64],
+    reg: f64,
+) -> Result<Gmm, Error> {
     let d2 = d * d;
     let mut weights = vec![0.0; k];
     let mut means = vec![0.0; k * d];
@@ -251,7 +264,7 @@ pub fn fit_em(
         Init::KMeans => config.n_init,
     };
     for _ in 0..n_init {
-        let mut g = match init {
+        let g = match init {
             Init::Given(g) => g.clone(),
             Init::KMeans => {
                 let labels = kmeans::kmeans(data, n, dim, k, rng);
@@ -262,34 +275,53 @@ pub fn fit_em(
                 m_step(&xt, n, dim, k, &resp, config.reg_covar)?
             }
         };
-        let mut lb = f64::NEG_INFINITY;
-        let mut bounds = Vec::with_capacity(config.max_iter.min(1000));
-        let mut converged = false;
-        for _ in 0..config.max_iter {
-            let prev = lb;
-            lb = es.run(g.params(), &xt, n);
-            g = m_step(&xt, n, dim, k, &es.resp, config.reg_covar)?;
-            bounds.push(lb);
-            if libm::fabs(lb - prev) < config.tol {
-                converged = true;
-                break;
-            }
-        }
+        let (g, report, lb) = match config.accel {
+            EmAccel::None => plain(&xt, n, dim, config, g, &mut es)?,
+            EmAccel::Squarem => fit_squarem(&xt, n, dim, config, g, &mut es)?,
+        };
         let better = match &best {
             None => true,
             Some((_, _, b)) => lb > *b,
         };
         if better {
-            let report = EmReport {
-                n_iter: bounds.len(),
-                converged,
-                lower_bounds: bounds,
-            };
             best = Some((g, report, lb));
         }
     }
     let (g, report, _) = best.expect("n_init ≥ 1");
     Ok((g, report))
+}
+
+/// Plain EM from `g`: (E-step, M-step) until the lower bound changes by less
+/// than `tol` or `max_iter` iterations; the mixture after the last M-step,
+/// the report and the last lower bound.
+fn plain(
+    xt: &[f64],
+    n: usize,
+    dim: usize,
+    config: &EmConfig,
+    mut g: Gmm,
+    es: &mut Estep,
+) -> Result<(Gmm, EmReport, f64), Error> {
+    let k = config.n_components;
+    let mut lb = f64::NEG_INFINITY;
+    let mut bounds = Vec::with_capacity(config.max_iter.min(1000));
+    let mut converged = false;
+    for _ in 0..config.max_iter {
+        let prev = lb;
+        lb = es.run(g.params(), xt, n);
+        g = m_step(xt, n, dim, k, &es.resp, config.reg_covar)?;
+        bounds.push(lb);
+        if libm::fabs(lb - prev) < config.tol {
+            converged = true;
+            break;
+        }
+    }
+    let report = EmReport {
+        n_iter: bounds.len(),
+        converged,
+        lower_bounds: bounds,
+    };
+    Ok((g, report, lb))
 }
 
 #[cfg(test)]

@@ -42,11 +42,13 @@ mod kmeans;
 pub(crate) mod linalg;
 mod mixture;
 mod online;
+mod squarem;
 
 pub use condition::Conditioner;
 pub use em::{EmConfig, EmReport, Init, fit_em};
 pub use mixture::Gmm;
 pub use online::{OnlineEm, OnlineEmConfig};
+pub use squarem::EmAccel;
 
 #[cfg(test)]
 pub(crate) mod tests_support {

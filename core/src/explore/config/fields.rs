@@ -11,7 +11,7 @@ use alloc::vec::Vec;
 use core::fmt;
 
 use super::interest::{
-    CompetenceKind, GmmProgressOptions, INTEREST_NAMES, InterestConfig, InterestModelKind,
+    CompetenceKind, EmAccel, GmmProgressOptions, INTEREST_NAMES, InterestConfig, InterestModelKind,
     MAX_CELLS_LIMIT, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES, PRESET_AUTHORS_2014, PRESET_PAPER,
     ProgressTime, ProgressWeights,
 };
@@ -449,6 +449,12 @@ pub const FIELDS: &[Field] = &[
     )
     .at_least(1.0)
     .at_most(MAX_EM_ITER as f64),
+    Field::choice(
+        "im_accel",
+        one_of!(EmAccel, interest.accel),
+        "EM acceleration (I)",
+        "the interest EM: none (plain EM) or squarem (squared extrapolation, Varadhan & Roland 2008) [paper: none]",
+    ),
     Field::real(
         "im_reg_covar",
         at!(interest.reg_covar),

@@ -5,6 +5,7 @@
 //! those rows.
 use super::fields;
 use crate::Error;
+pub use crate::gmm::EmAccel;
 
 /// The interest model p(X | ω_I) of the active strategies (the random ones
 /// draw x uniformly and ignore these fields except `max_draws`).
@@ -32,6 +33,9 @@ pub struct InterestConfig {
     pub tol: f64,
     /// Maximum EM iterations of each fit ("to convergence": default 1000). Key `im_max_iter`.
     pub max_iter: usize,
+    /// **Not in the paper** (the paper: plain EM): how the EM of each fit
+    /// moves, plain or SQUAREM's extrapolation ([`EmAccel`]). Key `im_accel`.
+    pub accel: EmAccel,
     /// Covariance regularisation (default 1e-6). Key `im_reg_covar`.
     pub reg_covar: f64,
     /// A draw of p(X | ω_I) outside the choice-space bounds is redrawn up to
@@ -141,6 +145,7 @@ impl Default for InterestConfig {
             im_step: 12,
             tol: 1e-3,
             max_iter: 1000,
+            accel: EmAccel::None,
             reg_covar: 1e-6,
             max_draws: 100,
             uniform_mix: DEFAULT_UNIFORM_MIX,

@@ -197,6 +197,7 @@ impl Interest {
                 tol: i.tol,
                 max_iter: i.max_iter,
                 reg_covar: i.reg_covar,
+                accel: i.accel,
                 ..EmConfig::default()
             },
             tuple: vec![0.0; nx + 2],

@@ -1,0 +1,366 @@
+//! SQUAREM: batch EM accelerated by squared extrapolation (Varadhan & Roland,
+//! "Simple and globally convergent methods for accelerating the convergence of
+//! any EM algorithm", Scandinavian Journal of Statistics 35, 2008), an option
+//! of [`fit_em`](super::fit_em) ([`EmAccel::Squarem`]); plain EM, scikit-learn's,
+//! stays the default.
+//!
+//! With F the EM map (one E-step and one M-step), one cycle from θ₀ is
+//! θ₁ = F(θ₀), θ₂ = F(θ₁), r = θ₁ − θ₀, v = θ₂ − 2θ₁ + θ₀, the step length
+//! α = ‖r‖ / ‖v‖ (their scheme S3), the extrapolated θ′ = θ₀ + 2α r + α² v,
+//! and the stabilising θ₃ = F(θ′), where the next cycle starts. α = 1 gives
+//! θ′ = θ₂, two plain EM steps.
+//!
+//! Our choices where the paper leaves them open (written here, beside the formula):
+//! - **The parameters extrapolated** are the log-weights, the means and the
+//!   lower triangles of the Cholesky factors, so that any θ′ is a mixture
+//!   (the weights renormalised; a factor's diagonal must stay > 0, else θ′
+//!   is rejected). The returned mixture is always an M-step's output, with
+//!   `reg_covar` on its covariances, as plain EM's is.
+//! - **Step bounds**: α ∈ [1, α_max], α_max = 4 at the start of a fit,
+//!   multiplied by 4 each time α reaches it (the R package SQUAREM's
+//!   `step.max0`/`mstep` scheme with `mstep` = 4, started at 4 rather than 1
+//!   because a warm-started fit lasts only a few cycles).
+//! - **Safeguard** (monotonicity): θ′ is kept only if its lower bound (from
+//!   the E-step of the stabilising step) is at least that of θ₁ and its
+//!   M-step is well defined; otherwise the cycle falls back to θ₂ (the next
+//!   cycle starts by evaluating F(θ₂)) and α_max is divided by 4 (not below 1).
+//!   The lower bounds kept in the report are then non-decreasing.
+//! - **Stopping**: as plain EM, when two successive kept lower bounds differ by
+//!   less than `tol`; the first two evaluations are plain EM's, so a fit that
+//!   plain EM would stop after two iterations gives the same bits.
+//! - **Counting**: `n_iter` counts every evaluation of F (E-step and M-step),
+//!   a rejected θ′ included, so it measures the cost as plain EM's `n_iter`
+//!   does; `lower_bounds` lists the kept ones.
+use alloc::vec;
+use alloc::vec::Vec;
+
+use super::Gmm;
+use super::em::{EmConfig, EmReport, m_step};
+use super::kernel::Estep;
+use crate::Error;
+
+/// How batch EM goes from one iteration to the next.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum EmAccel {
+    /// Plain EM, one E-step and one M-step per iteration (scikit-learn's).
+    #[default]
+    None,
+    /// SQUAREM's squared extrapolation with a monotonicity safeguard
+    /// (Varadhan & Roland 2008; see the module's source for the choices).
+    Squarem,
+}
+
+impl EmAccel {
+    /// Both, the default first.
+    pub const ALL: [EmAccel; 2] = [EmAccel::None, EmAccel::Squarem];
+
+    /// Their names, in the order of [`ALL`](Self::ALL).
+    pub const NAMES: [&'static str; 2] = ["none", "squarem"];
+
+    /// The name (`none`, `squarem`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+}
+
+/// The first α_max, and the factor it grows or shrinks by.
+const STEP_MAX0: f64 = 4.0;
+const MSTEP: f64 = 4.0;
+
+/// θ of `g`: log-weights, means, the lower triangles of the Cholesky factors.
+fn pack(g: &Gmm, out: &mut Vec<f64>) {
+    let (d, k) = (g.dim(), g.n_components());
+    out.clear();
+    out.extend(g.weights().iter().map(|w| libm::log(*w)));
+    out.extend_from_slice(g.means());
+    for c in 0..k {
+        let l = g.cholesky(c);
+        for i in 0..d {
+            out.extend_from_slice(&l[i * d..=i * d + i]);
+        }
+    }
+}
+
+/// The mixture of θ, or `None` if it is not one (a non-finite value, a
+/// factor's diagonal ≤ 0).
+fn unpack(theta: &[f64], d: usize, k: usize) -> Option<Gmm> {
+    if !theta.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let (lw, rest) = theta.split_at(k);
+    let (means, tri) = rest.split_at(k * d);
+    let top = lw.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut weights: Vec<f64> = lw.iter().map(|v| libm::exp(v - top)).collect();
+    let s: f64 = weights.iter().sum();
+    for w in &mut weights {
+        *w /= s;
+    }
+    if !weights.iter().all(|w| w.is_finite() && *w > 0.0) {
+        return None;
+    }
+    let mut chol = vec![0.0; k * d * d];
+    let mut at = 0;
+    for c in 0..k {
+        for i in 0..d {
+            for j in 0..=i {
+                chol[c * d * d + i * d + j] = tri[at];
+                at += 1;
+            }
+            if tri[at - 1] <= 0.0 {
+                return None;
+            }
+        }
+    }
+    Some(Gmm::from_parts(d, weights, means.to_vec(), chol))
+}
+
+/// One SQUAREM fit from `start` (see the module doc): the mixture after the
+/// last M-step, the report, and the last kept lower bound.
+pub(super) fn fit_squarem(
+    xt: &[f64],
+    n: usize,
+    d: usize,
+    config: &EmConfig,
+    start: Gmm,
+    es: &mut Estep,
+) -> Result<(Gmm, EmReport, f64), Error> {
+    let k = config.n_components;
+    let reg = config.reg_covar;
+    let mut evals = 0usize;
+    let mut bounds = Vec::new();
+    let mut last = f64::NEG_INFINITY;
+    let mut converged = false;
+    let mut step_max = STEP_MAX0;
+    let (mut t0, mut t1, mut t2) = (Vec::new(), Vec::new(), Vec::new());
+    let mut g = start;
+    // F(g): the lower bound of g (its E-step) and the M-step from it.
+    let eval = |g: &Gmm, es: &mut Estep| -> Result<(f64, Gmm), Error> {
+        let lb = es.run(g.params(), xt, n);
+        let next = m_step(xt, n, d, k, &es.resp, reg)?;
+        Ok((lb, next))
+    };
+    // Keeps a lower bound; `true` when it says EM has converged.
+    let keep = |lb: f64, bounds: &mut Vec<f64>, last: &mut f64| {
+        bounds.push(lb);
+        let done = libm::fabs(lb - *last) < config.tol;
+        *last = lb;
+        done
+    };
+    loop {
+        if evals >= config.max_iter {
+            break;
+        }
+        let (l0, g1) = eval(&g, es)?;
+        evals += 1;
+        if keep(l0, &mut bounds, &mut last) {
+            converged = true;
+            g = g1;
+            break;
+        }
+        if evals >= config.max_iter {
+            g = g1;
+            break;
+        }
+        let (l1, g2) = eval(&g1, es)?;
+        evals += 1;
+        if keep(l1, &mut bounds, &mut last) {
+            converged = true;
+            g = g2;
+            break;
+        }
+        if evals >= config.max_iter {
+            g = g2;
+            break;
+        }
+        pack(&g, &mut t0);
+        pack(&g1, &mut t1);
+        pack(&g2, &mut t2);
+        let (mut rr, mut vv) = (0.0, 0.0);
+        for ((a, b), c) in t0.iter().zip(&t1).zip(&t2) {
+            let r = b - a;
+            let v = c - 2.0 * b + a;
+            rr += r * r;
+            vv += v * v;
+        }
+        let alpha = libm::sqrt(rr / vv);
+        if !(alpha.is_finite() && alpha > 1.0) {
+            // No curvature to use (or a step shorter than EM's): go on from θ₂.
+            g = g2;
+            continue;
+        }
+        let alpha = if alpha >= step_max {
+            let a = step_max;
+            step_max *= MSTEP;
+            a
+        } else {
+            alpha
+        };
+        for ((a, b), c) in t0.iter_mut().zip(&t1).zip(&t2) {
+            let r = b - *a;
+            let v = c - 2.0 * b + *a;
+            *a += 2.0 * alpha * r + alpha * alpha * v;
+        }
+        let tried = match unpack(&t0, d, k) {
+            Some(gp) => {
+                evals += 1;
+                match eval(&gp, es) {
+                    Ok((lp, g3)) if lp.is_finite() && lp >= l1 => Some((lp, g3)),
+                    _ => None,
+                }
+            }
+            None => None,
+        };
+        match tried {
+            Some((lp, g3)) => {
+                g = g3;
+                if keep(lp, &mut bounds, &mut last) {
+                    converged = true;
+                    break;
+                }
+            }
+            None => {
+                step_max = (step_max / MSTEP).max(1.0);
+                g = g2;
+            }
+        }
+    }
+    let lb = last;
+    Ok((
+        g,
+        EmReport {
+            n_iter: evals,
+            converged,
+            lower_bounds: bounds,
+        },
+        lb,
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gmm::{Init, fit_em};
+
+    /// 600 points from three overlapping Gaussians in 2-D: EM converges slowly there.
+    fn overlapping() -> Vec<f64> {
+        let truth = Gmm::new(
+            2,
+            &[0.3, 0.4, 0.3],
+            &[0.0, 0.0, 1.0, 0.3, 0.4, 1.1],
+            &[1.0, 0.3, 0.3, 0.8, 0.6, -0.2, -0.2, 0.9, 0.7, 0.1, 0.1, 0.5],
+        )
+        .unwrap();
+        let mut rng = crate::prng(5);
+        let mut data = vec![0.0; 2 * 600];
+        for row in data.chunks_mut(2) {
+            truth.sample(&mut rng, row);
+        }
+        data
+    }
+
+    fn fit(accel: EmAccel, tol: f64, start: &Gmm, data: &[f64]) -> (Gmm, EmReport) {
+        let config = EmConfig {
+            n_components: 3,
+            tol,
+            max_iter: 5000,
+            accel,
+            ..EmConfig::default()
+        };
+        fit_em(data, 2, &config, Init::Given(start), &mut crate::prng(0)).unwrap()
+    }
+
+    fn start() -> Gmm {
+        Gmm::new(
+            2,
+            &[1.0 / 3.0; 3],
+            &[-1.0, -1.0, 2.0, 0.0, 0.0, 2.0],
+            &[1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn reaches_plain_em_likelihood_in_fewer_evaluations() {
+        let data = overlapping();
+        let (_, plain) = fit(EmAccel::None, 1e-10, &start(), &data);
+        let (_, sq) = fit(EmAccel::Squarem, 1e-10, &start(), &data);
+        assert!(plain.converged && sq.converged);
+        let (lp, ls) = (
+            *plain.lower_bounds.last().unwrap(),
+            *sq.lower_bounds.last().unwrap(),
+        );
+        assert!(ls >= lp - 1e-7, "SQUAREM {ls} below plain EM {lp}");
+        assert!(
+            2 * sq.n_iter < plain.n_iter,
+            "SQUAREM {} evaluations, plain EM {}",
+            sq.n_iter,
+            plain.n_iter
+        );
+        for w in sq.lower_bounds.windows(2) {
+            assert!(
+                w[1] >= w[0],
+                "kept lower bounds decrease: {:?}",
+                sq.lower_bounds
+            );
+        }
+    }
+
+    #[test]
+    fn a_fit_plain_em_stops_after_two_iterations_is_the_same_bits() {
+        let data = overlapping();
+        // From plain EM's own fixed point, both stop after two evaluations.
+        let (fixed, _) = fit(EmAccel::None, 1e-12, &start(), &data);
+        let (a, ra) = fit(EmAccel::None, 1e-3, &fixed, &data);
+        let (b, rb) = fit(EmAccel::Squarem, 1e-3, &fixed, &data);
+        assert_eq!((ra.n_iter, rb.n_iter), (2, 2));
+        assert_eq!(ra.lower_bounds, rb.lower_bounds);
+        assert_eq!(a.means(), b.means());
+        assert_eq!(a.weights(), b.weights());
+        for k in 0..3 {
+            assert_eq!(a.cholesky(k), b.cholesky(k));
+        }
+    }
+
+    #[test]
+    fn max_iter_bounds_the_evaluations() {
+        let data = overlapping();
+        for m in 1..8 {
+            let config = EmConfig {
+                n_components: 3,
+                tol: 1e-12,
+                max_iter: m,
+                accel: EmAccel::Squarem,
+                ..EmConfig::default()
+            };
+            let (_, r) = fit_em(
+                &data,
+                2,
+                &config,
+                Init::Given(&start()),
+                &mut crate::prng(0),
+            )
+            .unwrap();
+            assert!(r.n_iter <= m && !r.converged, "max_iter {m}: {r:?}");
+        }
+    }
+
+    #[test]
+    fn pack_then_unpack_is_the_mixture() {
+        let g = start();
+        let mut t = Vec::new();
+        pack(&g, &mut t);
+        assert_eq!(t.len(), 3 + 6 + 9);
+        let h = unpack(&t, 2, 3).unwrap();
+        for k in 0..3 {
+            assert!((h.weights()[k] - g.weights()[k]).abs() < 1e-15);
+            assert_eq!(h.mean(k), g.mean(k));
+            assert_eq!(h.cholesky(k), g.cholesky(k));
+        }
+        // A factor's diagonal ≤ 0 is no mixture.
+        t[9] = -0.1;
+        assert!(unpack(&t, 2, 3).is_none());
+    }
+}
