@@ -9,7 +9,8 @@
 //! Each line splits the time into the iterations proper (lines 3–6 of
 //! Algorithm 1: interest draw, conditional sample, execution) and the
 //! updates (incremental EM on the lot, conditioner, interest EM). The active
-//! strategies are timed with each interest model (`paper`, `tree`, `discretized`).
+//! strategies are timed with each interest model (`paper`, `tree`, `discretized`), and
+//! `paper+squarem`: Section IV's model with its EM accelerated by SQUAREM (`im_accel`).
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -65,7 +66,13 @@ fn timed(
     let mut config = Config::paper(strategy)
         .with("planned_updates", (planned) as f64)
         .unwrap();
-    config.set_choice("interest_model", interest).unwrap();
+    // "paper+squarem": Section IV's model with its EM accelerated (`im_accel`).
+    let (model, accel) = match interest.split_once('+') {
+        Some((m, a)) => (m, a),
+        None => (interest, "none"),
+    };
+    config.set_choice("interest_model", model).unwrap();
+    config.set_choice("im_accel", accel).unwrap();
     let sm = config.sensorimotor.sm_step;
     let mut e = Explorer::new(env.clone(), config, 1).unwrap();
     let (mut it, mut up, mut allocs) = (Duration::ZERO, Duration::ZERO, 0);
@@ -95,7 +102,7 @@ fn main() {
         "{updates} updates (400 iterations each) per run; planned_updates = 500 (the paper's α schedule)"
     );
     println!(
-        "{:<6} {:<16} {:<13} {:>10} {:>13} {:>10} {:>9} {:>12}",
+        "{:<6} {:<16} {:<14} {:>10} {:>13} {:>10} {:>9} {:>12}",
         "env",
         "strategy",
         "interest",
@@ -108,7 +115,7 @@ fn main() {
     for (name, env) in envs() {
         for strategy in Strategy::ALL {
             let models: &[&str] = if strategy.is_active() {
-                &["paper", "tree", "discretized"]
+                &["paper", "paper+squarem", "tree", "discretized"]
             } else {
                 &["paper"]
             };
@@ -116,7 +123,7 @@ fn main() {
                 let (it, up, n, allocs) = timed(&env, strategy, interest, updates, 500);
                 let total = (it + up).as_secs_f64();
                 println!(
-                    "{name:<6} {:<16} {:<13} {:>10.0} {:>13.2} {:>10.2} {:>9.2} {:>12.4}",
+                    "{name:<6} {:<16} {:<14} {:>10.0} {:>13.2} {:>10.2} {:>9.2} {:>12.4}",
                     strategy.paper_name(),
                     if strategy.is_active() {
                         interest
