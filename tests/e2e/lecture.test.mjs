@@ -40,11 +40,19 @@ test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleave
     await until(page, (s) => s.compareRunOrder.length >= 4, null, 60000);
     const order = (await probe(page)).compareRunOrder.slice(0, 4);
     assert.deepEqual(order, strategies.map((x) => `${x.name}/0`), 'the runs are not interleaved seed by seed');
+    // The bands of every strategy from the streamed points, before the first run is done (a
+    // worker advances one seed's runs of the four strategies in turn): labelled with their seeds
+    // and how far they go.
+    await until(page, (s) => s.compareDrawn === 4 || s.compareRunsDone > 0 || s.compare !== 'running', null, 120000);
+    const banded = await probe(page);
+    const legends = (await page.evaluate(() => window.__babbleTestHook.plot('compare-plot'))).texts.filter((x) => x.role === 'legend').map((x) => x.text);
+    assert.equal(banded.compareDrawn, 4, `not every strategy had a band when a run finished: ${JSON.stringify(banded.compareMs)}`);
+    assert.equal(banded.compareRunsDone, 0, 'the bands came after a run finished');
+    assert.equal(legends.filter((x) => /\((\d+–)?\d+ seeds, to update \d+\)$/.test(x)).length, 4, legends.join('\n'));
+    const firstBands = banded.compareMs;
     // An estimate from the measured speed while it runs.
     await waitFor(async () => /left at the measured speed/.test(await page.textContent('#c-status')), 30000, 'the time estimate');
     assert.match(await page.textContent('#c-status'), /^quick: 3 seeds × 200 updates: \d+ of 12 runs done/);
-    await until(page, (s) => s.compareDrawn === 4, null, 120000);
-    const firstBands = (await probe(page)).compareMs;
     await until(page, (s) => s.compare === 'done' || s.compare === 'error', null, 240000);
     const end = await probe(page);
     assert.equal(end.compare, 'done', await page.textContent('#e-compare'));
@@ -56,7 +64,12 @@ test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleave
     assert.ok(rows.slice(4).every((r) => /seed by seed.*\(3 seeds\)(lower|higher|the interval includes 0)/.test(r)), rows.join('\n'));
     const live = await pixelStats(page, '#compare-plot', colours);
     for (const [k, n] of Object.entries(live.near)) assert.ok(n > 30, `live: curve ${k} not drawn (${n} pixels)`);
-    console.log(`fig4 quick: first point shown ${firstShown} ms after the click; page clock: ${JSON.stringify(firstBands)} (ms: first point, every strategy, first bands of every strategy) → done ${end.compareMs.done.toFixed(0)} ms; ${end.compareWorkers} workers at the end`);
+    // Once done, the core's summary of the three seeds of every strategy.
+    const done = (await page.evaluate(() => window.__babbleTestHook.plot('compare-plot'))).texts.filter((x) => x.role === 'legend').map((x) => x.text);
+    assert.equal(done.filter((x) => / \(3 seeds\)$/.test(x)).length, 4, done.join('\n'));
+    assert.ok(end.compareMs.bands < end.compareMs.firstDone, JSON.stringify(end.compareMs));
+    const ms = (v) => (v === null ? 'null' : v.toFixed(0));
+    console.log(`fig4 quick: first point shown ${firstShown} ms after the click; page clock (ms): first point ${ms(firstBands.firstPoint)}, every strategy ${ms(firstBands.allStrategies)}, a band of every strategy ${ms(firstBands.bands)}, first run done ${ms(end.compareMs.firstDone)}, done ${ms(end.compareMs.done)}; the largest worker's wasm memory ${(end.compareMemory / 2 ** 20).toFixed(1)} MiB; ${end.compareWorkers} workers at the end`);
     await page.locator('#compare-panel').screenshot({ path: join(shots, 'lecture-fig4-panel.png') });
   });
 });

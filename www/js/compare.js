@@ -1,12 +1,28 @@
 // "Compare strategies" (Fig. 4) in class time: the runs are interleaved (each seed across
-// the four strategies in turn) and handed one at a time to a small pool of workers
-// (js/worker.js, four: the four strategies of a seed at once), each streaming its learning curve point by point; the plot draws the
-// mean ± sd bands of the finished runs (the core's summary, Lab.summarise) and the runs in
-// progress as dashed lines, with an estimate of the time left from the speed measured so
-// far, strategy by strategy. Below it, the final errors with their 95 % intervals and the
-// paired differences seed by seed (js/stats.js), so that a class sees when a difference is
-// noise. Beside it, the committed comparison of the same environment (docs/compare-*.json,
-// 10 seeds × 500 updates with the default parameters), drawn at once.
+// the four strategies in turn) and handed out in groups to a small pool of workers
+// (js/worker.js, four), each group one seed's runs of every strategy, which its worker
+// advances in turn, one sensorimotor update of each, streaming every run's learning curve
+// point by point. The plot draws, strategy by strategy, the mean ± sd band of the streamed
+// points over the seeds that have reached each evaluated update (where two seeds or more
+// have; once all the strategy's runs are done, the core's summary, Lab.summarise) and the
+// runs in progress as dashed lines, with an estimate of the time left from the speed
+// measured so far, strategy by strategy. Below it, the final errors with their 95 %
+// intervals and the paired differences seed by seed (js/stats.js), so that a class sees when
+// a difference is noise. Beside it, the committed comparison of the same environment
+// (docs/compare-*.json, 10 seeds × 500 updates with the default parameters), drawn at once.
+//
+// Why a group is a seed (every strategy) and not a strategy (its seeds): the strategies
+// differ by an order of magnitude in cost (ACTUATOR-RIAC's interest model over the motor space
+// takes about 12 times ACTUATOR-RANDOM's time per update on the vocal tract, SAGG-RIAC about
+// 3 times), so a worker per strategy would leave ACTUATOR-RIAC's seeds in one worker, one
+// after another, and the comparison would end long after the others; a worker per seed
+// carries the same work as every other, and in each, the four strategies reach every
+// update together, so that the bands of all four grow side by side and appear once two
+// workers have passed update 1. With fewer than two seeds there is no band to draw and
+// every run is a group of its own (the four strategies in four workers). Memory: a worker
+// holds the Labs of its group only (four), so at most 16 Labs live at once, whatever the
+// plan (the paper's: 10 groups of 4 runs, handed out as workers free up); the worker's wasm
+// memory is its peak over its groups (compare.memory, the largest reported; docs/page.md).
 import { $, showError, fillTable } from './dom.js';
 import { state, strategyInfo } from './state.js';
 import { makeWorker } from './wasm.js';
@@ -37,12 +53,26 @@ export function interleaved(strategies, seeds) {
 }
 
 /**
- * Workers in the pool: four (the four strategies of a seed at once, so that every strategy's
- * curve comes in from the first seconds, even on two cores where they share the time), fewer
- * for fewer runs.
+ * The groups a worker takes at a time (ids into `runs`, in the order of `runs`): one seed's
+ * runs of every strategy, or, with fewer than two seeds, every run alone.
+ * @param {{id: number, seed: number}[]} runs
+ * @param {number} seeds
+ * @returns {number[][]}
  */
-function poolSize(runs) {
-  return Math.max(1, Math.min(4, runs));
+export function groupsOf(runs, seeds) {
+  if (seeds < 2) return runs.map((r) => [r.id]);
+  /** @type {Map<number, number[]>} */
+  const bySeed = new Map();
+  for (const r of runs) {
+    if (!bySeed.has(r.seed)) bySeed.set(r.seed, []);
+    bySeed.get(r.seed).push(r.id);
+  }
+  return [...bySeed.values()];
+}
+
+/** Workers in the pool: four (sharing the cores), fewer for fewer groups. */
+function poolSize(groups) {
+  return Math.max(1, Math.min(4, groups));
 }
 
 /** "1 min 05 s", "38 s". */
@@ -66,6 +96,7 @@ function stopWorkers() {
   const c = state.compare;
   for (const w of c.workers) w.terminate();
   c.workers = [];
+  c.assigned = new Map();
   $('compare').disabled = false;
   $('cancel').disabled = true;
 }
@@ -90,15 +121,18 @@ export function startCompare(job) {
     id, strategy: r.strategy, seed: r.seed, state: 'queued', at: 0, ms: 0,
     points: { updates: [], errors: [] }, curve: null,
   }));
+  c.groups = groupsOf(c.runs, job.seeds.length);
   c.next = 0;
   c.t0 = performance.now();
   c.firstPointMs = null;
   c.allStrategiesMs = null;
-  c.firstSeedMs = null;
+  c.bandsMs = null;
+  c.firstDoneMs = null;
   c.doneMs = null;
+  c.memory = 0;
   c.result = null;
   c.status = 'running';
-  const n = poolSize(c.runs.length);
+  const n = poolSize(c.groups.length);
   for (let i = 0; i < n; i++) {
     const w = makeWorker('worker');
     w.onmessage = (event) => onWorker(w, event.data);
@@ -115,14 +149,24 @@ export function startCompare(job) {
   scheduleDraw();
 }
 
-/** Hands the next queued run to the worker `w`. */
+/** Hands the next queued group to the worker `w`. */
 function dispatch(w) {
   const c = state.compare;
-  if (c.next >= c.runs.length) return;
-  const r = c.runs[c.next++];
-  r.state = 'running';
+  if (c.next >= c.groups.length) return;
+  const ids = c.groups[c.next++];
+  c.assigned.set(w, ids);
+  for (const id of ids) c.runs[id].state = 'running';
   const job = c.job;
-  w.postMessage({ type: 'run', id: r.id, env: job.env, config: job.config, strategy: r.strategy, seed: r.seed, updates: job.updates, every: job.every });
+  w.postMessage({
+    type: 'group', env: job.env, config: job.config, updates: job.updates, every: job.every,
+    runs: ids.map((id) => ({ id, strategy: c.runs[id].strategy, seed: c.runs[id].seed })),
+  });
+}
+
+/** Every strategy has a band: two of its runs or more have their first point. */
+function everyBand() {
+  const c = state.compare;
+  return c.job.strategies.every((s) => c.runs.filter((x) => x.strategy === s && x.points.updates.length).length >= 2);
 }
 
 function onWorker(w, m) {
@@ -139,6 +183,7 @@ function onWorker(w, m) {
     r.ms = m.ms;
     if (c.firstPointMs === null) c.firstPointMs = now;
     if (c.allStrategiesMs === null && c.job.strategies.every((s) => c.runs.some((x) => x.strategy === s && x.points.updates.length))) c.allStrategiesMs = now;
+    if (c.bandsMs === null && everyBand()) c.bandsMs = now;
     scheduleDraw();
   } else if (m.type === 'done') {
     const r = c.runs[m.id];
@@ -146,9 +191,10 @@ function onWorker(w, m) {
     r.ms = m.ms;
     r.at = c.job.updates;
     r.state = 'done';
-    if (c.firstSeedMs === null && c.job.strategies.every((s) => c.runs.some((x) => x.strategy === s && x.state === 'done'))) c.firstSeedMs = now;
+    if (typeof m.memory === 'number') c.memory = Math.max(c.memory, m.memory);
+    if (c.firstDoneMs === null) c.firstDoneMs = now;
     if (c.runs.every((x) => x.state === 'done')) finish(now);
-    else dispatch(w);
+    else if ((c.assigned.get(w) || []).every((id) => c.runs[id].state === 'done')) dispatch(w);
     scheduleDraw();
   } else if (m.type === 'error') {
     failed(m.message);
@@ -168,20 +214,57 @@ function finish(now) {
   $('c-progress').value = 1;
 }
 
-/** The series drawn: the finished runs' mean ± sd by strategy, and the runs in progress, dashed. */
+/**
+ * The band of one strategy's runs from their streamed points: at each evaluated update that
+ * two seeds or more have reached, the mean and the sample standard deviation (n − 1) over
+ * those seeds — the core's definition (eval::mean_std, which Lab.summarise uses), summed in
+ * the same order (the runs by seed), so that the band does not jump when the strategy's runs
+ * are done and it becomes their summary. Null before two seeds have a point.
+ * @param {{points: {updates: number[], errors: number[]}}[]} runs
+ * @returns {null | {x: number[], y: number[], sd: number[], n: number[]}}
+ */
+export function streamedBand(runs) {
+  const x = [], y = [], sd = [], n = [];
+  for (let i = 0; ; i++) {
+    const at = runs.filter((r) => r.points.errors.length > i);
+    if (at.length < 2) break;
+    const m = meanInterval(at.map((r) => r.points.errors[i]));
+    x.push(at[0].points.updates[i]);
+    y.push(m.mean);
+    sd.push(m.sd);
+    n.push(m.n);
+  }
+  return x.length ? { x, y, sd, n } : null;
+}
+
+/**
+ * The series drawn: by strategy, the core's summary of its runs once all are done, else the
+ * band of its streamed points; and the runs in progress, dashed.
+ */
 function liveSeries() {
   const c = state.compare;
-  const done = c.runs.filter((r) => r.state === 'done');
+  const complete = c.job.strategies.filter((s) => c.runs.every((r) => r.strategy !== s || r.state === 'done'));
+  const done = c.runs.filter((r) => complete.includes(r.strategy));
   const summary = done.length ? state.wasm.Lab.summarise(done.map((r) => ({ strategy: r.strategy, curve: r.curve }))) : [];
-  const series = summary.map((s) => {
-    const info = strategyInfo(s.strategy);
-    return { strategy: s.strategy, label: `${info.label} (${plural(s.runs, 'seed')})`, color: info.colour, x: s.updates, y: s.error_mean, sd: s.error_std };
-  });
+  const series = [];
+  for (const strategy of c.job.strategies) {
+    const info = strategyInfo(strategy);
+    const s = summary.find((x) => x.strategy === strategy);
+    if (s) {
+      series.push({ strategy, label: `${info.label} (${plural(s.runs, 'seed')})`, color: info.colour, x: s.updates, y: s.error_mean, sd: s.error_std });
+      continue;
+    }
+    const band = streamedBand(c.runs.filter((r) => r.strategy === strategy));
+    if (!band) continue;
+    const [most, least] = [band.n[0], band.n[band.n.length - 1]];
+    const seeds = most === least ? plural(most, 'seed') : `${least}–${most} seeds`;
+    series.push({ strategy, label: `${info.label} (${seeds}, to update ${band.x[band.x.length - 1]})`, color: info.colour, x: band.x, y: band.y, sd: band.sd });
+  }
   for (const r of c.runs) {
     if (r.state !== 'running' || !r.points.updates.length) continue;
     const info = strategyInfo(r.strategy);
-    const labelled = !summary.some((s) => s.strategy === r.strategy) && !series.some((s) => s.strategy === r.strategy);
-    series.push({ strategy: r.strategy, label: labelled ? `${info.label} (running)` : '', color: info.colour, x: r.points.updates, y: r.points.errors, dash: true });
+    const labelled = series.some((s) => s.strategy === r.strategy);
+    series.push({ strategy: r.strategy, label: labelled ? '' : `${info.label} (running)`, color: info.colour, x: r.points.updates, y: r.points.errors, dash: true });
   }
   return series;
 }
@@ -211,6 +294,35 @@ function measuredSpeed() {
   return Object.fromEntries(Object.entries(per).map(([k, v]) => [k, v.reduce((a, b) => a + b, 0) / v.length]));
 }
 
+/**
+ * The time left (ms) at the measured speed, as the pool will spend it: each worker's load is
+ * the updates left of its group's runs, each at its strategy's ms per update; the queued
+ * groups go, in order, to the worker that frees up first (as dispatch does); the comparison
+ * ends with the most loaded worker. NaN while no strategy is measured; the strategies not
+ * measured yet count for nothing and are named.
+ * @param {Record<string, number>} speed
+ */
+function timeLeft(speed) {
+  const c = state.compare;
+  const unmeasured = new Set();
+  const cost = (ids, from) => ids.reduce((a, id) => {
+    const r = c.runs[id];
+    if (r.state === 'done') return a;
+    const ms = speed[r.strategy];
+    if (ms === undefined) {
+      unmeasured.add(strategyInfo(r.strategy).label);
+      return a;
+    }
+    return a + (c.job.updates - (from ? r.at : 0)) * ms;
+  }, 0);
+  const loads = c.workers.map((w) => (c.assigned.has(w) ? cost(c.assigned.get(w), true) : 0));
+  for (const ids of c.groups.slice(c.next)) {
+    const k = loads.indexOf(Math.min(...loads));
+    loads[k] += cost(ids, false);
+  }
+  return { ms: Object.keys(speed).length && loads.length ? Math.max(...loads) : NaN, unmeasured };
+}
+
 /** The status line: runs done, time elapsed, the estimate of the time left. */
 function showCompareStatus() {
   const c = state.compare;
@@ -227,19 +339,10 @@ function showCompareStatus() {
   }
   if (c.status !== 'running') return;
   $('c-progress').value = work;
-  const speed = measuredSpeed();
-  let left = 0;
-  const unmeasured = new Set();
-  for (const r of c.runs) {
-    if (r.state === 'done') continue;
-    const ms = speed[r.strategy];
-    if (ms === undefined) unmeasured.add(strategyInfo(r.strategy).label);
-    else left += (c.job.updates - r.at) * ms;
-  }
-  const parallel = Math.max(1, Math.min(c.workers.length, total - done));
+  const { ms, unmeasured } = timeLeft(measuredSpeed());
   let estimate = 'measuring the speed…';
-  if (Object.keys(speed).length) {
-    estimate = `about ${fmtSeconds(left / 1000 / parallel)} left at the measured speed`;
+  if (Number.isFinite(ms)) {
+    estimate = `about ${fmtSeconds(ms / 1000)} left at the measured speed`;
     if (unmeasured.size) estimate += ` (${[...unmeasured].join(', ')} not measured yet)`;
   }
   $('c-status').textContent = `${what}: ${done} of ${plural(total, 'run')} done, ${fmtSeconds(elapsed)}; ${estimate}`;
@@ -268,13 +371,6 @@ function showLiveTable() {
   }
   fillTable($('c-table'), `Final error at update ${c.job.updates}, mean ± 95 % interval`, rows);
 }
-
-/**
- * A small table: a caption, then rows of cells (text only).
- * @param {HTMLTableElement} table
- * @param {string} caption
- * @param {string[][]} rows
- */
 
 /** Cancels the comparison in progress. */
 export function cancelCompare() {

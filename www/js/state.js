@@ -106,17 +106,23 @@ export const state = {
     job: null,
     /** @type {{id: number, strategy: string, seed: number, state: 'queued' | 'running' | 'done', at: number, ms: number,
      *   points: {updates: number[], errors: number[]}, curve: null | {updates: number[], mean_error: number[], coverage: number[]}}[]}
-     *   the runs, interleaved seed by seed; `at` the updates of the run's last evaluation, `ms` its time then */
+     *   the runs, interleaved seed by seed; `at` the updates of the run's last evaluation, `ms` the time spent on it then */
     runs: [],
-    next: 0, // the next run to hand out
+    /** @type {number[][]} the groups of runs (ids) a worker takes at a time, in the order handed out */
+    groups: [],
+    next: 0, // the next group to hand out
+    /** @type {Map<Worker, number[]>} the group each worker runs */
+    assigned: new Map(),
     t0: 0, // performance.now() at the start
-    // ms from the start to: the first point drawn, a curve for every strategy, a finished run of
-    // every strategy (the first bands), the end
+    // ms from the start to: the first point drawn, a curve for every strategy, a band for every
+    // strategy (two seeds or more at an evaluated update), the first finished run, the end
     firstPointMs: null,
     allStrategiesMs: null,
-    firstSeedMs: null,
+    bandsMs: null,
+    firstDoneMs: null,
     doneMs: null,
-    drawn: 0, // strategies drawn with the bands of their finished runs
+    memory: 0, // the largest wasm memory of a worker (bytes), as the workers report it
+    drawn: 0, // strategies drawn with a band (streamed, or the core's summary once all their runs are done)
     drawnRunning: 0, // runs in progress drawn (dashed)
     /** @type {null | {job: object, runs: object[], series: object[]}} */
     result: null,

@@ -30,7 +30,8 @@ function goalReachShown() {
  * `compareCurves` (the series of the finished comparison), `compareDrawn` and `compareDrawnRunning`
  * (strategies drawn with bands, runs in progress drawn), `compareRunsDone`, `compareRunOrder` (the
  * runs handed out, in order), `compareWorkers`, `compareMs` (ms to the first point, to a curve of every
- * strategy, to the first bands of every strategy, to the end) and `precomputed` (the committed
+ * strategy, to a band of every strategy, to the first finished run, to the end), `compareMemory`
+ * (the largest wasm memory of a worker, bytes, as reported at a run's end) and `precomputed` (the committed
  * comparison drawn: env, seeds, updates), the settings: `strategy`, `seed`, `speed`, `until`
  * (the run length, null: never), `preset` (the paper's figure the settings are, or null),
  * `playing`, and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
@@ -65,7 +66,8 @@ export function installTestHook(state) {
         compareRunsDone: compare.runs.filter((r) => r.state === 'done').length,
         compareRunOrder: compare.runs.filter((r) => r.state !== 'queued').map((r) => `${r.strategy}/${r.seed}`),
         compareWorkers: compare.workers.length,
-        compareMs: { firstPoint: compare.firstPointMs, allStrategies: compare.allStrategiesMs, firstSeed: compare.firstSeedMs, done: compare.doneMs },
+        compareMs: { firstPoint: compare.firstPointMs, allStrategies: compare.allStrategiesMs, bands: compare.bandsMs, firstDone: compare.firstDoneMs, done: compare.doneMs },
+        compareMemory: compare.memory,
         precomputed: compare.precomputed ? { env: compare.precomputed.env, seeds: compare.precomputed.seeds.length, updates: compare.precomputed.updates } : null,
         strategy: settings ? settings.strategy : null,
         seed: settings ? settings.seed : null,
