@@ -12,17 +12,18 @@
 // (docs/compare-*.json, 10 seeds × 500 updates with the default parameters), drawn at once.
 //
 // Why a group is a seed (every strategy) and not a strategy (its seeds): the strategies
-// differ by an order of magnitude in cost (ACTUATOR-RIAC's interest model over the motor space
-// takes about 12 times ACTUATOR-RANDOM's time per update on the vocal tract, SAGG-RIAC about
-// 3 times), so a worker per strategy would leave ACTUATOR-RIAC's seeds in one worker, one
-// after another, and the comparison would end long after the others; a worker per seed
+// differ by an order of magnitude in cost (per update on the vocal tract, ACTUATOR-RIAC takes
+// about ten times ACTUATOR-RANDOM's time, SAGG-RIAC three to four times), so a worker per
+// strategy would leave ACTUATOR-RIAC's seeds in one worker, one after another, and the
+// comparison would end long after the others; a worker per seed
 // carries the same work as every other, and in each, the four strategies reach every
 // update together, so that the bands of all four grow side by side and appear once two
 // workers have passed update 1. With fewer than two seeds there is no band to draw and
 // every run is a group of its own (the four strategies in four workers). Memory: a worker
 // holds the Labs of its group only (four), so at most 16 Labs live at once, whatever the
-// plan (the paper's: 10 groups of 4 runs, handed out as workers free up); the worker's wasm
-// memory is its peak over its groups (compare.memory, the largest reported; docs/page.md).
+// plan (the paper's: 10 groups of 4 runs, handed out as workers free up, about 35 MiB of wasm
+// memory a worker, where 40 Labs at once would take about 340 MiB; docs/page.md); a worker's
+// wasm memory is its peak over its groups (compare.memory, the largest reported).
 import { $, showError, fillTable } from './dom.js';
 import { state, strategyInfo } from './state.js';
 import { makeWorker } from './wasm.js';
