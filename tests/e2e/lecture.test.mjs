@@ -16,7 +16,7 @@ after(stopHarness);
 /** The four strategies of Table I with their colours (the core's table). */
 const strategiesOf = (page) => page.evaluate(() => wasm_bindgen.Lab.strategies()); // eslint-disable-line no-undef
 
-test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleaved, streaming, with its estimate and intervals, beside the precomputed one', async () => {
+test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleaved, streaming, its bands before the first run ends, with its estimate and intervals, beside the precomputed one', async () => {
   await withPage('lecture-fig4', '/?preset=fig4&seed=0', { viewport: { width: 1280, height: 800 } }, async (t) => {
     const { page } = t;
     const clicked = Date.now();
@@ -50,9 +50,11 @@ test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleave
     assert.equal(banded.compareRunsDone, 0, 'the bands came after a run finished');
     assert.equal(legends.filter((x) => /\((\d+–)?\d+ seeds, to update \d+\)$/.test(x)).length, 4, legends.join('\n'));
     const firstBands = banded.compareMs;
+    await page.locator('#compare-plot').screenshot({ path: join(shots, 'lecture-fig4-bands.png') });
     // An estimate from the measured speed while it runs.
     await waitFor(async () => /left at the measured speed/.test(await page.textContent('#c-status')), 30000, 'the time estimate');
-    assert.match(await page.textContent('#c-status'), /^quick: 3 seeds × 200 updates: \d+ of 12 runs done/);
+    const estimate = await page.textContent('#c-status');
+    assert.match(estimate, /^quick: 3 seeds × 200 updates: \d+ of 12 runs done/);
     await until(page, (s) => s.compare === 'done' || s.compare === 'error', null, 240000);
     const end = await probe(page);
     assert.equal(end.compare, 'done', await page.textContent('#e-compare'));
@@ -69,7 +71,7 @@ test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleave
     assert.equal(done.filter((x) => / \(3 seeds\)$/.test(x)).length, 4, done.join('\n'));
     assert.ok(end.compareMs.bands < end.compareMs.firstDone, JSON.stringify(end.compareMs));
     const ms = (v) => (v === null ? 'null' : v.toFixed(0));
-    console.log(`fig4 quick: first point shown ${firstShown} ms after the click; page clock (ms): first point ${ms(firstBands.firstPoint)}, every strategy ${ms(firstBands.allStrategies)}, a band of every strategy ${ms(firstBands.bands)}, first run done ${ms(end.compareMs.firstDone)}, done ${ms(end.compareMs.done)}; the largest worker's wasm memory ${(end.compareMemory / 2 ** 20).toFixed(1)} MiB; ${end.compareWorkers} workers at the end`);
+    console.log(`fig4 quick: first point shown ${firstShown} ms after the click; page clock (ms): first point ${ms(firstBands.firstPoint)}, every strategy ${ms(firstBands.allStrategies)}, a band of every strategy ${ms(firstBands.bands)}, first run done ${ms(end.compareMs.firstDone)}, done ${ms(end.compareMs.done)}; the largest worker's wasm memory ${(end.compareMemory / 2 ** 20).toFixed(1)} MiB; ${end.compareWorkers} workers at the end; the status line early: "${estimate}"`);
     await page.locator('#compare-panel').screenshot({ path: join(shots, 'lecture-fig4-panel.png') });
   });
 });

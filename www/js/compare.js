@@ -119,7 +119,7 @@ export function startCompare(job) {
   const c = state.compare;
   c.job = job;
   c.runs = interleaved(job.strategies, job.seeds).map((r, id) => ({
-    id, strategy: r.strategy, seed: r.seed, state: 'queued', at: 0, ms: 0,
+    id, strategy: r.strategy, seed: r.seed, state: 'queued', at: 0, ms: 0, firstAt: 0, firstMs: 0,
     points: { updates: [], errors: [] }, curve: null,
   }));
   c.groups = groupsOf(c.runs, job.seeds.length);
@@ -180,6 +180,7 @@ function onWorker(w, m) {
     const r = c.runs[m.id];
     r.points.updates.push(m.updates);
     r.points.errors.push(m.error);
+    if (r.points.updates.length === 1) [r.firstAt, r.firstMs] = [m.updates, m.ms];
     r.at = m.updates;
     r.ms = m.ms;
     if (c.firstPointMs === null) c.firstPointMs = now;
@@ -286,12 +287,17 @@ export function drawCompare() {
   drawPrecomputed();
 }
 
-/** ms per update of each strategy, measured on its runs so far. */
+/**
+ * ms per update of each strategy, measured on its runs so far from their first point on
+ * (the first point, at update 1, carries the Lab's set-up and a whole evaluation for one
+ * update: its time per update would overstate the rest several times; from there on, an
+ * evaluation every `every` updates is in the measure, as in the updates left).
+ */
 function measuredSpeed() {
   const c = state.compare;
   /** @type {Record<string, number[]>} */
   const per = {};
-  for (const r of c.runs) if (r.state !== 'queued' && r.at > 0) (per[r.strategy] ||= []).push(r.ms / r.at);
+  for (const r of c.runs) if (r.at > r.firstAt) (per[r.strategy] ||= []).push((r.ms - r.firstMs) / (r.at - r.firstAt));
   return Object.fromEntries(Object.entries(per).map(([k, v]) => [k, v.reduce((a, b) => a + b, 0) / v.length]));
 }
 

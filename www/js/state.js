@@ -104,9 +104,9 @@ export const state = {
     status: 'idle',
     /** @type {null | {env: string, config: object, strategies: string[], seeds: number[], updates: number, every: number, plan: string | null}} */
     job: null,
-    /** @type {{id: number, strategy: string, seed: number, state: 'queued' | 'running' | 'done', at: number, ms: number,
+    /** @type {{id: number, strategy: string, seed: number, state: 'queued' | 'running' | 'done', at: number, ms: number, firstAt: number, firstMs: number,
      *   points: {updates: number[], errors: number[]}, curve: null | {updates: number[], mean_error: number[], coverage: number[]}}[]}
-     *   the runs, interleaved seed by seed; `at` the updates of the run's last evaluation, `ms` the time spent on it then */
+     *   the runs, interleaved seed by seed; `at` the updates of the run's last evaluation, `ms` the time spent on it then, `firstAt` and `firstMs` the same at its first evaluation */
     runs: [],
     /** @type {number[][]} the groups of runs (ids) a worker takes at a time, in the order handed out */
     groups: [],
