@@ -260,6 +260,21 @@ test('the comparison runs in a worker, can be cancelled, and draws four mean ± 
     // 4 strategies × 2 seeds × the schedule's points (updates 1, 5, 10, 15, 20: the command line's rule).
     assert.equal(csv.split('\n').filter((l) => l.startsWith('compare,')).length, 4 * 2 * 5);
     await t.page.locator('#compare-plot').scrollIntoViewIfNeeded();
+    // More seeds than workers: a seed's four runs per worker, the groups beyond the pool's four
+    // handed out as workers free up, still seed by seed.
+    await t.page.fill('#c-seeds', '6');
+    await t.page.fill('#c-updates', '3');
+    await t.page.fill('#c-every', '1');
+    await t.page.click('#compare');
+    await until(t.page, (x) => x.compare === 'running' && x.compareWorkers > 0, null, 30000);
+    assert.equal((await probe(t.page)).compareWorkers, 4);
+    await until(t.page, (x) => x.compare === 'done' || x.compare === 'error', null, 120000);
+    const six = await probe(t.page);
+    assert.equal(six.compare, 'done', await t.page.textContent('#e-compare'));
+    assert.equal(six.compareRunsDone, 24);
+    assert.deepEqual(six.compareRunOrder, [2, 3, 4, 5, 6, 7].flatMap((seed) => strategies.map((x) => `${x.name}/${seed}`)));
+    const rows = await t.page.$$eval('#c-table tr', (r) => r.map((x) => x.textContent));
+    assert.equal(rows.filter((r) => /\(6 seeds\)/.test(r)).length, 7, rows.join('\n'));
   });
 });
 

@@ -51,8 +51,8 @@ test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleave
     assert.equal(legends.filter((x) => /\((\d+–)?\d+ seeds, to update \d+\)$/.test(x)).length, 4, legends.join('\n'));
     const firstBands = banded.compareMs;
     await page.locator('#compare-plot').screenshot({ path: join(shots, 'lecture-fig4-bands.png') });
-    // An estimate from the measured speed while it runs.
-    await waitFor(async () => /left at the measured speed/.test(await page.textContent('#c-status')), 30000, 'the time estimate');
+    // An estimate from the measured speed of every strategy while it runs.
+    await waitFor(async () => /left at the measured speed$/.test(await page.textContent('#c-status')), 30000, 'the time estimate');
     const estimate = await page.textContent('#c-status');
     assert.match(estimate, /^quick: 3 seeds × 200 updates: \d+ of 12 runs done/);
     await until(page, (s) => s.compare === 'done' || s.compare === 'error', null, 240000);
