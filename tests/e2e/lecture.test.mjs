@@ -50,11 +50,13 @@ test('Fig. 4 in class time: ?preset=fig4 starts the quick comparison, interleave
     assert.equal(banded.compareRunsDone, 0, 'the bands came after a run finished');
     assert.equal(legends.filter((x) => /\((\d+–)?\d+ seeds, to update \d+\)$/.test(x)).length, 4, legends.join('\n'));
     const firstBands = banded.compareMs;
-    await page.locator('#compare-plot').screenshot({ path: join(shots, 'lecture-fig4-bands.png') });
     // An estimate from the measured speed of every strategy while it runs.
     await waitFor(async () => /left at the measured speed$/.test(await page.textContent('#c-status')), 30000, 'the time estimate');
     const estimate = await page.textContent('#c-status');
     assert.match(estimate, /^quick: 3 seeds × 200 updates: \d+ of 12 runs done/);
+    // The bands a third of the way (the picture of the streamed bands).
+    await waitFor(() => page.evaluate(() => document.querySelector('#c-progress').value >= 0.3), 240000, 'a third of the work');
+    await page.locator('#compare-plot').screenshot({ path: join(shots, 'lecture-fig4-bands.png') });
     await until(page, (s) => s.compare === 'done' || s.compare === 'error', null, 240000);
     const end = await probe(page);
     assert.equal(end.compare, 'done', await page.textContent('#e-compare'));
