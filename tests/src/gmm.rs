@@ -5,7 +5,7 @@
 //! relative (measured ≤ 1e-13). The formulas, the hand values and the ported
 //! tests of the reference libraries' suites are listed in `docs/gmm-reference.md`.
 
-use babble::gmm::{Conditioner, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
+use babble::gmm::{Conditioner, EmAccel, EmConfig, Gmm, Init, OnlineEm, OnlineEmConfig, fit_em};
 use babble::{Error, prng};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -137,6 +137,7 @@ fn em_against_sklearn(name: &str) {
             max_iter: run.max_iter,
             reg_covar: f.reg_covar,
             n_init: 1,
+            accel: EmAccel::None,
         };
         let (g, report) =
             fit_em(&f.data, f.dim, &config, Init::Given(&init), &mut prng(0)).unwrap();
@@ -584,7 +585,7 @@ proptest! {
     fn em_lower_bound_never_decreases_without_regularisation(seed in 0u64..1000) {
         let truth = random_gmm(2, 3, seed);
         let data = draw(&truth, 300, seed + 1);
-        let config = EmConfig { n_components: 3, reg_covar: 0.0, tol: 1e-9, max_iter: 60, n_init: 1 };
+        let config = EmConfig { n_components: 3, reg_covar: 0.0, tol: 1e-9, max_iter: 60, n_init: 1, accel: EmAccel::None };
         let (_, r) = fit_em(&data, 2, &config, Init::KMeans, &mut prng(seed)).unwrap();
         for w in r.lower_bounds.windows(2) {
             prop_assert!(w[1] >= w[0] - 1e-12 * w[0].abs(), "lower bound decreased: {:?}", r.lower_bounds);
