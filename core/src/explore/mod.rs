@@ -106,8 +106,8 @@ pub use config::Config;
 pub use config::{
     CHOICE_SCALE_RANGE, CompetenceKind, DiscretizedConfig, FIELDS, Field, FieldKind,
     GmmProgressOptions, INTEREST_NAMES, InterestConfig, InterestModelKind, MIN_SM_REG_COVAR,
-    NESTED_KEYS, ProgressTime, ProgressWeights, SM_MODEL_NAMES, SensorimotorConfig, SmModelKind,
-    Strategy, TreeConfig, ValidConfig, field_of, nearest_key,
+    ModuleProgress, NESTED_KEYS, ProgressTime, ProgressWeights, SM_MODEL_NAMES, SensorimotorConfig,
+    SmModelKind, Strategy, TreeConfig, ValidConfig, field_of, nearest_key,
 };
 pub use interest::{Interest, InterestCounters, Window, discretized, tree};
 pub use modules::{ModuleShares, Modules};
@@ -430,7 +430,7 @@ impl<E: Environment> Explorer<E> {
         if let (Some(c), Some(mods), Some(k)) =
             (self.step.competence, &mut self.modules, self.step.module)
         {
-            mods.observe(k, it, &self.step.x, c);
+            mods.observe(k, it, &self.step.x, &self.module_s, c);
         } else if let Some(c) = self.step.competence {
             let c = match &mut self.floor {
                 Some(f) => f.competence(&self.step.expected, &self.step.s),

@@ -39,9 +39,37 @@
 //! module's interest is the magnitude of its recent competence progress,
 //! modules are drawn in proportion to it with a share of random choices.
 //! Where their progress is per goal (the competence on a goal now minus the
-//! one the nearest previous goal's outcome gives), ours is the split-half
-//! measure of Baranes & Oudeyer's (2013) regions applied to a module (the
-//! one `tree` and `discretized` use per region); h and ε are our choices.
+//! one the nearest previous goal's outcome gives), babble's default is the
+//! split-half measure of Baranes & Oudeyer's (2013) regions applied to a
+//! module (the one `tree` and `discretized` use per region); h and ε are our
+//! choices.
+//!
+//! # Other measures of I_k (key `module_progress`, [`ModuleProgress`])
+//! Over the same window, the module's last 2h goals:
+//!
+//! ```text
+//! split-half        |m₂ − m₁|                          (the default, above)
+//! split-half-z      |m₂ − m₁| / √((v₁ + v₂) / h)       (0 when v₁ = v₂ = 0)
+//! nearest-goal      |mean of p_i|                      p_i = c_i − exp(−‖x_i − s′_k‖₂)
+//! nearest-goal-abs  mean of |p_i|
+//! ```
+//!
+//! m₁, v₁ (m₂, v₂) are the mean and the sample variance of the older (the
+//! recent) h competences. For goal i, s′_k is the outcome (on the module's
+//! dimensions) of the module's previous goal nearest to x_i (Euclidean in
+//! X_k, the earliest on a tie; p = 0 for a module's first goal): how much
+//! better the agent does on x_i now than by replaying what it did for the
+//! most similar goal before (Forestier & Oudeyer 2016; Forestier, Portelas,
+//! Mollard & Oudeyer 2017). An outcome the commands do not cause (a ball
+//! that wanders) makes c_i and the replay's competence two draws of one
+//! distribution: p_i has mean 0 and a mean of p over 2h goals is near 0,
+//! while a mean of |p_i| is not. `nearest-goal-abs` takes |p| at each goal as
+//! the 2016 paper does; `nearest-goal` the absolute value of the mean, as the
+//! authors' later implementation does (a running mean with rate 1/w; ours a
+//! window of 2h goals). `split-half-z` divides the split-half difference by
+//! its standard error, so a module's progress counts in units of its own
+//! noise. The previous goals are the module's exact k-d index
+//! ([`Index`]), every goal kept.
 //!
 //! # Competence (lines 6, 8)
 //! c = exp(−‖x − s_k‖₂), s_k the observed s on X_k: a goal in one module
@@ -52,10 +80,12 @@ use alloc::vec::Vec;
 
 use rand::RngExt;
 
-use super::config::ValidConfig;
+use super::competence::competence;
+use super::config::{ModuleProgress, ValidConfig};
 use super::interest::Interest;
 use super::interest::progress::half_progress_ring;
 use super::reach::ReachGrid;
+use super::sensorimotor::kdtree::Index;
 use crate::env::SensoryModule;
 use crate::{Error, Prng};
 
@@ -84,6 +114,20 @@ struct Module {
     head: usize,
     len: usize,
     progress: f64,
+    /// `nearest-goal…`: the previous goals and what they gave.
+    previous: Option<Previous>,
+}
+
+/// A module's previous goals (every one, indexed on X_k), their outcomes on
+/// the module's dimensions, and the last 2h per-goal progresses p, a ring
+/// beside the competences' (same head and length).
+#[derive(Debug, Clone)]
+struct Previous {
+    goals: Index,
+    /// Goal j's outcome: `outcomes[j·d..(j + 1)·d]`.
+    outcomes: Vec<f64>,
+    gains: Vec<f64>,
+    near: Vec<(f64, usize)>,
 }
 
 /// How many goals each module received per window of
@@ -102,6 +146,7 @@ pub struct ModuleShares {
 pub struct Modules {
     modules: Vec<Module>,
     active: bool,
+    measure: ModuleProgress,
     probabilities: Vec<f64>,
     shares: ModuleShares,
 }
@@ -127,6 +172,11 @@ impl Modules {
         let total = motor_dim + sensory_bounds.len();
         let active = config.strategy.is_active();
         let scale = config.choice_scale;
+        let measure = config.interest.module_progress;
+        let per_goal = matches!(
+            measure,
+            ModuleProgress::NearestGoal | ModuleProgress::NearestGoalAbs
+        );
         let mut modules = Vec::with_capacity(parts.len());
         for p in parts {
             if p.dims.is_empty() || p.dims.iter().any(|&d| d >= sensory_bounds.len()) {
@@ -174,6 +224,12 @@ impl Modules {
                 head: 0,
                 len: 0,
                 progress: 0.0,
+                previous: per_goal.then(|| Previous {
+                    goals: Index::new(&(0..p.dims.len()).collect::<Vec<_>>()),
+                    outcomes: Vec::new(),
+                    gains: vec![0.0; 2 * MODULE_HALF_WINDOW],
+                    near: Vec::with_capacity(1),
+                }),
             });
         }
         let k = modules.len();
@@ -185,6 +241,7 @@ impl Modules {
             probabilities: vec![1.0 / k as f64; k],
             modules,
             active,
+            measure,
         })
     }
 
@@ -230,7 +287,8 @@ impl Modules {
         &self.modules[k].interest
     }
 
-    /// Module k's interest I_k: its absolute competence progress (0 before 2 choices).
+    /// Module k's interest I_k: its competence progress by the run's
+    /// `module_progress` (0 before 2 choices).
     #[must_use]
     pub fn progress(&self, k: usize) -> f64 {
         self.modules[k].progress
@@ -285,11 +343,12 @@ impl Modules {
     }
 
     /// Line 8 (data part): the outcome of a goal x of module k at iteration
-    /// `iteration`, competence `c`: through the module's reach gate into its
+    /// `iteration`, `s` the observed s on the module's dimensions, `c` its
+    /// competence (exp(−‖x − s‖₂)): through the module's reach gate into its
     /// interest family; `c` itself (not gated) into the module's progress,
     /// then the next choice's probabilities. Returns the competence the
     /// interest family learnt from.
-    pub fn observe(&mut self, k: usize, iteration: usize, x: &[f64], c: f64) -> f64 {
+    pub fn observe(&mut self, k: usize, iteration: usize, x: &[f64], s: &[f64], c: f64) -> f64 {
         let m = &mut self.modules[k];
         let gated = match &mut m.reach {
             Some(g) => g.gate(x, c),
@@ -297,14 +356,28 @@ impl Modules {
         };
         m.interest.observe(iteration, x, gated);
         let cap = m.ring.len();
-        if m.len < cap {
-            m.ring[(m.head + m.len) % cap] = c;
+        let slot = if m.len < cap {
             m.len += 1;
+            (m.head + m.len - 1) % cap
         } else {
-            m.ring[m.head] = c;
+            let at = m.head;
             m.head = (m.head + 1) % cap;
+            at
+        };
+        m.ring[slot] = c;
+        if let Some(p) = &mut m.previous {
+            p.gains[slot] = p.gain(x, s, c);
         }
-        m.progress = half_progress_ring(&m.ring, m.head, m.len);
+        m.progress = match (self.measure, &m.previous) {
+            (ModuleProgress::SplitHalfZ, _) => half_z_ring(&m.ring, m.head, m.len),
+            (ModuleProgress::NearestGoal, Some(p)) => {
+                libm::fabs(ring_mean(&p.gains, m.head, m.len, |g| g))
+            }
+            (ModuleProgress::NearestGoalAbs, Some(p)) => {
+                ring_mean(&p.gains, m.head, m.len, libm::fabs)
+            }
+            _ => half_progress_ring(&m.ring, m.head, m.len),
+        };
         if self.active {
             self.probabilities = choice_probabilities(
                 self.modules
@@ -323,6 +396,60 @@ impl Modules {
             m.interest.after_update(update, rng)?;
         }
         Ok(())
+    }
+}
+
+impl Previous {
+    /// p = c − exp(−‖x − s′‖₂), s′ the outcome of the previous goal nearest
+    /// to `x` (0 without one); then records the goal `x` and its outcome `s`.
+    fn gain(&mut self, x: &[f64], s: &[f64], c: f64) -> f64 {
+        let d = x.len();
+        self.goals.k_nearest(x, 1, &mut self.near);
+        let p = match self.near.first() {
+            Some(&(_, j)) => c - competence(x, &self.outcomes[j * d..(j + 1) * d]),
+            None => 0.0,
+        };
+        if x.iter().all(|v| v.is_finite()) {
+            let j = self.outcomes.len() / d;
+            self.goals.push(x, j);
+            self.outcomes.extend_from_slice(s);
+        }
+        p
+    }
+}
+
+/// The mean of `f(v)` over a ring's `len` values from `head`, oldest first (0 when empty).
+fn ring_mean(ring: &[f64], head: usize, len: usize, f: impl Fn(f64) -> f64) -> f64 {
+    if len == 0 {
+        return 0.0;
+    }
+    let cap = ring.len();
+    (0..len).map(|i| f(ring[(head + i) % cap])).sum::<f64>() / len as f64
+}
+
+/// The split-half difference of a ring over its standard error:
+/// |m₂ − m₁| / √(v₁/n₁ + v₂/n₂), the older ⌊len/2⌋ values against the
+/// others, v the halves' sample variances; 0 while a half has fewer than 2
+/// values or both variances are 0.
+pub(crate) fn half_z_ring(ring: &[f64], head: usize, len: usize) -> f64 {
+    let older = len / 2;
+    if older < 2 {
+        return 0.0;
+    }
+    let cap = ring.len();
+    let half = |from: usize, n: usize| {
+        let at = |i: usize| ring[(head + from + i) % cap];
+        let mean = (0..n).map(at).sum::<f64>() / n as f64;
+        let var = (0..n).map(|i| (at(i) - mean) * (at(i) - mean)).sum::<f64>() / (n - 1) as f64;
+        (mean, var, n as f64)
+    };
+    let (m1, v1, n1) = half(0, older);
+    let (m2, v2, n2) = half(older, len - older);
+    let se = libm::sqrt(v1 / n1 + v2 / n2);
+    if se > 0.0 {
+        libm::fabs(m2 - m1) / se
+    } else {
+        0.0
     }
 }
 

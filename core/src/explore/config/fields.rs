@@ -12,8 +12,8 @@ use core::fmt;
 
 use super::interest::{
     CompetenceKind, EmAccel, GmmProgressOptions, INTEREST_NAMES, InterestConfig, InterestModelKind,
-    MAX_CELLS_LIMIT, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES, PRESET_AUTHORS_2014, PRESET_PAPER,
-    ProgressTime, ProgressWeights,
+    MAX_CELLS_LIMIT, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES, ModuleProgress,
+    PRESET_AUTHORS_2014, PRESET_PAPER, ProgressTime, ProgressWeights,
 };
 use super::sensorimotor::SmModelKind;
 use super::{
@@ -503,6 +503,12 @@ pub const FIELDS: &[Field] = &[
         one_of!(CompetenceKind, interest.competence),
         "interest competence",
         "the competence the interest model learns from: goal (exp(−‖s_g − s‖)) or nearest-reached (relative to the nearest reached point) [paper: goal]",
+    ),
+    Field::choice(
+        "module_progress",
+        one_of!(ModuleProgress, interest.module_progress),
+        "module progress",
+        "modular-riac: a module's progress over its last 400 goals: split-half, split-half-z (over its standard error), nearest-goal (|mean of c − c′|, c′ from the nearest previous goal's outcome), nearest-goal-abs (mean of |c − c′|) [split-half]",
     ),
     Field::choice(
         "interest_model",

@@ -71,6 +71,58 @@ pub struct InterestConfig {
     /// competence the interest model learns from ([`CompetenceKind`]). Key
     /// `competence`.
     pub competence: CompetenceKind,
+    /// **Not in the paper** (babble's default: `split-half`): how
+    /// `modular-riac` measures a module's competence progress I_k, the
+    /// weight of its module choice ([`ModuleProgress`],
+    /// [`modules`](crate::explore::modules)). Ignored by the other
+    /// strategies. Key `module_progress`.
+    pub module_progress: ModuleProgress,
+}
+
+/// How `modular-riac` measures a module's interest I_k over the module's
+/// last 2h goals (h = [`MODULE_HALF_WINDOW`](crate::explore::modules::MODULE_HALF_WINDOW);
+/// the formulas in [`modules`](crate::explore::modules) and `docs/modules.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum ModuleProgress {
+    /// |mean of the last h competences − mean of the h before|.
+    #[default]
+    SplitHalf,
+    /// The split-half difference over its standard error:
+    /// |m₂ − m₁| / √((v₁ + v₂)/h), v the halves' sample variances (0 when both are 0).
+    SplitHalfZ,
+    /// Per goal (Forestier et al. 2017's implementation): p = c − c′, c′ the
+    /// competence on the goal of the outcome of the module's nearest previous
+    /// goal; I_k = |mean of p| over the window.
+    NearestGoal,
+    /// The same p, I_k = mean of |p| over the window (Forestier & Oudeyer
+    /// 2016, the absolute value taken at each goal).
+    NearestGoalAbs,
+}
+
+impl ModuleProgress {
+    /// All four, the default first.
+    pub const ALL: [ModuleProgress; 4] = [
+        ModuleProgress::SplitHalf,
+        ModuleProgress::SplitHalfZ,
+        ModuleProgress::NearestGoal,
+        ModuleProgress::NearestGoalAbs,
+    ];
+
+    /// Their names, in the order of [`ALL`](Self::ALL).
+    pub const NAMES: [&'static str; 4] = [
+        "split-half",
+        "split-half-z",
+        "nearest-goal",
+        "nearest-goal-abs",
+    ];
+
+    /// The measure's name (`split-half`, …).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
 }
 
 /// The competence the interest model learns from (the step's own competence
@@ -153,6 +205,7 @@ impl Default for InterestConfig {
             reach_radius: 1,
             effect_tuples: false,
             competence: CompetenceKind::Goal,
+            module_progress: ModuleProgress::SplitHalf,
         }
     }
 }

@@ -22,7 +22,7 @@ pub use fields::{FIELDS, Field, FieldKind, NESTED_KEYS, field_of, nearest_key};
 pub use interest::{
     CompetenceKind, DiscretizedConfig, GmmProgressOptions, INTEREST_NAMES, InterestConfig,
     InterestModelKind, MAX_CELLS_LIMIT, MAX_GRID_VALUES, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES,
-    ProgressTime, ProgressWeights, TreeConfig,
+    ModuleProgress, ProgressTime, ProgressWeights, TreeConfig,
 };
 pub use sensorimotor::{SM_MODEL_NAMES, SensorimotorConfig, SmModelKind};
 pub use strategy::Strategy;

@@ -60,7 +60,7 @@ fn synthetic(strategy: Strategy, seed: u64, n: usize) -> (Modules, Vec<usize>) {
             _ => 0.1,
         };
         let c = level + 0.05 * crate::standard_normal(&mut noise);
-        let learnt = m.observe(k, t, &x, c);
+        let learnt = m.observe(k, t, &x, &[0.0], c);
         assert_eq!(learnt, c, "no reach gate");
         chosen.push(k);
     }
@@ -100,6 +100,101 @@ fn progress_takes_the_choices_and_the_distractors_share_falls() {
             ["learnable", "distractor-a", "distractor-b"]
         );
     }
+}
+
+/// A synthetic task with outcomes, for the measures of `module_progress`
+/// that look at them. One dimension per module, goals in [−1, 1]. Module 0
+/// is learnable: s = x + e, e ~ N(0, σ_t²), σ_t falling linearly from 0.5 to
+/// 0.02 over the run (its competence rises); module 1 is a random outcome
+/// (s uniform in [−1, 1] whatever x: its competence is i.i.d. given x);
+/// module 2 never moves (s = 0.3).
+fn with_outcomes(measure: &str, seed: u64, n: usize) -> Vec<usize> {
+    let mut c = Config::for_strategy(Strategy::ModularRiac);
+    c.interest.reach_cells = 0;
+    c.set_choice("module_progress", measure).unwrap();
+    let valid = c.validate_for(1, 3).unwrap();
+    let mut m = Modules::new(&valid, &parts(), 1, &[(-1.0, 1.0); 3]).unwrap();
+    let mut rng = crate::prng(seed);
+    let mut noise = crate::prng(seed + 1000);
+    let mut chosen = Vec::with_capacity(n);
+    let mut x = [0.0];
+    for t in 0..n {
+        let k = m.choose(&mut rng, t / 400);
+        m.sample(k, &mut rng, &mut x);
+        let s = match k {
+            0 => {
+                let sigma = 0.5 - 0.48 * t as f64 / n as f64;
+                x[0] + sigma * crate::standard_normal(&mut noise)
+            }
+            1 => 2.0 * noise.random::<f64>() - 1.0,
+            _ => 0.3,
+        };
+        let c = super::competence(&x, &[s]);
+        m.observe(k, t, &x, &[s], c);
+        chosen.push(k);
+    }
+    chosen
+}
+
+#[test]
+fn per_goal_progress_is_not_faked_by_a_random_outcome() {
+    // Expected at 80 % of the run: module 0's nearest previous goal is of a
+    // random earlier time, σ ≈ 0.3 on average against σ ≈ 0.12 now, so
+    // p ≈ 0.79 − 0.91 ≈ 0.1 in mean; the random outcome's p has mean 0 and
+    // its mean over 400 goals |N(0, 0.25²/400)| ≈ 0.01; the still module's
+    // p is exactly 0. So p_0 ≈ ε/3 + 0.8 · 0.1/0.11 ≈ 0.8, the random one's
+    // ≈ 0.07 + 0.07, the still one's ε/3 ≈ 0.067.
+    let n = 20_000;
+    for seed in 0..3 {
+        let chosen = with_outcomes("nearest-goal", seed, n);
+        let last = &chosen[n - 4000..];
+        assert!(share(last, 0) > 0.6, "seed {seed}: {}", share(last, 0));
+        assert!(share(last, 1) < 0.2, "seed {seed}: {}", share(last, 1));
+        assert!(share(last, 2) < 0.1, "seed {seed}: {}", share(last, 2));
+    }
+}
+
+#[test]
+fn the_mean_of_absolute_per_goal_progress_is_faked_by_a_random_outcome() {
+    // Taking |p| at each goal (`nearest-goal-abs`): the random outcome's c
+    // and the replay's c′ are two draws of one distribution, E|c − c′| ≈ 0.2,
+    // more than the learnable module's mean |p| (≈ 0.1 late in the run): the
+    // random outcome keeps at least the uniform third (the "noisy TV").
+    let n = 20_000;
+    for seed in 0..3 {
+        let chosen = with_outcomes("nearest-goal-abs", seed, n);
+        let last = &chosen[n - 4000..];
+        assert!(
+            share(last, 1) > 1.0 / 3.0,
+            "seed {seed}: {}",
+            share(last, 1)
+        );
+        assert!(share(last, 2) < 0.1, "seed {seed}: {}", share(last, 2));
+    }
+}
+
+#[test]
+fn progress_over_its_standard_error_prefers_the_learnable_module() {
+    // `split-half-z`: module 0's halves (400 goals over ≈ 700 iterations)
+    // differ by ≈ 0.013 with a standard error ≈ 0.006, z ≈ 2; a module
+    // without progress has |z| ≈ |N(0, 1)|, 0.8 on average. So module 0 gets
+    // the most, ≈ 0.45, and each other about a quarter: the distractors fall
+    // below the uniform third, not to ε/K.
+    let n = 20_000;
+    for seed in 0..3 {
+        let chosen = with_outcomes("split-half-z", seed, n);
+        let last = &chosen[n - 4000..];
+        assert!(share(last, 0) > 0.4, "seed {seed}: {}", share(last, 0));
+        for k in 1..3 {
+            assert!(share(last, k) < 0.3, "seed {seed}, {k}: {}", share(last, k));
+        }
+    }
+    // The standard error in the formula, on given values.
+    let ring = [0.0, 1.0, 0.0, 1.0, 1.0, 2.0, 1.0, 2.0];
+    // m₁ = 0.5, m₂ = 1.5, v₁ = v₂ = 1/3, n = 4: z = 1 / √(1/12 + 1/12) = √6.
+    assert!((half_z_ring(&ring, 0, 8) - libm::sqrt(6.0)).abs() < 1e-12);
+    assert_eq!(half_z_ring(&[0.5; 8], 3, 8), 0.0);
+    assert_eq!(half_z_ring(&ring, 0, 3), 0.0);
 }
 
 #[test]

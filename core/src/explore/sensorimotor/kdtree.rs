@@ -188,7 +188,7 @@ fn offer(best: &mut Vec<(f64, usize)>, k: usize, c: (f64, usize)) {
 /// into one of the next (amortised O(log n) rebuilt points per insertion,
 /// O(log² n) per query). The neighbours are ordered by distance, then by
 /// index, so the answer does not depend on the trees' shapes.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub(crate) struct Index {
     /// The dimensions of M × S it indexes.
     pub(super) dims: Vec<usize>,
