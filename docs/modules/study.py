@@ -3,6 +3,8 @@
 
     python3 docs/modules/study.py run      # the four goal strategies, 20 seeds x 40 updates (runs what is missing)
     python3 docs/modules/study.py report   # the tables of docs/modules.md from the stored JSON
+    python3 docs/modules/study.py variants # MODULAR-RIAC with each `module_progress`, seeds 0-19
+    python3 docs/modules/study.py confirm V # V and split-half, SAGG-RANDOM, MODULAR-RANDOM on seeds 20-39
 
 Two `babble compare` calls write docs/modules/runs/{goal,sagg-riac}.json: SAGG-RANDOM,
 MODULAR-RANDOM and MODULAR-RIAC with babble's default interest model, and SAGG-RIAC with the
@@ -11,6 +13,12 @@ built, and one of fewer cells walks 3^8 neighbours per goal). Every run: `--sm-m
 `--test-bins 100` (the toy's reachable cells at 50 bins are fewer than 30 goals),
 `--eval-every 2`. Paired differences over the same seeds (the runs share their bootstrap
 lot): mean and 95 % t interval, as docs/curiosity/study.py computes them.
+
+The module-progress study (docs/modules.md, "A module progress that a random outcome cannot
+fake"): `babble run` per seed with `--module-progress V`, the run in runs/V/seed<N>.json and
+its goals per module and update (counted from the run's `--trace`, which is then deleted) in
+runs/V/seed<N>-modules.json; the confirmation's SAGG-RANDOM and MODULAR-RANDOM on seeds 20-39
+in runs/confirm-goal.json.
 Standard library only; `BABBLE` names the binary (default target/release/babble).
 """
 import json
@@ -18,6 +26,8 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -110,5 +120,161 @@ def report():
         print(f"- {s}: {shares}")
 
 
+VARIANTS = ["split-half", "split-half-z", "nearest-goal", "nearest-goal-abs"]
+CHOICE, CONFIRM = range(0, 20), range(20, 40)
+RUN = ["--env", "playground", "--strategy", "modular-riac", "--updates", str(UPDATES),
+       "--eval-every", "2", "--sm-model", "nn", "--test-bins", "100"]
+
+
+def run_variant(v, seed):
+    """One MODULAR-RIAC run with `--module-progress v`; its goals per module and update."""
+    d = os.path.join(RUNS, v)
+    out, counts = os.path.join(d, f"seed{seed}.json"), os.path.join(d, f"seed{seed}-modules.json")
+    if os.path.exists(out) and os.path.exists(counts):
+        return
+    os.makedirs(d, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        trace = os.path.join(tmp, "trace.jsonl")
+        cmd = [BABBLE, "run"] + RUN + ["--module-progress", v, "--seed", str(seed),
+                                       "--out", out, "--trace", trace]
+        subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL)
+        names = json.load(open(out))["modules"]["names"]
+        per = [[0] * len(names) for _ in range(UPDATES)]
+        with open(trace) as f:
+            for line in f:
+                s = json.loads(line)
+                if "module" in s:
+                    per[s["update"]][names.index(s["module"])] += 1
+    with open(counts, "w") as f:
+        json.dump({"names": names, "per_update": per}, f)
+    print(f"{v} seed {seed}", file=sys.stderr, flush=True)
+
+
+def run_many(pairs):
+    with ThreadPoolExecutor(int(JOBS)) as pool:
+        list(pool.map(lambda p: run_variant(*p), pairs))
+
+
+def variants():
+    run_many([(v, s) for v in VARIANTS for s in CHOICE])
+
+
+def confirm(v):
+    out = os.path.join(RUNS, "confirm-goal.json")
+    if not os.path.exists(out):
+        cmd = [BABBLE, "compare"] + COMMON + ["--first-seed", str(CONFIRM[0]),
+               "--strategies", "sagg-random,modular-random", "--jobs", JOBS, "--out", out]
+        subprocess.run(cmd, check=True)
+    run_many([(w, s) for w in dict.fromkeys([v, "split-half"]) for s in CONFIRM])
+
+
+def variant_runs(v, seeds):
+    """({seed: run}, {seed: goals per update and module}) of a variant, None if missing."""
+    d = os.path.join(RUNS, v)
+    try:
+        return ({s: json.load(open(os.path.join(d, f"seed{s}.json"))) for s in seeds},
+                {s: json.load(open(os.path.join(d, f"seed{s}-modules.json"))) for s in seeds})
+    except FileNotFoundError:
+        return None
+
+
+def shares(counts, first, last):
+    """The goals per module in updates first..last (1-based, inclusive), the seeds pooled."""
+    names = next(iter(counts.values()))["names"]
+    tot = [0] * len(names)
+    for c in counts.values():
+        for u in range(first - 1, last):
+            tot = [a + b for a, b in zip(tot, c["per_update"][u])]
+    n = sum(tot)
+    return dict(zip(names, (t / n for t in tot)))
+
+
+def baselines(seeds):
+    if seeds == CHOICE:
+        return runs()
+    out = {}
+    with open(os.path.join(RUNS, "confirm-goal.json")) as f:
+        for r in json.load(f)["runs"]:
+            out.setdefault(r["strategy"].upper(), {})[r["seed"]] = r
+    return out
+
+
+def ci(m, lo, hi):
+    return f"{m:+.4f} [{lo:+.4f}, {hi:+.4f}]"
+
+
+def variant_table(vs, seeds):
+    base = baselines(seeds)
+    ks = list(seeds)
+    print(f"| module_progress | toy error, mean over the evaluations | at update 10 | at update {UPDATES} "
+          f"| Δ mean toy error vs SAGG-RANDOM | vs MODULAR-RANDOM | hand, update {UPDATES} |")
+    print("|---|---|---|---|---|---|---|")
+    for name in ["SAGG-RANDOM", "MODULAR-RANDOM"]:
+        v = [base[name][k] for k in ks]
+        print(f"| ({name}) | {sum(toy(r, 'mean') for r in v) / len(v):.4f} | "
+              f"{sum(toy(r, 'u10') for r in v) / len(v):.4f} | {sum(toy(r, 'final') for r in v) / len(v):.4f} "
+              f"| | | {sum(hand(r) for r in v) / len(v):.4f} |")
+    got = {}
+    for vname in vs:
+        vr = variant_runs(vname, seeds)
+        if vr is None:
+            continue
+        rs, counts = vr
+        got[vname] = (rs, counts)
+        v = [rs[k] for k in ks]
+        d = [interval([toy(rs[k], "mean") - toy(base[b][k], "mean") for k in ks])
+             for b in ["SAGG-RANDOM", "MODULAR-RANDOM"]]
+        print(f"| `{vname}` | {sum(toy(r, 'mean') for r in v) / len(v):.4f} | "
+              f"{sum(toy(r, 'u10') for r in v) / len(v):.4f} | {sum(toy(r, 'final') for r in v) / len(v):.4f} "
+              f"| {ci(*d[0])} | {ci(*d[1])} | {sum(hand(r) for r in v) / len(v):.4f} |")
+    print()
+    print("The share of the goals in each module (the seeds pooled):")
+    print()
+    print("| module_progress | updates | hand | toy | distractor-1 | distractor-2 |")
+    print("|---|---|---|---|---|---|")
+    for vname, (rs, counts) in got.items():
+        for a, b in [(1, 10), (31, 40), (1, 40)]:
+            sh = shares(counts, a, b)
+            print(f"| `{vname}` | {a}–{b} | " + " | ".join(f"{sh[n]:.3f}" for n in
+                  ["hand", "toy", "distractor-1", "distractor-2"]) + " |")
+    return got
+
+
+def variants_report():
+    print("Seeds 0-19:")
+    print()
+    got = variant_table(VARIANTS, CHOICE)
+    # split-half is the stored MODULAR-RIAC: bit for bit.
+    if "split-half" in got:
+        stored = runs()["MODULAR-RIAC"]
+        same = all(got["split-half"][0][k]["module_curves"] == stored[k]["module_curves"]
+                   and got["split-half"][0][k]["modules"] == stored[k]["modules"] for k in CHOICE)
+        print()
+        print(f"split-half reproduces the stored MODULAR-RIAC runs bit for bit: {same}")
+    eligible = [v for v in VARIANTS[1:] if v in got and shares(got[v][1], 31, 40)["distractor-1"] < 0.25]
+    mean = lambda v: sum(toy(got[v][0][k], "mean") for k in CHOICE) / len(CHOICE)
+    chosen = min(eligible, key=mean) if eligible else None
+    print(f"eligible (distractor-1 share over updates 31-40 < 1/4): {eligible}; chosen: {chosen}")
+    if variant_runs(chosen or "", CONFIRM) and os.path.exists(os.path.join(RUNS, "confirm-goal.json")):
+        print()
+        print("Seeds 20-39 (the confirmation):")
+        print()
+        got = variant_table(dict.fromkeys([chosen, "split-half"]), CONFIRM)
+        base = baselines(CONFIRM)
+        rs, counts = got[chosen]
+        ok_err = all(interval([toy(rs[k], "mean") - toy(base[b][k], "mean") for k in CONFIRM])[2] < 0
+                     for b in ["SAGG-RANDOM", "MODULAR-RANDOM"])
+        sh = shares(counts, 31, 40)
+        ok_share = sh["distractor-1"] < 1 / 12 and sh["distractor-2"] < 1 / 12
+        print()
+        print(f"confirmed: toy error below both, intervals excluding 0: {ok_err}; "
+              f"each distractor under 1/12 over updates 31-40: {ok_share}")
+
+
 if __name__ == "__main__":
-    {"run": run, "report": report}[sys.argv[1]]()
+    cmd = sys.argv[1]
+    if cmd == "confirm":
+        confirm(sys.argv[2])
+    else:
+        {"run": run, "report": report, "variants": variants,
+         "variants-report": variants_report}[cmd]()
