@@ -5,6 +5,8 @@
     python3 docs/modules/study.py report   # the tables of docs/modules.md from the stored JSON
     python3 docs/modules/study.py variants # MODULAR-RIAC with each `module_progress`, seeds 0-19
     python3 docs/modules/study.py confirm V # V and split-half, SAGG-RANDOM, MODULAR-RANDOM on seeds 20-39
+    python3 docs/modules/study.py round2   # the second round: goals uniform in the module, seeds 0-19
+    python3 docs/modules/study.py variants-report | round2-report   # the tables, the rule applied
 
 Two `babble compare` calls write docs/modules/runs/{goal,sagg-riac}.json: SAGG-RANDOM,
 MODULAR-RANDOM and MODULAR-RIAC with babble's default interest model, and SAGG-RIAC with the
@@ -121,6 +123,14 @@ def report():
 
 
 VARIANTS = ["split-half", "split-half-z", "nearest-goal", "nearest-goal-abs"]
+# Round 2: every goal uniform in the chosen module (`interest_uniform_mix = 1`).
+ROUND2 = ["split-half-u", "split-half-z-u", "nearest-goal-u"]
+
+
+def variant_flags(v):
+    if v.endswith("-u"):
+        return ["--module-progress", v[:-2], "--interest-uniform-mix", "1"]
+    return ["--module-progress", v]
 CHOICE, CONFIRM = range(0, 20), range(20, 40)
 RUN = ["--env", "playground", "--strategy", "modular-riac", "--updates", str(UPDATES),
        "--eval-every", "2", "--sm-model", "nn", "--test-bins", "100"]
@@ -135,8 +145,8 @@ def run_variant(v, seed):
     os.makedirs(d, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         trace = os.path.join(tmp, "trace.jsonl")
-        cmd = [BABBLE, "run"] + RUN + ["--module-progress", v, "--seed", str(seed),
-                                       "--out", out, "--trace", trace]
+        cmd = [BABBLE, "run"] + RUN + variant_flags(v) + ["--seed", str(seed),
+                                                          "--out", out, "--trace", trace]
         subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL)
         names = json.load(open(out))["modules"]["names"]
         per = [[0] * len(names) for _ in range(UPDATES)]
@@ -157,6 +167,10 @@ def run_many(pairs):
 
 def variants():
     run_many([(v, s) for v in VARIANTS for s in CHOICE])
+
+
+def round2():
+    run_many([(v, s) for v in ROUND2 for s in CHOICE])
 
 
 def confirm(v):
@@ -240,10 +254,10 @@ def variant_table(vs, seeds):
     return got
 
 
-def variants_report():
+def variants_report(candidates):
     print("Seeds 0-19:")
     print()
-    got = variant_table(VARIANTS, CHOICE)
+    got = variant_table(["split-half"] + candidates, CHOICE)
     # split-half is the stored MODULAR-RIAC: bit for bit.
     if "split-half" in got:
         stored = runs()["MODULAR-RIAC"]
@@ -251,7 +265,7 @@ def variants_report():
                    and got["split-half"][0][k]["modules"] == stored[k]["modules"] for k in CHOICE)
         print()
         print(f"split-half reproduces the stored MODULAR-RIAC runs bit for bit: {same}")
-    eligible = [v for v in VARIANTS[1:] if v in got and shares(got[v][1], 31, 40)["distractor-1"] < 0.25]
+    eligible = [v for v in candidates if v in got and shares(got[v][1], 31, 40)["distractor-1"] < 0.25]
     mean = lambda v: sum(toy(got[v][0][k], "mean") for k in CHOICE) / len(CHOICE)
     chosen = min(eligible, key=mean) if eligible else None
     print(f"eligible (distractor-1 share over updates 31-40 < 1/4): {eligible}; chosen: {chosen}")
@@ -276,5 +290,6 @@ if __name__ == "__main__":
     if cmd == "confirm":
         confirm(sys.argv[2])
     else:
-        {"run": run, "report": report, "variants": variants,
-         "variants-report": variants_report}[cmd]()
+        {"run": run, "report": report, "variants": variants, "round2": round2,
+         "variants-report": lambda: variants_report(VARIANTS[1:]),
+         "round2-report": lambda: variants_report(ROUND2)}[cmd]()
