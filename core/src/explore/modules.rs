@@ -52,6 +52,7 @@
 //! split-half-z      |m₂ − m₁| / √((v₁ + v₂) / h)       (0 when v₁ = v₂ = 0)
 //! nearest-goal      |mean of p_i|                      p_i = c_i − exp(−‖x_i − s′_k‖₂)
 //! nearest-goal-abs  mean of |p_i|
+//! nearest-goal-z    |mean of p_i| / (sd(p)/√n)         (0 when sd = 0 or n < 2)
 //! ```
 //!
 //! m₁, v₁ (m₂, v₂) are the mean and the sample variance of the older (the
@@ -68,7 +69,8 @@
 //! authors' later implementation does (a running mean with rate 1/w; ours a
 //! window of 2h goals). `split-half-z` divides the split-half difference by
 //! its standard error, so a module's progress counts in units of its own
-//! noise. The previous goals are the module's exact k-d index
+//! noise; `nearest-goal-z` does the same with the per-goal p (n the goals in
+//! the window, sd their sample standard deviation). The previous goals are the module's exact k-d index
 //! ([`Index`]), every goal kept.
 //!
 //! # Competence (lines 6, 8)
@@ -175,7 +177,9 @@ impl Modules {
         let measure = config.interest.module_progress;
         let per_goal = matches!(
             measure,
-            ModuleProgress::NearestGoal | ModuleProgress::NearestGoalAbs
+            ModuleProgress::NearestGoal
+                | ModuleProgress::NearestGoalAbs
+                | ModuleProgress::NearestGoalZ
         );
         let mut modules = Vec::with_capacity(parts.len());
         for p in parts {
@@ -376,6 +380,7 @@ impl Modules {
             (ModuleProgress::NearestGoalAbs, Some(p)) => {
                 ring_mean(&p.gains, m.head, m.len, libm::fabs)
             }
+            (ModuleProgress::NearestGoalZ, Some(p)) => mean_z_ring(&p.gains, m.head, m.len),
             _ => half_progress_ring(&m.ring, m.head, m.len),
         };
         if self.active {
@@ -425,6 +430,23 @@ fn ring_mean(ring: &[f64], head: usize, len: usize, f: impl Fn(f64) -> f64) -> f
     }
     let cap = ring.len();
     (0..len).map(|i| f(ring[(head + i) % cap])).sum::<f64>() / len as f64
+}
+
+/// The mean of a ring's `len` values from `head` over its standard error:
+/// |mean| / (sd/√len), sd the sample standard deviation; 0 when sd = 0 or len < 2.
+pub(crate) fn mean_z_ring(ring: &[f64], head: usize, len: usize) -> f64 {
+    if len < 2 {
+        return 0.0;
+    }
+    let cap = ring.len();
+    let at = |i: usize| ring[(head + i) % cap];
+    let mean = (0..len).map(at).sum::<f64>() / len as f64;
+    let var = (0..len)
+        .map(|i| (at(i) - mean) * (at(i) - mean))
+        .sum::<f64>()
+        / (len - 1) as f64;
+    let se = libm::sqrt(var / len as f64);
+    if se > 0.0 { libm::fabs(mean) / se } else { 0.0 }
 }
 
 /// The split-half difference of a ring over its standard error:

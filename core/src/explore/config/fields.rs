@@ -508,7 +508,7 @@ pub const FIELDS: &[Field] = &[
         "module_progress",
         one_of!(ModuleProgress, interest.module_progress),
         "module progress",
-        "modular-riac: a module's progress over its last 400 goals: split-half, split-half-z (over its standard error), nearest-goal (|mean of c − c′|, c′ from the nearest previous goal's outcome), nearest-goal-abs (mean of |c − c′|) [split-half]",
+        "modular-riac: a module's progress over its last 400 goals: split-half, split-half-z (over its standard error), nearest-goal (|mean of c − c′|, c′ from the nearest previous goal's outcome), nearest-goal-abs (mean of |c − c′|), nearest-goal-z (|mean| over its standard error) [split-half]",
     ),
     Field::choice(
         "interest_model",

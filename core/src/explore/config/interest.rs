@@ -99,23 +99,28 @@ pub enum ModuleProgress {
     /// The same p, I_k = mean of |p| over the window (Forestier & Oudeyer
     /// 2016, the absolute value taken at each goal).
     NearestGoalAbs,
+    /// The same p over its standard error: |mean of p| / (sd(p)/√n), n the
+    /// goals in the window (0 when sd = 0 or n < 2).
+    NearestGoalZ,
 }
 
 impl ModuleProgress {
-    /// All four, the default first.
-    pub const ALL: [ModuleProgress; 4] = [
+    /// All five, the default first.
+    pub const ALL: [ModuleProgress; 5] = [
         ModuleProgress::SplitHalf,
         ModuleProgress::SplitHalfZ,
         ModuleProgress::NearestGoal,
         ModuleProgress::NearestGoalAbs,
+        ModuleProgress::NearestGoalZ,
     ];
 
     /// Their names, in the order of [`ALL`](Self::ALL).
-    pub const NAMES: [&'static str; 4] = [
+    pub const NAMES: [&'static str; 5] = [
         "split-half",
         "split-half-z",
         "nearest-goal",
         "nearest-goal-abs",
+        "nearest-goal-z",
     ];
 
     /// The measure's name (`split-half`, …).

@@ -155,6 +155,27 @@ fn per_goal_progress_is_not_faked_by_a_random_outcome() {
 }
 
 #[test]
+fn per_goal_progress_over_its_standard_error_is_not_faked_either() {
+    // `nearest-goal-z`: module 0's p ≈ 0.1 with an sd ≈ 0.15 over 400 goals
+    // gives z ≈ 13; the random outcome's |z| ≈ 0.8; the still module's 0. So
+    // p_0 ≈ ε/3 + 0.8 · 13/13.8 ≈ 0.82, the random one's ≈ 0.07 + 0.05.
+    let n = 20_000;
+    for seed in 0..3 {
+        let chosen = with_outcomes("nearest-goal-z", seed, n);
+        let last = &chosen[n - 4000..];
+        assert!(share(last, 0) > 0.6, "seed {seed}: {}", share(last, 0));
+        assert!(share(last, 1) < 0.2, "seed {seed}: {}", share(last, 1));
+        assert!(share(last, 2) < 0.1, "seed {seed}: {}", share(last, 2));
+    }
+    // The formula on given values: mean 1, sample sd √(4/3), n = 4:
+    // z = 1 / (√(4/3)/2) = √3.
+    let ring = [0.0, 2.0, 0.0, 2.0];
+    assert!((mean_z_ring(&ring, 1, 4) - libm::sqrt(3.0)).abs() < 1e-12);
+    assert_eq!(mean_z_ring(&[0.25; 5], 2, 5), 0.0);
+    assert_eq!(mean_z_ring(&ring, 0, 1), 0.0);
+}
+
+#[test]
 fn the_mean_of_absolute_per_goal_progress_is_faked_by_a_random_outcome() {
     // Taking |p| at each goal (`nearest-goal-abs`): the random outcome's c
     // and the replay's c′ are two draws of one distribution, E|c − c′| ≈ 0.2,
