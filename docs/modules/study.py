@@ -6,7 +6,8 @@
     python3 docs/modules/study.py variants # MODULAR-RIAC with each `module_progress`, seeds 0-19
     python3 docs/modules/study.py confirm V # V and split-half, SAGG-RANDOM, MODULAR-RANDOM on seeds 20-39
     python3 docs/modules/study.py round2   # the second round: goals uniform in the module, seeds 0-19
-    python3 docs/modules/study.py variants-report | round2-report   # the tables, the rule applied
+    python3 docs/modules/study.py round3   # the third round: nearest-goal-z, seeds 0-19
+    python3 docs/modules/study.py variants-report | round2-report | round3-report   # the tables, the rule applied
 
 Two `babble compare` calls write docs/modules/runs/{goal,sagg-riac}.json: SAGG-RANDOM,
 MODULAR-RANDOM and MODULAR-RIAC with babble's default interest model, and SAGG-RIAC with the
@@ -125,6 +126,8 @@ def report():
 VARIANTS = ["split-half", "split-half-z", "nearest-goal", "nearest-goal-abs"]
 # Round 2: every goal uniform in the chosen module (`interest_uniform_mix = 1`).
 ROUND2 = ["split-half-u", "split-half-z-u", "nearest-goal-u"]
+# Round 3: the per-goal progress over its standard error.
+ROUND3 = ["nearest-goal-z", "nearest-goal-z-u"]
 
 
 def variant_flags(v):
@@ -171,6 +174,10 @@ def variants():
 
 def round2():
     run_many([(v, s) for v in ROUND2 for s in CHOICE])
+
+
+def round3():
+    run_many([(v, s) for v in ROUND3 for s in CHOICE])
 
 
 def confirm(v):
@@ -290,6 +297,7 @@ if __name__ == "__main__":
     if cmd == "confirm":
         confirm(sys.argv[2])
     else:
-        {"run": run, "report": report, "variants": variants, "round2": round2,
+        {"run": run, "report": report, "variants": variants, "round2": round2, "round3": round3,
          "variants-report": lambda: variants_report(VARIANTS[1:]),
-         "round2-report": lambda: variants_report(ROUND2)}[cmd]()
+         "round2-report": lambda: variants_report(ROUND2),
+         "round3-report": lambda: variants_report(ROUND3)}[cmd]()
