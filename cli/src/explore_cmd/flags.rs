@@ -321,7 +321,7 @@ impl TestArgs {
     /// The reachable set and the test goals for `env`.
     pub fn build(&self, env: &AnyEnv) -> Result<(Reachable, TestSet), CliError> {
         let c = self.config();
-        super::modules::test_set(env, &c).map_err(|e| match e {
+        babble::experiment::test_set(env, &c).map_err(|e| match e {
             Error::InvalidParameter { field, message } => CliError::Usage(format!(
                 "--test-{}: {message}",
                 field.replace('_', "-").replace("n-goals", "goals")

@@ -62,7 +62,7 @@ pub fn simulate(
     mut tick: impl FnMut(usize),
     mut trace: Option<&mut dyn std::io::Write>,
 ) -> Result<RunRecord, CliError> {
-    let mut run = super::modules::session(
+    let mut run = babble::experiment::session(
         env,
         config.clone(),
         seed,

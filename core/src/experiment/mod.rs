@@ -20,6 +20,8 @@
 //! - **Summary**: per strategy and evaluation point, the mean and the sample
 //!   standard deviation (n − 1) over seeds of the mean control error and of the
 //!   coverage ([`summarise`], through [`mean_std`]).
+//! - **Environment defaults**: the playground runs `nn` unless a model is
+//!   chosen ([`default_sm_model`]) and is evaluated per module ([`session`]).
 use alloc::vec::Vec;
 
 use crate::Error;
@@ -29,6 +31,9 @@ use crate::eval::{
     mean_std,
 };
 use crate::explore::{Config, Explorer, Strategy};
+
+mod envs;
+pub use envs::{HEADLINE, apply_env_defaults, default_sm_model, per_module, session, test_set};
 
 /// The seed of a run's evaluator: `seed ^ 0xE7A1_0000_0000_0000`.
 #[must_use]

@@ -1,0 +1,85 @@
+//! What a run needs from its environment beyond its configuration, written once
+//! for every front end (the command line, the page, the fixtures): the
+//! environment's default sensorimotor model, and for an environment of several
+//! modules (the playground, `docs/modules.md`) the test sets and the session
+//! evaluated per module.
+use crate::Error;
+use crate::env::{AnyEnv, Environment};
+use crate::eval::{Reachable, ReachableConfig, TestSet, module_test_sets};
+use crate::explore::{Config, SmModelKind};
+
+use super::{Schedule, Session};
+
+/// The module whose error is a per-module run's headline (its `curves`): the
+/// playground's toy.
+pub const HEADLINE: &str = "toy";
+
+/// `true` for the environments evaluated per module (more than one module).
+#[must_use]
+pub fn per_module<E: Environment>(env: &E) -> bool {
+    env.modules().len() > 1
+}
+
+/// The sensorimotor model a run of `env` uses when neither the user nor a
+/// configuration file chose one: `nn` on the playground (the paper's mixture of
+/// 28 components over its 7 + 8 dimensions does not learn it: `docs/modules.md`),
+/// `None` (the configuration's own, the paper's `gmm`) on the paper's two.
+///
+/// ```
+/// use babble::env::AnyEnv;
+/// use babble::experiment::default_sm_model;
+/// use babble::explore::SmModelKind;
+/// assert_eq!(default_sm_model(&AnyEnv::by_name("playground")?), Some(SmModelKind::Nn));
+/// assert_eq!(default_sm_model(&AnyEnv::by_name("arm")?), None);
+/// # Ok::<(), babble::Error>(())
+/// ```
+#[must_use]
+pub fn default_sm_model(env: &AnyEnv) -> Option<SmModelKind> {
+    matches!(env, AnyEnv::Playground(_)).then_some(SmModelKind::Nn)
+}
+
+/// Puts `env`'s default sensorimotor model ([`default_sm_model`]) into
+/// `config`; for a front end to call only when no model was chosen.
+pub fn apply_env_defaults(env: &AnyEnv, config: &mut Config) {
+    if let Some(model) = default_sm_model(env) {
+        config.sensorimotor.model = model;
+    }
+}
+
+/// The reachable set and the test goals a run's curve is measured on: all of S
+/// for the paper's environments ([`Reachable::paper_test_set`]), the headline
+/// module's for an environment of several modules.
+pub fn test_set<E: Environment>(
+    env: &E,
+    config: &ReachableConfig,
+) -> Result<(Reachable, TestSet), Error> {
+    if !per_module(env) {
+        return Reachable::paper_test_set(env, config);
+    }
+    let t = module_test_sets(env, config)?
+        .into_iter()
+        .find(|t| t.name == HEADLINE)
+        .ok_or_else(|| Error::param("env", "the environment has no `toy` module"))?;
+    Ok((t.reachable, t.test))
+}
+
+/// The session of one run: evaluated on all of S ([`Session::new`] on
+/// `reachable` and `test`), or per module ([`Session::per_module`]: the
+/// controllable modules' test sets made from `test_config`, the headline's
+/// error as the run's curve).
+pub fn session<E: Environment>(
+    env: E,
+    config: Config,
+    seed: u64,
+    reachable: &Reachable,
+    test: &TestSet,
+    test_config: &ReachableConfig,
+    schedule: Schedule,
+) -> Result<Session<E>, Error> {
+    if per_module(&env) {
+        let tests = module_test_sets(&env, test_config)?;
+        Session::per_module(env, config, seed, &tests, HEADLINE, schedule)
+    } else {
+        Session::new(env, config, seed, reachable, test.clone(), schedule)
+    }
+}
