@@ -181,11 +181,14 @@ pub(crate) fn read_env(env: &JsValue) -> Result<String, JsError> {
     match env.as_string() {
         Some(name) if name.len() <= 64 => Ok(name),
         _ => {
-            let names: Vec<String> = AnyEnv::NAMES.iter().map(|n| format!("\"{n}\"")).collect();
+            let names: Vec<String> = AnyEnv::ALL_NAMES
+                .iter()
+                .map(|n| format!("\"{n}\""))
+                .collect();
             Err(JsError::new(&format!(
                 "invalid `env`: {}: give {}",
                 shown(env),
-                names.join(" or ")
+                names.join(", ")
             )))
         }
     }
@@ -360,10 +363,13 @@ pub(crate) fn plain(
 /// An unknown field is an error naming it (and the field it most likely
 /// meant): a misspelt field silently left at the paper's value would be a run
 /// the user did not ask for. So is a value of the wrong type, a field
-/// inherited from a prototype, or a value the core refuses.
-pub(crate) fn read_config(value: &JsValue) -> Result<Config, JsError> {
+/// inherited from a prototype, or a value the core refuses. The second value
+/// says whether the object chose the sensorimotor model (`sm_model` or
+/// `sensorimotor.model`): if not, the environment's default applies
+/// ([`babble::experiment::default_sm_model`]: `nn` on the playground).
+pub(crate) fn read_config(value: &JsValue) -> Result<(Config, bool), JsError> {
     if value.is_undefined() || value.is_null() {
-        return Ok(Config::default());
+        return Ok((Config::default(), false));
     }
     if !value.is_object() || value.is_function() || is_array(value).unwrap_or(true) {
         return Err(JsError::new(&format!(
@@ -373,6 +379,11 @@ pub(crate) fn read_config(value: &JsValue) -> Result<Config, JsError> {
     }
     let defaults = to_js(&Config::default())?;
     let value = plain(value, &defaults, "", 0)?;
+    let chose_model = gives(&value, "sm_model")
+        || Reflect::get(&value, &JsValue::from_str("sensorimotor"))
+            .ok()
+            .filter(|v| v.is_object())
+            .is_some_and(|v| gives(&v, "model"));
     let known = babble::explore::NESTED_KEYS;
     for key in Object::keys(value.unchecked_ref::<Object>())
         .iter()
@@ -437,5 +448,10 @@ pub(crate) fn read_config(value: &JsValue) -> Result<Config, JsError> {
         }
     })?;
     config.validate().map_err(js_err)?;
-    Ok(config)
+    Ok((config, chose_model))
+}
+
+/// `true` when the plain object `o` has the field `key`, neither undefined nor null.
+fn gives(o: &JsValue, key: &str) -> bool {
+    Reflect::get(o, &JsValue::from_str(key)).is_ok_and(|v| !v.is_undefined() && !v.is_null())
 }

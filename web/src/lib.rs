@@ -21,6 +21,7 @@
 #![deny(missing_docs)]
 
 mod input;
+mod modules;
 mod tables;
 mod views;
 
@@ -29,8 +30,11 @@ use std::rc::Rc;
 
 use babble::env::{AnyEnv, Environment};
 use babble::eval::raster::{self, Density};
-use babble::eval::{Coverage, Fig2Panel, Reachable, ReachableConfig, TestSet};
-use babble::experiment::{GoalReach, Schedule, Session, plan_run};
+use babble::eval::{Coverage, Fig2Panel, ModuleTest, Reachable, TestSet, module_test_sets};
+use babble::experiment::{
+    GoalReach, HEADLINE, Schedule, Session, apply_env_defaults, default_test_config, per_module,
+    plan_run,
+};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -73,9 +77,16 @@ const DEFAULT_EVAL_EVERY: usize = 10;
 /// nothing but the environment (a fixed seed, see `ReachableConfig`), and take
 /// 100,000 executions to estimate: made once per environment and page.
 struct EnvData {
+    /// The reachable set and test goals of the run's curve: all of S, or the
+    /// headline module's (the playground's toy).
     reachable: Reachable,
     test: TestSet,
     region: Vec<u8>,
+    /// The dimensions of S that `reachable` is on.
+    dims: Vec<usize>,
+    /// The controllable modules' test sets of an environment evaluated per
+    /// module (`babble run`'s: [`module_test_sets`]); empty otherwise.
+    tests: Vec<ModuleTest>,
 }
 
 thread_local! {
@@ -91,17 +102,29 @@ fn env_data(name: &str, env: &AnyEnv) -> Result<Rc<EnvData>, JsError> {
     }) {
         return Ok(d);
     }
-    let (reachable, test) =
-        Reachable::paper_test_set(env, &ReachableConfig::default()).map_err(js_err)?;
-    let mut area =
-        Density::new(env.sensory_bounds(), REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
-    area.add(reachable.points(), env.sensory_dim());
+    let config = default_test_config(env);
+    let (reachable, test, dims, tests) = if per_module(env) {
+        let tests = module_test_sets(env, &config).map_err(js_err)?;
+        let h = tests
+            .iter()
+            .find(|t| t.name == HEADLINE)
+            .ok_or_else(|| JsError::new("the environment has no `toy` module"))?;
+        (h.reachable.clone(), h.test.clone(), h.dims.clone(), tests)
+    } else {
+        let (r, t) = Reachable::paper_test_set(env, &config).map_err(js_err)?;
+        (r, t, (0..env.sensory_dim()).collect(), Vec::new())
+    };
+    let bounds: Vec<(f64, f64)> = dims.iter().map(|&d| env.sensory_bounds()[d]).collect();
+    let mut area = Density::new(&bounds, REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
+    area.add(reachable.points(), dims.len());
     let region =
         raster::region_rgba(&area.occupied(), REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
     let d = Rc::new(EnvData {
         reachable,
         test,
         region,
+        dims,
+        tests,
     });
     ENV_DATA.with(|c| c.borrow_mut().push((name.to_owned(), d.clone())));
     Ok(d)
@@ -140,6 +163,7 @@ struct Snapshot<'a> {
     error: Option<f64>,
     error_updates: Option<usize>,
     goal_reach: Option<GoalReach>,
+    module: Option<usize>,
 }
 
 /// The axis of one sensory dimension for displays: value = `center + scale · s`.
@@ -160,12 +184,14 @@ pub struct Lab {
     data: Rc<EnvData>,
     coverage: Coverage,
     density: Density,
+    /// What the playground's view reads beyond the session (`None` elsewhere).
+    log: Option<modules::ModuleLog>,
 }
 
 #[wasm_bindgen]
 impl Lab {
     /// `new Lab(env, config, seed, evalEvery?, updates?)`: `env` one of
-    /// [`Lab::envs`] (`"arm"` or `"vocal"`), `config` a (possibly partial)
+    /// [`Lab::envs`] (`"arm"`, `"vocal"` or `"playground"`), `config` a (possibly partial)
     /// configuration object or `undefined` (the paper's values), `seed` a whole
     /// number, `evalEvery` the learning curve's period in updates (default 10),
     /// `updates` the run's length: given, α is planned over it
@@ -188,7 +214,7 @@ impl Lab {
         init_panic_hook();
         let env = read_env(&env)?;
         let seed = read_seed(&seed)?;
-        let mut config = read_config(&config)?;
+        let (mut config, chose_model) = read_config(&config)?;
         let updates = if updates.is_undefined() || updates.is_null() {
             None
         } else {
@@ -215,6 +241,12 @@ impl Lab {
         };
         let schedule = Schedule::new(updates, every).map_err(js_err)?;
         let environment = make_env(&env)?;
+        // The environment's default model when the object chose none (the core's
+        // rule, as `babble run`'s: nn on the playground).
+        if !chose_model {
+            apply_env_defaults(&environment, &mut config);
+            config.validate().map_err(js_err)?;
+        }
         // What the page's memory cannot hold is refused before anything is allocated.
         config
             .clone()
@@ -225,14 +257,19 @@ impl Lab {
         let coverage = Coverage::new(&data.reachable);
         let density = Density::new(environment.sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS)
             .map_err(js_err)?;
-        let session = Session::new(
-            environment,
-            config,
-            seed,
-            &data.reachable,
-            data.test.clone(),
-            schedule,
-        )
+        let log = modules::ModuleLog::new(&environment);
+        let session = if data.tests.is_empty() {
+            Session::new(
+                environment,
+                config,
+                seed,
+                &data.reachable,
+                data.test.clone(),
+                schedule,
+            )
+        } else {
+            Session::per_module(environment, config, seed, &data.tests, HEADLINE, schedule)
+        }
         .map_err(js_err)?;
         Ok(Lab {
             env_name: env,
@@ -240,6 +277,7 @@ impl Lab {
             data,
             coverage,
             density,
+            log,
         })
     }
 
@@ -276,7 +314,7 @@ impl Lab {
             "give a whole number of iterations between 0 and 1000000 (call again for more)",
         )? as usize;
         let before = self.session.explorer().reached().len();
-        let evaluations = self.session.step(n).map_err(js_err)?;
+        let evaluations = self.advance(n)?;
         self.add_reached(before);
         Ok(evaluations as u32)
     }
@@ -286,7 +324,9 @@ impl Lab {
     #[wasm_bindgen(js_name = runUpdate)]
     pub fn run_update(&mut self) -> Result<u32, JsError> {
         let before = self.session.explorer().reached().len();
-        let evaluated = self.session.run_update().map_err(js_err)?.is_some();
+        let sm_step = self.session.explorer().config().sensorimotor.sm_step;
+        let left = sm_step - self.session.explorer().iteration() % sm_step;
+        let evaluated = self.advance(left)? > 0;
         self.add_reached(before);
         Ok(u32::from(evaluated))
     }
@@ -330,12 +370,13 @@ impl Lab {
     }
 
     /// `{env, strategy, iteration, updates, planned_updates, sm_step, goal,
-    /// reached, competence, coverage, error, error_updates, goal_reach}`: `goal` is the
+    /// reached, competence, coverage, error, error_updates, goal_reach, module}`: `goal` is the
     /// sensory part of (x, y) of the last iteration (the goal for SAGG, the
     /// prediction for ACTUATOR), `reached` its outcome s, `competence` its
     /// competence (`null` during the bootstrap); `coverage` the fraction of the
     /// reachable area reached; `error` the last [`Lab::evaluate`] (`null` before);
-    /// `goal_reach` as [`Lab::goal_reach`].
+    /// `goal_reach` as [`Lab::goal_reach`]; `module` the index of the last goal's
+    /// module (a modular strategy, [`Lab::scene`]'s order), `null` otherwise.
     pub fn snapshot(&self) -> Result<JsValue, JsError> {
         let explorer = self.session.explorer();
         let last = explorer.last();
@@ -356,6 +397,7 @@ impl Lab {
             error: error.map(|e| e.mean_error),
             error_updates: error.map(|e| e.updates),
             goal_reach: self.session.goal_reach(),
+            module: last.and_then(|l| l.module),
         })
     }
 
@@ -374,8 +416,36 @@ impl Lab {
     /// Adds the sensory points reached since `before` to the coverage and the density layer.
     fn add_reached(&mut self, before: usize) {
         let explorer = self.session.explorer();
+        let sd = explorer.env().sensory_dim();
         let new = &explorer.reached()[before..];
-        self.coverage.add(new);
-        self.density.add(new, explorer.env().sensory_dim());
+        if self.data.dims.len() == sd {
+            self.coverage.add(new);
+        } else {
+            // The coverage of the headline module's cells (the playground's toy).
+            let part: Vec<f64> = new
+                .chunks_exact(sd)
+                .flat_map(|s| self.data.dims.iter().map(move |&d| s[d]))
+                .collect();
+            self.coverage.add(&part);
+        }
+        self.density.add(new, sd);
+    }
+
+    /// `n` iterations of the session; on the playground one at a time, each
+    /// logged for its view (the run is the same however it is cut).
+    fn advance(&mut self, n: usize) -> Result<usize, JsError> {
+        let Some(log) = &mut self.log else {
+            return self.session.step(n).map_err(js_err);
+        };
+        let mut evaluations = 0;
+        for _ in 0..n {
+            let update = self.session.explorer().updates();
+            evaluations += self.session.step(1).map_err(js_err)?;
+            let explorer = self.session.explorer();
+            if let Some(step) = explorer.last() {
+                log.record(explorer.env(), update, step);
+            }
+        }
+        Ok(evaluations)
     }
 }

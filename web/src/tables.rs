@@ -13,7 +13,7 @@ use wasm_bindgen::prelude::*;
 use super::input::{is_array, plain, read_point, read_real, read_whole, shown};
 use super::{Lab, js_err, to_js};
 
-/// One row of [`Lab::strategies`].
+/// One row of [`Lab::strategies`] and [`Lab::modular_strategies`].
 #[derive(Serialize)]
 struct StrategyInfo {
     name: &'static str,
@@ -21,6 +21,21 @@ struct StrategyInfo {
     colour: &'static str,
     goal: bool,
     active: bool,
+    modular: bool,
+}
+
+fn strategy_rows(strategies: &[Strategy]) -> Vec<StrategyInfo> {
+    strategies
+        .iter()
+        .map(|&s| StrategyInfo {
+            name: s.name(),
+            label: s.paper_name(),
+            colour: s.colour(),
+            goal: s.is_goal(),
+            active: s.is_active(),
+            modular: s.is_modular(),
+        })
+        .collect()
 }
 
 /// One row of [`Lab::fields`].
@@ -86,34 +101,46 @@ impl Lab {
         to_js(&rows)
     }
 
-    /// The page's environments, the paper's two in the order of its
-    /// experiments (the first is the page's default): `[{name, label,
+    /// The page's environments, the core's [`AnyEnv::ALL`]: the paper's two in
+    /// the order of its experiments (the first is the page's default), then the
+    /// playground (`experiment` null: not in the paper): `[{name, label,
     /// experiment}]` (`name` as `new Lab` and the page's URL take it, `label`
-    /// for menus; the core's [`AnyEnv::ALL`] that have an experiment — the
-    /// playground is the command line's).
+    /// for menus).
     pub fn envs() -> Result<JsValue, JsError> {
-        let paper: Vec<_> = AnyEnv::ALL
-            .iter()
-            .filter(|e| e.experiment.is_some())
-            .collect();
-        to_js(&paper)
+        to_js(&AnyEnv::ALL)
+    }
+
+    /// The fields whose default depends on the environment `env`, with that
+    /// default: `{sm_model: "nn"}` on the playground (the core's
+    /// [`default_sm_model`](babble::experiment::default_sm_model), `babble
+    /// run`'s rule), `{}` on the paper's two. A configuration that does not
+    /// choose `sm_model` gets it from `new Lab`.
+    #[wasm_bindgen(js_name = envDefaults)]
+    pub fn env_defaults(
+        #[wasm_bindgen(unchecked_param_type = "string")] env: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let name = super::input::read_env(&env)?;
+        let env = AnyEnv::by_name(&name).map_err(js_err)?;
+        let mut out = std::collections::BTreeMap::new();
+        if let Some(m) = babble::experiment::default_sm_model(&env) {
+            out.insert("sm_model", m.name());
+        }
+        to_js(&out)
     }
 
     /// The four strategies of Table I, in the table's order:
-    /// `[{name, label, colour, goal, active}]` (`label` the paper's name,
-    /// `colour` the one every figure uses).
+    /// `[{name, label, colour, goal, active, modular}]` (`label` the paper's name,
+    /// `colour` the one every figure uses; `modular` false).
     pub fn strategies() -> Result<JsValue, JsError> {
-        let rows: Vec<StrategyInfo> = Strategy::ALL
-            .iter()
-            .map(|&s| StrategyInfo {
-                name: s.name(),
-                label: s.paper_name(),
-                colour: s.colour(),
-                goal: s.is_goal(),
-                active: s.is_active(),
-            })
-            .collect();
-        to_js(&rows)
+        to_js(&strategy_rows(&Strategy::ALL))
+    }
+
+    /// The two modular strategies (not in Table I: a module of S chosen by its
+    /// competence progress, then a goal in it; `docs/modules.md`), rows as
+    /// [`Lab::strategies`]' (`modular` true).
+    #[wasm_bindgen(js_name = modularStrategies)]
+    pub fn modular_strategies() -> Result<JsValue, JsError> {
+        to_js(&strategy_rows(&Strategy::MODULAR))
     }
 
     /// A fresh seed from the browser's entropy source, in [0, 2³¹) (for the

@@ -70,7 +70,8 @@ fn constructs_with_the_paper_defaults() {
         .iter()
         .map(|e| get(&e, "name").as_string().unwrap())
         .collect();
-    assert_eq!(names, ["arm", "vocal"]);
+    assert_eq!(names, ["arm", "vocal", "playground"]);
+    assert!(get(&envs.get(2), "experiment").is_null());
     assert_eq!(
         get(&envs.get(0), "label").as_string().as_deref(),
         Some("7-joint arm")
@@ -335,7 +336,138 @@ fn matches_the_native_run() {
         ))
         .unwrap();
         assert_eq!(curve, case["curve"], "{}: learning curve", case["name"]);
+        // The playground's curves per module, and its module choices as the core counts them
+        // (its windows of 100 updates are sums of the page's rows per update).
+        let to_json = |v: JsValue| -> serde_json::Value {
+            serde_json::from_str(&String::from(js_sys::JSON::stringify(&v).unwrap())).unwrap()
+        };
+        if let Some(want) = case.get("module_curves") {
+            let got = to_json(lab.module_curves(JsValue::UNDEFINED).unwrap());
+            assert_eq!(&got, want, "{}: module curves", case["name"]);
+        }
+        if let Some(want) = case.get("module_choices") {
+            let got = to_json(lab.module_choices(JsValue::UNDEFINED).unwrap());
+            let counts = got["counts"].as_array().unwrap();
+            let windows: Vec<Vec<u64>> = counts
+                .chunks(100)
+                .map(|w| {
+                    (0..4)
+                        .map(|k| w.iter().map(|r| r[k].as_u64().unwrap()).sum())
+                        .collect()
+                })
+                .collect();
+            assert_eq!(
+                serde_json::json!(windows),
+                *want,
+                "{}: module choices",
+                case["name"]
+            );
+        }
     }
+}
+
+/// The playground in the page's Lab: `babble run`'s default model (nn) unless the
+/// configuration chooses one, its scene, the arm's joints, the toy carried, the
+/// goals of each module and the refusals that name what to change.
+#[wasm_bindgen_test]
+fn the_playground_runs_with_its_defaults_and_its_views() {
+    let small = |extra: &[(&str, JsValue)]| {
+        let mut pairs = vec![
+            ("strategy", "modular-riac".into()),
+            ("sm_step", 50.into()),
+            ("planned_updates", 4.into()),
+        ];
+        pairs.extend_from_slice(extra);
+        obj(&pairs)
+    };
+    let model = |lab: &Lab| get(&get(&lab.config().unwrap(), "sensorimotor"), "model");
+    let mut lab = new_lab("playground", small(&[]), 3.0, None).unwrap();
+    assert_eq!(model(&lab).as_string().as_deref(), Some("nn"));
+    let chosen = new_lab(
+        "playground",
+        small(&[("sm_model", "wnn".into())]),
+        3.0,
+        None,
+    )
+    .unwrap();
+    assert_eq!(model(&chosen).as_string().as_deref(), Some("wnn"));
+    let arm = new_lab("arm", JsValue::UNDEFINED, 3.0, None).unwrap();
+    assert_eq!(model(&arm).as_string().as_deref(), Some("gmm"));
+    let defaults = Lab::env_defaults("playground".into()).unwrap();
+    assert_eq!(
+        get(&defaults, "sm_model").as_string().as_deref(),
+        Some("nn")
+    );
+    assert!(get(&Lab::env_defaults("arm".into()).unwrap(), "sm_model").is_undefined());
+    assert!(message(Lab::env_defaults("robot".into()).unwrap_err().into()).contains("playground"));
+    let modular = js_sys::Array::from(&Lab::modular_strategies().unwrap());
+    assert_eq!(modular.length(), 2);
+    assert_eq!(
+        get(&modular.get(1), "name").as_string().as_deref(),
+        Some("modular-riac")
+    );
+
+    let scene = lab.scene().unwrap();
+    let modules = js_sys::Array::from(&get(&scene, "modules"));
+    let names: Vec<String> = modules
+        .iter()
+        .map(|m| get(&m, "name").as_string().unwrap())
+        .collect();
+    assert_eq!(names, ["hand", "toy", "distractor-1", "distractor-2"]);
+    assert_eq!(get(&scene, "headline").as_string().as_deref(), Some("toy"));
+    assert!(arm.scene().unwrap().is_null());
+    assert!(arm.module_choices(JsValue::UNDEFINED).unwrap().is_null());
+    assert_eq!(lab.joints().unwrap().length(), 16, "the base and 7 joints");
+
+    lab.step(JsValue::from(400)).unwrap();
+    let snap = lab.snapshot().unwrap();
+    assert_eq!(
+        get(&snap, "reached")
+            .dyn_into::<js_sys::Array>()
+            .unwrap()
+            .length(),
+        8
+    );
+    let k = get(&snap, "module")
+        .as_f64()
+        .expect("a modular step names its module");
+    assert!((0.0..4.0).contains(&k));
+    let goals = lab.module_goals().to_vec();
+    assert!(!goals.is_empty() && goals.len() % 3 == 0);
+    for g in goals.chunks(3) {
+        assert!((0.0..4.0).contains(&g[2]) && g[0].is_finite() && g[1].is_finite());
+    }
+    let choices = lab.module_choices(JsValue::UNDEFINED).unwrap();
+    let rows = js_sys::Array::from(&get(&choices, "counts"));
+    let chosen: f64 = rows
+        .iter()
+        .flat_map(|r| js_sys::Array::from(&r).iter().collect::<Vec<_>>())
+        .map(|v| v.as_f64().unwrap())
+        .sum();
+    // Every iteration after the bootstrap chose a module.
+    let bootstrap = 400.0 - chosen;
+    assert!(
+        (0.0..=50.0).contains(&bootstrap),
+        "{bootstrap} iterations without a module"
+    );
+    let later = lab.module_choices(JsValue::from(2)).unwrap();
+    assert_eq!(get(&later, "from").as_f64(), Some(2.0));
+    // The toy carried: as many positions as the count, each in the arm's reach.
+    let carried = lab.carried(JsValue::UNDEFINED).unwrap().to_vec();
+    assert_eq!(carried.len() as f64, 2.0 * lab.carried_count());
+    assert!(carried.iter().all(|v| v.abs() < 1.2));
+    assert_eq!(
+        lab.carried(JsValue::from(1e9)).unwrap().length(),
+        0,
+        "past the end: nothing"
+    );
+    let curves = lab.module_curves(JsValue::UNDEFINED).unwrap();
+    let errors = js_sys::Array::from(&get(&curves, "mean_error"));
+    assert_eq!(errors.length(), 2, "the hand and the toy");
+    assert!(message(lab.carried(JsValue::from(-1)).unwrap_err().into()).contains("`positions`"));
+    assert!(
+        construct_err("playground", obj(&[("sm_model", "cnn".into())]), 1.0).contains("sm_model")
+    );
 }
 
 /// A run given its length plans α over it (the core's `plan_run`): the same

@@ -7,7 +7,9 @@
 
 use babble::env::AnyEnv;
 use babble::eval::{Reachable, ReachableConfig};
-use babble::experiment::{Schedule, Session};
+use babble::experiment::{
+    Schedule, Session, apply_env_defaults, default_test_config, per_module, session, test_set,
+};
 use babble::explore::Config;
 use serde_json::{Value, json};
 
@@ -55,6 +57,24 @@ fn cases() -> Vec<Value> {
         config["sm_model"] = json!(model);
         cases.push(json!({"name": name, "env": env, "seed": seed, "iterations": iterations, "eval_every": 2, "config": config}));
     }
+    // The playground (docs/modules.md): evaluated per module, its sensorimotor model the
+    // environment's default (nn) as no case chooses one; the first case's length and
+    // evaluation period are the page's (evaluated every 10 updates, planned_updates = 20),
+    // so that the end-to-end test compares the page's curves with it too.
+    for (name, strategy, seed, iterations, every) in [
+        (
+            "playground-modular-riac",
+            "modular-riac",
+            13u64,
+            1000u32,
+            10u32,
+        ),
+        ("playground-sagg-random", "sagg-random", 14, 300, 2),
+    ] {
+        let mut config = small.clone();
+        config["strategy"] = json!(strategy);
+        cases.push(json!({"name": name, "env": "playground", "seed": seed, "iterations": iterations, "eval_every": every, "config": config}));
+    }
     cases
 }
 
@@ -62,14 +82,27 @@ fn cases() -> Vec<Value> {
 /// configuration and the paper's test set, one `Session` evaluated every
 /// `eval_every` updates over `planned_updates` (as `babble run --updates
 /// planned_updates --eval-every eval_every`), stepped `iterations` times.
+/// On the playground, as `babble run --env playground`: the environment's default
+/// model when the case chooses none, the test sets and the session per module
+/// (the core's `experiment::{apply_env_defaults, test_set, session}`).
 pub fn compute(case: &Value) -> Value {
     let env = AnyEnv::by_name(case["env"].as_str().unwrap()).unwrap();
     let seed = case["seed"].as_u64().unwrap();
-    let config: Config = serde_json::from_value(case["config"].clone()).unwrap();
-    let (reachable, test) = Reachable::paper_test_set(&env, &ReachableConfig::default()).unwrap();
+    let mut config: Config = serde_json::from_value(case["config"].clone()).unwrap();
     let every = case["eval_every"].as_u64().unwrap() as usize;
     let schedule = Schedule::new(config.sensorimotor.planned_updates, every).unwrap();
-    let mut run = Session::new(env, config, seed, &reachable, test, schedule).unwrap();
+    let mut run = if per_module(&env) {
+        if case["config"].get("sm_model").is_none() {
+            apply_env_defaults(&env, &mut config);
+        }
+        let test_config = default_test_config(&env);
+        let (reachable, test) = test_set(&env, &test_config).unwrap();
+        session(env, config, seed, &reachable, &test, &test_config, schedule).unwrap()
+    } else {
+        let (reachable, test) =
+            Reachable::paper_test_set(&env, &ReachableConfig::default()).unwrap();
+        Session::new(env, config, seed, &reachable, test, schedule).unwrap()
+    };
     run.step(case["iterations"].as_u64().unwrap() as usize)
         .unwrap();
     let reached = run.explorer().reached();
@@ -81,6 +114,12 @@ pub fn compute(case: &Value) -> Value {
     out["reached_sum"] = json!(sum);
     out["curve"] =
         json!({"updates": c.updates, "mean_error": c.mean_error, "coverage": c.coverage});
+    if let Some(mc) = run.module_curves() {
+        out["module_curves"] = json!({"names": mc.names, "headline": mc.headline, "updates": c.updates, "mean_error": mc.mean_error, "coverage": mc.coverage});
+    }
+    if let Some(m) = run.explorer().modules() {
+        out["module_choices"] = json!(m.shares().choices);
+    }
     out
 }
 

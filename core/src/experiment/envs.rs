@@ -38,6 +38,23 @@ pub fn default_sm_model(env: &AnyEnv) -> Option<SmModelKind> {
     matches!(env, AnyEnv::Playground(_)).then_some(SmModelKind::Nn)
 }
 
+/// The test sets' configuration of a run of `env` when none is given: the
+/// paper's ([`ReachableConfig::default`]: 50 bins per dimension) on the paper's
+/// two; 100 bins on the playground, whose toy reaches 23 cells of a 50 × 50 grid,
+/// fewer than the 30 test goals (the study's `--test-bins 100`, `docs/modules.md`;
+/// the page's runs and the determinism fixture use it).
+#[must_use]
+pub fn default_test_config(env: &AnyEnv) -> ReachableConfig {
+    let paper = ReachableConfig::default();
+    match env {
+        AnyEnv::Playground(_) => ReachableConfig {
+            bins: 2 * paper.bins,
+            ..paper
+        },
+        _ => paper,
+    }
+}
+
 /// Puts `env`'s default sensorimotor model ([`default_sm_model`]) into
 /// `config`; for a front end to call only when no model was chosen.
 pub fn apply_env_defaults(env: &AnyEnv, config: &mut Config) {

@@ -33,7 +33,10 @@ use crate::eval::{
 use crate::explore::{Config, Explorer, Strategy};
 
 mod envs;
-pub use envs::{HEADLINE, apply_env_defaults, default_sm_model, per_module, session, test_set};
+pub use envs::{
+    HEADLINE, apply_env_defaults, default_sm_model, default_test_config, per_module, session,
+    test_set,
+};
 
 /// The seed of a run's evaluator: `seed ^ 0xE7A1_0000_0000_0000`.
 #[must_use]
