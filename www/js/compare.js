@@ -409,6 +409,8 @@ export function precomputedComparison(env) {
   return committed.get(env);
 }
 
+/** The environments with a committed comparison (docs/compare-ENV.json, web/bundle.mjs inlines them). */
+const PRECOMPUTED_ENVS = ['arm', 'vocal'];
 let shownEnv = null;
 /** Draws the committed comparison of the current environment (fetched once, drawn at once). */
 function drawPrecomputed() {
@@ -433,6 +435,12 @@ function drawPrecomputed() {
   if (shownEnv === env) return;
   shownEnv = env;
   drawCurves($('compare-pre'), [], { xmax: 500 });
+  if (!PRECOMPUTED_ENVS.includes(env)) {
+    // Nothing to fetch: the playground's study is docs/modules.md's (40 updates, 20 seeds).
+    $('compare-pre-title').textContent = `precomputed: none for the ${env} (its study: docs/modules.md)`;
+    fillTable($('c-pre-table'), '', []);
+    return;
+  }
   precomputedComparison(env).then((d) => {
     state.compare.precomputed = d;
     if (state.settings.env === env) drawPrecomputed();

@@ -159,8 +159,24 @@ function label(ctx, rec, text, x, y, o) {
   rec.push({ text, px: o.px, color: o.color, bg: o.bg, x0: x + box[0], y0: y + box[1], x1: x + box[2], y1: y + box[3], role: o.role || 'text' });
 }
 
+/** A line plot's text size `{px, u}` on w × h, and its `draw(ctx, rec, text, x, y, o)` (for js/playground.js). */
+export const plotLabel = {
+  size(w, h) {
+    const px = curveTextPx(w, h);
+    return { px, u: px / 12 };
+  },
+  draw: label,
+};
+
+/** A fresh record of the text a canvas draws (read by the tests through plotTexts). */
+export function recordTexts(canvas) {
+  const rec = [];
+  textDrawn.set(canvas, rec);
+  return rec;
+}
+
 /** Lays legend items out in rows of at most `maxWidth`; each item gets its x and row. */
-function legendLayout(ctx, items, maxWidth, px, u) {
+export function legendLayout(ctx, items, maxWidth, px, u) {
   ctx.save();
   ctx.font = `${px}px system-ui, sans-serif`;
   const rows = [];
@@ -183,7 +199,7 @@ function legendLayout(ctx, items, maxWidth, px, u) {
 }
 
 /** Draws a legend's rows from (x, y) on a background `bg` (outside the data). */
-function drawLegend(ctx, rec, rows, x, y, px, u, fg, bg) {
+export function drawLegend(ctx, rec, rows, x, y, px, u, fg, bg) {
   const lineH = px + 8 * u;
   rows.forEach((row, r) => {
     const cy = y + r * lineH + lineH / 2;
@@ -202,6 +218,12 @@ function drawLegend(ctx, rec, rows, x, y, px, u, fg, bg) {
         ctx.beginPath();
         ctx.moveTo(mx, cy);
         ctx.lineTo(mx + it.mark, cy);
+        ctx.stroke();
+      } else if (it.kind === 'ring') {
+        ctx.strokeStyle = it.color;
+        ctx.lineWidth = 2 * u;
+        ctx.beginPath();
+        ctx.arc(mx + 7 * u, cy, 5 * u, 0, 2 * Math.PI);
         ctx.stroke();
       } else if (it.kind === 'square') {
         ctx.strokeStyle = it.color;
@@ -333,21 +355,24 @@ export const REACHABLE_EDGE = '#96b4e6';
  * What drawView draws for a run: its last snapshot `snap`, the layers its runner sent `c`
  * and its strategy's row of Table I `info`.
  */
-export function viewData(snap, c, info) {
+export function viewData(snap, c, info, overlay = null) {
+  const plane = snap.env === 'arm' || snap.env === 'playground';
   return {
+    overlay,
     env: snap.env,
     bounds: c.bounds,
     sensoryBounds: c.sensoryBounds,
     axes: c.axes,
     density: c.density,
     interest: snap.updates > 0 ? c.interest : null,
-    reachable: snap.env === 'vocal' ? c.reachable : null,
+    // The reachable area: the vocal tract's; on the playground the toy's (where it can be carried).
+    reachable: snap.env === 'vocal' || snap.env === 'playground' ? c.reachable : null,
     ellipses: snap.env === 'vocal' ? c.ellipses : null,
-    joints: snap.env === 'arm' ? c.joints : null,
+    joints: plane ? c.joints : null,
     // S((x, y)) of the last iteration: the goal (goal babbling) or the forward prediction (an
     // active motor strategy); nothing during the bootstrap (competence null) or for a random
-    // motor strategy, which predicts nothing.
-    goal: snap.goal && snap.competence !== null && (info.goal || info.active) ? snap.goal : null,
+    // motor strategy, which predicts nothing. The playground's goals are its overlay's.
+    goal: snap.goal && snap.competence !== null && (info.goal || info.active) && !overlay ? snap.goal : null,
     goalLabel: info.goal ? 'current goal' : 'prediction of s',
     reached: snap.reached,
     testGoals: c.testGoals,
@@ -371,15 +396,16 @@ export function drawView(canvas, d) {
   ctx.fillRect(0, 0, w, h);
   const heat = d.interest ? heatShape(d.interest) : null;
   const testColour = projectorMode ? TEST_GOAL_BRIGHT : TEST_GOAL_COLOR;
-  const items = [{ kind: 'swatch', color: '#ffffff', label: 'reached points' }];
+  const items = [{ kind: 'swatch', color: '#ffffff', label: d.env === 'playground' ? 'hand positions reached' : 'reached points' }];
   if (d.goal) items.push({ kind: 'swatch', color: '#3cff8f', label: d.goalLabel || 'goal' });
   if (d.ellipses && d.ellipses.length) items.push({ kind: 'line', color: '#ffd23f', label: 'mixture, 1 σ' });
-  if (d.reachable) items.push({ kind: 'line', color: REACHABLE_EDGE, label: 'reachable area' });
+  if (d.reachable) items.push({ kind: 'line', color: REACHABLE_EDGE, label: d.env === 'playground' ? 'where the toy can be carried' : 'reachable area' });
+  if (d.overlay) items.push(...d.overlay.items);
   if (heat && heat.focusArea !== null) {
     items.push({ kind: 'bar', label: `recent goals: 1× to ${HEAT_MAX_RATIO}× uniform` });
     if (heat.lines) items.push({ kind: 'dash', color: '#ffffff', label: `half of them: ${Math.round(100 * heat.focusArea)} % of the chart` });
   }
-  if (d.testGoals && d.testGoals.length) items.push({ kind: 'square', color: testColour, label: 'test goals' });
+  if (d.testGoals && d.testGoals.length) items.push({ kind: 'square', color: testColour, label: d.env === 'playground' ? 'test goals (toy)' : 'test goals' });
   const base = { l: 54 * u, r: 12 * u, t: 10 * u, b: 14 * u + 2 * px };
   // The legend out of the data: in a column at the right when the canvas is wide enough
   // (an embedded frame), else in rows below the axes, else (a small frame) collapsed.
@@ -470,6 +496,7 @@ export function drawView(canvas, d) {
       label(ctx, rec, `/${v}/`, x, y - 12 * u, { px: 1.25 * px, weight: 600, color: '#6fd3ff', bg: '#000000', halo: 3 * u, align: 'center', baseline: 'middle', role: 'data' });
     }
   }
+  if (d.overlay) d.overlay.draw(ctx, (s0, s1) => apply(g.m, s0, s1), u, d.bounds);
   if (d.joints && d.joints.length >= 4) {
     ctx.lineCap = 'round';
     ctx.lineJoin = 'round';

@@ -4,10 +4,11 @@
 import { $ } from './dom.js';
 import { state, strategyInfo } from './state.js';
 import { curvesSvg } from './draw.js';
+import { sharesSvg } from './playground.js';
 import { SvgContext } from './svg.js';
 
 /** The environments as a slide names them. */
-const ENV_NAMES = { arm: '7-joint arm', vocal: 'vocal tract' };
+const ENV_NAMES = { arm: '7-joint arm', vocal: 'vocal tract', playground: 'playground' };
 
 /** The embed snippet's frame, CSS px (16:9, the size of a slide's half). */
 export const EMBED_SIZE = { width: 800, height: 450 };
@@ -41,6 +42,8 @@ function results() {
     config: run.config,
     snapshot: run.snap,
     learning_curve: run.curve.updates.map((u, i) => ({ updates: u, control_error: run.curve.errors[i] })),
+    // The playground: each controllable module's errors at the curve's evaluations, the goals per module and update.
+    playground: run.playground.scene ? { module_curves: run.playground.curves, module_choices: run.playground.choices } : undefined,
     comparison: compare.result ? { job: compare.result.job, runs: compare.result.runs } : null,
     url: location.href,
   };
@@ -95,6 +98,7 @@ export const PLOTS = [
   { key: 'view', label: 'the view', canvas: 'view', svg: false },
   { key: 'side', label: 'the area function (vocal tract)', canvas: 'side', svg: false },
   { key: 'curve', label: 'the learning curve', canvas: 'curve', svg: true },
+  { key: 'shares', label: 'the goals per module (playground)', canvas: 'shares', svg: true },
   { key: 'compare', label: 'the comparison', canvas: 'compare-plot', svg: true },
   { key: 'precomputed', label: 'the precomputed comparison', canvas: 'compare-pre', svg: true },
   { key: 'fig2', label: 'the Fig. 2 strip (arm)', svg: true },
@@ -112,6 +116,7 @@ function plotName(key) {
     return d ? `babble-${d.env}-compare-precomputed-seeds${d.seeds[0]}-${d.seeds[d.seeds.length - 1]}-${d.updates}updates` : null;
   }
   if (key === 'side' && state.settings.env !== 'vocal') return null;
+  if (key === 'shares' && !state.run.playground.choices) return null;
   return `${baseName()}-${key}`;
 }
 
@@ -185,7 +190,7 @@ function exportPlot(key, svg) {
   }
   const canvas = $(plot.canvas);
   if (svg) {
-    const text = plot.svg ? curvesSvg(canvas, title) : null;
+    const text = plot.svg ? (plot.key === 'shares' ? sharesSvg : curvesSvg)(canvas, title) : null;
     if (!text) {
       $('export-status').textContent = `${plot.label}: no SVG (a raster plot: use PNG)`;
       return;

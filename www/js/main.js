@@ -5,7 +5,7 @@
 // itself: validating the parameters as they are typed, the tables of strategies and
 // fields, the seeds. Everything the page knows is in one object, js/state.js.
 import { loadBabble, makeWorker } from './wasm.js';
-import { state, freshRun, setWasm, commonFields, strategyInfo, strategyExplanation, EVAL_EVERY } from './state.js';
+import { state, freshRun, setWasm, commonFields, strategyInfo, strategyExplanation, defaultsFor, EVAL_EVERY } from './state.js';
 import { readUrlState, writeUrlState, acceptUrlParams, showRefused } from './url.js';
 import { buildParamInputs, fillParamInputs, readParamInputs, markParamInputs } from './params.js';
 import { $, showError, errorMessage } from './dom.js';
@@ -17,6 +17,7 @@ import { PRESETS, presetNamed, presetOf } from './presets.js';
 import { PLANS, startCompare, cancelCompare, drawCompare } from './compare.js';
 import { installExport, embedInfo } from './export.js';
 import { startCuriosity, closeCuriosity, installCuriosity, redrawCuriosity } from './curiosity.js';
+import { playgroundOverlay, playgroundSeries, drawShares, startPlayground, takePlaygroundView, PLANE_AXES } from './playground.js';
 
 /**
  * @typedef {import('./state.js').Lab} Lab
@@ -26,6 +27,7 @@ import { startCuriosity, closeCuriosity, installCuriosity, redrawCuriosity } fro
 const MAX_AREA_CM2 = 10; // the widest section the area-function view shows at full width
 const CAPTIONS = {
   arm: 'Hand positions reached (white density), where the agent chose its recent goals (heat: from 1× to 8× as many as uniform goals; dashed: the region holding half of them), current goal (green cross), the test goals the error is measured at (violet squares) and arm.',
+  playground: 'The playground: the arm (red) and its hand positions reached (white), the toy (orange ring; its start dashed) and where the hand carried it (pale orange), the random-walking ball (yellow) and the still one (green), the goals of each module in its colour, the toy’s test goals (violet squares) and where the toy can be carried (blue-grey outline).',
   vocal: 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), where the agent chose its recent goals (heat, dashed: half of them), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue), the test goals the error is measured at (violet squares). Click the chart to hear what the agent says there.',
 };
 
@@ -123,7 +125,7 @@ function readUntil() {
 }
 
 function writeUrl() {
-  return writeUrlState(state.settings, state.wasm.fields, state.wasm.defaults);
+  return writeUrlState(state.settings, state.wasm.fields, defaultsFor(state.settings.env));
 }
 
 /**
@@ -142,7 +144,7 @@ function reset() {
   if (seed === null || speed === null || until === undefined) return false;
   const settings = Object.assign({}, state.settings, { strategy: $('strategy').value, seed, speed, until, params });
   // The preset holds while the settings are still its own.
-  settings.preset = presetOf(settings.preset, settings, state.wasm.defaults);
+  settings.preset = presetOf(settings.preset, settings, defaultsFor(settings.env));
   const lab = tryLab(settings);
   if (!lab) return false;
   lab.free();
@@ -186,6 +188,7 @@ function startRun(config) {
   drawCurve(true);
   drawCompare(); // the committed comparison of this environment
   $('fig2-grid').replaceChildren(); // the previous run's panels
+  $('shares-panel').hidden = true; // until a modular run on the playground sends its first goals
   showFig2(); // the toggle waits for the runner
   const worker = makeWorker('runner');
   run.runner = worker;
@@ -215,6 +218,7 @@ function onRunnerMessage(m) {
     const run = state.run;
     run.config = m.config;
     Object.assign(run.fig2, { available: m.fig2, every: m.fig2Every, max: m.fig2Max });
+    startPlayground(run.playground, m.scene);
     showFig2();
   }
   else if (m.type === 'articulation') audioOnArticulation(m);
@@ -238,6 +242,7 @@ function onView(v) {
     run.curve.errors.push(error);
     run.nextEval = (Math.floor(updates / EVAL_EVERY) + 1) * EVAL_EVERY;
   }
+  takePlaygroundView(run.playground, v);
   run.snap = v.snap;
   run.stats = v.stats;
   audioOnView(v);
@@ -281,7 +286,7 @@ function setPlaying(on) {
 function setUntil(until) {
   state.settings.until = until;
   $('until').value = until ? String(until) : '';
-  state.settings.preset = presetOf(state.settings.preset, state.settings, state.wasm.defaults);
+  state.settings.preset = presetOf(state.settings.preset, state.settings, defaultsFor(state.settings.env));
   command({ type: 'stopAt', updates: until || 0 });
   writeUrl();
   showPresets();
@@ -344,10 +349,13 @@ function toggleFig2() {
 function drawCurve(force) {
   const run = state.run;
   const info = strategyInfo(run.snap ? run.snap.strategy : state.settings.strategy);
-  const key = `${run.curve.updates.length}/${info.name}/${run.nextEval}`;
+  const key = `${run.curve.updates.length}/${info.name}/${run.nextEval}/${run.env}`;
   if (!force && key === state.view.curveKey) return;
   state.view.curveKey = key;
-  drawCurves($('curve'), [{ label: info.label, color: info.colour, x: run.curve.updates, y: run.curve.errors }], { xmax: run.nextEval });
+  const series = run.env === 'playground'
+    ? playgroundSeries(run.curve, run.playground.curves, info)
+    : [{ label: info.label, color: info.colour, x: run.curve.updates, y: run.curve.errors }];
+  drawCurves($('curve'), series, { xmax: run.nextEval });
 }
 
 /** Draws the last view received (nothing before the run's first view). */
@@ -357,8 +365,14 @@ function render() {
   const snap = run.snap;
   const c = run.layers;
   if (!snap || !c.bounds) return;
-  drawView($('view'), viewData(snap, c, strategyInfo(snap.strategy)));
+  const info = strategyInfo(snap.strategy);
+  const pg = snap.env === 'playground' ? run.playground : null;
+  const d = viewData(snap, c, info, pg ? playgroundOverlay(snap, pg, info) : null);
+  if (pg) d.axes = PLANE_AXES;
+  drawView($('view'), d);
   if (snap.env === 'vocal') drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
+  $('shares-panel').hidden = !(pg && pg.choices);
+  if (pg && pg.choices) drawShares($('shares'), pg.choices, run.nextEval);
   drawCurve(false);
 }
 
@@ -437,6 +451,10 @@ function showEnvTabs(env) {
 }
 
 function setEnv(env) {
+  // A field left at the environment's default takes the new one's (nn on the playground, gmm elsewhere).
+  const [from, to] = [defaultsFor(state.settings.env), defaultsFor(env)];
+  for (const f of commonFields()) if (state.settings.params[f.key] === from[f.key]) state.settings.params[f.key] = to[f.key];
+  fillParamInputs(commonFields(), state.settings.params);
   state.settings.env = env;
   state.settings.preset = null;
   showEnvTabs(env);
@@ -464,7 +482,7 @@ function showPresets() {
  */
 function applyPreset(p, start) {
   setPlaying(false);
-  const defaults = state.wasm.defaults;
+  const defaults = defaultsFor(p.env);
   state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, p.params && f.key in p.params ? p.params[f.key] : defaults[f.key]]));
   fillParamInputs(commonFields(), state.settings.params);
   if (!p.curiosity) closeCuriosity();
@@ -606,13 +624,13 @@ function wire() {
   installCuriosity(() => curiosityJob('goals'));
   $('params-paper').addEventListener('click', () => {
     // Section IV as written: the defaults, with the paper's interest model.
-    state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, f.key === 'interest_model' ? 'paper' : state.wasm.defaults[f.key]]));
+    state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, f.key === 'interest_model' ? 'paper' : defaultsFor(state.settings.env)[f.key]]));
     fillParamInputs(commonFields(), state.settings.params);
     reset();
   });
   $('params-default').addEventListener('click', () => {
     // The defaults: the common fields in the form, the others (from a link) dropped.
-    state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, state.wasm.defaults[f.key]]));
+    state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, defaultsFor(state.settings.env)[f.key]]));
     fillParamInputs(commonFields(), state.settings.params);
     reset();
   });
@@ -647,7 +665,8 @@ function originNote(f) {
   const span = document.createElement('span');
   span.className = 'field-origin';
   const m = /\[paper: ([^;\]]+)/.exec(f.help);
-  if (f.key === 'interest_model') span.textContent = `default ${f.default}: babble's (Section IV + 20 % uniform goals + the reach gate); paper = Section IV as written`;
+  if (f.key === 'sm_model') span.textContent = `default ${f.default}: the paper's; nn on the playground (babble's, as babble run: the mixture does not learn it)`;
+  else if (f.key === 'interest_model') span.textContent = `default ${f.default}: babble's (Section IV + 20 % uniform goals + the reach gate); paper = Section IV as written`;
   else if (f.key === 'choice_scale') span.textContent = 'default 1: the paper\'s box (the scale is a study factor of babble\'s; for the motor strategies it widens the motor box, see above)';
   else if (m && m[1].trim() === String(f.default)) span.textContent = `default ${f.default}: the paper's`;
   else if (m) span.textContent = `default ${f.default}: babble's (the paper: ${m[1].trim()})`;
@@ -657,11 +676,16 @@ function originNote(f) {
 /** The controls the core's tables make: the strategies' options (each with its one-line explanation) and the Advanced fold's rows. */
 function buildControls() {
   const select = $('strategy');
-  select.replaceChildren(...state.wasm.strategies.map((s) => {
+  const option = (s) => {
     const o = new Option(s.label, s.name);
     o.title = strategyExplanation(s);
     return o;
-  }));
+  };
+  // Table I, then the modular strategies (not in the paper: docs/modules.md) in a group of their own.
+  const modular = document.createElement('optgroup');
+  modular.label = 'by modules (the playground)';
+  modular.append(...state.wasm.modular.map(option));
+  select.replaceChildren(...state.wasm.strategies.map(option), modular);
   // The environment tabs, from the core's list, before the tabs bar's other buttons.
   document.querySelector('.tabs').prepend(...state.wasm.envs.map((e) => {
     const b = document.createElement('button');
@@ -681,16 +705,18 @@ async function main() {
   const { Lab, module } = await loadBabble();
   setWasm(Lab, module);
   buildControls();
-  const { fields, defaults, strategies, envs, defaultStrategy } = state.wasm;
-  const url = readUrlState(location.search, { envs: envNames(), strategies: strategies.map((s) => s.name), fields, presets: PRESETS.map((p) => p.key) });
+  const { fields, strategies, envs, defaultStrategy } = state.wasm;
+  const url = readUrlState(location.search, { envs: envNames(), strategies: [...strategies, ...state.wasm.modular].map((s) => s.name), fields, presets: PRESETS.map((p) => p.key) });
   if (url.embed) document.body.classList.add('embed');
   // Every common field (the URL's value or the paper's), and the other fields the URL gives;
   // what the page or the core refuses keeps its default, and the run starts with the rest.
   // A preset gives what the URL does not say.
   const preset = presetNamed(url.preset);
+  const env = url.env || (preset ? preset.env : envs[0].name);
+  const defaults = defaultsFor(env); // the paper's, but the environment's own (nn on the playground)
   const params = Object.assign(Object.fromEntries(commonFields().map((f) => [f.key, defaults[f.key]])), preset ? preset.params : {}, url.params);
   const run = {
-    env: url.env || (preset ? preset.env : envs[0].name),
+    env,
     strategy: url.strategy || (preset ? preset.strategy : defaultStrategy),
     seed: url.seed !== null ? url.seed : Lab.randomSeed(),
   };

@@ -120,6 +120,21 @@ export const PRESETS = [
     note: 'Does curiosity help when most goals are out of reach? SAGG-RIAC and SAGG-RANDOM on the vocal tract with a goal box four times wider, where 96 % of uniform goals cannot be reached. '
       + 'Look at the share of reachable goals: the random agent wastes almost all of its goals, the curious one finds the reachable sounds, and the table shows the larger difference.',
   },
+  {
+    key: 'distractors',
+    label: 'Curiosity and distractors',
+    place: 'tabs',
+    title: 'Not in the paper: the arm in a playground with a toy and two distractors, choosing which object to set goals for by its progress (MODULAR-RIAC, docs/modules.md)',
+    env: 'playground',
+    strategy: 'modular-riac',
+    also: ['modular-random'],
+    updates: 40,
+    speed: 1000,
+    fig2: false,
+    compare: null,
+    note: 'Curiosity and distractors (not in the paper): the arm picks which object to set itself a goal for — its hand, a toy it can carry, a ball that wanders at random, a ball that never moves — by how fast its success on it changes (MODULAR-RIAC), for 40 updates. '
+      + 'Look at the goals per module below the learning curve: in babble’s runs (20 seeds) the wandering ball gets a third of the goals, more than any other object, because its random success looks like progress (the “noisy TV”), and the still ball is left only a little (23 % against a fair 25 %); pick MODULAR-RANDOM in the Strategy menu for the even quarters.',
+  },
 ];
 
 /**

@@ -35,6 +35,12 @@
 // ends one), FIG2_MAX_PANELS at most per run, and sends them with the next view.
 // Capturing only reads the Lab: the run is the same with or without it.
 //
+// The playground. Its scene (Lab.scene) comes with 'started'; each evaluation brings the
+// controllable modules' errors too (Lab.moduleCurves); each view the goals per module of the
+// updates since the last one (Lab.moduleChoices: the row of the update in progress again),
+// the toy's new carried positions (Lab.carried) and, with the model layers, the goals of each
+// module's interest window (Lab.moduleGoals).
+//
 // Run length. While playing, the run stops at `stopAt` updates (0: never): the
 // iterations past it are dropped and the worker pauses itself; Step goes on past it.
 //
@@ -43,8 +49,9 @@
 // { type: 'stopAt', updates, seq }, { type: 'view' }, { type: 'infer', id, s: [s0, s1] } (the articulation
 // the agent would use for s). Out: { type: 'articulation', id, result: {m, s} | null, error? },
 // { type: 'started', seq, config, fig2 (the run captures
-// Fig. 2 panels), fig2Every, fig2Max },
-// { type: 'view', seq, idle, snap, evals: [[updates, error], …], stats, density?,
+// Fig. 2 panels), fig2Every, fig2Max, scene (the playground's, or null) },
+// { type: 'view', seq, idle, snap, evals: [[updates, error, module errors | null], …], stats, density?,
+// carried? (new [x, y, …]), choices? ({names, from, counts}), moduleGoals? ([x, y, k, …]),
 // joints?, area?, motor? (the last articulation), interest? ({values, w, h}: the heat map's values, Lab.interestHeatmap), ellipses?, reachable?, bounds?, sensoryBounds?, axes?,
 // fig2?: [{ from, to, interest: {rgba, w, h, bounds}, density: {rgba, w, h, bounds} }, …] },
 // { type: 'failed', message, starting }. `seq` is the last command seen, so
@@ -79,6 +86,10 @@ const run = {
   sentUpdates: -1,
   modelAt: 0,
   evals: [],
+  // the playground
+  playground: false,
+  carriedSent: 0, // carried positions sent
+  choicesFrom: 0, // the first update row of Lab.moduleChoices to send next
   // Fig. 2 panels
   fig2: false, // this run captures them (the arm, choice space S)
   fig2Last: 0, // the updates of the last capture
@@ -119,7 +130,8 @@ function fail(e) {
 /** Queues the curve's new evaluations for the next view. */
 function collectEvaluations() {
   const c = run.lab.curve(run.curveSent);
-  for (let i = 0; i < c.updates.length; i++) run.evals.push([c.updates[i], c.mean_error[i]]);
+  const m = run.playground ? run.lab.moduleCurves(run.curveSent) : null;
+  for (let i = 0; i < c.updates.length; i++) run.evals.push([c.updates[i], c.mean_error[i], m ? m.mean_error.map((e) => e[i]) : null]);
   run.curveSent += c.updates.length;
 }
 
@@ -201,6 +213,15 @@ function sendView() {
       view.joints = transferable(lab.joints(), transfer);
       view.area = transferable(lab.areaFunction(), transfer);
       view.motor = transferable(lab.motor(), transfer);
+      if (run.playground) {
+        view.carried = transferable(lab.carried(run.carriedSent), transfer);
+        run.carriedSent += view.carried.length / 2;
+        const choices = lab.moduleChoices(run.choicesFrom);
+        if (choices) {
+          view.choices = choices;
+          run.choicesFrom = Math.max(choices.from, choices.from + choices.counts.length - 1);
+        }
+      }
     }
     const now = performance.now();
     if (run.layers || (snap.updates !== run.sentUpdates && (!run.playing || now - run.modelAt > MODEL_EVERY_MS))) {
@@ -209,6 +230,7 @@ function sendView() {
       const interest = lab.interestHeatmap();
       view.interest = interest.length ? { values: transferable(interest, transfer), w: lab.interestWidth(), h: lab.interestHeight() } : null;
       view.ellipses = transferable(lab.ellipses(), transfer);
+      if (run.playground) view.moduleGoals = transferable(lab.moduleGoals(), transfer);
     }
     if (run.statics) {
       const r = lab.reachableRgba();
@@ -256,7 +278,9 @@ async function start(m) {
     // Fig. 2 shows goals: the interest heatmap is empty when the choice space is not S.
     run.fig2 = m.env === 'arm' && run.lab.fig2Rgba().length > 0;
     FIG2_EVERY = wasm_bindgen.Lab.fig2Every();
-    self.postMessage({ type: 'started', seq: m.seq, config, fig2: run.fig2, fig2Every: FIG2_EVERY, fig2Max: FIG2_MAX_PANELS });
+    const scene = run.lab.scene();
+    run.playground = scene !== null;
+    self.postMessage({ type: 'started', seq: m.seq, config, fig2: run.fig2, fig2Every: FIG2_EVERY, fig2Max: FIG2_MAX_PANELS, scene });
     return true;
   } catch (e) {
     run.failed = true;

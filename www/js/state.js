@@ -9,15 +9,17 @@
  * @typedef {typeof wasm_bindgen.Lab} LabClass  The class, with its static tables.
  * @typedef {{key: string, path: string, kind: 'count' | 'real' | 'choice', symbol: string, help: string, common: boolean, default: number | string, options: string[]}} FieldInfo
  *   One row of `Lab.fields()`: `key` is the flat key of a config object and of the URL.
- * @typedef {{name: string, label: string, colour: string, goal: boolean, active: boolean}} StrategyInfo
- *   One row of `Lab.strategies()`: `label` the paper's name, `colour` the one every figure uses,
- *   `goal` for goal babbling (SAGG), `active` for an interest model (RIAC).
+ * @typedef {{name: string, label: string, colour: string, goal: boolean, active: boolean, modular: boolean}} StrategyInfo
+ *   One row of `Lab.strategies()` or `Lab.modularStrategies()`: `label` the paper's name, `colour`
+ *   the one every figure uses, `goal` for goal babbling (SAGG, MODULAR), `active` for an interest
+ *   model (RIAC), `modular` for a module of S chosen before each goal (not in the paper).
  * @typedef {{env: string, strategy: string, iteration: number, eval_every: number, updates: number,
  *   planned_updates: number, sm_step: number, goal: number[] | null, reached: number[] | null,
  *   competence: number | null, coverage: number, error: number | null, error_updates: number | null,
- *   goal_reach: {share: number | null, uniform: number} | null}} Snapshot
+ *   goal_reach: {share: number | null, uniform: number} | null, module: number | null}} Snapshot
  *   What `lab.snapshot()` returns: `goal_reach` the share of the goals in a reachable cell and the
- *   share uniform goals in the goal box would give (null for the motor strategies).
+ *   share uniform goals in the goal box would give (null for the motor strategies); `module` the
+ *   last goal's module (a modular strategy; the order of the playground's scene, js/playground.js).
  * @typedef {{env: string, strategy: string, seed: number, speed: number, until: number | null, preset: string | null,
  *   params: Record<string, number>, embed: boolean, projector: boolean}} Settings
  *   The run the URL holds: `params` has every common field and the other fields the URL gave;
@@ -50,6 +52,21 @@ export function freshRun(env) {
     /** @type {RunnerStats} */
     stats: { stepMs: 0, busyMs: 0 },
     curve: { /** @type {number[]} */ updates: [], /** @type {number[]} */ errors: [] },
+    // The playground (js/playground.js): its scene (Lab.scene), each controllable module's
+    // errors at the curve's evaluations, the goals per module and update (Lab.moduleChoices),
+    // the goals of each module's interest window and where the toy was carried.
+    playground: {
+      /** @type {null | {modules: {name: string, dims: number[], controllable: boolean}[], headline: string, toy_start: number[], toy_radius: number, distractor_still: number[]}} */
+      scene: null,
+      /** @type {null | {names: string[], headline: string, errors: number[][]}} */
+      curves: null,
+      /** @type {null | {names: string[], counts: number[][]}} */
+      choices: null,
+      /** @type {Float64Array | null} [x, y, k, …] */
+      goals: null,
+      /** @type {number[]} [x, y, …] */
+      carried: [],
+    },
     nextEval: EVAL_EVERY, // the updates of the next evaluation (the curve's x range)
     /** @type {Record<string, any>} the layers of the last views received (each view updates some) */
     layers: {},
@@ -72,16 +89,20 @@ export const state = {
     Lab: null,
     /** @type {WebAssembly.Module | null} the compiled module, sent to the workers */
     module: null,
-    /** @type {StrategyInfo[]} Table I, in its order */
-    /** @type {{name: string, label: string, experiment: number}[]} the paper's environments (Lab.envs(); the first is the default) */
+    /** @type {{name: string, label: string, experiment: number | null}[]} the environments (Lab.envs(): the paper's two, the first the default, then the playground) */
     envs: [],
     /** the strategy of the paper's configuration (Lab.defaultConfig()) */
     defaultStrategy: '',
+    /** @type {StrategyInfo[]} Table I, in its order */
     strategies: [],
     /** @type {FieldInfo[]} every configuration field (numbers and named choices) */
     fields: [],
     /** @type {Record<string, number>} the paper's value of each field */
     defaults: {},
+    /** @type {Record<string, Record<string, any>>} the fields whose default an environment changes (Lab.envDefaults: nn on the playground) */
+    envDefaults: {},
+    /** @type {StrategyInfo[]} the modular strategies (Lab.modularStrategies(), not in Table I) */
+    modular: [],
   },
   /** @type {Settings | null} */
   settings: null,
@@ -143,8 +164,20 @@ export function setWasm(Lab, module) {
   w.envs = Lab.envs();
   w.defaultStrategy = Lab.defaultConfig().strategy;
   w.strategies = Lab.strategies();
+  w.modular = Lab.modularStrategies();
   w.fields = Lab.fields();
   w.defaults = Object.fromEntries(w.fields.map((f) => [f.key, f.default]));
+  w.envDefaults = Object.fromEntries(w.envs.map((e) => [e.name, Lab.envDefaults(e.name)]));
+}
+
+/**
+ * The default of each field on the environment `env`: the paper's, but where the environment
+ * has its own (the core's rule, as `babble run`'s: the sensorimotor model nn on the playground).
+ * @param {string} env
+ * @returns {Record<string, any>}
+ */
+export function defaultsFor(env) {
+  return Object.assign({}, state.wasm.defaults, state.wasm.envDefaults[env] || {});
 }
 
 /** The fields the Advanced fold shows (the paper's parameters), in the core's order. */
@@ -157,6 +190,10 @@ export function commonFields() {
  * @param {StrategyInfo} s
  */
 export function strategyExplanation(s) {
+  if (s.modular) {
+    const pick = s.active ? 'by its competence progress (the one whose competence changes fastest)' : 'at random';
+    return `${s.label}: goal babbling by modules (not in the paper); chooses an object ${pick} — the hand, the toy or a distractor on the playground —, then a goal for it.`;
+  }
   const how = s.active ? 'curious: where its competence has progressed fastest (the interest model)' : 'at random: uniformly';
   return s.goal
     ? `${s.label}: goal babbling; chooses goals (hand positions, sounds) ${how}, then a motor command to reach them.`
@@ -169,5 +206,5 @@ export function strategyExplanation(s) {
  * @returns {StrategyInfo}
  */
 export function strategyInfo(name) {
-  return state.wasm.strategies.find((s) => s.name === name) || { name, label: name, colour: '#888888', goal: false, active: false };
+  return [...state.wasm.strategies, ...state.wasm.modular].find((s) => s.name === name) || { name, label: name, colour: '#888888', goal: false, active: false, modular: false };
 }

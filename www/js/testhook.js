@@ -4,6 +4,7 @@
 import { audioProbe } from './audio.js';
 import { plotTexts, shownGeometry } from './draw.js';
 import { curiosityProbe } from './curiosity.js';
+import { overallShares } from './playground.js';
 
 /** @typedef {typeof import('./state.js').state} PageState */
 
@@ -12,6 +13,25 @@ function goalReachShown() {
   const row = document.getElementById('s-goals-row');
   if (!row || row.hidden || row.getClientRects().length === 0) return null;
   return [...row.children].map((e) => e.textContent.trim()).join(' ');
+}
+
+/**
+ * The playground's state, as plain values (null elsewhere): the modules, the module curves, the
+ * goals per module and update (`choices`: rows), their overall `shares`, the goals of the modules'
+ * windows per module (`goalsPerModule`) and the carried positions counted.
+ */
+function playgroundProbe(pg) {
+  if (!pg || !pg.scene) return null;
+  const goalsPerModule = pg.scene.modules.map(() => 0);
+  if (pg.goals) for (let i = 2; i < pg.goals.length; i += 3) goalsPerModule[pg.goals[i]]++;
+  return {
+    modules: pg.scene.modules.map((m) => m.name),
+    curves: pg.curves ? JSON.parse(JSON.stringify(pg.curves)) : null,
+    choices: pg.choices ? pg.choices.counts.map((r) => r.slice()) : null,
+    shares: overallShares(pg.choices),
+    goalsPerModule,
+    carried: pg.carried.length / 2,
+  };
 }
 
 /**
@@ -34,7 +54,8 @@ function goalReachShown() {
  * (the largest wasm memory of a worker, bytes, as reported at a run's end) and `precomputed` (the committed
  * comparison drawn: env, seeds, updates), the settings: `strategy`, `seed`, `speed`, `until`
  * (the run length, null: never), `preset` (the paper's figure the settings are, or null),
- * `playing`, and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
+ * `playing`, the run's learning `curve` ({updates, errors}), `playground` (its modules, module curves,
+ * goals per module and update, shares; null elsewhere), and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
  * until a gesture asks for sound).
  * @param {PageState} state
  */
@@ -77,6 +98,8 @@ export function installTestHook(state) {
         playing: view.playing,
         projector: settings ? settings.projector : false,
         curiosity: curiosityProbe(),
+        curve: { updates: run.curve.updates.slice(), errors: run.curve.errors.slice() },
+        playground: playgroundProbe(run.playground),
         soundsPlayed: audioProbe().played,
         audioContext: audioProbe().context,
       };
