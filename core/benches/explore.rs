@@ -5,19 +5,28 @@
 //! cargo bench -p babble --bench explore            # 60 updates per (env, strategy)
 //! cargo bench -p babble --bench explore -- full    # + full 500-update SAGG-RIAC vocal run
 //! cargo bench -p babble --bench explore -- 200     # 200 updates per (env, strategy)
+//! cargo bench -p babble --bench explore -- modules # only the module choice (below)
 //! ```
 //! Each line splits the time into the iterations proper (lines 3–6 of
 //! Algorithm 1: interest draw, conditional sample, execution) and the
 //! updates (incremental EM on the lot, conditioner, interest EM). The active
 //! strategies are timed with each interest model (`paper`, `tree`, `discretized`), and
 //! `paper+squarem`: Section IV's model with its EM accelerated by SQUAREM (`im_accel`).
+//!
+//! `modules`: the per-iteration cost of MODULAR-RIAC's module choice on the
+//! playground (`Modules::choose`: one uniform draw over the modules'
+//! probabilities; `choice_probabilities`, recomputed after each outcome) beside
+//! the interest models it holds (`Modules::sample`: a goal from the chosen
+//! module's model; `Modules::observe`: the outcome into the module's reach gate,
+//! interest window and progress, then the probabilities), after 20 updates.
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use babble::env::{AnyEnv, Arm, ArmConfig, VocalConfig, VocalTract};
-use babble::explore::{Config, Explorer, Strategy};
+use babble::explore::modules::{MODULE_UNIFORM_SHARE, choice_probabilities};
+use babble::explore::{Config, Explorer, SmModelKind, Strategy};
 
 /// Counts heap allocations, to check that an iteration allocates nothing.
 struct Counting;
@@ -91,8 +100,87 @@ fn timed(
     (it, up, e.iteration(), allocs)
 }
 
+/// ns per call of `f` over `n` calls (after `n / 10` calls of warm-up).
+fn per_call(n: usize, mut f: impl FnMut(usize)) -> f64 {
+    for i in 0..n / 10 {
+        f(i);
+    }
+    let t = Instant::now();
+    for i in 0..n {
+        f(i);
+    }
+    t.elapsed().as_secs_f64() * 1e9 / n as f64
+}
+
+/// The module choice of MODULAR-RIAC on the playground beside its interest models.
+fn modules_group() {
+    let env = AnyEnv::by_name("playground").unwrap();
+    let mut config = Config::paper(Strategy::ModularRiac);
+    config.sensorimotor.model = SmModelKind::Nn;
+    let mut e = Explorer::new(env, config, 1).unwrap();
+    let updates = 20;
+    e.run(updates * e.config().sensorimotor.sm_step).unwrap();
+    let modules = e.modules().expect("a modular run").clone();
+    let k_count = modules.len();
+    println!(
+        "module choice, MODULAR-RIAC on the playground after {updates} updates ({k_count} modules, interest `{}`, probabilities {:?})",
+        e.config().interest.model.name(),
+        modules
+            .probabilities()
+            .iter()
+            .map(|p| (p * 1000.0).round() / 1000.0)
+            .collect::<Vec<_>>()
+    );
+    let n = 1_000_000;
+    let mut m = modules.clone();
+    let mut rng = babble::prng(7);
+    let choose = per_call(n, |_| {
+        black_box(m.choose(&mut rng, updates));
+    });
+    let progress: Vec<(f64, bool)> = (0..k_count).map(|k| (modules.progress(k), true)).collect();
+    let probabilities = per_call(n, |_| {
+        black_box(choice_probabilities(
+            black_box(&progress).iter().copied(),
+            MODULE_UNIFORM_SHARE,
+        ));
+    });
+    println!("{:<44} {:>10}", "part of one iteration", "ns/call");
+    println!("{:<44} {:>10.1}", "Modules::choose (the module)", choose);
+    println!(
+        "{:<44} {:>10.1}",
+        "choice_probabilities (after each outcome)", probabilities
+    );
+    let mut x = [0.0; 2];
+    for k in 0..k_count {
+        let mut m = modules.clone();
+        let mut rng = babble::prng(8);
+        let sample = per_call(n / 10, |_| m.sample(k, &mut rng, &mut x));
+        let mut m = modules.clone();
+        let mut rng = babble::prng(9);
+        let it0 = e.iteration();
+        let observe = per_call(n / 10, |i| {
+            m.sample(k, &mut rng, &mut x);
+            black_box(m.observe(k, it0 + i, &x, 0.5));
+        }) - sample;
+        println!(
+            "{:<44} {:>10.1}",
+            format!("Modules::sample, module {}", modules.name(k)),
+            sample
+        );
+        println!(
+            "{:<44} {:>10.1}",
+            format!("Modules::observe, module {}", modules.name(k)),
+            observe
+        );
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "modules") {
+        modules_group();
+        return;
+    }
     let full = args.iter().any(|a| a == "full");
     let updates = args
         .iter()

@@ -364,12 +364,13 @@ pub(crate) fn plain(
 /// meant): a misspelt field silently left at the paper's value would be a run
 /// the user did not ask for. So is a value of the wrong type, a field
 /// inherited from a prototype, or a value the core refuses. The second value
-/// says whether the object chose the sensorimotor model (`sm_model` or
-/// `sensorimotor.model`): if not, the environment's default applies
-/// ([`babble::experiment::default_sm_model`]: `nn` on the playground).
-pub(crate) fn read_config(value: &JsValue) -> Result<(Config, bool), JsError> {
+/// says which fields with an environment's own default the object chose (the
+/// sensorimotor model, the reach gate's cells): the others take the
+/// environment's ([`babble::experiment::default_sm_model`]: `nn` on the
+/// playground; [`babble::experiment::default_reach_cells`]).
+pub(crate) fn read_config(value: &JsValue) -> Result<(Config, Chosen), JsError> {
     if value.is_undefined() || value.is_null() {
-        return Ok((Config::default(), false));
+        return Ok((Config::default(), Chosen::default()));
     }
     if !value.is_object() || value.is_function() || is_array(value).unwrap_or(true) {
         return Err(JsError::new(&format!(
@@ -379,11 +380,16 @@ pub(crate) fn read_config(value: &JsValue) -> Result<(Config, bool), JsError> {
     }
     let defaults = to_js(&Config::default())?;
     let value = plain(value, &defaults, "", 0)?;
-    let chose_model = gives(&value, "sm_model")
-        || Reflect::get(&value, &JsValue::from_str("sensorimotor"))
+    let nested = |part: &str, key: &str| {
+        Reflect::get(&value, &JsValue::from_str(part))
             .ok()
             .filter(|v| v.is_object())
-            .is_some_and(|v| gives(&v, "model"));
+            .is_some_and(|v| gives(&v, key))
+    };
+    let chosen = Chosen {
+        sm_model: gives(&value, "sm_model") || nested("sensorimotor", "model"),
+        reach_cells: gives(&value, "reach_cells") || nested("interest", "reach_cells"),
+    };
     let known = babble::explore::NESTED_KEYS;
     for key in Object::keys(value.unchecked_ref::<Object>())
         .iter()
@@ -448,7 +454,16 @@ pub(crate) fn read_config(value: &JsValue) -> Result<(Config, bool), JsError> {
         }
     })?;
     config.validate().map_err(js_err)?;
-    Ok((config, chose_model))
+    Ok((config, chosen))
+}
+
+/// Which of the fields an environment has its own default for a configuration object chose.
+#[derive(Debug, Default, Clone, Copy)]
+pub(crate) struct Chosen {
+    /// `sm_model` or `sensorimotor.model`.
+    pub(crate) sm_model: bool,
+    /// `reach_cells` or `interest.reach_cells`.
+    pub(crate) reach_cells: bool,
 }
 
 /// `true` when the plain object `o` has the field `key`, neither undefined nor null.

@@ -393,6 +393,25 @@ fn the_playground_runs_with_its_defaults_and_its_views() {
     assert_eq!(model(&chosen).as_string().as_deref(), Some("wnn"));
     let arm = new_lab("arm", JsValue::UNDEFINED, 3.0, None).unwrap();
     assert_eq!(model(&arm).as_string().as_deref(), Some("gmm"));
+    // SAGG-RIAC there runs without its reach gate (100⁸ cells), unless the object chooses one.
+    let reach = |lab: &Lab| get(&get(&lab.config().unwrap(), "interest"), "reach_cells");
+    let sagg = obj(&[("strategy", "sagg-riac".into())]);
+    assert_eq!(
+        reach(&new_lab("playground", sagg, 3.0, None).unwrap()).as_f64(),
+        Some(0.0)
+    );
+    assert!(
+        construct_err(
+            "playground",
+            obj(&[
+                ("strategy", "sagg-riac".into()),
+                ("reach_cells", 100.into())
+            ]),
+            3.0
+        )
+        .contains("reach_cells")
+    );
+    assert_eq!(reach(&lab).as_f64(), Some(100.0), "a module's gate is 2-D");
     let defaults = Lab::env_defaults("playground".into()).unwrap();
     assert_eq!(
         get(&defaults, "sm_model").as_string().as_deref(),

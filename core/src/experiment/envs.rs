@@ -6,7 +6,7 @@
 use crate::Error;
 use crate::env::{AnyEnv, Environment};
 use crate::eval::{Reachable, ReachableConfig, TestSet, module_test_sets};
-use crate::explore::{Config, SmModelKind};
+use crate::explore::{Config, SmModelKind, Strategy};
 
 use super::{Schedule, Session};
 
@@ -36,6 +36,18 @@ pub fn per_module<E: Environment>(env: &E) -> bool {
 #[must_use]
 pub fn default_sm_model(env: &AnyEnv) -> Option<SmModelKind> {
     matches!(env, AnyEnv::Playground(_)).then_some(SmModelKind::Nn)
+}
+
+/// The reach gate's cells of a run of `strategy` on `env` when the
+/// configuration does not choose them: 0 (no gate) for SAGG-RIAC on the
+/// playground, whose goals span its 8 sensory dimensions (a gate of babble's
+/// default 100 cells per dimension would be 100⁸ cells; with fewer, each goal
+/// visits 3⁸ neighbouring cells): the setting of the study in
+/// `docs/modules.md`. `None` otherwise (the configuration's own). The page
+/// applies it; `babble run` asks for `--reach-cells 0` instead.
+#[must_use]
+pub fn default_reach_cells(env: &AnyEnv, strategy: Strategy) -> Option<usize> {
+    (matches!(env, AnyEnv::Playground(_)) && strategy == Strategy::SaggRiac).then_some(0)
 }
 
 /// The test sets' configuration of a run of `env` when none is given: the
