@@ -142,3 +142,20 @@ test('the preset "Curiosity and distractors" loads the playground, MODULAR-RIAC,
     assert.equal(await page.isVisible('#shares'), false);
   });
 });
+
+test('the Playground tab with the page\'s default strategy (SAGG-RIAC, over all of S: no reach gate there) plays, with no shares plot', async () => {
+  await withPage('playground-sagg', '/?seed=2&speed=400', {}, async (t) => {
+    const { page } = t;
+    await page.click('#tab-playground');
+    await until(page, (s) => s.env === 'playground', null, 10000);
+    assert.equal(await page.inputValue('#p-sm_model'), 'nn', 'the playground\'s model when the field was left at its default');
+    await page.click('#play');
+    await until(page, (s) => s.updates >= 3, null, 120000);
+    await page.click('#play');
+    const s = await probe(page);
+    assert.equal(s.strategy, 'sagg-riac');
+    assert.equal(s.playground.choices, null);
+    assert.equal(await page.isVisible('#shares'), false);
+    assert.equal(await page.textContent('#bar-error'), '');
+  });
+});
