@@ -82,8 +82,12 @@ test('the small things: a hover line per strategy, Say and the chart give F1, F2
   await withPage('lecture-small', '/?env=vocal&strategy=sagg-riac&seed=4294967295&speed=400&sm_step=40&k_sm=6&k_i=4&im_step=4', { viewport: { width: 1280, height: 800 } }, async (t) => {
     const { page } = t;
     // One line on hover for each strategy, the menu's own for the strategy chosen.
-    const titles = await page.$$eval('#strategy option', (os) => os.map((o) => [o.textContent, o.title]));
+    const titles = await page.$$eval('#strategy > option', (os) => os.map((o) => [o.textContent, o.title]));
     assert.equal(titles.length, 4);
+    // The modular strategies, in their group, have theirs too.
+    const modular = await page.$$eval('#strategy optgroup option', (os) => os.map((o) => [o.textContent, o.title]));
+    assert.deepEqual(modular.map((x) => x[0]), ['MODULAR-RANDOM', 'MODULAR-RIAC']);
+    for (const [label, title] of modular) assert.match(title, new RegExp(`^${label}: goal babbling by modules \\(not in the paper\\); chooses an object .+\\.$`));
     for (const [label, title] of titles) assert.match(title, new RegExp(`^${label}: (goal|motor) babbling; chooses .+\\.$`));
     assert.equal(new Set(titles.map((x) => x[1])).size, 4, 'two strategies share an explanation');
     assert.equal(await page.getAttribute('#strategy', 'title'), titles.find((x) => x[0] === 'SAGG-RIAC')[1]);
@@ -208,7 +212,7 @@ test('every plot exports as PNG, the vector ones as SVG too, named after the run
     const run = `babble-arm-sagg-riac-seed21-${updates}updates`;
     const png = [0x89, 0x50, 0x4e, 0x47];
     const plots = await page.$$eval('#export-plot option', (os) => os.map((o) => o.value));
-    assert.deepEqual(plots, ['view', 'side', 'curve', 'compare', 'precomputed', 'fig2']);
+    assert.deepEqual(plots, ['view', 'side', 'curve', 'shares', 'compare', 'precomputed', 'fig2']);
     const names = {
       view: `${run}-view`, curve: `${run}-curve`, fig2: `${run}-fig2`,
       compare: 'babble-arm-compare-seeds21-21-4updates', precomputed: 'babble-arm-compare-precomputed-seeds0-9-500updates',
