@@ -452,7 +452,7 @@ fn the_playground_runs_with_its_defaults_and_its_views() {
         .expect("a modular step names its module");
     assert!((0.0..4.0).contains(&k));
     let goals = lab.module_goals().to_vec();
-    assert!(!goals.is_empty() && goals.len() % 3 == 0);
+    assert!(!goals.is_empty() && goals.len().is_multiple_of(3));
     for g in goals.chunks(3) {
         assert!((0.0..4.0).contains(&g[2]) && g[0].is_finite() && g[1].is_finite());
     }
