@@ -1,0 +1,114 @@
+//! What a run needs from its environment beyond its configuration, written once
+//! for every front end (the command line, the page, the fixtures): the
+//! environment's default sensorimotor model, and for an environment of several
+//! modules (the playground, `docs/modules.md`) the test sets and the session
+//! evaluated per module.
+use crate::Error;
+use crate::env::{AnyEnv, Environment};
+use crate::eval::{Reachable, ReachableConfig, TestSet, module_test_sets};
+use crate::explore::{Config, SmModelKind, Strategy};
+
+use super::{Schedule, Session};
+
+/// The module whose error is a per-module run's headline (its `curves`): the
+/// playground's toy.
+pub const HEADLINE: &str = "toy";
+
+/// `true` for the environments evaluated per module (more than one module).
+#[must_use]
+pub fn per_module<E: Environment>(env: &E) -> bool {
+    env.modules().len() > 1
+}
+
+/// The sensorimotor model a run of `env` uses when neither the user nor a
+/// configuration file chose one: `nn` on the playground (the paper's mixture of
+/// 28 components over its 7 + 8 dimensions does not learn it: `docs/modules.md`),
+/// `None` (the configuration's own, the paper's `gmm`) on the paper's two.
+///
+/// ```
+/// use babble::env::AnyEnv;
+/// use babble::experiment::default_sm_model;
+/// use babble::explore::SmModelKind;
+/// assert_eq!(default_sm_model(&AnyEnv::by_name("playground")?), Some(SmModelKind::Nn));
+/// assert_eq!(default_sm_model(&AnyEnv::by_name("arm")?), None);
+/// # Ok::<(), babble::Error>(())
+/// ```
+#[must_use]
+pub fn default_sm_model(env: &AnyEnv) -> Option<SmModelKind> {
+    matches!(env, AnyEnv::Playground(_)).then_some(SmModelKind::Nn)
+}
+
+/// The reach gate's cells of a run of `strategy` on `env` when the
+/// configuration does not choose them: 0 (no gate) for SAGG-RIAC on the
+/// playground, whose goals span its 8 sensory dimensions (a gate of babble's
+/// default 100 cells per dimension would be 100⁸ cells; with fewer, each goal
+/// visits 3⁸ neighbouring cells): the setting of the study in
+/// `docs/modules.md`. `None` otherwise (the configuration's own). The page
+/// applies it; `babble run` asks for `--reach-cells 0` instead.
+#[must_use]
+pub fn default_reach_cells(env: &AnyEnv, strategy: Strategy) -> Option<usize> {
+    (matches!(env, AnyEnv::Playground(_)) && strategy == Strategy::SaggRiac).then_some(0)
+}
+
+/// The test sets' configuration of a run of `env` when none is given: the
+/// paper's ([`ReachableConfig::default`]: 50 bins per dimension) on the paper's
+/// two; 100 bins on the playground, whose toy reaches 23 cells of a 50 × 50 grid,
+/// fewer than the 30 test goals (the study's `--test-bins 100`, `docs/modules.md`;
+/// the page's runs and the determinism fixture use it).
+#[must_use]
+pub fn default_test_config(env: &AnyEnv) -> ReachableConfig {
+    let paper = ReachableConfig::default();
+    match env {
+        AnyEnv::Playground(_) => ReachableConfig {
+            bins: 2 * paper.bins,
+            ..paper
+        },
+        _ => paper,
+    }
+}
+
+/// Puts `env`'s default sensorimotor model ([`default_sm_model`]) into
+/// `config`; for a front end to call only when no model was chosen.
+pub fn apply_env_defaults(env: &AnyEnv, config: &mut Config) {
+    if let Some(model) = default_sm_model(env) {
+        config.sensorimotor.model = model;
+    }
+}
+
+/// The reachable set and the test goals a run's curve is measured on: all of S
+/// for the paper's environments ([`Reachable::paper_test_set`]), the headline
+/// module's for an environment of several modules.
+pub fn test_set<E: Environment>(
+    env: &E,
+    config: &ReachableConfig,
+) -> Result<(Reachable, TestSet), Error> {
+    if !per_module(env) {
+        return Reachable::paper_test_set(env, config);
+    }
+    let t = module_test_sets(env, config)?
+        .into_iter()
+        .find(|t| t.name == HEADLINE)
+        .ok_or_else(|| Error::param("env", "the environment has no `toy` module"))?;
+    Ok((t.reachable, t.test))
+}
+
+/// The session of one run: evaluated on all of S ([`Session::new`] on
+/// `reachable` and `test`), or per module ([`Session::per_module`]: the
+/// controllable modules' test sets made from `test_config`, the headline's
+/// error as the run's curve).
+pub fn session<E: Environment>(
+    env: E,
+    config: Config,
+    seed: u64,
+    reachable: &Reachable,
+    test: &TestSet,
+    test_config: &ReachableConfig,
+    schedule: Schedule,
+) -> Result<Session<E>, Error> {
+    if per_module(&env) {
+        let tests = module_test_sets(&env, test_config)?;
+        Session::per_module(env, config, seed, &tests, HEADLINE, schedule)
+    } else {
+        Session::new(env, config, seed, reachable, test.clone(), schedule)
+    }
+}
