@@ -160,7 +160,7 @@ fn modules_group() {
         let it0 = e.iteration();
         let observe = per_call(n / 10, |i| {
             m.sample(k, &mut rng, &mut x);
-            black_box(m.observe(k, it0 + i, &x, 0.5));
+            black_box(m.observe(k, it0 + i, &x, &x, 0.5));
         }) - sample;
         println!(
             "{:<44} {:>10.1}",
