@@ -355,7 +355,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     let env = env_name.make_with(spec.joints)?;
     let (reachable, test) = spec.test.build(&env)?;
-    let test_config = spec.test.config();
+    let test_config = spec.test.config(&env);
     let strategies: Vec<Strategy> = configs.iter().map(|(s, _)| *s).collect();
     let pairs: Vec<(Strategy, u64)> = strategies
         .iter()
@@ -818,7 +818,8 @@ mod tests {
                 &b.strategies
             )
         );
-        assert_eq!(a.test.config(), b.test.config());
+        let arm = babble::env::AnyEnv::by_name("arm").unwrap();
+        assert_eq!(a.test.config(&arm), b.test.config(&arm));
         assert_eq!((&a.runs_dir, a.resume), (&b.runs_dir, b.resume));
         assert_eq!(b.runs_dir.as_deref(), Some("kept"));
         assert!(b.resume);

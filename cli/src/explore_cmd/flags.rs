@@ -283,9 +283,10 @@ pub struct TestArgs {
     /// Noiseless random motor commands estimating the reachable space
     #[arg(long, value_name = "N", default_value_t = ReachableConfig::default().samples)]
     pub test_samples: usize,
-    /// Grid cells per sensory dimension (reachable cells, coverage)
-    #[arg(long, value_name = "N", default_value_t = ReachableConfig::default().bins)]
-    pub test_bins: usize,
+    /// Grid cells per sensory dimension (reachable cells, coverage) [the environment's:
+    /// 50, 100 on the playground]
+    #[arg(long, value_name = "N")]
+    pub test_bins: Option<usize>,
     /// Test goals
     #[arg(long, value_name = "N", default_value_t = ReachableConfig::default().n_goals)]
     pub test_goals: usize,
@@ -298,21 +299,25 @@ impl TestArgs {
     /// These options as flags (every value written out).
     pub fn to_args(&self) -> Vec<String> {
         [
-            ("--test-samples", self.test_samples as u64),
-            ("--test-bins", self.test_bins as u64),
-            ("--test-goals", self.test_goals as u64),
-            ("--test-seed", self.test_seed),
+            ("--test-samples", Some(self.test_samples as u64)),
+            ("--test-bins", self.test_bins.map(|b| b as u64)),
+            ("--test-goals", Some(self.test_goals as u64)),
+            ("--test-seed", Some(self.test_seed)),
         ]
         .iter()
-        .flat_map(|(flag, v)| [flag.to_string(), v.to_string()])
+        .filter_map(|(flag, v)| v.map(|v| [flag.to_string(), v.to_string()]))
+        .flatten()
         .collect()
     }
 
-    /// As a core configuration.
-    pub fn config(&self) -> ReachableConfig {
+    /// As a core configuration for `env`: the bins given, or the environment's
+    /// (`experiment::default_test_config`).
+    pub fn config(&self, env: &AnyEnv) -> ReachableConfig {
         ReachableConfig {
             samples: self.test_samples,
-            bins: self.test_bins,
+            bins: self
+                .test_bins
+                .unwrap_or(babble::experiment::default_test_config(env).bins),
             n_goals: self.test_goals,
             seed: self.test_seed,
         }
@@ -320,7 +325,7 @@ impl TestArgs {
 
     /// The reachable set and the test goals for `env`.
     pub fn build(&self, env: &AnyEnv) -> Result<(Reachable, TestSet), CliError> {
-        let c = self.config();
+        let c = self.config(env);
         babble::experiment::test_set(env, &c).map_err(|e| match e {
             Error::InvalidParameter { field, message } => CliError::Usage(format!(
                 "--test-{}: {message}",

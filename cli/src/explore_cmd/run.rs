@@ -72,6 +72,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let env = env_name.make()?;
     let start = std::time::Instant::now();
     let (reachable, test) = args.test.build(&env)?;
+    let test_config = args.test.config(&env);
     let bar = progress(args.updates as u64, strategy.name());
     // The trace goes to a temporary file renamed when the run is done, so the
     // file named by --trace is never a part of a trace.
@@ -90,7 +91,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         schedule,
         &reachable,
         &test,
-        &args.test.config(),
+        &test_config,
         |u| bar.set_position(u as u64),
         trace.as_mut().map(|w| w as &mut dyn std::io::Write),
     )?;

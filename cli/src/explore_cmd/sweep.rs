@@ -254,6 +254,9 @@ pub fn plan(
     spec.test.build(&env)?;
     let mut model = spec.model.clone();
     model.config_file = checked.file.as_ref().map(|_| CONFIG_COPY.to_string());
+    // The scripts write every test option out, the environment's bins included.
+    let mut test = spec.test.clone();
+    test.test_bins = Some(spec.test.config(&env).bins);
     let manifest = Manifest {
         shards: args.shards,
         pairs,
@@ -267,6 +270,7 @@ pub fn plan(
             resume: true,
             env: Some(checked.env),
             model,
+            test,
             ..spec.clone()
         }
         .to_args(),
