@@ -7,7 +7,7 @@
 //! `babble compare` / `babble merge` (the configuration of its runs; when they
 //! differ in their strategy, the file carries no strategy). Unknown keys, values
 //! of the wrong type and unreadable files are errors naming the file and the key.
-use babble::explore::{Config, FIELDS, NESTED_KEYS, Strategy, field_of, nearest_key};
+use babble::explore::{Config, Strategy, check_keys, field_of};
 use serde_json::{Map, Value};
 
 use super::common::{CliError, EnvName};
@@ -68,11 +68,7 @@ impl ConfigFile {
         } else {
             (top.clone(), "", false)
         };
-        let expected = match serde_json::to_value(Config::default()) {
-            Ok(Value::Object(m)) => m,
-            _ => unreachable!("a configuration serialises to an object"),
-        };
-        check_keys(&object, &expected, place, true).map_err(err)?;
+        check_keys(&object, place).map_err(err)?;
         let env = match top.get("env") {
             Some(v) if from_record => Some(
                 serde_json::from_value::<EnvName>(v.clone())
@@ -159,60 +155,6 @@ fn shared_config(runs: &Value) -> Result<Map<String, Value>, String> {
         shared.remove("strategy");
     }
     Ok(shared)
-}
-
-/// Every key of `object` is one of `expected`'s (at the top level also a flat
-/// key of [`FIELDS`]), and so on inside the nested objects; an unknown key is
-/// an error naming its place and the key it most likely meant.
-fn check_keys(
-    object: &Map<String, Value>,
-    expected: &Map<String, Value>,
-    place: &str,
-    top: bool,
-) -> Result<(), String> {
-    for (key, value) in object {
-        match expected.get(key) {
-            Some(Value::Object(inner)) => {
-                if let Value::Object(given) = value {
-                    check_keys(given, inner, &join(place, key), false)?;
-                }
-            }
-            Some(_) => {}
-            None if top && field_of(key).is_some() => {}
-            None => {
-                let names: Vec<&str> = if top {
-                    NESTED_KEYS
-                        .iter()
-                        .copied()
-                        .chain(expected.keys().map(String::as_str))
-                        .chain(FIELDS.iter().map(|f| f.key))
-                        .fold(Vec::new(), |mut v, k| {
-                            if !v.contains(&k) {
-                                v.push(k);
-                            }
-                            v
-                        })
-                } else {
-                    expected.keys().map(String::as_str).collect()
-                };
-                let hint = nearest_key(key, names.iter().copied())
-                    .map(|k| format!("did you mean `{k}`? "))
-                    .unwrap_or_default();
-                let cut: String = key.chars().take(40).collect();
-                let within = if place.is_empty() {
-                    "the configuration".to_string()
-                } else {
-                    format!("`{place}`")
-                };
-                return Err(format!(
-                    "`{}` is not a field of {within}; {hint}its fields are {}",
-                    join(place, &cut),
-                    names.join(", ")
-                ));
-            }
-        }
-    }
-    Ok(())
 }
 
 fn join(place: &str, key: &str) -> String {

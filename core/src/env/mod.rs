@@ -26,7 +26,7 @@ pub use vocal::{Synthesis, VocalConfig, VocalTract};
 /// The planar vector type of the arm's geometry (re-exported from `glam`).
 pub use glam::DVec2;
 
-use crate::Prng;
+use crate::{Error, Prng};
 
 /// A sensorimotor environment `s = f(m)` (Algorithm 1, line 6: "the agent
 /// produces m and observes s = exec(m), with possible sensorimotor
@@ -45,6 +45,17 @@ pub trait Environment {
     /// `noise = Some(rng)` the environment's sensory noise is added, drawn
     /// from the caller's generator. `m` is clamped into the motor bounds.
     fn execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>);
+    /// [`execute`](Self::execute) for an environment that can fail: one defined
+    /// outside Rust (the Python package's adapter over a Python object, whose
+    /// `execute` may raise or return a wrong or non-finite `s`). The explorer,
+    /// the evaluation and the reachable-space sample call this one, and an
+    /// `Err` stops the call that made it: an explorer's iteration that fails is
+    /// not recorded (its random draws are spent). Default: `execute`, never an
+    /// error (every environment of the core).
+    fn try_execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) -> Result<(), Error> {
+        self.execute(m, s, noise);
+        Ok(())
+    }
     /// The parts of S a modular strategy chooses its goals in (the modules of
     /// its choice space, `explore::modules`), in the order of S. Default: one
     /// module, all of S, named `s`, controllable.
@@ -131,6 +142,13 @@ impl Environment for AnyEnv {
             AnyEnv::Arm(e) => e.execute(m, s, noise),
             AnyEnv::Vocal(e) => e.execute(m, s, noise),
             AnyEnv::Playground(e) => e.execute(m, s, noise),
+        }
+    }
+    fn try_execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) -> Result<(), Error> {
+        match self {
+            AnyEnv::Arm(e) => e.try_execute(m, s, noise),
+            AnyEnv::Vocal(e) => e.try_execute(m, s, noise),
+            AnyEnv::Playground(e) => e.try_execute(m, s, noise),
         }
     }
     fn modules(&self) -> alloc::vec::Vec<SensoryModule> {

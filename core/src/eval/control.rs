@@ -87,7 +87,7 @@ pub fn control_error_with<E: Environment>(
                     v.clamp(lo, hi)
                 };
             }
-            env.execute(&m, &mut s, None);
+            env.try_execute(&m, &mut s, None)?;
             sum += distance(&s, goal);
         }
         per_goal.push(sum / draws as f64);

@@ -71,6 +71,14 @@ impl<E: Environment> Environment for Part<'_, E> {
             *o = full[d];
         }
     }
+    fn try_execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) -> Result<(), Error> {
+        let mut full = vec![0.0; self.env.sensory_dim()];
+        self.env.try_execute(m, &mut full, noise)?;
+        for (o, &d) in s.iter_mut().zip(&self.dims) {
+            *o = full[d];
+        }
+        Ok(())
+    }
 }
 
 /// The reachable set and the test goals of one controllable module.

@@ -76,7 +76,7 @@ impl Reachable {
             for (v, &(lo, hi)) in m.iter_mut().zip(env.motor_bounds()) {
                 *v = lo + (hi - lo) * rng.random::<f64>();
             }
-            env.execute(m, s, None);
+            env.try_execute(m, s, None)?;
             match grid.cell(s) {
                 Some(c) => {
                     counts[c] += 1;

@@ -103,6 +103,8 @@ pub use competence::competence;
 /// # Ok::<(), babble::Error>(())
 /// ```
 pub use config::Config;
+#[cfg(feature = "json")]
+pub use config::check_keys;
 pub use config::{
     CHOICE_SCALE_RANGE, CompetenceKind, DiscretizedConfig, FIELDS, Field, FieldKind,
     GmmProgressOptions, INTEREST_NAMES, InterestConfig, InterestModelKind, MIN_SM_REG_COVAR,
@@ -345,6 +347,9 @@ impl<E: Environment> Explorer<E> {
         let md = self.motor_dim;
         let it = self.counters.iterations;
         let bootstrap = !self.sensorimotor.is_fitted();
+        // Until this iteration is recorded, there is no last step to show (an
+        // environment that fails leaves none half-written).
+        self.has_step = false;
         self.step.module = None;
         if bootstrap {
             for (j, &(lo, hi)) in self.motor_bounds.iter().enumerate() {
@@ -386,12 +391,13 @@ impl<E: Environment> Explorer<E> {
             clipped |= c != v;
             self.step.m[j] = c;
         }
+        // Line 6: s = exec(m) with the environment's noise (an environment
+        // that fails stops the iteration here, nothing of it recorded).
+        self.env
+            .try_execute(&self.step.m, &mut self.step.s, Some(&mut self.noise_rng))?;
         if clipped {
             self.counters.clipped_motor += 1;
         }
-        // Line 6: s = exec(m) with the environment's noise.
-        self.env
-            .execute(&self.step.m, &mut self.step.s, Some(&mut self.noise_rng));
         if bootstrap {
             self.joint[..md].copy_from_slice(&self.step.m);
             self.joint[md..].copy_from_slice(&self.step.s);

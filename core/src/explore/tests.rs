@@ -313,3 +313,69 @@ fn every_interest_model_is_a_function_of_config_and_seed_and_shapes_the_choices(
         }
     }
 }
+
+/// [`TinyArm`] whose `try_execute` fails at the iterations listed (an
+/// environment defined outside Rust, as the Python package's adapter).
+struct Failing {
+    arm: TinyArm,
+    fail_at: Vec<usize>,
+    calls: core::cell::Cell<usize>,
+}
+
+impl Environment for Failing {
+    fn motor_dim(&self) -> usize {
+        3
+    }
+    fn sensory_dim(&self) -> usize {
+        2
+    }
+    fn motor_bounds(&self) -> &[(f64, f64)] {
+        &self.arm.motor
+    }
+    fn sensory_bounds(&self) -> &[(f64, f64)] {
+        &self.arm.sensory
+    }
+    fn execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) {
+        self.arm.execute(m, s, noise);
+    }
+    fn try_execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) -> Result<(), Error> {
+        let k = self.calls.get();
+        self.calls.set(k + 1);
+        if self.fail_at.contains(&k) {
+            s.fill(f64::NAN);
+            return Err(Error::InvalidData("the environment failed".into()));
+        }
+        self.arm.execute(m, s, noise);
+        Ok(())
+    }
+}
+
+#[test]
+fn a_failing_execute_records_nothing_and_the_explorer_goes_on() {
+    for strategy in [Strategy::ActuatorRandom, Strategy::SaggRiac] {
+        let env = Failing {
+            arm: TinyArm::new(0.0),
+            fail_at: vec![5, 150],
+            calls: core::cell::Cell::new(0),
+        };
+        let mut ex = Explorer::new(env, small(strategy), 3).unwrap();
+        ex.run(5).unwrap();
+        let before = (ex.iteration(), ex.reached().to_vec(), ex.counters());
+        assert!(ex.step().is_err(), "{strategy}");
+        // Nothing of the failed iteration is kept: no step to show, no point, no count.
+        assert!(ex.last().is_none(), "{strategy}");
+        assert_eq!(
+            (ex.iteration(), ex.reached().to_vec(), ex.counters()),
+            before,
+            "{strategy}"
+        );
+        // The run goes on past a failure after the first update too, every point finite.
+        let mut failures = 0;
+        while ex.updates() < 3 {
+            failures += usize::from(ex.step().is_err());
+        }
+        assert_eq!(failures, 1, "{strategy}");
+        assert_eq!(ex.iteration(), 300, "{strategy}");
+        assert!(ex.reached().iter().all(|v| v.is_finite()), "{strategy}");
+    }
+}

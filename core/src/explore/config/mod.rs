@@ -7,7 +7,9 @@
 //! - [`interest`]: [`InterestConfig`] and the configuration of each interest
 //!   model (`gmm-progress`'s options, [`TreeConfig`], [`DiscretizedConfig`]);
 //! - [`fields`]: the table of flat keys, [`FIELDS`], one row per field with
-//!   its accessors and its range.
+//!   its accessors and its range;
+//! - `json` (feature `json`): [`check_keys`], the unknown-key check of a
+//!   configuration object read as JSON, for every front end that reads one.
 use alloc::format;
 use alloc::vec::Vec;
 
@@ -15,6 +17,8 @@ use crate::Error;
 
 mod fields;
 mod interest;
+#[cfg(feature = "json")]
+mod json;
 mod sensorimotor;
 mod strategy;
 
@@ -24,6 +28,8 @@ pub use interest::{
     InterestModelKind, MAX_CELLS_LIMIT, MAX_GRID_VALUES, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES,
     ModuleProgress, ProgressTime, ProgressWeights, TreeConfig,
 };
+#[cfg(feature = "json")]
+pub use json::check_keys;
 pub use sensorimotor::{SM_MODEL_NAMES, SensorimotorConfig, SmModelKind};
 pub use strategy::Strategy;
 
