@@ -1,0 +1,39 @@
+//! babble's Python package, `babble._babble` (re-exported by `babble/__init__.py`):
+//! a thin PyO3 boundary over the core. Every rule is the core's; this crate
+//! converts arguments (naming each in a `ValueError`), releases the GIL for
+//! native work and adapts Python objects to the core's `Environment`.
+//!
+//! - [`env`]: `Arm`, `VocalTract` and the adapter of a Python-defined environment;
+//! - [`session`]: `Session` (one `babble::experiment::Session`) and `compare`;
+//! - [`gmm`]: `Gmm` and `fit_em`;
+//! - [`convert`]: arrays, configurations from dictionaries, errors.
+use pyo3::prelude::*;
+
+mod convert;
+mod env;
+mod gmm;
+mod session;
+
+pyo3::create_exception!(
+    _babble,
+    EnvironmentFailed,
+    pyo3::exceptions::PyRuntimeError,
+    "A Python-defined environment raised in `execute`: the message names the iteration (or the evaluation) and the original exception is the `__cause__`. The failed iteration is not recorded; the session can go on."
+);
+
+#[pymodule]
+fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<env::PyArm>()?;
+    m.add_class::<env::PyVocalTract>()?;
+    m.add_class::<session::PySession>()?;
+    m.add_class::<gmm::PyGmm>()?;
+    m.add_function(wrap_pyfunction!(gmm::fit_em, m)?)?;
+    m.add_function(wrap_pyfunction!(session::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(session::fields, m)?)?;
+    m.add("EnvironmentFailed", m.py().get_type::<EnvironmentFailed>())?;
+    m.add(
+        "STRATEGIES",
+        babble::explore::Strategy::EVERY.map(|s| s.name()).to_vec(),
+    )?;
+    Ok(())
+}
