@@ -57,13 +57,13 @@ pub fn short_repr(obj: &Bound<'_, PyAny>) -> String {
     }
 }
 
-/// Every value finite, else an error naming `name` and the (row, column) or index.
-pub fn check_finite(name: &str, data: &[f64], cols: usize) -> PyResult<()> {
+/// Every value finite, else an error naming `name` and the index: `[i]` for
+/// a 1-D array (`cols == None`), `[row, column]` for rows of `cols` values.
+pub fn check_finite(name: &str, data: &[f64], cols: Option<usize>) -> PyResult<()> {
     if let Some(i) = data.iter().position(|v| !v.is_finite()) {
-        let at = if cols > 1 || data.len() > cols {
-            format!("[{}, {}]", i / cols, i % cols)
-        } else {
-            format!("[{i}]")
+        let at = match cols {
+            Some(c) if c > 0 => format!("[{}, {}]", i / c, i % c),
+            _ => format!("[{i}]"),
         };
         return Err(bad(format!(
             "`{name}{at}` is {}: every value must be finite",
@@ -83,7 +83,7 @@ pub fn point(obj: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64
         )));
     }
     let v = a.as_array().iter().copied().collect::<Vec<f64>>();
-    check_finite(name, &v, len)?;
+    check_finite(name, &v, None)?;
     Ok(v)
 }
 
@@ -106,7 +106,7 @@ pub fn points(
         }
     };
     let v: Vec<f64> = a.as_array().iter().copied().collect();
-    check_finite(name, &v, cols)?;
+    check_finite(name, &v, (!one).then_some(cols))?;
     Ok((v, rows, one))
 }
 

@@ -38,7 +38,7 @@ fn rows_of(obj: &Bound<'_, PyAny>, name: &str, cols: usize) -> PyResult<(Vec<f64
         }
     };
     let v: Vec<f64> = a.as_array().iter().copied().collect();
-    check_finite(name, &v, cols)?;
+    check_finite(name, &v, (!one).then_some(cols))?;
     Ok((v, rows, one))
 }
 
@@ -94,9 +94,9 @@ impl PyGmm {
         let wv: Vec<f64> = w.as_array().iter().copied().collect();
         let mv: Vec<f64> = m.as_array().iter().copied().collect();
         let cv: Vec<f64> = c.as_array().iter().copied().collect();
-        check_finite("weights", &wv, k)?;
-        check_finite("means", &mv, d)?;
-        check_finite("covariances", &cv, d * d)?;
+        check_finite("weights", &wv, None)?;
+        check_finite("means", &mv, Some(d))?;
+        check_finite("covariances", &cv, Some(d * d))?;
         let gmm = Gmm::new(d, &wv, &mv, &cv).map_err(value_error)?;
         Ok(gmm.into())
     }
@@ -285,7 +285,7 @@ pub fn fit_em(
         )));
     }
     let data: Vec<f64> = a.as_array().iter().copied().collect();
-    check_finite("X", &data, d)?;
+    check_finite("X", &data, Some(d))?;
     let config = EmConfig {
         n_components,
         tol,

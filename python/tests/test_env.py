@@ -1,0 +1,104 @@
+"""The environments: a NumPy re-implementation of the arm agrees to 1e-12, the
+vectorised execute is the loop of single ones, the vocal tract's formants, sound and
+bounds, and bad inputs are ValueErrors naming the argument."""
+import numpy as np
+import pytest
+
+import babble
+
+
+def numpy_arm(m, n_joints=7, ratio=2 / 3, joint_range=np.pi / 3):
+    """The paper's planar arm written here: segment lengths r^i normalised to sum 1,
+    angles clamped into ±joint_range and summed along the chain."""
+    lengths = ratio ** np.arange(n_joints)
+    lengths /= lengths.sum()
+    angles = np.cumsum(np.clip(np.atleast_2d(m), -joint_range, joint_range), axis=1)
+    return np.stack([(lengths * np.cos(angles)).sum(1), (lengths * np.sin(angles)).sum(1)], axis=1)
+
+
+@pytest.mark.parametrize("n_joints", [7, 3, 50])
+def test_the_arm_agrees_with_a_numpy_implementation(n_joints):
+    arm = babble.Arm(n_joints=n_joints)
+    rng = np.random.default_rng(0)
+    m = rng.uniform(-1.5, 1.5, size=(2000, n_joints))  # some beyond the joint range (clamped)
+    got = arm.execute(m)
+    assert got.shape == (2000, 2)
+    assert np.max(np.abs(got - numpy_arm(m, n_joints))) < 1e-12
+    assert np.allclose(arm.lengths.sum(), 1.0, atol=1e-15)
+
+
+def test_vectorised_execute_is_the_loop_of_single_ones():
+    for env in (babble.Arm(), babble.VocalTract()):
+        m = np.random.default_rng(1).uniform(-1, 1, size=(50, env.motor_bounds.shape[0]))
+        rows = np.array([env.execute(row) for row in m])
+        assert np.array_equal(env.execute(m), rows)
+        assert env.execute(m[0]).shape == (2,)
+        assert env.execute(m.tolist()).shape == (50, 2)  # lists too
+
+
+def test_bounds_are_the_papers():
+    arm = babble.Arm()
+    assert arm.motor_bounds.shape == (7, 2)
+    assert np.allclose(arm.motor_bounds, [[-np.pi / 3, np.pi / 3]] * 7)
+    assert arm.sensory_bounds.tolist() == [[-0.5, 1.0], [-1.0, 1.0]]
+    vt = babble.VocalTract()
+    assert vt.motor_bounds.tolist() == [[-1.0, 1.0]] * 7
+    assert vt.sensory_bounds.shape == (2, 2)
+
+
+def test_the_vocal_tract_formants_and_sound():
+    vt = babble.VocalTract()
+    f = vt.formants(np.zeros(7))
+    assert f.shape == (3,) and 200 < f[0] < f[1] < f[2] < 4000
+    s = vt.execute(np.zeros(7))
+    assert np.allclose(vt.denormalise(*s), f[:2], rtol=0, atol=1e-9)
+    assert vt.formants(np.zeros((4, 7))).shape == (4, 3)
+    wave = vt.sound(np.zeros(7), f0=150, seconds=0.25, rate=16000)
+    assert wave.dtype == np.float32 and wave.shape == (4000,)
+    assert 0 < np.abs(wave).max() <= 1
+    with pytest.raises(ValueError, match="f0"):
+        vt.sound(np.zeros(7), f0=5)
+    with pytest.raises(ValueError, match="seconds"):
+        vt.sound(np.zeros(7), seconds=0)
+
+
+def test_forward_gives_the_joints():
+    arm = babble.Arm(n_joints=3)
+    j = arm.forward([0, 0, 0])
+    assert j.shape == (4, 2) and np.allclose(j[-1], [1, 0])
+    with pytest.raises(ValueError, match="angle 1"):
+        arm.forward([3, 0, 0])
+
+
+@pytest.mark.parametrize(
+    "m,match",
+    [
+        (np.zeros(6), r"`m` has shape \[6\]: give 7 numbers"),
+        (np.zeros((3, 8)), r"`m` has shape \[3, 8\]"),
+        (np.zeros((2, 2, 7)), r"`m` has shape"),
+        (np.array([0, 0, np.nan, 0, 0, 0, 0]), r"`m\[2\]` is NaN"),
+        (np.array([[0] * 7, [0, 0, 0, np.inf, 0, 0, 0]]), r"`m\[1, 3\]` is inf"),
+        ("abc", r"`m` is 'abc'"),
+        ([[1, 2], [3]], r"`m` is not an array of numbers"),
+        (None, r"`m` is None"),
+    ],
+)
+def test_bad_commands_are_value_errors(m, match):
+    for env in (babble.Arm(), babble.VocalTract()):
+        with pytest.raises(ValueError, match=match):
+            env.execute(m)
+
+
+@pytest.mark.parametrize(
+    "make,match",
+    [
+        (lambda: babble.Arm(n_joints=0), "n_joints"),
+        (lambda: babble.Arm(length_ratio=2), "length_ratio"),
+        (lambda: babble.Arm(noise_sd=-1), "noise_sd"),
+        (lambda: babble.VocalTract(n_sections=2), "n_sections"),
+        (lambda: babble.VocalTract(acoustic="loud"), "acoustic"),
+    ],
+)
+def test_bad_environment_parameters_are_value_errors(make, match):
+    with pytest.raises(ValueError, match=match):
+        make()
