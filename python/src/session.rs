@@ -626,7 +626,7 @@ fn run_record(
 /// --env ENV --seeds N --first-seed F --updates U --eval-every E
 /// [--strategies …] [--config …] [flags]` records them: a dict with `babble`
 /// (the version), `env`, `updates`, `eval_every`, `shard` (None), `summary`
-/// (per strategy, Table I order) and `runs` (sorted by strategy, then seed),
+/// (per strategy, Table I order) and `runs` (each strategy as listed, its seeds in order),
 /// the same numbers. `jobs` threads run the runs (without the GIL).
 #[pyfunction]
 #[pyo3(signature = (env = "arm", strategies = None, seeds = 10, first_seed = 0, updates = 500, eval_every = 10, config = None, *, jobs = 1, test_samples = None, test_bins = None, test_goals = None, test_seed = None, **fields))]
@@ -671,12 +671,12 @@ pub fn compare<'py>(
         unreachable!("a name is a native environment");
     };
     let test = test_config(test_samples, test_bins, test_goals, test_seed);
-    let mut pairs: Vec<(Strategy, u64)> = strategies
+    // The runs in the order `babble compare` lists them: each strategy as
+    // given, its seeds in order.
+    let pairs: Vec<(Strategy, u64)> = strategies
         .iter()
         .flat_map(|&s| (0..seeds).map(move |k| (s, first_seed + k)))
         .collect();
-    pairs.sort_by_key(|&(s, seed)| (Strategy::EVERY.iter().position(|&x| x == s), seed));
-    pairs.dedup();
     let (records, summary) = py.detach(|| -> PyResult<(Vec<Value>, Value)> {
         let (reachable, goals) = Reachable::paper_test_set(&e, &test).map_err(test_error)?;
         let next = std::sync::atomic::AtomicUsize::new(0);
