@@ -1,6 +1,6 @@
 # babble — the two commands of the README are `make serve` and `make test`.
 SHELL := /bin/bash
-.PHONY: serve test test-study setup-serve setup-rust setup-web setup-slurm check-static test-native test-slow test-web test-wasm test-e2e test-slurm bench wasm dist test-not-reproduced fuzz soak oracle-explauto
+.PHONY: serve test test-study test-python setup-python setup-serve setup-rust setup-web setup-slurm check-static test-native test-slow test-web test-wasm test-e2e test-slurm bench wasm dist test-not-reproduced fuzz soak oracle-explauto
 
 # The wasm-bindgen CLI must be the exact version of the wasm-bindgen crate in Cargo.lock.
 WBG_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/{getline; gsub(/version = |"/,""); print; exit}' Cargo.lock)
@@ -105,7 +105,26 @@ test-slurm: setup-slurm
 	@echo "test-slurm: a one-node Slurm cluster on 127.0.0.1 runs babble sweep (25–40 s measured)"
 	bash tests/slurm/run.sh
 
-test: check-static test-native test-study test-slow test-web test-slurm
+# The Python package (python/, PyO3 + maturin, its own cargo workspace): a venv with
+# maturin, NumPy, pytest and mypy (PY_VENV), the package installed as a user would
+# (`pip install ./python`, without build isolation: the venv's maturin), fmt and clippy of
+# its crate, then its tests, which compare with the release `babble` binary.
+PY_VENV ?= target/python-venv
+PY = $(PY_VENV)/bin/python
+setup-python:
+	@[ -x $(PY) ] || { echo "setup-python: making the venv $(PY_VENV)"; python3 -m venv $(PY_VENV); }
+	@$(PY) -c "import maturin, numpy, pytest, mypy" 2>/dev/null || { \
+	  echo "setup-python: installing maturin, numpy, pytest, mypy (pip, about 20 s)"; \
+	  $(PY) -m pip install -q -r python/requirements-test.txt; }
+
+test-python: setup-python
+	cargo fmt --manifest-path python/Cargo.toml --check
+	PYO3_PYTHON=$(abspath $(PY)) cargo clippy --manifest-path python/Cargo.toml --all-targets -- -D warnings
+	cargo build --release -p babble-cli
+	PATH="$(abspath $(PY_VENV))/bin:$$PATH" $(PY) -m pip install -q --no-build-isolation ./python
+	BABBLE_CLI="$${CARGO_TARGET_DIR:-target}/release/babble" $(PY) -m pytest -q python/tests
+
+test: check-static test-native test-study test-python test-slow test-web test-slurm
 
 bench:
 	cargo bench -p babble
