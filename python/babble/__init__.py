@@ -16,7 +16,7 @@ from ._babble import (
     compare,
     fields,
 )
-from . import gmm
+from . import explauto, gmm
 
 __all__ = [
     "Arm",
@@ -25,6 +25,7 @@ __all__ = [
     "compare",
     "fields",
     "gmm",
+    "explauto",
     "EnvironmentFailed",
     "STRATEGIES",
 ]
