@@ -18,7 +18,7 @@ def test_the_stubs_match_the_module(tmp_path):
             pytest.fail("mypy is missing: make setup-python installs it")
         pytest.skip("mypy is not installed")
     r = subprocess.run(
-        [sys.executable, "-m", "mypy.stubtest", "babble", "--cache-dir", str(tmp_path / "cache")],
+        [sys.executable, "-m", "mypy.stubtest", "babble"],
         capture_output=True, text=True, cwd=tmp_path,
     )
     assert r.returncode == 0, r.stdout + r.stderr
