@@ -88,7 +88,8 @@ fn test_error(e: babble::Error) -> PyErr {
     }
 }
 
-/// What a `Session` runs on.
+/// What a `Session` runs on (a value that lives for one call: no need to box).
+#[allow(clippy::large_enum_variant)]
 enum EnvOf {
     Native(&'static str, AnyEnv),
     Python(PyEnv),
