@@ -43,7 +43,7 @@ class Constant:
 
 
 def python_env_overhead(n=200_000):
-    small = dict(updates=1, sm_step=50, k_sm=4, test_goals=10, test_samples=n)
+    small = dict(updates=1, sm_step=50, k_sm=4, test_goals=1, test_samples=n)
     native, _ = best(lambda: babble.Session(babble.Arm(noise_sd=0.0), **small), 5)
     rows = []
     for as_list in (False, True):

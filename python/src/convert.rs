@@ -44,6 +44,15 @@ pub fn array<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArr
         .map_err(|_| bad(format!("`{name}`: cannot be read as float64")))
 }
 
+/// The values of an array in row-major order: one copy when it is
+/// contiguous (the usual case), else element by element.
+pub fn flat(a: &PyReadonlyArrayDyn<'_, f64>) -> Vec<f64> {
+    match a.as_slice() {
+        Ok(s) => s.to_vec(),
+        Err(_) => a.as_array().iter().copied().collect(),
+    }
+}
+
 /// A short `repr` for messages (at most 60 characters).
 pub fn short_repr(obj: &Bound<'_, PyAny>) -> String {
     let r = obj
@@ -82,7 +91,7 @@ pub fn point(obj: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64
             a.shape()
         )));
     }
-    let v = a.as_array().iter().copied().collect::<Vec<f64>>();
+    let v = flat(&a);
     check_finite(name, &v, None)?;
     Ok(v)
 }
@@ -105,7 +114,7 @@ pub fn points(
             )));
         }
     };
-    let v: Vec<f64> = a.as_array().iter().copied().collect();
+    let v: Vec<f64> = flat(&a);
     check_finite(name, &v, (!one).then_some(cols))?;
     Ok((v, rows, one))
 }

@@ -9,8 +9,9 @@ use babble::Prng;
 use babble::env::{Acoustic, Arm, ArmConfig, Environment, VocalConfig, VocalTract, Voice};
 use numpy::{PyArray1, PyReadonlyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
 
-use crate::convert::{bad, bounds_array, point, points, short_repr, to_array, value_error};
+use crate::convert::{bad, bounds_array, flat, point, points, short_repr, to_array, value_error};
 
 /// Runs `f` on each row of `data` (`rows` × `md`), writing `sd` values per row,
 /// without the GIL.
@@ -299,8 +300,8 @@ fn read_bounds(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<(f64, f64)>> 
             "the environment's `{name}` has shape {shape:?}: give a (d, 2) array, one (low, high) per dimension"
         )));
     }
-    let flat: Vec<f64> = a.as_array().iter().copied().collect();
-    let pairs: Vec<(f64, f64)> = flat.chunks_exact(2).map(|p| (p[0], p[1])).collect();
+    let values: Vec<f64> = flat(&a);
+    let pairs: Vec<(f64, f64)> = values.chunks_exact(2).map(|p| (p[0], p[1])).collect();
     for (i, &(lo, hi)) in pairs.iter().enumerate() {
         if !(lo.is_finite() && hi.is_finite() && lo < hi) {
             return Err(bad(format!(
@@ -372,6 +373,26 @@ impl PyEnv {
                     a.len()
                 )));
             }
+        } else if out.is_instance_of::<PyList>() || out.is_instance_of::<PyTuple>() {
+            // A list or a tuple of numbers, read as it is (no NumPy call).
+            let n = out.len().unwrap_or(0);
+            if n != sd {
+                return Err(Failure::Bad(format!(
+                    "returned {n} values: give the {sd} values of s (the length of sensory_bounds)"
+                )));
+            }
+            for (i, o) in s.iter_mut().enumerate() {
+                let v = out
+                    .get_item(i)
+                    .and_then(|v| v.extract::<f64>())
+                    .map_err(|_| {
+                        Failure::Bad(format!(
+                            "returned {}: s[{i}] is not a number; give s as {sd} numbers",
+                            short_repr(&out)
+                        ))
+                    })?;
+                *o = v;
+            }
         } else {
             let a = crate::convert::array(&out, "s").map_err(|_| {
                 Failure::Bad(format!(
@@ -385,9 +406,7 @@ impl PyEnv {
                     a.shape()
                 )));
             }
-            for (o, v) in s.iter_mut().zip(a.as_array().iter()) {
-                *o = *v;
-            }
+            s.copy_from_slice(&flat(&a));
         }
         if let Some(i) = s.iter().position(|v| !v.is_finite()) {
             return Err(Failure::Bad(format!(

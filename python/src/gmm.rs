@@ -6,7 +6,7 @@ use babble::prng;
 use numpy::{PyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
-use crate::convert::{array, bad, check_finite, matrix, shaped, to_array, value_error};
+use crate::convert::{array, bad, check_finite, flat, matrix, shaped, to_array, value_error};
 
 /// A full-covariance Gaussian mixture (`babble::gmm::Gmm`): weights (k,),
 /// means (k, d), covariances (k, d, d). Made by `fit_em`, by conditioning, or
@@ -37,7 +37,7 @@ fn rows_of(obj: &Bound<'_, PyAny>, name: &str, cols: usize) -> PyResult<(Vec<f64
             )));
         }
     };
-    let v: Vec<f64> = a.as_array().iter().copied().collect();
+    let v: Vec<f64> = flat(&a);
     check_finite(name, &v, (!one).then_some(cols))?;
     Ok((v, rows, one))
 }
@@ -91,9 +91,9 @@ impl PyGmm {
                 c.shape()
             )));
         }
-        let wv: Vec<f64> = w.as_array().iter().copied().collect();
-        let mv: Vec<f64> = m.as_array().iter().copied().collect();
-        let cv: Vec<f64> = c.as_array().iter().copied().collect();
+        let wv: Vec<f64> = flat(&w);
+        let mv: Vec<f64> = flat(&m);
+        let cv: Vec<f64> = flat(&c);
         check_finite("weights", &wv, None)?;
         check_finite("means", &mv, Some(d))?;
         check_finite("covariances", &cv, Some(d * d))?;
@@ -284,7 +284,7 @@ pub fn fit_em(
             "`X` has shape ({n}, {d}): give at least one point of at least one dimension"
         )));
     }
-    let data: Vec<f64> = a.as_array().iter().copied().collect();
+    let data: Vec<f64> = flat(&a);
     check_finite("X", &data, Some(d))?;
     let config = EmConfig {
         n_components,

@@ -84,6 +84,10 @@ class Flaky(Line):
                 return [0.0]
             if self.what == "text":
                 return "s"
+            if self.what == "mixed":
+                return (0.0, "x")
+            if self.what == "matrix":
+                return np.zeros((2, 1))
         return super().execute(m)
 
 
@@ -106,8 +110,10 @@ def test_an_exception_names_the_iteration_and_the_session_goes_on():
     "what,match",
     [
         ("nan", r"returned s\[0\] = NaN: every value of s must be finite at iteration 3"),
-        ("short", r"returned shape \[1\]: give the 2 values of s .* at iteration 3"),
+        ("short", r"returned 1 values: give the 2 values of s .* at iteration 3"),
         ("text", r"returned 's': give s as 2 numbers"),
+        ("mixed", r"returned \(0.0, 'x'\): s\[1\] is not a number"),
+        ("matrix", r"returned shape \[2, 1\]: give the 2 values of s"),
     ],
 )
 def test_a_bad_s_is_a_value_error_and_the_session_goes_on(what, match):
