@@ -151,6 +151,7 @@ def fit_em(
     n_init: int = 1,
     init: Optional[Gmm] = None,
     seed: int = 0,
+    accel: str = "none",
 ) -> Gmm: ...
 def compare(
     env: str = "arm",

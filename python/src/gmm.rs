@@ -1,7 +1,7 @@
 //! `babble.gmm`: the core's Gaussian mixtures (`babble::gmm`) — batch EM with
 //! scikit-learn's conventions, log-densities, conditioning (Gaussian mixture
 //! regression, as gmr) and sampling — on NumPy arrays.
-use babble::gmm::{EmConfig, EmReport, Gmm, Init, fit_em as core_fit_em};
+use babble::gmm::{EmAccel, EmConfig, EmReport, Gmm, Init, fit_em as core_fit_em};
 use babble::prng;
 use numpy::{PyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -256,9 +256,10 @@ impl PyGmm {
 /// Batch EM on the rows of `X` ((n, d)), scikit-learn's `GaussianMixture`
 /// with `covariance_type="full"`: `tol`, `max_iter`, `reg_covar`, `n_init`;
 /// `init` None (k-means++, drawn from `babble::prng(seed)`) or a `Gmm` to
-/// start from (scikit-learn's `weights_init`, `means_init`, `precisions_init`).
+/// start from (scikit-learn's `weights_init`, `means_init`, `precisions_init`);
+/// `accel` "none" (plain EM, scikit-learn's) or "squarem" (`babble::gmm::EmAccel`).
 #[pyfunction]
-#[pyo3(signature = (X, n_components, *, tol = 1e-3, max_iter = 100, reg_covar = 1e-6, n_init = 1, init = None, seed = 0))]
+#[pyo3(signature = (X, n_components, *, tol = 1e-3, max_iter = 100, reg_covar = 1e-6, n_init = 1, init = None, seed = 0, accel = "none"))]
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn fit_em(
     py: Python<'_>,
@@ -270,7 +271,18 @@ pub fn fit_em(
     n_init: usize,
     init: Option<PyRef<'_, PyGmm>>,
     seed: u64,
+    accel: &str,
 ) -> PyResult<PyGmm> {
+    let accel = EmAccel::NAMES
+        .iter()
+        .position(|&n| n == accel)
+        .map(|i| EmAccel::ALL[i])
+        .ok_or_else(|| {
+            bad(format!(
+                "`accel` is {accel:?}: use {}",
+                EmAccel::NAMES.map(|n| format!("{n:?}")).join(" or ")
+            ))
+        })?;
     let a = array(X, "X")?;
     let [n, d] = a.shape() else {
         return Err(bad(format!(
@@ -292,6 +304,7 @@ pub fn fit_em(
         max_iter,
         reg_covar,
         n_init,
+        accel,
     };
     let start = init.as_ref().map(|g| g.gmm.clone());
     let (gmm, report) = py

@@ -82,6 +82,17 @@ def test_conditioning_matches_gmr():
         np.testing.assert_allclose(np.exp(g.score_samples(pts)), m["density"], rtol=1e-12, atol=1e-300)
 
 
+@pytest.mark.parametrize("name", ["gmm_em_2d.json", "gmm_em_4d.json"])
+def test_squarem_reaches_plain_ems_optimum(name):
+    f = load(name)
+    X = np.array(f["data"]).reshape(-1, f["dim"])
+    init = mixture(f["dim"], f["init"])
+    plain = gmm.fit_em(X, init.n_components, init=init, tol=1e-8, max_iter=1000)
+    fast = gmm.fit_em(X, init.n_components, init=init, tol=1e-8, max_iter=1000, accel="squarem")
+    assert abs(plain.lower_bounds[-1] - fast.lower_bounds[-1]) < 1e-5
+    assert fast.n_iter <= plain.n_iter
+
+
 def test_sampling_is_seeded_and_has_the_right_moments():
     g = gmm.Gmm([0.3, 0.7], [[0.0, 0.0], [4.0, 1.0]], [np.eye(2), [[1.0, 0.5], [0.5, 2.0]]])
     a, b = g.sample(20000, seed=3), g.sample(20000, seed=3)
@@ -99,6 +110,7 @@ def test_sampling_is_seeded_and_has_the_right_moments():
         (lambda: gmm.fit_em(np.zeros((10, 2, 1)), 2), r"`X` has shape"),
         (lambda: gmm.fit_em(np.array([[0.0, np.nan]] * 5), 1), r"`X\[0, 1\]` is NaN"),
         (lambda: gmm.fit_em(np.zeros((3, 2)), 5), r"n_components"),
+        (lambda: gmm.fit_em(np.zeros((3, 2)), 1, accel="fast"), r"`accel` is \"fast\": use \"none\" or \"squarem\""),
         (lambda: gmm.fit_em(np.random.default_rng(0).normal(size=(20, 2)), 2, tol=0), r"tol"),
         (lambda: gmm.Gmm([1.0], [[0.0, 0.0]], [np.eye(3)]), r"`covariances` has shape"),
         (lambda: gmm.Gmm([1.0], [[0.0, 0.0]], [[[1.0, 2.0], [2.0, 1.0]]]), r"ill-defined|positive"),
