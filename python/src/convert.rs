@@ -186,26 +186,8 @@ pub fn to_json(obj: &Bound<'_, PyAny>, path: &str, depth: usize) -> PyResult<Val
             },
         };
     }
-    if obj.is_instance_of::<PyFloat>()
-        || obj.hasattr("__float__")?
-            && !obj.is_instance_of::<PyDict>()
-            && !obj.is_instance_of::<PyList>()
-            && !obj.is_instance_of::<PyTuple>()
-    {
-        // A NumPy integer stays a whole number (a count), any other number is a float.
-        if let Ok(true) = obj.py().import("numpy").and_then(|np| {
-            let integer = np.getattr("integer")?;
-            obj.is_instance(&integer)
-        }) {
-            return Ok(Value::from(obj.call_method0("__int__")?.extract::<i64>()?));
-        }
-        let v: f64 = obj
-            .call_method0("__float__")
-            .and_then(|f| f.extract())
-            .map_err(|_| bad(format!("`{path}` is {}: give a number", short_repr(obj))))?;
-        return serde_json::Number::from_f64(v)
-            .map(Value::Number)
-            .ok_or_else(|| bad(format!("`{path}` is {v}: give a finite number")));
+    if obj.is_instance_of::<PyFloat>() {
+        return finite(obj.extract::<f64>()?, path);
     }
     if let Ok(d) = obj.cast::<PyDict>() {
         let mut m = Map::new();
@@ -226,22 +208,48 @@ pub fn to_json(obj: &Bound<'_, PyAny>, path: &str, depth: usize) -> PyResult<Val
         }
         return Ok(Value::Object(m));
     }
-    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() || obj.hasattr("tolist")? {
-        let items = if obj.hasattr("tolist")? && !obj.is_instance_of::<PyList>() {
-            obj.call_method0("tolist")?
-        } else {
-            obj.clone()
-        };
+    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
         let mut out = Vec::new();
-        for (i, v) in items.try_iter()?.enumerate() {
+        for (i, v) in obj.try_iter()?.enumerate() {
             out.push(to_json(&v?, &format!("{path}[{i}]"), depth + 1)?);
         }
         return Ok(Value::Array(out));
+    }
+    // NumPy arrays and scalars: as the Python lists and numbers of their `tolist`.
+    if obj.hasattr("tolist")? {
+        if let Ok(plain) = obj.call_method0("tolist") {
+            if !plain.hasattr("tolist")? {
+                return to_json(&plain, path, depth + 1);
+            }
+        }
+    }
+    // Other numbers: whole ones (`__index__`) as counts, the rest as floats.
+    if obj.hasattr("__index__")? {
+        if let Ok(i) = obj
+            .call_method0("__index__")
+            .and_then(|i| i.extract::<i64>())
+        {
+            return Ok(Value::from(i));
+        }
+    }
+    if obj.hasattr("__float__")? {
+        if let Ok(v) = obj
+            .call_method0("__float__")
+            .and_then(|f| f.extract::<f64>())
+        {
+            return finite(v, path);
+        }
     }
     Err(bad(format!(
         "`{path}` is {}: give a number, a name, a list or a dictionary of fields",
         short_repr(obj)
     )))
+}
+
+fn finite(v: f64, path: &str) -> PyResult<Value> {
+    serde_json::Number::from_f64(v)
+        .map(Value::Number)
+        .ok_or_else(|| bad(format!("`{path}` is {v}: give a finite number")))
 }
 
 /// A JSON value as a Python object (dictionaries, lists, floats, ints, strings).

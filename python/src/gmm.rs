@@ -107,13 +107,12 @@ impl PyGmm {
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (data, rows, one) = rows_of(x, "X", self.gmm.dim())?;
+        let (data, _, one) = rows_of(x, "X", self.gmm.dim())?;
         let g = &self.gmm;
         let out = py.detach(|| g.score_samples(&data)).map_err(value_error)?;
         if one {
             return Ok(out[0].into_pyobject(py)?.into_any());
         }
-        let _ = rows;
         Ok(PyArray1::from_vec(py, out).into_any())
     }
 

@@ -4,11 +4,13 @@
 //! native work and adapts Python objects to the core's `Environment`.
 //!
 //! - [`env`]: `Arm`, `VocalTract` and the adapter of a Python-defined environment;
-//! - [`session`]: `Session` (one `babble::experiment::Session`) and `compare`;
+//! - [`session`]: `Session` (one `babble::experiment::Session`);
+//! - [`compare`]: `compare` (`babble compare`'s record) and `fields` (the core's table);
 //! - [`gmm`]: `Gmm` and `fit_em`;
 //! - [`convert`]: arrays, configurations from dictionaries, errors.
 use pyo3::prelude::*;
 
+mod compare;
 mod convert;
 mod env;
 mod gmm;
@@ -28,8 +30,8 @@ fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<session::PySession>()?;
     m.add_class::<gmm::PyGmm>()?;
     m.add_function(wrap_pyfunction!(gmm::fit_em, m)?)?;
-    m.add_function(wrap_pyfunction!(session::compare, m)?)?;
-    m.add_function(wrap_pyfunction!(session::fields, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::fields, m)?)?;
     m.add("EnvironmentFailed", m.py().get_type::<EnvironmentFailed>())?;
     m.add(
         "STRATEGIES",

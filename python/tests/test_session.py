@@ -157,3 +157,16 @@ def test_fields_are_the_cores_table():
     assert "k_sm" in keys and "interest_model" in keys and "tree_max_depth" in keys
     k_sm = next(f for f in babble.fields() if f["key"] == "k_sm")
     assert k_sm["kind"] == "count" and k_sm["path"] == "sensorimotor.k_sm" and k_sm["default"] == 28
+
+
+def test_numpy_values_are_read_as_their_python_numbers():
+    config = {"k_sm": np.int64(4), "sensorimotor": {"sm_step": np.int32(50)},
+              "alpha_start": np.float64(0.2), "choice_space": np.array([7, 8])}
+    s = babble.Session("arm", updates=2, config=config, k_i=np.int64(3), **TEST)
+    c = s.config
+    assert (c["sensorimotor"]["k_sm"], c["sensorimotor"]["sm_step"], c["sensorimotor"]["alpha_start"]) == (4, 50, 0.2)
+    assert c["choice_space"] == [7, 8] and c["interest"]["k_i"] == 3
+    with pytest.raises(ValueError, match=r"`config.k_sm` is inf: give a finite number"):
+        babble.Session("arm", config={"k_sm": np.float64("inf")})
+    with pytest.raises(ValueError, match=r"`config.k_sm` is <object"):
+        babble.Session("arm", config={"k_sm": object()})
