@@ -253,6 +253,9 @@ impl PySession {
 /// A Python environment's failure as the exception to raise.
 fn failure_error(py: Python<'_>, failure: Failure, when: &str) -> PyErr {
     match failure {
+        // Ctrl-C (KeyboardInterrupt), SystemExit, GeneratorExit: not an error of
+        // the environment, passed on as they are.
+        Failure::Raised(err) if !err.is_instance_of::<pyo3::exceptions::PyException>(py) => err,
         Failure::Raised(err) => {
             let what = format!(
                 "the environment's execute raised {}: {} {when}",

@@ -174,3 +174,24 @@ def test_a_choice_space_out_of_the_python_environments_dimensions_is_refused_bef
     with pytest.raises(ValueError, match="choice_space"):
         babble.Session(env, updates=1, choice_space=[9], **SMALL)
     assert env.n == 0
+
+
+def test_ctrl_c_in_execute_is_passed_on_as_it_is():
+    class Interrupted(Line):
+        n = 0
+        at = -1
+
+        def execute(self, m):
+            self.n += 1
+            if self.n == self.at:
+                raise KeyboardInterrupt
+            return super().execute(m)
+
+    env = Interrupted()
+    s = babble.Session(env, seed=0, updates=2, **SMALL)
+    env.at = env.n + 20
+    with pytest.raises(KeyboardInterrupt):
+        s.run()
+    assert s.iteration == 19
+    s.run()
+    assert s.is_finished
