@@ -170,3 +170,19 @@ def test_numpy_values_are_read_as_their_python_numbers():
         babble.Session("arm", config={"k_sm": np.float64("inf")})
     with pytest.raises(ValueError, match=r"`config.k_sm` is <object"):
         babble.Session("arm", config={"k_sm": object()})
+
+
+def test_native_work_runs_without_the_gil():
+    # While one thread runs a native session, another keeps running Python: with the GIL
+    # held for the whole call it would stand still until the run ends.
+    import threading
+
+    s = babble.Session("vocal", seed=0, updates=12, sm_step=400, k_sm=8, **TEST)
+    t = threading.Thread(target=s.run)
+    ticks = 0
+    t.start()
+    while t.is_alive():
+        ticks += 1
+    t.join()
+    assert s.is_finished
+    assert ticks > 10_000, ticks
