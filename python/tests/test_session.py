@@ -174,15 +174,29 @@ def test_numpy_values_are_read_as_their_python_numbers():
 
 def test_native_work_runs_without_the_gil():
     # While one thread runs a native session, another keeps running Python: with the GIL
-    # held for the whole call it would stand still until the run ends.
+    # held for the whole call it would stand still after its first switch interval (5 ms)
+    # until the run ends, counting at most about 0.005 s of its own rate.
     import threading
+    import time
 
-    s = babble.Session("vocal", seed=0, updates=12, sm_step=400, k_sm=8, **TEST)
+    def count_for(seconds):
+        n, end = 0, time.perf_counter() + seconds
+        while time.perf_counter() < end:
+            n += 1
+        return n / seconds
+
+    alone = count_for(0.05)
+    s = babble.Session("vocal", seed=0, updates=60, sm_step=400, k_sm=8, **TEST)
     t = threading.Thread(target=s.run)
-    ticks = 0
+    n = 0
+    start = time.perf_counter()
     t.start()
     while t.is_alive():
-        ticks += 1
+        time.perf_counter()
+        n += 1
+    elapsed = time.perf_counter() - start
     t.join()
     assert s.is_finished
-    assert ticks > 10_000, ticks
+    # Measured on the loaded 2-core machine: 0.17 of its rate over 0.8 s (≈ 0.14 s of
+    # counting); a C call holding the GIL for 1.3 s gave 0.0026 s.
+    assert n > 0.02 * alone, (n, alone, elapsed)
