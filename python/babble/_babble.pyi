@@ -162,6 +162,7 @@ def compare(
     eval_every: int = 10,
     config: Optional[dict[str, Any]] = None,
     *,
+    joints: Optional[int] = None,
     jobs: int = 1,
     test_samples: Optional[int] = None,
     test_bins: Optional[int] = None,

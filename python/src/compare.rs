@@ -50,9 +50,10 @@ fn run_record(
 /// [--strategies …] [--config …] [flags]` records them: a dict with `babble`
 /// (the version), `env`, `updates`, `eval_every`, `shard` (None), `summary`
 /// (per strategy, Table I order) and `runs` (each strategy as listed, its seeds in order),
-/// the same numbers. `jobs` threads run the runs (without the GIL).
+/// the same numbers. `joints` is `--joints` (the arm's, the paper's 7 when
+/// None). `jobs` threads run the runs (without the GIL).
 #[pyfunction]
-#[pyo3(signature = (env = "arm", strategies = None, seeds = 10, first_seed = 0, updates = 500, eval_every = 10, config = None, *, jobs = 1, test_samples = None, test_bins = None, test_goals = None, test_seed = None, **fields))]
+#[pyo3(signature = (env = "arm", strategies = None, seeds = 10, first_seed = 0, updates = 500, eval_every = 10, config = None, *, joints = None, jobs = 1, test_samples = None, test_bins = None, test_goals = None, test_seed = None, **fields))]
 #[allow(clippy::too_many_arguments)]
 pub fn compare<'py>(
     py: Python<'py>,
@@ -63,6 +64,7 @@ pub fn compare<'py>(
     updates: i64,
     eval_every: i64,
     config: Option<&Bound<'py, PyAny>>,
+    joints: Option<usize>,
     jobs: usize,
     test_samples: Option<usize>,
     test_bins: Option<usize>,
@@ -92,6 +94,17 @@ pub fn compare<'py>(
         .collect::<PyResult<_>>()?;
     let EnvOf::Native(name, e) = env_of(&env.into_pyobject(py)?.into_any())? else {
         unreachable!("a name is a native environment");
+    };
+    let e = match (joints, e) {
+        (None, e) => e,
+        (Some(n), AnyEnv::Arm(_)) => AnyEnv::Arm(
+            babble::env::Arm::new(babble::env::ArmConfig {
+                n_joints: n,
+                ..babble::env::ArmConfig::default()
+            })
+            .map_err(|e| bad(format!("`joints`: {e}")))?,
+        ),
+        (Some(_), _) => return Err(bad("`joints` is for env=\"arm\" only")),
     };
     let test = test_config(test_samples, test_bins, test_goals, test_seed);
     // The runs in the order `babble compare` lists them: each strategy as
@@ -158,7 +171,7 @@ pub fn compare<'py>(
             .collect::<PyResult<Vec<_>>>()?;
         Ok((records, summary))
     })?;
-    let record = json!({
+    let mut record = json!({
         "babble": env!("CARGO_PKG_VERSION"),
         "env": name,
         "updates": updates,
@@ -167,6 +180,9 @@ pub fn compare<'py>(
         "summary": summary,
         "runs": records,
     });
+    if let (Some(n), Value::Object(r)) = (joints, &mut record) {
+        r.insert("joints".into(), n.into());
+    }
     from_json(py, &record)
 }
 

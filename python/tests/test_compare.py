@@ -26,6 +26,19 @@ def test_compare_is_babble_compares_record(cli, tmp_path):
     assert got == want
 
 
+def test_compare_on_a_smaller_arm_is_babble_compare_joints(cli, tmp_path):
+    out = tmp_path / "compare.json"
+    subprocess.run(
+        [cli, "compare", "--env", "arm", "--joints", "3", "--seeds", "1", "--updates", "2",
+         "--strategies", "sagg-random", "--sm-step", "50", "--k-sm", "4", "--test-samples",
+         "20000", "--test-goals", "20", "--out", str(out)],
+        check=True, capture_output=True,
+    )
+    got = babble.compare("arm", joints=3, strategies=["sagg-random"], seeds=1, updates=2,
+                         sm_step=50, k_sm=4, test_samples=20000, test_goals=20)
+    assert got["joints"] == 3 and got == json.loads(out.read_text())
+
+
 def test_compare_refuses_bad_arguments():
     with pytest.raises(ValueError, match="`seeds` is 0"):
         babble.compare("arm", seeds=0)
@@ -33,3 +46,7 @@ def test_compare_refuses_bad_arguments():
         babble.compare("arm", strategies=["curious"])
     with pytest.raises(ValueError, match="did you mean `k_sm`"):
         babble.compare("arm", k_smm=2)
+    with pytest.raises(ValueError, match="`joints` is for env=\"arm\" only"):
+        babble.compare("vocal", joints=3)
+    with pytest.raises(ValueError, match="`joints`.*n_joints"):
+        babble.compare("arm", joints=0)
