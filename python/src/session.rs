@@ -1,0 +1,594 @@
+//! `Session`: one run of Algorithm 1 (`babble::experiment::Session`) on the
+//! arm, the vocal tract or a Python-defined environment, configured as the
+//! command line configures `babble run`.
+use babble::env::{AnyEnv, Environment};
+use babble::eval::{Evaluation, Reachable, ReachableConfig, TestSet};
+use babble::experiment::{Schedule, Session, plan_run};
+use babble::explore::{Config, Step, Strategy};
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use serde_json::json;
+
+use crate::EnvironmentFailed;
+use crate::convert::{bad, config_of, from_json, matrix, value_error};
+use crate::env::{Failure, PyArm, PyEnv, PyVocalTract};
+
+/// The session over a native environment or over a Python object.
+enum Inner {
+    Native(Box<Session<AnyEnv>>),
+    Python(Box<Session<PyEnv>>),
+}
+
+/// Every iteration's step, kept when a session is made with `trace=True`
+/// (the columns of `babble run --trace`).
+#[derive(Default)]
+struct Trace {
+    iteration: Vec<usize>,
+    update: Vec<usize>,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    m: Vec<f64>,
+    s: Vec<f64>,
+    competence: Vec<f64>,
+    dims: Option<[usize; 4]>,
+}
+
+impl Trace {
+    fn push(&mut self, update: usize, st: &Step) {
+        self.dims
+            .get_or_insert([st.x.len(), st.y.len(), st.m.len(), st.s.len()]);
+        self.iteration.push(st.iteration);
+        self.update.push(update);
+        self.x.extend_from_slice(&st.x);
+        self.y.extend_from_slice(&st.y);
+        self.m.extend_from_slice(&st.m);
+        self.s.extend_from_slice(&st.s);
+        self.competence.push(st.competence.unwrap_or(f64::NAN));
+    }
+}
+
+/// One run of the exploration loop (Algorithm 1), evaluated on the paper's
+/// test set along its schedule: `babble::experiment::Session`.
+#[pyclass(name = "Session", module = "babble")]
+pub struct PySession {
+    /// The session (a mutex only so that the class is `Sync`: the methods that
+    /// step take `&mut self` and reach it without locking, through `get_mut`).
+    inner: std::sync::Mutex<Inner>,
+    env_name: &'static str,
+    test: ReachableConfig,
+    trace: Option<Trace>,
+}
+
+/// The test set's options, named as `babble run`'s flags (`--test-samples` …).
+pub(crate) fn test_config(
+    samples: Option<usize>,
+    bins: Option<usize>,
+    goals: Option<usize>,
+    seed: Option<u64>,
+) -> ReachableConfig {
+    let d = ReachableConfig::default();
+    ReachableConfig {
+        samples: samples.unwrap_or(d.samples),
+        bins: bins.unwrap_or(d.bins),
+        n_goals: goals.unwrap_or(d.n_goals),
+        seed: seed.unwrap_or(d.seed),
+    }
+}
+
+/// A test-set error named as the keyword that gives the value.
+pub(crate) fn test_error(e: babble::Error) -> PyErr {
+    match e {
+        babble::Error::InvalidParameter { field, message } => bad(format!(
+            "invalid `test_{}`: {message}",
+            field.replace("n_goals", "goals")
+        )),
+        other => value_error(other),
+    }
+}
+
+/// What a `Session` runs on (a value that lives for one call: no need to box).
+#[allow(clippy::large_enum_variant)]
+pub(crate) enum EnvOf {
+    /// The core's environment and its name.
+    Native(&'static str, AnyEnv),
+    /// A Python object's adapter.
+    Python(PyEnv),
+}
+
+pub(crate) fn env_of(env: &Bound<'_, PyAny>) -> PyResult<EnvOf> {
+    if let Ok(name) = env.extract::<String>() {
+        if name == "playground" {
+            return Err(bad(
+                "`env` is \"playground\": the Python package runs the paper's two environments (\"arm\", \"vocal\") and Python-defined ones; run the playground with the command line (`babble run --env playground`)",
+            ));
+        }
+        let e = AnyEnv::by_name(&name).map_err(value_error)?;
+        return Ok(EnvOf::Native(e.name(), e));
+    }
+    if let Ok(a) = env.cast::<PyArm>() {
+        return Ok(EnvOf::Native("arm", AnyEnv::Arm(a.get().arm.clone())));
+    }
+    if let Ok(v) = env.cast::<PyVocalTract>() {
+        return Ok(EnvOf::Native("vocal", AnyEnv::Vocal(v.get().vt.clone())));
+    }
+    Ok(EnvOf::Python(PyEnv::new(env)?))
+}
+
+/// The configuration of a run of `updates` updates, as `babble run` makes
+/// it: the dictionary, then `strategy`, then α planned over the run unless
+/// `planned_updates` was given, then checked.
+pub(crate) fn run_config(
+    config: Option<&Bound<'_, PyAny>>,
+    fields: Option<&Bound<'_, PyDict>>,
+    strategy: Option<&str>,
+    updates: usize,
+) -> PyResult<Config> {
+    let given = config_of(config, fields)?;
+    let mut c = given.config;
+    if let Some(s) = strategy {
+        c.strategy = s.parse::<Strategy>().map_err(value_error)?;
+    }
+    plan_run(&mut c, Some(updates), given.planned_updates);
+    c.validate().map_err(value_error)?;
+    Ok(c)
+}
+
+pub(crate) fn count(name: &str, v: i64) -> PyResult<usize> {
+    usize::try_from(v).map_err(|_| bad(format!("`{name}` is {v}: give a whole number ≥ 0")))
+}
+
+fn evaluation<'py>(py: Python<'py>, e: &Evaluation) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("updates", e.updates)?;
+    d.set_item("mean_error", e.mean_error)?;
+    d.set_item("coverage", e.coverage)?;
+    d.set_item("per_goal", PyArray1::from_slice(py, &e.per_goal))?;
+    Ok(d)
+}
+
+/// The same reads of either kind of session.
+macro_rules! with {
+    ($self:expr, $s:ident => $body:expr) => {
+        match &*$self.shared() {
+            Inner::Native($s) => $body,
+            Inner::Python($s) => $body,
+        }
+    };
+}
+
+fn step_dict<'py>(py: Python<'py>, st: &Step) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("iteration", st.iteration)?;
+    d.set_item("x", PyArray1::from_slice(py, &st.x))?;
+    d.set_item("y", PyArray1::from_slice(py, &st.y))?;
+    d.set_item("m", PyArray1::from_slice(py, &st.m))?;
+    d.set_item("s", PyArray1::from_slice(py, &st.s))?;
+    d.set_item("competence", st.competence)?;
+    d.set_item("bootstrap", st.bootstrap)?;
+    Ok(d)
+}
+
+impl PySession {
+    fn shared(&self) -> std::sync::MutexGuard<'_, Inner> {
+        self.inner
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    fn own(&mut self) -> &mut Inner {
+        self.inner
+            .get_mut()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// A core error of a step as a Python exception: a Python environment's
+    /// failure (kept by its adapter) names the iteration, or the evaluation.
+    fn step_error(&self, py: Python<'_>, e: babble::Error) -> PyErr {
+        let inner = self.shared();
+        let Inner::Python(s) = &*inner else {
+            return value_error(e);
+        };
+        let Some(failure) = s.explorer().env().take_failure() else {
+            return value_error(e);
+        };
+        let ex = s.explorer();
+        let when = if ex.last().is_none() {
+            format!(
+                "at iteration {} (0-based; the iteration was not recorded and the session can go on)",
+                ex.iteration()
+            )
+        } else {
+            format!(
+                "in the evaluation after update {} (that evaluation is missing from the curve; the session can go on)",
+                ex.updates()
+            )
+        };
+        failure_error(py, failure, &when)
+    }
+
+    fn step_inner(&mut self, py: Python<'_>, n: usize) -> PyResult<usize> {
+        if let Some(t) = &mut self.trace {
+            let mut evaluations = 0;
+            for _ in 0..n {
+                let r = match self
+                    .inner
+                    .get_mut()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner)
+                {
+                    Inner::Native(s) => {
+                        let u = s.explorer().updates();
+                        py.detach(|| s.step(1))
+                            .map(|k| (k, u, s.explorer().last().cloned()))
+                    }
+                    Inner::Python(s) => {
+                        let u = s.explorer().updates();
+                        s.step(1).map(|k| (k, u, s.explorer().last().cloned()))
+                    }
+                };
+                match r {
+                    Ok((k, u, st)) => {
+                        evaluations += k;
+                        if let Some(st) = st {
+                            t.push(u, &st);
+                        }
+                    }
+                    Err(e) => return Err(self.step_error(py, e)),
+                }
+            }
+            return Ok(evaluations);
+        }
+        let r = match self.own() {
+            Inner::Native(s) => py.detach(|| s.step(n)),
+            Inner::Python(s) => s.step(n),
+        };
+        r.map_err(|e| self.step_error(py, e))
+    }
+
+    fn explorer_config(&self) -> Config {
+        with!(self, s => s.explorer().config().clone())
+    }
+}
+
+/// A Python environment's failure as the exception to raise.
+fn failure_error(py: Python<'_>, failure: Failure, when: &str) -> PyErr {
+    match failure {
+        // Ctrl-C (KeyboardInterrupt), SystemExit, GeneratorExit: not an error of
+        // the environment, passed on as they are.
+        Failure::Raised(err) if !err.is_instance_of::<pyo3::exceptions::PyException>(py) => err,
+        Failure::Raised(err) => {
+            let what = format!(
+                "the environment's execute raised {}: {} {when}",
+                err.get_type(py)
+                    .name()
+                    .map(|n| n.to_string())
+                    .unwrap_or_else(|_| "an exception".into()),
+                err.value(py)
+            );
+            let out = EnvironmentFailed::new_err(what);
+            out.set_cause(py, Some(err));
+            out
+        }
+        Failure::Bad(msg) => bad(format!("the environment's execute {msg} {when}")),
+    }
+}
+
+#[pymethods]
+impl PySession {
+    /// A run on `env` ("arm", "vocal", an `Arm`, a `VocalTract`, or any object
+    /// with `motor_bounds`, `sensory_bounds` and `execute(m) -> s`) of
+    /// `strategy` with `seed`, planned for `updates` sensorimotor updates and
+    /// evaluated every `eval_every` (and after the first and the last).
+    /// `config` is a configuration as the JSON has it (nested, flat keys, or
+    /// both); keyword fields (`k_sm=28`, `interest_model="tree"`,
+    /// `choice_space=[0, 8]`) override it, as `babble run`'s flags override
+    /// `--config`. `test_samples`, `test_bins`, `test_goals`, `test_seed` make
+    /// the test set as `--test-*` do. `trace=True` keeps every iteration (`trace()`).
+    #[new]
+    #[pyo3(signature = (env = None, strategy = None, seed = 0, updates = 500, eval_every = 10, config = None, *, test_samples = None, test_bins = None, test_goals = None, test_seed = None, trace = false, **fields))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        env: Option<&Bound<'_, PyAny>>,
+        strategy: Option<&str>,
+        seed: u64,
+        updates: i64,
+        eval_every: i64,
+        config: Option<&Bound<'_, PyAny>>,
+        test_samples: Option<usize>,
+        test_bins: Option<usize>,
+        test_goals: Option<usize>,
+        test_seed: Option<u64>,
+        trace: bool,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let updates = count("updates", updates)?;
+        let eval_every = count("eval_every", eval_every)?;
+        let schedule = Schedule::new(updates, eval_every).map_err(value_error)?;
+        let c = run_config(config, fields, strategy, updates)?;
+        let test = test_config(test_samples, test_bins, test_goals, test_seed);
+        let env = match env {
+            None => EnvOf::Native("arm", AnyEnv::by_name("arm").map_err(value_error)?),
+            Some(e) => env_of(e)?,
+        };
+        let inner = match env {
+            EnvOf::Native(name, env) => {
+                let t = test.clone();
+                let s = py.detach(move || -> Result<Session<AnyEnv>, PyErr> {
+                    let (reachable, goals) =
+                        Reachable::paper_test_set(&env, &t).map_err(test_error)?;
+                    Session::new(env, c, seed, &reachable, goals, schedule).map_err(value_error)
+                })?;
+                return Ok(PySession {
+                    inner: std::sync::Mutex::new(Inner::Native(Box::new(s))),
+                    env_name: name,
+                    test,
+                    trace: trace.then(Trace::default),
+                });
+            }
+            EnvOf::Python(env) => env,
+        };
+        // Check the configuration against the environment before the test
+        // set calls its execute (tens of thousands of times).
+        c.clone()
+            .validate_for(inner.motor_dim(), inner.sensory_dim())
+            .map_err(value_error)?;
+        let (reachable, goals): (Reachable, TestSet) = match Reachable::paper_test_set(
+            &inner, &test,
+        ) {
+            Ok(r) => r,
+            Err(e) => {
+                return Err(match inner.take_failure() {
+                    Some(f) => failure_error(
+                        py,
+                        f,
+                        "while sampling the reachable space for the test set (test_samples random commands)",
+                    ),
+                    None => test_error(e),
+                });
+            }
+        };
+        let s = Session::new(inner, c, seed, &reachable, goals, schedule).map_err(value_error)?;
+        Ok(PySession {
+            inner: std::sync::Mutex::new(Inner::Python(Box::new(s))),
+            env_name: "python",
+            test,
+            trace: trace.then(Trace::default),
+        })
+    }
+
+    /// Runs at most `n` iterations (evaluating right after each scheduled
+    /// update); returns the number of evaluations made. However a run is cut
+    /// into calls, the curve is the same.
+    fn step(&mut self, py: Python<'_>, n: i64) -> PyResult<usize> {
+        let n = count("n", n)?;
+        self.step_inner(py, n)
+    }
+
+    /// The iterations until (and including) the next sensorimotor update;
+    /// returns its evaluation (a dict) if one was due, else None.
+    fn run_update<'py>(&mut self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let sm_step = self.explorer_config().sensorimotor.sm_step;
+        let it = with!(self, s => s.explorer().iteration());
+        let k = self.step_inner(py, sm_step - it % sm_step)?;
+        if k == 0 {
+            return Ok(None);
+        }
+        with!(self, s => s.last_evaluation().map(|e| evaluation(py, e)).transpose())
+    }
+
+    /// Runs `updates` more sensorimotor updates, or (None) to the end of the
+    /// schedule; Ctrl-C stops it between updates.
+    #[pyo3(signature = (updates = None))]
+    fn run(&mut self, py: Python<'_>, updates: Option<i64>) -> PyResult<()> {
+        let sm_step = self.explorer_config().sensorimotor.sm_step;
+        let mut left = updates.map(|u| count("updates", u)).transpose()?;
+        loop {
+            let done = match left {
+                Some(0) => true,
+                Some(_) => false,
+                None => with!(self, s => s.is_finished()),
+            };
+            if done {
+                return Ok(());
+            }
+            let it = with!(self, s => s.explorer().iteration());
+            self.step_inner(py, sm_step - it % sm_step)?;
+            if let Some(l) = &mut left {
+                *l -= 1;
+            }
+            py.check_signals()?;
+        }
+    }
+
+    /// The control error and coverage now, outside the schedule: measured by
+    /// a copy of the session's evaluator, so the run and its curve are unchanged.
+    fn evaluate<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let e = match self.own() {
+            Inner::Native(s) => {
+                let s: &mut Session<AnyEnv> = s;
+                py.detach(move || {
+                    let mut ev = s.evaluator().clone();
+                    ev.evaluate(s.explorer())
+                })
+                .map_err(value_error)?
+            }
+            Inner::Python(s) => {
+                let mut ev = s.evaluator().clone();
+                match ev.evaluate(s.explorer()) {
+                    Ok(e) => e,
+                    Err(e) => {
+                        return Err(match s.explorer().env().take_failure() {
+                            Some(f) => failure_error(py, f, "in evaluate()"),
+                            None => value_error(e),
+                        });
+                    }
+                }
+            }
+        };
+        evaluation(py, &e)
+    }
+
+    /// The learning curve so far: `updates` (int), `mean_error`, `coverage`
+    /// (float) and `per_goal` ((evaluations, goals)), NumPy arrays.
+    fn curve<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let c = with!(self, s => s.curve().clone());
+        let d = PyDict::new(py);
+        let updates: Vec<u64> = c.updates.iter().map(|&u| u as u64).collect();
+        d.set_item("updates", PyArray1::from_vec(py, updates))?;
+        d.set_item("mean_error", PyArray1::from_vec(py, c.mean_error))?;
+        d.set_item("coverage", PyArray1::from_vec(py, c.coverage))?;
+        let goals = c.per_goal.first().map_or(0, Vec::len);
+        let rows = c.per_goal.len();
+        d.set_item("per_goal", matrix(py, c.per_goal.concat(), rows, goals)?)?;
+        Ok(d)
+    }
+
+    /// Every sensory point reached so far, in order: an (iterations, sensory_dim) array.
+    fn reached<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (data, sd) =
+            with!(self, s => (s.explorer().reached().to_vec(), s.explorer().env().sensory_dim()));
+        let n = data.len() / sd;
+        matrix(py, data, n, sd)
+    }
+
+    /// The last iteration (`iteration`, `x`, `y`, `m`, `s`, `competence`,
+    /// `bootstrap`), or None before the first.
+    fn last_step<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        with!(self, s => s.explorer().last().map(|st| step_dict(py, st)).transpose())
+    }
+
+    /// Every iteration of a session made with `trace=True`, as `babble run
+    /// --trace` writes them: `iteration`, `update` (the updates before it), `x`,
+    /// `y`, `m`, `s` (one row per iteration) and `competence` (NaN while bootstrapping).
+    fn trace<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let Some(t) = &self.trace else {
+            return Err(bad(
+                "this session keeps no trace: make it with Session(..., trace=True)",
+            ));
+        };
+        let n = t.iteration.len();
+        let [dx, dy, dm, ds] = t.dims.unwrap_or([0; 4]);
+        let d = PyDict::new(py);
+        let as_u64 = |v: &[usize]| v.iter().map(|&u| u as u64).collect::<Vec<u64>>();
+        d.set_item("iteration", PyArray1::from_vec(py, as_u64(&t.iteration)))?;
+        d.set_item("update", PyArray1::from_vec(py, as_u64(&t.update)))?;
+        d.set_item("x", matrix(py, t.x.clone(), n, dx)?)?;
+        d.set_item("y", matrix(py, t.y.clone(), n, dy)?)?;
+        d.set_item("m", matrix(py, t.m.clone(), n, dm)?)?;
+        d.set_item("s", matrix(py, t.s.clone(), n, ds)?)?;
+        d.set_item("competence", PyArray1::from_slice(py, &t.competence))?;
+        Ok(d)
+    }
+
+    /// The run's counters (iterations, updates, clipped commands, reseeds, …).
+    fn counters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let c = with!(self, s => s.explorer().counters());
+        from_json(
+            py,
+            &serde_json::to_value(c).map_err(|e| bad(e.to_string()))?,
+        )
+    }
+
+    /// The share of the goals that fell in a reachable cell and what uniform
+    /// goals would give (`share`, `uniform`), or None for the motor strategies.
+    fn goal_reach<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let g = with!(self, s => s.goal_reach());
+        g.map(|g| from_json(py, &json!({"share": g.share, "uniform": g.uniform})))
+            .transpose()
+    }
+
+    /// The sensorimotor mixture p(M, S) (a `Gmm`), None before the first update or for another model.
+    fn sensorimotor<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, crate::gmm::PyGmm>>> {
+        let g = with!(self, s => s.explorer().sensorimotor().cloned());
+        g.map(|g| Bound::new(py, crate::gmm::PyGmm::from(g)))
+            .transpose()
+    }
+
+    /// The whole configuration as a nested dictionary (the JSON of a record's `config`).
+    #[getter]
+    fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.explorer_config();
+        from_json(
+            py,
+            &serde_json::to_value(&c).map_err(|e| bad(e.to_string()))?,
+        )
+    }
+
+    #[getter]
+    fn strategy(&self) -> &'static str {
+        self.explorer_config().strategy.name()
+    }
+
+    #[getter]
+    fn seed(&self) -> u64 {
+        with!(self, s => s.seed())
+    }
+
+    /// "arm", "vocal", or "python" for a Python-defined environment.
+    #[getter]
+    fn env_name(&self) -> &'static str {
+        self.env_name
+    }
+
+    /// The environment object of a Python-defined environment (None otherwise).
+    #[getter]
+    fn env<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyAny>> {
+        match &*self.shared() {
+            Inner::Python(s) => Some(s.explorer().env().object.bind(py).clone()),
+            Inner::Native(_) => None,
+        }
+    }
+
+    /// The test set's options (`samples`, `bins`, `n_goals`, `seed`).
+    #[getter]
+    fn test<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        from_json(
+            py,
+            &serde_json::to_value(&self.test).map_err(|e| bad(e.to_string()))?,
+        )
+    }
+
+    /// The test goals: a (goals, sensory_dim) array.
+    fn test_goals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (g, sd) = with!(self, s => (s.evaluator().test_set().goals.clone(), s.explorer().env().sensory_dim()));
+        let n = g.len() / sd;
+        matrix(py, g, n, sd)
+    }
+
+    #[getter]
+    fn iteration(&self) -> usize {
+        with!(self, s => s.explorer().iteration())
+    }
+
+    #[getter]
+    fn updates(&self) -> usize {
+        with!(self, s => s.explorer().updates())
+    }
+
+    /// The schedule's length in updates.
+    #[getter]
+    fn planned(&self) -> usize {
+        with!(self, s => s.schedule().updates)
+    }
+
+    #[getter]
+    fn is_finished(&self) -> bool {
+        with!(self, s => s.is_finished())
+    }
+
+    fn __repr__(&self) -> String {
+        with!(self, s => format!(
+            "Session(env={:?}, strategy={:?}, seed={}, updates {}/{}, iteration {})",
+            self.env_name,
+            s.explorer().config().strategy.name(),
+            s.seed(),
+            s.explorer().updates(),
+            s.schedule().updates,
+            s.explorer().iteration()
+        ))
+    }
+}
