@@ -341,8 +341,8 @@ fn set_interest_model(c: &mut Config, i: usize) {
     match INTEREST_NAMES[i] {
         PRESET_PAPER => {
             let p = InterestConfig::paper();
-            (m.model, m.gmm, m.uniform_mix, m.reach_cells) =
-                (p.model, p.gmm, p.uniform_mix, p.reach_cells);
+            (m.model, m.gmm, m.accel, m.uniform_mix, m.reach_cells) =
+                (p.model, p.gmm, p.accel, p.uniform_mix, p.reach_cells);
         }
         PRESET_AUTHORS_2014 => {
             m.model = InterestModelKind::GmmProgress;
@@ -453,7 +453,7 @@ pub const FIELDS: &[Field] = &[
         "im_accel",
         one_of!(EmAccel, interest.accel),
         "EM acceleration (I)",
-        "the interest EM: none (plain EM) or squarem (squared extrapolation, Varadhan & Roland 2008) [paper: none]",
+        "the interest EM: none (plain EM) or squarem (squared extrapolation, Varadhan & Roland 2008) [paper: none; babble: squarem]",
     ),
     Field::real(
         "im_reg_covar",

@@ -33,8 +33,10 @@ pub struct InterestConfig {
     pub tol: f64,
     /// Maximum EM iterations of each fit ("to convergence": default 1000). Key `im_max_iter`.
     pub max_iter: usize,
-    /// **Not in the paper** (the paper: plain EM): how the EM of each fit
-    /// moves, plain or SQUAREM's extrapolation ([`EmAccel`]). Key `im_accel`.
+    /// **Not in the paper** (the paper: plain EM; babble's default: SQUAREM,
+    /// judged equivalent to plain EM on 40 paired seeds by the test of
+    /// `docs/equivalence.md`, with 20–30 % fewer EM iterations): how the EM of
+    /// each fit moves, plain or SQUAREM's extrapolation ([`EmAccel`]). Key `im_accel`.
     pub accel: EmAccel,
     /// Covariance regularisation (default 1e-6). Key `im_reg_covar`.
     pub reg_covar: f64,
@@ -169,13 +171,14 @@ pub const DEFAULT_REACH_CELLS: usize = 100;
 
 impl InterestConfig {
     /// Section IV as written: `gmm-progress` with the paper's options
-    /// (positive covariances, conditioned on t⁺, no z-scoring) and no
-    /// uniform share.
+    /// (positive covariances, conditioned on t⁺, no z-scoring), its
+    /// "classical version of EM" (no SQUAREM) and no uniform share.
     #[must_use]
     pub fn paper() -> Self {
         InterestConfig {
             model: InterestModelKind::GmmProgress,
             gmm: GmmProgressOptions::default(),
+            accel: EmAccel::None,
             uniform_mix: 0.0,
             reach_cells: 0,
             ..InterestConfig::default()
@@ -202,7 +205,7 @@ impl Default for InterestConfig {
             im_step: 12,
             tol: 1e-3,
             max_iter: 1000,
-            accel: EmAccel::None,
+            accel: EmAccel::Squarem,
             reg_covar: 1e-6,
             max_draws: 100,
             uniform_mix: DEFAULT_UNIFORM_MIX,
