@@ -10,8 +10,10 @@
 //! Each line splits the time into the iterations proper (lines 3–6 of
 //! Algorithm 1: interest draw, conditional sample, execution) and the
 //! updates (incremental EM on the lot, conditioner, interest EM). The active
-//! strategies are timed with each interest model (`paper`, `tree`, `discretized`), and
-//! `paper+squarem`: Section IV's model with its EM accelerated by SQUAREM (`im_accel`).
+//! strategies are timed with babble's default interest model (`default`: SQUAREM;
+//! `default+none`: the same with plain EM, the default before SQUAREM), with
+//! each interest model (`paper`, `tree`, `discretized`), and `paper+squarem`:
+//! Section IV's model with its EM accelerated by SQUAREM (`im_accel`).
 //!
 //! `modules`: the per-iteration cost of MODULAR-RIAC's module choice on the
 //! playground (`Modules::choose`: one uniform draw over the modules'
@@ -72,16 +74,25 @@ fn timed(
     updates: usize,
     planned: usize,
 ) -> (Duration, Duration, usize, usize) {
-    let mut config = Config::paper(strategy)
-        .with("planned_updates", (planned) as f64)
-        .unwrap();
-    // "paper+squarem": Section IV's model with its EM accelerated (`im_accel`).
+    // "paper+squarem": Section IV's model with its EM accelerated (`im_accel`);
+    // "default": babble's default interest model (SQUAREM), "default+none" the
+    // same with plain EM (the default before SQUAREM passed the equivalence test).
     let (model, accel) = match interest.split_once('+') {
-        Some((m, a)) => (m, a),
-        None => (interest, "none"),
+        Some((m, a)) => (m, Some(a)),
+        None => (interest, None),
     };
-    config.set_choice("interest_model", model).unwrap();
-    config.set_choice("im_accel", accel).unwrap();
+    let mut config = if model == "default" {
+        Config::for_strategy(strategy)
+    } else {
+        let mut c = Config::paper(strategy);
+        c.set_choice("interest_model", model).unwrap();
+        c
+    }
+    .with("planned_updates", (planned) as f64)
+    .unwrap();
+    if let Some(accel) = accel {
+        config.set_choice("im_accel", accel).unwrap();
+    }
     let sm = config.sensorimotor.sm_step;
     let mut e = Explorer::new(env.clone(), config, 1).unwrap();
     let (mut it, mut up, mut allocs) = (Duration::ZERO, Duration::ZERO, 0);
@@ -203,7 +214,14 @@ fn main() {
     for (name, env) in envs() {
         for strategy in Strategy::ALL {
             let models: &[&str] = if strategy.is_active() {
-                &["paper", "paper+squarem", "tree", "discretized"]
+                &[
+                    "default",
+                    "default+none",
+                    "paper",
+                    "paper+squarem",
+                    "tree",
+                    "discretized",
+                ]
             } else {
                 &["paper"]
             };

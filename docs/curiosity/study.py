@@ -107,6 +107,15 @@ def path(stage, env, variant, scale):
     return os.path.join(RUNS, f"{stage}-{env}-{variant}-x{scale}.json")
 
 
+def variant_flags(variant):
+    """A variant's flags. The study's runs were made with plain EM in the interest model (the
+    default until SQUAREM passed the equivalence test, docs/equivalence.md), so every variant
+    that does not name its EM runs with `--im-accel none`: rerunning the study gives the
+    committed runs bit for bit."""
+    flags = VARIANTS.get(variant, [])
+    return flags if "--im-accel" in flags else flags + ["--im-accel", "none"]
+
+
 def compare(stage, env, variant, scale, strategies, seeds, first_seed, updates):
     """The stored comparison's path; None while its sweep (SWEEP) is not merged yet."""
     out = path(stage, env, variant, scale)
@@ -115,7 +124,7 @@ def compare(stage, env, variant, scale, strategies, seeds, first_seed, updates):
     os.makedirs(RUNS, exist_ok=True)
     opts = ENV_ARGS.get(env, ["--env", env]) + ["--seeds", str(seeds), "--first-seed", str(first_seed),
             "--updates", str(updates), "--eval-every", "10",
-            "--strategies", ",".join(strategies), "--choice-scale", str(scale)] + VARIANTS.get(variant, [])
+            "--strategies", ",".join(strategies), "--choice-scale", str(scale)] + variant_flags(variant)
     if SWEEP:
         folder = os.path.join(SWEEP, os.path.basename(out)[:-len(".json")])
         merged = os.path.join(folder, "compare.json")
@@ -170,6 +179,14 @@ def load(stage, env, variant, scale):
     if not os.path.exists(p):
         return {}
     return {(r["strategy"], r["seed"]): r for r in json.load(open(p))["runs"]}
+
+
+def load_variant(stage, env, variant, scale):
+    """A variant's runs for a stage's table: `V` is V's runs of that stage; `V@OTHER` is V's runs
+    of stage OTHER (e.g. `squarem@equiv`, seeds 0-39), of which the tables keep the seeds the
+    stage's random runs have."""
+    v, _, other = variant.partition("@")
+    return load(other or stage, env, v, scale)
 
 
 def at(run, updates):
@@ -357,9 +374,10 @@ def protocol_table(stage, variants):
             if not base:
                 continue
             for v in variants:
-                runs = load(stage, env, v, scale)
+                runs = load_variant(stage, env, v, scale)
                 for s in ("actuator-riac", "sagg-riac"):
                     mine, rb = pair(runs, base, s)
+                    mine = {k: r for k, r in mine.items() if k in rb}
                     if not mine or not rb:
                         continue
                     e_r = sum(at(rb[k], 500) for k in rb) / len(rb)
@@ -388,7 +406,8 @@ def protocol_table(stage, variants):
     base = load(stage, "arm", "random", 1)
     rb = {k[1]: r for k, r in base.items() if k[0] == "sagg-random"}
     for v in variants:
-        mine = {k[1]: r for k, r in load(stage, "arm", v, 1).items() if k[0] == "sagg-riac"}
+        mine = {k[1]: r for k, r in load_variant(stage, "arm", v, 1).items()
+                if k[0] == "sagg-riac" and k[1] in rb}
         if not mine or not rb:
             continue
         early = [goal_shares(mine[k])[1] for k in sorted(mine)]

@@ -46,21 +46,23 @@ class Tost(unittest.TestCase):
 
 
 class CommittedEvidence(unittest.TestCase):
-    def test_the_defaults_tolerance_was_judged_equivalent(self):
+    def test_the_defaults_interest_em_was_judged_equivalent(self):
         """The committed Fig. 4 comparisons are made with the default: if its interest-model EM
-        tolerance is not the reference 1e-3, the change must have passed the equivalence test
-        on the committed per-seed runs (docs/equivalence.md)."""
-        tols = {json.load(open(os.path.join(ROOT, "docs", f"compare-{env}.json")))["config"]["interest"]["tol"]
-                for env in study.ENVS}
-        self.assertEqual(len(tols), 1, tols)
-        tol = tols.pop()
-        if tol == 1e-3:
-            self.skipTest("the default is the reference tolerance")
-        variant = {1e-2: "tol1e-2", 3e-3: "tol3e-3"}.get(tol)
-        self.assertIsNotNone(variant, f"no equivalence run for im_tol = {tol}")
+        differs from the reference (tolerance 1e-3, plain EM), the change must have passed the
+        equivalence test on the committed per-seed runs (docs/equivalence.md)."""
+        ems = set()
+        for env in study.ENVS:
+            im = json.load(open(os.path.join(ROOT, "docs", f"compare-{env}.json")))["config"]["interest"]
+            ems.add((im["tol"], im.get("accel", "none")))
+        self.assertEqual(len(ems), 1, ems)
+        em = ems.pop()
+        if em == (1e-3, "none"):
+            self.skipTest("the default is the reference EM")
+        variant = {(1e-2, "none"): "tol1e-2", (3e-3, "none"): "tol3e-3",
+                   (1e-3, "squarem"): "squarem"}.get(em)
+        self.assertIsNotNone(variant, f"no equivalence run for the interest EM (tol, accel) = {em}")
         _, ok = study.equivalence("default", "default", variant, 0.10, new_stage="equiv")
-        self.assertTrue(ok, f"im_tol = {tol} is the default but did not pass the equivalence test")
-
+        self.assertTrue(ok, f"the interest EM {em} is the default but did not pass the equivalence test")
 
 if __name__ == "__main__":
     unittest.main()

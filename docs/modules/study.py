@@ -39,7 +39,8 @@ BABBLE = os.environ.get("BABBLE", os.path.join(ROOT, "target", "release", "babbl
 JOBS = os.environ.get("JOBS", "2")
 SEEDS, UPDATES = 20, 40
 COMMON = ["--env", "playground", "--seeds", str(SEEDS), "--updates", str(UPDATES),
-          "--eval-every", "2", "--sm-model", "nn", "--test-bins", "100"]
+          "--eval-every", "2", "--sm-model", "nn", "--test-bins", "100", "--im-accel", "none"]
+# (plain EM in the interest models, the default when these runs were made: see docs/equivalence.md)
 CALLS = {
     "goal": ["--strategies", "sagg-random,modular-random,modular-riac"],
     "sagg-riac": ["--strategies", "sagg-riac", "--reach-cells", "0"],
@@ -136,7 +137,7 @@ def variant_flags(v):
     return ["--module-progress", v]
 CHOICE, CONFIRM = range(0, 20), range(20, 40)
 RUN = ["--env", "playground", "--strategy", "modular-riac", "--updates", str(UPDATES),
-       "--eval-every", "2", "--sm-model", "nn", "--test-bins", "100"]
+       "--eval-every", "2", "--sm-model", "nn", "--test-bins", "100", "--im-accel", "none"]
 
 
 def run_variant(v, seed):
