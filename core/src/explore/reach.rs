@@ -49,7 +49,13 @@ pub struct ReachGrid {
     cells: usize,
     radius: usize,
     reached: BTreeSet<u64>,
+    /// Scratch of [`ReachGrid::near_reached`] (the goal's cell, the corners of
+    /// its neighbourhood, the odometer), kept so that a gated iteration
+    /// allocates nothing.
     cell: Vec<usize>,
+    lo: Vec<usize>,
+    hi: Vec<usize>,
+    at: Vec<usize>,
 }
 
 impl ReachGrid {
@@ -87,6 +93,9 @@ impl ReachGrid {
             radius,
             reached: BTreeSet::new(),
             cell: alloc::vec![0; n],
+            lo: alloc::vec![0; n],
+            hi: alloc::vec![0; n],
+            at: alloc::vec![0; n],
         }))
     }
 
@@ -121,13 +130,13 @@ impl ReachGrid {
         let r = self.radius;
         let n = self.dims.len();
         // Walk the (2r + 1)^n neighbourhood (clipped to the grid) as an odometer.
-        let lo: Vec<usize> = self.cell.iter().map(|&c| c.saturating_sub(r)).collect();
-        let hi: Vec<usize> = self
-            .cell
-            .iter()
-            .map(|&c| (c + r).min(self.cells - 1))
-            .collect();
-        let mut at = lo.clone();
+        for k in 0..n {
+            let c = self.cell[k];
+            self.lo[k] = c.saturating_sub(r);
+            self.hi[k] = (c + r).min(self.cells - 1);
+        }
+        let (lo, hi, at) = (&self.lo, &self.hi, &mut self.at);
+        at.copy_from_slice(lo);
         loop {
             let mut key = 0u64;
             for k in (0..n).rev() {
