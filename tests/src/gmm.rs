@@ -947,6 +947,34 @@ fn conditioner_inference_allocates_nothing() {
     assert!(allocations() > before, "{v:?}");
 }
 
+#[test]
+fn default_sagg_riac_iterations_allocate_almost_nothing() {
+    // babble's default interest model on the arm (the reach gate, SQUAREM), once the interest
+    // window is full: the iterations between two updates (interest draw, reach gate,
+    // conditional sample, execution) allocate only when the store of reached points or of
+    // reached cells grows, not once per iteration (the reach gate's walk once allocated 3).
+    use babble::env::{AnyEnv, Arm, ArmConfig};
+    use babble::explore::{Config, Explorer, Strategy};
+    let env = AnyEnv::from(Arm::new(ArmConfig::default()).unwrap());
+    let config = Config::for_strategy(Strategy::SaggRiac);
+    let sm = config.sensorimotor.sm_step;
+    let mut e = Explorer::new(env, config, 3).unwrap();
+    e.run(sm * 14).unwrap();
+    let (mut allocs, mut iterations) = (0, 0);
+    for _ in 0..3 {
+        let before = allocations();
+        e.run(sm - 1).unwrap();
+        allocs += allocations() - before;
+        iterations += sm - 1;
+        e.step().unwrap();
+    }
+    let per = allocs as f64 / iterations as f64;
+    assert!(
+        per < 0.05,
+        "{allocs} allocations in {iterations} iterations ({per:.3} each)"
+    );
+}
+
 // ------------------------------------------------------------------ serde
 
 #[test]
