@@ -40,6 +40,9 @@ mod em;
 mod kernel;
 mod kmeans;
 pub(crate) mod linalg;
+// For `core/benches/estep_f32.rs` only: not part of the API.
+#[doc(hidden)]
+pub mod measure;
 mod mixture;
 mod online;
 mod squarem;

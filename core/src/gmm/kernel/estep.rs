@@ -16,7 +16,7 @@ use super::lanes::F2;
 use crate::gmm::linalg::Factor;
 
 /// Points per block in the E-step (the block's `d × B` scratch stays in L1).
-const BLOCK: usize = 256;
+pub(super) const BLOCK: usize = 256;
 
 /// A mixture as the E-step reads it, borrowed from a `Gmm`: `K` weights,
 /// means (`K × d`), Cholesky factors (`K × d × d`) and normalisers
@@ -39,8 +39,8 @@ pub(crate) struct Estep {
     pub(crate) logp: Vec<f64>,
     z: Vec<f64>,
     q: Vec<f64>,
-    m: Vec<f64>,
-    s: Vec<f64>,
+    pub(super) m: Vec<f64>,
+    pub(super) s: Vec<f64>,
 }
 
 impl Estep {
@@ -74,9 +74,10 @@ fn run_dispatched(es: &mut Estep, g: &Params, xt: &[f64], n: usize) -> f64 {
     run_body(es, *g, xt, n)
 }
 
-/// The body of [`Estep::run`].
+/// The body of [`Estep::run`] (called directly: the baseline build, for the
+/// tests and the f32 measurement).
 #[inline(always)]
-fn run_body(es: &mut Estep, g: Params<'_>, xt: &[f64], n: usize) -> f64 {
+pub(crate) fn run_body(es: &mut Estep, g: Params<'_>, xt: &[f64], n: usize) -> f64 {
     {
         let d = g.dim;
         let k = g.weights.len();
@@ -99,28 +100,44 @@ fn run_body(es: &mut Estep, g: Params<'_>, xt: &[f64], n: usize) -> f64 {
                     log_density_rows(&mut es.z, &mut es.q, d, xt, n, i0, mean, l, base, out);
                 }
             }
-            // log-sum-exp over the components, per point
-            let m = &mut es.m[..b];
-            m.fill(f64::NEG_INFINITY);
-            for c in 0..k {
-                max_into(m, &es.resp[c * n + i0..c * n + i0 + b]);
-            }
-            let s = &mut es.s[..b];
-            s.fill(0.0);
-            for c in 0..k {
-                exp_shifted_accumulate(&mut es.resp[c * n + i0..c * n + i0 + b], m, s);
-            }
-            for ((si, mi), lp) in s.iter_mut().zip(m.iter()).zip(&mut es.logp[i0..i0 + b]) {
-                *lp = mi + libm::log(*si);
-                total += *lp;
-                *si = 1.0 / *si;
-            }
-            for c in 0..k {
-                mul_into(&mut es.resp[c * n + i0..c * n + i0 + b], s);
-            }
+            normalise_block(es, k, n, i0, b, &mut total);
             i0 += b;
         }
         total / n as f64
+    }
+}
+
+/// The log-sum-exp over the `k` components of the block of `b` points from
+/// `i0`, whose `ℓ_ik` are in `es.resp`: writes `log p(x_i)` to `es.logp` and
+/// `r_ik` over `ℓ_ik`, and adds each `log p(x_i)` to `total` in turn (the
+/// running sum over blocks, in the order of the points). Also the second half
+/// of the f32 measurement (`estep_f32.rs`).
+#[inline(always)]
+pub(super) fn normalise_block(
+    es: &mut Estep,
+    k: usize,
+    n: usize,
+    i0: usize,
+    b: usize,
+    total: &mut f64,
+) {
+    let m = &mut es.m[..b];
+    m.fill(f64::NEG_INFINITY);
+    for c in 0..k {
+        max_into(m, &es.resp[c * n + i0..c * n + i0 + b]);
+    }
+    let s = &mut es.s[..b];
+    s.fill(0.0);
+    for c in 0..k {
+        exp_shifted_accumulate(&mut es.resp[c * n + i0..c * n + i0 + b], m, s);
+    }
+    for ((si, mi), lp) in s.iter_mut().zip(m.iter()).zip(&mut es.logp[i0..i0 + b]) {
+        *lp = mi + libm::log(*si);
+        *total += *lp;
+        *si = 1.0 / *si;
+    }
+    for c in 0..k {
+        mul_into(&mut es.resp[c * n + i0..c * n + i0 + b], s);
     }
 }
 

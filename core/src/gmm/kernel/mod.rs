@@ -11,17 +11,20 @@
 //! operations in the same order, so the results are the same bits on every
 //! target and with or without wasm `simd128`. The module reads a mixture
 //! through [`Params`] and uses only `linalg.rs`, so nothing here depends on
-//! the modules that call it.
+//! the modules that call it. (`estep_f32.rs` is a measurement with `f32`
+//! lanes, on no default path: see its header.)
 
 use alloc::vec;
 use alloc::vec::Vec;
 
 mod estep;
+mod estep_f32;
 mod exp;
 mod lanes;
 mod stats;
 
-pub(crate) use estep::{Estep, Params};
+pub(crate) use estep::{Estep, Params, run_body};
+pub(crate) use estep_f32::{run_f32_4, run_f32_8};
 pub(crate) use exp::exp_nonpos;
 pub(crate) use stats::component_stats;
 
