@@ -7,7 +7,7 @@ use alloc::vec::Vec;
 
 use super::Gmm;
 use super::em::{EmConfig, EmReport, m_step};
-use super::kernel::{Estep, run_body, run_f32_4, run_f32_8, transpose};
+use super::kernel::{Estep, Pass, densities_f64, run_body, run_f32_4, run_f32_8, transpose};
 use super::mixture::check_data;
 use crate::Error;
 
@@ -79,17 +79,43 @@ impl Scratch {
 /// `InvalidParameter` (`dim`) when the dimensions differ, or for an f32
 /// kernel with `dim > 10`.
 pub fn estep(kernel: Kernel, g: &Gmm, x: &Points, s: &mut Scratch) -> Result<f64, Error> {
-    if g.dim() != x.dim {
-        return Err(Error::param("dim", "the mixture and the points differ"));
-    }
+    check(g, x)?;
     let (p, es, n) = (g.params(), &mut s.0, x.n);
     let lb = match kernel {
         Kernel::F64Baseline => Some(run_body(es, p, &x.xt, n)),
         Kernel::F64 => Some(es.run(p, &x.xt, n)),
-        Kernel::F32x4 => run_f32_4(es, p, &x.xt32, n),
-        Kernel::F32x8 => run_f32_8(es, &p, &x.xt32, n),
+        Kernel::F32x4 => run_f32_4(es, p, &x.xt32, n, Pass::Estep),
+        Kernel::F32x8 => run_f32_8(es, &p, &x.xt32, n, Pass::Estep),
     };
-    lb.ok_or_else(|| Error::param("dim", "the f32 kernels cover d ≤ 10"))
+    lb.ok_or_else(too_wide)
+}
+
+/// The E-step's log-densities alone, `ℓ_ik = ln π_k + log N(x_i | k)`, left
+/// in [`Scratch::resp`] (the part of the E-step that `f32` changes).
+///
+/// # Errors
+/// As [`estep`], and for `dim > 10` with any kernel.
+pub fn log_densities(kernel: Kernel, g: &Gmm, x: &Points, s: &mut Scratch) -> Result<(), Error> {
+    check(g, x)?;
+    let (p, es, n) = (g.params(), &mut s.0, x.n);
+    let done = match kernel {
+        Kernel::F64Baseline => densities_f64(es, p, &x.xt, n, false),
+        Kernel::F64 => densities_f64(es, p, &x.xt, n, true),
+        Kernel::F32x4 => run_f32_4(es, p, &x.xt32, n, Pass::Densities),
+        Kernel::F32x8 => run_f32_8(es, &p, &x.xt32, n, Pass::Densities),
+    };
+    done.map(|_| ()).ok_or_else(too_wide)
+}
+
+fn check(g: &Gmm, x: &Points) -> Result<(), Error> {
+    if g.dim() != x.dim {
+        return Err(Error::param("dim", "the mixture and the points differ"));
+    }
+    Ok(())
+}
+
+fn too_wide() -> Error {
+    Error::param("dim", "the f32 kernels cover d ≤ 10")
 }
 
 /// Plain EM from `init` as `fit_em` runs it (its M-step, its stopping rule;

@@ -310,7 +310,7 @@ fn log_density_const<const D: usize>(
 /// sensorimotor mixtures of both environments); `false` for larger `d`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn log_density_fixed(
+pub(super) fn log_density_fixed(
     d: usize,
     xt: &[f64],
     n: usize,

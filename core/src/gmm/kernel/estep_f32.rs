@@ -11,28 +11,137 @@
 //! docs/benchmarks.md ("f32 lanes for the E-step's log-densities"). The
 //! lanes are plain `[f32; W]` loops, left to LLVM to vectorise.
 
-use super::estep::{BLOCK, Estep, Params, normalise_block};
+use super::estep::{BLOCK, Estep, Params, log_density_fixed, normalise_block};
 use crate::gmm::linalg::Factor;
 
+/// What a run computes: the whole E-step, or only the log-densities
+/// `ℓ_ik` (left in `Estep::resp`; to time the part that f32 changes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Pass {
+    Estep,
+    Densities,
+}
+
 /// The f32 E-step, four points at a time, compiled for the baseline target
-/// (SSE2 natively, `simd128` in wasm). `None` for `d > 10`.
-pub(crate) fn run_f32_4(es: &mut Estep, g: Params<'_>, xt: &[f32], n: usize) -> Option<f64> {
-    run_f32_body::<4>(es, g, xt, n)
-}
-
-/// The f32 E-step, eight points at a time, compiled for AVX2 too and chosen
-/// at run time like [`Estep::run`]. `None` for `d > 10`.
-#[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
-pub(crate) fn run_f32_8(es: &mut Estep, g: &Params, xt: &[f32], n: usize) -> Option<f64> {
-    run_f32_body::<8>(es, *g, xt, n)
-}
-
-#[inline(always)]
-fn run_f32_body<const W: usize>(
+/// (SSE2 natively, `simd128` in wasm). The mean of `log p(x_i)` (0 for
+/// [`Pass::Densities`]); `None` for `d > 10`.
+pub(crate) fn run_f32_4(
     es: &mut Estep,
     g: Params<'_>,
     xt: &[f32],
     n: usize,
+    pass: Pass,
+) -> Option<f64> {
+    blocks(es, g, n, pass, F32Lanes::<4>(xt), normalise_baseline)
+}
+
+/// The f32 E-step, eight points at a time, compiled for AVX2 too and chosen
+/// at run time like [`Estep::run`]. As [`run_f32_4`] otherwise.
+#[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
+pub(crate) fn run_f32_8(
+    es: &mut Estep,
+    g: &Params,
+    xt: &[f32],
+    n: usize,
+    pass: Pass,
+) -> Option<f64> {
+    blocks(es, *g, n, pass, F32Lanes::<8>(xt), normalise_dispatched)
+}
+
+/// The f64 log-densities alone (the default E-step's kernel,
+/// `estep.rs::log_density_fixed`), `dispatched` as [`Estep::run`] or the
+/// baseline build. `None` for `d > 10`.
+pub(crate) fn densities_f64(
+    es: &mut Estep,
+    g: Params<'_>,
+    xt: &[f64],
+    n: usize,
+    dispatched: bool,
+) -> Option<f64> {
+    if dispatched {
+        densities_f64_dispatched(es, &g, xt, n)
+    } else {
+        densities_f64_body(es, g, xt, n)
+    }
+}
+
+#[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
+fn densities_f64_dispatched(es: &mut Estep, g: &Params, xt: &[f64], n: usize) -> Option<f64> {
+    densities_f64_body(es, *g, xt, n)
+}
+
+#[inline(always)]
+fn densities_f64_body(es: &mut Estep, g: Params<'_>, xt: &[f64], n: usize) -> Option<f64> {
+    blocks(es, g, n, Pass::Densities, F64Lanes(xt), normalise_baseline)
+}
+
+/// A log-density kernel on dimension-major data: `out_i = base − ½‖L⁻¹(x_i − μ)‖²`
+/// for the block of points from `i0` (a trait, not a closure: a closure was
+/// not inlined, and outside the AVX2 build's function it lost AVX2).
+trait Density {
+    #[allow(clippy::too_many_arguments)]
+    fn fill(
+        &self,
+        d: usize,
+        n: usize,
+        i0: usize,
+        mean: &[f64],
+        l: Factor<'_>,
+        base: f64,
+        out: &mut [f64],
+    );
+}
+
+/// The default E-step's f64 kernel (`estep.rs::log_density_fixed`, two lanes).
+struct F64Lanes<'a>(&'a [f64]);
+
+/// The f32 kernel, `W` lanes.
+struct F32Lanes<'a, const W: usize>(&'a [f32]);
+
+impl Density for F64Lanes<'_> {
+    #[inline(always)]
+    fn fill(
+        &self,
+        d: usize,
+        n: usize,
+        i0: usize,
+        mean: &[f64],
+        l: Factor<'_>,
+        base: f64,
+        out: &mut [f64],
+    ) {
+        let done = log_density_fixed(d, self.0, n, i0, mean, l, base, out);
+        debug_assert!(done, "d ≤ 10 checked by blocks");
+    }
+}
+
+impl<const W: usize> Density for F32Lanes<'_, W> {
+    #[inline(always)]
+    fn fill(
+        &self,
+        d: usize,
+        n: usize,
+        i0: usize,
+        mean: &[f64],
+        l: Factor<'_>,
+        base: f64,
+        out: &mut [f64],
+    ) {
+        log_density_f32_fixed::<W>(d, self.0, n, i0, mean, l, base, out);
+    }
+}
+
+/// The E-step's loop over blocks of points and components, with `density`
+/// filling `ℓ_ik` for a block, then, for [`Pass::Estep`], the default
+/// E-step's log-sum-exp pass (`normalise`).
+#[inline(always)]
+fn blocks(
+    es: &mut Estep,
+    g: Params<'_>,
+    n: usize,
+    pass: Pass,
+    density: impl Density,
+    normalise: fn(&mut Estep, usize, usize, usize, usize, &mut f64),
 ) -> Option<f64> {
     let d = g.dim;
     let k = g.weights.len();
@@ -52,20 +161,52 @@ fn run_f32_body<const W: usize>(
             let l = Factor::nth(g.chol, d, c);
             let base = libm::log(g.weights[c]) + g.log_norm[c];
             let out = &mut es.resp[c * n + i0..c * n + i0 + b];
-            macro_rules! fixed {
-                ($($d:literal)*) => {
-                    match d {
-                        $($d => log_density_f32::<$d, W>(xt, n, i0, mean, l, base, out),)*
-                        _ => unreachable!("d ≤ 10 checked above"),
-                    }
-                };
-            }
-            fixed!(1 2 3 4 5 6 7 8 9 10);
+            density.fill(d, n, i0, mean, l, base, out);
         }
-        normalise_block(es, k, n, i0, b, &mut total);
+        if pass == Pass::Estep {
+            normalise(es, k, n, i0, b, &mut total);
+        }
         i0 += b;
     }
     Some(total / n as f64)
+}
+
+/// The default E-step's log-sum-exp pass, compiled for the baseline target
+/// on its own: inlined into the f32 kernels' big functions it lost the
+/// inlining of its two-lane exponential (`[f64; 2]::map`), and half its speed.
+#[inline(never)]
+fn normalise_baseline(es: &mut Estep, k: usize, n: usize, i0: usize, b: usize, total: &mut f64) {
+    normalise_block(es, k, n, i0, b, total);
+}
+
+/// The same, AVX2 where the machine has it, as in [`Estep::run`].
+#[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
+fn normalise_dispatched(es: &mut Estep, k: usize, n: usize, i0: usize, b: usize, total: &mut f64) {
+    normalise_block(es, k, n, i0, b, total);
+}
+
+/// [`log_density_f32`] for `d ≤ 10` (checked by the caller).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn log_density_f32_fixed<const W: usize>(
+    d: usize,
+    xt: &[f32],
+    n: usize,
+    i0: usize,
+    mean: &[f64],
+    l: Factor<'_>,
+    base: f64,
+    out: &mut [f64],
+) {
+    macro_rules! fixed {
+        ($($d:literal)*) => {
+            match d {
+                $($d => log_density_f32::<$d, W>(xt, n, i0, mean, l, base, out),)*
+                _ => unreachable!("d ≤ 10"),
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8 9 10);
 }
 
 /// `out_i = base − ½‖L⁻¹(x_i − μ)‖²` for a block of points, the substitution
@@ -175,9 +316,9 @@ mod tests {
                 let lb = want.run(g, &x, n);
                 for (lanes, mut got) in [(4, Estep::default()), (8, Estep::default())] {
                     let lb32 = if lanes == 4 {
-                        run_f32_4(&mut got, g, &xt32, n)
+                        run_f32_4(&mut got, g, &xt32, n, Pass::Estep)
                     } else {
-                        run_f32_8(&mut got, &g, &xt32, n)
+                        run_f32_8(&mut got, &g, &xt32, n, Pass::Estep)
                     }
                     .unwrap();
                     let dlp = want
@@ -208,6 +349,61 @@ mod tests {
             chol: &[1.0; 121],
             log_norm: &[0.0],
         };
-        assert_eq!(run_f32_4(&mut Estep::default(), g, &[0.0; 11], 1), None);
+        let mut es = Estep::default();
+        assert_eq!(run_f32_4(&mut es, g, &[0.0; 11], 1, Pass::Estep), None);
+        assert_eq!(densities_f64(&mut es, g, &[0.0; 11], 1, true), None);
+    }
+
+    /// The f64 log-densities alone are the default E-step's `ℓ_ik`, bit for
+    /// bit (with one component the E-step's `log p(x_i)` is `ℓ_i` exactly:
+    /// `ℓ + ln exp(0)`), dispatched or not; and the f32 ones agree with them
+    /// within the f32 tolerance.
+    #[test]
+    fn densities_alone_are_the_e_step_s() {
+        let mut rng = crate::prng(12);
+        for d in [4, 9] {
+            let n = BLOCK + 37;
+            let x: Vec<f64> = (0..n * d).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let xt32: Vec<f32> = x.iter().map(|v| *v as f32).collect();
+            let means: Vec<f64> = (0..d).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let mut chol = vec![0.0; d * d];
+            for a in 0..d {
+                for b in 0..a {
+                    chol[a * d + b] = rng.random_range(-0.2..0.2);
+                }
+                chol[a * d + a] = rng.random_range(0.2..1.0);
+            }
+            let g = Params {
+                dim: d,
+                weights: &[1.0],
+                means: &means,
+                chol: &chol,
+                log_norm: &[-1.5],
+            };
+            let mut want = Estep::default();
+            want.run(g, &x, n);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            for dispatched in [false, true] {
+                let mut got = Estep::default();
+                densities_f64(&mut got, g, &x, n, dispatched).unwrap();
+                assert_eq!(bits(&got.resp), bits(&want.logp), "d = {d}");
+            }
+            for lanes in [4, 8] {
+                let mut got = Estep::default();
+                if lanes == 4 {
+                    run_f32_4(&mut got, g, &xt32, n, Pass::Densities)
+                } else {
+                    run_f32_8(&mut got, &g, &xt32, n, Pass::Densities)
+                }
+                .unwrap();
+                let off = got
+                    .resp
+                    .iter()
+                    .zip(&want.logp)
+                    .map(|(a, b)| libm::fabs(a - b))
+                    .fold(0.0, f64::max);
+                assert!(off < 1e-4 && off > 0.0, "{lanes} lanes, d = {d}: {off:e}");
+            }
+        }
     }
 }
