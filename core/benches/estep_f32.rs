@@ -104,6 +104,7 @@ fn main() {
     let kernels = [
         Kernel::F64Baseline,
         Kernel::F64,
+        Kernel::F64Points,
         Kernel::F32x4,
         Kernel::F32x8,
     ];
@@ -175,15 +176,17 @@ fn main() {
                     .collect();
                 println!(
                     "  round {round}, {}: ns per point per component (min/median of {REPS}): {}; \
-                     f64 / f32 (min): baseline (2 / 4 lanes) {:.2}×, dispatched (4 / 8) {:.2}×",
+                     f64 / f32 (min): baseline {:.2}×, dispatched {:.2}× \
+                     (f64 points / f32x8 {:.2}×)",
                     if full {
                         "E-step"
                     } else {
                         "log-densities alone"
                     },
                     line.join(", "),
-                    t[0].0 / t[2].0,
-                    t[1].0 / t[3].0,
+                    t[0].0 / t[3].0,
+                    t[1].0 / t[4].0,
+                    t[2].0 / t[4].0,
                 );
             }
         }

@@ -7,20 +7,24 @@ use alloc::vec::Vec;
 
 use super::Gmm;
 use super::em::{EmConfig, EmReport, m_step};
-use super::kernel::{Estep, Pass, densities_f64, run_body, run_f32_4, run_f32_8, transpose};
+use super::kernel::{Estep, Pass, Src, run_body, run_measured, transpose};
 use super::mixture::check_data;
 use crate::Error;
 
 /// An E-step kernel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kernel {
-    /// `f64`, the body compiled for the baseline target (SSE2; wasm `simd128`).
+    /// `f64`, the default kernel compiled for the baseline target (SSE2;
+    /// wasm `simd128`): two lanes.
     F64Baseline,
     /// `f64` as `fit_em` runs it (AVX2 where the machine has it).
     F64,
-    /// Log-densities in `f32`, four lanes, the baseline target.
+    /// `f64`, the loop over points of the f32 kernel (the same bits as
+    /// [`Kernel::F64`]), AVX2 where the machine has it: four lanes.
+    F64Points,
+    /// Log-densities in `f32`, the baseline target: four lanes (SSE, `simd128`).
     F32x4,
-    /// Log-densities in `f32`, eight lanes, AVX2 where the machine has it.
+    /// Log-densities in `f32`, AVX2 where the machine has it: eight lanes.
     F32x8,
 }
 
@@ -84,8 +88,10 @@ pub fn estep(kernel: Kernel, g: &Gmm, x: &Points, s: &mut Scratch) -> Result<f64
     let lb = match kernel {
         Kernel::F64Baseline => Some(run_body(es, p, &x.xt, n)),
         Kernel::F64 => Some(es.run(p, &x.xt, n)),
-        Kernel::F32x4 => run_f32_4(es, p, &x.xt32, n, Pass::Estep),
-        Kernel::F32x8 => run_f32_8(es, &p, &x.xt32, n, Pass::Estep),
+        _ => {
+            let (src, dispatched) = source(kernel, x);
+            run_measured(es, p, n, src, Pass::Estep, dispatched)
+        }
     };
     lb.ok_or_else(too_wide)
 }
@@ -97,14 +103,21 @@ pub fn estep(kernel: Kernel, g: &Gmm, x: &Points, s: &mut Scratch) -> Result<f64
 /// As [`estep`], and for `dim > 10` with any kernel.
 pub fn log_densities(kernel: Kernel, g: &Gmm, x: &Points, s: &mut Scratch) -> Result<(), Error> {
     check(g, x)?;
-    let (p, es, n) = (g.params(), &mut s.0, x.n);
-    let done = match kernel {
-        Kernel::F64Baseline => densities_f64(es, p, &x.xt, n, false),
-        Kernel::F64 => densities_f64(es, p, &x.xt, n, true),
-        Kernel::F32x4 => run_f32_4(es, p, &x.xt32, n, Pass::Densities),
-        Kernel::F32x8 => run_f32_8(es, &p, &x.xt32, n, Pass::Densities),
-    };
-    done.map(|_| ()).ok_or_else(too_wide)
+    let (src, dispatched) = source(kernel, x);
+    run_measured(&mut s.0, g.params(), x.n, src, Pass::Densities, dispatched)
+        .map(|_| ())
+        .ok_or_else(too_wide)
+}
+
+/// The kernel's data and whether it is the dispatched build.
+fn source(kernel: Kernel, x: &Points) -> (Src<'_>, bool) {
+    match kernel {
+        Kernel::F64Baseline => (Src::F64(&x.xt), false),
+        Kernel::F64 => (Src::F64(&x.xt), true),
+        Kernel::F64Points => (Src::F64Points(&x.xt), true),
+        Kernel::F32x4 => (Src::F32(&x.xt32), false),
+        Kernel::F32x8 => (Src::F32(&x.xt32), true),
+    }
 }
 
 fn check(g: &Gmm, x: &Points) -> Result<(), Error> {
@@ -193,7 +206,7 @@ mod tests {
         .unwrap();
         let (want, wr) = fit_em(&data, 2, &config, Init::Given(&init), &mut rng).unwrap();
         let x = Points::new(&data, 2).unwrap();
-        for k in [Kernel::F64, Kernel::F64Baseline] {
+        for k in [Kernel::F64, Kernel::F64Baseline, Kernel::F64Points] {
             let (got, gr) = fit_em_with(k, &x, &config, &init).unwrap();
             assert_eq!(gr, wr, "{k:?}");
             assert_eq!(got.means(), want.means(), "{k:?}");

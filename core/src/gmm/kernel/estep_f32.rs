@@ -1,15 +1,21 @@
 //! The E-step with its log-densities in `f32` lanes: a measurement, on no default path.
 //!
-//! [`run_f32_4`] and [`run_f32_8`] are [`Estep::run`] with the forward
-//! substitution `z = L⁻¹(x − μ)` and `‖z‖²` computed in `f32`, four or eight
-//! points at a time (one SSE or wasm `simd128` register, one AVX2 register),
-//! on data converted to `f32` once; `ℓ_ik = ln π_k + log N_k − ½‖z‖²` and all
-//! that follows (the log-sum-exp, the responsibilities, the mean of
-//! `log p(x_i)`) stay in `f64`, through the same pass as the default E-step
-//! (`estep.rs::normalise_block`). Only `core/benches/estep_f32.rs` (through
-//! `gmm::measure`) calls them; the results and the verdict are in
-//! docs/benchmarks.md ("f32 lanes for the E-step's log-densities"). The
-//! lanes are plain `[f32; W]` loops, left to LLVM to vectorise.
+//! [`run`] with [`Src::F32`] is [`Estep::run`] with the forward substitution
+//! `z = L⁻¹(x − μ)` and `‖z‖²` computed in `f32`, on data converted to `f32`
+//! once; `ℓ_ik = ln π_k + log N_k − ½‖z‖²` and all that follows (the
+//! log-sum-exp, the responsibilities, the mean of `log p(x_i)`) stay in
+//! `f64`, through the default E-step's own pass (`estep.rs::normalise_block`).
+//! The substitution is a loop over points with a scalar body, which LLVM
+//! vectorises across points: four `f32` lanes in the baseline build (SSE;
+//! `simd128` in wasm), eight in the AVX2 one. [`Src::F64Points`] is the same
+//! loop in `f64` (the same operations in the same order as the default
+//! kernel, so the same bits: it separates what the loop's form gives from
+//! what `f32` gives), [`Src::F64`] the default kernel itself. Only
+//! `core/benches/estep_f32.rs` (through `gmm::measure`) calls them; the
+//! results and the verdict are in docs/benchmarks.md ("f32 lanes for the
+//! E-step's log-densities").
+
+use core::ops::{Mul, Sub};
 
 use super::estep::{BLOCK, Estep, Params, log_density_fixed, normalise_block};
 use crate::gmm::linalg::Factor;
@@ -22,57 +28,60 @@ pub(crate) enum Pass {
     Densities,
 }
 
-/// The f32 E-step, four points at a time, compiled for the baseline target
-/// (SSE2 natively, `simd128` in wasm). The mean of `log p(x_i)` (0 for
+/// The data (dimension-major, `d × n`) and the log-density kernel to run on them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Src<'a> {
+    /// The default E-step's kernel (`estep.rs::log_density_fixed`, two lanes).
+    F64(&'a [f64]),
+    /// The loop over points, in `f64`.
+    F64Points(&'a [f64]),
+    /// The loop over points, in `f32`.
+    F32(&'a [f32]),
+}
+
+/// The E-step (or its log-densities alone) with the kernel of `src`,
+/// compiled for the baseline target or (`dispatched`) for AVX2 where the
+/// machine has it, like [`Estep::run`]. The mean of `log p(x_i)` (0 for
 /// [`Pass::Densities`]); `None` for `d > 10`.
-pub(crate) fn run_f32_4(
+pub(crate) fn run(
     es: &mut Estep,
     g: Params<'_>,
-    xt: &[f32],
     n: usize,
+    src: Src<'_>,
     pass: Pass,
-) -> Option<f64> {
-    blocks(es, g, n, pass, F32Lanes::<4>(xt), normalise_baseline)
-}
-
-/// The f32 E-step, eight points at a time, compiled for AVX2 too and chosen
-/// at run time like [`Estep::run`]. As [`run_f32_4`] otherwise.
-#[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
-pub(crate) fn run_f32_8(
-    es: &mut Estep,
-    g: &Params,
-    xt: &[f32],
-    n: usize,
-    pass: Pass,
-) -> Option<f64> {
-    blocks(es, *g, n, pass, F32Lanes::<8>(xt), normalise_dispatched)
-}
-
-/// The f64 log-densities alone (the default E-step's kernel,
-/// `estep.rs::log_density_fixed`), `dispatched` as [`Estep::run`] or the
-/// baseline build. `None` for `d > 10`.
-pub(crate) fn densities_f64(
-    es: &mut Estep,
-    g: Params<'_>,
-    xt: &[f64],
-    n: usize,
     dispatched: bool,
 ) -> Option<f64> {
     if dispatched {
-        densities_f64_dispatched(es, &g, xt, n)
+        run_dispatched(es, &g, n, &src, pass)
     } else {
-        densities_f64_body(es, g, xt, n)
+        run_baseline(es, g, n, src, pass)
     }
 }
 
+#[inline(never)]
+fn run_baseline(es: &mut Estep, g: Params<'_>, n: usize, src: Src<'_>, pass: Pass) -> Option<f64> {
+    run_body(es, g, n, src, pass, normalise_baseline)
+}
+
 #[cfg_attr(feature = "std", multiversion::multiversion(targets("x86_64+avx2")))]
-fn densities_f64_dispatched(es: &mut Estep, g: &Params, xt: &[f64], n: usize) -> Option<f64> {
-    densities_f64_body(es, *g, xt, n)
+fn run_dispatched(es: &mut Estep, g: &Params, n: usize, src: &Src, pass: Pass) -> Option<f64> {
+    run_body(es, *g, n, *src, pass, normalise_dispatched)
 }
 
 #[inline(always)]
-fn densities_f64_body(es: &mut Estep, g: Params<'_>, xt: &[f64], n: usize) -> Option<f64> {
-    blocks(es, g, n, Pass::Densities, F64Lanes(xt), normalise_baseline)
+fn run_body(
+    es: &mut Estep,
+    g: Params<'_>,
+    n: usize,
+    src: Src<'_>,
+    pass: Pass,
+    normalise: fn(&mut Estep, usize, usize, usize, usize, &mut f64),
+) -> Option<f64> {
+    match src {
+        Src::F64(xt) => blocks(es, g, n, pass, Fixed(xt), normalise),
+        Src::F64Points(xt) => blocks(es, g, n, pass, Points(xt), normalise),
+        Src::F32(xt) => blocks(es, g, n, pass, Points(xt), normalise),
+    }
 }
 
 /// A log-density kernel on dimension-major data: `out_i = base − ½‖L⁻¹(x_i − μ)‖²`
@@ -92,13 +101,13 @@ trait Density {
     );
 }
 
-/// The default E-step's f64 kernel (`estep.rs::log_density_fixed`, two lanes).
-struct F64Lanes<'a>(&'a [f64]);
+/// The default E-step's kernel.
+struct Fixed<'a>(&'a [f64]);
 
-/// The f32 kernel, `W` lanes.
-struct F32Lanes<'a, const W: usize>(&'a [f32]);
+/// The loop over points, in `T`.
+struct Points<'a, T>(&'a [T]);
 
-impl Density for F64Lanes<'_> {
+impl Density for Fixed<'_> {
     #[inline(always)]
     fn fill(
         &self,
@@ -115,7 +124,7 @@ impl Density for F64Lanes<'_> {
     }
 }
 
-impl<const W: usize> Density for F32Lanes<'_, W> {
+impl<T: Real> Density for Points<'_, T> {
     #[inline(always)]
     fn fill(
         &self,
@@ -127,7 +136,46 @@ impl<const W: usize> Density for F32Lanes<'_, W> {
         base: f64,
         out: &mut [f64],
     ) {
-        log_density_f32_fixed::<W>(d, self.0, n, i0, mean, l, base, out);
+        macro_rules! fixed {
+            ($($d:literal)*) => {
+                match d {
+                    $($d => log_density_points::<T, $d>(self.0, n, i0, mean, l, base, out),)*
+                    _ => unreachable!("d ≤ 10 checked by blocks"),
+                }
+            };
+        }
+        fixed!(1 2 3 4 5 6 7 8 9 10);
+    }
+}
+
+/// `f32` or `f64`, for [`log_density_points`].
+trait Real: Copy + Sub<Output = Self> + Mul<Output = Self> + core::ops::Add<Output = Self> {
+    const ZERO: Self;
+    fn from_f64(v: f64) -> Self;
+    fn to_f64(self) -> f64;
+}
+
+impl Real for f32 {
+    const ZERO: f32 = 0.0;
+    #[inline(always)]
+    fn from_f64(v: f64) -> f32 {
+        v as f32
+    }
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+}
+
+impl Real for f64 {
+    const ZERO: f64 = 0.0;
+    #[inline(always)]
+    fn from_f64(v: f64) -> f64 {
+        v
+    }
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self
     }
 }
 
@@ -172,8 +220,8 @@ fn blocks(
 }
 
 /// The default E-step's log-sum-exp pass, compiled for the baseline target
-/// on its own: inlined into the f32 kernels' big functions it lost the
-/// inlining of its two-lane exponential (`[f64; 2]::map`), and half its speed.
+/// on its own: inlined into the big functions here it lost the inlining of
+/// its two-lane exponential (`[f64; 2]::map`), and half its speed.
 #[inline(never)]
 fn normalise_baseline(es: &mut Estep, k: usize, n: usize, i0: usize, b: usize, total: &mut f64) {
     normalise_block(es, k, n, i0, b, total);
@@ -185,36 +233,15 @@ fn normalise_dispatched(es: &mut Estep, k: usize, n: usize, i0: usize, b: usize,
     normalise_block(es, k, n, i0, b, total);
 }
 
-/// [`log_density_f32`] for `d ≤ 10` (checked by the caller).
-#[allow(clippy::too_many_arguments)]
+/// `out_i = base − ½‖L⁻¹(x_i − μ)‖²` for a block of points, the
+/// substitution and the squared norm in `T`, as a loop over points with a
+/// scalar body (vectorised by LLVM across points; `[f32; W]` lanes written
+/// out left the loop over `j` rolled and `z` in memory); `base` and the
+/// result in `f64`. In `f64`, the operations of `estep.rs::log_density_const`
+/// in its order.
 #[inline(always)]
-fn log_density_f32_fixed<const W: usize>(
-    d: usize,
-    xt: &[f32],
-    n: usize,
-    i0: usize,
-    mean: &[f64],
-    l: Factor<'_>,
-    base: f64,
-    out: &mut [f64],
-) {
-    macro_rules! fixed {
-        ($($d:literal)*) => {
-            match d {
-                $($d => log_density_f32::<$d, W>(xt, n, i0, mean, l, base, out),)*
-                _ => unreachable!("d ≤ 10"),
-            }
-        };
-    }
-    fixed!(1 2 3 4 5 6 7 8 9 10);
-}
-
-/// `out_i = base − ½‖L⁻¹(x_i − μ)‖²` for a block of points, the substitution
-/// and the squared norm in `f32`, `W` points at a time (then one at a time
-/// for the rest); `base` and the result in `f64`.
-#[inline(always)]
-fn log_density_f32<const D: usize, const W: usize>(
-    xt: &[f32],
+fn log_density_points<T: Real, const D: usize>(
+    xt: &[T],
     n: usize,
     i0: usize,
     mean: &[f64],
@@ -223,49 +250,32 @@ fn log_density_f32<const D: usize, const W: usize>(
     out: &mut [f64],
 ) {
     let b = out.len();
-    let xs: [&[f32]; D] = core::array::from_fn(|j| &xt[j * n + i0..j * n + i0 + b]);
-    let mu: [f32; D] = core::array::from_fn(|j| mean[j] as f32);
-    let inv: [f32; D] = core::array::from_fn(|j| (1.0 / l.at(j, j)) as f32);
-    let lo: [[f32; D]; D] = core::array::from_fn(|j| core::array::from_fn(|t| l.at(j, t) as f32));
-    let full = b / W * W;
-    for (p, o) in out[..full].chunks_exact_mut(W).enumerate() {
-        let i = p * W;
-        let mut z = [[0.0f32; W]; D];
-        let mut q = [0.0f32; W];
-        for j in 0..D {
-            let x = &xs[j][i..i + W];
-            let mut v = [0.0f32; W];
-            for w in 0..W {
-                v[w] = x[w] - mu[j];
-            }
-            for t in 0..j {
-                for w in 0..W {
-                    v[w] -= lo[j][t] * z[t][w];
-                }
-            }
-            for w in 0..W {
-                v[w] *= inv[j];
-                q[w] += v[w] * v[w];
-            }
-            z[j] = v;
-        }
-        for w in 0..W {
-            o[w] = base - 0.5 * f64::from(q[w]);
-        }
-    }
-    for i in full..b {
-        let mut z = [0.0f32; D];
-        let mut q = 0.0f32;
+    let xs: [&[T]; D] = core::array::from_fn(|j| &xt[j * n + i0..j * n + i0 + b]);
+    let mu: [T; D] = core::array::from_fn(|j| T::from_f64(mean[j]));
+    let inv: [T; D] = core::array::from_fn(|j| T::from_f64(1.0 / l.at(j, j)));
+    let lo: [[T; D]; D] =
+        core::array::from_fn(|j| core::array::from_fn(|t| T::from_f64(l.at(j, t))));
+    // ‖z‖² into a block of `T` (a loop of one width: mixing in the f64
+    // output kept AVX2 at four f32 lanes) …
+    let mut q = [T::ZERO; BLOCK];
+    let q = &mut q[..b];
+    for (i, qi) in q.iter_mut().enumerate() {
+        let mut z = [T::ZERO; D];
+        let mut acc = T::ZERO;
         for j in 0..D {
             let mut v = xs[j][i] - mu[j];
             for t in 0..j {
-                v -= lo[j][t] * z[t];
+                v = v - lo[j][t] * z[t];
             }
-            v *= inv[j];
+            v = v * inv[j];
             z[j] = v;
-            q += v * v;
+            acc = acc + v * v;
         }
-        out[i] = base - 0.5 * f64::from(q);
+        *qi = acc;
+    }
+    // … then in f64.
+    for (o, qi) in out.iter_mut().zip(q.iter()) {
+        *o = base - 0.5 * qi.to_f64();
     }
 }
 
@@ -276,16 +286,24 @@ mod tests {
     use alloc::vec::Vec;
     use rand::RngExt;
 
-    /// The f32 E-step (four and eight lanes) agrees with the f64 one within
-    /// the f32 tolerance: `log p(x_i)` within `1e-4`, `r_ik` within `1e-4`
-    /// (f32's `ε = 6·10⁻⁸` times `‖z‖²`, which is at most a few hundred for
-    /// these points and components), for every dimension it covers, numbers
-    /// of points that span blocks and leave a remainder of 1 to 7 points,
-    /// data on the interest model's scale (`[−1, 1]`). A wrong index or a
-    /// lost term would be off by far more.
+    fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| libm::fabs(x - y))
+            .fold(0.0, f64::max)
+    }
+
+    /// The f32 E-step (baseline and dispatched) agrees with the f64 one
+    /// within the f32 tolerance: `log p(x_i)` and `r_ik` within `1e-4` (f32's
+    /// `ε = 6·10⁻⁸` times `‖z‖²`, at most a few hundred for these points and
+    /// components), for every dimension it covers, numbers of points that
+    /// span blocks or not and are odd, data on the interest model's scale
+    /// (`[−1, 1]`); a wrong index or a lost term would be off by far more.
+    /// The same loop in f64 gives the default E-step's bits.
     #[test]
     fn f32_e_step_agrees_with_the_f64_one() {
         let mut rng = crate::prng(11);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         for d in 1..=10 {
             for (n, k) in [(1, 1), (7, 3), (2 * BLOCK + 13, 12), (301, 5)] {
                 let x: Vec<f64> = (0..n * d).map(|_| rng.random_range(-1.0..1.0)).collect();
@@ -314,31 +332,21 @@ mod tests {
                 let xt32: Vec<f32> = x.iter().map(|v| *v as f32).collect();
                 let mut want = Estep::default();
                 let lb = want.run(g, &x, n);
-                for (lanes, mut got) in [(4, Estep::default()), (8, Estep::default())] {
-                    let lb32 = if lanes == 4 {
-                        run_f32_4(&mut got, g, &xt32, n, Pass::Estep)
-                    } else {
-                        run_f32_8(&mut got, &g, &xt32, n, Pass::Estep)
-                    }
-                    .unwrap();
-                    let dlp = want
-                        .logp
-                        .iter()
-                        .zip(&got.logp)
-                        .map(|(a, b)| libm::fabs(a - b))
-                        .fold(0.0, f64::max);
-                    let dr = want
-                        .resp
-                        .iter()
-                        .zip(&got.resp)
-                        .map(|(a, b)| libm::fabs(a - b))
-                        .fold(0.0, f64::max);
-                    let what = alloc::format!("{lanes} lanes, d = {d}, n = {n}, k = {k}");
+                for dispatched in [false, true] {
+                    let what = alloc::format!("dispatched {dispatched}, d = {d}, n = {n}, k = {k}");
+                    let mut got = Estep::default();
+                    let lb32 = run(&mut got, g, n, Src::F32(&xt32), Pass::Estep, dispatched);
+                    let dlp = max_abs_diff(&want.logp, &got.logp);
+                    let dr = max_abs_diff(&want.resp, &got.resp);
                     assert!(dlp < 1e-4, "log p off by {dlp:e}, {what}");
                     assert!(dr < 1e-4, "r off by {dr:e}, {what}");
-                    assert!(libm::fabs(lb - lb32) < 1e-4, "lower bound, {what}");
+                    assert!(libm::fabs(lb - lb32.unwrap()) < 1e-4, "lower bound, {what}");
                     // … and not the same bits: the f32 pass is what ran.
                     assert!(dlp > 0.0 || n == 1, "{what}");
+                    let lb64 = run(&mut got, g, n, Src::F64Points(&x), Pass::Estep, dispatched);
+                    assert_eq!(lb64.map(f64::to_bits), Some(lb.to_bits()), "{what}");
+                    assert_eq!(bits(&got.logp), bits(&want.logp), "{what}");
+                    assert_eq!(bits(&got.resp), bits(&want.resp), "{what}");
                 }
             }
         }
@@ -349,15 +357,17 @@ mod tests {
             chol: &[1.0; 121],
             log_norm: &[0.0],
         };
-        let mut es = Estep::default();
-        assert_eq!(run_f32_4(&mut es, g, &[0.0; 11], 1, Pass::Estep), None);
-        assert_eq!(densities_f64(&mut es, g, &[0.0; 11], 1, true), None);
+        for src in [Src::F64(&[0.0; 11]), Src::F32(&[0.0; 11])] {
+            assert_eq!(
+                run(&mut Estep::default(), g, 1, src, Pass::Estep, true),
+                None
+            );
+        }
     }
 
-    /// The f64 log-densities alone are the default E-step's `ℓ_ik`, bit for
-    /// bit (with one component the E-step's `log p(x_i)` is `ℓ_i` exactly:
-    /// `ℓ + ln exp(0)`), dispatched or not; and the f32 ones agree with them
-    /// within the f32 tolerance.
+    /// The log-densities alone are the default E-step's `ℓ_ik`, bit for bit
+    /// in f64 (with one component the E-step's `log p(x_i)` is `ℓ_i` exactly:
+    /// `ℓ + ln exp(0)`), dispatched or not; within the f32 tolerance in f32.
     #[test]
     fn densities_alone_are_the_e_step_s() {
         let mut rng = crate::prng(12);
@@ -385,24 +395,13 @@ mod tests {
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             for dispatched in [false, true] {
                 let mut got = Estep::default();
-                densities_f64(&mut got, g, &x, n, dispatched).unwrap();
-                assert_eq!(bits(&got.resp), bits(&want.logp), "d = {d}");
-            }
-            for lanes in [4, 8] {
-                let mut got = Estep::default();
-                if lanes == 4 {
-                    run_f32_4(&mut got, g, &xt32, n, Pass::Densities)
-                } else {
-                    run_f32_8(&mut got, &g, &xt32, n, Pass::Densities)
+                for src in [Src::F64(&x), Src::F64Points(&x)] {
+                    run(&mut got, g, n, src, Pass::Densities, dispatched).unwrap();
+                    assert_eq!(bits(&got.resp), bits(&want.logp), "d = {d}, {src:?}");
                 }
-                .unwrap();
-                let off = got
-                    .resp
-                    .iter()
-                    .zip(&want.logp)
-                    .map(|(a, b)| libm::fabs(a - b))
-                    .fold(0.0, f64::max);
-                assert!(off < 1e-4 && off > 0.0, "{lanes} lanes, d = {d}: {off:e}");
+                run(&mut got, g, n, Src::F32(&xt32), Pass::Densities, dispatched).unwrap();
+                let off = max_abs_diff(&got.resp, &want.logp);
+                assert!(off < 1e-4 && off > 0.0, "f32, d = {d}: {off:e}");
             }
         }
     }

@@ -24,7 +24,8 @@ mod lanes;
 mod stats;
 
 pub(crate) use estep::{Estep, Params, run_body};
-pub(crate) use estep_f32::{Pass, densities_f64, run_f32_4, run_f32_8};
+pub(crate) use estep_f32::run as run_measured;
+pub(crate) use estep_f32::{Pass, Src};
 pub(crate) use exp::exp_nonpos;
 pub(crate) use stats::component_stats;
 
