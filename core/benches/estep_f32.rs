@@ -5,15 +5,17 @@
 //! interest model's sizes — N = 4800 points, K = 12 components, d = 4
 //! (SAGG-RIAC: τ, x₁, x₂, c) and d = 9 (ACTUATOR-RIAC on the arm: τ, 7
 //! joints, c) — on a mixture fitted by `fit_em` to points drawn from a few
-//! Gaussians on the interest model's scale. Then the accuracy (max |Δ log p|,
-//! max |Δ r|) and plain EM with each E-step. Results: docs/benchmarks.md,
+//! Gaussians on the interest model's scale; also `F64Points`, the f32 kernel's
+//! loop over points in f64 (the default's bits). Each timed whole and for its
+//! log-densities alone. Then the accuracy (max |Δ log p|, max |Δ r|) and plain
+//! EM with each E-step. Results: docs/benchmarks.md,
 //! "f32 lanes for the E-step's log-densities".
 //!
 //! ```text
 //! cargo bench -p babble --bench estep_f32            # 3 alternating rounds
 //! cargo bench -p babble --bench estep_f32 -- 2       # 2 rounds
 //! ```
-//! Also runs in wasm (`wasm32-wasip1`, `simd128`) under Node: see docs/benchmarks.md.
+//! Also runs in wasm (`wasm32-wasip1`, `simd128`) under Node (`wasi-run.mjs`): see docs/benchmarks.md.
 use std::hint::black_box;
 use std::time::Instant;
 
