@@ -131,6 +131,12 @@ pub(crate) fn run_config(
     }
     plan_run(&mut c, Some(updates), given.planned_updates);
     c.validate().map_err(value_error)?;
+    // The toy's keys are the playground's, which the package does not run.
+    if let Some(key) = c.playground.changed().first() {
+        return Err(bad(format!(
+            "`{key}` is set: the toy keys (toy_radius, toy_x, toy_y) are the playground's, which the Python package does not run; leave them out, or run the playground with the command line"
+        )));
+    }
     Ok(c)
 }
 

@@ -378,7 +378,15 @@ pub(crate) fn read_config(value: &JsValue) -> Result<(Config, Chosen), JsError> 
             shown(value)
         )));
     }
+    // The shape of every nested part, the playground's toy included (a default
+    // configuration's JSON leaves it out).
     let defaults = to_js(&Config::default())?;
+    Reflect::set(
+        &defaults,
+        &JsValue::from_str("playground"),
+        &to_js(&babble::explore::PlaygroundOptions::default())?,
+    )
+    .map_err(|e| threw("playground", &e))?;
     let value = plain(value, &defaults, "", 0)?;
     let nested = |part: &str, key: &str| {
         Reflect::get(&value, &JsValue::from_str(part))

@@ -65,9 +65,11 @@ fn init_panic_hook() {
 }
 
 /// The environments by the names the page and the CLI use, with their default
-/// (paper) configurations.
-fn make_env(name: &str) -> Result<AnyEnv, JsError> {
-    AnyEnv::by_name(name).map_err(js_err)
+/// (paper) configurations and, on the playground, the configuration's toy
+/// (`toy_radius`, `toy_x`, `toy_y`; the core's `experiment::env_for`, which
+/// refuses them elsewhere, naming the key).
+fn make_env(name: &str, config: &babble::explore::Config) -> Result<AnyEnv, JsError> {
+    babble::experiment::env_for(name, config).map_err(js_err)
 }
 
 /// The evaluation period of the page's learning curve when none is given (as `babble run`'s).
@@ -75,7 +77,8 @@ const DEFAULT_EVAL_EVERY: usize = 10;
 
 /// The reachable set and the paper's test goals of an environment depend on
 /// nothing but the environment (a fixed seed, see `ReachableConfig`), and take
-/// 100,000 executions to estimate: made once per environment and page.
+/// 100,000 executions to estimate: made once per environment (and toy, on the
+/// playground) and page.
 struct EnvData {
     /// The reachable set and test goals of the run's curve: all of S, or the
     /// headline module's (the playground's toy).
@@ -240,7 +243,7 @@ impl Lab {
             )? as usize
         };
         let schedule = Schedule::new(updates, every).map_err(js_err)?;
-        let environment = make_env(&env)?;
+        let environment = make_env(&env, &config)?;
         // The environment's defaults where the object chose nothing (the core's rules:
         // nn on the playground, as `babble run`'s; SAGG-RIAC's reach gate off there, as
         // in the study of docs/modules.md).
@@ -260,7 +263,13 @@ impl Lab {
             .validate_for(environment.motor_dim(), environment.sensory_dim())
             .and_then(|valid| valid.check_buffers(MEMORY_BUDGET))
             .map_err(js_err)?;
-        let data = env_data(&env, &environment)?;
+        // The test sets depend on the toy too: cached by the environment and its toy.
+        let key = if config.playground.is_default() {
+            env.clone()
+        } else {
+            format!("{env} {:?}", config.playground)
+        };
+        let data = env_data(&key, &environment)?;
         let coverage = Coverage::new(&data.reachable);
         let density = Density::new(environment.sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS)
             .map_err(js_err)?;

@@ -119,6 +119,10 @@ impl CompareSpec {
                 Ok((s, c))
             })
             .collect::<Result<Vec<_>, CliError>>()?;
+        // The environment is one for every strategy: the toy's keys come from the
+        // flags and the file, which every strategy shares; refused here on an
+        // environment without a toy.
+        env.make_for(self.joints, &configs[0].1)?;
         Ok(Plan {
             env,
             schedule,
@@ -353,7 +357,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         return Err(CliError::arg("--jobs", "is 0: use at least 1 thread"));
     }
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
-    let env = env_name.make_with(spec.joints)?;
+    let env = env_name.make_for(spec.joints, &configs[0].1)?;
     let (reachable, test) = spec.test.build(&env)?;
     let test_config = spec.test.config(&env);
     let strategies: Vec<Strategy> = configs.iter().map(|(s, _)| *s).collect();

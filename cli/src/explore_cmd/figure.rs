@@ -167,6 +167,8 @@ fn make_explorer(
     updates: usize,
 ) -> Result<Explorer<AnyEnv>, CliError> {
     let config: Config = args.model.config(strategy, updates)?;
+    // The figures' environments have no toy: its keys are refused by name.
+    let env = babble::experiment::configure_env(env, &config).map_err(CliError::config)?;
     Explorer::new(env, config, args.seed).map_err(CliError::config)
 }
 
@@ -255,7 +257,8 @@ fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
     let md = env.motor_dim();
     let bar = progress((4 * updates) as u64, "4 strategies");
     for s in Strategy::ALL {
-        args.model.config(s, updates)?;
+        let config = args.model.config(s, updates)?;
+        babble::experiment::configure_env(env.clone(), &config).map_err(CliError::config)?;
     }
     let agents = parallel_map(4, args.jobs, |j| {
         let mut a = make_explorer(args, env.clone(), Strategy::ALL[j], updates)?;

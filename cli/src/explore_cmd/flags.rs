@@ -53,6 +53,14 @@ impl EnvName {
             (_, Some(_)) => Err(CliError::arg("--joints", "is for --env arm only")),
         }
     }
+
+    /// The environment of a run of `config` ([`make_with`](Self::make_with),
+    /// then the core's [`babble::experiment::configure_env`]: the playground
+    /// with the configuration's toy; a toy key on another environment is an
+    /// error naming its flag).
+    pub fn make_for(self, joints: Option<usize>, config: &Config) -> Result<AnyEnv, CliError> {
+        babble::experiment::configure_env(self.make_with(joints)?, config).map_err(CliError::config)
+    }
 }
 
 /// The configuration flags of an exploration run, as optional overrides of

@@ -69,7 +69,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         .model
         .config_with(file.as_ref(), strategy, args.updates)?;
     super::modules::env_defaults(env_name, &args.model, file.is_some(), &mut config)?;
-    let env = env_name.make()?;
+    let env = env_name.make_for(None, &config)?;
     let start = std::time::Instant::now();
     let (reachable, test) = args.test.build(&env)?;
     let test_config = args.test.config(&env);

@@ -17,7 +17,12 @@
 //! t = 1 … steps (the command clamped into the joint limits first). If the
 //! hand at any of these postures is within `toy_radius` of the toy's start,
 //! the toy is carried to the hand's final position; else it stays at its
-//! start. The toy's final position is its two sensory dimensions.
+//! start. The toy's final position is its two sensory dimensions. The toy's
+//! start and `toy_radius` are also a run's configuration keys (`toy_radius`,
+//! `toy_x`, `toy_y`: [`PlaygroundOptions`](crate::explore::PlaygroundOptions),
+//! applied by [`configure_env`](crate::experiment::configure_env)), a study
+//! factor: a smaller radius makes the toy rarer to find, about as its square
+//! (`docs/modules.md`, "A fourth round").
 //!
 //! **The toy starts at the same place every iteration** (our choice): each
 //! command is an episode and the toy is put back, so that s = f(m) is a

@@ -4,11 +4,59 @@
 //! modules (the playground, `docs/modules.md`) the test sets and the session
 //! evaluated per module.
 use crate::Error;
-use crate::env::{AnyEnv, Environment};
+use crate::env::{AnyEnv, Environment, Playground};
 use crate::eval::{Reachable, ReachableConfig, TestSet, module_test_sets};
 use crate::explore::{Config, SmModelKind, Strategy};
 
 use super::{Schedule, Session};
+
+/// `env` as a run of `config` sees it: the playground with the configuration's
+/// toy ([`Config::playground`]: keys `toy_radius`, `toy_x`, `toy_y`), the
+/// other environments as they are. Every front end builds its environment
+/// through this (or [`env_for`]), so a key is applied, or refused, the same way
+/// everywhere. A toy key set away from its default on an environment without a
+/// toy is an error naming the key; the default toy leaves the playground as
+/// [`AnyEnv::by_name`] makes it, bit for bit.
+///
+/// ```
+/// use babble::env::AnyEnv;
+/// use babble::experiment::configure_env;
+/// use babble::explore::Config;
+/// let config = Config::default().with("toy_radius", 0.01)?;
+/// let AnyEnv::Playground(p) = configure_env(AnyEnv::by_name("playground")?, &config)? else {
+///     unreachable!()
+/// };
+/// assert_eq!(p.config().toy_radius, 0.01);
+/// let e = configure_env(AnyEnv::by_name("arm")?, &config).unwrap_err();
+/// assert!(e.to_string().contains("toy_radius"));
+/// # Ok::<(), babble::Error>(())
+/// ```
+pub fn configure_env(env: AnyEnv, config: &Config) -> Result<AnyEnv, Error> {
+    let options = &config.playground;
+    if options.is_default() {
+        return Ok(env);
+    }
+    let AnyEnv::Playground(p) = env else {
+        let key = options.changed()[0];
+        return Err(Error::param(
+            key,
+            alloc::format!(
+                "is set, but the {} environment has no toy: the key is for --env playground only; leave it out",
+                env.name()
+            ),
+        ));
+    };
+    config.validate()?;
+    Ok(AnyEnv::Playground(Playground::new(
+        options.apply(*p.config()),
+    )?))
+}
+
+/// The environment called `name` ([`AnyEnv::by_name`]) for a run of `config`
+/// ([`configure_env`]).
+pub fn env_for(name: &str, config: &Config) -> Result<AnyEnv, Error> {
+    configure_env(AnyEnv::by_name(name)?, config)
+}
 
 /// The module whose error is a per-module run's headline (its `curves`): the
 /// playground's toy.

@@ -34,8 +34,8 @@ use crate::explore::{Config, Explorer, Strategy};
 
 mod envs;
 pub use envs::{
-    HEADLINE, apply_env_defaults, default_reach_cells, default_sm_model, default_test_config,
-    per_module, session, test_set,
+    HEADLINE, apply_env_defaults, configure_env, default_reach_cells, default_sm_model,
+    default_test_config, env_for, per_module, session, test_set,
 };
 
 /// The seed of a run's evaluator: `seed ^ 0xE7A1_0000_0000_0000`.

@@ -302,3 +302,49 @@ fn the_goal_window_is_fig2s_panel_of_the_goals_chosen() {
     a.run().unwrap();
     assert!(a.goal_window().is_none());
 }
+
+/// The toy's keys reach the playground and nothing else: a default toy leaves
+/// the playground as `by_name` makes it, a changed one is built in, and on the
+/// paper's environments (which have no toy) a changed key is refused by name.
+#[test]
+fn the_toy_keys_configure_the_playground_only() {
+    use crate::env::AnyEnv;
+    let d = Config::default();
+    let base = AnyEnv::by_name("playground").unwrap();
+    let AnyEnv::Playground(p) = configure_env(base, &d).unwrap() else {
+        panic!("still the playground")
+    };
+    assert_eq!(*p.config(), crate::env::PlaygroundConfig::default());
+    let hard = d.clone().with("toy_radius", 0.007).unwrap();
+    let hard = hard.with("toy_x", 0.2).unwrap();
+    let AnyEnv::Playground(p) = env_for("playground", &hard).unwrap() else {
+        panic!("still the playground")
+    };
+    assert_eq!((p.config().toy_radius, p.config().toy), (0.007, [0.2, 0.7]));
+    assert_eq!(p.config().steps, 10, "the rest of the playground as it was");
+    for name in ["arm", "vocal"] {
+        // The default toy is no key set: the paper's environments run as before.
+        assert_eq!(env_for(name, &d).unwrap().name(), name);
+        for (key, v) in [("toy_radius", 0.01), ("toy_x", 0.3), ("toy_y", -0.2)] {
+            let e = env_for(name, &d.clone().with(key, v).unwrap()).unwrap_err();
+            let text = alloc::format!("{e}");
+            assert!(
+                matches!(e, Error::InvalidParameter { field, .. } if field == key),
+                "{name} {key}: {text}"
+            );
+            assert!(text.contains("--env playground only"), "{text}");
+        }
+    }
+    // A bad value is refused by the configuration's check, naming the key.
+    let e = env_for("playground", &d.with("toy_radius", -1.0).unwrap()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::InvalidParameter {
+                field: "toy_radius",
+                ..
+            }
+        ),
+        "{e}"
+    );
+}

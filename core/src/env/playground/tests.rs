@@ -1,42 +1,94 @@
 use super::*;
 use rand::RngExt;
 
+/// The share of `n` uniform commands (seed 1) that carry the toy, and the cells
+/// it reaches on a grid of `cells` per dimension over the box.
+fn carried(toy: [f64; 2], toy_radius: f64, n: usize, cells: usize) -> (f64, usize) {
+    let p = Playground::new(PlaygroundConfig {
+        toy,
+        toy_radius,
+        ..PlaygroundConfig::default()
+    })
+    .unwrap();
+    let mut rng = crate::prng(1);
+    let mut k = 0;
+    let mut m = [0.0; 7];
+    let mut seen = std::collections::BTreeSet::new();
+    let (w, h) = (1.5 / cells as f64, 2.0 / cells as f64);
+    for _ in 0..n {
+        for v in &mut m {
+            *v = (rng.random::<f64>() * 2.0 - 1.0) * core::f64::consts::FRAC_PI_3;
+        }
+        let (_, t, c) = p.hand_and_toy(&m);
+        k += usize::from(c);
+        seen.insert(((t.x + 0.5) / w) as i64 * 100_000 + ((t.y + 1.0) / h) as i64);
+    }
+    (k as f64 / n as f64, seen.len())
+}
+
 #[test]
 #[ignore = "a measurement: the share of uniform commands that carry the toy, and the cells it reaches"]
 fn carried_share() {
-    for toy in [[0.4, 0.6], [0.2, 0.7], [0.0, 0.7], [-0.2, 0.6], [0.3, -0.7]] {
-        for toy_radius in [0.03, 0.05] {
-            let p = Playground::new(PlaygroundConfig {
-                toy,
-                toy_radius,
-                ..PlaygroundConfig::default()
-            })
-            .unwrap();
-            let mut rng = crate::prng(1);
-            let n = 100_000;
-            let mut k = 0;
-            let mut m = [0.0; 7];
-            let mut cells = std::collections::BTreeSet::new();
-            let mut hand_cells = std::collections::BTreeSet::new();
-            for _ in 0..n {
-                for v in &mut m {
-                    *v = (rng.random::<f64>() * 2.0 - 1.0) * core::f64::consts::FRAC_PI_3;
-                }
-                let (h, t, c) = p.hand_and_toy(&m);
-                k += usize::from(c);
-                let cell =
-                    |v: DVec2| ((v.x + 0.5) / 0.03) as i64 * 1000 + ((v.y + 1.0) / 0.04) as i64;
-                cells.insert(cell(t));
-                hand_cells.insert(cell(h));
-            }
+    let n = 1_000_000;
+    // docs/modules.md, "A fourth round": the default (0, 0.7) at 0.03, and the
+    // places and radii tried for a toy about 10 times rarer.
+    for (toy, radii) in [
+        ([0.0, 0.7], &[0.005, 0.01, 0.015, 0.02, 0.03, 0.05][..]),
+        ([0.2, 0.7], &[0.006, 0.007, 0.008, 0.01, 0.03][..]),
+        ([0.4, 0.6], &[0.006, 0.007, 0.008, 0.01, 0.03][..]),
+        ([0.3, -0.7], &[0.005, 0.006, 0.007, 0.01, 0.03][..]),
+        ([-0.2, 0.6], &[0.02, 0.025, 0.03][..]),
+        ([-0.3, 0.5], &[0.01, 0.02, 0.03][..]),
+        ([-0.4, 0.2], &[0.03][..]),
+        ([0.0, -0.8], &[0.01, 0.02, 0.03][..]),
+        ([0.6, 0.75], &[0.01, 0.03][..]),
+        ([0.5, -0.8], &[0.01, 0.03][..]),
+    ] {
+        for &toy_radius in radii {
+            let (share, c50) = carried(toy, toy_radius, n, 50);
+            let (_, c100) = carried(toy, toy_radius, n, 100);
             std::println!(
-                "{toy:?} r {toy_radius}: carried {:.4}, toy cells {}, hand cells {}",
-                k as f64 / n as f64,
-                cells.len(),
-                hand_cells.len()
+                "{toy:?} r {toy_radius}: carried {:.5} ({} of {n}), toy cells {c50} at 50 bins, {c100} at 100",
+                share,
+                (share * n as f64).round()
             );
         }
     }
+}
+
+/// The fourth round's toy (`docs/modules.md`: the keys `toy_radius 0.007`,
+/// `toy_x 0.2`) is carried by far fewer uniform commands than the default's:
+/// 0.015 % against 0.128 % of 10⁶ commands in `carried_share`, 8.5 times
+/// rarer. On 200,000 other commands (seed 2) the expected counts are about 30
+/// and 256 (Poisson sd 5.5 and 16); the test asserts a ratio between 4 and 20,
+/// which a toy only somewhat rarer (or not rarer) fails, as does one so rare
+/// that a run would hardly ever meet it.
+#[test]
+fn the_hard_toy_is_carried_by_about_ten_times_fewer_random_commands() {
+    let hard = Playground::new(PlaygroundConfig {
+        toy_radius: 0.007,
+        toy: [0.2, 0.7],
+        ..PlaygroundConfig::default()
+    })
+    .unwrap();
+    let easy = default();
+    let mut rng = crate::prng(2);
+    let (n, mut k_hard, mut k_easy) = (200_000, 0usize, 0usize);
+    let mut m = [0.0; 7];
+    for _ in 0..n {
+        for v in &mut m {
+            *v = (rng.random::<f64>() * 2.0 - 1.0) * core::f64::consts::FRAC_PI_3;
+        }
+        k_hard += usize::from(hard.hand_and_toy(&m).2);
+        k_easy += usize::from(easy.hand_and_toy(&m).2);
+    }
+    assert!(k_hard > 0, "the hard toy is still found ({k_easy} easy)");
+    let ratio = k_easy as f64 / k_hard as f64;
+    std::println!("{k_easy} default against {k_hard} hard carries in {n}: ratio {ratio:.1}");
+    assert!(
+        (4.0..=20.0).contains(&ratio),
+        "{k_easy} default against {k_hard} hard carries in {n}: ratio {ratio:.1}"
+    );
 }
 
 fn default() -> Playground {

@@ -7,7 +7,6 @@
 //! derived from it.
 use alloc::format;
 use alloc::string::String;
-use alloc::vec::Vec;
 use core::fmt;
 
 use super::interest::{
@@ -15,6 +14,7 @@ use super::interest::{
     MAX_CELLS_LIMIT, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES, ModuleProgress,
     PRESET_AUTHORS_2014, PRESET_PAPER, ProgressTime, ProgressWeights,
 };
+use super::keys::unknown_key;
 use super::sensorimotor::SmModelKind;
 use super::{
     CHOICE_SCALE_RANGE, Config, MAX_DRAWS, MAX_EM_ITER, MAX_REACH_CELLS, MAX_SM_STEP,
@@ -643,6 +643,33 @@ pub const FIELDS: &[Field] = &[
     .at_most(CHOICE_SCALE_RANGE.1)
     .because("far beyond, a goal is too far from the sensorimotor mixture to condition on; far below, X collapses to its centre")
     .common(),
+    Field::real(
+        "toy_radius",
+        at!(playground.toy_radius),
+        "toy radius",
+        "playground: the hand carries the toy when one of its postures passes within this distance of the toy's start [0.03]",
+    )
+    .above(0.0)
+    .at_most(1.0)
+    .because("a distance in the arm's unit: its length is 1"),
+    Field::real(
+        "toy_x",
+        at!(playground.toy_x),
+        "toy x",
+        "playground: where the toy starts, x [0]",
+    )
+    .at_least(-0.5)
+    .at_most(1.0)
+    .because("inside the playground's box, x ∈ [−0.5, 1]"),
+    Field::real(
+        "toy_y",
+        at!(playground.toy_y),
+        "toy y",
+        "playground: where the toy starts, y [0.7]",
+    )
+    .at_least(-1.0)
+    .at_most(1.0)
+    .because("inside the playground's box, y ∈ [−1, 1]"),
     Field::choice(
         "sm_model",
         one_of!(SmModelKind, sensorimotor.model),
@@ -672,54 +699,6 @@ pub(super) fn check_part(prefix: &str, put: impl FnOnce(&mut Config)) -> Result<
     let mut c = Config::default();
     put(&mut c);
     check_under(&c, prefix)
-}
-
-/// The top-level keys of a configuration besides the flat keys of [`FIELDS`]:
-/// `strategy`, `choice_space` and the two nested models.
-pub const NESTED_KEYS: &[&str] = &["strategy", "choice_space", "sensorimotor", "interest"];
-
-/// The name a misspelt `key` most likely meant: the nearest of `candidates`
-/// at most two edits away (Levenshtein distance, `key` lower-cased), the first
-/// of the nearest on a tie. Every front end's "did you mean" hint.
-#[must_use]
-pub fn nearest_key<'a>(
-    key: &str,
-    candidates: impl IntoIterator<Item = &'a str>,
-) -> Option<&'a str> {
-    fn distance(a: &str, b: &str) -> usize {
-        let b: Vec<char> = b.chars().collect();
-        let mut row: Vec<usize> = (0..=b.len()).collect();
-        for (i, ca) in a.chars().enumerate() {
-            let mut prev = row[0];
-            row[0] = i + 1;
-            for (j, &cb) in b.iter().enumerate() {
-                let next = (row[j + 1] + 1)
-                    .min(row[j] + 1)
-                    .min(prev + usize::from(ca != cb));
-                prev = row[j + 1];
-                row[j + 1] = next;
-            }
-        }
-        row[b.len()]
-    }
-    let lower = key.to_ascii_lowercase();
-    candidates
-        .into_iter()
-        .map(|c| (distance(&lower, c), c))
-        .filter(|&(d, _)| d <= 2)
-        .min_by_key(|&(d, _)| d)
-        .map(|(_, c)| c)
-}
-
-fn unknown_key(key: &str) -> Error {
-    let keys: Vec<&str> = FIELDS.iter().map(|f| f.key).collect();
-    let hint = nearest_key(key, NESTED_KEYS.iter().copied().chain(keys.iter().copied()))
-        .map(|k| format!("did you mean `{k}`? "))
-        .unwrap_or_default();
-    Error::InvalidData(format!(
-        "`{key}` is not a configuration field; {hint}the fields are strategy, choice_space, {}",
-        keys.join(", ")
-    ))
 }
 
 impl Config {

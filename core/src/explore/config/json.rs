@@ -8,7 +8,7 @@ use alloc::vec::Vec;
 
 use serde_json::{Map, Value};
 
-use super::{Config, FIELDS, NESTED_KEYS, field_of, nearest_key};
+use super::{Config, FIELDS, NESTED_KEYS, PlaygroundOptions, field_of, nearest_key};
 
 /// Checks that every key of the configuration object `object` is a field: at
 /// the top level a key of the nested form ([`NESTED_KEYS`], `choice_scale`) or
@@ -20,10 +20,14 @@ use super::{Config, FIELDS, NESTED_KEYS, field_of, nearest_key};
 /// its fields are …". The values are not checked here (deserialising the
 /// object into a [`Config`] does that).
 pub fn check_keys(object: &Map<String, Value>, place: &str) -> Result<(), String> {
-    let expected = match serde_json::to_value(Config::default()) {
+    let mut expected = match serde_json::to_value(Config::default()) {
         Ok(Value::Object(m)) => m,
         _ => unreachable!("a configuration serialises to an object"),
     };
+    // The playground's toy is left out of a default configuration's JSON.
+    if let Ok(toy) = serde_json::to_value(PlaygroundOptions::default()) {
+        expected.insert("playground".into(), toy);
+    }
     check_under(object, &expected, place, true)
 }
 

@@ -6,8 +6,11 @@
 //! - [`sensorimotor`]: [`SensorimotorConfig`] and the names of the sensorimotor models;
 //! - [`interest`]: [`InterestConfig`] and the configuration of each interest
 //!   model (`gmm-progress`'s options, [`TreeConfig`], [`DiscretizedConfig`]);
+//! - [`playground`]: [`PlaygroundOptions`], the playground's toy (a study
+//!   factor, not in the paper);
 //! - [`fields`]: the table of flat keys, [`FIELDS`], one row per field with
-//!   its accessors and its range;
+//!   its accessors and its range; `keys`: the top-level keys and the
+//!   "did you mean" hint;
 //! - `json` (feature `json`): [`check_keys`], the unknown-key check of a
 //!   configuration object read as JSON, for every front end that reads one.
 use alloc::format;
@@ -19,10 +22,12 @@ mod fields;
 mod interest;
 #[cfg(feature = "json")]
 mod json;
+mod keys;
+mod playground;
 mod sensorimotor;
 mod strategy;
 
-pub use fields::{FIELDS, Field, FieldKind, NESTED_KEYS, field_of, nearest_key};
+pub use fields::{FIELDS, Field, FieldKind, field_of};
 pub use interest::{
     CompetenceKind, DiscretizedConfig, GmmProgressOptions, INTEREST_NAMES, InterestConfig,
     InterestModelKind, MAX_CELLS_LIMIT, MAX_GRID_VALUES, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES,
@@ -30,11 +35,15 @@ pub use interest::{
 };
 #[cfg(feature = "json")]
 pub use json::check_keys;
+pub use keys::{NESTED_KEYS, nearest_key};
+pub use playground::PlaygroundOptions;
 pub use sensorimotor::{SM_MODEL_NAMES, SensorimotorConfig, SmModelKind};
 pub use strategy::Strategy;
 
 /// Everything an exploration run needs besides the environment and the seed:
-/// the strategy, the choice space, and the two models of Algorithm 1.
+/// the strategy, the choice space, and the two models of Algorithm 1 (and,
+/// a study factor of the playground only, where its toy starts and how near
+/// the hand must pass to carry it: [`PlaygroundOptions`]).
 /// `Default` gives the values of the paper (Sections IV–V) with babble's default
 /// interest model ([`InterestConfig::default`]); [`Config::paper`] gives Section IV
 /// as written. Every field is
@@ -70,6 +79,16 @@ pub struct Config {
     pub sensorimotor: SensorimotorConfig,
     /// The interest model ω_I.
     pub interest: InterestConfig,
+    /// The playground's toy (keys `toy_radius`, `toy_x`, `toy_y`; not in the
+    /// paper): applied to the environment by
+    /// [`experiment::env_for`](crate::experiment::env_for), refused on the
+    /// other environments. Left out of the JSON when it is the default, so a
+    /// run that does not set it is written as before.
+    #[cfg_attr(
+        feature = "serde",
+        serde(skip_serializing_if = "PlaygroundOptions::is_default")
+    )]
+    pub playground: PlaygroundOptions,
 }
 
 /// The least `sm_reg_covar` a run accepts. Below it a component fitted on a
@@ -106,6 +125,7 @@ impl Default for Config {
             choice_scale: 1.0,
             sensorimotor: SensorimotorConfig::default(),
             interest: InterestConfig::default(),
+            playground: PlaygroundOptions::default(),
         }
     }
 }
@@ -320,6 +340,8 @@ struct ConfigRepr {
     sensorimotor: Option<SensorimotorConfig>,
     #[serde(default)]
     interest: Option<InterestConfig>,
+    #[serde(default)]
+    playground: Option<PlaygroundOptions>,
     #[serde(flatten)]
     flat: alloc::collections::BTreeMap<alloc::string::String, FlatValue>,
 }
@@ -343,6 +365,7 @@ impl TryFrom<ConfigRepr> for Config {
             choice_scale: r.choice_scale.unwrap_or(1.0),
             sensorimotor: r.sensorimotor.unwrap_or_default(),
             interest: r.interest.unwrap_or_default(),
+            playground: r.playground.unwrap_or_default(),
         };
         for (k, v) in &r.flat {
             match v {

@@ -276,7 +276,9 @@ fn every_nested_field_has_one_row_at_its_path() {
         leaves(&serde_json::to_value(c).unwrap(), "", &mut out);
         out
     };
-    let d = Config::default();
+    // The playground's toy is written only when it is not the default: a
+    // configuration with one toy key changed has every nested field.
+    let d = Config::default().with("toy_radius", 0.02).unwrap();
     let mut all = nested(&d);
     all.retain(|p| p != "strategy" && p != "choice_space");
     let mut paths: Vec<String> = FIELDS.iter().map(|f| f.path.into()).collect();
@@ -350,5 +352,96 @@ fn each_rows_range_error_names_its_key() {
             c.set(f.key, f64::NAN).unwrap();
             assert_eq!(field_of(c.validate().unwrap_err()), f.key);
         }
+    }
+}
+
+/// The playground's toy keys: they round-trip through the flat keys, and a
+/// bad value is refused naming its key and saying what is allowed.
+#[test]
+fn the_toy_keys_round_trip_and_refuse_bad_values_by_name() {
+    let d = Config::default();
+    assert_eq!(
+        (
+            d.get("toy_radius"),
+            d.get("toy_x"),
+            d.get("toy_y"),
+            d.playground.changed().len()
+        ),
+        (Some(0.03), Some(0.0), Some(0.7), 0),
+        "the documented playground's toy"
+    );
+    assert!(d.playground.is_default());
+    let c = toy_config();
+    c.validate().unwrap();
+    assert_eq!(c.playground.changed(), ["toy_radius", "toy_x", "toy_y"]);
+    assert_eq!(
+        (c.get("toy_radius"), c.get("toy_x"), c.get("toy_y")),
+        (Some(0.01), Some(-0.2), Some(0.6))
+    );
+    let p = c.playground.apply(crate::env::PlaygroundConfig::default());
+    assert_eq!((p.toy_radius, p.toy), (0.01, [-0.2, 0.6]));
+    assert_eq!(PlaygroundOptions::of(&p), c.playground);
+    for (key, v, says) in [
+        ("toy_radius", 0.0, "must be in (0, 1]"),
+        ("toy_radius", -0.01, "must be in (0, 1]"),
+        ("toy_radius", 1.5, "the arm's unit"),
+        ("toy_radius", f64::NAN, "is NaN"),
+        ("toy_x", 1.2, "x ∈ [−0.5, 1]"),
+        ("toy_x", -0.6, "x ∈ [−0.5, 1]"),
+        ("toy_y", f64::INFINITY, "y ∈ [−1, 1]"),
+        ("toy_y", -1.01, "y ∈ [−1, 1]"),
+    ] {
+        let e = with(key, v).validate().unwrap_err();
+        let text = alloc::format!("{e}");
+        assert_eq!(field_of(e), key, "{key} = {v}");
+        assert!(text.contains(says), "{key} = {v}: {text}");
+    }
+}
+
+fn toy_config() -> Config {
+    Config::default()
+        .with("toy_radius", 0.01)
+        .unwrap()
+        .with("toy_x", -0.2)
+        .unwrap()
+        .with("toy_y", 0.6)
+        .unwrap()
+}
+
+/// The toy in JSON: left out when it is the default (so a default run is
+/// written as before), nested under `playground` otherwise, read back from
+/// the nested and the flat form alike.
+#[cfg(feature = "serde")]
+#[test]
+fn the_toy_keys_round_trip_through_json() {
+    let json = serde_json::to_value(Config::default()).unwrap();
+    assert!(json.get("playground").is_none(), "{json}");
+    let c = toy_config();
+    let json = serde_json::to_value(&c).unwrap();
+    assert_eq!(
+        json["playground"],
+        serde_json::json!({"toy_radius": 0.01, "toy_x": -0.2, "toy_y": 0.6})
+    );
+    let back: Config = serde_json::from_value(json.clone()).unwrap();
+    assert_eq!(back, c);
+    let flat: Config =
+        serde_json::from_str(r#"{"toy_radius": 0.01, "toy_x": -0.2, "toy_y": 0.6}"#).unwrap();
+    assert_eq!(flat, c);
+    let e = serde_json::from_str::<Config>(r#"{"playground": {"toy_r": 0.01}}"#).unwrap_err();
+    assert!(alloc::format!("{e}").contains("toy_r"), "{e}");
+    #[cfg(feature = "json")]
+    {
+        let serde_json::Value::Object(m) = json else {
+            unreachable!()
+        };
+        assert_eq!(check_keys(&m, ""), Ok(()));
+        let bad = serde_json::json!({"playground": {"toy_radious": 0.01}});
+        let e = check_keys(bad.as_object().unwrap(), "").unwrap_err();
+        assert!(
+            e.starts_with(
+                "`playground.toy_radious` is not a field of `playground`; did you mean `toy_radius`?"
+            ),
+            "{e}"
+        );
     }
 }
