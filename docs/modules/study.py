@@ -8,6 +8,9 @@
     python3 docs/modules/study.py round2   # the second round: goals uniform in the module, seeds 0-19
     python3 docs/modules/study.py round3   # the third round: nearest-goal-z, seeds 0-19
     python3 docs/modules/study.py variants-report | round2-report | round3-report   # the tables, the rule applied
+    python3 docs/modules/study.py round4   # the fourth round: the hard toy, 100 updates, seeds 0-19
+    python3 docs/modules/study.py round4-report   # its tables and the targets applied
+    python3 docs/modules/study.py round4-confirm V   # V, SAGG-RANDOM, MODULAR-RANDOM on seeds 20-39 (once)
 
 Two `babble compare` calls write docs/modules/runs/{goal,sagg-riac}.json: SAGG-RANDOM,
 MODULAR-RANDOM and MODULAR-RIAC with babble's default interest model, and SAGG-RIAC with the
@@ -22,6 +25,12 @@ fake"): `babble run` per seed with `--module-progress V`, the run in runs/V/seed
 its goals per module and update (counted from the run's `--trace`, which is then deleted) in
 runs/V/seed<N>-modules.json; the confirmation's SAGG-RANDOM and MODULAR-RANDOM on seeds 20-39
 in runs/confirm-goal.json.
+The fourth round (docs/modules.md, "A fourth round: a toy that random commands rarely find"):
+the playground with the hard toy (`HARD`: `--toy-radius 0.007 --toy-x 0.2`, its test set from
+2,000,000 samples), 100 updates evaluated every 5, in runs/hard/: `babble compare` for
+SAGG-RANDOM and MODULAR-RANDOM (goal.json) and SAGG-RIAC (sagg-riac.json), `babble run` per
+seed for each MODULAR-RIAC variant (runs/hard/V/, with its goals per module and update); the
+confirmation's in runs/hard/confirm-*.json and runs/hard/V/seed2N*.
 Standard library only; `BABBLE` names the binary (default target/release/babble).
 """
 import json
@@ -81,6 +90,8 @@ def interval(d):
 def toy(r, how):
     mc = r["module_curves"]
     e = mc["mean_error"][mc["names"].index("toy")]
+    if isinstance(how, int):
+        return e[r["curves"]["updates"].index(how)]
     return {"final": e[-1], "mean": sum(e) / len(e), "u10": e[r["curves"]["updates"].index(10)]}[how]
 
 
@@ -140,20 +151,20 @@ RUN = ["--env", "playground", "--strategy", "modular-riac", "--updates", str(UPD
        "--eval-every", "2", "--sm-model", "nn", "--test-bins", "100", "--im-accel", "none"]
 
 
-def run_variant(v, seed):
+def run_variant(v, seed, runs_dir=RUNS, run=RUN, updates=UPDATES):
     """One MODULAR-RIAC run with `--module-progress v`; its goals per module and update."""
-    d = os.path.join(RUNS, v)
+    d = os.path.join(runs_dir, v)
     out, counts = os.path.join(d, f"seed{seed}.json"), os.path.join(d, f"seed{seed}-modules.json")
     if os.path.exists(out) and os.path.exists(counts):
         return
     os.makedirs(d, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         trace = os.path.join(tmp, "trace.jsonl")
-        cmd = [BABBLE, "run"] + RUN + variant_flags(v) + ["--seed", str(seed),
+        cmd = [BABBLE, "run"] + run + variant_flags(v) + ["--seed", str(seed),
                                                           "--out", out, "--trace", trace]
         subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL)
         names = json.load(open(out))["modules"]["names"]
-        per = [[0] * len(names) for _ in range(UPDATES)]
+        per = [[0] * len(names) for _ in range(updates)]
         with open(trace) as f:
             for line in f:
                 s = json.loads(line)
@@ -190,9 +201,9 @@ def confirm(v):
     run_many([(w, s) for w in dict.fromkeys([v, "split-half"]) for s in CONFIRM])
 
 
-def variant_runs(v, seeds):
+def variant_runs(v, seeds, runs_dir=RUNS):
     """({seed: run}, {seed: goals per update and module}) of a variant, None if missing."""
-    d = os.path.join(RUNS, v)
+    d = os.path.join(runs_dir, v)
     try:
         return ({s: json.load(open(os.path.join(d, f"seed{s}.json"))) for s in seeds},
                 {s: json.load(open(os.path.join(d, f"seed{s}-modules.json"))) for s in seeds})
@@ -293,12 +304,149 @@ def variants_report(candidates):
               f"each distractor under 1/12 over updates 31-40: {ok_share}")
 
 
+# The fourth round: the hard toy (docs/modules.md, "A fourth round").
+HARD = ["--toy-radius", "0.007", "--toy-x", "0.2", "--test-samples", "2000000"]
+R4_UPDATES, R4_EVERY = 100, 5
+R4_RUNS = os.path.join(RUNS, "hard")
+R4_COMMON = ["--env", "playground", "--updates", str(R4_UPDATES), "--eval-every", str(R4_EVERY),
+             "--sm-model", "nn", "--test-bins", "100"] + HARD
+R4_CALLS = {
+    "goal": ["--strategies", "sagg-random,modular-random"],
+    "sagg-riac": ["--strategies", "sagg-riac", "--reach-cells", "0"],
+}
+R4_RUN = ["--strategy", "modular-riac"] + R4_COMMON
+ROUND4 = ["split-half", "nearest-goal-z-u"]
+# The last tenth of the run, and its first.
+R4_LAST, R4_FIRST = (R4_UPDATES - R4_UPDATES // 10 + 1, R4_UPDATES), (1, R4_UPDATES // 10)
+
+
+def r4_compare(seeds, prefix=""):
+    os.makedirs(R4_RUNS, exist_ok=True)
+    for name, opts in R4_CALLS.items():
+        out = os.path.join(R4_RUNS, f"{prefix}{name}.json")
+        if os.path.exists(out):
+            continue
+        cmd = [BABBLE, "compare"] + R4_COMMON + ["--seeds", str(len(seeds)), "--first-seed",
+               str(seeds[0])] + opts + ["--jobs", JOBS, "--out", out]
+        print(" ".join(cmd[1:]), file=sys.stderr, flush=True)
+        subprocess.run(cmd, check=True)
+
+
+def r4_variants(vs, seeds):
+    with ThreadPoolExecutor(int(JOBS)) as pool:
+        list(pool.map(lambda p: run_variant(p[0], p[1], R4_RUNS, R4_RUN, R4_UPDATES),
+                      [(v, k) for v in vs for k in seeds]))
+
+
+def round4():
+    r4_compare(CHOICE)
+    r4_variants(ROUND4, CHOICE)
+
+
+def round4_confirm(v):
+    r4_compare(CONFIRM, "confirm-")
+    r4_variants([v], CONFIRM)
+
+
+def r4_baselines(seeds, prefix=""):
+    """{strategy paper name: {seed: run}} of the round's `babble compare` calls."""
+    out = {}
+    for name in R4_CALLS:
+        path = os.path.join(R4_RUNS, f"{prefix}{name}.json")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            for r in json.load(f)["runs"]:
+                if r["seed"] in seeds:
+                    out.setdefault(r["strategy"].upper(), {})[r["seed"]] = r
+    return out
+
+
+def r4_shares_compare(rs):
+    """Module shares over the whole run of `babble compare` runs (their windows of 100 updates)."""
+    names = next(iter(rs.values()))["modules"]["names"]
+    tot = [0] * len(names)
+    for r in rs.values():
+        for w in r["modules"]["choices"]:
+            tot = [a + b for a, b in zip(tot, w)]
+    n = sum(tot)
+    return dict(zip(names, (t / n for t in tot)))
+
+
+def r4_win(rs, counts, base, seeds):
+    """The round's targets: (toy error mean below SAGG-RANDOM's and MODULAR-RANDOM's, both paired
+    95 % intervals below 0; each distractor's share over the last tenth, seeds pooled, < 1/12)."""
+    ok_err = all(interval([toy(rs[k], "mean") - toy(base[b][k], "mean") for k in seeds])[2] < 0
+                 for b in ["SAGG-RANDOM", "MODULAR-RANDOM"])
+    sh = shares(counts, *R4_LAST)
+    return ok_err, sh["distractor-1"] < 1 / 12 and sh["distractor-2"] < 1 / 12
+
+
+def round4_report(seeds=CHOICE, prefix=""):
+    ks = list(seeds)
+    base = r4_baselines(seeds, prefix)
+    got = {v: variant_runs(v, seeds, R4_RUNS) for v in ROUND4}
+    got = {v: g for v, g in got.items() if g is not None}
+    mid = R4_UPDATES // 2
+    cols = [("mean", "toy error, mean over the evaluations"), (mid, f"at update {mid}"),
+            ("final", f"at update {R4_UPDATES}")]
+    print(f"Seeds {ks[0]}-{ks[-1]}, the hard toy, {R4_UPDATES} updates evaluated every {R4_EVERY}:")
+    print()
+    print("| strategy | " + " | ".join(c[1] for c in cols) + f" | hand, update {R4_UPDATES} | toy coverage, update {R4_UPDATES} |")
+    print("|---|" + "---|" * (len(cols) + 2))
+    rows = [(n, base[n]) for n in ["SAGG-RANDOM", "SAGG-RIAC", "MODULAR-RANDOM"] if n in base]
+    rows += [(f"MODULAR-RIAC `{v}`", g[0]) for v, g in got.items()]
+    for name, rs in rows:
+        v = [rs[k] for k in ks]
+        m = lambda f: sum(f(r) for r in v) / len(v)
+        cov = lambda r: r["module_curves"]["coverage"][r["module_curves"]["names"].index("toy")][-1]
+        print(f"| {name} | " + " | ".join(f"{m(lambda r: toy(r, c[0])):.4f}" for c in cols)
+              + f" | {m(hand):.4f} | {m(cov):.3f} |")
+    print()
+    print("Paired differences, each MODULAR-RIAC variant minus the strategy (mean [95 % t interval]):")
+    print()
+    print("| variant | against | " + " | ".join(c[1] for c in cols) + " |")
+    print("|---|---|" + "---|" * len(cols))
+    for v, (rs, _) in got.items():
+        for b in ["SAGG-RANDOM", "MODULAR-RANDOM", "SAGG-RIAC"]:
+            if b not in base:
+                continue
+            cells = [ci(*interval([toy(rs[k], c[0]) - toy(base[b][k], c[0]) for k in ks])) for c in cols]
+            print(f"| `{v}` | {b} | " + " | ".join(cells) + " |")
+    print()
+    print("The share of the goals in each module (the seeds pooled):")
+    print()
+    print("| strategy | updates | hand | toy | distractor-1 | distractor-2 |")
+    print("|---|---|---|---|---|---|")
+    names = ["hand", "toy", "distractor-1", "distractor-2"]
+    if "MODULAR-RANDOM" in base:
+        sh = r4_shares_compare(base["MODULAR-RANDOM"])
+        print(f"| MODULAR-RANDOM | 1–{R4_UPDATES} | " + " | ".join(f"{sh[n]:.3f}" for n in names) + " |")
+    for v, (rs, counts) in got.items():
+        for a, b in [R4_FIRST, R4_LAST, (1, R4_UPDATES)]:
+            sh = shares(counts, a, b)
+            print(f"| `{v}` | {a}–{b} | " + " | ".join(f"{sh[n]:.3f}" for n in names) + " |")
+    print()
+    for v, (rs, counts) in got.items():
+        if "SAGG-RANDOM" in base and "MODULAR-RANDOM" in base:
+            ok_err, ok_share = r4_win(rs, counts, base, ks)
+            print(f"- `{v}`: toy error mean below SAGG-RANDOM's and MODULAR-RANDOM's, both intervals "
+                  f"below 0: {ok_err}; each distractor under 1/12 over updates {R4_LAST[0]}-{R4_LAST[1]}: "
+                  f"{ok_share}; the targets met: {ok_err and ok_share}")
+
+
 if __name__ == "__main__":
     cmd = sys.argv[1]
     if cmd == "confirm":
         confirm(sys.argv[2])
+    elif cmd == "round4-confirm":
+        assert sys.argv[2] in ROUND4, f"one of {ROUND4}"
+        round4_confirm(sys.argv[2])
+    elif cmd == "round4-report":
+        round4_report(CONFIRM if sys.argv[2:] == ["confirm"] else CHOICE,
+                      "confirm-" if sys.argv[2:] == ["confirm"] else "")
     else:
         {"run": run, "report": report, "variants": variants, "round2": round2, "round3": round3,
          "variants-report": lambda: variants_report(VARIANTS[1:]),
          "round2-report": lambda: variants_report(ROUND2),
-         "round3-report": lambda: variants_report(ROUND3)}[cmd]()
+         "round3-report": lambda: variants_report(ROUND3), "round4": round4}[cmd]()
