@@ -135,6 +135,8 @@ def test_the_sensorimotor_mixture_is_a_gmm():
         (dict(test_goals=0), r"`test_goals`"),
         (dict(env="robot"), r"unknown environment `robot`"),
         (dict(env="playground"), r"playground"),
+        (dict(toy_radius=0.01), r"`toy_radius` is set: the toy keys .* are the playground's"),
+        (dict(config={"playground": {"toy_x": 0.2}}), r"`toy_x` is set"),
         (dict(choice_space=[0, 99]), r"choice_space.*out of range"),
     ],
 )
