@@ -97,6 +97,7 @@ test-web: test-wasm test-e2e
 # The study's statistics (the equivalence test) and the committed evidence behind the default.
 test-study:
 	PYTHONDONTWRITEBYTECODE=1 python3 -m unittest docs/curiosity/test_study.py
+	PYTHONDONTWRITEBYTECODE=1 python3 -m unittest docs/modules/test_study.py
 
 # `babble sweep` on a real one-node Slurm cluster on 127.0.0.1, started and stopped by
 # tests/slurm/run.sh (25–40 s after the release build; as root).
