@@ -308,8 +308,10 @@ def variants_report(candidates):
 HARD = ["--toy-radius", "0.007", "--toy-x", "0.2", "--test-samples", "2000000"]
 R4_UPDATES, R4_EVERY = 100, 5
 R4_RUNS = os.path.join(RUNS, "hard")
+# Plain EM in the interest models, the default when the round's rule was written and its runs
+# made (SQUAREM became the default just after, docs/equivalence.md): rerunning gives them bit for bit.
 R4_COMMON = ["--env", "playground", "--updates", str(R4_UPDATES), "--eval-every", str(R4_EVERY),
-             "--sm-model", "nn", "--test-bins", "100"] + HARD
+             "--sm-model", "nn", "--test-bins", "100", "--im-accel", "none"] + HARD
 R4_CALLS = {
     "goal": ["--strategies", "sagg-random,modular-random"],
     "sagg-riac": ["--strategies", "sagg-riac", "--reach-cells", "0"],
