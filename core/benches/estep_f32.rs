@@ -5,15 +5,20 @@
 //! interest model's sizes — N = 4800 points, K = 12 components, d = 4
 //! (SAGG-RIAC: τ, x₁, x₂, c) and d = 9 (ACTUATOR-RIAC on the arm: τ, 7
 //! joints, c) — on a mixture fitted by `fit_em` to points drawn from a few
-//! Gaussians on the interest model's scale; also `F64Points`, the f32 kernel's
-//! loop over points in f64 (the default's bits). Each timed whole and for its
-//! log-densities alone. Then the accuracy (max |Δ log p|, max |Δ r|) and plain
-//! EM with each E-step. Results: docs/benchmarks.md,
-//! "f32 lanes for the E-step's log-densities".
+//! Gaussians on the interest model's scale; also `F64Lanes`, the default
+//! before its log-densities became the loop over points at d = 2–10 (the
+//! two-lane kernel; the same bits), so the change is measured side by side.
+//! Each timed whole and for its log-densities alone. Then the accuracy (max
+//! |Δ log p|, max |Δ r|) and plain EM with each E-step. With `sweep`, only the
+//! f64 log-densities alone, two-lane kernel against loop over points, for
+//! every d = 1–10 (what chose the dimensions). Results: docs/benchmarks.md,
+//! "The E-step's log-densities as a loop over points" and "f32 lanes for the
+//! E-step's log-densities".
 //!
 //! ```text
 //! cargo bench -p babble --bench estep_f32            # 3 alternating rounds
 //! cargo bench -p babble --bench estep_f32 -- 2       # 2 rounds
+//! cargo bench -p babble --bench estep_f32 -- 2 sweep # d = 1–10, 2 rounds
 //! ```
 //! Also runs in wasm (`wasm32-wasip1`, `simd128`) under Node (`wasi-run.mjs`): see docs/benchmarks.md.
 use std::hint::black_box;
@@ -94,19 +99,25 @@ fn time(full: bool, kernel: Kernel, g: &Gmm, x: &Points, s: &mut Scratch) -> (f6
 }
 
 fn main() {
-    let rounds: usize = std::env::args()
-        .skip(1)
-        .find(|a| !a.starts_with('-'))
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let rounds: usize = args
+        .iter()
+        .find(|a| !a.starts_with('-') && *a != "sweep")
         .map_or(3, |a| a.parse().expect("the number of rounds"));
     #[cfg(target_arch = "x86_64")]
     println!(
         "AVX2 on this machine: {}",
         std::is_x86_feature_detected!("avx2")
     );
+    if args.iter().any(|a| a == "sweep") {
+        sweep(rounds);
+        return;
+    }
     let kernels = [
+        Kernel::F64LanesBaseline,
         Kernel::F64Baseline,
+        Kernel::F64Lanes,
         Kernel::F64,
-        Kernel::F64Points,
         Kernel::F32x4,
         Kernel::F32x8,
     ];
@@ -178,19 +189,53 @@ fn main() {
                     .collect();
                 println!(
                     "  round {round}, {}: ns per point per component (min/median of {REPS}): {}; \
-                     f64 / f32 (min): baseline {:.2}×, dispatched {:.2}× \
-                     (f64 points / f32x8 {:.2}×)",
+                     two lanes / default (min): baseline {:.2}×, dispatched {:.2}×; \
+                     default / f32 (min): baseline {:.2}×, dispatched {:.2}×",
                     if full {
                         "E-step"
                     } else {
                         "log-densities alone"
                     },
                     line.join(", "),
-                    t[0].0 / t[3].0,
+                    t[0].0 / t[1].0,
+                    t[2].0 / t[3].0,
                     t[1].0 / t[4].0,
-                    t[2].0 / t[4].0,
+                    t[3].0 / t[5].0,
                 );
             }
+        }
+    }
+}
+
+/// The f64 log-densities alone for d = 1–10, the two-lane kernel against
+/// the loop over points, baseline and dispatched, alternating in each round.
+fn sweep(rounds: usize) {
+    let kernels = [
+        Kernel::F64LanesBaseline,
+        Kernel::F64PointsBaseline,
+        Kernel::F64Lanes,
+        Kernel::F64Points,
+    ];
+    let per = |sec: f64| sec * 1e9 / (N * K) as f64;
+    for d in 1..=10 {
+        let (data, _, fit) = fitted(d, 100 + d as u64);
+        let x = Points::new(&data, d).unwrap();
+        let mut s = Scratch::default();
+        for round in 1..=rounds {
+            let t: Vec<f64> = kernels
+                .iter()
+                .map(|&k| time(false, k, &fit, &x, &mut s).0)
+                .collect();
+            println!(
+                "d = {d:2}, round {round}: log-densities alone, ns per point per component (min of {REPS}): \
+                 baseline two lanes {:.2}, points {:.2} ({:.2}×); dispatched two lanes {:.2}, points {:.2} ({:.2}×)",
+                per(t[0]),
+                per(t[1]),
+                t[0] / t[1],
+                per(t[2]),
+                per(t[3]),
+                t[2] / t[3],
+            );
         }
     }
 }

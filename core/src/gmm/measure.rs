@@ -1,6 +1,7 @@
 //! Hooks for `core/benches/estep_f32.rs`, hidden from the documentation and
-//! not part of the API: the E-step kernels by name (the f64 one as dispatched
-//! or as the baseline build, the f32-lane measurement of `kernel/estep_f32.rs`),
+//! not part of the API: the E-step kernels by name (the f64 default as
+//! dispatched or as the baseline build, its two forms of the log-density for
+//! every `d`, the f32-lane measurement of `kernel/estep_f32.rs`),
 //! and plain EM with any of them. No default path goes through here.
 
 use alloc::vec::Vec;
@@ -15,12 +16,19 @@ use crate::Error;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kernel {
     /// `f64`, the default kernel compiled for the baseline target (SSE2;
-    /// wasm `simd128`): two lanes.
+    /// wasm `simd128`).
     F64Baseline,
     /// `f64` as `fit_em` runs it (AVX2 where the machine has it).
     F64,
-    /// `f64`, the loop over points of the f32 kernel (the same bits as
-    /// [`Kernel::F64`]), AVX2 where the machine has it: four lanes.
+    /// `f64`, the two-lane kernel for every `d` (the default before the loop
+    /// over points; the same bits), the baseline target.
+    F64LanesBaseline,
+    /// The same, AVX2 where the machine has it.
+    F64Lanes,
+    /// `f64`, the loop over points for every `d` (the same bits), the
+    /// baseline target: two lanes.
+    F64PointsBaseline,
+    /// The same, AVX2 where the machine has it: four lanes.
     F64Points,
     /// Log-densities in `f32`, the baseline target: four lanes (SSE, `simd128`).
     F32x4,
@@ -114,6 +122,9 @@ fn source(kernel: Kernel, x: &Points) -> (Src<'_>, bool) {
     match kernel {
         Kernel::F64Baseline => (Src::F64(&x.xt), false),
         Kernel::F64 => (Src::F64(&x.xt), true),
+        Kernel::F64LanesBaseline => (Src::F64Lanes(&x.xt), false),
+        Kernel::F64Lanes => (Src::F64Lanes(&x.xt), true),
+        Kernel::F64PointsBaseline => (Src::F64Points(&x.xt), false),
         Kernel::F64Points => (Src::F64Points(&x.xt), true),
         Kernel::F32x4 => (Src::F32(&x.xt32), false),
         Kernel::F32x8 => (Src::F32(&x.xt32), true),
@@ -206,7 +217,14 @@ mod tests {
         .unwrap();
         let (want, wr) = fit_em(&data, 2, &config, Init::Given(&init), &mut rng).unwrap();
         let x = Points::new(&data, 2).unwrap();
-        for k in [Kernel::F64, Kernel::F64Baseline, Kernel::F64Points] {
+        for k in [
+            Kernel::F64,
+            Kernel::F64Baseline,
+            Kernel::F64Lanes,
+            Kernel::F64LanesBaseline,
+            Kernel::F64Points,
+            Kernel::F64PointsBaseline,
+        ] {
             let (got, gr) = fit_em_with(k, &x, &config, &init).unwrap();
             assert_eq!(gr, wr, "{k:?}");
             assert_eq!(got.means(), want.means(), "{k:?}");

@@ -4,15 +4,23 @@
 //! points at a time, one component after another (the forward substitution
 //! row by row over the block), then the log-sum-exp over components per point
 //! and `r_ik = exp(ℓ_ik − log p(x_i))`. For `d ≤ 10` the log-density loop is
-//! specialised to the dimension ([`log_density_const`], two points at a time
-//! with `z` in registers), and the log-sum-exp passes run on two lanes; the
-//! tests below hold every specialised pass to the generic scalar one, bit for
-//! bit. Batch EM, online EM and `Gmm::score_samples` all go through here.
+//! specialised to the dimension ([`log_density_fixed`]): for d = 2–10 (the
+//! interest mixtures of SAGG-RIAC, d = 4, and ACTUATOR-RIAC, d = 9, among
+//! them) as a loop over points with a scalar body that LLVM vectorises
+//! (`points.rs`, two lanes in the baseline build and wasm, four with AVX2),
+//! for d = 1 two points at a time ([`log_density_const`]) — whichever
+//! measured faster (docs/benchmarks.md, "The E-step's log-densities as a
+//! loop over points").
+//! The log-sum-exp passes run on two lanes. Both forms do the same operations
+//! in the same order; the tests below hold every specialised pass to the
+//! generic scalar one, bit for bit. Batch EM, online EM and
+//! `Gmm::score_samples` all go through here.
 
 use alloc::vec::Vec;
 
 use super::exp::exp_nonpos;
 use super::lanes::F2;
+use super::points::{Real, log_density_points};
 use crate::gmm::linalg::Factor;
 
 /// Points per block in the E-step (the block's `d × B` scratch stays in L1).
@@ -306,11 +314,43 @@ fn log_density_const<const D: usize>(
     }
 }
 
-/// Dispatches [`log_density_const`] for `d ≤ 10` (the interest and
-/// sensorimotor mixtures of both environments); `false` for larger `d`.
+/// The default E-step's log-density kernel for `d ≤ 10` (the interest and
+/// sensorimotor mixtures of both environments; `false` for larger `d`):
+/// [`log_density_points`] (the loop over points, LLVM's lanes) where it
+/// measured faster than [`log_density_const`] (two lanes written out), the
+/// latter elsewhere (docs/benchmarks.md, "The E-step's log-densities as a
+/// loop over points"). The same bits either way.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(super) fn log_density_fixed(
+    d: usize,
+    xt: &[f64],
+    n: usize,
+    i0: usize,
+    mean: &[f64],
+    l: Factor<'_>,
+    base: f64,
+    out: &mut [f64],
+) -> bool {
+    macro_rules! fixed {
+        (points $($p:literal)*; lanes $($d:literal)*) => {
+            match d {
+                $($p => log_density_points::<f64, $p>(xt, n, i0, mean, l, base, out),)*
+                $($d => log_density_const::<$d>(xt, n, i0, mean, l, base, out),)*
+                _ => return false,
+            }
+        };
+    }
+    fixed!(points 2 3 4 5 6 7 8 9 10; lanes 1);
+    true
+}
+
+/// [`log_density_const`] for every `d ≤ 10` (two lanes; the default kernel
+/// before the loop over points, kept for the measurement and the tests);
+/// `false` for larger `d`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(super) fn log_density_lanes(
     d: usize,
     xt: &[f64],
     n: usize,
@@ -332,16 +372,42 @@ pub(super) fn log_density_fixed(
     true
 }
 
+/// [`log_density_points`] in `T` for every `d ≤ 10`; `false` for larger `d`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(super) fn log_density_points_any<T: Real>(
+    d: usize,
+    xt: &[T],
+    n: usize,
+    i0: usize,
+    mean: &[f64],
+    l: Factor<'_>,
+    base: f64,
+    out: &mut [f64],
+) -> bool {
+    macro_rules! fixed {
+        ($($d:literal)*) => {
+            match d {
+                $($d => log_density_points::<T, $d>(xt, n, i0, mean, l, base, out),)*
+                _ => return false,
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8 9 10);
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use alloc::vec;
     use rand::RngExt;
 
-    /// The log-density kernel for a dimension known at compile time (two
-    /// lanes, `z` in registers) computes the same bits as the generic one,
-    /// for every `d` it covers and a number of points that is neither even
-    /// nor a multiple of 4.
+    /// The log-density kernels for a dimension known at compile time (the
+    /// default, and both its forms for every `d`: two lanes with `z` in
+    /// registers, the loop over points) compute the same bits as the generic
+    /// one, for every `d` they cover and a number of points that is neither
+    /// even nor a multiple of 4.
     #[test]
     fn fixed_dimension_log_density_matches_the_generic_one_bit_for_bit() {
         let mut rng = crate::prng(7);
@@ -360,11 +426,25 @@ mod tests {
                 let l = Factor::new(d, &l);
                 let b = n.min(BLOCK);
                 let (mut fixed, mut rows) = (vec![0.0; b], vec![0.0; b]);
+                let (mut lanes, mut points) = (vec![0.0; b], vec![0.0; b]);
                 assert!(log_density_fixed(d, &xt, n, 0, &mean, l, -1.25, &mut fixed));
+                assert!(log_density_lanes(d, &xt, n, 0, &mean, l, -1.25, &mut lanes));
+                assert!(log_density_points_any(
+                    d,
+                    &xt,
+                    n,
+                    0,
+                    &mean,
+                    l,
+                    -1.25,
+                    &mut points
+                ));
                 let (mut z, mut q) = (vec![0.0; d * BLOCK], vec![0.0; BLOCK]);
                 log_density_rows(&mut z, &mut q, d, &xt, n, 0, &mean, l, -1.25, &mut rows);
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&fixed), bits(&rows), "log density, d = {d}, n = {n}");
+                assert_eq!(bits(&lanes), bits(&rows), "two lanes, d = {d}, n = {n}");
+                assert_eq!(bits(&points), bits(&rows), "points, d = {d}, n = {n}");
             }
         }
         assert!(!log_density_fixed(

@@ -5,19 +5,23 @@
 //! once; `ℓ_ik = ln π_k + log N_k − ½‖z‖²` and all that follows (the
 //! log-sum-exp, the responsibilities, the mean of `log p(x_i)`) stay in
 //! `f64`, through the default E-step's own pass (`estep.rs::normalise_block`).
-//! The substitution is a loop over points with a scalar body, which LLVM
+//! The substitution is the loop over points of `points.rs`, which LLVM
 //! vectorises across points: four `f32` lanes in the baseline build (SSE;
 //! `simd128` in wasm), eight in the AVX2 one. [`Src::F64Points`] is the same
-//! loop in `f64` (the same operations in the same order as the default
-//! kernel, so the same bits: it separates what the loop's form gives from
-//! what `f32` gives), [`Src::F64`] the default kernel itself. Only
+//! loop in `f64` for every `d` (the same bits as the default kernel; the
+//! default E-step runs it for the dimensions where it measured faster),
+//! [`Src::F64Lanes`] the two-lane kernel for every `d` (the default before
+//! that), [`Src::F64`] the default kernel itself. Only
 //! `core/benches/estep_f32.rs` (through `gmm::measure`) calls them; the
-//! results and the verdict are in docs/benchmarks.md ("f32 lanes for the
-//! E-step's log-densities").
+//! results and the verdicts are in docs/benchmarks.md ("The E-step's
+//! log-densities as a loop over points", "f32 lanes for the E-step's
+//! log-densities").
 
-use core::ops::{Mul, Sub};
-
-use super::estep::{BLOCK, Estep, Params, log_density_fixed, normalise_block};
+use super::estep::{
+    BLOCK, Estep, Params, log_density_fixed, log_density_lanes, log_density_points_any,
+    normalise_block,
+};
+use super::points::Real;
 use crate::gmm::linalg::Factor;
 
 /// What a run computes: the whole E-step, or only the log-densities
@@ -31,9 +35,11 @@ pub(crate) enum Pass {
 /// The data (dimension-major, `d × n`) and the log-density kernel to run on them.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Src<'a> {
-    /// The default E-step's kernel (`estep.rs::log_density_fixed`, two lanes).
+    /// The default E-step's kernel (`estep.rs::log_density_fixed`).
     F64(&'a [f64]),
-    /// The loop over points, in `f64`.
+    /// The two-lane kernel for every `d` (`estep.rs::log_density_lanes`).
+    F64Lanes(&'a [f64]),
+    /// The loop over points, in `f64`, for every `d`.
     F64Points(&'a [f64]),
     /// The loop over points, in `f32`.
     F32(&'a [f32]),
@@ -79,6 +85,7 @@ fn run_body(
 ) -> Option<f64> {
     match src {
         Src::F64(xt) => blocks(es, g, n, pass, Fixed(xt), normalise),
+        Src::F64Lanes(xt) => blocks(es, g, n, pass, Lanes(xt), normalise),
         Src::F64Points(xt) => blocks(es, g, n, pass, Points(xt), normalise),
         Src::F32(xt) => blocks(es, g, n, pass, Points(xt), normalise),
     }
@@ -104,6 +111,9 @@ trait Density {
 /// The default E-step's kernel.
 struct Fixed<'a>(&'a [f64]);
 
+/// The two-lane kernel.
+struct Lanes<'a>(&'a [f64]);
+
 /// The loop over points, in `T`.
 struct Points<'a, T>(&'a [T]);
 
@@ -124,6 +134,23 @@ impl Density for Fixed<'_> {
     }
 }
 
+impl Density for Lanes<'_> {
+    #[inline(always)]
+    fn fill(
+        &self,
+        d: usize,
+        n: usize,
+        i0: usize,
+        mean: &[f64],
+        l: Factor<'_>,
+        base: f64,
+        out: &mut [f64],
+    ) {
+        let done = log_density_lanes(d, self.0, n, i0, mean, l, base, out);
+        debug_assert!(done, "d ≤ 10 checked by blocks");
+    }
+}
+
 impl<T: Real> Density for Points<'_, T> {
     #[inline(always)]
     fn fill(
@@ -136,46 +163,8 @@ impl<T: Real> Density for Points<'_, T> {
         base: f64,
         out: &mut [f64],
     ) {
-        macro_rules! fixed {
-            ($($d:literal)*) => {
-                match d {
-                    $($d => log_density_points::<T, $d>(self.0, n, i0, mean, l, base, out),)*
-                    _ => unreachable!("d ≤ 10 checked by blocks"),
-                }
-            };
-        }
-        fixed!(1 2 3 4 5 6 7 8 9 10);
-    }
-}
-
-/// `f32` or `f64`, for [`log_density_points`].
-trait Real: Copy + Sub<Output = Self> + Mul<Output = Self> + core::ops::Add<Output = Self> {
-    const ZERO: Self;
-    fn from_f64(v: f64) -> Self;
-    fn to_f64(self) -> f64;
-}
-
-impl Real for f32 {
-    const ZERO: f32 = 0.0;
-    #[inline(always)]
-    fn from_f64(v: f64) -> f32 {
-        v as f32
-    }
-    #[inline(always)]
-    fn to_f64(self) -> f64 {
-        f64::from(self)
-    }
-}
-
-impl Real for f64 {
-    const ZERO: f64 = 0.0;
-    #[inline(always)]
-    fn from_f64(v: f64) -> f64 {
-        v
-    }
-    #[inline(always)]
-    fn to_f64(self) -> f64 {
-        self
+        let done = log_density_points_any(d, self.0, n, i0, mean, l, base, out);
+        debug_assert!(done, "d ≤ 10 checked by blocks");
     }
 }
 
@@ -233,52 +222,6 @@ fn normalise_dispatched(es: &mut Estep, k: usize, n: usize, i0: usize, b: usize,
     normalise_block(es, k, n, i0, b, total);
 }
 
-/// `out_i = base − ½‖L⁻¹(x_i − μ)‖²` for a block of points, the
-/// substitution and the squared norm in `T`, as a loop over points with a
-/// scalar body (vectorised by LLVM across points; `[f32; W]` lanes written
-/// out left the loop over `j` rolled and `z` in memory); `base` and the
-/// result in `f64`. In `f64`, the operations of `estep.rs::log_density_const`
-/// in its order.
-#[inline(always)]
-fn log_density_points<T: Real, const D: usize>(
-    xt: &[T],
-    n: usize,
-    i0: usize,
-    mean: &[f64],
-    l: Factor<'_>,
-    base: f64,
-    out: &mut [f64],
-) {
-    let b = out.len();
-    let xs: [&[T]; D] = core::array::from_fn(|j| &xt[j * n + i0..j * n + i0 + b]);
-    let mu: [T; D] = core::array::from_fn(|j| T::from_f64(mean[j]));
-    let inv: [T; D] = core::array::from_fn(|j| T::from_f64(1.0 / l.at(j, j)));
-    let lo: [[T; D]; D] =
-        core::array::from_fn(|j| core::array::from_fn(|t| T::from_f64(l.at(j, t))));
-    // ‖z‖² into a block of `T` (a loop of one width: mixing in the f64
-    // output kept AVX2 at four f32 lanes) …
-    let mut q = [T::ZERO; BLOCK];
-    let q = &mut q[..b];
-    for (i, qi) in q.iter_mut().enumerate() {
-        let mut z = [T::ZERO; D];
-        let mut acc = T::ZERO;
-        for j in 0..D {
-            let mut v = xs[j][i] - mu[j];
-            for t in 0..j {
-                v = v - lo[j][t] * z[t];
-            }
-            v = v * inv[j];
-            z[j] = v;
-            acc = acc + v * v;
-        }
-        *qi = acc;
-    }
-    // … then in f64.
-    for (o, qi) in out.iter_mut().zip(q.iter()) {
-        *o = base - 0.5 * qi.to_f64();
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -299,7 +242,8 @@ mod tests {
     /// components), for every dimension it covers, numbers of points that
     /// span blocks or not and are odd, data on the interest model's scale
     /// (`[−1, 1]`); a wrong index or a lost term would be off by far more.
-    /// The same loop in f64 gives the default E-step's bits.
+    /// The same loop in f64 and the two-lane kernel, for every `d`, give the
+    /// default E-step's bits.
     #[test]
     fn f32_e_step_agrees_with_the_f64_one() {
         let mut rng = crate::prng(11);
@@ -343,10 +287,12 @@ mod tests {
                     assert!(libm::fabs(lb - lb32.unwrap()) < 1e-4, "lower bound, {what}");
                     // … and not the same bits: the f32 pass is what ran.
                     assert!(dlp > 0.0 || n == 1, "{what}");
-                    let lb64 = run(&mut got, g, n, Src::F64Points(&x), Pass::Estep, dispatched);
-                    assert_eq!(lb64.map(f64::to_bits), Some(lb.to_bits()), "{what}");
-                    assert_eq!(bits(&got.logp), bits(&want.logp), "{what}");
-                    assert_eq!(bits(&got.resp), bits(&want.resp), "{what}");
+                    for src in [Src::F64Points(&x), Src::F64Lanes(&x)] {
+                        let lb64 = run(&mut got, g, n, src, Pass::Estep, dispatched);
+                        assert_eq!(lb64.map(f64::to_bits), Some(lb.to_bits()), "{what} {src:?}");
+                        assert_eq!(bits(&got.logp), bits(&want.logp), "{what} {src:?}");
+                        assert_eq!(bits(&got.resp), bits(&want.resp), "{what} {src:?}");
+                    }
                 }
             }
         }
@@ -395,7 +341,7 @@ mod tests {
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             for dispatched in [false, true] {
                 let mut got = Estep::default();
-                for src in [Src::F64(&x), Src::F64Points(&x)] {
+                for src in [Src::F64(&x), Src::F64Lanes(&x), Src::F64Points(&x)] {
                     run(&mut got, g, n, src, Pass::Densities, dispatched).unwrap();
                     assert_eq!(bits(&got.resp), bits(&want.logp), "d = {d}, {src:?}");
                 }

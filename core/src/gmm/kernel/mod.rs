@@ -7,9 +7,11 @@
 //! conditioner ([`exp_nonpos`], `exp.rs`). The data are transposed once to
 //! dimension-major `d × n` ([`transpose`]) so that every inner loop runs over
 //! contiguous points; for `d ≤ 10` the loops are specialised to the dimension
-//! and written with two lanes (`lanes.rs`), which do the generic loops'
-//! operations in the same order, so the results are the same bits on every
-//! target and with or without wasm `simd128`. The module reads a mixture
+//! and written with two lanes (`lanes.rs`) or, for the log-densities at the
+//! dimensions where it is faster, as a loop over points that LLVM vectorises
+//! (`points.rs`); both do the generic loops' operations in the same order,
+//! so the results are the same bits on every target and with or without
+//! wasm `simd128`. The module reads a mixture
 //! through [`Params`] and uses only `linalg.rs`, so nothing here depends on
 //! the modules that call it. (`estep_f32.rs` is a measurement with `f32`
 //! lanes, on no default path: see its header.)
@@ -21,6 +23,7 @@ mod estep;
 mod estep_f32;
 mod exp;
 mod lanes;
+mod points;
 mod stats;
 
 pub(crate) use estep::{Estep, Params, run_body};
