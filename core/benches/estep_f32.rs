@@ -5,9 +5,10 @@
 //! interest model's sizes — N = 4800 points, K = 12 components, d = 4
 //! (SAGG-RIAC: τ, x₁, x₂, c) and d = 9 (ACTUATOR-RIAC on the arm: τ, 7
 //! joints, c) — on a mixture fitted by `fit_em` to points drawn from a few
-//! Gaussians on the interest model's scale; also `F64Lanes`, the default
-//! before its log-densities became the loop over points at d = 2–10 (the
-//! two-lane kernel; the same bits), so the change is measured side by side.
+//! Gaussians on the interest model's scale; also `F64Lanes`, the two-lane
+//! kernel (the default before its log-densities became the loop over points
+//! at d = 2–9, and 10 natively; the same bits), so the change is measured
+//! side by side.
 //! Each timed whole and for its log-densities alone. Then the accuracy (max
 //! |Δ log p|, max |Δ r|) and plain EM with each E-step. With `sweep`, only the
 //! f64 log-densities alone, two-lane kernel against loop over points, for

@@ -4,13 +4,13 @@
 //! points at a time, one component after another (the forward substitution
 //! row by row over the block), then the log-sum-exp over components per point
 //! and `r_ik = exp(ℓ_ik − log p(x_i))`. For `d ≤ 10` the log-density loop is
-//! specialised to the dimension ([`log_density_fixed`]): for d = 2–10 (the
+//! specialised to the dimension ([`log_density_fixed`]): for d = 2–9 (the
 //! interest mixtures of SAGG-RIAC, d = 4, and ACTUATOR-RIAC, d = 9, among
-//! them) as a loop over points with a scalar body that LLVM vectorises
-//! (`points.rs`, two lanes in the baseline build and wasm, four with AVX2),
-//! for d = 1 two points at a time ([`log_density_const`]) — whichever
-//! measured faster (docs/benchmarks.md, "The E-step's log-densities as a
-//! loop over points").
+//! them), and d = 10 natively, as a loop over points with a scalar body that
+//! LLVM vectorises (`points.rs`, two lanes in the baseline build and wasm,
+//! four with AVX2); for d = 1, and d = 10 in wasm, two points at a time with
+//! `z` in registers ([`log_density_const`]) — whichever measured faster
+//! (docs/benchmarks.md, "The E-step's log-densities as a loop over points").
 //! The log-sum-exp passes run on two lanes. Both forms do the same operations
 //! in the same order; the tests below hold every specialised pass to the
 //! generic scalar one, bit for bit. Batch EM, online EM and
@@ -341,7 +341,12 @@ pub(super) fn log_density_fixed(
             }
         };
     }
+    // d = 10: the loop over points is 2–4× faster natively, 2× slower in
+    // wasm (V8); d = 1: slower on both.
+    #[cfg(not(target_arch = "wasm32"))]
     fixed!(points 2 3 4 5 6 7 8 9 10; lanes 1);
+    #[cfg(target_arch = "wasm32")]
+    fixed!(points 2 3 4 5 6 7 8 9; lanes 1 10);
     true
 }
 
