@@ -11,7 +11,7 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use super::Gmm;
-use super::kernel::exp_nonpos;
+use super::kernel::{Gmr, GmrScratch, exp_nonpos, predict_rows};
 use super::linalg::{self, Factor, LN_2PI, block_mut};
 use super::mixture::{check_dims, check_finite};
 use crate::{Error, Prng};
@@ -70,6 +70,9 @@ pub struct Conditioner {
     yhat: Vec<f64>,
     logw: Vec<f64>,
     w: Vec<f64>,
+    /// The blocked kernel's scratch ([`try_predict_batch`](Conditioner::try_predict_batch)),
+    /// empty until first used.
+    batch: GmrScratch,
 }
 
 impl Conditioner {
@@ -145,6 +148,7 @@ impl Conditioner {
             yhat: vec![0.0; dy],
             logw: vec![0.0; k],
             w: vec![0.0; k],
+            batch: GmrScratch::default(),
         })
     }
 
@@ -316,6 +320,85 @@ impl Conditioner {
     pub fn predict(&mut self, x: &[f64], y: &mut [f64]) {
         if let Err(e) = self.try_predict(x, y) {
             panic!("Conditioner::predict: {e}");
+        }
+    }
+
+    /// The GMR predictions of many points at once: for each row `x_i` of
+    /// `xs` (`n × d_X` row-major, the given dimensions in the order of
+    /// [`given`](Conditioner::given)), `E[y | x_i]` into row `i` of `ys`
+    /// (`n × d_Y`). The same bits as [`try_predict`](Conditioner::try_predict)
+    /// on each row, several times faster: blocks of points go through one
+    /// component at a time, in loops that vectorise (`kernel/gmr.rs`).
+    /// Allocates nothing on success after the first call (the scratch is
+    /// kept here).
+    ///
+    /// # Errors
+    /// `InvalidParameter` (`x`) if `xs` is not whole rows of `d_X` values,
+    /// (`y`) if `ys` has not `n × d_Y` values; `InvalidData` naming the row
+    /// and column of the first non-finite value of `xs`, or, as
+    /// `try_predict`, the first row so far from every component that its
+    /// prediction is undefined or overflows. On `Err`, `ys` holds
+    /// unspecified values.
+    pub fn try_predict_batch(&mut self, xs: &[f64], ys: &mut [f64]) -> Result<(), Error> {
+        let (dx, dy) = (self.given.len(), self.inferred.len());
+        if xs.len() % dx != 0 {
+            return Err(Error::param(
+                "x",
+                format!(
+                    "has {} values, not a multiple of the {dx} given dimensions: pass whole rows",
+                    xs.len()
+                ),
+            ));
+        }
+        let n = xs.len() / dx;
+        if ys.len() != n * dy {
+            return Err(Error::param(
+                "y",
+                format!(
+                    "expected {n} × {dy} = {} values (a row per row of x), got {}",
+                    n * dy,
+                    ys.len()
+                ),
+            ));
+        }
+        if let Some(i) = xs.iter().position(|v| !v.is_finite()) {
+            return Err(Error::InvalidData(format!(
+                "x has a non-finite value ({}) at row {}, column {}: remove or replace NaN/infinite values",
+                xs[i],
+                i / dx,
+                i % dx
+            )));
+        }
+        let g = Gmr {
+            dx,
+            dy,
+            mean_x: &self.mean_x,
+            mean_y: &self.mean_y,
+            chol_x: &self.chol_x,
+            gain: &self.gain,
+            log_c: &self.log_c,
+        };
+        predict_rows(&g, &mut self.batch, xs, ys);
+        // A non-finite result: the one-point path, for its answer or its error.
+        for (i, (xr, yr)) in xs.chunks_exact(dx).zip(ys.chunks_exact_mut(dy)).enumerate() {
+            if !yr.iter().all(|v| v.is_finite()) {
+                self.try_predict(xr, yr).map_err(|e| match e {
+                    Error::InvalidData(m) => Error::InvalidData(format!("row {i} of x: {m}")),
+                    other => other,
+                })?;
+            }
+        }
+        Ok(())
+    }
+
+    /// As [`try_predict_batch`](Conditioner::try_predict_batch), panicking
+    /// instead of returning `Err`.
+    ///
+    /// # Panics
+    /// Where `try_predict_batch` returns `Err`: it never writes NaN silently.
+    pub fn predict_batch(&mut self, xs: &[f64], ys: &mut [f64]) {
+        if let Err(e) = self.try_predict_batch(xs, ys) {
+            panic!("Conditioner::predict_batch: {e}");
         }
     }
 
@@ -501,6 +584,9 @@ impl Gmm {
         self.conditioner(given)?.conditional(x)
     }
 }
+
+#[cfg(test)]
+mod batch_tests;
 
 #[cfg(test)]
 mod tests {

@@ -1,4 +1,4 @@
-//! `exp(x)` for `x ≤ 0`, scalar and two-lane, giving the same bits: the E-step's exponential.
+//! `exp(x)` for `x ≤ 0`, scalar, two-lane and `W`-value, giving the same bits: the E-step's exponential.
 //!
 //! The E-step exponentiates `ℓ_ik − max_k ℓ_ik ≤ 0` once per point and
 //! component, and the conditioner once per component. [`exp_nonpos`] is
@@ -10,7 +10,8 @@
 //! two lanes (wasm `simd128` intrinsics there, the scalar form per lane
 //! elsewhere), so the two-lane E-step gives the scalar E-step's bits; both
 //! read the constants below, and the tests here hold them to `libm::exp` and
-//! to each other.
+//! to each other. [`exp_nonpos_n`] is the scalar form on `W` values at once,
+//! step by step, for the conditioner's batched predictions (`gmr.rs`).
 
 use super::lanes::F2;
 
@@ -65,6 +66,39 @@ pub(crate) fn exp_nonpos(x: f64) -> f64 {
     let s2 = f64::from_bits(((k2 + 1023) as u64) << 52);
     let v = p * s1 * s2;
     if x < LOW { 0.0 } else { v }
+}
+
+/// [`exp_nonpos`] on `W` independent values, each step of the method done
+/// on every value before the next: the same operations per value, so the
+/// same bits, but `W / 4` independent chains of the polynomial (the
+/// conditioner's batched predictions use `W = 16`: four chains of AVX2's four
+/// lanes, where one chain waits on each multiply-add).
+#[inline(always)]
+pub(crate) fn exp_nonpos_n<const W: usize>(x: [f64; W]) -> [f64; W] {
+    let xc = x.map(|v| if v < LOW { LOW } else { v });
+    let t = xc.map(|v| v * LOG2E + MAGIC);
+    let mut r = [0.0; W];
+    for j in 0..W {
+        let kf = t[j] - MAGIC;
+        r[j] = (xc[j] - kf * LN2_HI) - kf * LN2_LO;
+    }
+    let mut p = [TAYLOR[0]; W];
+    for &c in &TAYLOR[1..] {
+        for j in 0..W {
+            p[j] = p[j] * r[j] + c;
+        }
+    }
+    let mut out = [0.0; W];
+    for j in 0..W {
+        let k = (t[j].to_bits() & MANTISSA) as i64 - (1i64 << 51);
+        let k1 = k >> 1;
+        let k2 = k - k1;
+        let s1 = f64::from_bits(((k1 + 1023) as u64) << 52);
+        let s2 = f64::from_bits(((k2 + 1023) as u64) << 52);
+        let v = p[j] * s1 * s2;
+        out[j] = if x[j] < LOW { 0.0 } else { v };
+    }
+    out
 }
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
@@ -145,6 +179,34 @@ mod tests {
                 libm::fabs(a - b) <= 4.0 * f64::EPSILON * b + 1e-320,
                 "{x}: {a} vs {b}"
             );
+        }
+    }
+
+    /// The `W`-value form gives the scalar form's bits, value by value, across
+    /// the range, the subnormals, the cut-off and `−∞`.
+    #[test]
+    fn many_value_exp_matches_the_scalar_one_bit_for_bit() {
+        let mut x = 0.0;
+        while x > -760.0 {
+            let v: [f64; 16] =
+                core::array::from_fn(|j| x * (1.0 + j as f64 / 16.0) - j as f64 * 1e-3);
+            let got = exp_nonpos_n(v);
+            for j in 0..16 {
+                assert_eq!(got[j].to_bits(), exp_nonpos(v[j]).to_bits(), "{}", v[j]);
+            }
+            x -= 0.013_7;
+        }
+        let edges = [
+            0.0,
+            -0.0,
+            f64::NEG_INFINITY,
+            -745.2,
+            -745.200_000_000_1,
+            -708.4,
+        ];
+        let got = exp_nonpos_n(edges);
+        for (g, e) in got.iter().zip(edges) {
+            assert_eq!(g.to_bits(), exp_nonpos(e).to_bits(), "{e}");
         }
     }
 

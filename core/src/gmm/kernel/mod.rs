@@ -4,7 +4,9 @@
 //! (`mixture.rs`) spend their time in the loops here: the blocked E-step
 //! ([`Estep`], `estep.rs`), the weighted statistics of a component
 //! ([`component_stats`], `stats.rs`) and the exponential they share with the
-//! conditioner ([`exp_nonpos`], `exp.rs`). The data are transposed once to
+//! conditioner ([`exp_nonpos`], `exp.rs`); the conditioner's batched
+//! predictions run the blocked regression ([`predict_rows`], `gmr.rs`), the
+//! one-point prediction's bits. The data are transposed once to
 //! dimension-major `d × n` ([`transpose`]) so that every inner loop runs over
 //! contiguous points; for `d ≤ 10` the loops are specialised to the dimension
 //! and written with two lanes (`lanes.rs`) or, for the log-densities at the
@@ -22,6 +24,7 @@ use alloc::vec::Vec;
 mod estep;
 mod estep_f32;
 mod exp;
+mod gmr;
 mod lanes;
 mod points;
 mod stats;
@@ -30,6 +33,7 @@ pub(crate) use estep::{Estep, Params, run_body};
 pub(crate) use estep_f32::run as run_measured;
 pub(crate) use estep_f32::{Pass, Src};
 pub(crate) use exp::exp_nonpos;
+pub(crate) use gmr::{Gmr, GmrScratch, predict_rows};
 pub(crate) use stats::component_stats;
 
 /// Transposes row-major `n × d` data into dimension-major `d × n`
