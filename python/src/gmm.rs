@@ -131,7 +131,8 @@ impl PyGmm {
 
     /// Gaussian mixture regression: E[y | x] for each row of `X` ((n,
     /// len(given)) → (n, d − len(given)); one row → one point), through the
-    /// core's precomputed `Conditioner`, without the GIL.
+    /// core's precomputed `Conditioner` and its batched prediction (blocks of
+    /// points, the one-point bits), without the GIL.
     fn predict<'py>(
         &self,
         py: Python<'py>,
@@ -143,16 +144,8 @@ impl PyGmm {
         let dy = self.gmm.dim() - given.len();
         let mut cond = self.gmm.conditioner(&given).map_err(value_error)?;
         let mut out = vec![0.0; rows * dy];
-        py.detach(|| {
-            for (xr, yr) in xv
-                .chunks_exact(given.len())
-                .zip(out.chunks_exact_mut(dy.max(1)))
-            {
-                cond.try_predict(xr, yr)?;
-            }
-            Ok::<(), babble::Error>(())
-        })
-        .map_err(value_error)?;
+        py.detach(|| cond.try_predict_batch(&xv, &mut out))
+            .map_err(value_error)?;
         to_array(py, out, rows, dy, one)
     }
 

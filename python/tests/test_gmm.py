@@ -82,6 +82,45 @@ def test_conditioning_matches_gmr():
         np.testing.assert_allclose(np.exp(g.score_samples(pts)), m["density"], rtol=1e-12, atol=1e-300)
 
 
+def random_mixture(rng, k, d):
+    means = rng.normal(size=(k, d))
+    a = rng.normal(size=(k, d, d))
+    covs = a @ a.transpose(0, 2, 1) + 0.5 * np.eye(d)
+    covs[::3] *= 0.01  # narrow components: far points' weights underflow to 0
+    w = rng.uniform(0.5, 1.5, k)
+    return gmm.Gmm(w / w.sum(), means, covs)
+
+
+@pytest.mark.parametrize("k,d,given", [(1, 2, [0]), (5, 3, [2, 0]), (28, 9, [7, 8]), (12, 9, [0, 1, 2, 3, 4, 5, 6]),
+                                       (3, 13, list(range(11)))])
+def test_many_rows_give_the_one_row_predictions_bit_for_bit(k, d, given):
+    # predict on n rows goes through the core's batched prediction (blocks of points);
+    # one row at a time through the same code on blocks of one: the same bits.
+    rng = np.random.default_rng(k * 100 + d)
+    g = random_mixture(rng, k, d)
+    x = rng.normal(size=(2 * 64 + 37, len(given)))
+    x[3::7] *= 40.0
+    x[5::7, 0] = 1e8
+    many = g.predict(given, x)
+    one = np.array([g.predict(given, row) for row in x])
+    assert many.shape == (len(x), d - len(given)) and np.isfinite(many).all()
+    assert np.array_equal(many.view(np.uint64), one.view(np.uint64))
+
+
+def test_bad_prediction_inputs_are_value_errors_naming_the_row():
+    g = random_mixture(np.random.default_rng(0), 4, 3)
+    with pytest.raises(ValueError, match=r"`X` has shape \[3\]: give an \(n, 2\) array"):
+        g.predict([0, 1], [0.0, 1.0, 2.0])
+    with pytest.raises(ValueError, match=r"`X` has shape \[5, 1\]: give an \(n, 2\) array"):
+        g.predict([0, 1], np.zeros((5, 1)))
+    with pytest.raises(ValueError, match=r"`X\[2, 0\]` is NaN"):
+        g.predict([0, 1], np.array([[0.0, 0.0], [1.0, 1.0], [np.nan, 0.0]]))
+    with pytest.raises(ValueError, match=r"row 1 of x: .* so far from every component"):
+        g.predict([0, 1], np.array([[0.0, 0.0], [1e200, 0.0], [1.0, 1.0]]))
+    with pytest.raises(ValueError, match=r"leave at least one dimension to infer"):
+        g.predict([0, 1, 2], np.zeros((2, 3)))
+
+
 @pytest.mark.parametrize("name", ["gmm_em_2d.json", "gmm_em_4d.json"])
 def test_squarem_reaches_plain_ems_optimum(name):
     f = load(name)
