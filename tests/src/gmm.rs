@@ -312,6 +312,18 @@ fn conditioning_matches_gmr() {
         let inferred: Vec<usize> = (0..m.dim).filter(|i| !m.given.contains(i)).collect();
         assert_eq!(cond.inferred(), &inferred[..]);
         assert_eq!(cond.given(), &m.given[..]);
+        // all the cases at once through the batched prediction
+        let xs: Vec<f64> = m.cases.iter().flat_map(|c| c.x.iter().copied()).collect();
+        let mut batch = vec![0.0; m.cases.len() * dy];
+        cond.predict_batch(&xs, &mut batch);
+        for (c, y) in m.cases.iter().zip(batch.chunks_exact(dy)) {
+            close(
+                &format!("{} at x = {:?} predict_batch", m.name, c.x),
+                y,
+                &c.predict,
+                1e-12,
+            );
+        }
         for c in &m.cases {
             let what = format!("{} at x = {:?}", m.name, c.x);
             let cg = g.condition(&m.given, &c.x).unwrap();
@@ -934,12 +946,17 @@ fn conditioner_inference_allocates_nothing() {
     let mut c = g.conditioner(&[7, 8]).unwrap();
     let mut rng = prng(1);
     let (x, mut y, mut cov) = ([0.2, -0.1], [0.0; 7], [0.0; 49]);
+    // the batched prediction sizes its scratch on its first call, then keeps it
+    let xs: Vec<f64> = (0..2 * 150).map(|i| (i as f64 * 0.37).sin()).collect();
+    let mut ys = vec![0.0; 7 * 150];
+    c.predict_batch(&xs, &mut ys);
     let before = allocations();
     for _ in 0..100 {
         c.sample(&x, &mut rng, &mut y);
         c.predict(&x, &mut y);
         let _ = c.weights(&x);
         c.covariance(&x, &mut cov);
+        c.predict_batch(&xs, &mut ys);
     }
     assert_eq!(allocations() - before, 0, "Conditioner inference allocated");
     // the counter works
