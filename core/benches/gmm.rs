@@ -100,6 +100,25 @@ fn benches(c: &mut Criterion) {
     g.bench_function("conditioner_build_k28_2to7", |b| {
         b.iter(|| cg.conditioner(black_box(&given)).unwrap())
     });
+    // GMR predictions E[y | x]: one point, and 10⁴ points in one batched call
+    // (the same bits; python/benchmarks/bench.py times the same shapes from Python).
+    g.bench_function("predict_k28_2to7", |b| {
+        b.iter(|| {
+            cond.predict(black_box(&x), &mut y);
+            black_box(y[0])
+        })
+    });
+    let xs: Vec<f64> = (0..2 * 10_000)
+        .map(|i| 1.5 * (i as f64 * 0.618).sin())
+        .collect();
+    let mut ys = vec![0.0; 7 * 10_000];
+    g.sample_size(50);
+    g.bench_function("predict_batch_10k_k28_2to7", |b| {
+        b.iter(|| {
+            cond.predict_batch(black_box(&xs), &mut ys);
+            black_box(ys[0])
+        })
+    });
     g.finish();
 
     // Kernel: the E-step's quadratic forms ‖L⁻¹(x − μ)‖² for all points and

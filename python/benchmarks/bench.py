@@ -9,7 +9,16 @@
 3. conditioning a mixture (GMR predictions) against gmr, if gmr is installed.
 
     python python/benchmarks/bench.py            # prints a Markdown table
+
+Single-threaded on both sides: babble's calls run on one thread, and NumPy's BLAS is held
+to one thread too (OPENBLAS_NUM_THREADS etc. = 1 unless set already), which on a shared
+machine is also the faster setting for gmr (its default of a thread per core mostly waits).
 """
+import os
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
 import statistics
 import sys
 import time
@@ -98,7 +107,8 @@ def conditioning(n=10_000):
 
 
 def main():
-    print(f"Python {sys.version.split()[0]}, NumPy {np.__version__}")
+    print(f"Python {sys.version.split()[0]}, NumPy {np.__version__}, "
+          f"OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}")
     print("| benchmark | babble | beside it |")
     print("|---|---|---|")
     for kind, per, loop in python_env_overhead():
