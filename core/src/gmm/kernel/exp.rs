@@ -72,7 +72,7 @@ pub(crate) fn exp_nonpos(x: f64) -> f64 {
 /// on every value before the next: the same operations per value, so the
 /// same bits, but `W / 4` independent chains of the polynomial (the
 /// conditioner's batched predictions use `W = 16`: four chains of AVX2's four
-/// lanes, where one chain waits on each multiply-add).
+/// lanes, where the plain loop has one; about 5 % faster, DESIGN.md).
 #[inline(always)]
 pub(crate) fn exp_nonpos_n<const W: usize>(x: [f64; W]) -> [f64; W] {
     let xc = x.map(|v| if v < LOW { LOW } else { v });

@@ -10,8 +10,7 @@
 //!    substitution with its divisions, as `Factor::forward_sub`);
 //! 2. `w_k = exp(ℓ_k − max_j ℓ_j) · (1 / Σ_j exp(ℓ_j − max ℓ))`, the
 //!    exponential sixteen points at a time (`exp_nonpos_n`: four independent
-//!    chains of four AVX2 lanes, where one chain would wait on each
-//!    multiply-add of the polynomial);
+//!    chains of four AVX2 lanes for the polynomial's multiply-adds);
 //! 3. `ŷ += w_k (μ_kY + K_k (x − μ_kX))`, the regression row by row.
 //!
 //! Each point sees the operations of the one-point path in the same order —
@@ -160,9 +159,9 @@ fn predict_body(g: Gmr<'_>, sc: &mut GmrScratch, xs: &[f64], ys: &mut [f64]) {
     }
 }
 
-/// `l_i ← exp(l_i − m_i)`, `s_i += l_i`: a plain loop over the points, which
-/// LLVM vectorises to the target's width (four lanes with AVX2; the E-step's
-/// two-lane form is written for wasm).
+/// `l_i ← exp(l_i − m_i)`, `s_i += l_i`, sixteen points at a time
+/// ([`exp_nonpos_n`], which LLVM vectorises to the target's width: four
+/// chains of four lanes with AVX2), the rest one at a time.
 #[inline(always)]
 fn exp_accumulate(l: &mut [f64], m: &[f64], s: &mut [f64]) {
     const W: usize = 16;
