@@ -71,7 +71,7 @@
 //! its standard error, so a module's progress counts in units of its own
 //! noise; `nearest-goal-z` does the same with the per-goal p (n the goals in
 //! the window, sd their sample standard deviation). The previous goals are the module's exact k-d index
-//! ([`Index`]), every goal kept.
+//! (`Index`), every goal kept.
 //!
 //! # Competence (lines 6, 8)
 //! c = exp(−‖x − s_k‖₂), s_k the observed s on X_k: a goal in one module
