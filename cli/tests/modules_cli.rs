@@ -98,3 +98,57 @@ fn a_modular_run_records_its_modules_and_is_repeatable() {
         serde_json::json!(["hand", "toy"])
     );
 }
+
+/// The environment's defaults (the core's `experiment::apply_env_defaults`) fill
+/// in what neither a flag nor the `--config` file gives, and only that.
+#[test]
+fn the_playground_defaults_fill_in_only_what_was_not_given() {
+    let cells = |extra: &[&str]| {
+        let out = tmp(&format!("d{}.json", extra.len()));
+        let mut args = vec![
+            "run",
+            "--env",
+            "playground",
+            "--strategy",
+            "sagg-riac",
+            "--updates",
+            "1",
+            "--sm-step",
+            "50",
+            "--test-samples",
+            "20000",
+            "--test-bins",
+            "20",
+            "--test-goals",
+            "5",
+            "--out",
+            &out,
+        ];
+        args.extend(extra);
+        let o = babble(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        (
+            r["config"]["interest"]["reach_cells"].as_u64().unwrap(),
+            r["config"]["sensorimotor"]["model"]
+                .as_str()
+                .unwrap()
+                .to_owned(),
+        )
+    };
+    // SAGG-RIAC's reach gate of 100 cells over the 8 sensory dimensions would
+    // be refused (100^8 cells): the playground's default turns it off.
+    assert_eq!(cells(&[]), (0, "nn".into()));
+    assert_eq!(cells(&["--reach-cells", "3"]), (3, "nn".into()));
+    let file = tmp("bare.json");
+    std::fs::write(&file, r#"{"interest": {"reach_cells": 4}}"#).unwrap();
+    assert_eq!(
+        cells(&["--config", &file]),
+        (4, "nn".into()),
+        "a file gives the key it holds, the model stays the environment's"
+    );
+    let file = tmp("model.json");
+    std::fs::write(&file, r#"{"sm_model": "lwlr"}"#).unwrap();
+    assert_eq!(cells(&["--config", &file]), (0, "lwlr".into()));
+}

@@ -11,6 +11,7 @@
 //! inside the deserializer.
 
 use babble::env::AnyEnv;
+use babble::experiment::Chosen;
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
@@ -394,10 +395,13 @@ pub(crate) fn read_config(value: &JsValue) -> Result<(Config, Chosen), JsError> 
             .filter(|v| v.is_object())
             .is_some_and(|v| gives(&v, key))
     };
-    let chosen = Chosen {
-        sm_model: gives(&value, "sm_model") || nested("sensorimotor", "model"),
-        reach_cells: gives(&value, "reach_cells") || nested("interest", "reach_cells"),
-    };
+    let chosen = Chosen::by(|key| {
+        gives(&value, key)
+            || babble::explore::field_of(key).is_some_and(|f| {
+                let (part, inner) = f.path.split_once('.').unwrap_or(("", f.path));
+                nested(part, inner)
+            })
+    });
     let known = babble::explore::NESTED_KEYS;
     for key in Object::keys(value.unchecked_ref::<Object>())
         .iter()
@@ -463,15 +467,6 @@ pub(crate) fn read_config(value: &JsValue) -> Result<(Config, Chosen), JsError> 
     })?;
     config.validate().map_err(js_err)?;
     Ok((config, chosen))
-}
-
-/// Which of the fields an environment has its own default for a configuration object chose.
-#[derive(Debug, Default, Clone, Copy)]
-pub(crate) struct Chosen {
-    /// `sm_model` or `sensorimotor.model`.
-    pub(crate) sm_model: bool,
-    /// `reach_cells` or `interest.reach_cells`.
-    pub(crate) reach_cells: bool,
 }
 
 /// `true` when the plain object `o` has the field `key`, neither undefined nor null.

@@ -32,8 +32,8 @@ use babble::env::{AnyEnv, Environment};
 use babble::eval::raster::{self, Density};
 use babble::eval::{Coverage, Fig2Panel, ModuleTest, Reachable, TestSet, module_test_sets};
 use babble::experiment::{
-    GoalReach, HEADLINE, Schedule, Session, apply_env_defaults, default_reach_cells,
-    default_test_config, per_module, plan_run,
+    GoalReach, HEADLINE, Schedule, Session, apply_env_defaults, default_test_config, per_module,
+    plan_run,
 };
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -247,15 +247,7 @@ impl Lab {
         // The environment's defaults where the object chose nothing (the core's rules:
         // nn on the playground, as `babble run`'s; SAGG-RIAC's reach gate off there, as
         // in the study of docs/modules.md).
-        if !chosen.sm_model {
-            apply_env_defaults(&environment, &mut config);
-        }
-        if let (false, Some(cells)) = (
-            chosen.reach_cells,
-            default_reach_cells(&environment, config.strategy),
-        ) {
-            config.interest.reach_cells = cells;
-        }
+        apply_env_defaults(&environment, &mut config, chosen);
         config.validate().map_err(js_err)?;
         // What the page's memory cannot hold is refused before anything is allocated.
         config

@@ -8,7 +8,8 @@
 use babble::env::AnyEnv;
 use babble::eval::{Reachable, ReachableConfig};
 use babble::experiment::{
-    Schedule, Session, apply_env_defaults, default_test_config, per_module, session, test_set,
+    Chosen, Schedule, Session, apply_env_defaults, default_test_config, per_module, session,
+    test_set,
 };
 use babble::explore::Config;
 use serde_json::{Value, json};
@@ -83,7 +84,7 @@ fn cases() -> Vec<Value> {
 /// `eval_every` updates over `planned_updates` (as `babble run --updates
 /// planned_updates --eval-every eval_every`), stepped `iterations` times.
 /// On the playground, as `babble run --env playground`: the environment's default
-/// model when the case chooses none, the test sets and the session per module
+/// model (and reach gate) when the case chooses none, the test sets and the session per module
 /// (the core's `experiment::{apply_env_defaults, test_set, session}`).
 pub fn compute(case: &Value) -> Value {
     let env = AnyEnv::by_name(case["env"].as_str().unwrap()).unwrap();
@@ -92,9 +93,8 @@ pub fn compute(case: &Value) -> Value {
     let every = case["eval_every"].as_u64().unwrap() as usize;
     let schedule = Schedule::new(config.sensorimotor.planned_updates, every).unwrap();
     let mut run = if per_module(&env) {
-        if case["config"].get("sm_model").is_none() {
-            apply_env_defaults(&env, &mut config);
-        }
+        let chosen = Chosen::by(|key| case["config"].get(key).is_some());
+        apply_env_defaults(&env, &mut config, chosen);
         let test_config = default_test_config(&env);
         let (reachable, test) = test_set(&env, &test_config).unwrap();
         session(env, config, seed, &reachable, &test, &test_config, schedule).unwrap()

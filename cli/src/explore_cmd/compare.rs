@@ -115,7 +115,7 @@ impl CompareSpec {
             .iter()
             .map(|&s| {
                 let mut c = self.model.config_with(file.as_ref(), s, self.updates)?;
-                super::modules::env_defaults(env, &self.model, file.is_some(), &mut c)?;
+                super::modules::env_defaults(env, &self.model, file.as_ref(), &mut c)?;
                 Ok((s, c))
             })
             .collect::<Result<Vec<_>, CliError>>()?;

@@ -3,10 +3,10 @@
 //! per-module records (the rules themselves are the core's, `babble::experiment`).
 use babble::env::AnyEnv;
 use babble::eval::ModuleCurves;
-use babble::experiment::Session;
+use babble::experiment::{Chosen, Session};
 use babble::explore::{Config, ModuleShares, Step};
 
-use super::common::{EnvName, ModelArgs};
+use super::common::{ConfigFile, EnvName, ModelArgs};
 
 /// The modules of a modular run: their names and goals per 100 updates.
 pub fn shares(run: &Session<AnyEnv>) -> Option<ModuleShares> {
@@ -24,17 +24,21 @@ pub fn module_name(run: &Session<AnyEnv>, step: &Step) -> Option<&'static str> {
     run.explorer().modules().map(|m| m.name(k))
 }
 
-/// The environment's own default (the core's [`babble::experiment::default_sm_model`]:
-/// `nn` on the playground) unless `--sm-model` or a `--config` file gives a model.
+/// The environment's own defaults (the core's [`babble::experiment::apply_env_defaults`]:
+/// `nn` on the playground, SAGG-RIAC's reach gate off there) for the fields that
+/// neither a flag (`--sm-model`, `--reach-cells`) nor the `--config` file gives.
 pub fn env_defaults(
     env: EnvName,
     args: &ModelArgs,
-    has_file: bool,
+    file: Option<&ConfigFile>,
     config: &mut Config,
 ) -> Result<(), crate::error::CliError> {
-    let given = args.choices.iter().any(|(k, _)| *k == "sm_model");
-    if !given && !has_file {
-        babble::experiment::apply_env_defaults(&env.make()?, config);
-    }
+    let flags = Chosen::by(|key| {
+        args.choices.iter().any(|(k, _)| *k == key) || args.values.iter().any(|(k, _)| *k == key)
+    });
+    let in_file = file.map_or_else(Chosen::default, |f| {
+        Chosen::by(|key| babble::explore::gives(&f.object, key))
+    });
+    babble::experiment::apply_env_defaults(&env.make()?, config, flags.or(in_file));
     Ok(())
 }

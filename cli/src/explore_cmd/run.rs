@@ -68,7 +68,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let mut config = args
         .model
         .config_with(file.as_ref(), strategy, args.updates)?;
-    super::modules::env_defaults(env_name, &args.model, file.is_some(), &mut config)?;
+    super::modules::env_defaults(env_name, &args.model, file.as_ref(), &mut config)?;
     let env = env_name.make_for(None, &config)?;
     let start = std::time::Instant::now();
     let (reachable, test) = args.test.build(&env)?;

@@ -91,8 +91,8 @@ pub fn default_sm_model(env: &AnyEnv) -> Option<SmModelKind> {
 /// playground, whose goals span its 8 sensory dimensions (a gate of babble's
 /// default 100 cells per dimension would be 100⁸ cells; with fewer, each goal
 /// visits 3⁸ neighbouring cells): the setting of the study in
-/// `docs/modules.md`. `None` otherwise (the configuration's own). The page
-/// applies it; `babble run` asks for `--reach-cells 0` instead.
+/// `docs/modules.md`. `None` otherwise (the configuration's own). Every front
+/// end applies it ([`apply_env_defaults`]) when the user gave no `reach_cells`.
 #[must_use]
 pub fn default_reach_cells(env: &AnyEnv, strategy: Strategy) -> Option<usize> {
     (matches!(env, AnyEnv::Playground(_)) && strategy == Strategy::SaggRiac).then_some(0)
@@ -115,11 +115,72 @@ pub fn default_test_config(env: &AnyEnv) -> ReachableConfig {
     }
 }
 
-/// Puts `env`'s default sensorimotor model ([`default_sm_model`]) into
-/// `config`; for a front end to call only when no model was chosen.
-pub fn apply_env_defaults(env: &AnyEnv, config: &mut Config) {
-    if let Some(model) = default_sm_model(env) {
+/// Which of the fields an environment has its own default for
+/// ([`default_sm_model`], [`default_reach_cells`]) the user of a front end
+/// chose: a flag, a configuration object or file that gives the key (flat or
+/// nested: `explore::gives`, feature `json`), a keyword field. The others take
+/// the environment's default ([`apply_env_defaults`]).
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct Chosen {
+    /// `sm_model` (`sensorimotor.model`).
+    pub sm_model: bool,
+    /// `reach_cells` (`interest.reach_cells`).
+    pub reach_cells: bool,
+}
+
+impl Chosen {
+    /// The flat keys of the fields with an environment's own default.
+    pub const KEYS: [&'static str; 2] = ["sm_model", "reach_cells"];
+
+    /// Each field chosen where `given(key)` says so, for the [`KEYS`](Self::KEYS).
+    pub fn by(mut given: impl FnMut(&str) -> bool) -> Self {
+        Chosen {
+            sm_model: given("sm_model"),
+            reach_cells: given("reach_cells"),
+        }
+    }
+
+    /// Either's choices.
+    #[must_use]
+    pub fn or(self, other: Chosen) -> Chosen {
+        Chosen {
+            sm_model: self.sm_model || other.sm_model,
+            reach_cells: self.reach_cells || other.reach_cells,
+        }
+    }
+}
+
+/// Puts `env`'s defaults into `config` where the user did not choose
+/// ([`Chosen`]): its sensorimotor model ([`default_sm_model`]), then the reach
+/// gate's cells for `config`'s strategy ([`default_reach_cells`]). Every front end
+/// (the command line, the page, the Python package) calls it once the strategy is
+/// set, so a run of the playground is configured the same way in each.
+///
+/// ```
+/// use babble::env::AnyEnv;
+/// use babble::experiment::{Chosen, apply_env_defaults};
+/// use babble::explore::{Config, SmModelKind, Strategy};
+/// let playground = AnyEnv::by_name("playground")?;
+/// let mut c = Config::default();
+/// c.strategy = Strategy::SaggRiac;
+/// apply_env_defaults(&playground, &mut c, Chosen::default());
+/// assert_eq!((c.sensorimotor.model, c.interest.reach_cells), (SmModelKind::Nn, 0));
+/// let mut c = Config::default();
+/// c.strategy = Strategy::SaggRiac;
+/// c.interest.reach_cells = 20;
+/// apply_env_defaults(&playground, &mut c, Chosen { reach_cells: true, ..Chosen::default() });
+/// assert_eq!((c.sensorimotor.model, c.interest.reach_cells), (SmModelKind::Nn, 20));
+/// # Ok::<(), babble::Error>(())
+/// ```
+pub fn apply_env_defaults(env: &AnyEnv, config: &mut Config, chosen: Chosen) {
+    if let (false, Some(model)) = (chosen.sm_model, default_sm_model(env)) {
         config.sensorimotor.model = model;
+    }
+    if let (false, Some(cells)) = (
+        chosen.reach_cells,
+        default_reach_cells(env, config.strategy),
+    ) {
+        config.interest.reach_cells = cells;
     }
 }
 

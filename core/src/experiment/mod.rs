@@ -34,7 +34,7 @@ use crate::explore::{Config, Explorer, Strategy};
 
 mod envs;
 pub use envs::{
-    HEADLINE, apply_env_defaults, configure_env, default_reach_cells, default_sm_model,
+    Chosen, HEADLINE, apply_env_defaults, configure_env, default_reach_cells, default_sm_model,
     default_test_config, env_for, per_module, session, test_set,
 };
 

@@ -103,14 +103,14 @@ pub use competence::competence;
 /// # Ok::<(), babble::Error>(())
 /// ```
 pub use config::Config;
-#[cfg(feature = "json")]
-pub use config::check_keys;
 pub use config::{
     CHOICE_SCALE_RANGE, CompetenceKind, DiscretizedConfig, FIELDS, Field, FieldKind,
     GmmProgressOptions, INTEREST_NAMES, InterestConfig, InterestModelKind, MIN_SM_REG_COVAR,
     ModuleProgress, NESTED_KEYS, PlaygroundOptions, ProgressTime, ProgressWeights, SM_MODEL_NAMES,
     SensorimotorConfig, SmModelKind, Strategy, TreeConfig, ValidConfig, field_of, nearest_key,
 };
+#[cfg(feature = "json")]
+pub use config::{check_keys, gives};
 pub use interest::{Interest, InterestCounters, Window, discretized, tree};
 pub use modules::{ModuleShares, Modules};
 pub use schedule::learning_rate;

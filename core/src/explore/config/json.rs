@@ -10,6 +10,41 @@ use serde_json::{Map, Value};
 
 use super::{Config, FIELDS, NESTED_KEYS, PlaygroundOptions, field_of, nearest_key};
 
+/// `true` when the configuration object `object` gives the field `key` of
+/// [`FIELDS`]: as a flat key at the top level (`sm_model`), or at its place in
+/// the nested form (`sensorimotor.model`), with a value that is not `null`.
+/// A front end asks it which fields the user chose
+/// ([`Chosen`](crate::experiment::Chosen)).
+///
+/// ```
+/// let o = serde_json::json!({"sensorimotor": {"model": "nn"}, "reach_cells": null});
+/// let o = o.as_object().unwrap();
+/// assert!(babble::explore::gives(o, "sm_model"));
+/// assert!(!babble::explore::gives(o, "reach_cells"));
+/// ```
+#[must_use]
+pub fn gives(object: &Map<String, Value>, key: &str) -> bool {
+    let given = |v: Option<&Value>| v.is_some_and(|v| !v.is_null());
+    if given(object.get(key)) {
+        return true;
+    }
+    let Some(field) = field_of(key) else {
+        return false;
+    };
+    let mut at = object;
+    let mut parts = field.path.split('.').peekable();
+    while let Some(part) = parts.next() {
+        if parts.peek().is_none() {
+            return given(at.get(part));
+        }
+        match at.get(part) {
+            Some(Value::Object(inner)) => at = inner,
+            _ => return false,
+        }
+    }
+    false
+}
+
 /// Checks that every key of the configuration object `object` is a field: at
 /// the top level a key of the nested form ([`NESTED_KEYS`], `choice_scale`) or
 /// a flat key of [`FIELDS`], inside `sensorimotor` and `interest` (and their

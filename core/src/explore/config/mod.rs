@@ -34,7 +34,7 @@ pub use interest::{
     ModuleProgress, ProgressTime, ProgressWeights, TreeConfig,
 };
 #[cfg(feature = "json")]
-pub use json::check_keys;
+pub use json::{check_keys, gives};
 pub use keys::{NESTED_KEYS, nearest_key};
 pub use playground::PlaygroundOptions;
 pub use sensorimotor::{SM_MODEL_NAMES, SensorimotorConfig, SmModelKind};
