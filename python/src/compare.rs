@@ -1,15 +1,15 @@
 //! `compare`, the strategies over seeds as `babble compare` records them, and
 //! `fields`, the core's table of configuration fields.
 use babble::env::AnyEnv;
-use babble::eval::{Reachable, ReachableConfig};
-use babble::experiment::{Schedule, Session, summarise};
+use babble::eval::ReachableConfig;
+use babble::experiment::{Schedule, Session, default_test_config, session, summarise, test_set};
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use serde_json::{Value, json};
 
 use crate::convert::{bad, from_json, value_error};
-use crate::session::{EnvOf, count, env_of, run_config, test_config, test_error};
+use crate::session::{EnvOf, count, env_of, native_env, run_config, test_config, test_error};
 
 /// One run of a comparison, as `babble compare` records it.
 fn run_record(
@@ -42,10 +42,16 @@ fn run_record(
     if let Some(g) = s.goal_stats() {
         r.insert("goals".into(), to(serde_json::to_value(g))?);
     }
+    if let Some(m) = s.explorer().modules() {
+        r.insert("modules".into(), to(serde_json::to_value(m.shares()))?);
+    }
+    if let Some(c) = s.module_curves() {
+        r.insert("module_curves".into(), to(serde_json::to_value(c))?);
+    }
     Ok(Value::Object(r))
 }
 
-/// The strategies × seeds of Fig. 4 on "arm" or "vocal", as `babble compare
+/// The strategies × seeds of Fig. 4 on "arm", "vocal" or "playground", as `babble compare
 /// --env ENV --seeds N --first-seed F --updates U --eval-every E
 /// [--strategies …] [--config …] [flags]` records them: a dict with `babble`
 /// (the version), `env`, `updates`, `eval_every`, `shard` (None), `summary`
@@ -88,10 +94,6 @@ pub fn compare<'py>(
             .map(|n| n.parse::<Strategy>().map_err(value_error))
             .collect::<PyResult<_>>()?,
     };
-    let configs: Vec<(Strategy, Config)> = strategies
-        .iter()
-        .map(|&s| run_config(config, fields, Some(s.name()), updates).map(|c| (s, c)))
-        .collect::<PyResult<_>>()?;
     let EnvOf::Native(name, e) = env_of(&env.into_pyobject(py)?.into_any())? else {
         unreachable!("a name is a native environment");
     };
@@ -106,7 +108,24 @@ pub fn compare<'py>(
         ),
         (Some(_), _) => return Err(bad("`joints` is for env=\"arm\" only")),
     };
-    let test = test_config(test_samples, test_bins, test_goals, test_seed);
+    // One environment for every strategy (the toy's keys are shared), each
+    // strategy's configuration with the environment's defaults.
+    let mut configs: Vec<(Strategy, Config)> = Vec::new();
+    let mut made = None;
+    for &s in &strategies {
+        let (mut c, chosen) = run_config(config, fields, Some(s.name()), updates)?;
+        let env = native_env(e.clone(), &mut c, chosen)?;
+        made.get_or_insert(env);
+        configs.push((s, c));
+    }
+    let e = made.expect("at least one strategy");
+    let test = test_config(
+        default_test_config(&e),
+        test_samples,
+        test_bins,
+        test_goals,
+        test_seed,
+    );
     // The runs in the order `babble compare` lists them: each strategy as
     // given, its seeds in order.
     let pairs: Vec<(Strategy, u64)> = strategies
@@ -114,7 +133,7 @@ pub fn compare<'py>(
         .flat_map(|&s| (0..seeds).map(move |k| (s, first_seed + k)))
         .collect();
     let (records, summary) = py.detach(|| -> PyResult<(Vec<Value>, Value)> {
-        let (reachable, goals) = Reachable::paper_test_set(&e, &test).map_err(test_error)?;
+        let (reachable, goals) = test_set(&e, &test).map_err(test_error)?;
         let next = std::sync::atomic::AtomicUsize::new(0);
         let results: Vec<Result<(usize, Session<AnyEnv>), babble::Error>> =
             std::thread::scope(|sc| {
@@ -132,12 +151,13 @@ pub fn compare<'py>(
                                     .find(|(s, _)| *s == strategy)
                                     .map(|(_, c)| c.clone())
                                     .expect("a configuration per strategy");
-                                let r = Session::new(
+                                let r = session(
                                     e.clone(),
                                     c,
                                     seed,
                                     &reachable,
-                                    goals.clone(),
+                                    &goals,
+                                    &test,
                                     schedule,
                                 )
                                 .and_then(|mut s| s.run().map(|()| (j, s)));

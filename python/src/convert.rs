@@ -2,7 +2,8 @@
 //! the argument), configurations from Python dictionaries and keyword fields
 //! (through the core's table of fields and its unknown-key check), JSON values
 //! to Python objects, and the core's errors as `ValueError`.
-use babble::explore::{Config, FieldKind, check_keys, field_of};
+use babble::experiment::Chosen;
+use babble::explore::{Config, FieldKind, check_keys, field_of, gives};
 use numpy::{
     PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods,
 };
@@ -291,6 +292,8 @@ pub struct GivenConfig {
     pub config: Config,
     /// `true` if the dictionary or a keyword set `planned_updates`.
     pub planned_updates: bool,
+    /// The fields with an environment's own default the dictionary or a keyword gave.
+    pub chosen: Chosen,
 }
 
 /// The configuration of `config` (a dictionary in the JSON's form: nested,
@@ -304,6 +307,7 @@ pub fn config_of(
     fields: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<GivenConfig> {
     let mut planned = false;
+    let mut chosen = Chosen::default();
     let mut c = match config {
         None => Config::default(),
         Some(obj) if obj.is_none() => Config::default(),
@@ -326,6 +330,7 @@ pub fn config_of(
             };
             planned =
                 object.contains_key("planned_updates") || nested("sensorimotor", "planned_updates");
+            chosen = Chosen::by(|key| gives(&object, key));
             serde_path_to_error::deserialize::<_, Config>(Value::Object(object)).map_err(|e| {
                 let at = e.path().to_string();
                 let inner = e.inner().to_string();
@@ -342,11 +347,13 @@ pub fn config_of(
             let key: String = k.extract()?;
             set_field(&mut c, &key, &v)?;
             planned |= key == "planned_updates";
+            chosen = chosen.or(Chosen::by(|k| k == key));
         }
     }
     Ok(GivenConfig {
         config: c,
         planned_updates: planned,
+        chosen,
     })
 }
 

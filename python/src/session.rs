@@ -3,9 +3,12 @@
 //! command line configures `babble run`.
 use babble::env::{AnyEnv, Environment};
 use babble::eval::{Evaluation, Reachable, ReachableConfig, TestSet};
-use babble::experiment::{Schedule, Session, plan_run};
+use babble::experiment::{
+    Chosen, Schedule, Session, apply_env_defaults, configure_env, default_test_config, plan_run,
+    session, test_set,
+};
 use babble::explore::{Config, Step, Strategy};
-use numpy::{PyArray1, PyArray2};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde_json::json;
@@ -60,14 +63,15 @@ pub struct PySession {
     trace: Option<Trace>,
 }
 
-/// The test set's options, named as `babble run`'s flags (`--test-samples` …).
+/// The test set's options, named as `babble run`'s flags (`--test-samples` …),
+/// the others `d`'s (the environment's, `babble::experiment::default_test_config`).
 pub(crate) fn test_config(
+    d: ReachableConfig,
     samples: Option<usize>,
     bins: Option<usize>,
     goals: Option<usize>,
     seed: Option<u64>,
 ) -> ReachableConfig {
-    let d = ReachableConfig::default();
     ReachableConfig {
         samples: samples.unwrap_or(d.samples),
         bins: bins.unwrap_or(d.bins),
@@ -98,11 +102,6 @@ pub(crate) enum EnvOf {
 
 pub(crate) fn env_of(env: &Bound<'_, PyAny>) -> PyResult<EnvOf> {
     if let Ok(name) = env.extract::<String>() {
-        if name == "playground" {
-            return Err(bad(
-                "`env` is \"playground\": the Python package runs the paper's two environments (\"arm\", \"vocal\") and Python-defined ones; run the playground with the command line (`babble run --env playground`)",
-            ));
-        }
         let e = AnyEnv::by_name(&name).map_err(value_error)?;
         return Ok(EnvOf::Native(e.name(), e));
     }
@@ -117,13 +116,14 @@ pub(crate) fn env_of(env: &Bound<'_, PyAny>) -> PyResult<EnvOf> {
 
 /// The configuration of a run of `updates` updates, as `babble run` makes
 /// it: the dictionary, then `strategy`, then α planned over the run unless
-/// `planned_updates` was given, then checked.
+/// `planned_updates` was given, then checked; with the fields that have an
+/// environment's own default the user gave ([`native_env`] applies the others).
 pub(crate) fn run_config(
     config: Option<&Bound<'_, PyAny>>,
     fields: Option<&Bound<'_, PyDict>>,
     strategy: Option<&str>,
     updates: usize,
-) -> PyResult<Config> {
+) -> PyResult<(Config, Chosen)> {
     let given = config_of(config, fields)?;
     let mut c = given.config;
     if let Some(s) = strategy {
@@ -131,13 +131,22 @@ pub(crate) fn run_config(
     }
     plan_run(&mut c, Some(updates), given.planned_updates);
     c.validate().map_err(value_error)?;
-    // The toy's keys are the playground's, which the package does not run.
-    if let Some(key) = c.playground.changed().first() {
-        return Err(bad(format!(
-            "`{key}` is set: the toy keys (toy_radius, toy_x, toy_y) are the playground's, which the Python package does not run; leave them out, or run the playground with the command line"
-        )));
-    }
-    Ok(c)
+    Ok((c, given.chosen))
+}
+
+/// The core's environment `env` for a run of `config`, as every front end makes
+/// it: the playground's toy keys applied (refused on the other environments),
+/// then the environment's defaults for what the user did not choose (`nn` and
+/// SAGG-RIAC without its reach gate on the playground:
+/// `babble::experiment::apply_env_defaults`).
+pub(crate) fn native_env(env: AnyEnv, config: &mut Config, chosen: Chosen) -> PyResult<AnyEnv> {
+    let env = configure_env(env, config).map_err(value_error)?;
+    apply_env_defaults(&env, config, chosen);
+    config
+        .clone()
+        .validate_for(env.motor_dim(), env.sensory_dim())
+        .map_err(value_error)?;
+    Ok(env)
 }
 
 pub(crate) fn count(name: &str, v: i64) -> PyResult<usize> {
@@ -281,8 +290,8 @@ fn failure_error(py: Python<'_>, failure: Failure, when: &str) -> PyErr {
 
 #[pymethods]
 impl PySession {
-    /// A run on `env` ("arm", "vocal", an `Arm`, a `VocalTract`, or any object
-    /// with `motor_bounds`, `sensory_bounds` and `execute(m) -> s`) of
+    /// A run on `env` ("arm", "vocal", "playground", an `Arm`, a `VocalTract`, or
+    /// any object with `motor_bounds`, `sensory_bounds` and `execute(m) -> s`) of
     /// `strategy` with `seed`, planned for `updates` sensorimotor updates and
     /// evaluated every `eval_every` (and after the first and the last).
     /// `config` is a configuration as the JSON has it (nested, flat keys, or
@@ -311,19 +320,25 @@ impl PySession {
         let updates = count("updates", updates)?;
         let eval_every = count("eval_every", eval_every)?;
         let schedule = Schedule::new(updates, eval_every).map_err(value_error)?;
-        let c = run_config(config, fields, strategy, updates)?;
-        let test = test_config(test_samples, test_bins, test_goals, test_seed);
+        let (mut c, chosen) = run_config(config, fields, strategy, updates)?;
         let env = match env {
             None => EnvOf::Native("arm", AnyEnv::by_name("arm").map_err(value_error)?),
             Some(e) => env_of(e)?,
         };
         let inner = match env {
             EnvOf::Native(name, env) => {
+                let env = native_env(env, &mut c, chosen)?;
+                let test = test_config(
+                    default_test_config(&env),
+                    test_samples,
+                    test_bins,
+                    test_goals,
+                    test_seed,
+                );
                 let t = test.clone();
                 let s = py.detach(move || -> Result<Session<AnyEnv>, PyErr> {
-                    let (reachable, goals) =
-                        Reachable::paper_test_set(&env, &t).map_err(test_error)?;
-                    Session::new(env, c, seed, &reachable, goals, schedule).map_err(value_error)
+                    let (reachable, goals) = test_set(&env, &t).map_err(test_error)?;
+                    session(env, c, seed, &reachable, &goals, &t, schedule).map_err(value_error)
                 })?;
                 return Ok(PySession {
                     inner: std::sync::Mutex::new(Inner::Native(Box::new(s))),
@@ -334,6 +349,19 @@ impl PySession {
             }
             EnvOf::Python(env) => env,
         };
+        // The toy's keys are the playground's.
+        if let Some(key) = c.playground.changed().first() {
+            return Err(bad(format!(
+                "`{key}` is set: the toy keys (toy_radius, toy_x, toy_y) are the playground's (env=\"playground\"); leave them out for a Python-defined environment"
+            )));
+        }
+        let test = test_config(
+            ReachableConfig::default(),
+            test_samples,
+            test_bins,
+            test_goals,
+            test_seed,
+        );
         // Check the configuration against the environment before the test
         // set calls its execute (tens of thousands of times).
         c.clone()
@@ -504,6 +532,47 @@ impl PySession {
             .transpose()
     }
 
+    /// The modules of a modular strategy (`"modular-random"`, `"modular-riac"`) and
+    /// the goals each received: `names` (a list) and `choices` (an int array of
+    /// (windows, modules): the goals of each module in updates 100·w + 1 …
+    /// 100·(w + 1), the run JSON's `modules`); None for the flat strategies.
+    fn modules<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(m) = with!(self, s => s.explorer().modules().map(|m| m.shares().clone())) else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("names", &m.names)?;
+        let rows = m.choices.len();
+        let counts: Vec<u64> = m.choices.concat().iter().map(|&c| c as u64).collect();
+        d.set_item(
+            "choices",
+            PyArray1::from_vec(py, counts).reshape([rows, m.names.len()])?,
+        )?;
+        Ok(Some(d))
+    }
+
+    /// Every measured module's curve of a run on the playground (evaluated per
+    /// module, `docs/modules.md`): `names` (the controllable modules, "hand" and
+    /// "toy"), `headline` (the module whose error is `curve()`'s: "toy"), and
+    /// `mean_error`, `coverage` ((modules, evaluations) arrays); None on the
+    /// environments evaluated on all of S.
+    fn module_curves<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(c) = with!(self, s => s.module_curves().cloned()) else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("names", &c.names)?;
+        d.set_item("headline", &c.headline)?;
+        let n = c.names.len();
+        let evaluations = c.mean_error.first().map_or(0, Vec::len);
+        d.set_item(
+            "mean_error",
+            matrix(py, c.mean_error.concat(), n, evaluations)?,
+        )?;
+        d.set_item("coverage", matrix(py, c.coverage.concat(), n, evaluations)?)?;
+        Ok(Some(d))
+    }
+
     /// The sensorimotor mixture p(M, S) (a `Gmm`), None before the first update or for another model.
     fn sensorimotor<'py>(
         &self,
@@ -534,7 +603,7 @@ impl PySession {
         with!(self, s => s.seed())
     }
 
-    /// "arm", "vocal", or "python" for a Python-defined environment.
+    /// "arm", "vocal", "playground", or "python" for a Python-defined environment.
     #[getter]
     fn env_name(&self) -> &'static str {
         self.env_name
@@ -558,9 +627,13 @@ impl PySession {
         )
     }
 
-    /// The test goals: a (goals, sensory_dim) array.
+    /// The test goals: a (goals, sensory_dim) array (on the playground, the
+    /// toy's goals: (goals, 2); `module_curves()` has every module's error).
     fn test_goals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let (g, sd) = with!(self, s => (s.evaluator().test_set().goals.clone(), s.explorer().env().sensory_dim()));
+        let (g, sd) = with!(self, s => {
+            let t = s.evaluator().test_set();
+            (t.goals.clone(), t.dim)
+        });
         let n = g.len() / sd;
         matrix(py, g, n, sd)
     }

@@ -176,6 +176,13 @@ def test_a_choice_space_out_of_the_python_environments_dimensions_is_refused_bef
     assert env.n == 0
 
 
+def test_the_toy_keys_are_refused_for_a_python_environment_before_sampling():
+    env = Flaky([])
+    with pytest.raises(ValueError, match=r"`toy_x` is set: the toy keys .* are the playground's"):
+        babble.Session(env, updates=1, toy_x=0.1, **SMALL)
+    assert env.n == 0
+
+
 def test_ctrl_c_in_execute_is_passed_on_as_it_is():
     class Interrupted(Line):
         n = 0

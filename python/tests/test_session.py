@@ -134,9 +134,8 @@ def test_the_sensorimotor_mixture_is_a_gmm():
         (dict(eval_every=0), r"`eval_every`"),
         (dict(test_goals=0), r"`test_goals`"),
         (dict(env="robot"), r"unknown environment `robot`"),
-        (dict(env="playground"), r"playground"),
-        (dict(toy_radius=0.01), r"`toy_radius` is set: the toy keys .* are the playground's"),
-        (dict(config={"playground": {"toy_x": 0.2}}), r"`toy_x` is set"),
+        (dict(toy_radius=0.01), r"`toy_radius`.*the arm environment has no toy"),
+        (dict(config={"playground": {"toy_x": 0.2}}), r"`toy_x`.*has no toy"),
         (dict(choice_space=[0, 99]), r"choice_space.*out of range"),
     ],
 )
