@@ -14,7 +14,9 @@ fn tmp(name: &str) -> String {
     dir.join(name).to_string_lossy().into_owned()
 }
 
-fn run(strategy: &str, out: &str, trace: Option<&str>) -> serde_json::Value {
+/// `babble run` of `strategy` on the playground for `updates` small updates,
+/// then `extra`; the record written to `out`.
+fn playground(strategy: &str, updates: &str, out: &str, extra: &[&str]) -> serde_json::Value {
     let mut args = vec![
         "run",
         "--env",
@@ -22,7 +24,7 @@ fn run(strategy: &str, out: &str, trace: Option<&str>) -> serde_json::Value {
         "--strategy",
         strategy,
         "--updates",
-        "3",
+        updates,
         "--sm-step",
         "50",
         "--test-samples",
@@ -31,17 +33,21 @@ fn run(strategy: &str, out: &str, trace: Option<&str>) -> serde_json::Value {
         "20",
         "--test-goals",
         "5",
-        "--eval-every",
-        "1",
         "--out",
         out,
     ];
-    if let Some(t) = trace {
-        args.extend(["--trace", t]);
-    }
+    args.extend(extra);
     let o = babble(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap()
+}
+
+fn run(strategy: &str, out: &str, trace: Option<&str>) -> serde_json::Value {
+    let mut extra = vec!["--eval-every", "1"];
+    if let Some(t) = trace {
+        extra.extend(["--trace", t]);
+    }
+    playground(strategy, "3", out, &extra)
 }
 
 #[test]
@@ -104,31 +110,12 @@ fn a_modular_run_records_its_modules_and_is_repeatable() {
 #[test]
 fn the_playground_defaults_fill_in_only_what_was_not_given() {
     let cells = |extra: &[&str]| {
-        let out = tmp(&format!("d{}.json", extra.len()));
-        let mut args = vec![
-            "run",
-            "--env",
-            "playground",
-            "--strategy",
+        let r = playground(
             "sagg-riac",
-            "--updates",
             "1",
-            "--sm-step",
-            "50",
-            "--test-samples",
-            "20000",
-            "--test-bins",
-            "20",
-            "--test-goals",
-            "5",
-            "--out",
-            &out,
-        ];
-        args.extend(extra);
-        let o = babble(&args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let r: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+            &tmp(&format!("d{}.json", extra.len())),
+            extra,
+        );
         (
             r["config"]["interest"]["reach_cells"].as_u64().unwrap(),
             r["config"]["sensorimotor"]["model"]
