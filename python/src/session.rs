@@ -10,7 +10,7 @@ use babble::experiment::{
 use babble::explore::{Config, Step, Strategy};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 use serde_json::json;
 
 use crate::EnvironmentFailed;
@@ -31,9 +31,15 @@ struct Trace {
     update: Vec<usize>,
     x: Vec<f64>,
     y: Vec<f64>,
+    /// The widths of x and y per iteration (they vary for the modular strategies,
+    /// whose x is in the chosen module's dimensions).
+    xy_widths: Vec<(usize, usize)>,
     m: Vec<f64>,
     s: Vec<f64>,
     competence: Vec<f64>,
+    /// The module of each goal of a modular strategy (its index in `modules()`'s
+    /// names), −1 for the other iterations.
+    module: Vec<i64>,
     dims: Option<[usize; 4]>,
 }
 
@@ -45,9 +51,14 @@ impl Trace {
         self.update.push(update);
         self.x.extend_from_slice(&st.x);
         self.y.extend_from_slice(&st.y);
+        self.xy_widths.push((st.x.len(), st.y.len()));
         self.m.extend_from_slice(&st.m);
         self.s.extend_from_slice(&st.s);
         self.competence.push(st.competence.unwrap_or(f64::NAN));
+        self.module.push(
+            st.module
+                .map_or(-1, |k| i64::try_from(k).unwrap_or(i64::MAX)),
+        );
     }
 }
 
@@ -494,7 +505,11 @@ impl PySession {
 
     /// Every iteration of a session made with `trace=True`, as `babble run
     /// --trace` writes them: `iteration`, `update` (the updates before it), `x`,
-    /// `y`, `m`, `s` (one row per iteration) and `competence` (NaN while bootstrapping).
+    /// `y`, `m`, `s` (one row per iteration; `x` and `y` are lists of one array
+    /// per iteration when their widths vary, as for the modular strategies,
+    /// whose x is in the chosen module's dimensions), `competence` (NaN while bootstrapping)
+    /// and `module` (a modular strategy's module of the goal, its index in
+    /// `modules()["names"]`; −1 for the other iterations and strategies).
     fn trace<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let Some(t) = &self.trace else {
             return Err(bad(
@@ -507,11 +522,25 @@ impl PySession {
         let as_u64 = |v: &[usize]| v.iter().map(|&u| u as u64).collect::<Vec<u64>>();
         d.set_item("iteration", PyArray1::from_vec(py, as_u64(&t.iteration)))?;
         d.set_item("update", PyArray1::from_vec(py, as_u64(&t.update)))?;
-        d.set_item("x", matrix(py, t.x.clone(), n, dx)?)?;
-        d.set_item("y", matrix(py, t.y.clone(), n, dy)?)?;
+        if t.xy_widths.iter().all(|&w| w == (dx, dy)) {
+            d.set_item("x", matrix(py, t.x.clone(), n, dx)?)?;
+            d.set_item("y", matrix(py, t.y.clone(), n, dy)?)?;
+        } else {
+            // Rows of different widths: a list of one array per iteration.
+            let (xs, ys) = (PyList::empty(py), PyList::empty(py));
+            let (mut i, mut j) = (0, 0);
+            for &(wx, wy) in &t.xy_widths {
+                xs.append(PyArray1::from_slice(py, &t.x[i..i + wx]))?;
+                ys.append(PyArray1::from_slice(py, &t.y[j..j + wy]))?;
+                (i, j) = (i + wx, j + wy);
+            }
+            d.set_item("x", xs)?;
+            d.set_item("y", ys)?;
+        }
         d.set_item("m", matrix(py, t.m.clone(), n, dm)?)?;
         d.set_item("s", matrix(py, t.s.clone(), n, ds)?)?;
         d.set_item("competence", PyArray1::from_slice(py, &t.competence))?;
+        d.set_item("module", PyArray1::from_slice(py, &t.module))?;
         Ok(d)
     }
 

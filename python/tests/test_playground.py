@@ -86,3 +86,21 @@ def test_compare_on_the_playground_is_babble_compares_record(cli, tmp_path):
     assert [r["strategy"] for r in got["runs"]] == ["modular-random"] * 2 + ["sagg-riac"] * 2
     assert got == want
     assert got["runs"][0]["modules"]["names"][0] == "hand"
+
+
+def test_the_trace_names_each_goals_module_as_babble_run_trace_does(cli, tmp_path):
+    trace = tmp_path / "trace.jsonl"
+    cli_json(cli, tmp_path, "run", "--env", "playground", "--strategy", "modular-riac",
+             "--seed", "4", "--updates", "2", "--trace", str(trace), *FLAGS)
+    lines = [json.loads(l) for l in trace.read_text().splitlines()]
+    s = babble.Session("playground", strategy="modular-riac", seed=4, updates=2, trace=True, **SMALL)
+    s.run()
+    t = s.trace()
+    names = s.modules()["names"]
+    assert len(lines) == len(t["module"]) == 100
+    assert [names[k] if k >= 0 else None for k in t["module"]] == [l.get("module") for l in lines]
+    assert (t["module"] >= 0).sum() == s.modules()["choices"].sum() > 0
+    # x is in the chosen module's dimensions: a list of one array per iteration.
+    assert isinstance(t["x"], list)
+    assert [x.tolist() for x in t["x"]] == [l["x"] for l in lines]
+    assert [y.tolist() for y in t["y"]] == [l["y"] for l in lines]

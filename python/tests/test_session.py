@@ -98,6 +98,7 @@ def test_trace_holds_every_iteration():
     assert t["m"].shape == (100, 7) and t["s"].shape == (100, 2) and t["x"].shape == (100, 2)
     assert np.array_equal(t["s"], s.reached())
     assert np.isnan(t["competence"][:50]).all() and np.isfinite(t["competence"][50:]).all()
+    assert (t["module"] == -1).all(), "no modules on a flat strategy"
     last = s.last_step()
     assert last["iteration"] == 99 and np.array_equal(last["m"], t["m"][-1])
     with pytest.raises(ValueError, match="trace=True"):
