@@ -41,7 +41,7 @@ pub fn configure_env(env: AnyEnv, config: &Config) -> Result<AnyEnv, Error> {
         return Err(Error::param(
             key,
             alloc::format!(
-                "is set, but the {} environment has no toy: the key is for --env playground only; leave it out",
+                "is set, but the {} environment has no toy: the key is for the playground only; leave it out",
                 env.name()
             ),
         ));
