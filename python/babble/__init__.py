@@ -1,7 +1,7 @@
 """babble: curiosity-driven exploration (Moulin-Frier & Oudeyer 2013, "Exploration
 strategies in developmental robotics: a unified probabilistic framework") from Python.
 
-A thin layer over the Rust core: the environments (`Arm`, `VocalTract`), one run of
+A thin layer over the Rust core: the environments (`Arm`, `VocalTract`, `Playground`), one run of
 the exploration loop (`Session`), the strategies over seeds (`compare`) and Gaussian
 mixtures (`babble.gmm`). Any object with `motor_bounds`, `sensory_bounds` and
 `execute(m) -> s` is an environment (`babble.explauto` adapts Explauto's).
@@ -11,6 +11,7 @@ from ._babble import (
     STRATEGIES,
     Arm,
     EnvironmentFailed,
+    Playground,
     Session,
     VocalTract,
     compare,
@@ -21,6 +22,7 @@ from . import explauto, gmm
 __all__ = [
     "Arm",
     "VocalTract",
+    "Playground",
     "Session",
     "compare",
     "fields",

@@ -1,4 +1,4 @@
-//! The environments: the core's arm and vocal tract as Python classes
+//! The environments: the core's arm, vocal tract and playground as Python classes
 //! (`execute` on one command or on an (n, d) array, looped in Rust without the
 //! GIL), and [`PyEnv`], the adapter that lets any Python object with
 //! `motor_bounds`, `sensory_bounds` and `execute(m) -> s` drive a session
@@ -6,7 +6,11 @@
 use std::sync::Mutex;
 
 use babble::Prng;
-use babble::env::{Acoustic, Arm, ArmConfig, Environment, VocalConfig, VocalTract, Voice};
+use babble::env::{
+    Acoustic, Arm, ArmConfig, Environment, Playground, PlaygroundConfig, VocalConfig, VocalTract,
+    Voice,
+};
+use babble::explore::PlaygroundOptions;
 use numpy::{PyArray1, PyReadonlyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
@@ -253,6 +257,110 @@ impl PyVocalTract {
             c.n_sections,
             c.noise_sd,
             acoustic_name(c.acoustic)
+        )
+    }
+}
+
+/// The playground (`babble::env::Playground`; not in the paper, docs/modules.md):
+/// the arm, a toy the hand carries when one of its postures on the way from the
+/// rest posture to `m` passes within `toy_radius` of the toy's start
+/// (`toy_x`, `toy_y`), a ball that random-walks at every command and one that
+/// stays still; s = (hand, toy, distractor 1, distractor 2), 8 numbers.
+#[pyclass(name = "Playground", module = "babble", frozen)]
+pub struct PyPlayground {
+    pub playground: Playground,
+}
+
+#[pymethods]
+impl PyPlayground {
+    /// The documented playground with the toy given (the configuration keys
+    /// `toy_radius`, `toy_x`, `toy_y`; checked by the core).
+    #[new]
+    #[pyo3(signature = (toy_radius = 0.03, toy_x = 0.0, toy_y = 0.7))]
+    fn new(toy_radius: f64, toy_x: f64, toy_y: f64) -> PyResult<Self> {
+        let options = PlaygroundOptions {
+            toy_radius,
+            toy_x,
+            toy_y,
+        };
+        let playground =
+            Playground::new(options.apply(PlaygroundConfig::default())).map_err(value_error)?;
+        Ok(PyPlayground { playground })
+    }
+
+    /// `s = f(m)` without noise, of one command (shape (n_joints,)) or of each row
+    /// of an (n, n_joints) array (shape (n, 8)): the hand, the toy (carried to
+    /// the hand or at its start), the random-walking ball where it is (it steps
+    /// only in a session, with the explorer's noise) and the still ball.
+    fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let md = self.playground.motor_dim();
+        let (data, rows, one) = points(m, "m", md)?;
+        let p = &self.playground;
+        let out = each_row(py, &data, rows, md, 8, |m, s| p.execute(m, s, None));
+        to_array(py, out, rows, 8, one)
+    }
+
+    /// Whether each command carries the toy: a bool for one command, a bool
+    /// array for an (n, n_joints) array.
+    fn carries<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let md = self.playground.motor_dim();
+        let (data, _, one) = points(m, "m", md)?;
+        let p = &self.playground;
+        let out: Vec<bool> =
+            py.detach(|| data.chunks_exact(md).map(|m| p.hand_and_toy(m).2).collect());
+        if one {
+            return Ok(out[0].into_pyobject(py)?.to_owned().into_any());
+        }
+        Ok(PyArray1::from_vec(py, out).into_any())
+    }
+
+    /// (n_joints, 2): each joint's (low, high) in radians.
+    #[getter]
+    fn motor_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(bounds_array(py, self.playground.motor_bounds())?.into_any())
+    }
+
+    /// (8, 2): the box of each object's coordinates.
+    #[getter]
+    fn sensory_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(bounds_array(py, self.playground.sensory_bounds())?.into_any())
+    }
+
+    /// The modules of S: a list of dicts with `name`, `dims` (indices into s)
+    /// and `controllable` (the hand and the toy).
+    #[getter]
+    fn modules<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let out = PyList::empty(py);
+        for m in self.playground.modules() {
+            let d = pyo3::types::PyDict::new(py);
+            d.set_item("name", m.name)?;
+            d.set_item("dims", m.dims)?;
+            d.set_item("controllable", m.controllable)?;
+            out.append(d)?;
+        }
+        Ok(out)
+    }
+
+    #[getter]
+    fn toy_radius(&self) -> f64 {
+        self.playground.config().toy_radius
+    }
+
+    #[getter]
+    fn toy_x(&self) -> f64 {
+        self.playground.config().toy[0]
+    }
+
+    #[getter]
+    fn toy_y(&self) -> f64 {
+        self.playground.config().toy[1]
+    }
+
+    fn __repr__(&self) -> String {
+        let c = self.playground.config();
+        format!(
+            "Playground(toy_radius={}, toy_x={}, toy_y={})",
+            c.toy_radius, c.toy[0], c.toy[1]
         )
     }
 }

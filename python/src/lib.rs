@@ -3,7 +3,7 @@
 //! converts arguments (naming each in a `ValueError`), releases the GIL for
 //! native work and adapts Python objects to the core's `Environment`.
 //!
-//! - [`env`]: `Arm`, `VocalTract` and the adapter of a Python-defined environment;
+//! - [`env`]: `Arm`, `VocalTract`, `Playground` and the adapter of a Python-defined environment;
 //! - [`session`]: `Session` (one `babble::experiment::Session`);
 //! - [`compare`]: `compare` (`babble compare`'s record) and `fields` (the core's table);
 //! - [`gmm`]: `Gmm` and `fit_em`;
@@ -27,6 +27,7 @@ pyo3::create_exception!(
 fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::PyArm>()?;
     m.add_class::<env::PyVocalTract>()?;
+    m.add_class::<env::PyPlayground>()?;
     m.add_class::<session::PySession>()?;
     m.add_class::<gmm::PyGmm>()?;
     m.add_function(wrap_pyfunction!(gmm::fit_em, m)?)?;

@@ -7,7 +7,7 @@ use babble::experiment::{
     Chosen, Schedule, Session, apply_env_defaults, configure_env, default_test_config, plan_run,
     session, test_set,
 };
-use babble::explore::{Config, Step, Strategy};
+use babble::explore::{Config, PlaygroundOptions, Step, Strategy};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -15,7 +15,7 @@ use serde_json::json;
 
 use crate::EnvironmentFailed;
 use crate::convert::{bad, config_of, from_json, matrix, value_error};
-use crate::env::{Failure, PyArm, PyEnv, PyVocalTract};
+use crate::env::{Failure, PyArm, PyEnv, PyPlayground, PyVocalTract};
 
 /// The session over a native environment or over a Python object.
 enum Inner {
@@ -122,6 +122,10 @@ pub(crate) fn env_of(env: &Bound<'_, PyAny>) -> PyResult<EnvOf> {
     if let Ok(v) = env.cast::<PyVocalTract>() {
         return Ok(EnvOf::Native("vocal", AnyEnv::Vocal(v.get().vt.clone())));
     }
+    if let Ok(p) = env.cast::<PyPlayground>() {
+        let p = &p.get().playground;
+        return Ok(EnvOf::Native("playground", AnyEnv::Playground(p.clone())));
+    }
     Ok(EnvOf::Python(PyEnv::new(env)?))
 }
 
@@ -146,11 +150,17 @@ pub(crate) fn run_config(
 }
 
 /// The core's environment `env` for a run of `config`, as every front end makes
-/// it: the playground's toy keys applied (refused on the other environments),
+/// it: the playground's toy keys applied (over a `Playground` object's toy) (refused on the other environments),
 /// then the environment's defaults for what the user did not choose (`nn` and
 /// SAGG-RIAC without its reach gate on the playground:
 /// `babble::experiment::apply_env_defaults`).
 pub(crate) fn native_env(env: AnyEnv, config: &mut Config, chosen: Chosen) -> PyResult<AnyEnv> {
+    // A `Playground` object's toy is the run's unless the keywords or the dict
+    // give toy keys (they override it, as flags override a file), so that the
+    // record's configuration says which toy ran.
+    if let (AnyEnv::Playground(p), true) = (&env, config.playground.is_default()) {
+        config.playground = PlaygroundOptions::of(p.config());
+    }
     let env = configure_env(env, config).map_err(value_error)?;
     apply_env_defaults(&env, config, chosen);
     config

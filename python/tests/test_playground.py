@@ -104,3 +104,39 @@ def test_the_trace_names_each_goals_module_as_babble_run_trace_does(cli, tmp_pat
     assert isinstance(t["x"], list)
     assert [x.tolist() for x in t["x"]] == [l["x"] for l in lines]
     assert [y.tolist() for y in t["y"]] == [l["y"] for l in lines]
+
+
+def test_the_playground_object_executes_as_the_core_and_drives_a_session():
+    p = babble.Playground()
+    assert p.motor_bounds.shape == (7, 2) and p.sensory_bounds.shape == (8, 2)
+    assert [m["name"] for m in p.modules] == ["hand", "toy", "distractor-1", "distractor-2"]
+    assert [m["dims"] for m in p.modules] == [[0, 1], [2, 3], [4, 5], [6, 7]]
+    assert [m["controllable"] for m in p.modules] == [True, True, False, False]
+    rng = np.random.default_rng(0)
+    m = rng.uniform(-np.pi / 3, np.pi / 3, (20000, 7))
+    s = p.execute(m)
+    assert s.shape == (20000, 8)
+    # The hand is the arm's; the toy moves exactly when it is carried, to the hand.
+    assert np.array_equal(s[:, :2], babble.Arm(noise_sd=0).execute(m))
+    carried = p.carries(m)
+    assert carried.dtype == bool and 0 < carried.sum() < 200
+    assert np.array_equal(s[carried, 2:4], s[carried, :2])
+    assert (s[~carried, 2:4] == [0.0, 0.7]).all()
+    assert (s[:, 4:6] == [0.2, -0.5]).all() and (s[:, 6:8] == [-0.3, 0.7]).all()
+    one = p.execute(m[0])
+    assert one.shape == (8,) and one.tolist() == s[0].tolist()
+    assert p.carries(m[0]) is bool(carried[0])
+    # As a session's environment it is `env="playground"`, its toy recorded.
+    a = babble.Session(p, strategy="sagg-random", seed=1, updates=2, **SMALL)
+    b = babble.Session("playground", strategy="sagg-random", seed=1, updates=2, **SMALL)
+    a.run()
+    b.run()
+    assert a.env_name == "playground" and a.config == b.config
+    assert a.curve()["mean_error"].tolist() == b.curve()["mean_error"].tolist()
+    hard = babble.Playground(toy_radius=0.01, toy_x=0.2)
+    assert repr(hard) == "Playground(toy_radius=0.01, toy_x=0.2, toy_y=0.7)"
+    s = babble.Session(hard, strategy="sagg-random", updates=1, test_samples=200000,
+                       **{k: v for k, v in SMALL.items() if k != "test_samples"})
+    assert s.config["playground"] == {"toy_radius": 0.01, "toy_x": 0.2, "toy_y": 0.7}
+    with pytest.raises(ValueError, match="toy_radius"):
+        babble.Playground(toy_radius=-1)
