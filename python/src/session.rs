@@ -150,7 +150,7 @@ pub(crate) fn run_config(
 }
 
 /// The core's environment `env` for a run of `config`, as every front end makes
-/// it: the playground's toy keys applied (over a `Playground` object's toy) (refused on the other environments),
+/// it: the playground's toy keys applied over a `Playground` object's toy (refused on the other environments),
 /// then the environment's defaults for what the user did not choose (`nn` and
 /// SAGG-RIAC without its reach gate on the playground:
 /// `babble::experiment::apply_env_defaults`).
