@@ -36,6 +36,20 @@ fn each_row(
     out
 }
 
+/// `s = f(m)` without noise (the core's `Environment::execute`) of one
+/// command (shape (motor_dim,)) or of each row of an (n, motor_dim) array
+/// (shape (n, sensory_dim)): every class's `execute`.
+fn execute_rows<'py, E: Environment + Sync>(
+    py: Python<'py>,
+    env: &E,
+    m: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let (md, sd) = (env.motor_dim(), env.sensory_dim());
+    let (data, rows, one) = points(m, "m", md)?;
+    let out = each_row(py, &data, rows, md, sd, |m, s| env.execute(m, s, None));
+    to_array(py, out, rows, sd, one)
+}
+
 /// The 7-DoF planar arm of the paper's Experiment 1 (`babble::env::Arm`):
 /// joint angles (radians, clamped into ±`joint_range`) → hand position.
 #[pyclass(name = "Arm", module = "babble", frozen)]
@@ -62,11 +76,7 @@ impl PyArm {
     /// of each row of an (n, n_joints) array (shape (n, 2)); angles are
     /// clamped into the joint range; no noise.
     fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let md = self.arm.motor_dim();
-        let (data, rows, one) = points(m, "m", md)?;
-        let arm = &self.arm;
-        let out = each_row(py, &data, rows, md, 2, |m, s| arm.execute(m, s, None));
-        to_array(py, out, rows, 2, one)
+        execute_rows(py, &self.arm, m)
     }
 
     /// The joint positions of one command (base first, hand last): an
@@ -176,10 +186,7 @@ impl PyVocalTract {
     /// (7,)) or of each row of an (n, 7) array (shape (n, 2)); parameters
     /// clamped into [−1, 1]; no noise.
     fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let (data, rows, one) = points(m, "m", 7)?;
-        let vt = &self.vt;
-        let out = each_row(py, &data, rows, 7, 2, |m, s| vt.execute(m, s, None));
-        to_array(py, out, rows, 2, one)
+        execute_rows(py, &self.vt, m)
     }
 
     /// F1, F2, F3 in Hz of one articulation (shape (3,)) or of each row of an
@@ -293,11 +300,7 @@ impl PyPlayground {
     /// the hand or at its start), the random-walking ball where it is (it steps
     /// only in a session, with the explorer's noise) and the still ball.
     fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let md = self.playground.motor_dim();
-        let (data, rows, one) = points(m, "m", md)?;
-        let p = &self.playground;
-        let out = each_row(py, &data, rows, md, 8, |m, s| p.execute(m, s, None));
-        to_array(py, out, rows, 8, one)
+        execute_rows(py, &self.playground, m)
     }
 
     /// Whether each command carries the toy: a bool for one command, a bool
