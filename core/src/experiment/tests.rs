@@ -332,7 +332,10 @@ fn the_toy_keys_configure_the_playground_only() {
                 matches!(e, Error::InvalidParameter { field, .. } if field == key),
                 "{name} {key}: {text}"
             );
-            assert!(text.contains("has no toy: the key is for the playground only"), "{text}");
+            assert!(
+                text.contains("has no toy: the key is for the playground only"),
+                "{text}"
+            );
         }
     }
     // A bad value is refused by the configuration's check, naming the key.
