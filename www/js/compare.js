@@ -214,6 +214,7 @@ function finish(now) {
   c.result = { job: { env: c.job.env, config: c.job.config, seeds: c.job.seeds, updates: c.job.updates, every: c.job.every, plan: c.job.plan }, runs, series: [] };
   c.status = 'done';
   $('c-progress').value = 1;
+  showCompareStatus();
 }
 
 /**
