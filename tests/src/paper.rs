@@ -237,7 +237,8 @@ fn mean_of(r: &[SeedRun], f: impl Fn(&SeedRun) -> f64) -> f64 {
 }
 
 /// Fig. 4: SAGG-RIAC below SAGG-RANDOM at 100 and at 500 updates (intervals below 0),
-/// its goals more often reachable than uniform goals, its coverage not worse.
+/// its goals more often reachable than uniform goals (interval above 0). Coverage is not
+/// asserted (on the vocal tract it is lower, −0.0018 ± 0.0012: README).
 fn sagg_riac_beats_sagg_random(env: &'static str) {
     let [_, _, sr, si] = holdout(env);
     let what = format!("{env}: Δ final error SAGG-RIAC − SAGG-RANDOM");
