@@ -14,10 +14,12 @@
 
 mod arm;
 mod playground;
+pub mod tool_use;
 pub mod vocal;
 
 pub use arm::{Arm, ArmConfig, MAX_JOINTS};
 pub use playground::{PLAYGROUND_MODULES, Playground, PlaygroundConfig};
+pub use tool_use::{Distractors, ToolUse, ToolUseConfig};
 pub use vocal::acoustics;
 pub use vocal::acoustics::Acoustic;
 pub use vocal::sound::Voice;
