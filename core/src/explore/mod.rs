@@ -78,6 +78,7 @@ mod competence;
 mod config;
 pub mod floor;
 pub mod interest;
+pub mod model_babbling;
 pub mod modules;
 pub mod reach;
 mod schedule;

@@ -241,3 +241,59 @@ fn rates_of_uniform_commands() {
     }
     std::println!("stick 1, stick 2, toy 1, toy 2 in 100000: {n:?}");
 }
+
+/// The cases of `tests/oracles/tool_use_oracle.py` (plain Python; ten of them
+/// also computed by the authors' own simulation, docs/tool-use.md), without
+/// the one whose distractors move (its draws are Python's).
+#[test]
+fn native_results_equal_an_independent_computation() {
+    let text = include_str!("../../../../tests/fixtures/tool_use_cases.json");
+    let cases: serde_json::Value = serde_json::from_str(text).unwrap();
+    let e = env(Distractors::Both);
+    let mut s = vec![0.0; 155];
+    let mut checked = 0;
+    let (mut grasps, mut toys) = (0, 0);
+    for case in cases["cases"].as_array().unwrap() {
+        if case.get("cat_dog_steps").is_some() {
+            continue;
+        }
+        let m: Vec<f64> = case["m"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let ev = e.movement(&m, &mut s, None);
+        for (i, want) in case["s"].as_array().unwrap().iter().enumerate() {
+            let want = want.as_f64().unwrap();
+            assert!(
+                (s[i] - want).abs() < 1e-12,
+                "{}: s[{i}] = {} against {want}",
+                case["source"],
+                s[i]
+            );
+        }
+        let flags = &case["flags"];
+        assert_eq!(
+            ev.grasped[0].is_some(),
+            flags["stick1_held"].as_bool().unwrap()
+        );
+        assert_eq!(
+            ev.grasped[1].is_some(),
+            flags["stick2_held"].as_bool().unwrap()
+        );
+        assert_eq!(
+            ev.toy_moved[0].is_some(),
+            flags["magnet1_moved"].as_bool().unwrap()
+        );
+        assert_eq!(
+            ev.toy_moved[1].is_some(),
+            flags["scratch1_moved"].as_bool().unwrap()
+        );
+        grasps += usize::from(ev.grasped.iter().any(Option::is_some));
+        toys += usize::from(ev.toy_moved.iter().any(Option::is_some));
+        checked += 1;
+    }
+    assert_eq!(checked, 18);
+    assert!(grasps >= 10 && toys >= 5, "{grasps} {toys}");
+}

@@ -1,0 +1,669 @@
+//! Model babbling as its authors define it: the goal exploration process of
+//! Forestier, Portelas, Mollard & Oudeyer, "Intrinsically Motivated Goal
+//! Exploration Processes with Automatic Curriculum Learning" (arXiv
+//! 1708.02190, JMLR 2022; Algorithm 2 and Section 6), with the parameters of
+//! the authors' published 2-D simulation, and its conditions side by side
+//! (not in the paper of babble: its Section VI's future work). See
+//! `docs/tool-use.md`.
+//!
+//! This is the anchor's own loop, not Algorithm 1 with a mixture: each module
+//! (one object of S) has its own nearest-neighbour sensorimotor model and its
+//! own interest, and a goal is tried several times. It runs on any
+//! [`Environment`] whose [`modules`](Environment::modules) list its objects,
+//! each observed at [`ModelBabblingConfig::points`] points of a movement.
+//!
+//! # One episode (the authors' loop; every count is of executed commands)
+//! 1. A module k (the condition's rule): `modular-riac` (active model
+//!    babbling, AMB) draws it with probability ε/K + (1 − ε) I_k / Σ_j I_j,
+//!    ε = 0.2 (uniform when every I_j = 0); `modular-random` (random model
+//!    babbling) uniformly; `sagg-random` (flat random goal babbling) always
+//!    the one module of all S; `fixed-curriculum` the curriculum's module for
+//!    this fifth (by default hand, stick 1, toy 1, stick 2, toy 2, each for
+//!    1/5 of the iterations); `actuator-random` none.
+//! 2. With probability 0.1, during the first 10 executions, and always for
+//!    `actuator-random`: a random command m ~ U([−1, 1]²⁰) (random motor
+//!    babbling), executed once. Else a goal g uniform in module k's bounds
+//!    (its object's coordinates at every point), and
+//! 3. `explore_commands` (4; 1 for `sagg-random`, as the authors') commands,
+//!    each the command of the module's experience whose outcome is nearest
+//!    to g (Euclidean, exact) plus N(0, 0.05²) per weight, clipped into the
+//!    motor bounds; a module without experience babbles at random;
+//! 4. for `modular-riac` only, one more command without noise, whose outcome
+//!    s updates the module's interest (when the module has seen more than 10 executions):
+//!
+//!    ```text
+//!    c(g, s)  = −‖g − s_k‖₂ / n_k                 (n_k: the object's values per point, 2 or 3)
+//!    p        = c(g, s) − c(g, s′)                 s′: what was reached for the module's previous goal nearest to g
+//!    p̄       ← p̄ + (p − p̄) / 200,   I_k = |p̄|     (p = 0 for the module's first goal; the last 1000 goals kept)
+//!    ```
+//!
+//!    The absolute value is taken *after* averaging: an outcome the agent
+//!    does not cause (the cat) makes c(g, s) and c(g, s′) two draws of one
+//!    distribution, so p has mean 0 and p̄ stays near 0, where a mean of |p|
+//!    would reward the noise.
+//!
+//! Every executed command, whatever made it, is an experience of every
+//! module whose object moved in it (its values at the first and the last
+//! point differ; the authors compare one value of each, which for a 2-D
+//! object is the same up to an object that moves exactly horizontally);
+//! the one module of `sagg-random` learns from every command.
+//!
+//! # What is measured ([`ModelBabblingRecord`])
+//! Per object of [`Environment::modules`], the exploration as the authors
+//! measure it: the share of the cells of a grid over
+//! [`ModelBabblingConfig::grid`] (100 × 100 for a 2-D object, 20³ for the
+//! hand with its gripper) reached by the object's position at the last point,
+//! over every executed command; per window of `record_every` executions, the
+//! episodes that chose each module (and random motor babbling); each
+//! module's interest at the end of each window.
+//!
+//! # Differences from the authors' code (ours, written down)
+//! One generator of the project ([`Prng`]) for the agent and another for the
+//! environment (seeded from the run's seed), not NumPy's; every experience is
+//! in the nearest-neighbour search at once (theirs may lag by up to 100).
+use alloc::string::String;
+use alloc::vec;
+use alloc::vec::Vec;
+
+use rand::RngExt;
+
+use super::sensorimotor::kdtree::Index;
+use crate::env::{Environment, SensoryModule};
+use crate::{Error, Prng};
+
+/// A condition of the authors' comparison, by the names of babble's strategies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum Condition {
+    /// Random motor babbling (the authors' `rmb`).
+    ActuatorRandom,
+    /// Flat random goal babbling: one module of all S (`FRGB`).
+    SaggRandom,
+    /// Random model babbling: a module chosen uniformly (`RMB`).
+    ModularRandom,
+    /// Active model babbling: a module chosen by its interest (`AMB`).
+    ModularRiac,
+    /// A fixed curriculum (`FC`).
+    FixedCurriculum,
+}
+
+impl Condition {
+    /// Every condition, in the order of [`Condition::NAMES`].
+    pub const ALL: [Condition; 5] = [
+        Condition::ActuatorRandom,
+        Condition::SaggRandom,
+        Condition::ModularRandom,
+        Condition::ModularRiac,
+        Condition::FixedCurriculum,
+    ];
+    /// The names a user types.
+    pub const NAMES: [&'static str; 5] = [
+        "actuator-random",
+        "sagg-random",
+        "modular-random",
+        "modular-riac",
+        "fixed-curriculum",
+    ];
+
+    /// The condition called `name`.
+    pub fn by_name(name: &str) -> Result<Self, Error> {
+        Self::NAMES
+            .iter()
+            .position(|&n| n == name)
+            .map(|i| Self::ALL[i])
+            .ok_or_else(|| {
+                Error::param(
+                    "condition",
+                    alloc::format!("unknown condition `{name}`: use {}", Self::NAMES.join(", ")),
+                )
+            })
+    }
+
+    /// Its name.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+}
+
+/// The parameters of a run; `Default` is the authors' (the 2-D simulation's `run.py`).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ModelBabblingConfig {
+    /// The condition (default `modular-riac`).
+    pub condition: Condition,
+    /// Executed commands (default 100,000).
+    pub iterations: usize,
+    /// Standard deviation of the noise on a goal's exploratory commands (0.05).
+    pub explore_noise: f64,
+    /// Noisy commands per goal (4; `sagg-random` uses 1).
+    pub explore_commands: usize,
+    /// Share of episodes of random motor babbling (0.1).
+    pub motor_babbling_share: f64,
+    /// Executions of random motor babbling before any goal (10).
+    pub bootstrap: usize,
+    /// ε, the share of uniform module choices of `modular-riac` (0.2).
+    pub module_uniform_share: f64,
+    /// The rate of the running mean of progress (1/200).
+    pub progress_rate: f64,
+    /// Goals a module's interest remembers (1000).
+    pub goal_memory: usize,
+    /// The modules of `fixed-curriculum`, in order, each for an equal share of the iterations.
+    pub curriculum: Vec<String>,
+    /// Points at which a movement observes each object (5).
+    pub points: usize,
+    /// The box of the exploration grid, every coordinate ((−1.5, 1.5)).
+    pub grid: (f64, f64),
+    /// Executions per window of the record (1000).
+    pub record_every: usize,
+}
+
+impl Default for ModelBabblingConfig {
+    fn default() -> Self {
+        ModelBabblingConfig {
+            condition: Condition::ModularRiac,
+            iterations: 100_000,
+            explore_noise: 0.05,
+            explore_commands: 4,
+            motor_babbling_share: 0.1,
+            bootstrap: 10,
+            module_uniform_share: 0.2,
+            progress_rate: 1.0 / 200.0,
+            goal_memory: 1000,
+            curriculum: ["hand", "stick-1", "toy-1", "stick-2", "toy-2"]
+                .map(String::from)
+                .to_vec(),
+            points: 5,
+            grid: (-1.5, 1.5),
+            record_every: 1000,
+        }
+    }
+}
+
+/// What a run measured (see the [module doc](self)).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ModelBabblingRecord {
+    /// The condition's name.
+    pub condition: String,
+    /// The run's seed.
+    pub seed: u64,
+    /// Commands executed (≥ the configured iterations: the last episode is finished).
+    pub executed: usize,
+    /// The objects measured (the environment's modules), in the order of S.
+    pub objects: Vec<String>,
+    /// Executions at the end of each window.
+    pub checkpoints: Vec<usize>,
+    /// `coverage[w][o]`: object o's exploration at checkpoint w.
+    pub coverage: Vec<Vec<f64>>,
+    /// The learning modules (the objects, or `s` for `sagg-random`), then `random`.
+    pub modules: Vec<String>,
+    /// `choices[w][k]`: episodes of window w that chose module k (the last column: random motor babbling).
+    pub choices: Vec<Vec<usize>>,
+    /// `interests[w][k]`: module k's interest at checkpoint w (`modular-riac`; 0 otherwise).
+    pub interests: Vec<Vec<f64>>,
+}
+
+/// A module's interest: the running mean of progress and the goals it remembers.
+#[derive(Debug, Clone)]
+pub struct Progress {
+    per_point: usize,
+    rate: f64,
+    memory: usize,
+    mean: f64,
+    /// The remembered goals and what was reached for each, a ring.
+    goals: Vec<Vec<f64>>,
+    reached: Vec<Vec<f64>>,
+    head: usize,
+}
+
+impl Progress {
+    /// A module's interest for an object of `per_point` values per point, the
+    /// running mean's `rate`, remembering `memory` goals.
+    #[must_use]
+    pub fn new(per_point: usize, rate: f64, memory: usize) -> Self {
+        Progress {
+            per_point,
+            rate,
+            memory: memory.max(1),
+            mean: 0.0,
+            goals: Vec::new(),
+            reached: Vec::new(),
+            head: 0,
+        }
+    }
+
+    /// c(g, s) = −‖g − s‖₂ / n_k.
+    #[must_use]
+    pub fn competence(&self, g: &[f64], s: &[f64]) -> f64 {
+        let d2: f64 = g.iter().zip(s).map(|(a, b)| (a - b) * (a - b)).sum();
+        -libm::sqrt(d2) / self.per_point as f64
+    }
+
+    /// The interest I_k = |p̄|.
+    #[must_use]
+    pub fn interest(&self) -> f64 {
+        libm::fabs(self.mean)
+    }
+
+    /// Learns that goal `g` gave `s` (the module's values); returns the progress p.
+    pub fn update(&mut self, g: &[f64], s: &[f64]) -> f64 {
+        let mut nearest: Option<(f64, usize)> = None;
+        for (j, h) in self.goals.iter().enumerate() {
+            let d: f64 = g.iter().zip(h).map(|(a, b)| (a - b) * (a - b)).sum();
+            if nearest.is_none_or(|(best, _)| d < best) {
+                nearest = Some((d, j));
+            }
+        }
+        let p = nearest.map_or(0.0, |(_, j)| {
+            self.competence(g, s) - self.competence(g, &self.reached[j])
+        });
+        self.mean += self.rate * (p - self.mean);
+        if self.goals.len() < self.memory {
+            self.goals.push(g.to_vec());
+            self.reached.push(s.to_vec());
+        } else {
+            self.goals[self.head] = g.to_vec();
+            self.reached[self.head] = s.to_vec();
+            self.head = (self.head + 1) % self.memory;
+        }
+        p
+    }
+}
+
+/// A learning module: its object's dimensions of S, its experiences, its interest.
+struct Module {
+    name: String,
+    dims: Vec<usize>,
+    bounds: Vec<(f64, f64)>,
+    /// The command index of each experience (the index holds its values).
+    commands: Vec<usize>,
+    index: Index,
+    progress: Progress,
+}
+
+impl Module {
+    fn new(part: &SensoryModule, s_bounds: &[(f64, f64)], config: &ModelBabblingConfig) -> Self {
+        let d = part.dims.len();
+        let all: Vec<usize> = (0..d).collect();
+        Module {
+            name: part.name.into(),
+            bounds: part.dims.iter().map(|&i| s_bounds[i]).collect(),
+            dims: part.dims.clone(),
+            commands: Vec::new(),
+            index: Index::new(&all),
+            progress: Progress::new(
+                (d / config.points.max(1)).max(1),
+                config.progress_rate,
+                config.goal_memory,
+            ),
+        }
+    }
+
+    fn gather(&self, s: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.dims.iter().map(|&i| s[i]));
+    }
+}
+
+/// An object's exploration grid on its values at the last point.
+struct Grid {
+    dims: Vec<usize>,
+    cells: usize,
+    seen: Vec<bool>,
+    count: usize,
+}
+
+impl Grid {
+    fn new(part: &SensoryModule, points: usize) -> Self {
+        let per_point = (part.dims.len() / points.max(1)).max(1);
+        let dims = part.dims[part.dims.len() - per_point..].to_vec();
+        // The authors' cells per dimension for 1, 2, 3, … dimensions.
+        let cells = [10usize, 100, 20, 10, 10, 10, 5, 5, 3]
+            .get(per_point - 1)
+            .copied()
+            .unwrap_or(2);
+        Grid {
+            seen: vec![false; cells.pow(u32::try_from(per_point).unwrap_or(u32::MAX))],
+            dims,
+            cells,
+            count: 0,
+        }
+    }
+
+    fn add(&mut self, s: &[f64], (lo, hi): (f64, f64)) {
+        let width = (hi - lo) / self.cells as f64;
+        let mut at = 0;
+        for &d in &self.dims {
+            let i = libm::floor((s[d] - lo) / width);
+            // NaN and below the box: the first cell; beyond it: the last.
+            let i = if i >= 0.0 {
+                (i as usize).min(self.cells - 1)
+            } else {
+                0
+            };
+            at = at * self.cells + i;
+        }
+        if !self.seen[at] {
+            self.seen[at] = true;
+            self.count += 1;
+        }
+    }
+
+    fn share(&self) -> f64 {
+        self.count as f64 / self.seen.len() as f64
+    }
+}
+
+/// `prop_choice` of the authors' code: uniform with probability `eps` or when
+/// every weight is 0, else in proportion to the weights.
+fn proportional_choice(rng: &mut Prng, weights: &[f64], eps: f64) -> usize {
+    let total: f64 = weights.iter().sum();
+    if total <= 0.0 || rng.random::<f64>() < eps {
+        return rng.random_range(0..weights.len());
+    }
+    let mut u = rng.random::<f64>() * total;
+    for (k, &w) in weights.iter().enumerate() {
+        if u < w {
+            return k;
+        }
+        u -= w;
+    }
+    weights.iter().rposition(|&w| w > 0.0).unwrap_or(0)
+}
+
+/// One run of a condition on `env` from `seed` (see the [module doc](self)).
+pub fn run<E: Environment>(
+    env: &E,
+    config: &ModelBabblingConfig,
+    seed: u64,
+) -> Result<ModelBabblingRecord, Error> {
+    Run::new(env, config, seed)?.finish()
+}
+
+struct Run<'a, E> {
+    env: &'a E,
+    config: &'a ModelBabblingConfig,
+    rng: Prng,
+    walk: Prng,
+    modules: Vec<Module>,
+    curriculum: Vec<usize>,
+    grids: Vec<Grid>,
+    commands: Vec<f64>,
+    executed: usize,
+    record: ModelBabblingRecord,
+    s: Vec<f64>,
+    part: Vec<f64>,
+}
+
+impl<'a, E: Environment> Run<'a, E> {
+    fn new(env: &'a E, config: &'a ModelBabblingConfig, seed: u64) -> Result<Self, Error> {
+        validate(config)?;
+        let objects = env.modules();
+        let s_bounds = env.sensory_bounds();
+        let parts: Vec<SensoryModule> = match config.condition {
+            Condition::SaggRandom => vec![SensoryModule {
+                name: "s",
+                dims: (0..env.sensory_dim()).collect(),
+                controllable: true,
+            }],
+            _ => objects.clone(),
+        };
+        let modules: Vec<Module> = parts
+            .iter()
+            .map(|p| Module::new(p, s_bounds, config))
+            .collect();
+        let curriculum = match config.condition {
+            Condition::FixedCurriculum => config
+                .curriculum
+                .iter()
+                .map(|name| {
+                    modules.iter().position(|m| &m.name == name).ok_or_else(|| {
+                        Error::param(
+                            "curriculum",
+                            alloc::format!(
+                                "names `{name}`, not a module of the environment: use some of {}",
+                                modules
+                                    .iter()
+                                    .map(|m| m.name.as_str())
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            ),
+                        )
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+            _ => Vec::new(),
+        };
+        let mut names: Vec<String> = modules.iter().map(|m| m.name.clone()).collect();
+        names.push("random".into());
+        Ok(Run {
+            env,
+            config,
+            rng: crate::prng(seed),
+            walk: crate::prng(seed ^ 0x7001_u64.rotate_right(16)),
+            grids: objects
+                .iter()
+                .map(|p| Grid::new(p, config.points))
+                .collect(),
+            modules,
+            curriculum,
+            commands: Vec::new(),
+            executed: 0,
+            record: ModelBabblingRecord {
+                condition: config.condition.name().into(),
+                seed,
+                executed: 0,
+                objects: objects.iter().map(|p| p.name.into()).collect(),
+                checkpoints: Vec::new(),
+                coverage: Vec::new(),
+                choices: Vec::new(),
+                interests: Vec::new(),
+                modules: names,
+            },
+            s: vec![0.0; env.sensory_dim()],
+            part: Vec::new(),
+        })
+    }
+
+    fn finish(mut self) -> Result<ModelBabblingRecord, Error> {
+        while self.executed < self.config.iterations {
+            self.episode()?;
+        }
+        self.checkpoint();
+        self.record.executed = self.executed;
+        Ok(self.record)
+    }
+
+    /// The window the next episode is counted in, opening windows as needed.
+    fn window(&mut self) -> usize {
+        let w = self.executed / self.config.record_every;
+        while self.record.choices.len() <= w {
+            if !self.record.choices.is_empty() {
+                self.checkpoint();
+            }
+            self.record.choices.push(vec![0; self.modules.len() + 1]);
+        }
+        w
+    }
+
+    fn checkpoint(&mut self) {
+        self.record.checkpoints.push(self.executed);
+        self.record
+            .coverage
+            .push(self.grids.iter().map(Grid::share).collect());
+        self.record
+            .interests
+            .push(self.modules.iter().map(|m| m.progress.interest()).collect());
+    }
+
+    fn choose(&mut self) -> Option<usize> {
+        let c = self.config;
+        match c.condition {
+            Condition::ActuatorRandom => None,
+            Condition::SaggRandom => Some(0),
+            Condition::ModularRandom => Some(self.rng.random_range(0..self.modules.len())),
+            Condition::ModularRiac => {
+                let interests: Vec<f64> =
+                    self.modules.iter().map(|m| m.progress.interest()).collect();
+                Some(proportional_choice(
+                    &mut self.rng,
+                    &interests,
+                    c.module_uniform_share,
+                ))
+            }
+            Condition::FixedCurriculum => {
+                let per = (c.iterations / self.curriculum.len()).max(1);
+                Some(self.curriculum[(self.executed / per).min(self.curriculum.len() - 1)])
+            }
+        }
+    }
+
+    fn episode(&mut self) -> Result<(), Error> {
+        let w = self.window();
+        let k = self.choose();
+        let babble = self.executed < self.config.bootstrap
+            || self.rng.random::<f64>() < self.config.motor_babbling_share;
+        let Some(k) = k.filter(|_| !babble) else {
+            let m: Vec<f64> = self
+                .env
+                .motor_bounds()
+                .iter()
+                .map(|&(lo, hi)| lo + (hi - lo) * self.rng.random::<f64>())
+                .collect();
+            self.execute(&m)?;
+            let last = self.modules.len();
+            self.record.choices[w][last] += 1;
+            return Ok(());
+        };
+        self.record.choices[w][k] += 1;
+        let goal: Vec<f64> = self.modules[k]
+            .bounds
+            .iter()
+            .map(|&(lo, hi)| lo + (hi - lo) * self.rng.random::<f64>())
+            .collect();
+        let tries = if self.config.condition == Condition::SaggRandom {
+            1
+        } else {
+            self.config.explore_commands
+        };
+        for _ in 0..tries {
+            let m = self.inverse(k, &goal, true);
+            self.execute(&m)?;
+        }
+        if self.config.condition == Condition::ModularRiac {
+            let m = self.inverse(k, &goal, false);
+            self.execute(&m)?;
+            if self.executed > self.config.bootstrap {
+                let mut part = core::mem::take(&mut self.part);
+                self.modules[k].gather(&self.s, &mut part);
+                self.modules[k].progress.update(&goal, &part);
+                self.part = part;
+            }
+        }
+        Ok(())
+    }
+
+    /// The command of module k's experience nearest to `goal`, with the
+    /// exploration noise when `explore`; a random command when it has none.
+    fn inverse(&mut self, k: usize, goal: &[f64], explore: bool) -> Vec<f64> {
+        let bounds = self.env.motor_bounds();
+        let md = bounds.len();
+        let module = &self.modules[k];
+        let mut near = Vec::with_capacity(1);
+        module.index.k_nearest(goal, 1, &mut near);
+        let Some(&(_, j)) = near.first() else {
+            return bounds
+                .iter()
+                .map(|&(lo, hi)| lo + (hi - lo) * self.rng.random::<f64>())
+                .collect();
+        };
+        let c = module.commands[j];
+        let mut m = self.commands[c * md..(c + 1) * md].to_vec();
+        if explore {
+            let mut z = vec![0.0; md];
+            crate::fill_standard_normal(&mut self.rng, &mut z);
+            for ((v, z), &(lo, hi)) in m.iter_mut().zip(z).zip(bounds) {
+                *v = (*v + self.config.explore_noise * z).clamp(lo, hi);
+            }
+        }
+        m
+    }
+
+    fn execute(&mut self, m: &[f64]) -> Result<(), Error> {
+        self.env.try_execute(m, &mut self.s, Some(&mut self.walk))?;
+        let c = self.executed;
+        self.executed += 1;
+        self.commands.extend_from_slice(m);
+        let grid = self.config.grid;
+        for g in &mut self.grids {
+            g.add(&self.s, grid);
+        }
+        let points = self.config.points.max(1);
+        let sagg = self.config.condition == Condition::SaggRandom;
+        for module in &mut self.modules {
+            module.gather(&self.s, &mut self.part);
+            let per_point = self.part.len() / points;
+            let moved = sagg || self.part[..per_point] != self.part[self.part.len() - per_point..];
+            if moved {
+                let row = module.commands.len();
+                module.index.push(&self.part, row);
+                module.commands.push(c);
+            }
+        }
+        Ok(())
+    }
+}
+
+fn validate(c: &ModelBabblingConfig) -> Result<(), Error> {
+    let unit = |x: f64| (0.0..=1.0).contains(&x);
+    if c.iterations == 0 {
+        return Err(Error::param("iterations", "is 0: run at least one command"));
+    }
+    if !(c.explore_noise >= 0.0 && c.explore_noise.is_finite()) {
+        return Err(Error::param(
+            "explore_noise",
+            "use a finite standard deviation ≥ 0",
+        ));
+    }
+    if c.explore_commands == 0 {
+        return Err(Error::param(
+            "explore_commands",
+            "is 0: use at least 1 command per goal",
+        ));
+    }
+    for (key, v) in [
+        ("motor_babbling_share", c.motor_babbling_share),
+        ("module_uniform_share", c.module_uniform_share),
+    ] {
+        if !unit(v) {
+            return Err(Error::param(
+                key,
+                alloc::format!("is {v}: use a share in [0, 1]"),
+            ));
+        }
+    }
+    if !(c.progress_rate > 0.0 && c.progress_rate <= 1.0) {
+        return Err(Error::param("progress_rate", "use a rate in (0, 1]"));
+    }
+    if c.points == 0 || c.record_every == 0 || c.goal_memory == 0 {
+        return Err(Error::param(
+            "points",
+            "points, record_every and goal_memory must be ≥ 1",
+        ));
+    }
+    if !(c.grid.0 < c.grid.1 && c.grid.0.is_finite() && c.grid.1.is_finite()) {
+        return Err(Error::param("grid", "use a finite box (low < high)"));
+    }
+    if c.condition == Condition::FixedCurriculum && c.curriculum.is_empty() {
+        return Err(Error::param(
+            "curriculum",
+            "is empty: name at least one module",
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;
