@@ -43,6 +43,8 @@ enum Command {
     Sweep(explore_cmd::SweepArgs),
     /// Figs. 1, 2 and 5 as SVG.
     Figure(explore_cmd::FigureArgs),
+    /// Model babbling (Forestier et al.) on the Arm-Tool-Toy environment, over seeds, as JSON.
+    ModelBabbling(explore_cmd::ModelBabblingArgs),
 }
 
 fn main() -> ExitCode {
@@ -81,6 +83,7 @@ fn main() -> ExitCode {
         Command::Merge(a) => explore_cmd::merge(a),
         Command::Sweep(a) => explore_cmd::sweep(a),
         Command::Figure(a) => explore_cmd::figure(a),
+        Command::ModelBabbling(a) => explore_cmd::model_babbling(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -12,6 +12,7 @@ pub mod compare;
 pub mod config_file;
 pub mod figure;
 pub mod flags;
+pub mod model_babbling;
 pub mod modules;
 pub mod output;
 pub mod pool;
@@ -22,5 +23,6 @@ pub mod sweep;
 
 pub use compare::{CompareArgs, MergeArgs, compare, merge};
 pub use figure::{FigureArgs, figure};
+pub use model_babbling::{ModelBabblingArgs, model_babbling};
 pub use run::{RunArgs, run};
 pub use sweep::{SweepArgs, sweep};

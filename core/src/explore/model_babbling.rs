@@ -272,14 +272,21 @@ impl Progress {
     }
 }
 
+/// Dimensions above which a module's experiences are scanned, not indexed.
+const SCAN_ABOVE: usize = 32;
+
 /// A learning module: its object's dimensions of S, its experiences, its interest.
 struct Module {
     name: String,
     dims: Vec<usize>,
     bounds: Vec<(f64, f64)>,
-    /// The command index of each experience (the index holds its values).
+    /// The command index of each experience.
     commands: Vec<usize>,
+    /// The experiences' values: a k-d index up to [`SCAN_ABOVE`] dimensions,
+    /// rows scanned beyond (a k-d tree over the 155 values of `sagg-random`
+    /// visits most of its nodes: measured 5× slower than the scan).
     index: Index,
+    rows: Vec<f64>,
     progress: Progress,
 }
 
@@ -292,13 +299,48 @@ impl Module {
             bounds: part.dims.iter().map(|&i| s_bounds[i]).collect(),
             dims: part.dims.clone(),
             commands: Vec::new(),
-            index: Index::new(&all),
+            index: Index::new(if d > SCAN_ABOVE { &[] } else { &all }),
+            rows: Vec::new(),
             progress: Progress::new(
                 (d / config.points.max(1)).max(1),
                 config.progress_rate,
                 config.goal_memory,
             ),
         }
+    }
+
+    fn push(&mut self, values: &[f64], command: usize) {
+        if self.dims.len() > SCAN_ABOVE {
+            self.rows.extend_from_slice(values);
+        } else {
+            self.index.push(values, self.commands.len());
+        }
+        self.commands.push(command);
+    }
+
+    /// The experience nearest to `goal` (the earliest on a tie), if any.
+    fn nearest(&self, goal: &[f64]) -> Option<usize> {
+        if self.dims.len() <= SCAN_ABOVE {
+            let mut near = Vec::with_capacity(1);
+            self.index.k_nearest(goal, 1, &mut near);
+            return near.first().map(|&(_, j)| j);
+        }
+        let mut best = (f64::INFINITY, None);
+        'rows: for (j, row) in self.rows.chunks_exact(goal.len()).enumerate() {
+            let mut d = 0.0;
+            for (chunk, g) in row.chunks(16).zip(goal.chunks(16)) {
+                d += chunk
+                    .iter()
+                    .zip(g)
+                    .map(|(a, b)| (a - b) * (a - b))
+                    .sum::<f64>();
+                if d >= best.0 {
+                    continue 'rows;
+                }
+            }
+            best = (d, Some(j));
+        }
+        best.1
     }
 
     fn gather(&self, s: &[f64], out: &mut Vec<f64>) {
@@ -571,9 +613,7 @@ impl<'a, E: Environment> Run<'a, E> {
         let bounds = self.env.motor_bounds();
         let md = bounds.len();
         let module = &self.modules[k];
-        let mut near = Vec::with_capacity(1);
-        module.index.k_nearest(goal, 1, &mut near);
-        let Some(&(_, j)) = near.first() else {
+        let Some(j) = module.nearest(goal) else {
             return bounds
                 .iter()
                 .map(|&(lo, hi)| lo + (hi - lo) * self.rng.random::<f64>())
@@ -607,9 +647,7 @@ impl<'a, E: Environment> Run<'a, E> {
             let per_point = self.part.len() / points;
             let moved = sagg || self.part[..per_point] != self.part[self.part.len() - per_point..];
             if moved {
-                let row = module.commands.len();
-                module.index.push(&self.part, row);
-                module.commands.push(c);
+                module.push(&self.part, c);
             }
         }
         Ok(())
