@@ -71,7 +71,7 @@ pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
     };
     let n = usize::try_from(a.seeds).map_err(|_| CliError::arg("--seeds", "is too large"))?;
     let runs = parallel_map(n, a.jobs, |i| {
-        model_babbling::run(&env, &config, a.seed + i as u64)
+        model_babbling::run(env.clone(), &config, a.seed + i as u64)
     });
     let runs = runs
         .into_iter()

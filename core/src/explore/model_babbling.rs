@@ -417,16 +417,30 @@ fn proportional_choice(rng: &mut Prng, weights: &[f64], eps: f64) -> usize {
 
 /// One run of a condition on `env` from `seed` (see the [module doc](self)).
 pub fn run<E: Environment>(
-    env: &E,
+    env: E,
     config: &ModelBabblingConfig,
     seed: u64,
 ) -> Result<ModelBabblingRecord, Error> {
-    Run::new(env, config, seed)?.finish()
+    ModelBabbling::new(env, config.clone(), seed)?.finish()
 }
 
-struct Run<'a, E> {
-    env: &'a E,
-    config: &'a ModelBabblingConfig,
+/// What one episode did: the module it chose (`None`: random motor babbling)
+/// and the commands it executed (1, or one per try and, for AMB, one more).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Episode {
+    /// The module chosen, an index of [`ModelBabblingRecord::modules`].
+    pub module: Option<usize>,
+    /// The goal (the module's values), when a module was chosen.
+    pub goal: Vec<f64>,
+    /// The commands executed, in order.
+    pub commands: Vec<Vec<f64>>,
+}
+
+/// A run of model babbling, one episode at a time (the page animates it);
+/// [`run`] runs it to its end.
+pub struct ModelBabbling<E> {
+    env: E,
+    config: ModelBabblingConfig,
     rng: Prng,
     walk: Prng,
     modules: Vec<Module>,
@@ -439,9 +453,10 @@ struct Run<'a, E> {
     part: Vec<f64>,
 }
 
-impl<'a, E: Environment> Run<'a, E> {
-    fn new(env: &'a E, config: &'a ModelBabblingConfig, seed: u64) -> Result<Self, Error> {
-        validate(config)?;
+impl<E: Environment> ModelBabbling<E> {
+    /// A run of `config` on `env` from `seed`; an error names the field to change.
+    pub fn new(env: E, config: ModelBabblingConfig, seed: u64) -> Result<Self, Error> {
+        validate(&config)?;
         let objects = env.modules();
         let s_bounds = env.sensory_bounds();
         let parts: Vec<SensoryModule> = match config.condition {
@@ -454,7 +469,7 @@ impl<'a, E: Environment> Run<'a, E> {
         };
         let modules: Vec<Module> = parts
             .iter()
-            .map(|p| Module::new(p, s_bounds, config))
+            .map(|p| Module::new(p, s_bounds, &config))
             .collect();
         let curriculum = match config.condition {
             Condition::FixedCurriculum => config
@@ -480,9 +495,9 @@ impl<'a, E: Environment> Run<'a, E> {
         };
         let mut names: Vec<String> = modules.iter().map(|m| m.name.clone()).collect();
         names.push("random".into());
-        Ok(Run {
+        let sensory_dim = env.sensory_dim();
+        Ok(ModelBabbling {
             env,
-            config,
             rng: crate::prng(seed),
             walk: crate::prng(seed ^ 0x7001_u64.rotate_right(16)),
             grids: objects
@@ -504,18 +519,62 @@ impl<'a, E: Environment> Run<'a, E> {
                 interests: Vec::new(),
                 modules: names,
             },
-            s: vec![0.0; env.sensory_dim()],
+            s: vec![0.0; sensory_dim],
             part: Vec::new(),
+            config,
         })
     }
 
-    fn finish(mut self) -> Result<ModelBabblingRecord, Error> {
-        while self.executed < self.config.iterations {
+    /// Runs episodes until the configured iterations are executed; the record.
+    pub fn finish(mut self) -> Result<ModelBabblingRecord, Error> {
+        while !self.done() {
             self.episode()?;
         }
-        self.checkpoint();
-        self.record.executed = self.executed;
-        Ok(self.record)
+        Ok(self.record())
+    }
+
+    /// `true` once the configured iterations are executed.
+    #[must_use]
+    pub fn done(&self) -> bool {
+        self.executed >= self.config.iterations
+    }
+
+    /// Commands executed so far.
+    #[must_use]
+    pub fn executed(&self) -> usize {
+        self.executed
+    }
+
+    /// The environment.
+    #[must_use]
+    pub fn env(&self) -> &E {
+        &self.env
+    }
+
+    /// The configuration.
+    #[must_use]
+    pub fn config(&self) -> &ModelBabblingConfig {
+        &self.config
+    }
+
+    /// Each module's interest now.
+    #[must_use]
+    pub fn interests(&self) -> Vec<f64> {
+        self.modules.iter().map(|m| m.progress.interest()).collect()
+    }
+
+    /// The record so far, with a checkpoint at the current execution.
+    #[must_use]
+    pub fn record(&self) -> ModelBabblingRecord {
+        let mut r = self.record.clone();
+        if r.checkpoints.last() != Some(&self.executed) {
+            r.checkpoints.push(self.executed);
+            r.coverage
+                .push(self.grids.iter().map(Grid::share).collect());
+            r.interests.push(self.interests());
+        }
+        r.executed = self.executed;
+        r
     }
 
     /// The window the next episode is counted in, opening windows as needed.
@@ -541,7 +600,7 @@ impl<'a, E: Environment> Run<'a, E> {
     }
 
     fn choose(&mut self) -> Option<usize> {
-        let c = self.config;
+        let c = &self.config;
         match c.condition {
             Condition::ActuatorRandom => None,
             Condition::SaggRandom => Some(0),
@@ -562,9 +621,15 @@ impl<'a, E: Environment> Run<'a, E> {
         }
     }
 
-    fn episode(&mut self) -> Result<(), Error> {
+    /// One episode (see the [module doc](self)).
+    pub fn episode(&mut self) -> Result<Episode, Error> {
         let w = self.window();
         let k = self.choose();
+        let mut done = Episode {
+            module: None,
+            goal: Vec::new(),
+            commands: Vec::new(),
+        };
         let babble = self.executed < self.config.bootstrap
             || self.rng.random::<f64>() < self.config.motor_babbling_share;
         let Some(k) = k.filter(|_| !babble) else {
@@ -577,7 +642,8 @@ impl<'a, E: Environment> Run<'a, E> {
             self.execute(&m)?;
             let last = self.modules.len();
             self.record.choices[w][last] += 1;
-            return Ok(());
+            done.commands.push(m);
+            return Ok(done);
         };
         self.record.choices[w][k] += 1;
         let goal: Vec<f64> = self.modules[k]
@@ -593,10 +659,12 @@ impl<'a, E: Environment> Run<'a, E> {
         for _ in 0..tries {
             let m = self.inverse(k, &goal, true);
             self.execute(&m)?;
+            done.commands.push(m);
         }
         if self.config.condition == Condition::ModularRiac {
             let m = self.inverse(k, &goal, false);
             self.execute(&m)?;
+            done.commands.push(m);
             if self.executed > self.config.bootstrap {
                 let mut part = core::mem::take(&mut self.part);
                 self.modules[k].gather(&self.s, &mut part);
@@ -604,7 +672,9 @@ impl<'a, E: Environment> Run<'a, E> {
                 self.part = part;
             }
         }
-        Ok(())
+        done.module = Some(k);
+        done.goal = goal;
+        Ok(done)
     }
 
     /// The command of module k's experience nearest to `goal`, with the

@@ -92,9 +92,9 @@ fn competence_is_the_distance_per_value_of_a_point() {
 fn a_run_is_a_function_of_its_seed_and_counts_every_command() {
     let env = tool_use(Distractors::Both);
     let c = config(Condition::ModularRiac, 3000);
-    let a = run(&env, &c, 1).unwrap();
-    assert_eq!(a, run(&env, &c, 1).unwrap());
-    assert_ne!(a.coverage, run(&env, &c, 2).unwrap().coverage);
+    let a = run(env.clone(), &c, 1).unwrap();
+    assert_eq!(a, run(env.clone(), &c, 1).unwrap());
+    assert_ne!(a.coverage, run(env.clone(), &c, 2).unwrap().coverage);
     assert_eq!(a.modules.len(), 16);
     assert_eq!(a.objects.len(), 15);
     // An episode with a goal executes 4 noisy commands and one without noise; random babbling one.
@@ -120,10 +120,10 @@ fn a_run_is_a_function_of_its_seed_and_counts_every_command() {
 #[test]
 fn each_condition_chooses_as_its_authors_define_it() {
     let env = tool_use(Distractors::None);
-    let r = run(&env, &config(Condition::ActuatorRandom, 500), 0).unwrap();
+    let r = run(env.clone(), &config(Condition::ActuatorRandom, 500), 0).unwrap();
     assert!(r.choices.iter().all(|w| w[..5].iter().all(|&n| n == 0)));
     assert_eq!(r.executed, 500);
-    let r = run(&env, &config(Condition::SaggRandom, 500), 0).unwrap();
+    let r = run(env.clone(), &config(Condition::SaggRandom, 500), 0).unwrap();
     assert_eq!(r.modules, ["s", "random"]);
     let goals: usize = r.choices.iter().map(|w| w[0]).sum();
     let random: usize = r.choices.iter().map(|w| w[1]).sum();
@@ -132,7 +132,7 @@ fn each_condition_chooses_as_its_authors_define_it() {
         record_every: 100,
         ..config(Condition::FixedCurriculum, 1000)
     };
-    let r = run(&env, &c, 0).unwrap();
+    let r = run(env.clone(), &c, 0).unwrap();
     // Hand, stick 1, toy 1, stick 2, toy 2: 200 executions each.
     let want = [0usize, 1, 3, 2, 4];
     for (w, counts) in r.choices.iter().enumerate().skip(1) {
@@ -143,7 +143,7 @@ fn each_condition_chooses_as_its_authors_define_it() {
         }
     }
     let e = run(
-        &env,
+        env,
         &ModelBabblingConfig {
             curriculum: ["hand", "cat"].map(String::from).to_vec(),
             ..config(Condition::FixedCurriculum, 100)
