@@ -20,6 +20,8 @@
 //! - **Summary**: per strategy and evaluation point, the mean and the sample
 //!   standard deviation (n − 1) over seeds of the mean control error and of the
 //!   coverage ([`summarise`], through [`mean_std`]).
+//! - **Paired differences**: a − b seed by seed over the seeds both have, the
+//!   mean with its 95 % t interval ([`paired`], [`Interval`]).
 //! - **Environment defaults**: the playground runs `nn` unless a model is
 //!   chosen ([`default_sm_model`]) and is evaluated per module ([`session`]).
 use alloc::vec::Vec;
@@ -33,10 +35,12 @@ use crate::eval::{
 use crate::explore::{Config, Explorer, Strategy};
 
 mod envs;
+mod paired;
 pub use envs::{
     Chosen, HEADLINE, apply_env_defaults, configure_env, default_reach_cells, default_sm_model,
     default_test_config, env_for, per_module, session, test_set,
 };
+pub use paired::{Interval, Verdict, paired, t975};
 
 /// The seed of a run's evaluator: `seed ^ 0xE7A1_0000_0000_0000`.
 #[must_use]
