@@ -94,10 +94,13 @@ test-e2e: setup-web dist
 
 test-web: test-wasm test-e2e
 
-# The study's statistics (the equivalence test) and the committed evidence behind the default.
+# The study's statistics (the equivalence test) and the committed evidence behind the default;
+# the tool-use study's rule, and the Arm-Tool-Toy environment computed again in plain Python.
 test-study:
 	PYTHONDONTWRITEBYTECODE=1 python3 -m unittest docs/curiosity/test_study.py
 	PYTHONDONTWRITEBYTECODE=1 python3 -m unittest docs/modules/test_study.py
+	PYTHONDONTWRITEBYTECODE=1 python3 -m unittest docs/tool-use/test_study.py
+	python3 tests/oracles/tool_use_oracle.py
 
 # `babble sweep` on a real one-node Slurm cluster on 127.0.0.1, started and stopped by
 # tests/slurm/run.sh (25–40 s after the release build; as root).
