@@ -2,8 +2,9 @@
 strategies in developmental robotics: a unified probabilistic framework") from Python.
 
 A thin layer over the Rust core: the environments (`Arm`, `VocalTract`, `Playground`), one run of
-the exploration loop (`Session`), the strategies over seeds (`compare`) and Gaussian
-mixtures (`babble.gmm`). Any object with `motor_bounds`, `sensory_bounds` and
+the exploration loop (`Session`), the strategies over seeds (`compare`), Gaussian
+mixtures (`babble.gmm`), and model babbling on the Arm-Tool-Toy environment of Forestier et
+al. (`ModelBabbling`, also `Session("tool-use", …)`). Any object with `motor_bounds`, `sensory_bounds` and
 `execute(m) -> s` is an environment (`babble.explauto` adapts Explauto's).
 See docs/python.md.
 """
@@ -12,20 +13,47 @@ from ._babble import (
     Arm,
     EnvironmentFailed,
     Playground,
-    Session,
+    ModelBabbling,
     VocalTract,
     compare,
     fields,
+    paired,
 )
+from ._babble import Session as _Session
 from . import explauto, gmm
+
+
+class Session(_Session):
+    """One run of the exploration loop (see `babble._babble.Session`).
+
+    `Session("tool-use", strategy, seed, iterations=…, distractors=…, config=…, **fields)`
+    is a run of model babbling on the Arm-Tool-Toy environment instead (a `ModelBabbling`,
+    the loop of Forestier et al. that `babble model-babbling` runs: docs/tool-use.md); it
+    counts executed commands (`iterations`), not updates.
+    """
+
+    def __new__(cls, env=None, strategy=None, seed=0, *args, **kwargs):
+        if isinstance(env, str) and env == "tool-use":
+            for key in ("updates", "eval_every"):
+                if args or key in kwargs:
+                    raise ValueError(
+                        f"`{key}`: the tool-use run counts executed commands, give iterations=N")
+            for key in ("test_samples", "test_bins", "test_goals", "test_seed", "trace"):
+                if key in kwargs:
+                    raise ValueError(f"`{key}` is not an option of the tool-use run (docs/tool-use.md)")
+            return ModelBabbling(strategy or "modular-riac", seed, **kwargs)
+        return super().__new__(cls, env, strategy, seed, *args, **kwargs)
+
 
 __all__ = [
     "Arm",
     "VocalTract",
     "Playground",
     "Session",
+    "ModelBabbling",
     "compare",
     "fields",
+    "paired",
     "gmm",
     "explauto",
     "EnvironmentFailed",

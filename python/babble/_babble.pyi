@@ -2,7 +2,7 @@
 # by `python -m mypy.stubtest babble` (python/tests/test_stubs.py).
 from typing import Any, Optional, Sequence, Union, final
 
-from typing_extensions import Self, TypeAlias
+from typing_extensions import Self, TypeAlias, disjoint_base
 
 import numpy as np
 import numpy.typing as npt
@@ -10,7 +10,7 @@ import numpy.typing as npt
 _ArrayLike: TypeAlias = npt.ArrayLike
 _FloatArray: TypeAlias = npt.NDArray[np.float64]
 
-__all__ = ["Arm", "VocalTract", "Playground", "Session", "Gmm", "fit_em", "compare", "fields", "EnvironmentFailed", "STRATEGIES"]
+__all__ = ["Arm", "VocalTract", "Playground", "Session", "ModelBabbling", "Gmm", "fit_em", "compare", "fields", "paired", "EnvironmentFailed", "STRATEGIES"]
 
 STRATEGIES: list[str]
 
@@ -81,7 +81,7 @@ class Playground:
     @property
     def toy_y(self) -> float: ...
 
-@final
+@disjoint_base
 class Session:
     def __new__(
         cls,
@@ -131,6 +131,35 @@ class Session:
     def updates(self) -> int: ...
     @property
     def planned(self) -> int: ...
+    @property
+    def is_finished(self) -> bool: ...
+
+@final
+class ModelBabbling:
+    def __new__(
+        cls,
+        strategy: str = "modular-riac",
+        seed: int = 0,
+        iterations: Optional[int] = None,
+        distractors: str = "both",
+        config: Optional[dict[str, Any]] = None,
+        **fields: Any,
+    ) -> Self: ...
+    def run(self, iterations: Optional[int] = None) -> None: ...
+    def episode(self) -> dict[str, Any]: ...
+    def record(self) -> dict[str, Any]: ...
+    def interests(self) -> dict[str, float]: ...
+    def modules(self) -> dict[str, Any]: ...
+    def module_curves(self) -> dict[str, Any]: ...
+    def config(self) -> dict[str, Any]: ...
+    @property
+    def distractors(self) -> str: ...
+    @property
+    def strategy(self) -> str: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def executed(self) -> int: ...
     @property
     def is_finished(self) -> bool: ...
 
@@ -191,3 +220,5 @@ def compare(
     **fields: Any,
 ) -> dict[str, Any]: ...
 def fields() -> list[dict[str, Any]]: ...
+
+def paired(a: dict[int, float], b: dict[int, float]) -> dict[str, Any]: ...

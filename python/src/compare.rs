@@ -251,3 +251,35 @@ pub fn fields<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
     }
     Ok(out)
 }
+
+/// The paired difference `a − b` over the seeds both have (`babble::experiment::paired`):
+/// `a` and `b` map seeds to values; the mean, the sample standard deviation, the
+/// half-width of the 95 % t interval, its ends, the number of seeds and the verdict
+/// (`"below"`, `"above"`, `"includes 0"` or `"too few"`).
+#[pyfunction]
+pub fn paired<'py>(
+    py: Python<'py>,
+    a: std::collections::BTreeMap<u64, f64>,
+    b: std::collections::BTreeMap<u64, f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let a: Vec<(u64, f64)> = a.into_iter().collect();
+    let b: Vec<(u64, f64)> = b.into_iter().collect();
+    let r = babble::experiment::paired(&a, &b);
+    let d = PyDict::new(py);
+    d.set_item("n", r.n)?;
+    d.set_item("mean", r.mean)?;
+    d.set_item("sd", r.sd)?;
+    d.set_item("half", r.half)?;
+    d.set_item("low", r.low())?;
+    d.set_item("high", r.high())?;
+    d.set_item(
+        "verdict",
+        match r.verdict() {
+            babble::experiment::Verdict::TooFew => "too few",
+            babble::experiment::Verdict::Below => "below",
+            babble::experiment::Verdict::Above => "above",
+            babble::experiment::Verdict::Includes => "includes 0",
+        },
+    )?;
+    Ok(d)
+}

@@ -5,6 +5,7 @@
 //!
 //! - [`env`]: `Arm`, `VocalTract`, `Playground` and the adapter of a Python-defined environment;
 //! - [`session`]: `Session` (one `babble::experiment::Session`);
+//! - [`model_babbling`]: `ModelBabbling` (Forestier et al.'s loop on the Arm-Tool-Toy environment);
 //! - [`compare`]: `compare` (`babble compare`'s record) and `fields` (the core's table);
 //! - [`gmm`]: `Gmm` and `fit_em`;
 //! - [`convert`]: arrays, configurations from dictionaries, errors.
@@ -14,6 +15,7 @@ mod compare;
 mod convert;
 mod env;
 mod gmm;
+mod model_babbling;
 mod session;
 
 pyo3::create_exception!(
@@ -29,10 +31,12 @@ fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::PyVocalTract>()?;
     m.add_class::<env::PyPlayground>()?;
     m.add_class::<session::PySession>()?;
+    m.add_class::<model_babbling::PyModelBabbling>()?;
     m.add_class::<gmm::PyGmm>()?;
     m.add_function(wrap_pyfunction!(gmm::fit_em, m)?)?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_function(wrap_pyfunction!(compare::fields, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::paired, m)?)?;
     m.add("EnvironmentFailed", m.py().get_type::<EnvironmentFailed>())?;
     m.add(
         "STRATEGIES",

@@ -64,7 +64,7 @@ impl Trace {
 
 /// One run of the exploration loop (Algorithm 1), evaluated on the paper's
 /// test set along its schedule: `babble::experiment::Session`.
-#[pyclass(name = "Session", module = "babble")]
+#[pyclass(name = "Session", module = "babble", subclass)]
 pub struct PySession {
     /// The session (a mutex only so that the class is `Sync`: the methods that
     /// step take `&mut self` and reach it without locking, through `get_mut`).

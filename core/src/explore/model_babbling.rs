@@ -557,6 +557,19 @@ impl<E: Environment> ModelBabbling<E> {
         &self.config
     }
 
+    /// The modules' names, then `random` (random motor babbling): what
+    /// [`Episode::module`] indexes.
+    #[must_use]
+    pub fn modules(&self) -> &[String] {
+        &self.record.modules
+    }
+
+    /// The run's seed.
+    #[must_use]
+    pub fn seed(&self) -> u64 {
+        self.record.seed
+    }
+
     /// Each module's interest now.
     #[must_use]
     pub fn interests(&self) -> Vec<f64> {
