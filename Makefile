@@ -67,6 +67,7 @@ dist: setup-web wasm
 check-static: setup-rust
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
+	cargo clippy -p babble --all-targets --features measure -- -D warnings
 	cargo clippy -p babble-web --target wasm32-unknown-unknown --all-targets -- -D warnings
 	cargo build -p babble --no-default-features --target wasm32-unknown-unknown
 	cargo build -p babble --no-default-features --target x86_64-unknown-none

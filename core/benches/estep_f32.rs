@@ -17,9 +17,9 @@
 //! E-step's log-densities".
 //!
 //! ```text
-//! cargo bench -p babble --bench estep_f32            # 3 alternating rounds
-//! cargo bench -p babble --bench estep_f32 -- 2       # 2 rounds
-//! cargo bench -p babble --bench estep_f32 -- 2 sweep # d = 1–10, 2 rounds
+//! cargo bench -p babble --features measure --bench estep_f32            # 3 alternating rounds
+//! cargo bench -p babble --features measure --bench estep_f32 -- 2       # 2 rounds
+//! cargo bench -p babble --features measure --bench estep_f32 -- 2 sweep # d = 1–10, 2 rounds
 //! ```
 //! Also runs in wasm (`wasm32-wasip1`, `simd128`) under Node (`wasi-run.mjs`): see docs/benchmarks.md.
 use std::hint::black_box;

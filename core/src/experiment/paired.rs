@@ -25,7 +25,8 @@ pub fn t975(df: usize) -> f64 {
         _ => {
             let z = 1.959_963_984_540_054_f64;
             let v = df as f64;
-            let (z3, z5, z7) = (z * z * z, z.powi(5), z.powi(7));
+            let z2 = z * z;
+            let (z3, z5, z7) = (z2 * z, z2 * z2 * z, z2 * z2 * z2 * z);
             z + (z3 + z) / (4.0 * v)
                 + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * v * v)
                 + (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * v * v * v)

@@ -40,7 +40,8 @@ mod em;
 mod kernel;
 mod kmeans;
 pub(crate) mod linalg;
-// For `core/benches/estep_f32.rs` only: not part of the API.
+// For `core/benches/estep_f32.rs` only (the `measure` feature): not part of the API.
+#[cfg(feature = "measure")]
 #[doc(hidden)]
 pub mod measure;
 mod mixture;

@@ -20,7 +20,9 @@ use alloc::vec::Vec;
 
 use super::exp::exp_nonpos;
 use super::lanes::F2;
-use super::points::{Real, log_density_points};
+#[cfg(any(test, feature = "measure"))]
+use super::points::Real;
+use super::points::log_density_points;
 use crate::gmm::linalg::Factor;
 
 /// Points per block in the E-step (the block's `d × B` scratch stays in L1).
@@ -353,6 +355,7 @@ pub(super) fn log_density_fixed(
 /// [`log_density_const`] for every `d ≤ 10` (two lanes; the default kernel
 /// before the loop over points, kept for the measurement and the tests);
 /// `false` for larger `d`.
+#[cfg(any(test, feature = "measure"))]
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(super) fn log_density_lanes(
@@ -378,6 +381,7 @@ pub(super) fn log_density_lanes(
 }
 
 /// [`log_density_points`] in `T` for every `d ≤ 10`; `false` for larger `d`.
+#[cfg(any(test, feature = "measure"))]
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(super) fn log_density_points_any<T: Real>(

@@ -16,12 +16,13 @@
 //! wasm `simd128`. The module reads a mixture
 //! through [`Params`] and uses only `linalg.rs`, so nothing here depends on
 //! the modules that call it. (`estep_f32.rs` is a measurement with `f32`
-//! lanes, on no default path: see its header.)
+//! lanes, built only with the `measure` feature: see its header.)
 
 use alloc::vec;
 use alloc::vec::Vec;
 
 mod estep;
+#[cfg(feature = "measure")]
 mod estep_f32;
 mod exp;
 mod gmr;
@@ -29,8 +30,12 @@ mod lanes;
 mod points;
 mod stats;
 
-pub(crate) use estep::{Estep, Params, run_body};
+#[cfg(feature = "measure")]
+pub(crate) use estep::run_body;
+pub(crate) use estep::{Estep, Params};
+#[cfg(feature = "measure")]
 pub(crate) use estep_f32::run as run_measured;
+#[cfg(feature = "measure")]
 pub(crate) use estep_f32::{Pass, Src};
 pub(crate) use exp::exp_nonpos;
 pub(crate) use gmr::{Gmr, GmrScratch, predict_rows};
