@@ -63,14 +63,15 @@ def paired(a, b, f):
     return [f(rb[s]) - f(ra[s]) for s in seeds]
 
 
-def shares(run, names, windows=10, goals_only=True):
-    """The share of the episodes of the first `windows` windows (of 1,000 executions) that
-    chose one of `names`: among the episodes with a goal, or among every episode."""
+def shares(run, names, windows=10, goals_only=True, first=0):
+    """The share of the episodes of windows `first` … `windows` − 1 (of 1,000 executions
+    each; the first ten by default) that chose one of `names`: among the episodes with a
+    goal, or among every episode."""
     mods = run["modules"]
     pick = [mods.index(n) for n in names]
     rand = mods.index("random")
     num = den = 0
-    for w in run["choices"][:windows]:
+    for w in run["choices"][first:windows]:
         num += sum(w[k] for k in pick)
         den += sum(w) - (w[rand] if goals_only else 0)
     return num / den if den else 0.0
@@ -117,6 +118,13 @@ def figures():
           "static": interval(static), "static_target": floor_st,
           "cat+dog_all_episodes": interval([shares(r, DISTRACTORS, goals_only=False)
                                             for r in amb["runs"]])}
+    # Not in the rule (added after its runs, reported as such): the shares from 10,000 on.
+    r3["cat+dog_after_10k"] = interval([shares(r, DISTRACTORS, first=10, windows=None)
+                                        for r in amb["runs"]])
+    r3["static_after_10k"] = interval([shares(r, statics(r), first=10, windows=None)
+                                       for r in amb["runs"]])
+    r3["cat+dog_by_window"] = [mean([shares(r, DISTRACTORS, first=w, windows=w + 1)
+                                     for r in amb["runs"]]) for w in range(10)]
     out["rules"]["3"] = {"figures": r3,
                          "holds": r3["cat+dog"][0] <= floor_cd and r3["static"][0] <= floor_st}
     # The tables: every object's exploration per condition, means over the seeds.
@@ -136,6 +144,18 @@ def figures():
     out["shares"]["AMB first 10k"] = {m: mean([shares(r, [m]) for r in amb["runs"]])
                                       for m in mods if m != "random"}
     out["seeds"] = len(amb["runs"])
+    # Without distractors (the same seeds): does AMB explore the toys more when nothing
+    # distracts it? (with − without, per seed, at 100,000).
+    if os.path.exists(os.path.join(RUNS, "amb-none-20.json")):
+        none = {"AMB": load("amb-none-20")}
+        if os.path.exists(os.path.join(RUNS, "rmb-none-20.json")):
+            none["RMB"] = load("rmb-none-20")
+        with_ = {"AMB": amb, "RMB": rmb}
+        out["distractors"] = {
+            name: {o: {"none": mean([coverage(r, o) for r in rec["runs"]]),
+                       "both-none": interval(paired(rec, with_[name], lambda r: coverage(r, o)))}
+                   for o in ["stick-1", "stick-2"] + TOYS}
+            for name, rec in none.items()}
     return out
 
 
@@ -157,6 +177,13 @@ def report(out):
     lines.append(f"| 3 | AMB's goals on the 8 static objects, first 10,000 (target ≤ {f3['static_target']:.3f}) "
                  f"| {f3['static'][0]:.3f} [{f3['static'][1]:.3f}, {f3['static'][2]:.3f}] "
                  f"| {'yes' if f3['static'][0] <= f3['static_target'] else 'no'} |")
+    lines.append("")
+    lines.append("Not in the rule (read after the runs): AMB's goals from 10,000 executions to the end: "
+                 f"the cat and the dog {f3['cat+dog_after_10k'][0]:.3f} [{f3['cat+dog_after_10k'][1]:.3f}, "
+                 f"{f3['cat+dog_after_10k'][2]:.3f}], the static objects {f3['static_after_10k'][0]:.3f} "
+                 f"[{f3['static_after_10k'][1]:.3f}, {f3['static_after_10k'][2]:.3f}]; the cat's and the "
+                 "dog's share per 1,000 executions over the first 10,000: "
+                 + ", ".join(f"{x:.3f}" for x in f3["cat+dog_by_window"]) + ".")
     for at, row in out["coverage"].items():
         lines.append("")
         lines.append(f"Exploration at {int(at):,} executions (share of grid cells, mean over the seeds):")
@@ -169,6 +196,10 @@ def report(out):
     lines.append("")
     lines.append("Seeds on which a toy moved at all (of " + str(out["seeds"]) + "): " + "; ".join(
         f"{n} {v['toy-1']}/{v['toy-2']}" for n, v in out["toy_seeds"].items()))
+    for name, objs in out.get("distractors", {}).items():
+        lines.append("")
+        lines.append(f"{name} without distractors (`none`, seeds 20–39) at 100,000: " + "; ".join(
+            f"{o} {v['none']:.4f}, with − without {fmt(*v['both-none'])}" for o, v in objs.items()))
     lines.append("")
     lines.append("AMB's goal episodes per module, first 10,000 executions (mean share): " + ", ".join(
         f"{m} {s:.3f}" for m, s in out["shares"]["AMB first 10k"].items()))

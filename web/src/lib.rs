@@ -73,7 +73,7 @@ fn make_env(name: &str, config: &babble::explore::Config) -> Result<AnyEnv, JsEr
 }
 
 /// The evaluation period of the page's learning curve when none is given (as `babble run`'s).
-const DEFAULT_EVAL_EVERY: usize = 10;
+const DEFAULT_EVAL_EVERY: usize = babble::experiment::Schedule::PAPER.every;
 
 /// The reachable set and the paper's test goals of an environment depend on
 /// nothing but the environment (a fixed seed, see `ReachableConfig`), and take

@@ -31,10 +31,10 @@ pub struct CompareSpec {
     #[arg(long, default_value_t = 0)]
     pub first_seed: u64,
     /// Sensorimotor updates per run (the paper: 500)
-    #[arg(long, default_value_t = 500)]
+    #[arg(long, default_value_t = Schedule::PAPER.updates)]
     pub updates: usize,
     /// Evaluate every E updates (and after the first and the last)
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = Schedule::PAPER.every)]
     pub eval_every: usize,
     /// Comma-separated subset of strategies [default: all four]. With --config, each
     /// strategy listed (or each of the four) replaces the file's strategy and the file gives

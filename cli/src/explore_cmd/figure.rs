@@ -1,6 +1,7 @@
 //! `babble figure reachable|interest|model`: Figs. 1, 2 and 5 of the paper as SVG.
 use babble::env::{AnyEnv, Environment};
 use babble::eval::{Fig2Panel, GoalWindow, Grid, Reachable, ReachableConfig, ellipses};
+use babble::experiment::Schedule;
 use babble::explore::{Config, Explorer, Strategy};
 use clap::{Args, ValueEnum};
 
@@ -252,10 +253,11 @@ fn interest(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
 }
 
 fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
-    let updates = args.updates.unwrap_or(500);
+    let updates = args.updates.unwrap_or(Schedule::PAPER.updates);
     let (xr, yr) = sensory_box(&env);
     let md = env.motor_dim();
-    let bar = progress((4 * updates) as u64, "4 strategies");
+    let n = Strategy::ALL.len();
+    let bar = progress((n * updates) as u64, &format!("{n} strategies"));
     for s in Strategy::ALL {
         let config = args.model.config(s, updates)?;
         babble::experiment::configure_env(env.clone(), &config).map_err(CliError::config)?;

@@ -1,4 +1,5 @@
 //! `babble run`: one simulation, its learning curve as JSON.
+use babble::experiment::Schedule;
 use babble::explore::Strategy;
 use clap::Args;
 
@@ -20,10 +21,10 @@ pub struct RunArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Sensorimotor updates to run (the paper: 500)
-    #[arg(long, default_value_t = 500)]
+    #[arg(long, default_value_t = Schedule::PAPER.updates)]
     pub updates: usize,
     /// Evaluate every E updates (and after the first and the last)
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = Schedule::PAPER.every)]
     pub eval_every: usize,
     /// Output JSON file (`-` = stdout)
     #[arg(long, default_value = "-")]
@@ -61,7 +62,8 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
             CliError::arg(
                 "--strategy",
                 format!(
-                    "is required ({why}): give actuator-random, actuator-riac, sagg-random, sagg-riac, modular-random or modular-riac"
+                    "is required ({why}): give one of {}",
+                    Strategy::NAMES.join(", ")
                 ),
             )
         })?;

@@ -101,6 +101,13 @@ pub struct Schedule {
 }
 
 impl Schedule {
+    /// The paper's run (Section V: 500 sensorimotor updates) evaluated every 10
+    /// updates, Fig. 4's points: every front end's default.
+    pub const PAPER: Schedule = Schedule {
+        updates: 500,
+        every: 10,
+    };
+
     /// A schedule of `updates` updates evaluated every `every`; both must be ≥ 1.
     pub fn new(updates: usize, every: usize) -> Result<Self, Error> {
         if updates == 0 {
