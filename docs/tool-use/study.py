@@ -109,6 +109,15 @@ def figures():
         r2[toy] = {"rmb-amb": d, "rmb_mean": rmb_mean}
         ok2 = ok2 and d[2] < MARGIN * rmb_mean
     out["rules"]["2"] = {"figures": r2, "holds": ok2}
+    # Beyond the rule: the same differences on the tools.
+    out["tools"] = {}
+    for stick in ["stick-1", "stick-2"]:
+        out["tools"][f"frgb-amb-{stick}@20000"] = interval(paired(amb, frgb, lambda r: coverage(r, stick, 20000)))
+        out["tools"][f"rmb-amb-{stick}@100000"] = interval(paired(amb, rmb, lambda r: coverage(r, stick)))
+        out["tools"][f"fc-amb-{stick}@100000"] = interval(paired(amb, fc, lambda r: coverage(r, stick)))
+        out["tools"][f"motor-amb-{stick}@100000"] = interval(paired(amb, motor, lambda r: coverage(r, stick)))
+    for toy in TOYS:
+        out["tools"][f"fc-amb-{toy}@100000"] = interval(paired(amb, fc, lambda r: coverage(r, toy)))
     # Rule 3: AMB's goal episodes in the first 10,000 executions.
     cat_dog = [shares(r, DISTRACTORS) for r in amb["runs"]]
     static = [shares(r, statics(r)) for r in amb["runs"]]
@@ -156,6 +165,17 @@ def figures():
                        "both-none": interval(paired(rec, with_[name], lambda r: coverage(r, o)))}
                    for o in ["stick-1", "stick-2"] + TOYS}
             for name, rec in none.items()}
+        if "RMB" in none:
+            out["none_rmb_amb"] = {o: interval(paired(none["AMB"], none["RMB"], lambda r: coverage(r, o)))
+                                   for o in ["stick-1", "stick-2"] + TOYS}
+            # What the distractors cost AMB minus what they cost RMB, per seed (not in the rule).
+            def cost(both, without, o):
+                b, w = by_seed(both), by_seed(without)
+                return {s: coverage(b[s], o) - coverage(w[s], o) for s in b if s in w}
+            out["distractor_cost"] = {}
+            for o in ["stick-1", "stick-2"] + TOYS:
+                ca, cr = cost(amb, none["AMB"], o), cost(rmb, none["RMB"], o)
+                out["distractor_cost"][o] = interval([ca[s] - cr[s] for s in sorted(ca) if s in cr])
     return out
 
 
@@ -166,10 +186,10 @@ def report(out):
     lines.append("| rule | difference | mean [95 % interval] | holds |")
     lines.append("|---|---|---|---|")
     for k, v in r["1"]["figures"].items():
-        lines.append(f"| 1 | {k} | {fmt(*v)} | {'yes' if v[2] < 0 else 'no'} |")
+        lines.append(f"| 1 | {k} | {fmt(*v, digits=5)} | {'yes' if v[2] < 0 else 'no'} |")
     for toy, v in r["2"]["figures"].items():
         lines.append(f"| 2 | RMB − AMB, {toy} @100000 (5 % of RMB: {MARGIN * v['rmb_mean']:.5f}) "
-                     f"| {fmt(*v['rmb-amb'])} | {'yes' if v['rmb-amb'][2] < MARGIN * v['rmb_mean'] else 'no'} |")
+                     f"| {fmt(*v['rmb-amb'], digits=5)} | {'yes' if v['rmb-amb'][2] < MARGIN * v['rmb_mean'] else 'no'} |")
     f3 = r["3"]["figures"]
     lines.append(f"| 3 | AMB's goals on the cat and the dog, first 10,000 (target ≤ {f3['cat+dog_target']:.3f}) "
                  f"| {f3['cat+dog'][0]:.3f} [{f3['cat+dog'][1]:.3f}, {f3['cat+dog'][2]:.3f}] "
@@ -177,6 +197,9 @@ def report(out):
     lines.append(f"| 3 | AMB's goals on the 8 static objects, first 10,000 (target ≤ {f3['static_target']:.3f}) "
                  f"| {f3['static'][0]:.3f} [{f3['static'][1]:.3f}, {f3['static'][2]:.3f}] "
                  f"| {'yes' if f3['static'][0] <= f3['static_target'] else 'no'} |")
+    lines.append("")
+    lines.append("Beyond the rule, the same paired differences on the tools (and FC on the toys): " + "; ".join(
+        f"{k} {fmt(*v)}" for k, v in out["tools"].items()) + ".")
     lines.append("")
     lines.append("Not in the rule (read after the runs): AMB's goals from 10,000 executions to the end: "
                  f"the cat and the dog {f3['cat+dog_after_10k'][0]:.3f} [{f3['cat+dog_after_10k'][1]:.3f}, "
@@ -200,6 +223,15 @@ def report(out):
         lines.append("")
         lines.append(f"{name} without distractors (`none`, seeds 20–39) at 100,000: " + "; ".join(
             f"{o} {v['none']:.4f}, with − without {fmt(*v['both-none'])}" for o, v in objs.items()))
+    if "none_rmb_amb" in out:
+        lines.append("")
+        lines.append("Without distractors, RMB − AMB at 100,000: " + "; ".join(
+            f"{o} {fmt(*v)}" for o, v in out["none_rmb_amb"].items()))
+    if "distractor_cost" in out:
+        lines.append("")
+        lines.append("What the distractors cost AMB minus what they cost RMB ((AMB both − none) − (RMB both − none), "
+                     "per seed, at 100,000; above 0: AMB loses less): " + "; ".join(
+                         f"{o} {fmt(*v)}" for o, v in out["distractor_cost"].items()))
     lines.append("")
     lines.append("AMB's goal episodes per module, first 10,000 executions (mean share): " + ", ".join(
         f"{m} {s:.3f}" for m, s in out["shares"]["AMB first 10k"].items()))
