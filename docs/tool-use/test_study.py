@@ -53,3 +53,34 @@ class StudyRule(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TheDocsSayWhatTheRunsGive(unittest.TestCase):
+    """docs/tool-use.md's figures are study.py's on the committed runs."""
+
+    def setUp(self):
+        if not os.path.exists(os.path.join(study.RUNS, "amb-both-20.json")):
+            self.skipTest("the committed runs are missing")
+        self.out = study.figures()
+        with open(os.path.join(study.HERE, "..", "tool-use.md")) as f:
+            self.doc = f.read().replace("−", "-")
+
+    def says(self, text):
+        self.assertIn(text, self.doc)
+
+    def test_the_rules_table(self):
+        r = self.out["rules"]
+        for v in r["1"]["figures"].values():
+            self.says(study.fmt(*v, digits=5))
+        for v in r["2"]["figures"].values():
+            self.says(study.fmt(*v["rmb-amb"], digits=5))
+        f3 = r["3"]["figures"]
+        for k in ("cat+dog", "static", "cat+dog_after_10k"):
+            m, lo, hi = f3[k]
+            self.says(f"{m:.3f} [{lo:.3f}, {hi:.3f}]")
+
+    def test_the_exploration_table(self):
+        for at in ("20000", "100000"):
+            for name, cov in self.out["coverage"][at].items():
+                row = " | ".join(f"{cov[o]:.4f}" for o in ["hand", "stick-1", "stick-2", "toy-1", "toy-2"])
+                self.says(f"| {name} | {int(at):,} | {row} |")
