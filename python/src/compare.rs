@@ -2,7 +2,7 @@
 //! `fields`, the core's table of configuration fields.
 use babble::env::AnyEnv;
 use babble::eval::ReachableConfig;
-use babble::experiment::{Schedule, Session, default_test_config, session, summarise, test_set};
+use babble::experiment::{Schedule, Session, TestSets, default_test_config, summarise};
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -133,7 +133,8 @@ pub fn compare<'py>(
         .flat_map(|&s| (0..seeds).map(move |k| (s, first_seed + k)))
         .collect();
     let (records, summary) = py.detach(|| -> PyResult<(Vec<Value>, Value)> {
-        let (reachable, goals) = test_set(&e, &test).map_err(test_error)?;
+        // Made once: every run of the comparison shares them.
+        let tests = TestSets::new(&e, &test).map_err(test_error)?;
         let next = std::sync::atomic::AtomicUsize::new(0);
         let results: Vec<Result<(usize, Session<AnyEnv>), babble::Error>> =
             std::thread::scope(|sc| {
@@ -151,16 +152,9 @@ pub fn compare<'py>(
                                     .find(|(s, _)| *s == strategy)
                                     .map(|(_, c)| c.clone())
                                     .expect("a configuration per strategy");
-                                let r = session(
-                                    e.clone(),
-                                    c,
-                                    seed,
-                                    &reachable,
-                                    &goals,
-                                    &test,
-                                    schedule,
-                                )
-                                .and_then(|mut s| s.run().map(|()| (j, s)));
+                                let r = tests
+                                    .session(e.clone(), c, seed, schedule)
+                                    .and_then(|mut s| s.run().map(|()| (j, s)));
                                 out.push(r);
                             }
                             out
@@ -187,7 +181,7 @@ pub fn compare<'py>(
             .map_err(|e| bad(e.to_string()))?;
         let records = sessions
             .iter()
-            .map(|s| run_record(name, s, &test, &goals.goals))
+            .map(|s| run_record(name, s, &test, &tests.test().goals))
             .collect::<PyResult<Vec<_>>>()?;
         Ok((records, summary))
     })?;

@@ -358,8 +358,9 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
     }
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     let env = env_name.make_for(spec.joints, &configs[0].1)?;
-    let (reachable, test) = spec.test.build(&env)?;
-    let test_config = spec.test.config(&env);
+    // Made once: every run of the comparison shares them.
+    let tests = spec.test.build(&env)?;
+    let test_config = tests.config().clone();
     let strategies: Vec<Strategy> = configs.iter().map(|(s, _)| *s).collect();
     let pairs: Vec<(Strategy, u64)> = strategies
         .iter()
@@ -406,7 +407,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
                     .map(|(_, c)| c.clone())
                     .expect("a configuration per strategy"),
                 test: test_config.clone(),
-                test_goals: test.goals.clone(),
+                test_goals: tests.test().goals.clone(),
                 ..file.run.clone()
             };
             if let Some(d) =
@@ -465,9 +466,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
             config,
             seed,
             schedule,
-            &reachable,
-            &test,
-            &test_config,
+            &tests,
             |_| bar.inc(1),
             None,
         )?;

@@ -3,7 +3,8 @@
 //! `--config FILE`) and the test set.
 use babble::Error;
 use babble::env::AnyEnv;
-use babble::eval::{Reachable, ReachableConfig, TestSet};
+use babble::eval::ReachableConfig;
+use babble::experiment::TestSets;
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use clap::{ArgMatches, Args, FromArgMatches, ValueEnum};
 use serde::{Deserialize, Serialize};
@@ -331,10 +332,10 @@ impl TestArgs {
         }
     }
 
-    /// The reachable set and the test goals for `env`.
-    pub fn build(&self, env: &AnyEnv) -> Result<(Reachable, TestSet), CliError> {
+    /// The test sets for `env`, made once for a run or a comparison.
+    pub fn build(&self, env: &AnyEnv) -> Result<TestSets, CliError> {
         let c = self.config(env);
-        babble::experiment::test_set(env, &c).map_err(|e| match e {
+        TestSets::new(env, &c).map_err(|e| match e {
             Error::InvalidParameter { field, message } => CliError::Usage(format!(
                 "--test-{}: {message}",
                 field.replace('_', "-").replace("n-goals", "goals")

@@ -2,8 +2,8 @@
 //! curve, counters, goals and modules, and an optional trace of every iteration.
 use babble::Error;
 use babble::env::AnyEnv;
-use babble::eval::{ModuleCurves, Reachable, ReachableConfig, TestSet};
-use babble::experiment::{Curve, GoalStats, Schedule};
+use babble::eval::{ModuleCurves, ReachableConfig};
+use babble::experiment::{Curve, GoalStats, Schedule, TestSets};
 use babble::explore::{Config, Counters, ModuleShares, Step, Strategy};
 use serde::{Deserialize, Serialize};
 
@@ -56,22 +56,13 @@ pub fn simulate(
     config: Config,
     seed: u64,
     schedule: Schedule,
-    reachable: &Reachable,
-    test: &TestSet,
-    test_config: &ReachableConfig,
+    tests: &TestSets,
     mut tick: impl FnMut(usize),
     mut trace: Option<&mut dyn std::io::Write>,
 ) -> Result<RunRecord, CliError> {
-    let mut run = babble::experiment::session(
-        env,
-        config.clone(),
-        seed,
-        reachable,
-        test,
-        test_config,
-        schedule,
-    )
-    .map_err(CliError::config)?;
+    let mut run = tests
+        .session(env, config.clone(), seed, schedule)
+        .map_err(CliError::config)?;
     let failed = |e: Error| CliError::failed(format!("{} seed {seed}: {e}", config.strategy));
     while !run.is_finished() {
         match trace.as_mut() {
@@ -107,8 +98,8 @@ pub fn simulate(
         modules: super::modules::shares(&run),
         module_curves: super::modules::curves(&run),
         config,
-        test: test_config.clone(),
-        test_goals: test.goals.clone(),
+        test: tests.config().clone(),
+        test_goals: tests.test().goals.clone(),
     })
 }
 

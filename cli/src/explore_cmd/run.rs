@@ -73,8 +73,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     super::modules::env_defaults(env_name, &args.model, file.as_ref(), &mut config)?;
     let env = env_name.make_for(None, &config)?;
     let start = std::time::Instant::now();
-    let (reachable, test) = args.test.build(&env)?;
-    let test_config = args.test.config(&env);
+    let tests = args.test.build(&env)?;
     let bar = progress(args.updates as u64, strategy.name());
     // The trace goes to a temporary file renamed when the run is done, so the
     // file named by --trace is never a part of a trace.
@@ -91,9 +90,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         config,
         args.seed,
         schedule,
-        &reachable,
-        &test,
-        &test_config,
+        &tests,
         |u| bar.set_position(u as u64),
         trace.as_mut().map(|w| w as &mut dyn std::io::Write),
     )?;

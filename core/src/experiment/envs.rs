@@ -3,9 +3,11 @@
 //! environment's default sensorimotor model, and for an environment of several
 //! modules (the playground, `docs/modules.md`) the test sets and the session
 //! evaluated per module.
+use alloc::vec::Vec;
+
 use crate::Error;
 use crate::env::{AnyEnv, Environment, Playground};
-use crate::eval::{Reachable, ReachableConfig, TestSet, module_test_sets};
+use crate::eval::{ModuleTest, Reachable, ReachableConfig, TestSet, module_test_sets};
 use crate::explore::{Config, SmModelKind, Strategy};
 
 use super::{Schedule, Session};
@@ -201,10 +203,92 @@ pub fn test_set<E: Environment>(
     Ok((t.reachable, t.test))
 }
 
+/// The test sets a run is measured on, made once from the environment and the
+/// test-set configuration and shared by every run that has both (a comparison's
+/// runs): all of S for the paper's environments, every controllable module's for an
+/// environment of several modules (whose headline module's set is [`TestSets::test`]).
+/// Making them takes `test_config.samples` executions per set (2 × 100,000 on the
+/// playground; 2 × 2,000,000 for its hard toy's study).
+#[derive(Debug, Clone)]
+pub struct TestSets {
+    reachable: Reachable,
+    test: TestSet,
+    modules: Option<Vec<ModuleTest>>,
+    config: ReachableConfig,
+}
+
+impl TestSets {
+    /// The test sets of `env` for `test_config`.
+    pub fn new<E: Environment>(env: &E, test_config: &ReachableConfig) -> Result<Self, Error> {
+        if !per_module(env) {
+            let (reachable, test) = Reachable::paper_test_set(env, test_config)?;
+            return Ok(TestSets {
+                reachable,
+                test,
+                modules: None,
+                config: test_config.clone(),
+            });
+        }
+        let modules = module_test_sets(env, test_config)?;
+        let h = modules
+            .iter()
+            .find(|t| t.name == HEADLINE)
+            .ok_or_else(|| Error::param("env", "the environment has no `toy` module"))?;
+        Ok(TestSets {
+            reachable: h.reachable.clone(),
+            test: h.test.clone(),
+            config: test_config.clone(),
+            modules: Some(modules),
+        })
+    }
+
+    /// The reachable set of the run's curve (the headline module's, per module).
+    #[must_use]
+    pub fn reachable(&self) -> &Reachable {
+        &self.reachable
+    }
+
+    /// The test goals of the run's curve (the headline module's, per module).
+    #[must_use]
+    pub fn test(&self) -> &TestSet {
+        &self.test
+    }
+
+    /// The configuration they were made with.
+    #[must_use]
+    pub fn config(&self) -> &ReachableConfig {
+        &self.config
+    }
+
+    /// The session of one run on these test sets: evaluated on all of S
+    /// ([`Session::new`]) or per module ([`Session::per_module`], the headline's
+    /// error as the run's curve).
+    pub fn session<E: Environment>(
+        &self,
+        env: E,
+        config: Config,
+        seed: u64,
+        schedule: Schedule,
+    ) -> Result<Session<E>, Error> {
+        match &self.modules {
+            Some(tests) => Session::per_module(env, config, seed, tests, HEADLINE, schedule),
+            None => Session::new(
+                env,
+                config,
+                seed,
+                &self.reachable,
+                self.test.clone(),
+                schedule,
+            ),
+        }
+    }
+}
+
 /// The session of one run: evaluated on all of S ([`Session::new`] on
 /// `reachable` and `test`), or per module ([`Session::per_module`]: the
 /// controllable modules' test sets made from `test_config`, the headline's
-/// error as the run's curve).
+/// error as the run's curve). Several runs on one environment: make their
+/// [`TestSets`] once and call [`TestSets::session`].
 pub fn session<E: Environment>(
     env: E,
     config: Config,

@@ -37,8 +37,8 @@ use crate::explore::{Config, Explorer, Strategy};
 mod envs;
 mod paired;
 pub use envs::{
-    Chosen, HEADLINE, apply_env_defaults, configure_env, default_reach_cells, default_sm_model,
-    default_test_config, env_for, per_module, session, test_set,
+    Chosen, HEADLINE, TestSets, apply_env_defaults, configure_env, default_reach_cells,
+    default_sm_model, default_test_config, env_for, per_module, session, test_set,
 };
 pub use paired::{Interval, Verdict, paired, t975};
 

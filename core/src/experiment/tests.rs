@@ -351,3 +351,49 @@ fn the_toy_keys_configure_the_playground_only() {
         "{e}"
     );
 }
+
+#[test]
+fn shared_test_sets_give_each_run_the_curve_of_its_own() {
+    use crate::env::AnyEnv;
+    let schedule = Schedule::new(3, 1).unwrap();
+    for name in ["arm", "playground"] {
+        let env = AnyEnv::by_name(name).unwrap();
+        let cfg = ReachableConfig {
+            n_goals: 5,
+            ..default_test_config(&env)
+        };
+        let mut c = small(Strategy::SaggRandom);
+        apply_env_defaults(&env, &mut c, Chosen::default());
+        let tests = TestSets::new(&env, &cfg).unwrap();
+        let (r, t) = super::test_set(&env, &cfg).unwrap();
+        assert_eq!(tests.test().goals, t.goals, "{name}: the curve's goals");
+        for seed in [0, 5] {
+            let mut own =
+                super::session(env.clone(), c.clone(), seed, &r, &t, &cfg, schedule).unwrap();
+            let mut shared = tests
+                .session(env.clone(), c.clone(), seed, schedule)
+                .unwrap();
+            own.run().unwrap();
+            shared.run().unwrap();
+            assert_eq!(
+                bits(own.curve()),
+                bits(shared.curve()),
+                "{name} seed {seed}"
+            );
+            assert_eq!(
+                own.module_curves().is_some(),
+                name == "playground",
+                "{name}: evaluated per module"
+            );
+            assert_eq!(
+                own.module_curves().map(|m| bits_of(&m.mean_error)),
+                shared.module_curves().map(|m| bits_of(&m.mean_error)),
+                "{name} seed {seed}: the per-module curves"
+            );
+        }
+    }
+}
+
+fn bits_of(v: &[Vec<f64>]) -> Vec<u64> {
+    v.iter().flatten().map(|x| x.to_bits()).collect()
+}
