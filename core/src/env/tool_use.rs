@@ -295,45 +295,88 @@ impl ToolUse {
     ///
     /// # Panics
     /// If `m.len() != 20` or `s.len() != 155`.
-    pub fn movement(&self, m: &[f64], s: &mut [f64], mut walk: Option<&mut Prng>) -> Events {
-        assert_eq!(
-            m.len(),
-            BASES * TRAJECTORIES,
-            "ToolUse: m must have 20 weights"
-        );
+    pub fn movement(&self, m: &[f64], s: &mut [f64], walk: Option<&mut Prng>) -> Events {
         assert_eq!(
             s.len(),
             PER_POINT * POINTS,
             "ToolUse: s must have 155 slots"
+        );
+        self.simulate(m, walk, |t, state| {
+            if t % OBSERVE_EVERY == 0 {
+                state.observe(&mut s[PER_POINT * (t / OBSERVE_EVERY)..][..PER_POINT]);
+            }
+        })
+    }
+
+    /// The movement of `m` step by step, for drawing it: one [`Frame`] per time
+    /// step (50), each after its step, with the cat's and the dog's steps drawn
+    /// from `walk` when given (a generator in the state [`ToolUse::movement`]
+    /// was given gives the same walk). The frames of steps 0, 10, …, 40 hold
+    /// the movement's outcome.
+    ///
+    /// # Panics
+    /// If `m.len() != 20`.
+    #[must_use]
+    pub fn frames(&self, m: &[f64], walk: Option<&mut Prng>) -> Vec<Frame> {
+        let mut frames = Vec::with_capacity(STEPS);
+        self.simulate(m, walk, |_, state| {
+            let mut point = [0.0; PER_POINT];
+            state.observe(&mut point);
+            frames.push(Frame {
+                joints: state.joints.map(|j| [j.x, j.y]),
+                handles: state.sticks.map(|k| [k.handle.x, k.handle.y]),
+                point,
+            });
+        });
+        frames
+    }
+
+    /// One movement of `m`, calling `each(t, state)` after every step t.
+    fn simulate(
+        &self,
+        m: &[f64],
+        mut walk: Option<&mut Prng>,
+        mut each: impl FnMut(usize, &State),
+    ) -> Events {
+        assert_eq!(
+            m.len(),
+            BASES * TRAJECTORIES,
+            "ToolUse: m must have 20 weights"
         );
         let mut events = Events {
             grasped: [None; 2],
             toy_moved: [None; 2],
             closest: [f64::INFINITY; 2],
         };
-        let mut gripper = 0.0;
-        let mut sticks = STICK_REST.map(|(h, a)| Stick::at(DVec2::from(h), a));
-        let mut toys = [MAGNET[0], SCRATCH[0]].map(DVec2::from);
-        let (mut cat, mut dog) = (DVec2::from(CAT), DVec2::from(DOG));
+        let mut state = State {
+            joints: [DVec2::ZERO; 3],
+            gripper: 0.0,
+            sticks: STICK_REST.map(|(h, a)| Stick::at(DVec2::from(h), a)),
+            toys: [MAGNET[0], SCRATCH[0]].map(DVec2::from),
+            cat: DVec2::from(CAT),
+            dog: DVec2::from(DOG),
+        };
         let sd = self.config.walk_sd;
         let moving = self.config.distractors.random() && sd > 0.0;
         for t in 0..STEPS {
             let u = self.command_at(m, t);
             let a = [0.5 + u[0], 0.5 + u[0] + u[1], 0.5 + u[0] + u[1] + u[2]];
             let mut hand = DVec2::ZERO;
-            for (ai, li) in a.iter().zip(ARM_LENGTHS) {
+            for ((ai, li), joint) in a.iter().zip(ARM_LENGTHS).zip(&mut state.joints) {
                 let (sn, c) = libm::sincos(core::f64::consts::PI * ai);
                 hand += li * DVec2::new(c, sn);
+                *joint = hand;
             }
             let closed = if u[3] >= 0.0 { 1.0 } else { -1.0 };
-            let change = (gripper - closed) / 2.0;
-            gripper = closed;
+            let change = (state.gripper - closed) / 2.0;
+            state.gripper = closed;
             let hand_angle = mod2(a[2] + 1.0) - 1.0;
-            for (k, stick) in sticks.iter_mut().enumerate() {
+            for (k, stick) in state.sticks.iter_mut().enumerate() {
                 if stick.step(hand, hand_angle, change) && events.grasped[k].is_none() {
                     events.grasped[k] = Some(t);
                 }
             }
+            let (sticks, toys) = (&state.sticks, &mut state.toys);
             for k in 0..2 {
                 events.closest[k] = events.closest[k].min((sticks[k].end - toys[k]).length());
                 if events.toy_moved[k].is_some()
@@ -346,35 +389,62 @@ impl ToolUse {
             if let (true, Some(rng)) = (moving, walk.as_deref_mut()) {
                 let mut z = [0.0; 4];
                 crate::fill_standard_normal(rng, &mut z);
-                cat += sd * DVec2::new(z[0], z[1]);
-                dog += sd * DVec2::new(z[2], z[3]);
+                state.cat += sd * DVec2::new(z[0], z[1]);
+                state.dog += sd * DVec2::new(z[2], z[3]);
             }
-            if t % OBSERVE_EVERY == 0 {
-                let p = &mut s[PER_POINT * (t / OBSERVE_EVERY)..][..PER_POINT];
-                p[..3].copy_from_slice(&[hand.x, hand.y, gripper]);
-                let pairs = [
-                    sticks[0].end,
-                    sticks[1].end,
-                    toys[0],
-                    DVec2::from(MAGNET[1]),
-                    DVec2::from(MAGNET[2]),
-                    toys[1],
-                    DVec2::from(SCRATCH[1]),
-                    DVec2::from(SCRATCH[2]),
-                    cat,
-                    dog,
-                    DVec2::from(STATIC[0]),
-                    DVec2::from(STATIC[1]),
-                    DVec2::from(STATIC[2]),
-                    DVec2::from(STATIC[3]),
-                ];
-                for (i, q) in pairs.iter().enumerate() {
-                    p[3 + 2 * i] = q.x;
-                    p[4 + 2 * i] = q.y;
-                }
-            }
+            each(t, &state);
         }
         events
+    }
+}
+
+/// One time step of a movement, for drawing it ([`ToolUse::frames`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    /// The ends of the arm's three segments (x, y): the first two joints, then the hand
+    /// (the base is at the origin).
+    pub joints: [[f64; 2]; 3],
+    /// Stick 1's and stick 2's handle (x, y); their ends are in `point`.
+    pub handles: [[f64; 2]; 2],
+    /// The 31 values observed at this step, in the order of a point of S ([`OBJECTS`]).
+    pub point: [f64; PER_POINT],
+}
+
+/// What moves during a movement.
+struct State {
+    joints: [DVec2; 3],
+    gripper: f64,
+    sticks: [Stick; 2],
+    toys: [DVec2; 2],
+    cat: DVec2,
+    dog: DVec2,
+}
+
+impl State {
+    /// The 31 values of a point of S now.
+    fn observe(&self, p: &mut [f64]) {
+        let hand = self.joints[2];
+        p[..3].copy_from_slice(&[hand.x, hand.y, self.gripper]);
+        let pairs = [
+            self.sticks[0].end,
+            self.sticks[1].end,
+            self.toys[0],
+            DVec2::from(MAGNET[1]),
+            DVec2::from(MAGNET[2]),
+            self.toys[1],
+            DVec2::from(SCRATCH[1]),
+            DVec2::from(SCRATCH[2]),
+            self.cat,
+            self.dog,
+            DVec2::from(STATIC[0]),
+            DVec2::from(STATIC[1]),
+            DVec2::from(STATIC[2]),
+            DVec2::from(STATIC[3]),
+        ];
+        for (i, q) in pairs.iter().enumerate() {
+            p[3 + 2 * i] = q.x;
+            p[4 + 2 * i] = q.y;
+        }
     }
 }
 

@@ -443,6 +443,8 @@ pub struct ModelBabbling<E> {
     config: ModelBabblingConfig,
     rng: Prng,
     walk: Prng,
+    /// The environment generator's state before the last executed command.
+    walk_before: Prng,
     modules: Vec<Module>,
     curriculum: Vec<usize>,
     grids: Vec<Grid>,
@@ -500,6 +502,7 @@ impl<E: Environment> ModelBabbling<E> {
             env,
             rng: crate::prng(seed),
             walk: crate::prng(seed ^ 0x7001_u64.rotate_right(16)),
+            walk_before: crate::prng(seed ^ 0x7001_u64.rotate_right(16)),
             grids: objects
                 .iter()
                 .map(|p| Grid::new(p, config.points))
@@ -555,6 +558,21 @@ impl<E: Environment> ModelBabbling<E> {
     #[must_use]
     pub fn config(&self) -> &ModelBabblingConfig {
         &self.config
+    }
+
+    /// The outcome of the last executed command (all of S; zeros before the first).
+    #[must_use]
+    pub fn last_outcome(&self) -> &[f64] {
+        &self.s
+    }
+
+    /// The environment generator in the state it was in before the last executed
+    /// command: executing that command with it again gives the same outcome
+    /// ([`last_outcome`](Self::last_outcome)), the cat's and the dog's walk
+    /// included, so that the page can draw the movement the agent saw.
+    #[must_use]
+    pub fn walk_before_last(&self) -> Prng {
+        self.walk_before.clone()
     }
 
     /// Each module's interest now.
@@ -702,6 +720,7 @@ impl<E: Environment> ModelBabbling<E> {
     }
 
     fn execute(&mut self, m: &[f64]) -> Result<(), Error> {
+        self.walk_before.clone_from(&self.walk);
         self.env.try_execute(m, &mut self.s, Some(&mut self.walk))?;
         let c = self.executed;
         self.executed += 1;

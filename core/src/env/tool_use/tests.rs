@@ -297,3 +297,58 @@ fn native_results_equal_an_independent_computation() {
     assert_eq!(checked, 18);
     assert!(grasps >= 10 && toys >= 5, "{grasps} {toys}");
 }
+
+#[test]
+fn frames_are_the_movement_step_by_step() {
+    let e = env(Distractors::Both);
+    // Uniform commands, commands that grasp a stick and one that moves toy 1.
+    let mut commands: Vec<[f64; 20]> = Vec::new();
+    let mut rng = prng(8);
+    commands.extend((0..20).map(|_| random_command(&mut rng)));
+    commands.extend(
+        find(2, 3, |ev| ev.grasped.iter().any(Option::is_some))
+            .iter()
+            .map(|(m, _)| *m),
+    );
+    commands.extend(toy_movers(0, 1).iter().map(|(m, _)| *m));
+    let mut s = vec![0.0; 155];
+    for (i, m) in commands.iter().enumerate() {
+        let walk = prng(100 + i as u64);
+        e.movement(m, &mut s, Some(&mut walk.clone()));
+        let frames = e.frames(m, Some(&mut walk.clone()));
+        assert_eq!(frames.len(), STEPS);
+        // Steps 0, 10, …, 40 hold the outcome, bit for bit (the same walk from the same generator state).
+        for p in 0..POINTS {
+            assert_eq!(
+                frames[10 * p].point[..],
+                s[PER_POINT * p..][..PER_POINT],
+                "command {i}, point {p}"
+            );
+        }
+        for f in &frames {
+            let [j1, j2, hand] = f.joints.map(DVec2::from);
+            assert!((j1.length() - ARM_LENGTHS[0]).abs() < 1e-12);
+            assert!(((j2 - j1).length() - ARM_LENGTHS[1]).abs() < 1e-12);
+            assert!(((hand - j2).length() - ARM_LENGTHS[2]).abs() < 1e-12);
+            assert_eq!([hand.x, hand.y], [f.point[0], f.point[1]]);
+            for k in 0..2 {
+                let end = DVec2::new(f.point[3 + 2 * k], f.point[4 + 2 * k]);
+                let handle = DVec2::from(f.handles[k]);
+                assert!(
+                    ((end - handle).length() - STICK_LENGTH).abs() < 1e-12,
+                    "a stick keeps its length"
+                );
+            }
+        }
+    }
+    // Without a generator the cat and the dog stay where they start.
+    let frames = e.frames(&commands[0], None);
+    assert!(
+        frames
+            .iter()
+            .all(|f| f.point[19..23] == [-0.1, 1.1, 0.1, 1.1])
+    );
+    // With one, they walk during the movement, not only between the observed points.
+    let frames = e.frames(&commands[0], Some(&mut prng(1)));
+    assert_ne!(frames[1].point[19..21], frames[2].point[19..21]);
+}

@@ -160,3 +160,30 @@ fn each_condition_chooses_as_its_authors_define_it() {
             .contains("modular-riac")
     );
 }
+
+/// The page draws the last movement again from the last command and the walk's
+/// state before it: that must be the movement the agent saw, the cat's and the
+/// dog's steps included.
+#[test]
+fn the_last_movement_can_be_drawn_again() {
+    let env = tool_use(Distractors::Both);
+    let mut mb = ModelBabbling::new(env.clone(), config(Condition::ModularRiac, 400), 5).unwrap();
+    assert!(mb.last_outcome().iter().all(|&v| v == 0.0));
+    let mut s = vec![0.0; 155];
+    let mut episodes = 0;
+    let mut last = Vec::new();
+    while !mb.done() {
+        let e = mb.episode().unwrap();
+        episodes += 1;
+        last.clone_from(e.commands.last().unwrap());
+        env.movement(&last, &mut s, Some(&mut mb.walk_before_last()));
+        assert_eq!(s, mb.last_outcome(), "episode {episodes}");
+        let frames = env.frames(&last, Some(&mut mb.walk_before_last()));
+        assert_eq!(frames[40].point[..], s[4 * 31..]);
+        // The cat walked: its last point differs from its start.
+        assert_ne!(s[4 * 31 + 19..4 * 31 + 21], [-0.1, 1.1]);
+    }
+    // The generator after the last command would draw another walk.
+    env.movement(&last, &mut s, Some(&mut mb.walk.clone()));
+    assert_ne!(s, mb.last_outcome());
+}
