@@ -218,7 +218,9 @@ impl Stick {
     /// (1 closing, −1 opening, 0 none; ±0.5 at the first step); `true` if grasped now.
     fn step(&mut self, hand: DVec2, hand_angle: f64, change: f64) -> bool {
         if !self.held {
-            if change == 1.0 && (hand - self.handle).length_squared() < HANDLE_TOLERANCE.powi(2) {
+            if change == 1.0
+                && (hand - self.handle).length_squared() < HANDLE_TOLERANCE * HANDLE_TOLERANCE
+            {
                 *self = Stick {
                     held: true,
                     ..Stick::at(hand, hand_angle)
@@ -380,7 +382,7 @@ impl ToolUse {
             for k in 0..2 {
                 events.closest[k] = events.closest[k].min((sticks[k].end - toys[k]).length());
                 if events.toy_moved[k].is_some()
-                    || (sticks[k].end - toys[k]).length_squared() < TOY_TOLERANCE.powi(2)
+                    || (sticks[k].end - toys[k]).length_squared() < TOY_TOLERANCE * TOY_TOLERANCE
                 {
                     toys[k] = sticks[k].end;
                     events.toy_moved[k].get_or_insert(t);
