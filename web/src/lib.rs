@@ -17,7 +17,7 @@
 //! from JS; `tables` exports the core's tables and what needs no run (the
 //! fields, environments and strategies, the summary across seeds, the vocal
 //! tract's sound); `views` what the displays read from a run; `tool_use` the
-//! second handle, [`ToolUseLab`], one run of the authors' model babbling on the
+//! second handle, [`tool_use::ToolUseLab`], one run of the authors' model babbling on the
 //! Arm-Tool-Toy environment (`docs/tool-use.md`), for the page's tool-use scene.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -25,10 +25,8 @@
 mod input;
 mod modules;
 mod tables;
-mod tool_use;
+pub mod tool_use;
 mod views;
-
-pub use tool_use::ToolUseLab;
 
 use std::cell::RefCell;
 use std::rc::Rc;

@@ -761,3 +761,118 @@ fn goal_reach_is_the_cores() {
         "{uniform_arm:?}"
     );
 }
+
+/// `new ToolUseLab(options)` as JS calls it; the error's message through JS.
+fn tool_use_err(options: JsValue) -> String {
+    match lab::tool_use::ToolUseLab::new(options) {
+        Ok(_) => panic!("the options were accepted"),
+        Err(e) => message(JsValue::from(e)),
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_tool_use_lab_names_a_bad_option() {
+    for (options, field) in [
+        (obj(&[("condition", "curious".into())]), "`condition`"),
+        (obj(&[("distractors", "tv".into())]), "`distractors`"),
+        (obj(&[("iterations", 0.0.into())]), "`iterations`"),
+        (obj(&[("iterations", 1.5.into())]), "`iterations`"),
+        (obj(&[("iterations", 1e9.into())]), "`iterations`"),
+        (obj(&[("iterations", "100".into())]), "`iterations`"),
+        (obj(&[("seed", (-1.0).into())]), "`seed`"),
+        (obj(&[("record_every", f64::NAN.into())]), "`record_every`"),
+        (obj(&[("colour", 1.0.into())]), "`colour`"),
+        (JsValue::from(5.0), "`options`"),
+        (js_sys::Array::new().into(), "`options`"),
+    ] {
+        let m = tool_use_err(options);
+        assert!(m.contains(field), "{field} not named in: {m}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
+    use lab::tool_use::ToolUseLab;
+    let defaults = ToolUseLab::new(JsValue::UNDEFINED).unwrap();
+    assert_eq!(defaults.iterations(), 100_000.0);
+    let scene = defaults.scene().unwrap();
+    assert_eq!(
+        get(&scene, "condition").as_string().unwrap(),
+        "modular-riac"
+    );
+    assert_eq!(get(&scene, "distractors").as_string().unwrap(), "both");
+    assert_eq!(js_sys::Array::from(&get(&scene, "modules")).length(), 15);
+    assert_eq!(defaults.movement().length(), 0, "nothing moved yet");
+    assert!(defaults.episode().unwrap().is_null());
+
+    let options = obj(&[
+        ("condition", "modular-riac".into()),
+        ("distractors", "random".into()),
+        ("iterations", 300.0.into()),
+        ("seed", 2.0.into()),
+        ("record_every", 100.0.into()),
+    ]);
+    let mut run = ToolUseLab::new(options.clone()).unwrap();
+    let stride = get(&run.scene().unwrap(), "stride").as_f64().unwrap() as u32;
+    assert_eq!(stride, 41);
+    assert!(run.step(JsValue::from(f64::NAN)).is_err());
+    assert!(run.step(JsValue::from(-1.0)).is_err());
+    let ran = run.step(JsValue::from(1000.0)).unwrap();
+    assert!(ran > 60 && ran < 300, "{ran} episodes for 300 iterations");
+    assert!(run.is_done());
+    assert_eq!(
+        run.step(JsValue::from(10.0)).unwrap(),
+        0,
+        "a finished run stays finished"
+    );
+    let executed = run.executed();
+    assert!((300.0..305.0).contains(&executed), "{executed}");
+    // The movement: 50 frames, the hand at a segment's length from the second joint.
+    let m = run.movement().to_vec();
+    assert_eq!(m.len(), 50 * stride as usize);
+    for f in m.chunks(stride as usize) {
+        assert!(f.iter().all(|v| v.is_finite()));
+        let (dx, dy) = (f[4] - f[2], f[5] - f[3]);
+        assert!(((dx * dx + dy * dy).sqrt() - 0.2).abs() < 1e-9);
+        assert_eq!(
+            [f[10], f[11]],
+            [f[4], f[5]],
+            "the point's hand is the last joint"
+        );
+    }
+    // The record: with `none` of the static distractors, 7 modules and `random`; every
+    // execution counted (5 per goal of active model babbling, 1 per random command).
+    let record = run.record().unwrap();
+    let modules = js_sys::Array::from(&get(&record, "modules"));
+    assert_eq!(modules.length(), 8);
+    assert_eq!(modules.get(7).as_string().unwrap(), "random");
+    let choices = js_sys::Array::from(&get(&record, "choices"));
+    assert_eq!(
+        choices.length(),
+        3,
+        "windows of 100 iterations: every episode starts before 300"
+    );
+    let (mut goals, mut random) = (0.0, 0.0);
+    for row in choices.iter() {
+        let row: Vec<f64> = js_sys::Array::from(&row)
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        goals += row[..7].iter().sum::<f64>();
+        random += row[7];
+    }
+    assert_eq!(5.0 * goals + random, executed);
+    assert_eq!(run.interests().length(), 7);
+    assert!(
+        run.interests()
+            .to_vec()
+            .iter()
+            .all(|v| v.is_finite() && *v >= 0.0)
+    );
+    let e = run.episode().unwrap();
+    assert!(get(&e, "commands").as_f64().unwrap() >= 1.0);
+    // The same options, the same run.
+    let mut again = ToolUseLab::new(options).unwrap();
+    again.step(JsValue::from(1000.0)).unwrap();
+    assert_eq!(again.movement().to_vec(), m);
+}
