@@ -1,11 +1,12 @@
 // Writes the single self-contained page: `node web/bundle.mjs www dist/babble.html`.
 // Inlines style.css, the wasm glue (classic script), the wasm itself (base64),
-// the workers' sources (js/worker.js, the comparison, and js/runner.js, the
-// running agent: each becomes a Blob worker with the glue prepended, see
-// makeWorker in js/wasm.js) and the page's ES modules, joined in
-// dependency order with their `import` lines dropped and `export` keywords
-// stripped (the modules are written for that: named imports of unique
-// top-level names, one module per file, no default exports). Opens from file://.
+// the workers' sources (js/worker.js, the comparison, js/runner.js, the
+// running agent, and js/tooluse-runner.js, the tool-use scene's run: each
+// becomes a Blob worker with the glue prepended, see makeWorker in
+// js/wasm.js) and the page's ES modules, joined in dependency order with their
+// `import` lines dropped and `export` keywords stripped (the modules are
+// written for that: named imports of unique top-level names, one module per
+// file, no default exports). Opens from file://.
 // Its content security policy is index.html's with hashes in place of 'self' (below).
 import { readFileSync, writeFileSync } from 'node:fs';
 import { createHash } from 'node:crypto';
@@ -45,7 +46,7 @@ const safe = (s, what) => {
   return s;
 };
 const glue = safe(read('pkg/babble_web.js'), 'the glue');
-const workers = ['worker', 'runner'].map((name) => [name, safe(read(`js/${name}.js`), `js/${name}.js`)]);
+const workers = ['worker', 'runner', 'tooluse-runner'].map((name) => [name, safe(read(`js/${name}.js`), `js/${name}.js`)]);
 const wasm = readFileSync(join(www, 'pkg/babble_web_bg.wasm')).toString('base64');
 const css = read('style.css');
 // The committed comparisons (www/data/, copied from docs/ by `make wasm`), minified: JSON

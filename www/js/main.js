@@ -18,6 +18,7 @@ import { PLANS, startCompare, cancelCompare, drawCompare } from './compare.js';
 import { installExport, embedInfo } from './export.js';
 import { startCuriosity, closeCuriosity, installCuriosity, redrawCuriosity } from './curiosity.js';
 import { playgroundOverlay, playgroundSeries, drawShares, startPlayground, takePlaygroundView, PLANE_AXES } from './playground.js';
+import { openToolUse, closeToolUse, installToolUse, redrawToolUse } from './tooluse.js';
 
 /**
  * @typedef {import('./state.js').Lab} Lab
@@ -440,6 +441,7 @@ function toggleProjector() {
 /** Every plot drawn again (a new size or a new mode). */
 function redrawAll() {
   redrawCuriosity();
+  redrawToolUse();
   render();
   drawCurve(true);
   showFig2(); // the panels whose size changed
@@ -486,18 +488,21 @@ function applyPreset(p, start) {
   state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, p.params && f.key in p.params ? p.params[f.key] : defaults[f.key]]));
   fillParamInputs(commonFields(), state.settings.params);
   if (!p.curiosity) closeCuriosity();
+  if (!p.tooluse) closeToolUse();
   state.settings.env = p.env;
   state.settings.preset = p.key;
   showEnvTabs(p.env);
   $('strategy').value = p.strategy;
   $('speed').value = String(p.speed);
-  $('until').value = String(p.updates);
+  $('until').value = p.updates ? String(p.updates) : '';
   state.view.fig2Open = p.fig2;
   if (p.compare) setPlan(p.compare);
   if (!reset()) return;
   if (!start) return;
   if (p.curiosity) {
     openCuriosity(p.curiosity);
+  } else if (p.tooluse) {
+    openToolUse(p, state.settings.seed);
   } else if (p.compare) {
     startComparison();
     $('compare-plot').scrollIntoView({ block: 'center' });
@@ -622,6 +627,7 @@ function wire() {
     });
   }
   installCuriosity(() => curiosityJob('goals'));
+  installToolUse();
   $('params-paper').addEventListener('click', () => {
     // Section IV as written: the defaults, with the paper's interest model.
     state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, f.key === 'interest_model' ? 'paper' : defaultsFor(state.settings.env)[f.key]]));
@@ -766,6 +772,7 @@ async function main() {
   // ?play=1 plays the run; a comparison preset (Fig. 4) starts its comparison at once, a
   // curiosity preset opens its view.
   if (preset && preset.curiosity && state.settings.preset) openCuriosity(preset.curiosity);
+  else if (preset && preset.tooluse && state.settings.preset) openToolUse(preset, state.settings.seed);
   else if (url.curiosity) openCuriosity(url.curiosity); // ?curiosity=goals: the view with the link's settings
   else if (preset && preset.compare && state.settings.preset) startComparison();
   else setPlaying(url.play || url.embed);

@@ -190,14 +190,17 @@ const sharesDrawn = new WeakMap();
 /**
  * The share of the goals each module received per update, stacked (Lab.moduleChoices):
  * `choices` {names, counts: counts[u][k]}, the goals of module k chosen with u updates done;
- * `xmax` the updates the x axis reaches at least.
+ * `xmax` the updates the x axis reaches at least. `opts` (the tool-use scene's, js/tooluse.js):
+ * `colour(name)` and `label(name)` for the bands, `xper` the x units per row of `counts`
+ * (default 1), `xlabel`, and `uniform: false` to leave out the dashed uniform shares.
  * @param {HTMLCanvasElement} canvas
+ * @param {{colour?: (name: string) => string, label?: (name: string) => string, xper?: number, xlabel?: string, uniform?: boolean}} [opts]
  */
-export function drawShares(canvas, choices, xmax) {
+export function drawShares(canvas, choices, xmax, opts = {}) {
   const { ctx, w, h } = fitCanvas(canvas);
-  sharesDrawn.set(canvas, { choices, xmax });
+  sharesDrawn.set(canvas, { choices, xmax, opts });
   const rec = recordTexts(canvas);
-  return drawSharesOn(ctx, w, h, choices, xmax, rec);
+  return drawSharesOn(ctx, w, h, choices, xmax, rec, opts);
 }
 
 /** The shares plot a canvas shows, as an SVG document (null if it has drawn none). */
@@ -208,7 +211,7 @@ export function sharesSvg(canvas, title) {
   const w = Math.max(50, Math.round(rect.width));
   const h = Math.max(50, Math.round(rect.height));
   const svg = new SvgContext(w, h);
-  drawSharesOn(svg, w, h, drawn.choices, drawn.xmax, null);
+  drawSharesOn(svg, w, h, drawn.choices, drawn.xmax, null, drawn.opts);
   return svg.toString(title);
 }
 
@@ -220,14 +223,18 @@ export function overallShares(choices) {
   return all ? tot.map((t) => t / all) : null;
 }
 
-function drawSharesOn(ctx, w, h, choices, xmax, rec) {
+function drawSharesOn(ctx, w, h, choices, xmax, rec, opts = {}) {
   const { px, u } = plotLabel.size(w, h);
+  const colourOf = opts.colour || moduleColour;
+  const labelOf = opts.label || ((n) => SHORT_LABELS[n] || n);
+  const per = opts.xper || 1;
+  const uniform = opts.uniform !== false;
   ctx.fillStyle = '#fff';
   ctx.fillRect(0, 0, w, h);
   const names = choices ? choices.names : [];
   const overall = overallShares(choices);
-  const items = names.map((n, k) => ({ kind: 'swatch', color: moduleColour(n), label: overall ? `${SHORT_LABELS[n] || n} ${Math.round(100 * overall[k])} %` : SHORT_LABELS[n] || n }));
-  items.push({ kind: 'dash', color: '#333333', label: 'uniform' });
+  const items = names.map((n, k) => ({ kind: 'swatch', color: colourOf(n), label: overall ? `${labelOf(n)} ${Math.round(100 * overall[k])} %` : labelOf(n) }));
+  if (uniform) items.push({ kind: 'dash', color: '#333333', label: 'uniform' });
   const rows = legendLayout(ctx, items, w - 70 * u, px, u);
   const legendH = rows.length * (px + 8 * u);
   const box = { x: 62 * u, y: 8 * u + legendH, w: 0, h: 0 };
@@ -245,7 +252,7 @@ function drawSharesOn(ctx, w, h, choices, xmax, rec) {
     return sum ? r.map((c) => c / sum) : null;
   });
   for (let k = names.length - 1; k >= 0; k--) {
-    ctx.fillStyle = moduleColour(names[k]);
+    ctx.fillStyle = colourOf(names[k]);
     ctx.beginPath();
     let started = false;
     const upper = [];
@@ -273,7 +280,7 @@ function drawSharesOn(ctx, w, h, choices, xmax, rec) {
   ctx.strokeStyle = '#333333';
   ctx.lineWidth = 1.5 * u;
   ctx.setLineDash([5 * u, 3 * u]);
-  for (let k = 1; k < names.length; k++) {
+  for (let k = 1; uniform && k < names.length; k++) {
     ctx.beginPath();
     ctx.moveTo(box.x, Y(k / names.length));
     ctx.lineTo(box.x + box.w, Y(k / names.length));
@@ -281,9 +288,9 @@ function drawSharesOn(ctx, w, h, choices, xmax, rec) {
   }
   ctx.setLineDash([]);
   for (const v of [0, 0.25, 0.5, 0.75, 1]) plotLabel.draw(ctx, rec, `${Math.round(100 * v)} %`, box.x - 6 * u, Y(v), Object.assign({ align: 'right', baseline: 'middle' }, t));
-  const step = niceStep(top);
-  for (let v = 0; v <= top + 1e-9; v += step) plotLabel.draw(ctx, rec, String(v), X(v), box.y + box.h + 4 * u, Object.assign({ align: 'center', baseline: 'top' }, t));
-  plotLabel.draw(ctx, rec, 'updates of the sensorimotor model', box.x + box.w / 2, box.y + box.h + 8 * u + px, Object.assign({ align: 'center', baseline: 'top' }, t));
+  const step = niceStep(top * per);
+  for (let v = 0; v <= top * per + 1e-9; v += step) plotLabel.draw(ctx, rec, per === 1 ? String(v) : v.toLocaleString('en'), X(v / per), box.y + box.h + 4 * u, Object.assign({ align: 'center', baseline: 'top' }, t));
+  plotLabel.draw(ctx, rec, opts.xlabel || 'updates of the sensorimotor model', box.x + box.w / 2, box.y + box.h + 8 * u + px, Object.assign({ align: 'center', baseline: 'top' }, t));
   plotLabel.draw(ctx, rec, 'share of the goals', 1.05 * px, box.y + box.h / 2, Object.assign({ align: 'center', baseline: 'middle', rotate: -Math.PI / 2 }, t));
   ctx.strokeStyle = '#555';
   ctx.lineWidth = 1;

@@ -3,20 +3,32 @@
 // with the paper's parameters (the page's defaults), and says in two sentences what to
 // look for. The URL names a preset as ?preset=fig2 (js/url.js); a preset holds only as
 // long as the page's settings are still the preset's (presetOf).
+//
+// "Curiosity and the noisy TV" opens the tool-use scene (js/tooluse.js) instead of a run of
+// the page's Lab: its note is NOISY_TV_NOTE below, the one place of its sentences; the figures
+// marked {{…}} come from the study of docs/tool-use.md once its runs are in.
 
 /**
  * @typedef {{key: string, label: string, title: string, env: string, strategy: string,
- *   also?: string[], updates: number, speed: number, fig2: boolean,
+ *   also?: string[], updates: number | null, speed: number, fig2: boolean,
  *   compare: null | string, curiosity?: string, params?: Record<string, any>, button?: boolean, setting?: string, place?: string,
+ *   tooluse?: {condition: string, distractors: string, iterations: number},
  *   note: string}} Preset
- *   `updates`: the run length (the run pauses there); `fig2`: the Fig. 2 strip is shown;
+ *   `updates`: the run length (the run pauses there; null: none); `fig2`: the Fig. 2 strip is shown;
  *   `compare`: the comparison's plan (js/compare.js, PLANS: the preset's view is the comparison);
  *   `also`: the other strategies the note asks for (the preset holds with them too);
  *   `curiosity`: the pair of the "does curiosity help?" view (js/curiosity.js) the preset opens;
  *   `params`: the fields the preset sets away from their defaults; `button: false`: no button of
  *   its own in the presets bar (the curiosity view's Setting menu lists it, as `setting` when given);
- *   `place: 'tabs'`: its button beside the environment tabs, not among the paper's figures.
+ *   `place: 'tabs'`: its button beside the environment tabs, not among the paper's figures;
+ *   `tooluse`: the tool-use scene's run the preset opens (js/tooluse.js; the page's own run stays
+ *   paused at the environment's defaults).
  */
+
+/** The sentences of "Curiosity and the noisy TV" (qualitative; {{…}}: figures from docs/tool-use.md's study, to come). */
+export const NOISY_TV_NOTE = 'Curiosity and the noisy TV (not in the paper: Forestier et al., JMLR 2022): the arm picks which object to set itself a goal for by how fast its success on it changes (active model babbling, AMB), while a cat and a dog wander at random whatever it does and eight objects never move. '
+  + 'Look at the goals per module: progress is a running mean of competence changes, taken absolute after the mean, so chance ups and downs on the cat and the dog cancel out and they get little more than their floor of uniform choices ({{share of the goals on the cat and the dog, first 10,000 iterations}} in babble’s runs, against {{the ε floor}}); '
+  + 'the goals go to the hand first, then to the sticks and the toys as these start to move, and the toys end up explored more than with flat random goals ({{toy exploration, AMB}} against {{toy exploration, flat random goals}}).';
 
 /** @type {Preset[]} */
 export const PRESETS = [
@@ -134,6 +146,20 @@ export const PRESETS = [
     compare: null,
     note: 'Curiosity and distractors (not in the paper): the arm picks which object to set itself a goal for — its hand, a toy it can carry, a ball that wanders at random, a ball that never moves — by how fast its success on it changes (MODULAR-RIAC), for 40 updates. '
       + 'Look at the goals per module below the learning curve: in babble’s runs (20 seeds) the wandering ball gets a third of the goals, more than any other object, because its random success looks like progress (the “noisy TV”), and the still ball is left only a little (23 % against a fair 25 %); pick MODULAR-RANDOM in the Strategy menu for the even quarters.',
+  },
+  {
+    key: 'noisy-tv',
+    label: 'Curiosity and the noisy TV',
+    place: 'tabs',
+    title: 'Not in the paper: the Arm-Tool-Toy environment of Forestier et al. (JMLR 2022), active model babbling with a cat and a dog that wander at random and eight still objects (docs/tool-use.md)',
+    env: 'arm',
+    strategy: 'sagg-riac',
+    updates: null,
+    speed: 400,
+    fig2: false,
+    compare: null,
+    tooluse: { condition: 'modular-riac', distractors: 'both', iterations: 100000 },
+    note: NOISY_TV_NOTE,
   },
 ];
 

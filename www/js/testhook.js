@@ -5,6 +5,7 @@ import { audioProbe } from './audio.js';
 import { plotTexts, shownGeometry } from './draw.js';
 import { curiosityProbe } from './curiosity.js';
 import { overallShares } from './playground.js';
+import { toolUseProbe } from './tooluse.js';
 
 /** @typedef {typeof import('./state.js').state} PageState */
 
@@ -55,7 +56,8 @@ function playgroundProbe(pg) {
  * comparison drawn: env, seeds, updates), the settings: `strategy`, `seed`, `speed`, `until`
  * (the run length, null: never), `preset` (the paper's figure the settings are, or null),
  * `playing`, the run's learning `curve` ({updates, errors}), `playground` (its modules, module curves,
- * goals per module and update, shares; null elsewhere), and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
+ * goals per module and update, shares; null elsewhere), `tooluse` (the tool-use scene: its run's
+ * counts, the shares per window as drawn, the interests, the exploration, the frames drawn), and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
  * until a gesture asks for sound).
  * @param {PageState} state
  */
@@ -100,6 +102,7 @@ export function installTestHook(state) {
         curiosity: curiosityProbe(),
         curve: { updates: run.curve.updates.slice(), errors: run.curve.errors.slice() },
         playground: playgroundProbe(run.playground),
+        tooluse: toolUseProbe(),
         soundsPlayed: audioProbe().played,
         audioContext: audioProbe().context,
       };

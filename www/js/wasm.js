@@ -26,13 +26,20 @@ async function compileWasm() {
 }
 
 /**
+ * The glue's namespace (its classes: Lab, ToolUseLab), or undefined before the glue is loaded.
+ * The no-modules glue declares `let wasm_bindgen` at the top level of a classic script: visible
+ * to modules as a global binding, not as a property of globalThis.
+ */
+export function babbleGlue() {
+  return typeof wasm_bindgen !== 'undefined' ? wasm_bindgen : globalThis.wasm_bindgen; // eslint-disable-line no-undef
+}
+
+/**
  * Loads the module once; returns { Lab, module } (module: a WebAssembly.Module, for the workers).
  * @returns {Promise<{Lab: typeof wasm_bindgen.Lab, module: WebAssembly.Module}>}
  */
 export async function loadBabble() {
-  // The no-modules glue declares `let wasm_bindgen` at the top level of a classic
-  // script: visible to modules as a global binding, not as a property of globalThis.
-  const wb = typeof wasm_bindgen !== 'undefined' ? wasm_bindgen : globalThis.wasm_bindgen; // eslint-disable-line no-undef
+  const wb = babbleGlue();
   if (!wb) throw new Error('the wasm glue (pkg/babble_web.js) is missing: run `make serve` or `make dist`');
   const module = await compileWasm();
   await wb({ module_or_path: module });
@@ -42,10 +49,11 @@ export async function loadBabble() {
 const workerUrls = new Map();
 
 /**
- * A worker running js/NAME.js (`worker`: the comparison; `runner`: the running agent):
+ * A worker running js/NAME.js (`worker`: the comparison; `runner`: the running agent;
+ * `tooluse-runner`: the tool-use scene's run):
  * from its file when served, from the inlined sources (#NAME-src after the glue) in the
  * single-file build (one Blob URL per source, made once and reused).
- * @param {'worker' | 'runner'} name
+ * @param {'worker' | 'runner' | 'tooluse-runner'} name
  * @returns {Worker}
  */
 export function makeWorker(name = 'worker') {
