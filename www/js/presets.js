@@ -27,8 +27,8 @@
 
 /** The sentences of "Curiosity and the noisy TV" (qualitative; {{…}}: figures from docs/tool-use.md's study, to come). */
 export const NOISY_TV_NOTE = 'Curiosity and the noisy TV (not in the paper: Forestier et al., JMLR 2022): the arm picks which object to set itself a goal for by how fast its success on it changes (active model babbling, AMB), while a cat and a dog wander at random whatever it does and eight objects never move. '
-  + 'Look at the goals per module: progress is a running mean of competence changes, taken absolute after the mean, so chance ups and downs on the cat and the dog cancel out and they get little more than their floor of uniform choices ({{share of the goals on the cat and the dog, first 10,000 iterations}} in babble’s runs, against {{the ε floor}}); '
-  + 'the goals go to the hand first, then to the sticks and the toys as these start to move, and the toys end up explored more than with flat random goals ({{toy exploration, AMB}} against {{toy exploration, flat random goals}}).';
+  + 'Look at the goals per module: AMB’s progress is a running mean of the changes in success, made positive only after the mean, so chance ups and downs on the cat and the dog should cancel out and leave them near their floor of uniform choices (in babble’s runs: {{share of AMB’s goals on the cat and the dog, first 10,000 iterations}}); '
+  + 'and watch the goals spread from the hand to the sticks, and to the toys once a stick reaches them (toy exploration at 100,000 iterations: AMB {{toy exploration, AMB}} against flat random goals {{toy exploration, flat random goals}}).';
 
 /** @type {Preset[]} */
 export const PRESETS = [
