@@ -55,7 +55,7 @@ const tu = {
 };
 
 export const tuColour = (name) => TU_COLOURS[TU_STILL.includes(name) ? 'still' : name] || '#9a9a9a';
-const tuLabel = (name) => TU_LABELS[name] || name;
+const tuLabel = (name) => TU_LABELS[name] || (TU_STILL.includes(name) ? `${name} (never moves)` : name);
 
 /**
  * The record's choices for the stacked plot, the 8 still objects as one band: `{names, counts}`,
@@ -381,13 +381,18 @@ function tuDrawPlots() {
   const r = tu.record;
   const sc = tu.scene;
   if (!r || !sc) return;
+  // The x axes in thousands of iterations (short tick labels).
   const every = sc.record_every;
   const windows = Math.ceil(sc.iterations / every);
-  drawShares($('tu-shares'), tuGroupChoices(r), windows, { colour: tuColour, label: tuLabel, xper: every, xlabel: 'iterations (executed commands)', uniform: false });
-  const x = r.checkpoints;
-  // One legend entry for the still objects (their interest stays 0: nothing moves them).
+  const xlabel = 'iterations (thousands of executed commands)';
+  drawShares($('tu-shares'), tuGroupChoices(r), windows, { colour: tuColour, label: tuLabel, xper: every / 1000, xlabel, uniform: false });
+  const x = r.checkpoints.map((c) => c / 1000);
+  const xmax = sc.iterations / 1000;
+  // The still objects last, under one legend entry (their interest stays 0: nothing moves them).
+  const learning = r.modules.slice(0, -1).map((name, k) => [name, k]);
+  const ordered = learning.filter(([n]) => !TU_STILL.includes(n)).concat(learning.filter(([n]) => TU_STILL.includes(n)));
   let stillShown = false;
-  const interests = r.modules.slice(0, -1).map((name, k) => {
+  const interests = ordered.map(([name, k]) => {
     let label = tuLabel(name);
     if (TU_STILL.includes(name)) {
       label = stillShown ? '' : TU_LABELS.still;
@@ -395,9 +400,9 @@ function tuDrawPlots() {
     }
     return { label, color: tuColour(name), x, y: r.interests.map((row) => row[k]) };
   });
-  drawCurves($('tu-interest'), interests, { xmax: sc.iterations, xlabel: 'iterations (executed commands)', ylabel: 'interest |p̄|' });
+  drawCurves($('tu-interest'), interests, { xmax, xlabel, ylabel: 'interest |p̄|' });
   const moving = r.objects.map((name, k) => [name, k]).filter(([name]) => !TU_STILL.includes(name));
-  drawCurves($('tu-coverage'), moving.map(([name, k]) => ({ label: tuLabel(name), color: tuColour(name), x, y: r.coverage.map((row) => row[k]) })), { xmax: sc.iterations, xlabel: 'iterations (executed commands)', ylabel: 'exploration (share of cells)' });
+  drawCurves($('tu-coverage'), moving.map(([name, k]) => ({ label: tuLabel(name), color: tuColour(name), x, y: r.coverage.map((row) => row[k]) })), { xmax, xlabel, ylabel: 'exploration (share of cells)' });
   const last = r.coverage[r.coverage.length - 1] || [];
   const pct = (v) => `${(100 * v).toFixed(v < 0.01 ? 3 : 2)} %`;
   fillTable($('tu-table'), `Exploration at ${r.executed.toLocaleString('en')} iterations: the share of the cells reached by each object's last position (100 × 100 over [−1.5, 1.5]²; 20³ for the hand with its gripper)`,
