@@ -24,10 +24,11 @@ test('the noisy-TV preset opens the tool-use scene (AMB, both distractors), runs
     assert.deepEqual(s.tooluse.options, { seed: 3, condition: 'modular-riac', distractors: 'both', iterations: 100000 });
     assert.equal(await page.inputValue('#tu-condition'), 'modular-riac');
     assert.equal(await page.inputValue('#tu-distractors'), 'both');
-    // The preset's sentences, with the placeholders the study fills.
+    // The preset's sentences, with the study's figures (docs/tool-use.md).
     const note = await page.textContent('#tu-note');
     assert.match(note, /noisy TV/);
-    assert.match(note, /\{\{[^}]+\}\}/);
+    assert.match(note, /0\.11 of AMB’s goals/);
+    assert.doesNotMatch(note, /\{\{/);
     assert.equal(await page.textContent('#preset-note'), note);
 
     await until(page, (x) => x.tooluse.executed >= 3000, null, 40000);

@@ -5,8 +5,8 @@
 // long as the page's settings are still the preset's (presetOf).
 //
 // "Curiosity and the noisy TV" opens the tool-use scene (js/tooluse.js) instead of a run of
-// the page's Lab: its note is NOISY_TV_NOTE below, the one place of its sentences; the figures
-// marked {{…}} come from the study of docs/tool-use.md once its runs are in.
+// the page's Lab: its note is NOISY_TV_NOTE below, the one place of its sentences; its figures
+// are the study's of docs/tool-use.md.
 
 /**
  * @typedef {{key: string, label: string, title: string, env: string, strategy: string,
@@ -25,10 +25,10 @@
  *   paused at the environment's defaults).
  */
 
-/** The sentences of "Curiosity and the noisy TV" (qualitative; {{…}}: figures from docs/tool-use.md's study, to come). */
+/** The sentences of "Curiosity and the noisy TV", from the study of docs/tool-use.md (seeds 20–39, 20 paired seeds). */
 export const NOISY_TV_NOTE = 'Curiosity and the noisy TV (not in the paper: Forestier et al., JMLR 2022): the arm picks which object to set itself a goal for by how fast its success on it changes (active model babbling, AMB), while a cat and a dog wander at random whatever it does and eight objects never move. '
-  + 'Look at the goals per module: AMB’s progress is a running mean of the changes in success, made positive only after the mean, so chance ups and downs on the cat and the dog should cancel out and leave them near their floor of uniform choices (in babble’s runs: {{share of AMB’s goals on the cat and the dog, first 10,000 iterations}}); '
-  + 'and watch the goals spread from the hand to the sticks, and to the toys once a stick reaches them (toy exploration at 100,000 iterations: AMB {{toy exploration, AMB}} against flat random goals {{toy exploration, flat random goals}}).';
+  + 'Look at the goals per module: the still objects stay at their floor of uniform choices and the goals move from the hand to the sticks, but the cat and the dog are not ignored (in babble’s study of 20 seeds they take 0.11 of AMB’s goals over the first 10,000 iterations and 0.07 after, 2.6–2.8 times their floor). '
+  + 'Yet by 100,000 iterations AMB has explored the sticks nearly twice as much as random model babbling (0.082 and 0.089 of their cells against 0.044 and 0.048), and the distractors cost it 0.013 of a stick’s cells where they cost random model babbling 0.068; the toys, which only a held stick moves, are barely explored by anyone in 100,000 iterations.';
 
 /** @type {Preset[]} */
 export const PRESETS = [
