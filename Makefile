@@ -129,7 +129,11 @@ test-python: setup-python
 	PATH="$(abspath $(PY_VENV))/bin:$$PATH" $(PY) -m pip install -q --no-build-isolation ./python
 	BABBLE_CLI="$${CARGO_TARGET_DIR:-target}/release/babble" $(PY) -m pytest -q python/tests
 
-test: check-static test-native test-study test-python test-slow test-web test-slurm
+# Every stage in order, each one's wall time said as it ends (docs/benchmarks.md, "What make test costs").
+TEST_STAGES = check-static test-native test-study test-python test-slow test-web test-slurm
+test:
+	@for t in $(TEST_STAGES); do s=$$(date +%s); $(MAKE) --no-print-directory $$t || exit 1; \
+	  echo "make test: $$t took $$(( $$(date +%s) - s )) s"; done
 
 bench:
 	cargo bench -p babble

@@ -23,6 +23,9 @@ run amb-both-0 modular-riac both 0 5 100000
 run rmb-both-0 modular-random both 0 5 100000
 run motor-both-0 actuator-random both 0 5 100000
 run frgb-both-0 sagg-random both 0 5 20000
+run fc-both-0 fixed-curriculum both 0 5 100000
+# The authors' runs beside were 20,000 long, and a curriculum's phases are fifths of the run.
+run fc20k-both-0 fixed-curriculum both 0 5 20000
 # Without distractors.
 run amb-none-20 modular-riac none 20 20 100000
 run rmb-none-20 modular-random none 20 20 100000
