@@ -4,6 +4,7 @@ applied to the runs that docs/tool-use/runs.sh wrote in docs/tool-use/runs/.
 
     python3 docs/tool-use/study.py           # the tables of docs/tool-use.md, the rule applied
     python3 docs/tool-use/study.py --json    # the same figures as JSON
+    python3 docs/tool-use/beside.py         # babble beside the authors' simulation (docs/tool-use/oracle.json)
 
 Every difference is paired by seed (the runs of two conditions share their seeds), with its
 95 % t interval. Standard library only.

@@ -84,3 +84,13 @@ class TheDocsSayWhatTheRunsGive(unittest.TestCase):
             for name, cov in self.out["coverage"][at].items():
                 row = " | ".join(f"{cov[o]:.4f}" for o in ["hand", "stick-1", "stick-2", "toy-1", "toy-2"])
                 self.says(f"| {name} | {int(at):,} | {row} |")
+
+    def test_the_table_beside_the_authors(self):
+        import beside  # noqa: E402
+        if not os.path.exists(beside.ORACLE):
+            self.skipTest("the authors' figures are missing")
+        table = beside.report(beside.figures())
+        rows = [r for r in table.splitlines() if r.startswith("| ") and "condition" not in r]
+        self.assertGreater(len(rows), 60)
+        for r in rows:
+            self.says(r)
