@@ -47,6 +47,26 @@ impl fmt::Display for Error {
 
 impl core::error::Error for Error {}
 
+/// The entry of `all` whose name (the same index of `names`) is `name`, else
+/// `InvalidParameter` naming `field` and listing the names to use.
+pub(crate) fn by_name<T: Copy>(
+    field: &'static str,
+    names: &[&str],
+    all: &[T],
+    name: &str,
+) -> Result<T, Error> {
+    names
+        .iter()
+        .position(|&n| n == name)
+        .map(|i| all[i])
+        .ok_or_else(|| {
+            Error::param(
+                field,
+                alloc::format!("unknown value `{name}`: use {}", names.join(", ")),
+            )
+        })
+}
+
 /// Checks a box of `(low, high)` pairs named `field`: non-empty, one pair per
 /// dimension when `dim` is given, every pair finite with low < high.
 pub(crate) fn check_bounds(

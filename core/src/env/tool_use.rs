@@ -127,16 +127,7 @@ impl Distractors {
 
     /// The variant called `name`.
     pub fn by_name(name: &str) -> Result<Self, Error> {
-        Self::NAMES
-            .iter()
-            .position(|&n| n == name)
-            .map(|i| Self::ALL[i])
-            .ok_or_else(|| {
-                Error::param(
-                    "distractors",
-                    alloc::format!("unknown value `{name}`: use none, random, static or both"),
-                )
-            })
+        crate::error::by_name("distractors", &Self::NAMES, &Self::ALL, name)
     }
 
     /// Its name.

@@ -108,16 +108,7 @@ impl Condition {
 
     /// The condition called `name`.
     pub fn by_name(name: &str) -> Result<Self, Error> {
-        Self::NAMES
-            .iter()
-            .position(|&n| n == name)
-            .map(|i| Self::ALL[i])
-            .ok_or_else(|| {
-                Error::param(
-                    "condition",
-                    alloc::format!("unknown condition `{name}`: use {}", Self::NAMES.join(", ")),
-                )
-            })
+        crate::error::by_name("condition", &Self::NAMES, &Self::ALL, name)
     }
 
     /// Its name.

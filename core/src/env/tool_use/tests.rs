@@ -208,7 +208,7 @@ fn modules_follow_the_distractors() {
         Distractors::by_name("some")
             .unwrap_err()
             .to_string()
-            .contains("none, random, static or both")
+            .contains("none, random, static, both")
     );
     assert!(
         ToolUse::new(ToolUseConfig {
