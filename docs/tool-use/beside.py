@@ -30,10 +30,12 @@ def load_oracle():
         return json.load(f)
 
 
-def ours(cond, obj, at):
-    # A curriculum's phases are fifths of its run: beside the authors' 20,000-long runs, ours of 20,000.
-    rec = study.load("fc20k-both-0" if cond == "FC" else f"{CONDITIONS[cond]}-both-0")
-    return [study.coverage(r, obj, at) for r in rec["runs"]]
+def ours(cond, obj, at, seeds):
+    """babble's runs of the condition on `seeds`, at `at` executions. A curriculum's phases
+    are fifths of its run: beside the authors' 20,000-long runs, ours of 20,000."""
+    name = "fc20k-both-0" if cond == "FC" and at <= 20000 else f"{CONDITIONS[cond]}-both-0"
+    runs = study.by_seed(study.load(name))
+    return [study.coverage(runs[s], obj, at) for s in seeds]
 
 
 def figures():
@@ -46,11 +48,12 @@ def figures():
                 if theirs is None:
                     continue
                 try:
-                    mine = ours(cond, obj, int(at))
+                    mine = ours(cond, obj, int(at), o["seeds_at"][cond][at])
                 except (ValueError, FileNotFoundError):
                     continue
                 m = study.mean(mine)
                 out.append({"condition": cond, "at": int(at), "object": obj,
+                            "seeds": o["seeds_at"][cond][at],
                             "theirs": theirs, "ours": mine,
                             "inside": min(theirs) <= m <= max(theirs)})
     shares = {}
@@ -63,11 +66,12 @@ def figures():
 
 
 def report(f):
-    lines = ["| condition | executions | object | authors: mean [range] | babble: mean [range] | babble's mean inside |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| condition | executions | seeds | object | authors: mean [range] | babble: mean [range] | babble's mean inside |",
+             "|---|---|---|---|---|---|---|"]
     for r in f["rows"]:
         t, b = r["theirs"], r["ours"]
-        lines.append(f"| {r['condition']} | {r['at']:,} | {r['object']} | {study.mean(t):.4f} "
+        seeds = f"{r['seeds'][0]}–{r['seeds'][-1]}"
+        lines.append(f"| {r['condition']} | {r['at']:,} | {seeds} | {r['object']} | {study.mean(t):.4f} "
                      f"[{min(t):.4f}, {max(t):.4f}] | {study.mean(b):.4f} [{min(b):.4f}, {max(b):.4f}] "
                      f"| {'yes' if r['inside'] else 'no'} |")
     s = f["shares"]
