@@ -876,3 +876,62 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
     again.step(JsValue::from(1000.0)).unwrap();
     assert_eq!(again.movement().to_vec(), m);
 }
+
+/// `a` and `b` equal, every number compared as an f64 bit for bit (JS writes
+/// 1.0 as `1`, serde_json as `1.0`).
+fn same_json(a: &serde_json::Value, b: &serde_json::Value, at: &str) {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert_eq!(x.to_bits(), y.to_bits(), "{at}: {x} against {y}");
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}: lengths");
+            for (i, (p, q)) in x.iter().zip(y).enumerate() {
+                same_json(p, q, &format!("{at}[{i}]"));
+            }
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            assert_eq!(
+                x.keys().collect::<Vec<_>>(),
+                y.keys().collect::<Vec<_>>(),
+                "{at}: keys"
+            );
+            for (k, p) in x {
+                same_json(p, &y[k], &format!("{at}.{k}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
+/// The wasm build's tool-use runs are the native core's (`fixtures/tool_use.json`,
+/// recomputed natively by `tool_use_fixture.rs`): the cat's and the dog's walk, the
+/// nearest-neighbour inverse, the interest and the record, number for number.
+#[wasm_bindgen_test]
+fn the_tool_use_lab_runs_as_the_native_core() {
+    use lab::tool_use::ToolUseLab;
+    let fixture: serde_json::Value =
+        serde_json::from_str(include_str!("fixtures/tool_use.json")).unwrap();
+    for case in fixture["cases"].as_array().unwrap() {
+        let o = &case["options"];
+        let options = obj(&[
+            ("condition", o["condition"].as_str().unwrap().into()),
+            ("distractors", o["distractors"].as_str().unwrap().into()),
+            ("seed", o["seed"].as_f64().unwrap().into()),
+            ("iterations", o["iterations"].as_f64().unwrap().into()),
+            ("record_every", o["record_every"].as_f64().unwrap().into()),
+        ]);
+        let mut run = ToolUseLab::new(options).unwrap();
+        while !run.is_done() {
+            run.step(JsValue::from(50.0)).unwrap();
+        }
+        let json = js_sys::JSON::stringify(&run.record().unwrap())
+            .unwrap()
+            .as_string()
+            .unwrap();
+        let got: serde_json::Value = serde_json::from_str(&json).unwrap();
+        same_json(&got, &case["record"], o["condition"].as_str().unwrap());
+    }
+}
