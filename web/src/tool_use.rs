@@ -95,11 +95,8 @@ struct EpisodeOut<'a> {
 #[wasm_bindgen]
 pub struct ToolUseLab {
     run: ModelBabbling<ToolUse>,
-    seed: u64,
     last: Option<Episode>,
     episodes: usize,
-    /// The learning modules' names (the record's, `random` last).
-    names: Vec<String>,
 }
 
 fn read_count(v: Option<f64>, what: &str, default: f64, max: f64) -> Result<usize, JsError> {
@@ -180,13 +177,10 @@ impl ToolUseLab {
             ..ModelBabblingConfig::default()
         };
         let run = ModelBabbling::new(env, config, seed).map_err(js_err)?;
-        let names = run.record().modules;
         Ok(ToolUseLab {
             run,
-            seed,
             last: None,
             episodes: 0,
-            names,
         })
     }
 
@@ -284,7 +278,7 @@ impl ToolUseLab {
         to_js(&Scene {
             condition: config.condition.name(),
             distractors: env.config().distractors.name(),
-            seed: self.seed as f64,
+            seed: self.run.seed() as f64,
             iterations: config.iterations,
             record_every: config.record_every,
             steps: tool_use::STEPS,
@@ -338,9 +332,9 @@ impl ToolUseLab {
         let Some(e) = &self.last else {
             return Ok(JsValue::NULL);
         };
-        let name = e
-            .module
-            .map_or("random", |k| self.names.get(k).map_or("", String::as_str));
+        let name = e.module.map_or("random", |k| {
+            self.run.modules().get(k).map_or("", String::as_str)
+        });
         to_js(&EpisodeOut {
             module: e.module,
             name,
