@@ -1,55 +1,15 @@
 //! `compare`, the strategies over seeds as `babble compare` records them, and
 //! `fields`, the core's table of configuration fields.
 use babble::env::AnyEnv;
-use babble::eval::ReachableConfig;
-use babble::experiment::{Schedule, Session, TestSets, default_test_config, summarise};
+use babble::experiment::{
+    CompareRecord, Schedule, TestSets, default_test_config, parallel_map, run_record,
+};
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use serde_json::{Value, json};
 
 use crate::convert::{bad, from_json, value_error};
 use crate::session::{EnvOf, count, env_of, native_env, run_config, test_config, test_error};
-
-/// One run of a comparison, as `babble compare` records it.
-fn run_record(
-    env: &str,
-    s: &Session<AnyEnv>,
-    test: &ReachableConfig,
-    goals: &[f64],
-) -> PyResult<Value> {
-    let to = |v: serde_json::Result<Value>| v.map_err(|e| bad(e.to_string()));
-    let mut r = serde_json::Map::new();
-    r.insert("env".into(), env.into());
-    r.insert(
-        "strategy".into(),
-        s.explorer().config().strategy.name().into(),
-    );
-    r.insert("seed".into(), s.seed().into());
-    r.insert("updates".into(), s.schedule().updates.into());
-    r.insert("eval_every".into(), s.schedule().every.into());
-    r.insert(
-        "config".into(),
-        to(serde_json::to_value(s.explorer().config()))?,
-    );
-    r.insert("test".into(), to(serde_json::to_value(test))?);
-    r.insert("test_goals".into(), to(serde_json::to_value(goals))?);
-    r.insert("curves".into(), to(serde_json::to_value(s.curve()))?);
-    r.insert(
-        "counters".into(),
-        to(serde_json::to_value(s.explorer().counters()))?,
-    );
-    if let Some(g) = s.goal_stats() {
-        r.insert("goals".into(), to(serde_json::to_value(g))?);
-    }
-    if let Some(m) = s.explorer().modules() {
-        r.insert("modules".into(), to(serde_json::to_value(m.shares()))?);
-    }
-    if let Some(c) = s.module_curves() {
-        r.insert("module_curves".into(), to(serde_json::to_value(c))?);
-    }
-    Ok(Value::Object(r))
-}
 
 /// The strategies × seeds of Fig. 4 on "arm", "vocal" or "playground", as `babble compare
 /// --env ENV --seeds N --first-seed F --updates U --eval-every E
@@ -97,17 +57,7 @@ pub fn compare<'py>(
     let EnvOf::Native(name, e) = env_of(&env.into_pyobject(py)?.into_any())? else {
         unreachable!("a name is a native environment");
     };
-    let e = match (joints, e) {
-        (None, e) => e,
-        (Some(n), AnyEnv::Arm(_)) => AnyEnv::Arm(
-            babble::env::Arm::new(babble::env::ArmConfig {
-                n_joints: n,
-                ..babble::env::ArmConfig::default()
-            })
-            .map_err(|e| bad(format!("`joints`: {e}")))?,
-        ),
-        (Some(_), _) => return Err(bad("`joints` is for env=\"arm\" only")),
-    };
+    let e = with_joints(e, joints)?;
     // One environment for every strategy (the toy's keys are shared), each
     // strategy's configuration with the environment's defaults.
     let mut configs: Vec<(Strategy, Config)> = Vec::new();
@@ -128,76 +78,41 @@ pub fn compare<'py>(
     );
     // The runs in the order `babble compare` lists them: each strategy as
     // given, its seeds in order.
-    let pairs: Vec<(Strategy, u64)> = strategies
+    let pairs: Vec<(Strategy, Config, u64)> = configs
         .iter()
-        .flat_map(|&s| (0..seeds).map(move |k| (s, first_seed + k)))
+        .flat_map(|(s, c)| (0..seeds).map(move |k| (*s, c.clone(), first_seed + k)))
         .collect();
-    let (records, summary) = py.detach(|| -> PyResult<(Vec<Value>, Value)> {
+    let record = py.detach(|| -> PyResult<CompareRecord> {
         // Made once: every run of the comparison shares them.
         let tests = TestSets::new(&e, &test).map_err(test_error)?;
-        let next = std::sync::atomic::AtomicUsize::new(0);
-        let results: Vec<Result<(usize, Session<AnyEnv>), babble::Error>> =
-            std::thread::scope(|sc| {
-                let workers: Vec<_> = (0..jobs.min(pairs.len()))
-                    .map(|_| {
-                        sc.spawn(|| {
-                            let mut out = Vec::new();
-                            loop {
-                                let j = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                                let Some(&(strategy, seed)) = pairs.get(j) else {
-                                    break;
-                                };
-                                let c = configs
-                                    .iter()
-                                    .find(|(s, _)| *s == strategy)
-                                    .map(|(_, c)| c.clone())
-                                    .expect("a configuration per strategy");
-                                let r = tests
-                                    .session(e.clone(), c, seed, schedule)
-                                    .and_then(|mut s| s.run().map(|()| (j, s)));
-                                out.push(r);
-                            }
-                            out
-                        })
-                    })
-                    .collect();
-                workers
-                    .into_iter()
-                    .flat_map(|w| w.join().expect("a worker"))
-                    .collect()
-            });
-        let mut done: Vec<Option<Session<AnyEnv>>> = (0..pairs.len()).map(|_| None).collect();
-        for r in results {
-            let (j, s) = r.map_err(value_error)?;
-            done[j] = Some(s);
-        }
-        let sessions: Vec<Session<AnyEnv>> =
-            done.into_iter().map(|s| s.expect("every run")).collect();
-        let curves: Vec<(Strategy, &babble::experiment::Curve)> = sessions
-            .iter()
-            .map(|s| (s.explorer().config().strategy, s.curve()))
-            .collect();
-        let summary = serde_json::to_value(summarise(&curves).map_err(value_error)?)
-            .map_err(|e| bad(e.to_string()))?;
-        let records = sessions
-            .iter()
-            .map(|s| run_record(name, s, &test, &tests.test().goals))
-            .collect::<PyResult<Vec<_>>>()?;
-        Ok((records, summary))
+        let runs = parallel_map(pairs.len(), jobs, |j| {
+            let (_, c, seed) = &pairs[j];
+            run_record(name, e.clone(), c.clone(), *seed, schedule, &tests, |_| {})
+        })
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(value_error)?;
+        CompareRecord::new(name, joints, schedule, None, runs).map_err(value_error)
     })?;
-    let mut record = json!({
-        "babble": env!("CARGO_PKG_VERSION"),
-        "env": name,
-        "updates": updates,
-        "eval_every": schedule.every,
-        "shard": Value::Null,
-        "summary": summary,
-        "runs": records,
-    });
-    if let (Some(n), Value::Object(r)) = (joints, &mut record) {
-        r.insert("joints".into(), n.into());
+    from_json(
+        py,
+        &serde_json::to_value(&record).map_err(|e| bad(e.to_string()))?,
+    )
+}
+
+/// The arm with `joints` joints when given (`babble compare --joints`), the
+/// other environments without.
+fn with_joints(e: AnyEnv, joints: Option<usize>) -> PyResult<AnyEnv> {
+    match (joints, e) {
+        (None, e) => Ok(e),
+        (Some(n), AnyEnv::Arm(_)) => babble::env::Arm::new(babble::env::ArmConfig {
+            n_joints: n,
+            ..babble::env::ArmConfig::default()
+        })
+        .map(AnyEnv::Arm)
+        .map_err(|e| bad(format!("`joints`: {e}"))),
+        (Some(_), _) => Err(bad("`joints` is for env=\"arm\" only")),
     }
-    from_json(py, &record)
 }
 
 /// The configuration fields (the core's table, `babble::explore::FIELDS`):

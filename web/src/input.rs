@@ -256,27 +256,57 @@ pub(crate) fn plain(
         )));
     }
     if is_array(value).map_err(|e| threw(here, &e))? {
-        if expected.is_object() && !is_array(expected).unwrap_or(false) {
-            return Err(JsError::new(&format!(
-                "invalid `{here}`: an array: give an object of fields"
-            )));
-        }
-        let arr: &Array = value.unchecked_ref();
-        let n = arr.length();
-        if n > MAX_ARRAY {
-            return Err(JsError::new(&format!(
-                "invalid `{here}`: {n} elements: at most {MAX_ARRAY}"
-            )));
-        }
-        let out = Array::new();
-        for i in 0..n {
-            let p = format!("{here}[{i}]");
-            let v = Reflect::get_u32(value, i).map_err(|e| threw(&p, &e))?;
-            out.push(&plain(&v, &JsValue::UNDEFINED, &p, depth + 1)?);
-        }
-        return Ok(out.into());
+        return plain_array(value, expected, here, depth);
     }
-    // A plain object (a class instance too), not a Map, a Date, a boxed number…
+    plain_object(value, expected, path, depth)
+}
+
+/// [`plain`] of an array (at `here`, `depth`).
+fn plain_array(
+    value: &JsValue,
+    expected: &JsValue,
+    here: &str,
+    depth: usize,
+) -> Result<JsValue, JsError> {
+    if expected.is_object() && !is_array(expected).unwrap_or(false) {
+        return Err(JsError::new(&format!(
+            "invalid `{here}`: an array: give an object of fields"
+        )));
+    }
+    let arr: &Array = value.unchecked_ref();
+    let n = arr.length();
+    if n > MAX_ARRAY {
+        return Err(JsError::new(&format!(
+            "invalid `{here}`: {n} elements: at most {MAX_ARRAY}"
+        )));
+    }
+    let out = Array::new();
+    for i in 0..n {
+        let p = format!("{here}[{i}]");
+        let v = Reflect::get_u32(value, i).map_err(|e| threw(&p, &e))?;
+        out.push(&plain(&v, &JsValue::UNDEFINED, &p, depth + 1)?);
+    }
+    Ok(out.into())
+}
+
+/// The own enumerable keys of `value` that are strings.
+fn string_keys(value: &JsValue) -> Result<Vec<String>, JsValue> {
+    Ok(object_keys(value)?
+        .iter()
+        .filter_map(|k| k.as_string())
+        .collect())
+}
+
+/// [`plain`] of an object (at `path`, `depth`): a plain object (a class
+/// instance too), not a Map, a Date, a boxed number…; inherited fields first,
+/// then the nested keys, then the own fields copied.
+fn plain_object(
+    value: &JsValue,
+    expected: &JsValue,
+    path: &str,
+    depth: usize,
+) -> Result<JsValue, JsError> {
+    let here = if path.is_empty() { "config" } else { path };
     let tag = object_tag(value).map_err(|e| threw(here, &e))?;
     if tag != "[object Object]" {
         let what = tag.trim_start_matches("[object ").trim_end_matches(']');
@@ -285,47 +315,13 @@ pub(crate) fn plain(
             &what.chars().take(40).collect::<String>()
         )));
     }
-    // An object: inherited fields first, then the own ones.
     let expected_names: Vec<String> = if expected.is_object() {
-        object_keys(expected)
-            .map(|a| a.iter().filter_map(|k| k.as_string()).collect())
-            .unwrap_or_default()
+        string_keys(expected).unwrap_or_default()
     } else {
         Vec::new()
     };
-    let is_field = |name: &str| {
-        expected_names.iter().any(|n| n == name)
-            || (depth == 0 && babble::explore::field_of(name).is_some())
-    };
-    let own: Vec<String> = object_keys(value)
-        .map_err(|e| threw(here, &e))?
-        .iter()
-        .filter_map(|k| k.as_string())
-        .collect();
-    let mut proto = prototype_of(value).map_err(|e| threw(here, &e))?;
-    for _ in 0..MAX_PROTOTYPES {
-        if proto.is_null() || proto.is_undefined() {
-            break;
-        }
-        let enumerable: Vec<String> = object_keys(&proto)
-            .map_err(|e| threw(here, &e))?
-            .iter()
-            .filter_map(|k| k.as_string())
-            .collect();
-        let names = own_property_names(&proto).map_err(|e| threw(here, &e))?;
-        for name in names.iter().filter_map(|k| k.as_string()) {
-            if own.contains(&name) {
-                continue;
-            }
-            if is_field(&name) || enumerable.contains(&name) {
-                return Err(JsError::new(&format!(
-                    "invalid `{}`: inherited from the object's prototype, not a field of the object itself: set it on the object (for example {{...config}} copies a class instance's fields)",
-                    join(path, &name)
-                )));
-            }
-        }
-        proto = prototype_of(&proto).map_err(|e| threw(here, &e))?;
-    }
+    let own = string_keys(value).map_err(|e| threw(here, &e))?;
+    no_inherited_fields(value, &own, &expected_names, path, depth)?;
     // Below the top level (whose flat keys `read_config` checks), the fields are
     // those of the paper's configuration at the same place.
     if depth > 0
@@ -355,6 +351,44 @@ pub(crate) fn plain(
         Reflect::set(&out, &k, &v).map_err(|e| threw(&p, &e))?;
     }
     Ok(out.into())
+}
+
+/// An error naming the first field of `value` found on its prototype chain
+/// instead of on the object itself (a field of the configuration, or an
+/// enumerable one): an inherited value would be silently ignored otherwise.
+fn no_inherited_fields(
+    value: &JsValue,
+    own: &[String],
+    expected_names: &[String],
+    path: &str,
+    depth: usize,
+) -> Result<(), JsError> {
+    let here = if path.is_empty() { "config" } else { path };
+    let is_field = |name: &str| {
+        expected_names.iter().any(|n| n == name)
+            || (depth == 0 && babble::explore::field_of(name).is_some())
+    };
+    let mut proto = prototype_of(value).map_err(|e| threw(here, &e))?;
+    for _ in 0..MAX_PROTOTYPES {
+        if proto.is_null() || proto.is_undefined() {
+            break;
+        }
+        let enumerable = string_keys(&proto).map_err(|e| threw(here, &e))?;
+        let names = own_property_names(&proto).map_err(|e| threw(here, &e))?;
+        for name in names.iter().filter_map(|k| k.as_string()) {
+            if own.contains(&name) {
+                continue;
+            }
+            if is_field(&name) || enumerable.contains(&name) {
+                return Err(JsError::new(&format!(
+                    "invalid `{}`: inherited from the object's prototype, not a field of the object itself: set it on the object (for example {{...config}} copies a class instance's fields)",
+                    join(path, &name)
+                )));
+            }
+        }
+        proto = prototype_of(&proto).map_err(|e| threw(here, &e))?;
+    }
+    Ok(())
 }
 
 /// Reads a (possibly partial) configuration object, nested

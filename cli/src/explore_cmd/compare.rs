@@ -2,7 +2,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use babble::experiment::{Schedule, Summary, summarise};
+use babble::experiment::{Schedule, Summary, TestSets};
 use babble::explore::{Config, FIELDS, Strategy};
 use clap::Args;
 use serde::{Deserialize, Serialize};
@@ -193,31 +193,10 @@ pub struct MergeArgs {
     pub summary: Option<String>,
 }
 
-/// The JSON of `babble compare` / `babble merge`.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct CompareRecord {
-    /// The babble version that wrote it (`None` in files of earlier versions).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub babble: Option<String>,
-    /// Environment.
-    pub env: EnvName,
-    /// The arm's joints when not the paper's 7 (`--joints`; absent otherwise).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub joints: Option<usize>,
-    /// Updates per run.
-    pub updates: usize,
-    /// Evaluation period.
-    pub eval_every: usize,
-    /// The shard this file holds (`i/n`), `None` for a complete or merged set.
-    pub shard: Option<String>,
-    /// Per-strategy summaries, in Table I order.
-    pub summary: Vec<Summary>,
-    /// Every run, sorted by (strategy, seed).
-    pub runs: Vec<RunRecord>,
-}
-
-/// This build's version, written into every record and compared by `merge` and `--resume`.
-pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+/// The JSON of `babble compare` / `babble merge` (the core's record, the
+/// Python package's `compare` writes the same), and the version written into
+/// every record and compared by `merge` and `--resume`.
+pub use babble::experiment::{CompareRecord, VERSION};
 
 /// One finished run of a sweep, as kept in the runs directory.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -250,7 +229,7 @@ pub fn sweep_difference(
         ));
     }
     if a.env != b.env {
-        return Some(format!("--env {} against {}", a.env.name(), b.env.name()));
+        return Some(format!("--env {} against {}", a.env, b.env));
     }
     if a.updates != b.updates {
         return Some(format!("--updates {} against {}", a.updates, b.updates));
@@ -340,97 +319,35 @@ pub(crate) fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
 
 /// The core's summaries of `runs` (one per strategy present, Table I order).
 fn summary_of(runs: &[RunRecord]) -> Result<Vec<Summary>, CliError> {
-    let pairs: Vec<_> = runs.iter().map(|r| (r.strategy, &r.curves)).collect();
-    summarise(&pairs).map_err(|e| CliError::arg("INPUTS", e))
+    babble::experiment::summary_of(runs).map_err(|e| CliError::arg("INPUTS", e))
 }
 
-/// Runs `babble compare`.
+/// Runs `babble compare`: the plan, the runs a resumed sweep already has, the
+/// others on `--jobs` threads (each kept in the runs directory as it ends), the
+/// record and its figures.
 pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
     let spec = &args.spec;
-    let Plan {
-        env: env_name,
-        schedule,
-        configs,
-        ..
-    } = spec.plan()?;
+    let plan = spec.plan()?;
     if args.jobs == 0 {
         return Err(CliError::arg("--jobs", "is 0: use at least 1 thread"));
     }
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
-    let env = env_name.make_for(spec.joints, &configs[0].1)?;
+    let env = plan.env.make_for(spec.joints, &plan.configs[0].1)?;
     // Made once: every run of the comparison shares them.
     let tests = spec.test.build(&env)?;
-    let test_config = tests.config().clone();
-    let strategies: Vec<Strategy> = configs.iter().map(|(s, _)| *s).collect();
-    let pairs: Vec<(Strategy, u64)> = strategies
+    let pairs: Vec<(Strategy, u64)> = plan
+        .configs
         .iter()
-        .flat_map(|&s| (0..spec.seeds).map(move |k| (s, spec.first_seed + k)))
+        .flat_map(|&(s, _)| (0..spec.seeds).map(move |k| (s, spec.first_seed + k)))
         .enumerate()
         .filter(|(p, _)| shard.is_none_or(|(i, n)| p % n == i))
         .map(|(_, x)| x)
         .collect();
-    let runs_dir = match (&spec.runs_dir, args.out.as_str()) {
-        (Some(d), _) => Some(PathBuf::from(d)),
-        (None, "-") => None,
-        (None, out) => Some(PathBuf::from(format!("{out}.runs"))),
+    let runs_dir = runs_dir_of(spec, &args.out)?;
+    let mut done: Vec<Option<RunRecord>> = match (spec.resume, &runs_dir) {
+        (true, Some(dir)) => resumed(dir, &pairs, &plan, spec, &tests)?,
+        _ => vec![None; pairs.len()],
     };
-    if spec.resume && runs_dir.is_none() {
-        return Err(CliError::arg(
-            "--resume",
-            "the runs are kept next to --out FILE or in --runs-dir DIR: give one of them",
-        ));
-    }
-    // The runs a resumed sweep already has, checked against this sweep's arguments.
-    let mut done: Vec<Option<RunRecord>> = vec![None; pairs.len()];
-    if let (true, Some(dir)) = (spec.resume, &runs_dir) {
-        for (j, &(strategy, seed)) in pairs.iter().enumerate() {
-            let path = run_file(dir, strategy, seed);
-            let Ok(text) = std::fs::read_to_string(&path) else {
-                continue;
-            };
-            let file: RunFile = serde_json::from_str(&text).map_err(|e| {
-                CliError::arg(
-                    "--resume",
-                    format!(
-                        "{} is not a run of `babble compare`: {e}; remove it to run it again",
-                        path.display()
-                    ),
-                )
-            })?;
-            let mine = RunRecord {
-                env: env_name,
-                updates: spec.updates,
-                eval_every: spec.eval_every,
-                config: configs
-                    .iter()
-                    .find(|(s, _)| *s == strategy)
-                    .map(|(_, c)| c.clone())
-                    .expect("a configuration per strategy"),
-                test: test_config.clone(),
-                test_goals: tests.test().goals.clone(),
-                ..file.run.clone()
-            };
-            if let Some(d) =
-                sweep_difference((&file.run, Some(&file.babble)), (&mine, Some(VERSION)))
-            {
-                return Err(CliError::arg(
-                    "--resume",
-                    format!(
-                        "{} belongs to another sweep ({d} here): resume with that sweep's arguments, or remove {}",
-                        path.display(),
-                        dir.display()
-                    ),
-                ));
-            }
-            if (file.run.strategy, file.run.seed) != (strategy, seed) {
-                return Err(CliError::arg(
-                    "--resume",
-                    format!("{} holds another run: remove it", path.display()),
-                ));
-            }
-            done[j] = Some(file.run);
-        }
-    }
     if let Some(dir) = &runs_dir {
         std::fs::create_dir_all(dir).map_err(|e| {
             CliError::arg(
@@ -440,57 +357,23 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         })?;
     }
     let todo: Vec<usize> = (0..pairs.len()).filter(|&j| done[j].is_none()).collect();
-    if spec.resume {
+    if let (true, Some(dir)) = (spec.resume, &runs_dir) {
         eprintln!(
             "resuming: {} of {} runs read from {}",
             pairs.len() - todo.len(),
             pairs.len(),
-            runs_dir.as_ref().expect("checked above").display()
+            dir.display()
         );
     }
-    let bar = progress(
-        (todo.len() * spec.updates) as u64,
-        &format!("{} runs", todo.len()),
-    );
     let start = std::time::Instant::now();
-    let results = parallel_map(todo.len(), args.jobs, |t| {
-        let (strategy, seed) = pairs[todo[t]];
-        let config = configs
-            .iter()
-            .find(|(s, _)| *s == strategy)
-            .map(|(_, c)| c.clone())
-            .expect("a configuration per strategy");
-        let run = simulate(
-            env_name,
-            env.clone(),
-            config,
-            seed,
-            schedule,
-            &tests,
-            |_| bar.inc(1),
-            None,
-        )?;
-        if let Some(dir) = &runs_dir {
-            // Kept at once, so that an interrupted sweep loses only the runs in progress.
-            let file = RunFile {
-                babble: VERSION.into(),
-                run,
-            };
-            let json = serde_json::to_string_pretty(&file).map_err(CliError::failed)?;
-            let path = run_file(dir, strategy, seed);
-            write_atomic(&path, json.as_bytes()).map_err(|e| {
-                CliError::arg(
-                    "--runs-dir",
-                    format!("cannot write {}: {e}", path.display()),
-                )
-            })?;
-            Ok(file.run)
-        } else {
-            Ok(run)
-        }
-    });
-    bar.finish_and_clear();
-    for (t, r) in results.into_iter().enumerate() {
+    let jobs = Jobs {
+        plan: &plan,
+        env: &env,
+        tests: &tests,
+        runs_dir: runs_dir.as_deref(),
+        updates: spec.updates,
+    };
+    for (t, r) in jobs.run(&pairs, &todo, args.jobs).into_iter().enumerate() {
         done[todo[t]] = Some(r?);
     }
     let runs: Vec<RunRecord> = done
@@ -503,16 +386,14 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         start.elapsed().as_secs_f64(),
         args.jobs
     );
-    let record = CompareRecord {
-        babble: Some(VERSION.into()),
-        env: env_name,
-        joints: spec.joints,
-        updates: spec.updates,
-        eval_every: spec.eval_every,
-        shard: args.shard.clone(),
-        summary: summary_of(&runs)?,
+    let record = CompareRecord::new(
+        plan.env.name(),
+        spec.joints,
+        plan.schedule,
+        args.shard.clone(),
         runs,
-    };
+    )
+    .map_err(|e| CliError::arg("INPUTS", e))?;
     finish(
         &record,
         &args.out,
@@ -527,6 +408,148 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         let _ = std::fs::remove_dir(dir);
     }
     Ok(())
+}
+
+/// Where a comparison keeps its finished runs: `--runs-dir`, or next to `--out
+/// FILE` (none when the output is stdout, which `--resume` refuses).
+fn runs_dir_of(spec: &CompareSpec, out: &str) -> Result<Option<PathBuf>, CliError> {
+    let dir = match (&spec.runs_dir, out) {
+        (Some(d), _) => Some(PathBuf::from(d)),
+        (None, "-") => None,
+        (None, out) => Some(PathBuf::from(format!("{out}.runs"))),
+    };
+    if spec.resume && dir.is_none() {
+        return Err(CliError::arg(
+            "--resume",
+            "the runs are kept next to --out FILE or in --runs-dir DIR: give one of them",
+        ));
+    }
+    Ok(dir)
+}
+
+/// The configuration of `strategy`'s runs in `plan`.
+fn config_of(plan: &Plan, strategy: Strategy) -> Config {
+    plan.configs
+        .iter()
+        .find(|(s, _)| *s == strategy)
+        .map(|(_, c)| c.clone())
+        .expect("a configuration per strategy")
+}
+
+/// The runs a resumed sweep already has in `dir`, each checked against this
+/// sweep's arguments (a run of another sweep is refused, naming the difference).
+fn resumed(
+    dir: &Path,
+    pairs: &[(Strategy, u64)],
+    plan: &Plan,
+    spec: &CompareSpec,
+    tests: &TestSets,
+) -> Result<Vec<Option<RunRecord>>, CliError> {
+    let mut done = vec![None; pairs.len()];
+    for (j, &(strategy, seed)) in pairs.iter().enumerate() {
+        let path = run_file(dir, strategy, seed);
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let file: RunFile = serde_json::from_str(&text).map_err(|e| {
+            CliError::arg(
+                "--resume",
+                format!(
+                    "{} is not a run of `babble compare`: {e}; remove it to run it again",
+                    path.display()
+                ),
+            )
+        })?;
+        let mine = RunRecord {
+            env: plan.env.name().into(),
+            updates: spec.updates,
+            eval_every: spec.eval_every,
+            config: config_of(plan, strategy),
+            test: tests.config().clone(),
+            test_goals: tests.test().goals.clone(),
+            ..file.run.clone()
+        };
+        if let Some(d) = sweep_difference((&file.run, Some(&file.babble)), (&mine, Some(VERSION))) {
+            return Err(CliError::arg(
+                "--resume",
+                format!(
+                    "{} belongs to another sweep ({d} here): resume with that sweep's arguments, or remove {}",
+                    path.display(),
+                    dir.display()
+                ),
+            ));
+        }
+        if (file.run.strategy, file.run.seed) != (strategy, seed) {
+            return Err(CliError::arg(
+                "--resume",
+                format!("{} holds another run: remove it", path.display()),
+            ));
+        }
+        done[j] = Some(file.run);
+    }
+    Ok(done)
+}
+
+/// What the runs of a comparison share.
+struct Jobs<'a> {
+    plan: &'a Plan,
+    env: &'a babble::env::AnyEnv,
+    tests: &'a TestSets,
+    runs_dir: Option<&'a Path>,
+    updates: usize,
+}
+
+impl Jobs<'_> {
+    /// The runs `pairs[todo[t]]` on `jobs` threads, with a progress bar; each run
+    /// kept in the runs directory at once, so that an interrupted sweep loses only
+    /// the runs in progress.
+    fn run(
+        &self,
+        pairs: &[(Strategy, u64)],
+        todo: &[usize],
+        jobs: usize,
+    ) -> Vec<Result<RunRecord, CliError>> {
+        let bar = progress(
+            (todo.len() * self.updates) as u64,
+            &format!("{} runs", todo.len()),
+        );
+        let results = parallel_map(todo.len(), jobs, |t| {
+            let (strategy, seed) = pairs[todo[t]];
+            let run = simulate(
+                self.plan.env,
+                self.env.clone(),
+                config_of(self.plan, strategy),
+                seed,
+                self.plan.schedule,
+                self.tests,
+                |_| bar.inc(1),
+                None,
+            )?;
+            match self.runs_dir {
+                Some(dir) => keep(dir, run),
+                None => Ok(run),
+            }
+        });
+        bar.finish_and_clear();
+        results
+    }
+}
+
+/// Writes `run` into the runs directory `dir` (atomically) and gives it back.
+fn keep(dir: &Path, run: RunRecord) -> Result<RunRecord, CliError> {
+    let file = RunFile {
+        babble: VERSION.into(),
+        run,
+    };
+    let json = serde_json::to_string_pretty(&file).map_err(CliError::failed)?;
+    let path = run_file(dir, file.run.strategy, file.run.seed);
+    write_atomic(&path, json.as_bytes()).map_err(|e| {
+        CliError::arg(
+            "--runs-dir",
+            format!("cannot write {}: {e}", path.display()),
+        )
+    })?;
+    Ok(file.run)
 }
 
 fn finish(
@@ -593,8 +616,8 @@ pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
             )
         })?;
         let (first_path, first) = head.get_or_insert_with(|| (path.clone(), rec.clone()));
-        let h = (rec.env, rec.updates, rec.eval_every);
-        let h0 = (first.env, first.updates, first.eval_every);
+        let h = (&rec.env, rec.updates, rec.eval_every);
+        let h0 = (&first.env, first.updates, first.eval_every);
         let differ = |d: String| {
             CliError::arg(
                 "INPUTS",
@@ -624,12 +647,7 @@ pub fn merge(args: &MergeArgs) -> Result<(), CliError> {
         if h != h0 {
             return Err(differ(format!(
                 "env/updates/eval-every {} {} {} against {} {} {}",
-                h.0.name(),
-                h.1,
-                h.2,
-                h0.0.name(),
-                h0.1,
-                h0.2
+                h.0, h.1, h.2, h0.0, h0.1, h0.2
             )));
         }
         let reference = first.runs.first().or(rec.runs.first()).cloned();
@@ -719,7 +737,7 @@ pub fn fig4(record: &CompareRecord) -> String {
         &mut svg,
         "sensorimotor updates",
         "mean error on the test goals",
-        &format!("{}: mean ± sd over {seeds} seeds", record.env.name()),
+        &format!("{}: mean ± sd over {seeds} seeds", record.env),
     );
     for (i, s) in record.summary.iter().enumerate() {
         let colour = s.strategy.colour();

@@ -15,7 +15,6 @@ pub mod flags;
 pub mod model_babbling;
 pub mod modules;
 pub mod output;
-pub mod pool;
 pub mod record;
 pub mod run;
 pub mod svg;

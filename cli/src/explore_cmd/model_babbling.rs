@@ -7,8 +7,8 @@ use babble::explore::model_babbling::{self, Condition, ModelBabblingConfig};
 use clap::Args;
 
 use super::output::write_out;
-use super::pool::parallel_map;
 use crate::error::CliError;
+use babble::experiment::parallel_map;
 
 /// Arguments of `babble model-babbling`.
 #[derive(Debug, Args)]

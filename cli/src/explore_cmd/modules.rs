@@ -1,22 +1,11 @@
 //! The command line's part of the modular choice space (`docs/modules.md`): the
 //! environment's default model when no flag or file chose one, and a run's
-//! per-module records (the rules themselves are the core's, `babble::experiment`).
+//! module names for `--trace` (the rules themselves are the core's, `babble::experiment`).
 use babble::env::AnyEnv;
-use babble::eval::ModuleCurves;
 use babble::experiment::{Chosen, Session};
-use babble::explore::{Config, ModuleShares, Step};
+use babble::explore::{Config, Step};
 
 use super::common::{ConfigFile, EnvName, ModelArgs};
-
-/// The modules of a modular run: their names and goals per 100 updates.
-pub fn shares(run: &Session<AnyEnv>) -> Option<ModuleShares> {
-    run.explorer().modules().map(|m| m.shares().clone())
-}
-
-/// The per-module curves of a per-module session.
-pub fn curves(run: &Session<AnyEnv>) -> Option<ModuleCurves> {
-    run.module_curves().cloned()
-}
 
 /// The name of a step's module, for `--trace` (`None` outside the modular strategies).
 pub fn module_name(run: &Session<AnyEnv>, step: &Step) -> Option<&'static str> {

@@ -2,50 +2,15 @@
 //! curve, counters, goals and modules, and an optional trace of every iteration.
 use babble::Error;
 use babble::env::AnyEnv;
-use babble::eval::{ModuleCurves, ReachableConfig};
-use babble::experiment::{Curve, GoalStats, Schedule, TestSets};
-use babble::explore::{Config, Counters, ModuleShares, Step, Strategy};
-use serde::{Deserialize, Serialize};
+use babble::experiment::{Schedule, TestSets};
+use babble::explore::{Config, Step};
 
 use super::flags::EnvName;
 use crate::error::CliError;
 
 /// The JSON record of one simulation (`babble run`, and each run of `babble
-/// compare`). It holds no timing: the same command gives the same record,
-/// byte for byte.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct RunRecord {
-    /// `arm`, `vocal` or `playground`.
-    pub env: EnvName,
-    /// The strategy.
-    pub strategy: Strategy,
-    /// The run's seed.
-    pub seed: u64,
-    /// Updates run.
-    pub updates: usize,
-    /// Evaluation period (updates).
-    pub eval_every: usize,
-    /// The full configuration.
-    pub config: Config,
-    /// How the test set was made.
-    pub test: ReachableConfig,
-    /// The test goals (row-major; may be left out of a stored record).
-    #[serde(default)]
-    pub test_goals: Vec<f64>,
-    /// The learning curve.
-    pub curves: Curve,
-    /// Counters at the end of the run.
-    pub counters: Counters,
-    /// Where the goals went, per 100 updates (goal strategies only).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub goals: Option<GoalStats>,
-    /// The modules of a modular strategy and their goals per 100 updates.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub modules: Option<ModuleShares>,
-    /// The curves of each controllable module (the playground's runs).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub module_curves: Option<ModuleCurves>,
-}
+/// compare`): the core's, so that every front end writes the same record.
+pub use babble::experiment::RunRecord;
 
 /// One simulation with its learning curve (a core [`Session`]). `tick` is
 /// called after each update.
@@ -86,21 +51,7 @@ pub fn simulate(
         w.flush()
             .map_err(|e| CliError::arg("--trace", format!("cannot write: {e}")))?;
     }
-    Ok(RunRecord {
-        env: env_name,
-        strategy: config.strategy,
-        seed,
-        updates: schedule.updates,
-        eval_every: schedule.every,
-        counters: run.explorer().counters(),
-        curves: run.curve().clone(),
-        goals: run.goal_stats().cloned(),
-        modules: super::modules::shares(&run),
-        module_curves: super::modules::curves(&run),
-        config,
-        test: tests.config().clone(),
-        test_goals: tests.test().goals.clone(),
-    })
+    Ok(RunRecord::of(env_name.name(), &run, tests))
 }
 
 /// One line of a `--trace`: the iteration (0-based), the sensorimotor updates

@@ -145,62 +145,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         .job_name
         .clone()
         .unwrap_or_else(|| format!("babble-{}", manifest.env.name()));
-    let write = |file: &str, text: &str| {
-        super::common::write_atomic(&dir.join(file), text.as_bytes()).map_err(|e| {
-            CliError::arg(
-                "--dir",
-                format!("cannot write {}: {e}", dir.join(file).display()),
-            )
-        })
-    };
-    // Shards already there must be of this sweep: a folder holds one sweep (its
-    // Slurm options, the throttle included, may change).
-    let runs = |m: &Manifest| Manifest {
-        throttle: None,
-        ..m.clone()
-    };
-    if let Ok(text) = std::fs::read_to_string(dir.join("sweep.json"))
-        && serde_json::from_str::<Manifest>(&text)
-            .ok()
-            .map(|m| runs(&m))
-            != Some(runs(&manifest))
-    {
-        return Err(CliError::arg(
-            "--dir",
-            format!(
-                "{} holds another sweep (its sweep.json differs): use a new folder",
-                dir.display()
-            ),
-        ));
-    }
-    // The tasks read the configuration from the sweep's folder, so that the
-    // file given may change or move once the sweep is made.
-    if let Some(file) = &file {
-        let copy = serde_json::to_string_pretty(&file.object).map_err(CliError::failed)?;
-        if let Ok(old) = std::fs::read_to_string(dir.join(CONFIG_COPY))
-            && old != copy
-        {
-            return Err(CliError::arg(
-                "--dir",
-                format!(
-                    "{} holds another sweep (its {CONFIG_COPY} differs from {}): use a new folder",
-                    dir.display(),
-                    file.path
-                ),
-            ));
-        }
-        write(CONFIG_COPY, &copy)?;
-    }
-    let json = serde_json::to_string_pretty(&manifest).map_err(CliError::failed)?;
-    write("sweep.json", &json)?;
-    write(
-        "shard.sbatch",
-        &shard_script(&manifest, args, &name, &babble, &dir),
-    )?;
-    write(
-        "merge.sbatch",
-        &merge_script(&manifest, args, &name, &babble, &dir),
-    )?;
+    write_folder(&dir, &manifest, file.as_ref(), args, &name, &babble)?;
     let d = dir.display();
     eprintln!(
         "babble sweep: {} runs in {} array tasks: {d}/shard.sbatch, then {d}/merge.sbatch",
@@ -219,6 +164,75 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
             quote(&format!("{d}/merge.sbatch"))
         );
     }
+    Ok(())
+}
+
+/// Writes the sweep's folder `dir`: the copy of the `--config` file, `sweep.json`
+/// and the two batch scripts; refused if the folder holds another sweep.
+fn write_folder(
+    dir: &Path,
+    manifest: &Manifest,
+    file: Option<&ConfigFile>,
+    args: &SweepArgs,
+    name: &str,
+    babble: &str,
+) -> Result<(), CliError> {
+    let write = |file: &str, text: &str| {
+        super::common::write_atomic(&dir.join(file), text.as_bytes()).map_err(|e| {
+            CliError::arg(
+                "--dir",
+                format!("cannot write {}: {e}", dir.join(file).display()),
+            )
+        })
+    };
+    // Shards already there must be of this sweep: a folder holds one sweep (its
+    // Slurm options, the throttle included, may change).
+    let runs = |m: &Manifest| Manifest {
+        throttle: None,
+        ..m.clone()
+    };
+    if let Ok(text) = std::fs::read_to_string(dir.join("sweep.json"))
+        && serde_json::from_str::<Manifest>(&text)
+            .ok()
+            .map(|m| runs(&m))
+            != Some(runs(manifest))
+    {
+        return Err(CliError::arg(
+            "--dir",
+            format!(
+                "{} holds another sweep (its sweep.json differs): use a new folder",
+                dir.display()
+            ),
+        ));
+    }
+    // The tasks read the configuration from the sweep's folder, so that the
+    // file given may change or move once the sweep is made.
+    if let Some(file) = file {
+        let copy = serde_json::to_string_pretty(&file.object).map_err(CliError::failed)?;
+        if let Ok(old) = std::fs::read_to_string(dir.join(CONFIG_COPY))
+            && old != copy
+        {
+            return Err(CliError::arg(
+                "--dir",
+                format!(
+                    "{} holds another sweep (its {CONFIG_COPY} differs from {}): use a new folder",
+                    dir.display(),
+                    file.path
+                ),
+            ));
+        }
+        write(CONFIG_COPY, &copy)?;
+    }
+    let json = serde_json::to_string_pretty(manifest).map_err(CliError::failed)?;
+    write("sweep.json", &json)?;
+    write(
+        "shard.sbatch",
+        &shard_script(manifest, args, name, babble, dir),
+    )?;
+    write(
+        "merge.sbatch",
+        &merge_script(manifest, args, name, babble, dir),
+    )?;
     Ok(())
 }
 
@@ -491,7 +505,10 @@ pub fn shard_states(dir: &Path, m: &Manifest) -> (Vec<ShardState>, Vec<(String, 
                 Ok(r) if r.shard.as_deref() != Some(&format!("{i}/{}", m.shards)) => {
                     ShardState::Bad(format!("holds shard {:?}, not {i}/{}", r.shard, m.shards))
                 }
-                Ok(r) if (r.env, r.updates, r.eval_every) != (m.env, m.updates, m.eval_every) => {
+                Ok(r)
+                    if (r.env.as_str(), r.updates, r.eval_every)
+                        != (m.env.name(), m.updates, m.eval_every) =>
+                {
                     ShardState::Bad(
                         "is from another sweep (env, updates or eval-every differ)".into(),
                     )

@@ -397,3 +397,61 @@ fn shared_test_sets_give_each_run_the_curve_of_its_own() {
 fn bits_of(v: &[Vec<f64>]) -> Vec<u64> {
     v.iter().flatten().map(|x| x.to_bits()).collect()
 }
+
+#[test]
+fn a_comparisons_records_are_its_sessions_in_order_on_any_number_of_threads() {
+    let tests = TestSets::new(
+        &TinyArm::new(0.0),
+        &ReachableConfig {
+            samples: 5_000,
+            bins: 12,
+            n_goals: 6,
+            seed: 4,
+        },
+    )
+    .unwrap();
+    let schedule = Schedule::new(3, 2).unwrap();
+    let pairs = [
+        (Strategy::SaggRiac, 1),
+        (Strategy::ActuatorRandom, 1),
+        (Strategy::SaggRiac, 2),
+    ];
+    let record = |j: usize| {
+        let (s, seed) = pairs[j];
+        let mut ticks = Vec::new();
+        let r = run_record(
+            "tiny",
+            TinyArm::new(0.01),
+            small(s),
+            seed,
+            schedule,
+            &tests,
+            |u| ticks.push(u),
+        )
+        .unwrap();
+        assert_eq!(ticks, [1, 2, 3]);
+        r
+    };
+    let one = parallel_map(pairs.len(), 1, record);
+    let three = parallel_map(pairs.len(), 3, record);
+    assert_eq!(one, three);
+    for (r, &(s, seed)) in one.iter().zip(&pairs) {
+        let mut alone = session(s, seed, schedule);
+        alone.run().unwrap();
+        assert_eq!((r.strategy, r.seed, r.env.as_str()), (s, seed, "tiny"));
+        assert_eq!(bits(&r.curves), bits(alone.curve()));
+        assert_eq!(r.counters, alone.explorer().counters());
+        assert_eq!(r.goals.as_ref(), alone.goal_stats());
+        assert_eq!(r.test_goals, tests.test().goals);
+    }
+    let c = CompareRecord::new("tiny", None, schedule, None, one).unwrap();
+    assert_eq!(c.babble.as_deref(), Some(VERSION));
+    assert_eq!((c.updates, c.eval_every), (3, 2));
+    assert_eq!(
+        c.summary
+            .iter()
+            .map(|s| (s.strategy, s.runs))
+            .collect::<Vec<_>>(),
+        [(Strategy::ActuatorRandom, 1), (Strategy::SaggRiac, 2)]
+    );
+}
