@@ -1,15 +1,13 @@
 //! `compare`, the strategies over seeds as `babble compare` records them, and
 //! `fields`, the core's table of configuration fields.
 use babble::env::AnyEnv;
-use babble::experiment::{
-    CompareRecord, Schedule, TestSets, default_test_config, parallel_map, run_record,
-};
+use babble::experiment::{CompareRecord, Schedule, ValidRun, parallel_map, run_record};
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::convert::{bad, from_json, value_error};
-use crate::session::{EnvOf, count, env_of, native_env, run_config, test_config, test_error};
+use crate::session::{EnvOf, count, env_of, native_run, run_config, test_choice, test_error};
 
 /// The strategies × seeds of Fig. 4 on "arm", "vocal" or "playground", as `babble compare
 /// --env ENV --seeds N --first-seed F --updates U --eval-every E
@@ -58,41 +56,34 @@ pub fn compare<'py>(
         unreachable!("a name is a native environment");
     };
     let e = with_joints(e, joints)?;
-    // One environment for every strategy (the toy's keys are shared), each
-    // strategy's configuration with the environment's defaults.
-    let mut configs: Vec<(Strategy, Config)> = Vec::new();
-    let mut made = None;
-    for &s in &strategies {
-        let (mut c, chosen) = run_config(config, fields, Some(s.name()), updates)?;
-        let env = native_env(e.clone(), &mut c, chosen)?;
-        made.get_or_insert(env);
-        configs.push((s, c));
-    }
-    let e = made.expect("at least one strategy");
-    let test = test_config(
-        default_test_config(&e),
-        test_samples,
-        test_bins,
-        test_goals,
-        test_seed,
-    );
+    // Each strategy's run checked by the core's recipe (one environment for
+    // every strategy: the toy's keys are shared).
+    let choice = test_choice(test_samples, test_bins, test_goals, test_seed);
+    let runs: Vec<ValidRun> = strategies
+        .iter()
+        .map(|s| {
+            let (c, chosen) = run_config(config, fields, Some(s.name()), updates)?;
+            native_run(e.clone(), c, chosen, schedule, choice)
+        })
+        .collect::<PyResult<_>>()?;
     // The runs in the order `babble compare` lists them: each strategy as
     // given, its seeds in order.
-    let pairs: Vec<(Strategy, Config, u64)> = configs
+    let pairs: Vec<(&ValidRun, u64)> = runs
         .iter()
-        .flat_map(|(s, c)| (0..seeds).map(move |k| (*s, c.clone(), first_seed + k)))
+        .flat_map(|r| (0..seeds).map(move |k| (r, first_seed + k)))
         .collect();
     let record = py.detach(|| -> PyResult<CompareRecord> {
         // Made once: every run of the comparison shares them.
-        let tests = TestSets::new(&e, &test).map_err(test_error)?;
-        let runs = parallel_map(pairs.len(), jobs, |j| {
-            let (_, c, seed) = &pairs[j];
-            run_record(name, e.clone(), c.clone(), *seed, schedule, &tests, |_| {})
+        let tests = runs[0].test_sets().map_err(test_error)?;
+        let done = parallel_map(pairs.len(), jobs, |j| {
+            let (run, seed) = pairs[j];
+            let (env, config, schedule) = run.clone().into_parts();
+            run_record(name, env, config, seed, schedule, &tests, |_| {})
         })
         .into_iter()
         .collect::<Result<Vec<_>, _>>()
         .map_err(value_error)?;
-        CompareRecord::new(name, joints, schedule, None, runs).map_err(value_error)
+        CompareRecord::new(name, joints, schedule, None, done).map_err(value_error)
     })?;
     from_json(
         py,

@@ -3,10 +3,7 @@
 //! command line configures `babble run`.
 use babble::env::{AnyEnv, Environment};
 use babble::eval::{Evaluation, Reachable, ReachableConfig, TestSet};
-use babble::experiment::{
-    Chosen, Schedule, Session, apply_env_defaults, configure_env, default_test_config, plan_run,
-    session, test_set,
-};
+use babble::experiment::{Chosen, RunSpec, Schedule, Session, TestChoice, ValidRun, plan_run};
 use babble::explore::{Config, PlaygroundOptions, Step, Strategy};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -75,19 +72,18 @@ pub struct PySession {
 }
 
 /// The test set's options, named as `babble run`'s flags (`--test-samples` …),
-/// the others `d`'s (the environment's, `babble::experiment::default_test_config`).
-pub(crate) fn test_config(
-    d: ReachableConfig,
+/// the others the environment's (`babble::experiment::default_test_config`).
+pub(crate) fn test_choice(
     samples: Option<usize>,
     bins: Option<usize>,
-    goals: Option<usize>,
+    n_goals: Option<usize>,
     seed: Option<u64>,
-) -> ReachableConfig {
-    ReachableConfig {
-        samples: samples.unwrap_or(d.samples),
-        bins: bins.unwrap_or(d.bins),
-        n_goals: goals.unwrap_or(d.n_goals),
-        seed: seed.unwrap_or(d.seed),
+) -> TestChoice {
+    TestChoice {
+        samples,
+        bins,
+        n_goals,
+        seed,
     }
 }
 
@@ -149,25 +145,33 @@ pub(crate) fn run_config(
     Ok((c, given.chosen))
 }
 
-/// The core's environment `env` for a run of `config`, as every front end makes
-/// it: the playground's toy keys applied over a `Playground` object's toy (refused on the other environments),
-/// then the environment's defaults for what the user did not choose (`nn` and
-/// SAGG-RIAC without its reach gate on the playground:
-/// `babble::experiment::apply_env_defaults`).
-pub(crate) fn native_env(env: AnyEnv, config: &mut Config, chosen: Chosen) -> PyResult<AnyEnv> {
-    // A `Playground` object's toy is the run's unless the keywords or the dict
-    // give toy keys (they override it, as flags override a file), so that the
-    // record's configuration says which toy ran.
+/// The run of `config` (made by [`run_config`]: α already planned) on the core's
+/// environment `env`, checked by the core's recipe (`babble::experiment::RunSpec`:
+/// the toy keys, the environment's defaults for what the user did not choose —
+/// `nn` and SAGG-RIAC without its reach gate on the playground —, the
+/// configuration against the environment). A `Playground` object's toy is the
+/// run's unless the keywords or the dict give toy keys (they override it, as
+/// flags override a file), so that the record's configuration says which toy ran.
+pub(crate) fn native_run(
+    env: AnyEnv,
+    mut config: Config,
+    chosen: Chosen,
+    schedule: Schedule,
+    test: TestChoice,
+) -> PyResult<ValidRun> {
     if let (AnyEnv::Playground(p), true) = (&env, config.playground.is_default()) {
         config.playground = PlaygroundOptions::of(p.config());
     }
-    let env = configure_env(env, config).map_err(value_error)?;
-    apply_env_defaults(&env, config, chosen);
-    config
-        .clone()
-        .validate_for(env.motor_dim(), env.sensory_dim())
-        .map_err(value_error)?;
-    Ok(env)
+    RunSpec {
+        chosen,
+        updates: Some(schedule.updates),
+        keep_planned: true,
+        eval_every: schedule.every,
+        test,
+        ..RunSpec::new(env, config)
+    }
+    .check()
+    .map_err(value_error)
 }
 
 pub(crate) fn count(name: &str, v: i64) -> PyResult<usize> {
@@ -341,25 +345,19 @@ impl PySession {
         let updates = count("updates", updates)?;
         let eval_every = count("eval_every", eval_every)?;
         let schedule = Schedule::new(updates, eval_every).map_err(value_error)?;
-        let (mut c, chosen) = run_config(config, fields, strategy, updates)?;
+        let (c, chosen) = run_config(config, fields, strategy, updates)?;
         let env = match env {
             None => EnvOf::Native("arm", AnyEnv::by_name("arm").map_err(value_error)?),
             Some(e) => env_of(e)?,
         };
         let inner = match env {
             EnvOf::Native(name, env) => {
-                let env = native_env(env, &mut c, chosen)?;
-                let test = test_config(
-                    default_test_config(&env),
-                    test_samples,
-                    test_bins,
-                    test_goals,
-                    test_seed,
-                );
-                let t = test.clone();
+                let choice = test_choice(test_samples, test_bins, test_goals, test_seed);
+                let run = native_run(env, c, chosen, schedule, choice)?;
+                let test = run.test_config().clone();
                 let s = py.detach(move || -> Result<Session<AnyEnv>, PyErr> {
-                    let (reachable, goals) = test_set(&env, &t).map_err(test_error)?;
-                    session(env, c, seed, &reachable, &goals, &t, schedule).map_err(value_error)
+                    let sets = run.test_sets().map_err(test_error)?;
+                    run.session(&sets, seed).map_err(value_error)
                 })?;
                 return Ok(PySession {
                     inner: std::sync::Mutex::new(Inner::Native(Box::new(s))),
@@ -376,13 +374,8 @@ impl PySession {
                 "`{key}` is set: the toy keys (toy_radius, toy_x, toy_y) are the playground's (env=\"playground\"); leave them out for a Python-defined environment"
             )));
         }
-        let test = test_config(
-            ReachableConfig::default(),
-            test_samples,
-            test_bins,
-            test_goals,
-            test_seed,
-        );
+        let test = test_choice(test_samples, test_bins, test_goals, test_seed)
+            .over(ReachableConfig::default());
         // Check the configuration against the environment before the test
         // set calls its execute (tens of thousands of times).
         c.clone()

@@ -38,11 +38,8 @@ use std::rc::Rc;
 
 use babble::env::{AnyEnv, Environment};
 use babble::eval::raster::{self, Density};
-use babble::eval::{Coverage, Fig2Panel, ModuleTest, Reachable, TestSet, module_test_sets};
-use babble::experiment::{
-    GoalReach, HEADLINE, Schedule, Session, apply_env_defaults, default_test_config, per_module,
-    plan_run,
-};
+use babble::eval::{Coverage, Fig2Panel};
+use babble::experiment::{GoalReach, RunSpec, Session, TestSets, default_test_config};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -72,14 +69,6 @@ fn init_panic_hook() {
     console_error_panic_hook::set_once();
 }
 
-/// The environments by the names the page and the CLI use, with their default
-/// (paper) configurations and, on the playground, the configuration's toy
-/// (`toy_radius`, `toy_x`, `toy_y`; the core's `experiment::env_for`, which
-/// refuses them elsewhere, naming the key).
-fn make_env(name: &str, config: &babble::explore::Config) -> Result<AnyEnv, JsError> {
-    babble::experiment::env_for(name, config).map_err(js_err)
-}
-
 /// The evaluation period of the page's learning curve when none is given (as `babble run`'s).
 const DEFAULT_EVAL_EVERY: usize = babble::experiment::Schedule::PAPER.every;
 
@@ -88,16 +77,11 @@ const DEFAULT_EVAL_EVERY: usize = babble::experiment::Schedule::PAPER.every;
 /// 100,000 executions to estimate: made once per environment (and toy, on the
 /// playground) and page.
 struct EnvData {
-    /// The reachable set and test goals of the run's curve: all of S, or the
-    /// headline module's (the playground's toy).
-    reachable: Reachable,
-    test: TestSet,
+    /// The test sets (the core's, as `babble run` makes them): the run's curve
+    /// on all of S, or on the headline module's (the playground's toy).
+    sets: TestSets,
+    /// The reachable area of the curve's dimensions, as an RGBA raster.
     region: Vec<u8>,
-    /// The dimensions of S that `reachable` is on.
-    dims: Vec<usize>,
-    /// The controllable modules' test sets of an environment evaluated per
-    /// module (`babble run`'s: [`module_test_sets`]); empty otherwise.
-    tests: Vec<ModuleTest>,
 }
 
 thread_local! {
@@ -113,30 +97,14 @@ fn env_data(name: &str, env: &AnyEnv) -> Result<Rc<EnvData>, JsError> {
     }) {
         return Ok(d);
     }
-    let config = default_test_config(env);
-    let (reachable, test, dims, tests) = if per_module(env) {
-        let tests = module_test_sets(env, &config).map_err(js_err)?;
-        let h = tests
-            .iter()
-            .find(|t| t.name == HEADLINE)
-            .ok_or_else(|| JsError::new("the environment has no `toy` module"))?;
-        (h.reachable.clone(), h.test.clone(), h.dims.clone(), tests)
-    } else {
-        let (r, t) = Reachable::paper_test_set(env, &config).map_err(js_err)?;
-        (r, t, (0..env.sensory_dim()).collect(), Vec::new())
-    };
+    let sets = TestSets::new(env, &default_test_config(env)).map_err(js_err)?;
+    let dims = sets.dims();
     let bounds: Vec<(f64, f64)> = dims.iter().map(|&d| env.sensory_bounds()[d]).collect();
     let mut area = Density::new(&bounds, REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
-    area.add(reachable.points(), dims.len());
+    area.add(sets.reachable().points(), dims.len());
     let region =
         raster::region_rgba(&area.occupied(), REACHABLE_CELLS, REACHABLE_CELLS).map_err(js_err)?;
-    let d = Rc::new(EnvData {
-        reachable,
-        test,
-        region,
-        dims,
-        tests,
-    });
+    let d = Rc::new(EnvData { sets, region });
     ENV_DATA.with(|c| c.borrow_mut().push((name.to_owned(), d.clone())));
     Ok(d)
 }
@@ -225,7 +193,7 @@ impl Lab {
         init_panic_hook();
         let env = read_env(&env)?;
         let seed = read_seed(&seed)?;
-        let (mut config, chosen) = read_config(&config)?;
+        let (config, chosen) = read_config(&config)?;
         let updates = if updates.is_undefined() || updates.is_null() {
             None
         } else {
@@ -237,9 +205,7 @@ impl Lab {
                 "use a whole number of updates between 1 and 10^9",
             )? as usize)
         };
-        let updates = plan_run(&mut config, updates, false);
-        config.validate().map_err(js_err)?;
-        let every = if eval_every.is_undefined() || eval_every.is_null() {
+        let eval_every = if eval_every.is_undefined() || eval_every.is_null() {
             DEFAULT_EVAL_EVERY
         } else {
             read_whole(
@@ -250,43 +216,30 @@ impl Lab {
                 "use a whole number of updates between 1 and 10^9",
             )? as usize
         };
-        let schedule = Schedule::new(updates, every).map_err(js_err)?;
-        let environment = make_env(&env, &config)?;
-        // The environment's defaults where the object chose nothing (the core's rules:
-        // nn on the playground, as `babble run`'s; SAGG-RIAC's reach gate off there, as
-        // in the study of docs/modules.md).
-        apply_env_defaults(&environment, &mut config, chosen);
-        config.validate().map_err(js_err)?;
-        // What the page's memory cannot hold is refused before anything is allocated.
-        config
-            .clone()
-            .validate_for(environment.motor_dim(), environment.sensory_dim())
-            .and_then(|valid| valid.check_buffers(MEMORY_BUDGET))
-            .map_err(js_err)?;
+        // The core's recipe (the environment's defaults where the object chose
+        // nothing, as `babble run`'s); what the page's memory cannot hold is
+        // refused before anything is allocated.
+        let run = RunSpec {
+            updates,
+            eval_every,
+            chosen,
+            memory_budget: Some(MEMORY_BUDGET),
+            ..RunSpec::new(AnyEnv::by_name(&env).map_err(js_err)?, config)
+        }
+        .check()
+        .map_err(js_err)?;
         // The test sets depend on the toy too: cached by the environment and its toy.
-        let key = if config.playground.is_default() {
+        let key = if run.config().playground.is_default() {
             env.clone()
         } else {
-            format!("{env} {:?}", config.playground)
+            format!("{env} {:?}", run.config().playground)
         };
-        let data = env_data(&key, &environment)?;
-        let coverage = Coverage::new(&data.reachable);
-        let density = Density::new(environment.sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS)
+        let data = env_data(&key, run.env())?;
+        let coverage = Coverage::new(data.sets.reachable());
+        let density = Density::new(run.env().sensory_bounds(), DENSITY_CELLS, DENSITY_CELLS)
             .map_err(js_err)?;
-        let log = modules::ModuleLog::new(&environment, config.strategy);
-        let session = if data.tests.is_empty() {
-            Session::new(
-                environment,
-                config,
-                seed,
-                &data.reachable,
-                data.test.clone(),
-                schedule,
-            )
-        } else {
-            Session::per_module(environment, config, seed, &data.tests, HEADLINE, schedule)
-        }
-        .map_err(js_err)?;
+        let log = modules::ModuleLog::new(run.env(), run.config().strategy);
+        let session = run.session(&data.sets, seed).map_err(js_err)?;
         Ok(Lab {
             env_name: env,
             session,
@@ -434,13 +387,13 @@ impl Lab {
         let explorer = self.session.explorer();
         let sd = explorer.env().sensory_dim();
         let new = &explorer.reached()[before..];
-        if self.data.dims.len() == sd {
+        if self.data.sets.dims().len() == sd {
             self.coverage.add(new);
         } else {
             // The coverage of the headline module's cells (the playground's toy).
             let part: Vec<f64> = new
                 .chunks_exact(sd)
-                .flat_map(|s| self.data.dims.iter().map(move |&d| s[d]))
+                .flat_map(|s| self.data.sets.dims().iter().map(move |&d| s[d]))
                 .collect();
             self.coverage.add(&part);
         }

@@ -70,7 +70,7 @@ impl Lab {
     /// goal): the points the learning curve's error is measured at.
     #[wasm_bindgen(js_name = testGoals)]
     pub fn test_goals(&self) -> Float64Array {
-        Float64Array::from(self.data.test.goals.as_slice())
+        Float64Array::from(self.data.sets.test().goals.as_slice())
     }
 
     /// All sensory points reached so far, row-major (2 per point).

@@ -111,20 +111,25 @@ impl CompareSpec {
         if strategies.is_empty() {
             return Err(CliError::arg("--strategies", "is empty"));
         }
-        let configs = strategies
+        let env_made = env.make_with(self.joints)?;
+        let runs = strategies
             .iter()
             .map(|&s| {
-                let mut c = self.model.config_with(file.as_ref(), s, self.updates)?;
-                super::modules::env_defaults(env, &self.model, file.as_ref(), &mut c)?;
-                Ok((s, c))
+                let c = self.model.config_with(file.as_ref(), s, self.updates)?;
+                super::modules::checked(env_made.clone(), &self.model, file.as_ref(), c, schedule)
             })
             .collect::<Result<Vec<_>, CliError>>()?;
+        let configs = strategies
+            .iter()
+            .zip(&runs)
+            .map(|(&s, r)| (s, r.config().clone()))
+            .collect();
         // The environment is one for every strategy: the toy's keys come from the
-        // flags and the file, which every strategy shares; refused here on an
-        // environment without a toy.
-        env.make_for(self.joints, &configs[0].1)?;
+        // flags and the file, which every strategy shares.
+        let made = runs[0].env().clone();
         Ok(Plan {
             env,
+            made,
             schedule,
             configs,
             file,
@@ -146,6 +151,8 @@ impl CompareSpec {
 pub struct Plan {
     /// The environment (`--env`, or the `--config` record's).
     pub env: EnvName,
+    /// The environment as the runs see it (the joints and the toy keys applied).
+    pub made: babble::env::AnyEnv,
     /// The evaluation schedule.
     pub schedule: Schedule,
     /// Each strategy's configuration, in the order of `--strategies`.
@@ -332,7 +339,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
         return Err(CliError::arg("--jobs", "is 0: use at least 1 thread"));
     }
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
-    let env = plan.env.make_for(spec.joints, &plan.configs[0].1)?;
+    let env = plan.made.clone();
     // Made once: every run of the comparison shares them.
     let tests = spec.test.build(&env)?;
     let pairs: Vec<(Strategy, u64)> = plan

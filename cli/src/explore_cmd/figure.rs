@@ -2,7 +2,7 @@
 use babble::env::{AnyEnv, Environment};
 use babble::eval::{Fig2Panel, GoalWindow, Grid, Reachable, ReachableConfig, ellipses};
 use babble::experiment::Schedule;
-use babble::explore::{Config, Explorer, Strategy};
+use babble::explore::{Explorer, Strategy};
 use clap::{Args, ValueEnum};
 
 use super::common::{CliError, EnvName, ModelArgs, parallel_map, progress, write_out};
@@ -167,10 +167,22 @@ fn make_explorer(
     strategy: Strategy,
     updates: usize,
 ) -> Result<Explorer<AnyEnv>, CliError> {
-    let config: Config = args.model.config(strategy, updates)?;
-    // The figures' environments have no toy: its keys are refused by name.
-    let env = babble::experiment::configure_env(env, &config).map_err(CliError::config)?;
+    let (env, config, _) = checked_run(args, env, strategy, updates)?.into_parts();
     Explorer::new(env, config, args.seed).map_err(CliError::config)
+}
+
+/// The run of `strategy` for `updates` updates on `env`, checked by the core's
+/// recipe as `babble run`'s (an environment without a toy refuses its keys by name).
+fn checked_run(
+    args: &FigureArgs,
+    env: AnyEnv,
+    strategy: Strategy,
+    updates: usize,
+) -> Result<babble::experiment::ValidRun, CliError> {
+    let file = args.model.file()?;
+    let config = args.model.config_with(file.as_ref(), strategy, updates)?;
+    let schedule = super::common::schedule(updates, Schedule::PAPER.every)?;
+    super::modules::checked(env, &args.model, file.as_ref(), config, schedule)
 }
 
 fn interest(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
@@ -259,8 +271,7 @@ fn model(args: &FigureArgs, env: AnyEnv) -> Result<String, CliError> {
     let n = Strategy::ALL.len();
     let bar = progress((n * updates) as u64, &format!("{n} strategies"));
     for s in Strategy::ALL {
-        let config = args.model.config(s, updates)?;
-        babble::experiment::configure_env(env.clone(), &config).map_err(CliError::config)?;
+        checked_run(args, env.clone(), s, updates)?;
     }
     let agents = parallel_map(4, args.jobs, |j| {
         let mut a = make_explorer(args, env.clone(), Strategy::ALL[j], updates)?;

@@ -54,14 +54,6 @@ impl EnvName {
             (_, Some(_)) => Err(CliError::arg("--joints", "is for --env arm only")),
         }
     }
-
-    /// The environment of a run of `config` ([`make_with`](Self::make_with),
-    /// then the core's [`babble::experiment::configure_env`]: the playground
-    /// with the configuration's toy; a toy key on another environment is an
-    /// error naming its flag).
-    pub fn make_for(self, joints: Option<usize>, config: &Config) -> Result<AnyEnv, CliError> {
-        babble::experiment::configure_env(self.make_with(joints)?, config).map_err(CliError::config)
-    }
 }
 
 /// The configuration flags of an exploration run, as optional overrides of
@@ -194,15 +186,10 @@ impl ModelArgs {
             .transpose()
     }
 
-    /// The configuration of `strategy` with these overrides, for a run of
-    /// `updates` updates (α decreases over the updates run unless
-    /// `--planned-updates` or the `--config` file says otherwise), checked: an
-    /// error names the flag, or the file and the key.
-    pub fn config(&self, strategy: Strategy, updates: usize) -> Result<Config, CliError> {
-        self.config_with(self.file()?.as_ref(), strategy, updates)
-    }
-
-    /// [`config`](Self::config) on the `--config` file already read.
+    /// The configuration of `strategy` with these overrides over the `--config`
+    /// file already read, for a run of `updates` updates (α decreases over the
+    /// updates run unless `--planned-updates` or the file says otherwise),
+    /// checked: an error names the flag, or the file and the key.
     pub fn config_with(
         &self,
         file: Option<&ConfigFile>,

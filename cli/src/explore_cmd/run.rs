@@ -67,11 +67,17 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
                 ),
             )
         })?;
-    let mut config = args
+    let config = args
         .model
         .config_with(file.as_ref(), strategy, args.updates)?;
-    super::modules::env_defaults(env_name, &args.model, file.as_ref(), &mut config)?;
-    let env = env_name.make_for(None, &config)?;
+    let run = super::modules::checked(
+        env_name.make()?,
+        &args.model,
+        file.as_ref(),
+        config,
+        schedule,
+    )?;
+    let (env, config, _) = run.into_parts();
     let start = std::time::Instant::now();
     let tests = args.test.build(&env)?;
     let bar = progress(args.updates as u64, strategy.name());

@@ -264,7 +264,7 @@ pub fn plan(
         ));
     }
     // The test set's options are checked where the tasks would fail on them.
-    let env = checked.env.make_for(spec.joints, &checked.configs[0].1)?;
+    let env = checked.made.clone();
     spec.test.build(&env)?;
     let mut model = spec.model.clone();
     model.config_file = checked.file.as_ref().map(|_| CONFIG_COPY.to_string());

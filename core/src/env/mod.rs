@@ -157,55 +157,40 @@ pub enum AnyEnv {
     Playground(Playground),
 }
 
+/// `body` with `e` bound to the environment inside `env` (an [`AnyEnv`]):
+/// the one list of the variants that every dispatch goes through (adding an
+/// environment adds its variant to the enum, here and to [`AnyEnv::ALL`]).
+macro_rules! each_env {
+    ($env:expr, $e:ident => $body:expr) => {
+        match $env {
+            AnyEnv::Arm($e) => $body,
+            AnyEnv::Vocal($e) => $body,
+            AnyEnv::Playground($e) => $body,
+        }
+    };
+}
+
 impl Environment for AnyEnv {
     fn motor_dim(&self) -> usize {
-        match self {
-            AnyEnv::Arm(e) => e.motor_dim(),
-            AnyEnv::Vocal(e) => e.motor_dim(),
-            AnyEnv::Playground(e) => e.motor_dim(),
-        }
+        each_env!(self, e => e.motor_dim())
     }
     fn sensory_dim(&self) -> usize {
-        match self {
-            AnyEnv::Arm(e) => e.sensory_dim(),
-            AnyEnv::Vocal(e) => e.sensory_dim(),
-            AnyEnv::Playground(e) => e.sensory_dim(),
-        }
+        each_env!(self, e => e.sensory_dim())
     }
     fn motor_bounds(&self) -> &[(f64, f64)] {
-        match self {
-            AnyEnv::Arm(e) => e.motor_bounds(),
-            AnyEnv::Vocal(e) => e.motor_bounds(),
-            AnyEnv::Playground(e) => e.motor_bounds(),
-        }
+        each_env!(self, e => e.motor_bounds())
     }
     fn sensory_bounds(&self) -> &[(f64, f64)] {
-        match self {
-            AnyEnv::Arm(e) => e.sensory_bounds(),
-            AnyEnv::Vocal(e) => e.sensory_bounds(),
-            AnyEnv::Playground(e) => e.sensory_bounds(),
-        }
+        each_env!(self, e => e.sensory_bounds())
     }
     fn execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) {
-        match self {
-            AnyEnv::Arm(e) => e.execute(m, s, noise),
-            AnyEnv::Vocal(e) => e.execute(m, s, noise),
-            AnyEnv::Playground(e) => e.execute(m, s, noise),
-        }
+        each_env!(self, e => e.execute(m, s, noise))
     }
     fn try_execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) -> Result<(), Error> {
-        match self {
-            AnyEnv::Arm(e) => e.try_execute(m, s, noise),
-            AnyEnv::Vocal(e) => e.try_execute(m, s, noise),
-            AnyEnv::Playground(e) => e.try_execute(m, s, noise),
-        }
+        each_env!(self, e => e.try_execute(m, s, noise))
     }
     fn modules(&self) -> alloc::vec::Vec<SensoryModule> {
-        match self {
-            AnyEnv::Arm(e) => e.modules(),
-            AnyEnv::Vocal(e) => e.modules(),
-            AnyEnv::Playground(e) => e.modules(),
-        }
+        each_env!(self, e => e.modules())
     }
 }
 
@@ -220,6 +205,17 @@ pub struct EnvInfo {
     /// The paper's experiment (Section V): 1 for the arm, 2 for the vocal
     /// tract, `None` for an environment the paper does not have.
     pub experiment: Option<u8>,
+    /// The sensorimotor model (its `sm_model` name) a run uses when neither the
+    /// user nor a configuration file chose one; `None`: the configuration's own
+    /// (the paper's `gmm`). [`experiment::default_sm_model`](crate::experiment::default_sm_model).
+    pub sm_model: Option<&'static str>,
+    /// The reach gate's cells of SAGG-RIAC when the configuration does not
+    /// choose them; `None`: the configuration's own.
+    /// [`experiment::default_reach_cells`](crate::experiment::default_reach_cells).
+    pub sagg_riac_reach_cells: Option<usize>,
+    /// The bins per dimension of the test sets' grid when none are given;
+    /// `None`: the paper's. [`experiment::default_test_config`](crate::experiment::default_test_config).
+    pub test_bins: Option<usize>,
 }
 
 /// How a display shows one sensory dimension: its name and unit, and the map
@@ -357,18 +353,43 @@ impl AnyEnv {
             name: "arm",
             label: "7-joint arm",
             experiment: Some(1),
+            sm_model: None,
+            sagg_riac_reach_cells: None,
+            test_bins: None,
         },
         EnvInfo {
             name: "vocal",
             label: "Vocal tract",
             experiment: Some(2),
+            sm_model: None,
+            sagg_riac_reach_cells: None,
+            test_bins: None,
         },
+        // `nn`: the paper's mixture of 28 components over its 7 + 8 dimensions does
+        // not learn it. No reach gate for SAGG-RIAC: its goals span 8 sensory
+        // dimensions (a gate of babble's default 100 cells per dimension would be
+        // 100⁸ cells; with fewer, each goal visits 3⁸ neighbouring cells). 100 bins:
+        // its toy reaches 23 cells of a 50 × 50 grid, fewer than the 30 test goals.
+        // The settings of the study in `docs/modules.md`.
         EnvInfo {
             name: "playground",
             label: "Playground",
             experiment: None,
+            sm_model: Some("nn"),
+            sagg_riac_reach_cells: Some(0),
+            test_bins: Some(100),
         },
     ];
+
+    /// This environment's row of [`ALL`](Self::ALL).
+    #[must_use]
+    pub fn info(&self) -> &'static EnvInfo {
+        let name = self.name();
+        Self::ALL
+            .iter()
+            .find(|i| i.name == name)
+            .expect("every environment has its row in AnyEnv::ALL")
+    }
 
     /// The names of the paper's two environments, in the order of its experiments
     /// ([`AnyEnv::ALL`]'s first two).
@@ -383,7 +404,8 @@ impl AnyEnv {
     #[must_use]
     pub fn names_or() -> alloc::string::String {
         let n = Self::ALL_NAMES;
-        alloc::format!("{}, {} or {}", n[0], n[1], n[2])
+        let (last, first) = n.split_last().expect("at least one environment");
+        alloc::format!("{} or {last}", first.join(", "))
     }
 
     /// The environment called `name` (`"arm"`, Experiment 1, `"vocal"`,
@@ -422,7 +444,13 @@ mod axes_tests {
         for (i, e) in AnyEnv::ALL.iter().enumerate() {
             let env = AnyEnv::by_name(e.name).unwrap();
             assert_eq!(env.name(), e.name);
+            assert_eq!(env.info(), e);
             assert_eq!(AnyEnv::ALL_NAMES[i], e.name);
+            // The defaults it imposes are the core's (a model's name, a grid's bins).
+            if let Some(m) = e.sm_model {
+                assert!(crate::explore::SmModelKind::NAMES.contains(&m), "{m}");
+            }
+            assert!(e.test_bins.is_none_or(|b| b > 0));
             // The paper's two first, by experiment, then the others.
             match e.experiment {
                 Some(x) => assert_eq!((usize::from(x), AnyEnv::NAMES[i]), (i + 1, e.name)),

@@ -71,7 +71,7 @@ pub fn per_module<E: Environment>(env: &E) -> bool {
 }
 
 /// The sensorimotor model a run of `env` uses when neither the user nor a
-/// configuration file chose one: `nn` on the playground (the paper's mixture of
+/// configuration file chose one (its [`EnvInfo::sm_model`](crate::env::EnvInfo::sm_model)): `nn` on the playground (the paper's mixture of
 /// 28 components over its 7 + 8 dimensions does not learn it: `docs/modules.md`),
 /// `None` (the configuration's own, the paper's `gmm`) on the paper's two.
 ///
@@ -85,7 +85,9 @@ pub fn per_module<E: Environment>(env: &E) -> bool {
 /// ```
 #[must_use]
 pub fn default_sm_model(env: &AnyEnv) -> Option<SmModelKind> {
-    matches!(env, AnyEnv::Playground(_)).then_some(SmModelKind::Nn)
+    let name = env.info().sm_model?;
+    let k = SmModelKind::NAMES.iter().position(|&n| n == name);
+    Some(SmModelKind::ALL[k.expect("an environment's sm_model is a model's name")])
 }
 
 /// The reach gate's cells of a run of `strategy` on `env` when the
@@ -97,7 +99,9 @@ pub fn default_sm_model(env: &AnyEnv) -> Option<SmModelKind> {
 /// end applies it ([`apply_env_defaults`]) when the user gave no `reach_cells`.
 #[must_use]
 pub fn default_reach_cells(env: &AnyEnv, strategy: Strategy) -> Option<usize> {
-    (matches!(env, AnyEnv::Playground(_)) && strategy == Strategy::SaggRiac).then_some(0)
+    env.info()
+        .sagg_riac_reach_cells
+        .filter(|_| strategy == Strategy::SaggRiac)
 }
 
 /// The test sets' configuration of a run of `env` when none is given: the
@@ -108,12 +112,9 @@ pub fn default_reach_cells(env: &AnyEnv, strategy: Strategy) -> Option<usize> {
 #[must_use]
 pub fn default_test_config(env: &AnyEnv) -> ReachableConfig {
     let paper = ReachableConfig::default();
-    match env {
-        AnyEnv::Playground(_) => ReachableConfig {
-            bins: 2 * paper.bins,
-            ..paper
-        },
-        _ => paper,
+    ReachableConfig {
+        bins: env.info().test_bins.unwrap_or(paper.bins),
+        ..paper
     }
 }
 
@@ -213,6 +214,8 @@ pub fn test_set<E: Environment>(
 pub struct TestSets {
     reachable: Reachable,
     test: TestSet,
+    /// The dimensions of S that `reachable` and `test` are on.
+    dims: Vec<usize>,
     modules: Option<Vec<ModuleTest>>,
     config: ReachableConfig,
 }
@@ -225,6 +228,7 @@ impl TestSets {
             return Ok(TestSets {
                 reachable,
                 test,
+                dims: (0..env.sensory_dim()).collect(),
                 modules: None,
                 config: test_config.clone(),
             });
@@ -237,6 +241,7 @@ impl TestSets {
         Ok(TestSets {
             reachable: h.reachable.clone(),
             test: h.test.clone(),
+            dims: h.dims.clone(),
             config: test_config.clone(),
             modules: Some(modules),
         })
@@ -252,6 +257,20 @@ impl TestSets {
     #[must_use]
     pub fn test(&self) -> &TestSet {
         &self.test
+    }
+
+    /// The dimensions of S the run's curve is measured on (all of them, or the
+    /// headline module's).
+    #[must_use]
+    pub fn dims(&self) -> &[usize] {
+        &self.dims
+    }
+
+    /// The controllable modules' test sets of an environment evaluated per
+    /// module (`None` otherwise).
+    #[must_use]
+    pub fn modules(&self) -> Option<&[ModuleTest]> {
+        self.modules.as_deref()
     }
 
     /// The configuration they were made with.

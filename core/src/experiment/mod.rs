@@ -37,6 +37,7 @@ use crate::explore::{Config, Explorer, Strategy};
 mod envs;
 mod paired;
 mod record;
+mod spec;
 pub use envs::{
     Chosen, HEADLINE, TestSets, apply_env_defaults, configure_env, default_reach_cells,
     default_sm_model, default_test_config, env_for, per_module, session, test_set,
@@ -45,6 +46,7 @@ pub use paired::{Interval, Verdict, paired, t975};
 #[cfg(feature = "std")]
 pub use record::parallel_map;
 pub use record::{CompareRecord, RunRecord, VERSION, run_record, summary_of};
+pub use spec::{RunSpec, TestChoice, ValidRun};
 
 /// The seed of a run's evaluator: `seed ^ 0xE7A1_0000_0000_0000`.
 #[must_use]
