@@ -19,7 +19,7 @@ use super::svg::{Panel, Svg};
 #[derive(Args, Debug, Clone)]
 pub struct CompareSpec {
     /// Environment [default: the --config record's]
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = EnvName::parser())]
     pub env: Option<EnvName>,
     /// The arm's number of joints (the paper: 7; a study factor: 15, 50), --env arm only
     #[arg(long, value_name = "N")]
@@ -98,9 +98,7 @@ impl CompareSpec {
         let schedule = schedule(self.updates, self.eval_every)?;
         let file = self.model.file()?;
         let env = env_of(self.env, file.as_ref())?;
-        if self.joints.is_some() && env != EnvName::Arm {
-            return Err(CliError::arg("--joints", "is for --env arm only"));
-        }
+        let env_made = env.make_with(self.joints)?;
         if self.seeds == 0 {
             return Err(CliError::arg("--seeds", "is 0: use at least 1 seed"));
         }
@@ -111,7 +109,6 @@ impl CompareSpec {
         if strategies.is_empty() {
             return Err(CliError::arg("--strategies", "is empty"));
         }
-        let env_made = env.make_with(self.joints)?;
         let runs = strategies
             .iter()
             .map(|&s| {
@@ -781,9 +778,10 @@ mod tests {
             .plan()
             .unwrap_err();
         assert!(e.to_string().contains("--joints"), "{e}");
-        let e = EnvName::Arm.make_with(Some(0)).unwrap_err();
+        let arm = EnvName::parse("arm").unwrap();
+        let e = arm.make_with(Some(0)).unwrap_err();
         assert!(e.to_string().contains("--joints"), "{e}");
-        let babble::env::AnyEnv::Arm(arm) = EnvName::Arm.make_with(Some(50)).unwrap() else {
+        let babble::env::AnyEnv::Arm(arm) = arm.make_with(Some(50)).unwrap() else {
             panic!("an arm")
         };
         assert_eq!(babble::env::Environment::motor_dim(&arm), 50);

@@ -70,10 +70,14 @@ impl ConfigFile {
         };
         check_keys(&object, place).map_err(err)?;
         let env = match top.get("env") {
-            Some(v) if from_record => Some(
-                serde_json::from_value::<EnvName>(v.clone())
-                    .map_err(|_| err(format!("`env` is {v}: use \"arm\" or \"vocal\"")))?,
-            ),
+            Some(v) if from_record => {
+                Some(serde_json::from_value::<EnvName>(v.clone()).map_err(|_| {
+                    err(format!(
+                        "`env` is {v}: use {}",
+                        babble::env::AnyEnv::names_or()
+                    ))
+                })?)
+            }
             _ => None,
         };
         // A flat key overrides the nested field (the core's rule): a flat

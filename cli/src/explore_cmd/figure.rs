@@ -26,7 +26,7 @@ pub struct FigureArgs {
     #[arg(value_enum)]
     pub kind: FigureKind,
     /// Environment
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = EnvName::parser())]
     pub env: EnvName,
     /// Output SVG file (`-` = stdout)
     #[arg(long)]
@@ -147,12 +147,17 @@ fn reachable(args: &FigureArgs, env: &AnyEnv) -> Result<String, CliError> {
         }
     }
     let [lx, ly] = sensory_labels(env);
-    let title = match args.env {
-        EnvName::Arm | EnvName::Playground => format!(
+    // The poses are drawn on the arm only (the playground's is the same arm, shown without them).
+    let title = match env {
+        AnyEnv::Arm(_) => format!(
             "Reachable hand positions ({} random commands) and 10 poses",
             args.samples
         ),
-        EnvName::Vocal => format!(
+        AnyEnv::Playground(_) => format!(
+            "Reachable hand positions ({} random commands)",
+            args.samples
+        ),
+        AnyEnv::Vocal(_) => format!(
             "Reachable formant space ({} random articulations)",
             args.samples
         ),

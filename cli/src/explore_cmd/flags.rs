@@ -6,33 +6,51 @@ use babble::env::AnyEnv;
 use babble::eval::ReachableConfig;
 use babble::experiment::TestSets;
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
-use clap::{ArgMatches, Args, FromArgMatches, ValueEnum};
+use clap::builder::TypedValueParser as _;
+use clap::{ArgMatches, Args, FromArgMatches};
 use serde::{Deserialize, Serialize};
 
 use super::config_file::ConfigFile;
 use crate::error::CliError;
 
-/// The environments (the core's [`AnyEnv::ALL`], in its order: a test keeps
-/// them the same): the paper's two experiments, then the playground.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum EnvName {
-    /// The 7-DoF planar arm (Experiment 1).
-    Arm,
-    /// The vocal tract (Experiment 2).
-    Vocal,
-    /// The arm with a toy and two distractors (not in the paper; docs/modules.md).
-    Playground,
+/// An environment's name as the user types it (`--env arm`): one of the core's
+/// table ([`AnyEnv::ALL`]), so that an environment added there is a value of
+/// every `--env` flag, of a `--config` record and of a sweep's manifest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EnvName(&'static str);
+
+impl Serialize for EnvName {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.0)
+    }
+}
+
+impl<'de> Deserialize<'de> for EnvName {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        EnvName::parse(&name).map_err(serde::de::Error::custom)
+    }
 }
 
 impl EnvName {
-    /// `arm`, `vocal` or `playground`.
+    /// The environment called `name`, or an error listing the names.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        AnyEnv::ALL
+            .iter()
+            .find(|i| i.name == name)
+            .map(|i| EnvName(i.name))
+            .ok_or_else(|| format!("unknown environment `{name}`: use {}", AnyEnv::names_or()))
+    }
+
+    /// The flag's parser: the core's names as its possible values (listed by `--help`).
+    pub fn parser() -> impl clap::builder::TypedValueParser<Value = EnvName> {
+        clap::builder::PossibleValuesParser::new(AnyEnv::ALL_NAMES)
+            .map(|s| EnvName::parse(&s).expect("one of the possible values"))
+    }
+
+    /// The name (`arm`, `vocal`, `playground`).
     pub fn name(self) -> &'static str {
-        match self {
-            EnvName::Arm => "arm",
-            EnvName::Vocal => "vocal",
-            EnvName::Playground => "playground",
-        }
+        self.0
     }
 
     /// The environment with its default configuration (its documented noise).
@@ -43,11 +61,11 @@ impl EnvName {
     /// The environment, the arm with `joints` joints when given (the
     /// paper's 7 otherwise; the other environments take none).
     pub fn make_with(self, joints: Option<usize>) -> Result<AnyEnv, CliError> {
-        match (self, joints) {
-            (_, None) => self.make(),
-            (EnvName::Arm, Some(n)) => babble::env::Arm::new(babble::env::ArmConfig {
+        match (self.make()?, joints) {
+            (env, None) => Ok(env),
+            (AnyEnv::Arm(arm), Some(n)) => babble::env::Arm::new(babble::env::ArmConfig {
                 n_joints: n,
-                ..babble::env::ArmConfig::default()
+                ..*arm.config()
             })
             .map(AnyEnv::Arm)
             .map_err(|e| CliError::arg("--joints", e)),
@@ -338,16 +356,15 @@ mod tests {
 
     #[test]
     fn the_environments_are_the_cores() {
-        let names: Vec<&str> = EnvName::value_variants().iter().map(|e| e.name()).collect();
-        assert_eq!(names, AnyEnv::ALL_NAMES);
-        for e in EnvName::value_variants() {
-            assert_eq!(e.make().unwrap().name(), e.name());
-            let v = e.to_possible_value().unwrap();
-            assert_eq!(
-                v.get_name(),
-                e.name(),
-                "the flag's value is the core's name"
-            );
+        for info in AnyEnv::ALL {
+            let e = EnvName::parse(info.name).unwrap();
+            assert_eq!((e.name(), e.make().unwrap().name()), (info.name, info.name));
+            let json = serde_json::to_string(&e).unwrap();
+            assert_eq!(json, format!("\"{}\"", info.name));
+            assert_eq!(serde_json::from_str::<EnvName>(&json).unwrap(), e);
         }
+        let bad = EnvName::parse("robot").unwrap_err();
+        assert!(bad.contains(&AnyEnv::names_or()), "{bad}");
+        assert!(serde_json::from_str::<EnvName>("\"robot\"").is_err());
     }
 }

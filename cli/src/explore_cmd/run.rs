@@ -12,7 +12,7 @@ use super::common::{
 #[derive(Args, Debug, Clone)]
 pub struct RunArgs {
     /// Environment [default: the --config record's]
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = EnvName::parser())]
     pub env: Option<EnvName>,
     /// Exploration strategy (Table I) [default: the --config file's, if it names one]
     #[arg(long, value_parser = parse_strategy)]
