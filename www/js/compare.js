@@ -27,7 +27,7 @@
 import { $, showError, fillTable } from './dom.js';
 import { state, strategyInfo } from './state.js';
 import { makeWorker } from './wasm.js';
-import { drawCurves } from './draw.js';
+import { drawCurves } from './curves.js';
 import { meanInterval, pairedDifference, summaryInterval, plural, verdict, fmtInterval } from './stats.js';
 
 /** The comparison's plans: a quick one for a lecture, and the paper's. */

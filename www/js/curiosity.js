@@ -9,7 +9,8 @@
 import { $, fillTable } from './dom.js';
 import { state, strategyInfo, EVAL_EVERY } from './state.js';
 import { makeWorker } from './wasm.js';
-import { drawView, drawCurves, viewData } from './draw.js';
+import { drawView, viewData } from './draw.js';
+import { drawCurves } from './curves.js';
 import { meanInterval, plural, verdict, fmtInterval } from './stats.js';
 
 /** The pairs: [curious, random]. */

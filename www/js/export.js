@@ -3,7 +3,7 @@
 // environment, the strategy, the seed and the updates shown.
 import { $ } from './dom.js';
 import { state, strategyInfo } from './state.js';
-import { curvesSvg } from './draw.js';
+import { curvesSvg } from './curves.js';
 import { sharesSvg } from './playground.js';
 import { SvgContext } from './svg.js';
 

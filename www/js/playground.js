@@ -4,8 +4,7 @@
 // the share of the goals each module received, update by update, as a stacked plot. Only
 // display mapping happens here: the numbers are the core's (Lab.scene, Lab.moduleChoices,
 // Lab.moduleGoals, Lab.carried, Lab.moduleCurves).
-import { SvgContext } from './svg.js';
-import { fitCanvas, plotLabel, legendLayout, drawLegend, recordTexts } from './draw.js';
+import { fitCanvas, plotSvg, plotLabel, legendLayout, drawLegend, recordTexts } from './canvas.js';
 
 /** One colour per module (Okabe & Ito's palette), in the order of Lab.scene().modules. */
 export const MODULE_COLOURS = { hand: '#56b4e9', toy: '#e69f00', 'distractor-1': '#f0e442', 'distractor-2': '#009e73', m: '#56b4e9', s: '#d55e00' };
@@ -207,12 +206,7 @@ export function drawShares(canvas, choices, xmax, opts = {}) {
 export function sharesSvg(canvas, title) {
   const drawn = sharesDrawn.get(canvas);
   if (!drawn) return null;
-  const rect = canvas.getBoundingClientRect();
-  const w = Math.max(50, Math.round(rect.width));
-  const h = Math.max(50, Math.round(rect.height));
-  const svg = new SvgContext(w, h);
-  drawSharesOn(svg, w, h, drawn.choices, drawn.xmax, null, drawn.opts);
-  return svg.toString(title);
+  return plotSvg(canvas, title, (svg, w, h) => drawSharesOn(svg, w, h, drawn.choices, drawn.xmax, null, drawn.opts));
 }
 
 /** The modules' overall shares so far, [0, 1] each (null before the first goal). */

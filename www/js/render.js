@@ -4,7 +4,9 @@
 // on a new size or mode. It draws what js/run.js keeps in state.run; it computes nothing.
 import { state, strategyInfo } from './state.js';
 import { $ } from './dom.js';
-import { drawView, drawAreaFunction, drawCurves, setProjector, viewData } from './draw.js';
+import { setProjector } from './canvas.js';
+import { drawView, drawAreaFunction, viewData } from './draw.js';
+import { drawCurves } from './curves.js';
 import { syncFig2Strip } from './fig2.js';
 import { drawCompare } from './compare.js';
 import { redrawCuriosity } from './curiosity.js';
@@ -129,7 +131,7 @@ export function frame(now) {
   requestAnimationFrame(frame);
 }
 
-/** Projector mode: the page a rem larger and the plots' text, marks and legends scaled (js/draw.js). */
+/** Projector mode: the page a rem larger and the plots' text, marks and legends scaled (js/canvas.js). */
 export function showProjector() {
   const on = Boolean(state.settings && state.settings.projector);
   // The page a rem larger, but for an embedded frame, whose bar stays small (its plot scales).

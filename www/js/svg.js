@@ -1,5 +1,5 @@
 // A small SVG drawing context with the part of the canvas 2D API the vector plots use
-// (js/draw.js: the learning curve and the comparison), so that one drawing function makes
+// (js/curves.js: the learning curve and the comparison), so that one drawing function makes
 // both the canvas on the page and the SVG export, the same plot in the same units (CSS px).
 // Paths are kept in device coordinates (the current transform applied as they are built, as
 // a canvas does); text carries its transform.

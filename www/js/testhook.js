@@ -2,7 +2,8 @@
 // of the page's state, computed when asked. The page itself never reads it.
 
 import { audioProbe } from './audio.js';
-import { plotTexts, shownGeometry } from './draw.js';
+import { plotTexts } from './canvas.js';
+import { shownGeometry } from './draw.js';
 import { curiosityProbe } from './curiosity.js';
 import { overallShares } from './playground.js';
 import { toolUseProbe } from './tooluse.js';

@@ -9,7 +9,8 @@
 import { $, showError, fillTable } from './dom.js';
 import { state } from './state.js';
 import { makeWorker, babbleGlue } from './wasm.js';
-import { fitCanvas, drawCurves } from './draw.js';
+import { fitCanvas, tracePath, fillDisc } from './canvas.js';
+import { drawCurves } from './curves.js';
 import { drawShares } from './playground.js';
 
 /** The objects' colours (Okabe & Ito's palette where it has one), the plots' and the scene's. */
@@ -241,32 +242,18 @@ function tuMapping(w, h) {
   return { at: (x, y) => [ox + (x - x0) * u, oy + (y1 - y) * u], u };
 }
 
-function tuDrawScene(canvas) {
-  const { ctx, w, h } = fitCanvas(canvas);
-  const sc = tu.scene;
-  const f = tu.shown.frames;
-  const { at, u } = tuMapping(w, h);
-  const k = Math.max(1, Math.min(w, h) / 400); // line widths grow with the canvas
-  const o = tu.step * sc.stride;
-  const P = (i) => at(f[o + i], f[o + i + 1]);
-  const obj = Object.fromEntries(sc.objects.map((x) => [x.name, x]));
-  ctx.fillStyle = '#111';
-  ctx.fillRect(0, 0, w, h);
-  // The exploration grid's box ([−1.5, 1.5]²), faint.
-  const [bx, by] = at(-1.5, 1.5);
-  ctx.strokeStyle = '#333';
-  ctx.lineWidth = 1;
-  ctx.strokeRect(bx, by, 3 * u, 3 * u);
-  // The hand's path so far, faint.
+/** The hand's path so far in the movement shown, faint. */
+function tuDrawHandPath(ctx, at, f, sc, k) {
+  const points = [];
+  for (let t = 0; t <= tu.step; t++) points.push(at(f[t * sc.stride + sc.joints_at + 4], f[t * sc.stride + sc.joints_at + 5]));
   ctx.strokeStyle = 'rgba(86, 180, 233, 0.45)';
   ctx.lineWidth = 1.5 * k;
-  ctx.beginPath();
-  for (let t = 0; t <= tu.step; t++) {
-    const [x, y] = at(f[t * sc.stride + sc.joints_at + 4], f[t * sc.stride + sc.joints_at + 5]);
-    if (t === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
-  }
+  tracePath(ctx, points);
   ctx.stroke();
-  // The still objects: the unreachable toys hollow, the static objects grey squares.
+}
+
+/** The still objects: the unreachable toys hollow, the static objects grey squares (paler when no module explores them). */
+function tuDrawStill(ctx, sc, P, k) {
   for (const x of sc.objects) {
     if (!TU_STILL.includes(x.name)) continue;
     const [px, py] = P(x.at);
@@ -284,30 +271,29 @@ function tuDrawScene(canvas) {
       ctx.globalAlpha = 1;
     }
   }
-  // The sticks: handle to end.
+}
+
+/** The sticks: a segment from handle to end, the handle a disc. */
+function tuDrawSticks(ctx, sc, obj, P, k) {
   for (const [i, name] of [[0, 'stick-1'], [1, 'stick-2']]) {
     const [hx, hy] = P(sc.handles_at + 2 * i);
-    const [ex, ey] = P(obj[name].at);
     ctx.strokeStyle = TU_COLOURS[name];
     ctx.lineWidth = 4 * k;
     ctx.lineCap = 'round';
-    ctx.beginPath();
-    ctx.moveTo(hx, hy);
-    ctx.lineTo(ex, ey);
+    tracePath(ctx, [[hx, hy], P(obj[name].at)]);
     ctx.stroke();
     ctx.fillStyle = TU_COLOURS[name];
-    ctx.beginPath();
-    ctx.arc(hx, hy, 4 * k, 0, 2 * Math.PI);
-    ctx.fill();
+    fillDisc(ctx, hx, hy, 4 * k);
   }
-  // The reachable toys, the cat and the dog.
+}
+
+/** The reachable toys, the cat and the dog (lettered): discs, paler when no module explores them. */
+function tuDrawMovers(ctx, obj, P, k) {
   for (const name of ['toy-1', 'toy-2', 'cat', 'dog']) {
     const [px, py] = P(obj[name].at);
     ctx.fillStyle = TU_COLOURS[name];
     ctx.globalAlpha = obj[name].module ? 1 : 0.5;
-    ctx.beginPath();
-    ctx.arc(px, py, (name.startsWith('toy') ? 7 : 8) * k, 0, 2 * Math.PI);
-    ctx.fill();
+    fillDisc(ctx, px, py, (name.startsWith('toy') ? 7 : 8) * k);
     ctx.globalAlpha = 1;
     if (name === 'cat' || name === 'dog') {
       ctx.fillStyle = '#111';
@@ -317,9 +303,10 @@ function tuDrawScene(canvas) {
       ctx.fillText(name === 'cat' ? 'C' : 'D', px, py);
     }
   }
-  // The goal of the episode shown: its object's place at the 5 observed steps (crosses).
-  tuDrawGoal(ctx, at, k);
-  // The arm: the base, three segments, the joints, the gripper (open: fingers apart).
+}
+
+/** The arm: the base, three segments, the joints, the gripper (open: fingers apart). */
+function tuDrawArm(ctx, at, P, sc, k, open) {
   const [x0, y0] = at(0, 0);
   ctx.fillStyle = '#777';
   ctx.fillRect(x0 - 8 * k, y0, 16 * k, 8 * k);
@@ -327,31 +314,49 @@ function tuDrawScene(canvas) {
   ctx.strokeStyle = TU_ARM;
   ctx.lineWidth = 5 * k;
   ctx.lineCap = 'round';
-  ctx.beginPath();
-  joints.forEach(([x, y], i) => { if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y); });
+  tracePath(ctx, joints);
   ctx.stroke();
   ctx.fillStyle = '#fff';
-  for (const [x, y] of joints.slice(0, 3)) {
-    ctx.beginPath();
-    ctx.arc(x, y, 3 * k, 0, 2 * Math.PI);
-    ctx.fill();
-  }
+  for (const [x, y] of joints.slice(0, 3)) fillDisc(ctx, x, y, 3 * k);
   const [hx, hy] = joints[3];
   const [wx, wy] = joints[2];
   const len = Math.hypot(hx - wx, hy - wy) || 1;
   const [dx, dy] = [(hx - wx) / len, (hy - wy) / len];
-  const open = f[o + sc.point_at + 2] > 0;
   const spread = (open ? 6 : 2) * k;
   ctx.strokeStyle = '#fff';
   ctx.lineWidth = 2.5 * k;
   for (const side of [-1, 1]) {
-    const bx2 = hx - dy * spread * side;
-    const by2 = hy + dx * spread * side;
-    ctx.beginPath();
-    ctx.moveTo(bx2, by2);
-    ctx.lineTo(bx2 + dx * 8 * k, by2 + dy * 8 * k);
+    const bx = hx - dy * spread * side;
+    const by = hy + dx * spread * side;
+    tracePath(ctx, [[bx, by], [bx + dx * 8 * k, by + dy * 8 * k]]);
     ctx.stroke();
   }
+}
+
+/** The scene at the step shown of the movement shown: the objects, the episode's goal, the arm. */
+function tuDrawScene(canvas) {
+  const { ctx, w, h } = fitCanvas(canvas);
+  const sc = tu.scene;
+  const f = tu.shown.frames;
+  const { at, u } = tuMapping(w, h);
+  const k = Math.max(1, Math.min(w, h) / 400); // line widths grow with the canvas
+  const o = tu.step * sc.stride;
+  const P = (i) => at(f[o + i], f[o + i + 1]);
+  const obj = Object.fromEntries(sc.objects.map((x) => [x.name, x]));
+  ctx.fillStyle = '#111';
+  ctx.fillRect(0, 0, w, h);
+  // The exploration grid's box ([−1.5, 1.5]²), faint.
+  const [bx, by] = at(-1.5, 1.5);
+  ctx.strokeStyle = '#333';
+  ctx.lineWidth = 1;
+  ctx.strokeRect(bx, by, 3 * u, 3 * u);
+  tuDrawHandPath(ctx, at, f, sc, k);
+  tuDrawStill(ctx, sc, P, k);
+  tuDrawSticks(ctx, sc, obj, P, k);
+  tuDrawMovers(ctx, obj, P, k);
+  // The goal of the episode shown: its object's place at the 5 observed steps (crosses).
+  tuDrawGoal(ctx, at, k);
+  tuDrawArm(ctx, at, P, sc, k, f[o + sc.point_at + 2] > 0);
   tu.drawnFrames++;
 }
 

@@ -9,7 +9,7 @@
 import { $, showError } from './dom.js';
 import { state } from './state.js';
 import { makeWorker, babbleGlue } from './wasm.js';
-import { fitCanvas } from './draw.js';
+import { fitCanvas } from './canvas.js';
 import { drawShares } from './playground.js';
 import { audioContext, playSamples, AUDIO_F0, AUDIO_RATE } from './audio.js';
 
