@@ -162,6 +162,37 @@ impl Lab {
         to_js(&strategy_rows(&[Strategy::AdaptiveRiac]))
     }
 
+    /// The mean of `values` with its 95 % t interval (the core's
+    /// `experiment::Interval`, the study's rule): `{n, mean, sd, half}`
+    /// (`mean` and `sd` NaN for none, `half` Infinity for fewer than two).
+    pub fn interval(
+        #[wasm_bindgen(unchecked_param_type = "number[]")] values: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let v = read_numbers(&values, "values")?;
+        Ok(interval_js(&babble::experiment::Interval::of(&v)))
+    }
+
+    /// The paired difference a − b over the seeds both have (the core's
+    /// `experiment::paired`): `a` and `b` are `[[seed, value]]` (a `Map`'s
+    /// entries); the result as [`Lab::interval`]'s.
+    pub fn paired(
+        #[wasm_bindgen(unchecked_param_type = "[number, number][]")] a: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "[number, number][]")] b: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let (a, b) = (read_seeded(&a, "a")?, read_seeded(&b, "b")?);
+        Ok(interval_js(&babble::experiment::paired(&a, &b)))
+    }
+
+    /// Student's t, two-sided 95 % (the 0.975 quantile) with `df` degrees of
+    /// freedom (the core's `experiment::t975`; Infinity below 1).
+    pub fn t975(df: f64) -> f64 {
+        if df.is_finite() && df >= 1.0 {
+            babble::experiment::t975(df as usize)
+        } else {
+            f64::INFINITY
+        }
+    }
+
     /// A fresh seed from the browser's entropy source, in [0, 2³¹) (for the
     /// page's default seed only: a run itself is a function of its seed).
     #[wasm_bindgen(js_name = randomSeed)]
@@ -271,4 +302,70 @@ impl Lab {
         let samples = vt.sound(&m, &voice).map_err(js_err)?;
         Ok(Float32Array::from(samples.as_slice()))
     }
+}
+
+/// An interval as a plain object whose NaN and Infinity stay numbers (JSON
+/// would make them null).
+fn interval_js(r: &babble::experiment::Interval) -> JsValue {
+    let o = js_sys::Object::new();
+    for (k, v) in [
+        ("n", r.n as f64),
+        ("mean", r.mean),
+        ("sd", r.sd),
+        ("half", r.half),
+    ] {
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v));
+    }
+    o.into()
+}
+
+/// An array of numbers (`name` in an error).
+fn read_numbers(v: &JsValue, name: &str) -> Result<Vec<f64>, JsError> {
+    if !is_array(v).unwrap_or(false) {
+        return Err(JsError::new(&format!(
+            "invalid `{name}`: {}: give an array of numbers",
+            shown(v)
+        )));
+    }
+    js_sys::Array::from(v)
+        .iter()
+        .enumerate()
+        .map(|(i, x)| {
+            x.as_f64().ok_or_else(|| {
+                JsError::new(&format!(
+                    "invalid `{name}[{i}]`: {}: give a number",
+                    shown(&x)
+                ))
+            })
+        })
+        .collect()
+}
+
+/// `[[seed, value]]` pairs (`name` in an error): a seed a whole number ≥ 0.
+fn read_seeded(v: &JsValue, name: &str) -> Result<Vec<(u64, f64)>, JsError> {
+    if !is_array(v).unwrap_or(false) {
+        return Err(JsError::new(&format!(
+            "invalid `{name}`: {}: give an array of [seed, value] pairs",
+            shown(v)
+        )));
+    }
+    js_sys::Array::from(v)
+        .iter()
+        .enumerate()
+        .map(|(i, pair)| {
+            let bad = || {
+                JsError::new(&format!(
+                    "invalid `{name}[{i}]`: {}: give [seed, value], the seed a whole number ≥ 0",
+                    shown(&pair)
+                ))
+            };
+            let p = read_numbers(&pair, name).map_err(|_| bad())?;
+            match p.as_slice() {
+                [seed, value] if *seed >= 0.0 && seed.fract() == 0.0 && *seed < 9.0e15 => {
+                    Ok((*seed as u64, *value))
+                }
+                _ => Err(bad()),
+            }
+        })
+        .collect()
 }

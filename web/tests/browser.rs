@@ -1058,3 +1058,36 @@ fn the_vocal_development_lab_names_a_bad_option_and_sounds_its_productions() {
     );
     assert_eq!(js_sys::Array::from(&run.attempts().unwrap()).length(), 9);
 }
+
+#[wasm_bindgen_test]
+fn the_pages_statistics_are_the_cores() {
+    let pairs = |v: &[(f64, f64)]| -> JsValue {
+        let a = js_sys::Array::new();
+        for &(s, x) in v {
+            a.push(&js_sys::Array::of2(&s.into(), &x.into()));
+        }
+        a.into()
+    };
+    let (a, b) = (
+        [(3.0, 1.0), (1.0, 0.5), (2.0, 0.9), (7.0, 9.0)],
+        [(1.0, 0.15), (2.0, 0.6), (3.0, 0.6)],
+    );
+    let r = Lab::paired(pairs(&a), pairs(&b)).unwrap();
+    let core = babble::experiment::paired(
+        &a.map(|(s, x)| (s as u64, x)),
+        &b.map(|(s, x)| (s as u64, x)),
+    );
+    assert_eq!(get(&r, "n").as_f64(), Some(3.0));
+    assert_eq!(get(&r, "mean").as_f64(), Some(core.mean));
+    assert_eq!(get(&r, "half").as_f64(), Some(core.half));
+    // NaN and Infinity cross as numbers (the page prints "± ?" for them).
+    let none = Lab::interval(js_sys::Array::new().into()).unwrap();
+    assert!(get(&none, "mean").as_f64().unwrap().is_nan());
+    assert_eq!(get(&none, "half").as_f64(), Some(f64::INFINITY));
+    assert_eq!(Lab::t975(19.0), 2.093);
+    assert!(Lab::t975(0.0).is_infinite());
+    let bad = Lab::paired(pairs(&[(-1.0, 0.0)]), pairs(&b));
+    assert!(bad.is_err());
+    let bad = Lab::interval(JsValue::from_str("1,2"));
+    assert!(bad.is_err());
+}

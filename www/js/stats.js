@@ -1,29 +1,29 @@
 // The few statistics the page shows beside its curves, as the study states them
 // (docs/curiosity.md, "How claims are tested"): the seed is the unit, a claim is a mean
 // with its 95 % t interval over the seeds, and a paired difference is computed seed by
-// seed (Δ = e_a − e_b on the same seed). Display only: the runs themselves are the core's.
+// seed (Δ = e_a − e_b on the same seed). The numbers are the core's (experiment::paired,
+// Interval, t975, through the glue's Lab); this module only words them.
 
-/** Student's t, two-sided 95 % (the 0.975 quantile), for 1…30 degrees of freedom. */
-const T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.16, 2.145, 2.131,
-  2.12, 2.11, 2.101, 2.093, 2.086, 2.08, 2.074, 2.069, 2.064, 2.06, 2.056, 2.052, 2.048, 2.045, 2.042];
+import { babbleGlue } from './wasm.js';
 
-/** The 0.975 quantile of Student's t with `df` degrees of freedom (beyond 30: 1.96 + 2.4 / df). */
+/** The core's statistics (the glue's Lab: loaded before any comparison is shown). */
+function core() {
+  return babbleGlue().Lab;
+}
+
+/** The 0.975 quantile of Student's t with `df` degrees of freedom (the core's `experiment::t975`). */
 export function t975(df) {
-  if (!(df >= 1)) return Infinity;
-  return df <= 30 ? T975[Math.round(df) - 1] : 1.96 + 2.4 / df;
+  return core().t975(df);
 }
 
 /**
- * The mean of `values` and the half-width of its 95 % t interval (Infinity for one value).
+ * The mean of `values` and the half-width of its 95 % t interval (Infinity for one value):
+ * the core's `experiment::Interval`.
  * @param {number[]} values
  * @returns {{n: number, mean: number, sd: number, half: number}}
  */
 export function meanInterval(values) {
-  const n = values.length;
-  if (!n) return { n: 0, mean: NaN, sd: NaN, half: Infinity };
-  const mean = values.reduce((a, b) => a + b, 0) / n;
-  const sd = n > 1 ? Math.sqrt(values.reduce((a, v) => a + (v - mean) ** 2, 0) / (n - 1)) : 0;
-  return { n, mean, sd, half: n > 1 ? (t975(n - 1) * sd) / Math.sqrt(n) : Infinity };
+  return core().interval(values);
 }
 
 /** The interval from a summary's mean, sd and number of runs (the committed comparisons keep no per-seed values). */
@@ -32,14 +32,12 @@ export function summaryInterval(mean, sd, n) {
 }
 
 /**
- * The paired difference a − b over the seeds both have.
+ * The paired difference a − b over the seeds both have (the core's `experiment::paired`).
  * @param {Map<number, number>} a  value by seed
  * @param {Map<number, number>} b
  */
 export function pairedDifference(a, b) {
-  const d = [];
-  for (const [seed, v] of a) if (b.has(seed)) d.push(v - /** @type {number} */ (b.get(seed)));
-  return meanInterval(d);
+  return core().paired([...a.entries()], [...b.entries()]);
 }
 
 /** "1 seed", "3 seeds". */
