@@ -141,7 +141,8 @@ pub(super) fn fit_squarem(
 /// SQUAREM over any EM map `eval` (θ ↦ the lower bound of θ and F(θ)) from
 /// `start`, stopping as plain EM when two successive kept lower bounds differ
 /// by less than `config.tol`, the first compared with `first` (−∞ for a
-/// fit from scratch); `config.max_iter` evaluations at most.
+/// fit from scratch); `config.max_iter` evaluations at most. Each turn of
+/// the loop is one cycle ([`cycle`]).
 pub(super) fn squarem_with<F>(
     mut eval: F,
     start: Gmm,
@@ -151,52 +152,84 @@ pub(super) fn squarem_with<F>(
 where
     F: FnMut(&Gmm) -> Result<(f64, Gmm), Error>,
 {
-    let (d, k) = (start.dim(), start.n_components());
-    let mut evals = 0usize;
-    let mut bounds = Vec::new();
-    let mut last = first;
-    let mut converged = false;
-    let mut step_max = STEP_MAX0;
-    let (mut t0, mut t1, mut t2) = (Vec::new(), Vec::new(), Vec::new());
-    let mut g = start;
-    // Keeps a lower bound; `true` when it says EM has converged.
-    let keep = |lb: f64, bounds: &mut Vec<f64>, last: &mut f64| {
-        bounds.push(lb);
-        let done = libm::fabs(lb - *last) < config.tol;
-        *last = lb;
-        done
+    let mut run = Run {
+        tol: config.tol,
+        max_iter: config.max_iter,
+        evals: 0,
+        bounds: Vec::new(),
+        last: first,
+        converged: false,
+        step_max: STEP_MAX0,
+        t0: Vec::new(),
+        t1: Vec::new(),
+        t2: Vec::new(),
     };
+    let mut g = start;
     loop {
-        if evals >= config.max_iter {
-            break;
+        match cycle(&mut eval, g, &mut run)? {
+            Turn::Next(next) => g = next,
+            Turn::Stop(last) => {
+                g = last;
+                break;
+            }
         }
-        let (l0, g1) = eval(&g)?;
-        evals += 1;
-        if keep(l0, &mut bounds, &mut last) {
-            converged = true;
-            g = g1;
-            break;
+    }
+    Ok((
+        g,
+        EmReport {
+            n_iter: run.evals,
+            converged: run.converged,
+            lower_bounds: run.bounds,
+        },
+        run.last,
+    ))
+}
+
+/// The state of one SQUAREM fit between cycles.
+struct Run {
+    tol: f64,
+    max_iter: usize,
+    /// Evaluations of the EM map so far.
+    evals: usize,
+    /// The kept lower bounds.
+    bounds: Vec<f64>,
+    /// The last kept lower bound (or the value the first is compared with).
+    last: f64,
+    converged: bool,
+    /// α_max.
+    step_max: f64,
+    /// θ₀, θ₁, θ₂ packed (θ₀ then holds θ′).
+    t0: Vec<f64>,
+    t1: Vec<f64>,
+    t2: Vec<f64>,
+}
+
+/// What a cycle leaves: the mixture the next cycle starts from, or the fit.
+enum Turn {
+    Next(Gmm),
+    Stop(Gmm),
+}
+
+impl Run {
+    /// Keeps a lower bound; `true` when it says EM has converged (and records it).
+    fn keep(&mut self, lb: f64) -> bool {
+        self.bounds.push(lb);
+        let done = libm::fabs(lb - self.last) < self.tol;
+        self.last = lb;
+        if done {
+            self.converged = true;
         }
-        if evals >= config.max_iter {
-            g = g1;
-            break;
-        }
-        let (l1, g2) = eval(&g1)?;
-        evals += 1;
-        if keep(l1, &mut bounds, &mut last) {
-            converged = true;
-            g = g2;
-            break;
-        }
-        if evals >= config.max_iter {
-            g = g2;
-            break;
-        }
-        pack(&g, &mut t0);
-        pack(&g1, &mut t1);
-        pack(&g2, &mut t2);
+        done
+    }
+
+    /// α = ‖r‖ / ‖v‖ of θ₀, θ₁, θ₂ (scheme S3), bounded by α_max (which
+    /// grows when α reaches it); `None` when α is not finite or ≤ 1.
+    fn step_length(&mut self, g0: &Gmm, g1: &Gmm, g2: &Gmm) -> Option<f64> {
+        pack(g0, &mut self.t0);
+        pack(g1, &mut self.t1);
+        pack(g2, &mut self.t2);
         let (mut rr, mut vv) = (0.0, 0.0);
-        for ((a, b), c) in t0.iter().zip(&t1).zip(&t2) {
+        for ((a, b), c) in self.t0.iter().zip(&self.t1).zip(&self.t2) {
             let r = b - a;
             let v = c - 2.0 * b + a;
             rr += r * r;
@@ -204,56 +237,73 @@ where
         }
         let alpha = libm::sqrt(rr / vv);
         if !(alpha.is_finite() && alpha > 1.0) {
-            // No curvature to use (or a step shorter than EM's): go on from θ₂.
-            g = g2;
-            continue;
+            return None;
         }
-        let alpha = if alpha >= step_max {
-            let a = step_max;
-            step_max *= MSTEP;
+        Some(if alpha >= self.step_max {
+            let a = self.step_max;
+            self.step_max *= MSTEP;
             a
         } else {
             alpha
-        };
-        for ((a, b), c) in t0.iter_mut().zip(&t1).zip(&t2) {
+        })
+    }
+
+    /// θ′ = θ₀ + 2α r + α² v, written over θ₀; the mixture of θ′, if it is one.
+    fn extrapolate(&mut self, alpha: f64, d: usize, k: usize) -> Option<Gmm> {
+        for ((a, b), c) in self.t0.iter_mut().zip(&self.t1).zip(&self.t2) {
             let r = b - *a;
             let v = c - 2.0 * b + *a;
             *a += 2.0 * alpha * r + alpha * alpha * v;
         }
-        let tried = match unpack(&t0, d, k) {
-            Some(gp) => {
-                evals += 1;
-                match eval(&gp) {
-                    Ok((lp, g3)) if lp.is_finite() && lp >= l1 => Some((lp, g3)),
-                    _ => None,
-                }
-            }
-            None => None,
-        };
-        match tried {
-            Some((lp, g3)) => {
-                g = g3;
-                if keep(lp, &mut bounds, &mut last) {
-                    converged = true;
-                    break;
-                }
-            }
-            None => {
-                step_max = (step_max / MSTEP).max(1.0);
-                g = g2;
+        unpack(&self.t0, d, k)
+    }
+}
+
+/// One cycle from `g` = θ₀ (the module doc): θ₁ = F(θ₀), θ₂ = F(θ₁), each
+/// lower bound kept and checked; then θ′ extrapolated and stabilised by
+/// F(θ′), kept if the safeguard holds, else the fall back to θ₂.
+fn cycle<F>(eval: &mut F, g: Gmm, run: &mut Run) -> Result<Turn, Error>
+where
+    F: FnMut(&Gmm) -> Result<(f64, Gmm), Error>,
+{
+    if run.evals >= run.max_iter {
+        return Ok(Turn::Stop(g));
+    }
+    let (l0, g1) = eval(&g)?;
+    run.evals += 1;
+    if run.keep(l0) || run.evals >= run.max_iter {
+        return Ok(Turn::Stop(g1));
+    }
+    let (l1, g2) = eval(&g1)?;
+    run.evals += 1;
+    if run.keep(l1) || run.evals >= run.max_iter {
+        return Ok(Turn::Stop(g2));
+    }
+    let Some(alpha) = run.step_length(&g, &g1, &g2) else {
+        // No curvature to use (or a step shorter than EM's): go on from θ₂.
+        return Ok(Turn::Next(g2));
+    };
+    let tried = match run.extrapolate(alpha, g.dim(), g.n_components()) {
+        Some(gp) => {
+            run.evals += 1;
+            match eval(&gp) {
+                Ok((lp, g3)) if lp.is_finite() && lp >= l1 => Some((lp, g3)),
+                _ => None,
             }
         }
+        None => None,
+    };
+    match tried {
+        Some((lp, g3)) => Ok(if run.keep(lp) {
+            Turn::Stop(g3)
+        } else {
+            Turn::Next(g3)
+        }),
+        None => {
+            run.step_max = (run.step_max / MSTEP).max(1.0);
+            Ok(Turn::Next(g2))
+        }
     }
-    let lb = last;
-    Ok((
-        g,
-        EmReport {
-            n_iter: evals,
-            converged,
-            lower_bounds: bounds,
-        },
-        lb,
-    ))
 }
 
 #[cfg(test)]

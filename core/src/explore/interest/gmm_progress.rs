@@ -294,7 +294,11 @@ impl GmmProgress {
     }
 
     /// Refits on `window` (tuples (t, x, c), t in sensorimotor updates)
-    /// after the `update`-th sensorimotor update (`sm_step` iterations per lot).
+    /// after the `update`-th sensorimotor update (`sm_step` iterations per lot):
+    /// the window in the fit's coordinates ([`prepare`](Self::prepare)), the
+    /// sliding-window EM when it applies ([`try_slide`](Self::try_slide)),
+    /// batch EM otherwise ([`refit_batch`](Self::refit_batch)), then the
+    /// interest the fit gives ([`adopt`](Self::adopt)).
     #[allow(clippy::too_many_arguments)]
     pub fn refit(
         &mut self,
@@ -312,126 +316,188 @@ impl GmmProgress {
             self.interest = None;
             return Ok(());
         }
+        let (zstats, time_scale) = self.prepare(window, update, im_step);
+        let frame = Self::frame(d, update, im_step, zstats.as_ref());
+        let fitted = match self.try_slide(window, k_i, &frame, em, rng) {
+            Some(g) => Ok(g),
+            None => self.refit_batch(window, k_i, im_step, time_scale, frame, em, rng),
+        };
+        self.counters.fits += 1;
+        match fitted {
+            Ok(g) => self.adopt(g, zstats, update, im_step),
+            Err(_) => self.fail(),
+        }
+        Ok(())
+    }
+
+    /// The window copied into `scratch` in the fit's coordinates: τ for the
+    /// time, then, standardised (an option), every column to mean 0, sd 1.
+    /// The column statistics (when standardised) and the time's scale.
+    fn prepare(
+        &mut self,
+        window: &Window,
+        update: usize,
+        im_step: usize,
+    ) -> (Option<ColumnStats>, f64) {
+        let d = window.width();
         window.copy_chronological(&mut self.scratch);
         for row in self.scratch.chunks_exact_mut(d) {
             row[0] = normalised_time(row[0], update, im_step);
         }
-        // Standardised window (an option): every column to mean 0, sd 1.
-        let mut time_scale = 1.0;
-        let zstats = if self.options.zscore {
-            let (m, sd) = column_stats(&self.scratch, d);
-            for row in self.scratch.chunks_exact_mut(d) {
-                for j in 0..d {
-                    row[j] = (row[j] - m[j]) / sd[j];
-                }
-            }
-            time_scale = sd[0];
-            Some((m, sd))
-        } else {
-            None
-        };
-        let data = &self.scratch;
-        let frame = Self::frame(d, update, im_step, zstats.as_ref());
-        // The sliding-window EM from the last fit, when it follows this window.
-        let mut fitted = None;
-        if self.refit == ImRefit::Sliding {
-            if let (Some(prev), Some(s)) = (&self.fit, &mut self.sliding) {
-                if prev.n_components() == k_i && s.follows(window, k_i) {
-                    match slide_and_fit(s, prev, window, frame.clone(), data, em, rng) {
-                        Ok((g, passes, reseeds)) => {
-                            self.counters.em_iterations += passes;
-                            self.counters.reseeds += reseeds;
-                            fitted = Some(g);
-                        }
-                        // A covariance that is not positive definite: batch EM instead.
-                        Err(_) => self.sliding = None,
-                    }
-                } else {
-                    self.sliding = None;
-                }
+        if !self.options.zscore {
+            return (None, 1.0);
+        }
+        let (m, sd) = column_stats(&self.scratch, d);
+        for row in self.scratch.chunks_exact_mut(d) {
+            for j in 0..d {
+                row[j] = (row[j] - m[j]) / sd[j];
             }
         }
-        let fitted = match fitted {
-            Some(g) => Ok(g),
-            None => {
-                let g = fit_batch(
-                    self.fit.as_ref(),
-                    &mut self.counters,
-                    data,
-                    d,
-                    k_i,
-                    im_step,
-                    time_scale,
-                    em,
-                    rng,
-                );
-                if let (ImRefit::Sliding, Ok(g)) = (self.refit, &g) {
-                    // The lots' statistics under the batch fit: one E-step over the window.
-                    let lot_len = (window.capacity() / im_step.max(1)).max(1);
-                    self.sliding = Some(alloc::boxed::Box::new(Sliding::start(
-                        window, lot_len, frame, g,
-                    )));
-                    self.counters.em_iterations += 1;
-                }
-                g
-            }
+        let time_scale = sd[0];
+        (Some((m, sd)), time_scale)
+    }
+
+    /// The sliding-window EM from the last fit (`im_refit = sliding`), when
+    /// its lots follow this window; `None` when it does not apply or fails
+    /// (a covariance that is not positive definite: batch EM instead).
+    fn try_slide(
+        &mut self,
+        window: &Window,
+        k_i: usize,
+        frame: &Frame,
+        em: &EmConfig,
+        rng: &mut Prng,
+    ) -> Option<Gmm> {
+        if self.refit != ImRefit::Sliding {
+            return None;
+        }
+        let (Some(prev), Some(s)) = (&self.fit, &mut self.sliding) else {
+            return None;
         };
-        self.counters.fits += 1;
-        match fitted {
-            Ok(g) => {
-                let raw = |t: f64| match &zstats {
-                    Some((m, sd)) => (t - m[0]) / sd[0],
-                    None => t,
-                };
-                let t = match self.options.time {
-                    ProgressTime::NextUpdate => {
-                        Some(raw(normalised_time((update + 1) as f64, update, im_step)))
-                    }
-                    ProgressTime::WindowEnd => Some(raw(0.0)),
-                    ProgressTime::PlusOneSd => Some(match &zstats {
-                        Some(_) => 1.0,
-                        None => {
-                            let (m, sd) = column_stats(data, d);
-                            m[0] + sd[0]
-                        }
-                    }),
-                    ProgressTime::Marginal => None,
-                };
-                let derived = interest_from_fit_with(&g, self.options.weights, t).and_then(
-                    |interest| match (&zstats, interest) {
-                        (Some((m, sd)), Some(z)) => {
-                            unstandardise(&z, &m[1..d - 1], &sd[1..d - 1]).map(Some)
-                        }
-                        (_, i) => Ok(i),
-                    },
-                );
-                match derived {
-                    Ok(interest) => {
-                        self.interest = interest;
-                        self.zstats = zstats;
-                        if self.interest.is_none() {
-                            self.counters.uniform_fallbacks += 1;
-                        }
-                        self.fit = Some(g);
-                    }
-                    // A fit too degenerate to condition (an interest `reg_covar` of 0
-                    // can leave a covariance of rounding noise): a failed fit.
-                    Err(_) => {
-                        self.counters.fit_failures += 1;
-                        self.interest = None;
-                        self.fit = None;
-                        self.sliding = None;
-                    }
-                }
+        if !(prev.n_components() == k_i && s.follows(window, k_i)) {
+            self.sliding = None;
+            return None;
+        }
+        match slide_and_fit(s, prev, window, frame.clone(), &self.scratch, em, rng) {
+            Ok((g, passes, reseeds)) => {
+                self.counters.em_iterations += passes;
+                self.counters.reseeds += reseeds;
+                Some(g)
             }
             Err(_) => {
-                self.counters.fit_failures += 1;
-                self.interest = None;
-                self.fit = None;
                 self.sliding = None;
+                None
             }
         }
-        Ok(())
+    }
+
+    /// Batch EM on the window in `scratch` ([`fit_batch`]); with
+    /// `im_refit = sliding`, the lots' statistics under its fit are then
+    /// taken (one E-step over the window) for the next update's slide.
+    #[allow(clippy::too_many_arguments)]
+    fn refit_batch(
+        &mut self,
+        window: &Window,
+        k_i: usize,
+        im_step: usize,
+        time_scale: f64,
+        frame: Frame,
+        em: &EmConfig,
+        rng: &mut Prng,
+    ) -> Result<Gmm, Error> {
+        let d = window.width();
+        let g = fit_batch(
+            self.fit.as_ref(),
+            &mut self.counters,
+            &self.scratch,
+            d,
+            k_i,
+            im_step,
+            time_scale,
+            em,
+            rng,
+        );
+        if let (ImRefit::Sliding, Ok(g)) = (self.refit, &g) {
+            let lot_len = (window.capacity() / im_step.max(1)).max(1);
+            self.sliding = Some(alloc::boxed::Box::new(Sliding::start(
+                window, lot_len, frame, g,
+            )));
+            self.counters.em_iterations += 1;
+        }
+        g
+    }
+
+    /// The time the fit is conditioned on (`progress_time`), in the fit's
+    /// coordinates (`None`: the marginal over X).
+    fn conditioning_time(
+        &self,
+        zstats: Option<&(Vec<f64>, Vec<f64>)>,
+        update: usize,
+        im_step: usize,
+        d: usize,
+    ) -> Option<f64> {
+        let raw = |t: f64| match zstats {
+            Some((m, sd)) => (t - m[0]) / sd[0],
+            None => t,
+        };
+        match self.options.time {
+            ProgressTime::NextUpdate => {
+                Some(raw(normalised_time((update + 1) as f64, update, im_step)))
+            }
+            ProgressTime::WindowEnd => Some(raw(0.0)),
+            ProgressTime::PlusOneSd => Some(match zstats {
+                Some(_) => 1.0,
+                None => {
+                    let (m, sd) = column_stats(&self.scratch, d);
+                    m[0] + sd[0]
+                }
+            }),
+            ProgressTime::Marginal => None,
+        }
+    }
+
+    /// The fit `g` becomes the model's: its interest p(X | τ⁺) (back in the
+    /// window's units when standardised), or a failed fit when it is too
+    /// degenerate to condition.
+    fn adopt(
+        &mut self,
+        g: Gmm,
+        zstats: Option<(Vec<f64>, Vec<f64>)>,
+        update: usize,
+        im_step: usize,
+    ) {
+        let d = g.dim();
+        let t = self.conditioning_time(zstats.as_ref(), update, im_step, d);
+        let derived =
+            interest_from_fit_with(&g, self.options.weights, t).and_then(|interest| {
+                match (&zstats, interest) {
+                    (Some((m, sd)), Some(z)) => {
+                        unstandardise(&z, &m[1..d - 1], &sd[1..d - 1]).map(Some)
+                    }
+                    (_, i) => Ok(i),
+                }
+            });
+        match derived {
+            Ok(interest) => {
+                self.interest = interest;
+                self.zstats = zstats;
+                if self.interest.is_none() {
+                    self.counters.uniform_fallbacks += 1;
+                }
+                self.fit = Some(g);
+            }
+            // A fit too degenerate to condition (an interest `reg_covar` of 0
+            // can leave a covariance of rounding noise): a failed fit.
+            Err(_) => self.fail(),
+        }
+    }
+
+    /// A failed fit: counted, the interest uniform until the next update.
+    fn fail(&mut self) {
+        self.counters.fit_failures += 1;
+        self.interest = None;
+        self.fit = None;
+        self.sliding = None;
     }
 
     /// The fit's coordinates of the window's raw rows of `d` values (t in
@@ -596,6 +662,9 @@ fn reseed_dead(g: &Gmm, data: &[f64], rng: &mut Prng) -> Result<Option<(Gmm, usi
     }
     Ok(Some((Gmm::new(d, &weights, &means, &covs)?, n_dead)))
 }
+
+/// The columns' means and standard deviations of a standardised window.
+type ColumnStats = (Vec<f64>, Vec<f64>);
 
 /// The mean and the standard deviation (divisor n; 1 where it is 0) of each
 /// of the `d` columns of the row-major `data`.
