@@ -57,6 +57,7 @@ use super::Gmm;
 use super::em::EmConfig;
 use super::kernel::{Estep, component_stats};
 use super::linalg::{self, block_mut};
+pub(crate) use super::squarem::ChoiceStop;
 use super::squarem::{EmAccel, squarem_with};
 use crate::Error;
 
@@ -405,7 +406,9 @@ impl Sliding {
     /// extrapolation (`EmAccel::Squarem`, `squarem.rs`, its safeguard and
     /// step bounds), as `config.accel` says, with `config`'s `tol`,
     /// `max_iter` and `reg_covar`; `first` is the value the first pass is
-    /// compared with. The mixture after the last M-step and the passes run.
+    /// compared with; with `choice`, its rule stops the passes too
+    /// ([`ChoiceStop`], the interest model's `im_choice_tol`). The mixture
+    /// after the last M-step and the passes run.
     ///
     /// # Errors
     /// `IllDefinedCovariance` when an M-step's covariance is not positive definite.
@@ -414,6 +417,7 @@ impl Sliding {
         g: Gmm,
         config: &EmConfig,
         first: f64,
+        mut choice: Option<&mut ChoiceStop<'_>>,
     ) -> Result<(Gmm, usize), Error> {
         let reg = config.reg_covar;
         match config.accel {
@@ -421,9 +425,16 @@ impl Sliding {
                 let (mut g, mut last, mut passes) = (g, first, 0);
                 while passes < config.max_iter {
                     let ll = self.pass(&g);
+                    let settled = choice.as_deref_mut().is_some_and(|c| c.settled(&g));
                     g = self.m_step(reg)?;
                     passes += 1;
                     if libm::fabs(ll - last) < config.tol {
+                        break;
+                    }
+                    if settled {
+                        if let Some(c) = choice.as_deref_mut() {
+                            c.stops += 1;
+                        }
                         break;
                     }
                     last = ll;
@@ -435,7 +446,7 @@ impl Sliding {
                     let ll = self.pass(g);
                     Ok((ll, self.m_step(reg)?))
                 };
-                let (g, report, _) = squarem_with(eval, g, config, first)?;
+                let (g, report, _) = squarem_with(eval, g, config, first, choice)?;
                 Ok((g, report.n_iter))
             }
         }

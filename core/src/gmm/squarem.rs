@@ -135,19 +135,21 @@ pub(super) fn fit_squarem(
         let next = m_step(xt, n, d, k, &es.resp, reg)?;
         Ok((lb, next))
     };
-    squarem_with(eval, start, config, f64::NEG_INFINITY)
+    squarem_with(eval, start, config, f64::NEG_INFINITY, None)
 }
 
 /// SQUAREM over any EM map `eval` (θ ↦ the lower bound of θ and F(θ)) from
 /// `start`, stopping as plain EM when two successive kept lower bounds differ
 /// by less than `config.tol`, the first compared with `first` (−∞ for a
-/// fit from scratch); `config.max_iter` evaluations at most. Each turn of
+/// fit from scratch), or, with `choice`, also when its rule holds
+/// ([`ChoiceStop`]); `config.max_iter` evaluations at most. Each turn of
 /// the loop is one cycle ([`cycle`]).
 pub(super) fn squarem_with<F>(
     mut eval: F,
     start: Gmm,
     config: &EmConfig,
     first: f64,
+    choice: Option<&mut ChoiceStop<'_>>,
 ) -> Result<(Gmm, EmReport, f64), Error>
 where
     F: FnMut(&Gmm) -> Result<(f64, Gmm), Error>,
@@ -163,6 +165,7 @@ where
         t0: Vec::new(),
         t1: Vec::new(),
         t2: Vec::new(),
+        choice,
     };
     let mut g = start;
     loop {
@@ -185,8 +188,65 @@ where
     ))
 }
 
+/// A second stopping rule beside the lower bound's (the interest model's
+/// `im_choice_tol`, `core/src/explore/interest/gmm_progress.rs`): the fit
+/// stops when the total variation ½ Σ_k |q_k(θ) − q_k(θ_prev)| between the
+/// choice probabilities q of two successive evaluated mixtures (the mixtures
+/// whose lower bounds are kept) is below `tol`. q is the caller's map
+/// (`probs`, writing K values that sum to 1, or K zeros); the first θ is
+/// compared with `before`'s q (none: the first θ cannot stop the fit).
+pub(crate) struct ChoiceStop<'a> {
+    tol: f64,
+    probs: &'a dyn Fn(&Gmm, &mut Vec<f64>),
+    last: Vec<f64>,
+    have_last: bool,
+    now: Vec<f64>,
+    /// The fits this rule stopped before the lower bound's did.
+    pub(crate) stops: usize,
+}
+
+impl<'a> ChoiceStop<'a> {
+    /// The rule with tolerance `tol` on the map `probs`, its first reference `before`'s.
+    pub(crate) fn new(
+        tol: f64,
+        probs: &'a dyn Fn(&Gmm, &mut Vec<f64>),
+        before: Option<&Gmm>,
+    ) -> Self {
+        let mut c = ChoiceStop {
+            tol,
+            probs,
+            last: Vec::new(),
+            have_last: false,
+            now: Vec::new(),
+            stops: 0,
+        };
+        if let Some(g) = before {
+            (c.probs)(g, &mut c.last);
+            c.have_last = true;
+        }
+        c
+    }
+
+    /// `true` when the choice probabilities of `g` are within `tol` (total
+    /// variation) of the last ones; `g`'s become the last.
+    pub(crate) fn settled(&mut self, g: &Gmm) -> bool {
+        (self.probs)(g, &mut self.now);
+        let done = self.have_last
+            && self.now.len() == self.last.len()
+            && total_variation(&self.now, &self.last) < self.tol;
+        core::mem::swap(&mut self.now, &mut self.last);
+        self.have_last = true;
+        done
+    }
+}
+
+/// ½ Σ |p_i − q_i|.
+pub(crate) fn total_variation(p: &[f64], q: &[f64]) -> f64 {
+    0.5 * p.iter().zip(q).map(|(a, b)| libm::fabs(a - b)).sum::<f64>()
+}
+
 /// The state of one SQUAREM fit between cycles.
-struct Run {
+struct Run<'c, 'p> {
     tol: f64,
     max_iter: usize,
     /// Evaluations of the EM map so far.
@@ -202,6 +262,8 @@ struct Run {
     t0: Vec<f64>,
     t1: Vec<f64>,
     t2: Vec<f64>,
+    /// The second stopping rule, if any.
+    choice: Option<&'c mut ChoiceStop<'p>>,
 }
 
 /// What a cycle leaves: the mixture the next cycle starts from, or the fit.
@@ -210,12 +272,19 @@ enum Turn {
     Stop(Gmm),
 }
 
-impl Run {
-    /// Keeps a lower bound; `true` when it says EM has converged (and records it).
-    fn keep(&mut self, lb: f64) -> bool {
+impl Run<'_, '_> {
+    /// Keeps the lower bound of `theta`; `true` when it, or the choice rule
+    /// (`theta`'s choice probabilities), says EM has converged (and records it).
+    fn keep(&mut self, lb: f64, theta: &Gmm) -> bool {
         self.bounds.push(lb);
-        let done = libm::fabs(lb - self.last) < self.tol;
+        let mut done = libm::fabs(lb - self.last) < self.tol;
         self.last = lb;
+        if let Some(c) = self.choice.as_deref_mut() {
+            if c.settled(theta) && !done {
+                c.stops += 1;
+                done = true;
+            }
+        }
         if done {
             self.converged = true;
         }
@@ -262,7 +331,7 @@ impl Run {
 /// One cycle from `g` = θ₀ (the module doc): θ₁ = F(θ₀), θ₂ = F(θ₁), each
 /// lower bound kept and checked; then θ′ extrapolated and stabilised by
 /// F(θ′), kept if the safeguard holds, else the fall back to θ₂.
-fn cycle<F>(eval: &mut F, g: Gmm, run: &mut Run) -> Result<Turn, Error>
+fn cycle<F>(eval: &mut F, g: Gmm, run: &mut Run<'_, '_>) -> Result<Turn, Error>
 where
     F: FnMut(&Gmm) -> Result<(f64, Gmm), Error>,
 {
@@ -271,12 +340,12 @@ where
     }
     let (l0, g1) = eval(&g)?;
     run.evals += 1;
-    if run.keep(l0) || run.evals >= run.max_iter {
+    if run.keep(l0, &g) || run.evals >= run.max_iter {
         return Ok(Turn::Stop(g1));
     }
     let (l1, g2) = eval(&g1)?;
     run.evals += 1;
-    if run.keep(l1) || run.evals >= run.max_iter {
+    if run.keep(l1, &g1) || run.evals >= run.max_iter {
         return Ok(Turn::Stop(g2));
     }
     let Some(alpha) = run.step_length(&g, &g1, &g2) else {
@@ -287,14 +356,14 @@ where
         Some(gp) => {
             run.evals += 1;
             match eval(&gp) {
-                Ok((lp, g3)) if lp.is_finite() && lp >= l1 => Some((lp, g3)),
+                Ok((lp, g3)) if lp.is_finite() && lp >= l1 => Some((lp, gp, g3)),
                 _ => None,
             }
         }
         None => None,
     };
     match tried {
-        Some((lp, g3)) => Ok(if run.keep(lp) {
+        Some((lp, gp, g3)) => Ok(if run.keep(lp, &gp) {
             Turn::Stop(g3)
         } else {
             Turn::Next(g3)

@@ -462,6 +462,14 @@ pub const FIELDS: &[Field] = &[
         "how each update refits the interest mixture: batch (EM on the whole window) or sliding (incremental EM on lot statistics, Neal & Hinton 1998: the new lot's E-step, then full passes until the log-likelihood moves by less than im_tol) [paper, babble: batch]",
     ),
     Field::real(
+        "im_choice_tol",
+        at!(interest.choice_tol),
+        "choice tol (I)",
+        "with im_refit = sliding, the passes also stop when the interest's choice probabilities (the weights of p(X | t+)) of two passes differ by less than this in total variation; 0 = off [paper, babble: 0]",
+    )
+    .at_least(0.0)
+    .at_most(1.0),
+    Field::real(
         "im_reg_covar",
         at!(interest.reg_covar),
         "reg_covar (I)",

@@ -43,6 +43,14 @@ pub struct InterestConfig {
     /// sliding-window incremental EM that keeps each lot's statistics
     /// ([`ImRefit`]). Key `im_refit`.
     pub refit: ImRefit,
+    /// **Not in the paper** (the paper and babble's default: 0, off): with
+    /// `im_refit = sliding`, the passes of a refit also stop when the
+    /// choice probabilities of the interest mixture (the weights of
+    /// p(X | τ⁺), [`choice_probabilities`](crate::explore::interest::gmm_progress::choice_probabilities))
+    /// of two successive passes differ by less than this in total variation;
+    /// the log-likelihood rule (`im_tol`) stops them too, whichever holds
+    /// first. In [0, 1]; ignored by batch refits. Key `im_choice_tol`.
+    pub choice_tol: f64,
     /// Covariance regularisation (default 1e-6). Key `im_reg_covar`.
     pub reg_covar: f64,
     /// A draw of p(X | ω_I) outside the choice-space bounds is redrawn up to
@@ -243,6 +251,7 @@ impl Default for InterestConfig {
             max_iter: 1000,
             accel: EmAccel::Squarem,
             refit: ImRefit::Batch,
+            choice_tol: 0.0,
             reg_covar: 1e-6,
             max_draws: 100,
             uniform_mix: DEFAULT_UNIFORM_MIX,

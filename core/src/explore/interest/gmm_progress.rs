@@ -82,7 +82,7 @@ use crate::Prng;
 use crate::env::clamp_or_mid;
 pub use crate::explore::config::ImRefit;
 pub use crate::explore::config::{GmmProgressOptions, ProgressTime, ProgressWeights};
-use crate::gmm::sliding::{Frame, Sliding};
+use crate::gmm::sliding::{ChoiceStop, Frame, Sliding};
 use crate::gmm::{EmConfig, Gmm, Init, fit_em};
 
 /// τ = (t − U) / im_step: the normalised time of a tuple with time `t`
@@ -201,6 +201,11 @@ pub struct GmmProgress {
     refit: ImRefit,
     /// The sliding-window EM's lots, when `refit` is `Sliding` and a fit exists.
     sliding: Option<alloc::boxed::Box<Sliding>>,
+    /// The sliding refit's second stopping rule on the choice probabilities
+    /// (`im_choice_tol`; 0 = off, the default).
+    choice_tol: f64,
+    /// The sliding refits that rule stopped before the log-likelihood's did.
+    choice_stops: usize,
 }
 
 impl GmmProgress {
@@ -216,7 +221,25 @@ impl GmmProgress {
             scratch: Vec::new(),
             refit: ImRefit::Batch,
             sliding: None,
+            choice_tol: 0.0,
+            choice_stops: 0,
         }
+    }
+
+    /// The same model whose sliding refits also stop when the choice
+    /// probabilities ([`choice_probabilities`]) of two successive passes are
+    /// within `tol` in total variation (`im_choice_tol`; 0 = off). Batch fits
+    /// keep the log-likelihood rule alone.
+    #[must_use]
+    pub fn with_choice_tol(mut self, tol: f64) -> Self {
+        self.choice_tol = tol;
+        self
+    }
+
+    /// The sliding refits the choice rule stopped before the log-likelihood rule did.
+    #[must_use]
+    pub fn choice_stops(&self) -> usize {
+        self.choice_stops
     }
 
     /// The same model refitted as `refit` says (the default: batch EM).
@@ -318,7 +341,12 @@ impl GmmProgress {
         }
         let (zstats, time_scale) = self.prepare(window, update, im_step);
         let frame = Self::frame(d, update, im_step, zstats.as_ref());
-        let fitted = match self.try_slide(window, k_i, &frame, em, rng) {
+        let t = if self.choice_tol > 0.0 {
+            self.conditioning_time(zstats.as_ref(), update, im_step, d)
+        } else {
+            None
+        };
+        let fitted = match self.try_slide(window, k_i, &frame, t, em, rng) {
             Some(g) => Ok(g),
             None => self.refit_batch(window, k_i, im_step, time_scale, frame, em, rng),
         };
@@ -359,12 +387,15 @@ impl GmmProgress {
 
     /// The sliding-window EM from the last fit (`im_refit = sliding`), when
     /// its lots follow this window; `None` when it does not apply or fails
-    /// (a covariance that is not positive definite: batch EM instead).
+    /// (a covariance that is not positive definite: batch EM instead). With
+    /// `im_choice_tol` > 0 the passes also stop on the choice probabilities
+    /// at the conditioning time `t` ([`choice_probabilities`]).
     fn try_slide(
         &mut self,
         window: &Window,
         k_i: usize,
         frame: &Frame,
+        t: Option<f64>,
         em: &EmConfig,
         rng: &mut Prng,
     ) -> Option<Gmm> {
@@ -378,10 +409,15 @@ impl GmmProgress {
             self.sliding = None;
             return None;
         }
-        match slide_and_fit(s, prev, window, frame.clone(), &self.scratch, em, rng) {
-            Ok((g, passes, reseeds)) => {
+        let rule = self.options.weights;
+        let probs = move |g: &Gmm, out: &mut Vec<f64>| choice_probabilities(g, rule, t, out);
+        let choice = (self.choice_tol > 0.0).then_some((self.choice_tol, &probs as _));
+        let data = &self.scratch;
+        match slide_and_fit(s, prev, window, frame.clone(), data, em, choice, rng) {
+            Ok((g, passes, reseeds, choice_stopped)) => {
                 self.counters.em_iterations += passes;
                 self.counters.reseeds += reseeds;
+                self.choice_stops += usize::from(choice_stopped);
                 Some(g)
             }
             Err(_) => {
@@ -581,7 +617,13 @@ fn fit_batch(
 /// as for the batch warm start, then full passes until the mean
 /// log-likelihood moves by less than `em.tol` (at least one, at most
 /// `em.max_iter`; a re-seed makes the stored value stale, so at least two).
-/// The fit, the passes run and the components re-seeded.
+/// With `choice` = (tolerance, q), the passes also stop when the choice
+/// probabilities q of two successive passes are within the tolerance in total
+/// variation, the first pass's compared with those of the last fit moved
+/// to `frame` (after a re-seed, with none: at least two passes).
+/// The fit, the passes run, the components re-seeded, and whether the
+/// choice rule stopped the passes.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
 fn slide_and_fit(
     s: &mut Sliding,
     prev: &Gmm,
@@ -589,9 +631,10 @@ fn slide_and_fit(
     frame: Frame,
     data: &[f64],
     em: &EmConfig,
+    choice: Option<(f64, &dyn Fn(&Gmm, &mut Vec<f64>))>,
     rng: &mut Prng,
-) -> Result<(Gmm, usize, usize), Error> {
-    s.slide(window, frame, prev)?;
+) -> Result<(Gmm, usize, usize, bool), Error> {
+    let moved = s.slide(window, frame, prev)?;
     let mut g = s.m_step(em.reg_covar)?;
     let mut last = s.loglik();
     let mut reseeds = 0;
@@ -600,8 +643,52 @@ fn slide_and_fit(
         g = init;
         last = f64::NEG_INFINITY;
     }
-    let (g, passes) = s.passes(g, em, last)?;
-    Ok((g, passes, reseeds))
+    let Some((tol, probs)) = choice else {
+        let (g, passes) = s.passes(g, em, last, None)?;
+        return Ok((g, passes, reseeds, false));
+    };
+    let before = (reseeds == 0).then_some(&moved);
+    let mut stop = ChoiceStop::new(tol, probs, before);
+    let (g, passes) = s.passes(g, em, last, Some(&mut stop))?;
+    Ok((g, passes, reseeds, stop.stops > 0))
+}
+
+/// The choice probabilities of the interest mixture `fit` gives (over
+/// (τ, x, c), in the fit's coordinates), written into `out`, one per
+/// component: the weights of p(X | [T = t] ω_TXC), that is the progress
+/// weights of `rule` ([`progress_weights_with`]) times N(t | μ_kτ, Σ_kττ),
+/// normalised (with `t = None`, the progress weights alone). They say how
+/// often each component's x-marginal is drawn. All zeros when no weight is
+/// positive (the uniform fallback).
+pub fn choice_probabilities(fit: &Gmm, rule: ProgressWeights, t: Option<f64>, out: &mut Vec<f64>) {
+    let w = progress_weights_with(fit, rule);
+    out.clear();
+    let Some(t) = t else {
+        out.extend_from_slice(&w);
+        return;
+    };
+    for (k, &wk) in w.iter().enumerate() {
+        out.push(if wk > 0.0 {
+            let var = fit.covariance(k)[0];
+            let z = t - fit.mean(k)[0];
+            libm::log(wk) - 0.5 * libm::log(2.0 * core::f64::consts::PI * var) - 0.5 * z * z / var
+        } else {
+            f64::NEG_INFINITY
+        });
+    }
+    let top = out.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if !top.is_finite() {
+        out.iter_mut().for_each(|v| *v = 0.0);
+        return;
+    }
+    let mut sum = 0.0;
+    for v in out.iter_mut() {
+        *v = libm::exp(*v - top);
+        sum += *v;
+    }
+    for v in out.iter_mut() {
+        *v /= sum;
+    }
 }
 
 /// If some components of `g` are supported by fewer than dim + 1 points of
@@ -776,6 +863,44 @@ mod tests {
         assert!((g.covariance(1)[0] - 0.38).abs() < 1e-12);
     }
 
+    /// The choice probabilities are the weights of the conditional the
+    /// interest draws from, with a 0 for each component it leaves out, and
+    /// the progress weights alone for the marginal.
+    #[test]
+    fn choice_probabilities_are_the_interest_weights() {
+        let g = known();
+        let mut q = Vec::new();
+        choice_probabilities(&g, ProgressWeights::PositiveCovariance, Some(0.5), &mut q);
+        let i = interest_from_fit(&g, 0.5).unwrap().unwrap();
+        assert_eq!(q.len(), 3);
+        assert!(
+            (q[0] - i.weights()[0]).abs() < 1e-12,
+            "{q:?} {:?}",
+            i.weights()
+        );
+        assert_eq!(q[1], 0.0);
+        assert!(
+            (q[2] - i.weights()[1]).abs() < 1e-12,
+            "{q:?} {:?}",
+            i.weights()
+        );
+        choice_probabilities(&g, ProgressWeights::PositiveCovariance, None, &mut q);
+        assert_eq!(q, progress_weights(&g));
+        let flat = Gmm::new(
+            3,
+            &[1.0],
+            &[0.0; 3],
+            &[1.0, 0.0, -0.1, 0.0, 1.0, 0.0, -0.1, 0.0, 1.0],
+        );
+        choice_probabilities(
+            &flat.unwrap(),
+            ProgressWeights::PositiveCovariance,
+            Some(0.1),
+            &mut q,
+        );
+        assert_eq!(q, vec![0.0]);
+    }
+
     #[test]
     fn no_positive_covariance_means_uniform() {
         let means = [0.0; 6];
@@ -899,23 +1024,40 @@ mod tests {
     /// less than 5 × im_tol).
     #[test]
     fn sliding_refits_follow_competence_progress() {
-        sliding_refits_with(false);
+        sliding_refits_with(false, 0.0);
+    }
+
+    /// The same with the choice rule (`im_choice_tol` = 0.01): it stops some
+    /// refits before the log-likelihood rule does, so they run fewer passes,
+    /// and the interest still draws where competence progresses.
+    #[test]
+    fn sliding_refits_with_the_choice_rule() {
+        let (plain, _) = sliding_refits_with(false, 0.0);
+        let (choice, stops) = sliding_refits_with(false, 0.01);
+        assert!(stops > 0, "the choice rule stopped no refit");
+        assert!(
+            choice < plain,
+            "passes: {choice} with the choice rule, {plain} without"
+        );
     }
 
     /// The same with the window standardised (`zscore`): the fit's
     /// coordinates then change scale between updates, not only shift.
     #[test]
     fn sliding_refits_follow_competence_progress_standardised() {
-        sliding_refits_with(true);
+        sliding_refits_with(true, 0.0);
     }
 
-    fn sliding_refits_with(zscore: bool) {
+    /// The EM iterations of the 19 fits and the refits the choice rule stopped.
+    fn sliding_refits_with(zscore: bool, choice_tol: f64) -> (usize, usize) {
         let (sm_step, im_step, k_i) = (100, 6, 8);
         let options = GmmProgressOptions {
             zscore,
             ..GmmProgressOptions::default()
         };
-        let mut m = GmmProgress::new(options).with_refit(ImRefit::Sliding);
+        let mut m = GmmProgress::new(options)
+            .with_refit(ImRefit::Sliding)
+            .with_choice_tol(choice_tol);
         assert_eq!(m.refit_kind(), ImRefit::Sliding);
         let mut window = Window::new(4, sm_step * im_step);
         let mut rng = crate::prng(17);
@@ -956,6 +1098,10 @@ mod tests {
             hits as f64 / 4000.0 > 0.8,
             "share where competence rises: {hits}/4000"
         );
+        let out = (m.counters().em_iterations, m.choice_stops());
+        if choice_tol > 0.0 {
+            return out;
+        }
         let fit = m.fit().unwrap().clone();
         let plain = EmConfig {
             accel: crate::gmm::EmAccel::None,
@@ -969,6 +1115,7 @@ mod tests {
             libm::fabs(moved) < 5e-3,
             "one more EM iteration moves the fit by {moved}"
         );
+        out
     }
 
     #[test]

@@ -169,9 +169,11 @@ impl Interest {
             Model::Uniform
         } else {
             match i.model {
-                InterestModelKind::GmmProgress => {
-                    Model::GmmProgress(GmmProgress::new(i.gmm).with_refit(i.refit))
-                }
+                InterestModelKind::GmmProgress => Model::GmmProgress(
+                    GmmProgress::new(i.gmm)
+                        .with_refit(i.refit)
+                        .with_choice_tol(i.choice_tol),
+                ),
                 InterestModelKind::Tree => Model::Tree(TreeInterest::new(bounds, i.tree.clone())?),
                 InterestModelKind::Discretized => {
                     Model::Discretized(DiscretizedInterest::new(bounds, i.discretized.clone())?)
