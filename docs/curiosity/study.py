@@ -89,6 +89,8 @@ VARIANTS = {
     "squarem": ["--im-accel", "squarem"],
     # the sliding-window incremental EM, against the default (SQUAREM): its passes accelerated as the default's
     "sliding": ["--im-accel", "squarem", "--im-refit", "sliding"],
+    # the same, its passes also stopped when the choice probabilities move by less than 0.01 (total variation)
+    "choice1e-2": ["--im-accel", "squarem", "--im-refit", "sliding", "--im-choice-tol", "0.01"],
 }
 # The variants that change nothing when X = M (the reach gate gates the sensory part of X):
 # their motor runs would be the default's bit for bit, so only SAGG-RIAC is run.
