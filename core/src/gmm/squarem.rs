@@ -135,68 +135,170 @@ pub(super) fn fit_squarem(
         let next = m_step(xt, n, d, k, &es.resp, reg)?;
         Ok((lb, next))
     };
-    squarem_with(eval, start, config, f64::NEG_INFINITY)
+    squarem_with(eval, start, config, f64::NEG_INFINITY, None)
 }
 
 /// SQUAREM over any EM map `eval` (θ ↦ the lower bound of θ and F(θ)) from
 /// `start`, stopping as plain EM when two successive kept lower bounds differ
 /// by less than `config.tol`, the first compared with `first` (−∞ for a
-/// fit from scratch); `config.max_iter` evaluations at most.
+/// fit from scratch), or, with `choice`, also when its rule holds
+/// ([`ChoiceStop`]); `config.max_iter` evaluations at most. Each turn of
+/// the loop is one cycle ([`cycle`]).
 pub(super) fn squarem_with<F>(
     mut eval: F,
     start: Gmm,
     config: &EmConfig,
     first: f64,
+    choice: Option<&mut ChoiceStop<'_>>,
 ) -> Result<(Gmm, EmReport, f64), Error>
 where
     F: FnMut(&Gmm) -> Result<(f64, Gmm), Error>,
 {
-    let (d, k) = (start.dim(), start.n_components());
-    let mut evals = 0usize;
-    let mut bounds = Vec::new();
-    let mut last = first;
-    let mut converged = false;
-    let mut step_max = STEP_MAX0;
-    let (mut t0, mut t1, mut t2) = (Vec::new(), Vec::new(), Vec::new());
-    let mut g = start;
-    // Keeps a lower bound; `true` when it says EM has converged.
-    let keep = |lb: f64, bounds: &mut Vec<f64>, last: &mut f64| {
-        bounds.push(lb);
-        let done = libm::fabs(lb - *last) < config.tol;
-        *last = lb;
-        done
+    let mut run = Run {
+        tol: config.tol,
+        max_iter: config.max_iter,
+        evals: 0,
+        bounds: Vec::new(),
+        last: first,
+        converged: false,
+        step_max: STEP_MAX0,
+        t0: Vec::new(),
+        t1: Vec::new(),
+        t2: Vec::new(),
+        choice,
     };
+    let mut g = start;
     loop {
-        if evals >= config.max_iter {
-            break;
+        match cycle(&mut eval, g, &mut run)? {
+            Turn::Next(next) => g = next,
+            Turn::Stop(last) => {
+                g = last;
+                break;
+            }
         }
-        let (l0, g1) = eval(&g)?;
-        evals += 1;
-        if keep(l0, &mut bounds, &mut last) {
-            converged = true;
-            g = g1;
-            break;
+    }
+    Ok((
+        g,
+        EmReport {
+            n_iter: run.evals,
+            converged: run.converged,
+            lower_bounds: run.bounds,
+        },
+        run.last,
+    ))
+}
+
+/// A second stopping rule beside the lower bound's (the interest model's
+/// `im_choice_tol`, `core/src/explore/interest/gmm_progress.rs`): the fit
+/// stops when the total variation ½ Σ_k |q_k(θ) − q_k(θ_prev)| between the
+/// choice probabilities q of two successive evaluated mixtures (the mixtures
+/// whose lower bounds are kept) is below `tol`. q is the caller's map
+/// (`probs`, writing K values that sum to 1, or K zeros); the first θ is
+/// compared with `before`'s q (none: the first θ cannot stop the fit).
+pub(crate) struct ChoiceStop<'a> {
+    tol: f64,
+    probs: &'a dyn Fn(&Gmm, &mut Vec<f64>),
+    last: Vec<f64>,
+    have_last: bool,
+    now: Vec<f64>,
+    /// The fits this rule stopped before the lower bound's did.
+    pub(crate) stops: usize,
+}
+
+impl<'a> ChoiceStop<'a> {
+    /// The rule with tolerance `tol` on the map `probs`, its first reference `before`'s.
+    pub(crate) fn new(
+        tol: f64,
+        probs: &'a dyn Fn(&Gmm, &mut Vec<f64>),
+        before: Option<&Gmm>,
+    ) -> Self {
+        let mut c = ChoiceStop {
+            tol,
+            probs,
+            last: Vec::new(),
+            have_last: false,
+            now: Vec::new(),
+            stops: 0,
+        };
+        if let Some(g) = before {
+            (c.probs)(g, &mut c.last);
+            c.have_last = true;
         }
-        if evals >= config.max_iter {
-            g = g1;
-            break;
+        c
+    }
+
+    /// `true` when the choice probabilities of `g` are within `tol` (total
+    /// variation) of the last ones; `g`'s become the last.
+    pub(crate) fn settled(&mut self, g: &Gmm) -> bool {
+        (self.probs)(g, &mut self.now);
+        let done = self.have_last
+            && self.now.len() == self.last.len()
+            && total_variation(&self.now, &self.last) < self.tol;
+        core::mem::swap(&mut self.now, &mut self.last);
+        self.have_last = true;
+        done
+    }
+}
+
+/// ½ Σ |p_i − q_i|.
+pub(crate) fn total_variation(p: &[f64], q: &[f64]) -> f64 {
+    0.5 * p.iter().zip(q).map(|(a, b)| libm::fabs(a - b)).sum::<f64>()
+}
+
+/// The state of one SQUAREM fit between cycles.
+struct Run<'c, 'p> {
+    tol: f64,
+    max_iter: usize,
+    /// Evaluations of the EM map so far.
+    evals: usize,
+    /// The kept lower bounds.
+    bounds: Vec<f64>,
+    /// The last kept lower bound (or the value the first is compared with).
+    last: f64,
+    converged: bool,
+    /// α_max.
+    step_max: f64,
+    /// θ₀, θ₁, θ₂ packed (θ₀ then holds θ′).
+    t0: Vec<f64>,
+    t1: Vec<f64>,
+    t2: Vec<f64>,
+    /// The second stopping rule, if any.
+    choice: Option<&'c mut ChoiceStop<'p>>,
+}
+
+/// What a cycle leaves: the mixture the next cycle starts from, or the fit.
+enum Turn {
+    Next(Gmm),
+    Stop(Gmm),
+}
+
+impl Run<'_, '_> {
+    /// Keeps the lower bound of `theta`; `true` when it, or the choice rule
+    /// (`theta`'s choice probabilities), says EM has converged (and records it).
+    fn keep(&mut self, lb: f64, theta: &Gmm) -> bool {
+        self.bounds.push(lb);
+        let mut done = libm::fabs(lb - self.last) < self.tol;
+        self.last = lb;
+        if let Some(c) = self.choice.as_deref_mut() {
+            if c.settled(theta) && !done {
+                c.stops += 1;
+                done = true;
+            }
         }
-        let (l1, g2) = eval(&g1)?;
-        evals += 1;
-        if keep(l1, &mut bounds, &mut last) {
-            converged = true;
-            g = g2;
-            break;
+        if done {
+            self.converged = true;
         }
-        if evals >= config.max_iter {
-            g = g2;
-            break;
-        }
-        pack(&g, &mut t0);
-        pack(&g1, &mut t1);
-        pack(&g2, &mut t2);
+        done
+    }
+
+    /// α = ‖r‖ / ‖v‖ of θ₀, θ₁, θ₂ (scheme S3), bounded by α_max (which
+    /// grows when α reaches it); `None` when α is not finite or ≤ 1.
+    fn step_length(&mut self, g0: &Gmm, g1: &Gmm, g2: &Gmm) -> Option<f64> {
+        pack(g0, &mut self.t0);
+        pack(g1, &mut self.t1);
+        pack(g2, &mut self.t2);
         let (mut rr, mut vv) = (0.0, 0.0);
-        for ((a, b), c) in t0.iter().zip(&t1).zip(&t2) {
+        for ((a, b), c) in self.t0.iter().zip(&self.t1).zip(&self.t2) {
             let r = b - a;
             let v = c - 2.0 * b + a;
             rr += r * r;
@@ -204,56 +306,73 @@ where
         }
         let alpha = libm::sqrt(rr / vv);
         if !(alpha.is_finite() && alpha > 1.0) {
-            // No curvature to use (or a step shorter than EM's): go on from θ₂.
-            g = g2;
-            continue;
+            return None;
         }
-        let alpha = if alpha >= step_max {
-            let a = step_max;
-            step_max *= MSTEP;
+        Some(if alpha >= self.step_max {
+            let a = self.step_max;
+            self.step_max *= MSTEP;
             a
         } else {
             alpha
-        };
-        for ((a, b), c) in t0.iter_mut().zip(&t1).zip(&t2) {
+        })
+    }
+
+    /// θ′ = θ₀ + 2α r + α² v, written over θ₀; the mixture of θ′, if it is one.
+    fn extrapolate(&mut self, alpha: f64, d: usize, k: usize) -> Option<Gmm> {
+        for ((a, b), c) in self.t0.iter_mut().zip(&self.t1).zip(&self.t2) {
             let r = b - *a;
             let v = c - 2.0 * b + *a;
             *a += 2.0 * alpha * r + alpha * alpha * v;
         }
-        let tried = match unpack(&t0, d, k) {
-            Some(gp) => {
-                evals += 1;
-                match eval(&gp) {
-                    Ok((lp, g3)) if lp.is_finite() && lp >= l1 => Some((lp, g3)),
-                    _ => None,
-                }
-            }
-            None => None,
-        };
-        match tried {
-            Some((lp, g3)) => {
-                g = g3;
-                if keep(lp, &mut bounds, &mut last) {
-                    converged = true;
-                    break;
-                }
-            }
-            None => {
-                step_max = (step_max / MSTEP).max(1.0);
-                g = g2;
+        unpack(&self.t0, d, k)
+    }
+}
+
+/// One cycle from `g` = θ₀ (the module doc): θ₁ = F(θ₀), θ₂ = F(θ₁), each
+/// lower bound kept and checked; then θ′ extrapolated and stabilised by
+/// F(θ′), kept if the safeguard holds, else the fall back to θ₂.
+fn cycle<F>(eval: &mut F, g: Gmm, run: &mut Run<'_, '_>) -> Result<Turn, Error>
+where
+    F: FnMut(&Gmm) -> Result<(f64, Gmm), Error>,
+{
+    if run.evals >= run.max_iter {
+        return Ok(Turn::Stop(g));
+    }
+    let (l0, g1) = eval(&g)?;
+    run.evals += 1;
+    if run.keep(l0, &g) || run.evals >= run.max_iter {
+        return Ok(Turn::Stop(g1));
+    }
+    let (l1, g2) = eval(&g1)?;
+    run.evals += 1;
+    if run.keep(l1, &g1) || run.evals >= run.max_iter {
+        return Ok(Turn::Stop(g2));
+    }
+    let Some(alpha) = run.step_length(&g, &g1, &g2) else {
+        // No curvature to use (or a step shorter than EM's): go on from θ₂.
+        return Ok(Turn::Next(g2));
+    };
+    let tried = match run.extrapolate(alpha, g.dim(), g.n_components()) {
+        Some(gp) => {
+            run.evals += 1;
+            match eval(&gp) {
+                Ok((lp, g3)) if lp.is_finite() && lp >= l1 => Some((lp, gp, g3)),
+                _ => None,
             }
         }
+        None => None,
+    };
+    match tried {
+        Some((lp, gp, g3)) => Ok(if run.keep(lp, &gp) {
+            Turn::Stop(g3)
+        } else {
+            Turn::Next(g3)
+        }),
+        None => {
+            run.step_max = (run.step_max / MSTEP).max(1.0);
+            Ok(Turn::Next(g2))
+        }
     }
-    let lb = last;
-    Ok((
-        g,
-        EmReport {
-            n_iter: evals,
-            converged,
-            lower_bounds: bounds,
-        },
-        lb,
-    ))
 }
 
 #[cfg(test)]
