@@ -216,6 +216,67 @@ pub struct EnvInfo {
     /// The bins per dimension of the test sets' grid when none are given;
     /// `None`: the paper's. [`experiment::default_test_config`](crate::experiment::default_test_config).
     pub test_bins: Option<usize>,
+    /// What a display draws for it (the page's view of S, its side panel, its
+    /// figures): [`EnvView`].
+    pub view: EnvView,
+}
+
+/// What a display draws for an environment, as plain data: the page reads it
+/// (`Lab.envs()`) instead of naming environments. Each flag says whether a
+/// part of the display applies; the display itself draws it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct EnvView {
+    /// The view of S is a plane of the hand's position (one scale for both
+    /// axes, plain ticks), with the arm's segments drawn at the last posture
+    /// (Fig. 1 of the paper, Experiment 1).
+    pub arm_segments: bool,
+    /// The view of S is a vowel chart instead of a plane: the formants in Hz
+    /// (F2 horizontal growing leftward, F1 vertical growing downward) with the
+    /// reference vowels (Peterson & Barney's table) marked (Experiment 2).
+    pub vowel_chart: bool,
+    /// The reachable area (the estimate of the reachable part of S) is
+    /// outlined on the view.
+    pub reachable_area: bool,
+    /// The sensorimotor mixture's components are drawn as ellipses (1 σ) on the view.
+    pub mixture_ellipses: bool,
+    /// The side panel shows the vocal tract's area function (cross-sectional
+    /// area along the tract) of the last articulation.
+    pub area_function: bool,
+    /// Productions can be heard (the page speaks and listens).
+    pub audible: bool,
+    /// The paper's Fig. 2 (reached points over the interest of goals, every
+    /// window of updates) applies: captured for goal babbling in S.
+    pub fig2: bool,
+    /// S holds several objects (modules of S: a hand, a toy, distractors),
+    /// drawn over the view with the goals per module.
+    pub objects: bool,
+    /// The learning curve has one curve per controllable module of S.
+    pub module_curves: bool,
+    /// The legend's labels of the view.
+    pub legend: EnvLegend,
+}
+
+/// The legend's labels of an environment's view ([`EnvView::legend`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct EnvLegend {
+    /// The outcomes reached (the white points).
+    pub reached: &'static str,
+    /// The reachable area's outline (when [`EnvView::reachable_area`]).
+    pub reachable: &'static str,
+    /// The test goals of the evaluation.
+    pub test_goals: &'static str,
+}
+
+impl EnvLegend {
+    /// The labels of a view whose points are all of S: `reached points`,
+    /// `reachable area`, `test goals`.
+    pub const PLAIN: EnvLegend = EnvLegend {
+        reached: "reached points",
+        reachable: "reachable area",
+        test_goals: "test goals",
+    };
 }
 
 /// How a display shows one sensory dimension: its name and unit, and the map
@@ -356,6 +417,18 @@ impl AnyEnv {
             sm_model: None,
             sagg_riac_reach_cells: None,
             test_bins: None,
+            view: EnvView {
+                arm_segments: true,
+                vowel_chart: false,
+                reachable_area: false,
+                mixture_ellipses: false,
+                area_function: false,
+                audible: false,
+                fig2: true,
+                objects: false,
+                module_curves: false,
+                legend: EnvLegend::PLAIN,
+            },
         },
         EnvInfo {
             name: "vocal",
@@ -364,6 +437,18 @@ impl AnyEnv {
             sm_model: None,
             sagg_riac_reach_cells: None,
             test_bins: None,
+            view: EnvView {
+                arm_segments: false,
+                vowel_chart: true,
+                reachable_area: true,
+                mixture_ellipses: true,
+                area_function: true,
+                audible: true,
+                fig2: false,
+                objects: false,
+                module_curves: false,
+                legend: EnvLegend::PLAIN,
+            },
         },
         // `nn`: the paper's mixture of 28 components over its 7 + 8 dimensions does
         // not learn it. No reach gate for SAGG-RIAC: its goals span 8 sensory
@@ -378,6 +463,24 @@ impl AnyEnv {
             sm_model: Some("nn"),
             sagg_riac_reach_cells: Some(0),
             test_bins: Some(100),
+            // The view is the hand's plane; the reachable area and the test goals are
+            // the toy's (where it can be carried, `docs/modules.md`).
+            view: EnvView {
+                arm_segments: true,
+                vowel_chart: false,
+                reachable_area: true,
+                mixture_ellipses: false,
+                area_function: false,
+                audible: false,
+                fig2: false,
+                objects: true,
+                module_curves: true,
+                legend: EnvLegend {
+                    reached: "hand positions reached",
+                    reachable: "where the toy can be carried",
+                    test_goals: "test goals (toy)",
+                },
+            },
         },
     ];
 
@@ -480,5 +583,59 @@ mod axes_tests {
         assert_eq!(vocal[1].label(1), "s2 = (F2 − 1600)/900");
         let arm = AnyEnv::by_name("arm").unwrap().sensory_axes();
         assert_eq!([arm[0].label(0), arm[1].label(1)], ["hand x", "hand y"]);
+    }
+
+    #[test]
+    fn each_view_is_consistent_with_its_sensory_space() {
+        for info in AnyEnv::ALL {
+            let (name, v) = (info.name, info.view);
+            let env = AnyEnv::by_name(name).unwrap();
+            let axes = env.sensory_axes();
+            let modules = env.modules();
+            let formants = axes.len() == 2
+                && axes[0].name == "F1"
+                && axes[1].name == "F2"
+                && axes.iter().all(|a| a.unit == "Hz");
+            let hand = axes.len() >= 2 && axes[0].name == "hand x" && axes[1].name == "hand y";
+            // A view is either the vowel chart or the hand's plane, never both.
+            assert_eq!(v.vowel_chart, formants, "{name}");
+            assert_eq!(v.arm_segments, hand, "{name}");
+            assert!(v.vowel_chart != v.arm_segments, "{name}");
+            // The vocal tract's own: its area function and its sound.
+            let vocal = matches!(env, AnyEnv::Vocal(_));
+            assert_eq!(v.area_function, vocal, "{name}");
+            assert_eq!(v.audible, vocal, "{name}");
+            // Several objects, and a curve per module, only where S has modules.
+            assert_eq!(v.objects, modules.len() > 1, "{name}");
+            assert_eq!(
+                v.module_curves,
+                modules.iter().filter(|m| m.controllable).count() > 1,
+                "{name}"
+            );
+            // Fig. 2 and the mixture's ellipses are drawn over all of S: a plane.
+            assert!(
+                !v.fig2 || (env.sensory_dim() == 2 && modules.len() == 1),
+                "{name}"
+            );
+            assert!(!v.mixture_ellipses || env.sensory_dim() == 2, "{name}");
+            for label in [v.legend.reached, v.legend.reachable, v.legend.test_goals] {
+                assert!(!label.is_empty(), "{name}");
+            }
+            // A legend that names an object names one of S's modules.
+            if v.legend != EnvLegend::PLAIN {
+                assert!(
+                    modules.iter().any(|m| v.legend.test_goals.contains(m.name)),
+                    "{name}: {:?}",
+                    v.legend
+                );
+            }
+        }
+        // The paper's Fig. 2 is of Experiment 1.
+        let fig2: alloc::vec::Vec<_> = AnyEnv::ALL
+            .iter()
+            .filter(|i| i.view.fig2)
+            .map(|i| i.experiment)
+            .collect();
+        assert_eq!(fig2, [Some(1)]);
     }
 }
