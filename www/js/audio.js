@@ -15,6 +15,7 @@
 // click or key press that asks for a sound (the browsers' autoplay rules).
 import { $ } from './dom.js';
 import { PB_VOWELS, viewGeometry, shownGeometry } from './draw.js';
+import { envView } from './state.js';
 
 export const AUDIO_RATE = 16000; // Hz, the core's default (AudioBuffer resamples to the output)
 export const AUDIO_F0 = 120; // Hz
@@ -89,7 +90,7 @@ export function playSamples(samples, onEnd) {
 
 function audioIsVocal() {
   const run = audio.state.run;
-  return run && run.env === 'vocal';
+  return run && envView(run.env).audible;
 }
 
 /**
@@ -156,7 +157,7 @@ function chartPointAt(event) {
   if (!c.bounds || !c.axes) return null;
   const canvas = $('view');
   const rect = canvas.getBoundingClientRect();
-  const g = shownGeometry(canvas) || viewGeometry('vocal', c.bounds, Math.max(50, Math.round(rect.width)), Math.max(50, Math.round(rect.height)), c.axes);
+  const g = shownGeometry(canvas) || viewGeometry(run.env, c.bounds, Math.max(50, Math.round(rect.width)), Math.max(50, Math.round(rect.height)), c.axes);
   const x = event.clientX - rect.left;
   const y = event.clientY - rect.top;
   // X = a s0 + c s1 + e, Y = b s0 + d s1 + f
@@ -211,7 +212,7 @@ export function audioOnArticulation(message) {
 /** Each view: keep the current articulation; while listening, one babble per new update. */
 export function audioOnView(v) {
   if (v.motor) audio.motor = v.motor;
-  const vocal = v.snap && v.snap.env === 'vocal';
+  const vocal = v.snap && envView(v.snap.env).audible;
   for (const id of ['speak', 'listen']) {
     const el = $(id);
     if (el) el.disabled = !vocal;
@@ -234,10 +235,11 @@ export function audioOnReset() {
 /** What the end-to-end tests read: sounds started, and where a vowel is on the chart (CSS px in #view). */
 /** Where the sensory point (s₀, s₁) is on the vocal view, CSS px from its corner (null before the first view). */
 function chartPixel(s0, s1) {
-  const c = audio.state.run.layers;
+  const run = audio.state.run;
+  const c = run.layers;
   if (!c.bounds || !c.axes) return null;
   const rect = $('view').getBoundingClientRect();
-  const g = shownGeometry($('view')) || viewGeometry('vocal', c.bounds, Math.max(50, Math.round(rect.width)), Math.max(50, Math.round(rect.height)), c.axes);
+  const g = shownGeometry($('view')) || viewGeometry(run.env, c.bounds, Math.max(50, Math.round(rect.width)), Math.max(50, Math.round(rect.height)), c.axes);
   return { x: g.m[0] * s0 + g.m[2] * s1 + g.m[4], y: g.m[1] * s0 + g.m[3] * s1 + g.m[5] };
 }
 

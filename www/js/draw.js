@@ -5,6 +5,7 @@
 // happens here, no model numerics; the strategies' labels and colours come with the data.
 import { fitCanvas, rgbaLayer, apply, drawRaster, projectorMode, clampTo, label, recordTexts, legendLayout, drawLegend, cross, strokeOutline, tracePath, fillDisc, mapPoints, strokeSquares, labelledPoints, drawTicks } from './canvas.js';
 import { heatLayer, reachableMask, maskFill, maskOutline, HEAT_MAX_RATIO, FOCUS_MAX_AREA } from './layers.js';
+import { envView } from './state.js';
 
 
 /** The colour of the evaluation's test goals (hollow squares). */
@@ -23,16 +24,17 @@ export const PB_VOWELS = [];
  * (`pad`: the margins around it, room for the axes by default).
  */
 export function viewGeometry(env, bounds, w, h, axes, pad = { l: 54, r: 12, t: 12, b: 40 }) {
+  // `env`: the environment's name, its view (the core's EnvView) read from Lab.envs().
   const size = Math.min(w - pad.l - pad.r, h - pad.t - pad.b);
   const box = { x: pad.l + Math.max(0, (w - pad.l - pad.r - size) / 2), y: pad.t, w: size, h: size };
   const [lo0, hi0, lo1, hi1] = bounds;
-  if (env === 'vocal') {
+  if (envView(env).vowel_chart) {
     // Vowel chart: F2 (= s1) horizontal growing leftward, F1 (= s0) vertical growing downward.
     const sx = box.w / (hi1 - lo1);
     const sy = box.h / (hi0 - lo0);
     return { box, axes, m: [0, sy, -sx, 0, box.x + hi1 * sx, box.y - lo0 * sy] };
   }
-  // The arm's plane: one scale for both axes (a metric space), the box centred.
+  // The hand's plane: one scale for both axes (a metric space), the box centred.
   const k = Math.min((w - pad.l - pad.r) / (hi0 - lo0), (h - pad.t - pad.b) / (hi1 - lo1));
   const abox = { w: k * (hi0 - lo0), h: k * (hi1 - lo1) };
   abox.x = pad.l + ((w - pad.l - pad.r) - abox.w) / 2;
@@ -96,7 +98,7 @@ function drawAxes(ctx, rec, g, bounds, env, px, u) {
   ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w - 1, box.h - 1);
   ctx.fillStyle = '#e6e6e6';
   const t = { px, color: '#e6e6e6', bg: '#111111', role: 'axis' };
-  const [xs, ys, titles] = env === 'vocal' ? vocalTicks(g, bounds, px) : planeTicks(g, bounds);
+  const [xs, ys, titles] = envView(env).vowel_chart ? vocalTicks(g, bounds, px) : planeTicks(g, bounds);
   const end = drawTicks(ctx, rec, box, xs, ys, titles, t, u);
   ctx.restore();
   return end;
@@ -139,7 +141,7 @@ export const REACHABLE_EDGE = '#96b4e6';
  * and its strategy's row of Table I `info`.
  */
 export function viewData(snap, c, info, overlay = null) {
-  const plane = snap.env === 'arm' || snap.env === 'playground';
+  const view = envView(snap.env);
   return {
     overlay,
     env: snap.env,
@@ -148,10 +150,13 @@ export function viewData(snap, c, info, overlay = null) {
     axes: c.axes,
     density: c.density,
     interest: snap.updates > 0 ? c.interest : null,
-    // The reachable area: the vocal tract's; on the playground the toy's (where it can be carried).
-    reachable: snap.env === 'vocal' || snap.env === 'playground' ? c.reachable : null,
-    ellipses: snap.env === 'vocal' ? c.ellipses : null,
-    joints: plane ? c.joints : null,
+    // What the environment's view draws (the core's EnvView): the reachable area (on the
+    // playground the toy's, where it can be carried), the mixture's ellipses, the arm's segments.
+    reachable: view.reachable_area ? c.reachable : null,
+    ellipses: view.mixture_ellipses ? c.ellipses : null,
+    joints: view.arm_segments ? c.joints : null,
+    vowels: view.vowel_chart,
+    legend: view.legend,
     // S((x, y)) of the last iteration: the goal (goal babbling) or the forward prediction (an
     // active motor strategy); nothing during the bootstrap (competence null) or for a random
     // motor strategy, which predicts nothing. The playground's goals are its overlay's.
@@ -164,16 +169,16 @@ export function viewData(snap, c, info, overlay = null) {
 
 /** The legend's items of a view: what it shows, in the order it draws them. */
 function viewLegendItems(d, heat, testColour) {
-  const items = [{ kind: 'swatch', color: '#ffffff', label: d.env === 'playground' ? 'hand positions reached' : 'reached points' }];
+  const items = [{ kind: 'swatch', color: '#ffffff', label: d.legend.reached }];
   if (d.goal) items.push({ kind: 'swatch', color: '#3cff8f', label: d.goalLabel || 'goal' });
   if (d.ellipses && d.ellipses.length) items.push({ kind: 'line', color: '#ffd23f', label: 'mixture, 1 σ' });
-  if (d.reachable) items.push({ kind: 'line', color: REACHABLE_EDGE, label: d.env === 'playground' ? 'where the toy can be carried' : 'reachable area' });
+  if (d.reachable) items.push({ kind: 'line', color: REACHABLE_EDGE, label: d.legend.reachable });
   if (d.overlay) items.push(...d.overlay.items);
   if (heat && heat.focusArea !== null) {
     items.push({ kind: 'bar', label: `recent goals: 1× to ${HEAT_MAX_RATIO}× uniform` });
     if (heat.lines) items.push({ kind: 'dash', color: '#ffffff', label: `half of them: ${Math.round(100 * heat.focusArea)} % of the chart` });
   }
-  if (d.testGoals && d.testGoals.length) items.push({ kind: 'square', color: testColour, label: d.env === 'playground' ? 'test goals (toy)' : 'test goals' });
+  if (d.testGoals && d.testGoals.length) items.push({ kind: 'square', color: testColour, label: d.legend.test_goals });
   return items;
 }
 
@@ -293,7 +298,7 @@ function drawViewMarks(ctx, rec, g, d, px, u) {
   const testColour = projectorMode ? TEST_GOAL_BRIGHT : TEST_GOAL_COLOR;
   if (d.ellipses && d.ellipses.length) drawEllipses(ctx, g.m, d.ellipses, u);
   if (d.testGoals && d.testGoals.length) strokeSquares(ctx, g.m, d.testGoals, 3.5 * u, [['#000', 3.5 * u], [testColour, 1.75 * u]]);
-  if (d.env === 'vocal') drawVowels(ctx, rec, g, d.axes, px, u);
+  if (d.vowels) drawVowels(ctx, rec, g, d.axes, px, u);
   if (d.overlay) d.overlay.draw(ctx, (s0, s1) => apply(g.m, s0, s1), u, d.bounds);
   if (d.joints && d.joints.length >= 4) drawArm(ctx, g.m, d.joints, u);
   if (d.reached) drawReached(ctx, g.m, d.reached, u);

@@ -2,7 +2,7 @@
 // the run and an embed snippet for course material. Every file is named after the run: the
 // environment, the strategy, the seed and the updates shown.
 import { $ } from './dom.js';
-import { state, strategyInfo } from './state.js';
+import { state, strategyInfo, envView } from './state.js';
 import { curvesSvg } from './curves.js';
 import { sharesSvg } from './playground.js';
 import { SvgContext } from './svg.js';
@@ -115,7 +115,7 @@ function plotName(key) {
     const d = c.precomputed;
     return d ? `babble-${d.env}-compare-precomputed-seeds${d.seeds[0]}-${d.seeds[d.seeds.length - 1]}-${d.updates}updates` : null;
   }
-  if (key === 'side' && state.settings.env !== 'vocal') return null;
+  if (key === 'side' && !envView(state.settings.env).area_function) return null;
   if (key === 'shares' && !state.run.playground.choices) return null;
   return `${baseName()}-${key}`;
 }

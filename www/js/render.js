@@ -2,7 +2,7 @@
 // its meter (it/s, fps), the main view and the vocal tract's area function, the learning
 // curve, the shares panel, the Fig. 2 strip, the projector mode, and every plot drawn again
 // on a new size or mode. It draws what js/run.js keeps in state.run; it computes nothing.
-import { state, strategyInfo } from './state.js';
+import { state, strategyInfo, envView } from './state.js';
 import { $ } from './dom.js';
 import { setProjector } from './canvas.js';
 import { drawView, drawAreaFunction, viewData } from './draw.js';
@@ -35,7 +35,7 @@ export function showFig2() {
   toggle.disabled = !f.available;
   toggle.title = f.available
     ? `The reached points and the interest over goals every ${f.every} updates (the paper's Fig. 2)`
-    : run.env === 'arm' ? 'Fig. 2 shows goals: for a goal-babbling strategy (SAGG) only' : 'Fig. 2: on the arm only';
+    : envView(run.env).fig2 ? 'Fig. 2 shows goals: for a goal-babbling strategy (SAGG) only' : `Fig. 2: on the ${fig2Envs()} only`;
   const open = f.available && state.view.fig2Open;
   toggle.setAttribute('aria-pressed', open ? 'true' : 'false');
   $('fig2').hidden = !open;
@@ -46,6 +46,11 @@ export function showFig2() {
     ? `The first panel comes at update ${f.every}.`
     : n >= f.max ? `The run keeps its first ${f.max} panels (updates 0–${f.max * f.every}).` : '';
   syncFig2Strip($('fig2-grid'), run.env, f.panels);
+}
+
+/** The environments Fig. 2 applies to, as a sentence names them (`arm`: the paper's Experiment 1). */
+function fig2Envs() {
+  return state.wasm.envs.filter((e) => e.view.fig2).map((e) => e.name).join(' and ');
 }
 
 export function toggleFig2() {
@@ -60,7 +65,7 @@ export function drawCurve(force) {
   const key = `${run.curve.updates.length}/${info.name}/${run.nextEval}/${run.env}`;
   if (!force && key === state.view.curveKey) return;
   state.view.curveKey = key;
-  const series = run.env === 'playground'
+  const series = envView(run.env).module_curves
     ? playgroundSeries(run.curve, run.playground.curves, info)
     : [{ label: info.label, color: info.colour, x: run.curve.updates, y: run.curve.errors }];
   drawCurves($('curve'), series, { xmax: run.nextEval });
@@ -74,11 +79,12 @@ export function render() {
   const c = run.layers;
   if (!snap || !c.bounds) return;
   const info = strategyInfo(snap.strategy);
-  const pg = snap.env === 'playground' ? run.playground : null;
+  const view = envView(snap.env);
+  const pg = view.objects ? run.playground : null;
   const d = viewData(snap, c, info, pg ? playgroundOverlay(snap, pg, info) : null);
   if (pg) d.axes = PLANE_AXES;
   drawView($('view'), d);
-  if (snap.env === 'vocal') drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
+  if (view.area_function) drawAreaFunction($('side'), c.area, MAX_AREA_CM2);
   // The goals per module of the playground, or ADAPTIVE-RIAC's choices of M and S.
   const choices = pg ? pg.choices : run.choices;
   $('shares-panel').hidden = !choices;

@@ -277,7 +277,9 @@ async function start(m) {
     run.stopAt = m.stopAt || 0;
     run.seq = m.seq;
     // Fig. 2 shows goals: the interest heatmap is empty when the choice space is not S.
-    run.fig2 = m.env === 'arm' && run.lab.fig2Rgba().length > 0;
+    // Only where the environment's view has it (the core's EnvView, Lab.envs()).
+    const view = wasm_bindgen.Lab.envs().find((e) => e.name === m.env).view;
+    run.fig2 = view.fig2 && run.lab.fig2Rgba().length > 0;
     FIG2_EVERY = wasm_bindgen.Lab.fig2Every();
     const scene = run.lab.scene();
     run.playground = scene !== null;

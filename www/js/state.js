@@ -28,12 +28,37 @@ import { PB_VOWELS } from './draw.js';
  *   settings are (js/presets.js), null once they differ from it; `projector` the projector mode
  *   (larger plot text, marks and legends).
  * @typedef {{stepMs: number, busyMs: number}} RunnerStats  The runner's cumulative timings, ms.
+ * @typedef {{reached: string, reachable: string, test_goals: string}} EnvLegend  The legend's labels of a view.
+ * @typedef {{arm_segments: boolean, vowel_chart: boolean, reachable_area: boolean, mixture_ellipses: boolean,
+ *   area_function: boolean, audible: boolean, fig2: boolean, objects: boolean, module_curves: boolean, legend: EnvLegend}} EnvView
+ *   What the page draws for an environment (the core's `babble::env::EnvView`, documented there): the
+ *   page reads it instead of naming environments.
+ * @typedef {{name: string, label: string, experiment: number | null, view: EnvView}} EnvInfo
+ *   One row of `Lab.envs()` (the core's `AnyEnv::ALL`).
  * @typedef {{rgba: Uint8ClampedArray, w: number, h: number, bounds: Float64Array}} Fig2Layer
  *   One RGBA layer of a Fig. 2 panel: w × h cells over `bounds` [lo₀, hi₀, lo₁, hi₁], row 0 at the top.
  * @typedef {{from: number, to: number, interest: Fig2Layer, density: Fig2Layer}} Fig2Panel
  *   Fig. 2 at update `to`: the interest heatmap (over the sensory bounds) and the reached-point
  *   density (over the display bounds), for the window of updates `from`–`to`.
  */
+
+/** The view of no environment (before the first run): nothing of an environment's own is drawn. */
+const NO_VIEW = Object.freeze({
+  arm_segments: false, vowel_chart: false, reachable_area: false, mixture_ellipses: false,
+  area_function: false, audible: false, fig2: false, objects: false, module_curves: false,
+  legend: Object.freeze({ reached: 'reached points', reachable: 'reachable area', test_goals: 'test goals' }),
+});
+
+/**
+ * What the page draws for the environment `name` (its EnvView, from Lab.envs()); the view of no
+ * environment for a name the core does not list ('' before the first run).
+ * @param {string} name
+ * @returns {EnvView}
+ */
+export function envView(name) {
+  const e = state.wasm.envs.find((x) => x.name === name);
+  return e ? e.view : NO_VIEW;
+}
 
 export const EVAL_EVERY = 10; // updates between two evaluations of the learning curve
 
@@ -90,7 +115,7 @@ export const state = {
     Lab: null,
     /** @type {WebAssembly.Module | null} the compiled module, sent to the workers */
     module: null,
-    /** @type {{name: string, label: string, experiment: number | null}[]} the environments (Lab.envs(): the paper's two, the first the default, then the playground) */
+    /** @type {EnvInfo[]} the environments (Lab.envs(): the paper's two, the first the default, then the playground) */
     envs: [],
     /** the strategy of the paper's configuration (Lab.defaultConfig()) */
     defaultStrategy: '',
