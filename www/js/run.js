@@ -3,7 +3,7 @@
 // length) and heard (the views it sends are kept in state.run for js/render.js to draw; a
 // failure stops the run with its message).
 import { makeWorker } from './wasm.js';
-import { state, freshRun, commonFields, strategyInfo, strategyExplanation, defaultsFor, EVAL_EVERY } from './state.js';
+import { state, freshRun, commonFields, strategyInfo, strategyExplanation, defaultsFor, EVAL_EVERY, envView } from './state.js';
 import { fillParamInputs, markParamInputs } from './params.js';
 import { $, showError } from './dom.js';
 import { audioOnView, audioOnArticulation, audioOnReset } from './audio.js';
@@ -66,7 +66,12 @@ export function startRun(config) {
   const run = freshRun(settings.env);
   state.run = run;
   audioOnReset();
-  document.body.dataset.env = settings.env; // the stylesheet shows the area function for the vocal tract only
+  document.body.dataset.env = settings.env; // the stylesheet shows each environment's explanation
+  // … and what its view has (the core's EnvView): the area function, sound, Fig. 2's toggle.
+  const view = envView(settings.env);
+  document.body.toggleAttribute('data-area-function', view.area_function);
+  document.body.toggleAttribute('data-audible', view.audible);
+  document.body.toggleAttribute('data-fig2', view.fig2);
   $('view-caption').textContent = CAPTIONS[settings.env] || '';
   $('strategy').title = strategyExplanation(strategyInfo(settings.strategy));
   drawCurve(true);
