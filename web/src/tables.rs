@@ -104,8 +104,9 @@ impl Lab {
     /// The page's environments, the core's [`AnyEnv::ALL`]: the paper's two in
     /// the order of its experiments (the first is the page's default), then the
     /// playground (`experiment` null: not in the paper): `[{name, label,
-    /// experiment}]` (`name` as `new Lab` and the page's URL take it, `label`
-    /// for menus).
+    /// experiment, sm_model, sagg_riac_reach_cells, test_bins, view}]` (`name`
+    /// as `new Lab` and the page's URL take it, `label` for menus, `view` what
+    /// the page draws, [`babble::env::EnvView`]).
     pub fn envs() -> Result<JsValue, JsError> {
         to_js(&AnyEnv::ALL)
     }

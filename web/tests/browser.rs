@@ -82,6 +82,19 @@ fn constructs_with_the_paper_defaults() {
             *name
         );
     }
+    // Each row carries what the page draws (the core's EnvView): the vowel chart on the
+    // vocal tract only, the playground's legend naming its toy.
+    let view = |i: u32| get(&envs.get(i), "view");
+    let charts: Vec<Option<bool>> = (0..3)
+        .map(|i| get(&view(i), "vowel_chart").as_bool())
+        .collect();
+    assert_eq!(charts, [Some(false), Some(true), Some(false)]);
+    assert_eq!(
+        get(&get(&view(2), "legend"), "test_goals")
+            .as_string()
+            .as_deref(),
+        Some("test goals (toy)")
+    );
     // The flat keys the page and its URLs use, with the same defaults.
     let fields = js_sys::Array::from(&Lab::fields().unwrap());
     let default_of = |key: &str| {
