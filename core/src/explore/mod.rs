@@ -352,7 +352,6 @@ impl<E: Environment> Explorer<E> {
     /// One iteration of Algorithm 1 (and, every `sm_step` iterations, the
     /// sensorimotor and interest updates of lines 7–8).
     pub fn step(&mut self) -> Result<(), Error> {
-        let md = self.motor_dim;
         let it = self.counters.iterations;
         let bootstrap = !self.sensorimotor.is_fitted();
         // Until this iteration is recorded, there is no last step to show (an
@@ -360,45 +359,13 @@ impl<E: Environment> Explorer<E> {
         self.has_step = false;
         self.step.module = None;
         if bootstrap {
-            for (j, &(lo, hi)) in self.motor_bounds.iter().enumerate() {
-                self.joint[j] = uniform(&mut self.rng, lo, hi);
-            }
-        } else if let Some(mods) = &mut self.modules {
-            // Line 3 for a modular strategy: a module, then a goal in it.
-            let k = mods.choose(&mut self.rng, self.counters.updates);
-            self.step.x.resize(mods.choice_dims(k).len(), 0.0);
-            self.step.y.resize(mods.inferred_dims(k).len(), 0.0);
-            mods.sample(k, &mut self.rng, &mut self.step.x);
-            let (xd, yd) = (mods.choice_dims(k), mods.inferred_dims(k));
-            self.sensorimotor
-                .sample_in(k, &self.step.x, &mut self.rng, &mut self.step.y)?;
-            for (i, &d) in xd.iter().enumerate() {
-                self.joint[d] = self.step.x[i];
-            }
-            for (i, &d) in yd.iter().enumerate() {
-                self.joint[d] = self.step.y[i];
-            }
-            self.step.module = Some(k);
+            self.babble_motor();
+        } else if self.modules.is_some() {
+            self.choose_modular()?;
         } else {
-            // Line 3: x ~ p(X | ω_I), inside the bounds of X.
-            self.interest.sample(&mut self.rng, &mut self.step.x);
-            self.sensorimotor
-                .sample(&self.step.x, &mut self.rng, &mut self.step.y)?;
-            for (i, &d) in self.x_dims.iter().enumerate() {
-                self.joint[d] = self.step.x[i];
-            }
-            for (i, &d) in self.y_dims.iter().enumerate() {
-                self.joint[d] = self.step.y[i];
-            }
+            self.choose_flat()?;
         }
-        // Line 5: m = M((x, y)), clipped.
-        let mut clipped = false;
-        for (j, &(lo, hi)) in self.motor_bounds.iter().enumerate() {
-            let v = self.joint[j];
-            let c = clamp_or_mid(v, lo, hi);
-            clipped |= c != v;
-            self.step.m[j] = c;
-        }
+        let clipped = self.motor_command();
         // Line 6: s = exec(m) with the environment's noise (an environment
         // that fails stops the iteration here, nothing of it recorded).
         self.env
@@ -407,33 +374,14 @@ impl<E: Environment> Explorer<E> {
             self.counters.clipped_motor += 1;
         }
         if bootstrap {
-            self.joint[..md].copy_from_slice(&self.step.m);
-            self.joint[md..].copy_from_slice(&self.step.s);
-            for (i, &d) in self.x_dims.iter().enumerate() {
-                self.step.x[i] = self.joint[d];
-            }
-            for (i, &d) in self.y_dims.iter().enumerate() {
-                self.step.y[i] = self.joint[d];
-            }
+            self.read_off_bootstrap();
         }
-        self.step.expected.copy_from_slice(&self.joint[md..]);
+        self.step
+            .expected
+            .copy_from_slice(&self.joint[self.motor_dim..]);
         self.step.iteration = it;
         self.step.bootstrap = bootstrap;
-        self.step.competence = match (&self.modules, self.step.module) {
-            _ if bootstrap => None,
-            (Some(mods), Some(k)) => {
-                self.module_s.clear();
-                self.module_s
-                    .extend(mods.sensory_dims(k).iter().map(|&d| self.step.s[d]));
-                if mods.is_motor(k) {
-                    // X = M: the prediction's competence, in S.
-                    Some(competence(&self.step.expected, &self.step.s))
-                } else {
-                    Some(competence(&self.step.x, &self.module_s))
-                }
-            }
-            _ => Some(competence(&self.step.expected, &self.step.s)),
-        };
+        self.step.competence = (!bootstrap).then(|| self.goal_competence());
         self.has_step = true;
         self.reached.extend_from_slice(&self.step.s);
         if let Some(g) = &mut self.reach {
@@ -442,44 +390,14 @@ impl<E: Environment> Explorer<E> {
         if let Some(mods) = &mut self.modules {
             mods.record(&self.step.s);
         }
-        // Line 8 (data part): the outcome (x, c) to the interest family, c
-        // relative to the nearest reached point if asked (`floor`), then
-        // through the reach gate if there is one; the effect tuple after it
-        // (a modular strategy's module learns its own).
+        // Line 8 (data part): the outcome (x, c) to the interest family (a
+        // modular strategy's module learns its own).
         if let (Some(c), Some(mods), Some(k)) =
             (self.step.competence, &mut self.modules, self.step.module)
         {
             mods.observe(k, it, &self.step.x, &self.module_s, c);
         } else if let Some(c) = self.step.competence {
-            let c = match &mut self.floor {
-                Some(f) => f.competence(&self.step.expected, &self.step.s),
-                None => c,
-            };
-            let c = match &mut self.reach {
-                Some(g) => g.gate(&self.step.x, c),
-                None => c,
-            };
-            self.interest.observe(it, &self.step.x, c);
-            if let Some(e) = &mut self.effect {
-                // The executed (m, s) on the dimensions of X, a goal reached
-                // with competence exp(0) = 1 (its cell was just recorded, so
-                // the gate lets it through); outside the box of X it is not a
-                // goal that could be chosen, and is left out.
-                let mut inside = true;
-                for (i, &d) in self.x_dims.iter().enumerate() {
-                    let v = if d < md {
-                        self.step.m[d]
-                    } else {
-                        self.step.s[d - md]
-                    };
-                    let (lo, hi) = self.x_bounds[i];
-                    inside &= v >= lo && v <= hi;
-                    e[i] = v;
-                }
-                if inside {
-                    self.interest.observe(it, e, 1.0);
-                }
-            }
+            self.observe_flat(it, c);
         } else if let Some(f) = &mut self.floor {
             f.record(&self.step.s);
         }
@@ -490,6 +408,130 @@ impl<E: Environment> Explorer<E> {
             self.update()?;
         }
         Ok(())
+    }
+
+    /// The bootstrap's choice: a uniform random motor command, into the
+    /// motor part of the joint point.
+    fn babble_motor(&mut self) {
+        for (j, &(lo, hi)) in self.motor_bounds.iter().enumerate() {
+            self.joint[j] = uniform(&mut self.rng, lo, hi);
+        }
+    }
+
+    /// Lines 3–4 on the whole choice space: x ~ p(X | ω_I) inside the bounds
+    /// of X, y ~ p(Y | x, ω_SM), both into the joint point.
+    fn choose_flat(&mut self) -> Result<(), Error> {
+        self.interest.sample(&mut self.rng, &mut self.step.x);
+        self.sensorimotor
+            .sample(&self.step.x, &mut self.rng, &mut self.step.y)?;
+        scatter(&self.step.x, &self.x_dims, &mut self.joint);
+        scatter(&self.step.y, &self.y_dims, &mut self.joint);
+        Ok(())
+    }
+
+    /// Lines 3–4 for a modular strategy: a module k, a goal x in its choice
+    /// space, y ~ p(Y_k | x, ω_SM) on its complement, both into the joint point.
+    fn choose_modular(&mut self) -> Result<(), Error> {
+        let mods = self
+            .modules
+            .as_mut()
+            .expect("choose_modular is called for a modular strategy");
+        let k = mods.choose(&mut self.rng, self.counters.updates);
+        self.step.x.resize(mods.choice_dims(k).len(), 0.0);
+        self.step.y.resize(mods.inferred_dims(k).len(), 0.0);
+        mods.sample(k, &mut self.rng, &mut self.step.x);
+        self.sensorimotor
+            .sample_in(k, &self.step.x, &mut self.rng, &mut self.step.y)?;
+        scatter(&self.step.x, mods.choice_dims(k), &mut self.joint);
+        scatter(&self.step.y, mods.inferred_dims(k), &mut self.joint);
+        self.step.module = Some(k);
+        Ok(())
+    }
+
+    /// Line 5: m = M((x, y)), clipped to the motor bounds; `true` if a
+    /// coordinate was clipped.
+    fn motor_command(&mut self) -> bool {
+        let mut clipped = false;
+        for (j, &(lo, hi)) in self.motor_bounds.iter().enumerate() {
+            let v = self.joint[j];
+            let c = clamp_or_mid(v, lo, hi);
+            clipped |= c != v;
+            self.step.m[j] = c;
+        }
+        clipped
+    }
+
+    /// A bootstrap iteration's (x, y), read off the executed (m, s).
+    fn read_off_bootstrap(&mut self) {
+        let md = self.motor_dim;
+        self.joint[..md].copy_from_slice(&self.step.m);
+        self.joint[md..].copy_from_slice(&self.step.s);
+        for (i, &d) in self.x_dims.iter().enumerate() {
+            self.step.x[i] = self.joint[d];
+        }
+        for (i, &d) in self.y_dims.iter().enumerate() {
+            self.step.y[i] = self.joint[d];
+        }
+    }
+
+    /// c = exp(−‖S((x, y)) − s‖₂) of a chosen point; for a module's goal,
+    /// on the module's dimensions of S (kept in `module_s`).
+    fn goal_competence(&mut self) -> f64 {
+        match (&self.modules, self.step.module) {
+            (Some(mods), Some(k)) => {
+                self.module_s.clear();
+                self.module_s
+                    .extend(mods.sensory_dims(k).iter().map(|&d| self.step.s[d]));
+                if mods.is_motor(k) {
+                    // X = M: the prediction's competence, in S.
+                    competence(&self.step.expected, &self.step.s)
+                } else {
+                    competence(&self.step.x, &self.module_s)
+                }
+            }
+            _ => competence(&self.step.expected, &self.step.s),
+        }
+    }
+
+    /// Line 8 (data part) on the whole choice space: (x, c) to the interest
+    /// family, c relative to the nearest reached point if asked (`floor`),
+    /// then through the reach gate if there is one; the effect tuple after it.
+    fn observe_flat(&mut self, it: usize, c: f64) {
+        let c = match &mut self.floor {
+            Some(f) => f.competence(&self.step.expected, &self.step.s),
+            None => c,
+        };
+        let c = match &mut self.reach {
+            Some(g) => g.gate(&self.step.x, c),
+            None => c,
+        };
+        self.interest.observe(it, &self.step.x, c);
+        self.observe_effect(it);
+    }
+
+    /// The effect tuple (`effect_tuples`): the executed (m, s) on the
+    /// dimensions of X, a goal reached with competence exp(0) = 1 (its cell
+    /// was just recorded, so the gate lets it through); outside the box of X
+    /// it is not a goal that could be chosen, and is left out.
+    fn observe_effect(&mut self, it: usize) {
+        let Some(e) = &mut self.effect else {
+            return;
+        };
+        let md = self.motor_dim;
+        let mut inside = true;
+        for (i, &d) in self.x_dims.iter().enumerate() {
+            let v = if d < md {
+                self.step.m[d]
+            } else {
+                self.step.s[d - md]
+            };
+            let (lo, hi) = self.x_bounds[i];
+            inside &= v >= lo && v <= hi;
+            e[i] = v;
+        }
+        if inside {
+            self.interest.observe(it, e, 1.0);
+        }
     }
 
     /// `n` iterations of [`step`](Self::step).
@@ -645,6 +687,13 @@ impl<E: Environment> Explorer<E> {
     #[must_use]
     pub fn config(&self) -> &Config {
         self.config.config()
+    }
+}
+
+/// `joint[dims[i]] = values[i]`: a point of X or Y into the joint point of M × S.
+fn scatter(values: &[f64], dims: &[usize], joint: &mut [f64]) {
+    for (i, &d) in dims.iter().enumerate() {
+        joint[d] = values[i];
     }
 }
 
