@@ -239,56 +239,16 @@ impl<E: Environment> Explorer<E> {
     /// A new agent from a configuration already checked against this
     /// environment's dimensions ([`Config::validate_for`]).
     pub fn with_valid(env: E, config: ValidConfig, seed: u64) -> Result<Self, Error> {
+        check_env(&env, &config)?;
         let motor_dim = env.motor_dim();
         let sensory_dim = env.sensory_dim();
-        if config.dims() != (motor_dim, sensory_dim) {
-            let (m, s) = config.dims();
-            return Err(Error::param(
-                "env",
-                alloc::format!(
-                    "the configuration was checked for {m} motor and {s} sensory dimensions, the environment has {motor_dim} and {sensory_dim}: validate it for this environment"
-                ),
-            ));
-        }
-        crate::check_bounds("motor_bounds", env.motor_bounds(), Some(motor_dim))?;
-        crate::check_bounds("sensory_bounds", env.sensory_bounds(), Some(sensory_dim))?;
         let total = motor_dim + sensory_dim;
         let x_dims = config.choice_dims().to_vec();
         let y_dims: Vec<usize> = (0..total).filter(|d| !x_dims.contains(d)).collect();
         let motor_bounds = env.motor_bounds().to_vec();
-        let bound = |d: usize| {
-            if d < motor_dim {
-                env.motor_bounds()[d]
-            } else {
-                env.sensory_bounds()[d - motor_dim]
-            }
-        };
-        let scale = config.choice_scale;
-        let x_bounds: Vec<(f64, f64)> = x_dims
-            .iter()
-            .map(|&d| {
-                let (lo, hi) = bound(d);
-                let (c, h) = (0.5 * (lo + hi), 0.5 * (hi - lo) * scale);
-                (c - h, c + h)
-            })
-            .collect();
+        let x_bounds = choice_bounds(&env, &x_dims, config.choice_scale);
         let interest = Interest::new(&config, &x_bounds)?;
-        let modules = if config.strategy == Strategy::AdaptiveRiac {
-            Some(Modules::choice_spaces(
-                &config,
-                env.motor_bounds(),
-                env.sensory_bounds(),
-            )?)
-        } else if config.strategy.is_modular() {
-            Some(Modules::new(
-                &config,
-                &env.modules(),
-                motor_dim,
-                env.sensory_bounds(),
-            )?)
-        } else {
-            None
-        };
+        let modules = modules_of(&env, &config)?;
         let reach = if config.strategy.is_active() && modules.is_none() {
             reach::ReachGrid::new(
                 &x_dims,
@@ -308,10 +268,7 @@ impl<E: Environment> Explorer<E> {
             .then(|| floor::NearestReached::new(sensory_dim));
         let effect =
             (sensory_choice && config.interest.effect_tuples).then(|| vec![0.0; x_dims.len()]);
-        let mut master = prng(seed);
-        let rng = prng(master.random::<u64>());
-        let noise_rng = prng(master.random::<u64>());
-        let fit_rng = prng(master.random::<u64>());
+        let [rng, noise_rng, fit_rng] = streams(seed);
         let step = Step::new(x_dims.len(), y_dims.len(), motor_dim, sensory_dim);
         let module_dims: Vec<&[usize]> = modules
             .iter()
@@ -688,6 +645,76 @@ impl<E: Environment> Explorer<E> {
     pub fn config(&self) -> &Config {
         self.config.config()
     }
+}
+
+/// The environment matches the dimensions the configuration was checked
+/// for, and its bounds are finite and ordered.
+fn check_env<E: Environment>(env: &E, config: &ValidConfig) -> Result<(), Error> {
+    let motor_dim = env.motor_dim();
+    let sensory_dim = env.sensory_dim();
+    if config.dims() != (motor_dim, sensory_dim) {
+        let (m, s) = config.dims();
+        return Err(Error::param(
+            "env",
+            alloc::format!(
+                "the configuration was checked for {m} motor and {s} sensory dimensions, the environment has {motor_dim} and {sensory_dim}: validate it for this environment"
+            ),
+        ));
+    }
+    crate::check_bounds("motor_bounds", env.motor_bounds(), Some(motor_dim))?;
+    crate::check_bounds("sensory_bounds", env.sensory_bounds(), Some(sensory_dim))
+}
+
+/// The bounds of X: the environment's bounds of each dimension of X, scaled
+/// about their centre by `choice_scale`.
+fn choice_bounds<E: Environment>(env: &E, x_dims: &[usize], scale: f64) -> Vec<(f64, f64)> {
+    let motor_dim = env.motor_dim();
+    let bound = |d: usize| {
+        if d < motor_dim {
+            env.motor_bounds()[d]
+        } else {
+            env.sensory_bounds()[d - motor_dim]
+        }
+    };
+    x_dims
+        .iter()
+        .map(|&d| {
+            let (lo, hi) = bound(d);
+            let (c, h) = (0.5 * (lo + hi), 0.5 * (hi - lo) * scale);
+            (c - h, c + h)
+        })
+        .collect()
+}
+
+/// The modules of the choice space: ADAPTIVE-RIAC's choice spaces, a
+/// modular strategy's modules of the environment, or none.
+fn modules_of<E: Environment>(env: &E, config: &ValidConfig) -> Result<Option<Modules>, Error> {
+    Ok(if config.strategy == Strategy::AdaptiveRiac {
+        Some(Modules::choice_spaces(
+            config,
+            env.motor_bounds(),
+            env.sensory_bounds(),
+        )?)
+    } else if config.strategy.is_modular() {
+        Some(Modules::new(
+            config,
+            &env.modules(),
+            env.motor_dim(),
+            env.sensory_bounds(),
+        )?)
+    } else {
+        None
+    })
+}
+
+/// The run's three generators, derived from `seed` in this order: choices
+/// and inference (lines 3–4), the sensory noise (line 6), the EM fits.
+fn streams(seed: u64) -> [Prng; 3] {
+    let mut master = prng(seed);
+    let rng = prng(master.random::<u64>());
+    let noise_rng = prng(master.random::<u64>());
+    let fit_rng = prng(master.random::<u64>());
+    [rng, noise_rng, fit_rng]
 }
 
 /// `joint[dims[i]] = values[i]`: a point of X or Y into the joint point of M × S.
