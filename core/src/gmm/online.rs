@@ -198,106 +198,17 @@ impl OnlineEm {
                 format!("is {alpha}: the learning rate must be in (0, 1]"),
             ));
         }
-        let k = self.gmm.n_components();
-        let d2 = d * d;
-        let reg = self.config.reg_covar;
-        let mut s0 = vec![0.0; k];
-        let mut means = vec![0.0; k * d];
-        let mut covs = vec![0.0; k * d2];
-        let mut chol = vec![0.0; k * d2];
-        let mut ok = vec![true; k];
-        let mut bm = vec![0.0; d];
-        let mut bc = vec![0.0; d2];
-        let mut dm = vec![0.0; d];
         let xt = transpose(batch, n, d);
         let mut scratch = Vec::new();
-        let mut g = self.gmm.clone();
-        let mut prev = f64::NEG_INFINITY;
-        let mut ll = prev;
-        for _ in 0..self.config.passes {
-            ll = self.es.run(g.params(), &xt, n);
-            for c in 0..k {
-                let nk = component_stats(
-                    &xt,
-                    n,
-                    d,
-                    self.es.responsibilities(c),
-                    &mut bm,
-                    &mut bc,
-                    &mut scratch,
-                );
-                for a in 0..d {
-                    bc[a * d + a] += reg;
-                }
-                let b0 = nk / n as f64;
-                let old = (1.0 - alpha) * self.s0[c];
-                let s = old + alpha * b0;
-                let wa = old / s;
-                let wb = alpha * b0 / s;
-                s0[c] = s;
-                let m_old = &self.means[c * d..(c + 1) * d];
-                for a in 0..d {
-                    dm[a] = m_old[a] - bm[a];
-                    means[c * d + a] = wa * m_old[a] + wb * bm[a];
-                }
-                let c_old = block(&self.covs, d, c);
-                let cn = block_mut(&mut covs, d, c);
-                let ab = wa * wb;
-                for a in 0..d {
-                    for b in 0..d {
-                        cn[a * d + b] =
-                            wa * c_old[a * d + b] + wb * bc[a * d + b] + ab * dm[a] * dm[b];
-                    }
-                }
-                ok[c] = linalg::cholesky(d, cn, block_mut(&mut chol, d, c));
-            }
-            let tot: f64 = s0.iter().sum();
-            let weights: Vec<f64> = s0.iter().map(|s| s / tot).collect();
-            // A component that failed to factorise keeps its previous factor for
-            // the next pass; it is re-seeded below if it still fails.
-            for c in 0..k {
-                if !ok[c] {
-                    block_mut(&mut chol, d, c).copy_from_slice(g.cholesky(c));
-                }
-            }
-            g = Gmm::from_parts(d, weights, means.clone(), chol.clone());
-            let change = ll - prev;
-            prev = ll;
-            if libm::fabs(change) < self.config.tol {
-                break;
-            }
-        }
-        // Re-seed collapsed or non-positive-definite components.
-        let tot: f64 = s0.iter().sum();
-        let floor = self.config.weight_floor;
-        let mut count = 0;
-        let mut lot_cov: Vec<f64> = Vec::new();
-        for c in 0..k {
-            if ok[c] && s0[c] / tot >= floor {
-                continue;
-            }
-            let j = rng.random_range(0..n);
-            means[c * d..(c + 1) * d].copy_from_slice(&batch[j * d..(j + 1) * d]);
-            if lot_cov.is_empty() {
-                let ones = vec![1.0; n];
-                lot_cov = vec![0.0; d2];
-                component_stats(&xt, n, d, &ones, &mut bm, &mut lot_cov, &mut scratch);
-                for a in 0..d {
-                    lot_cov[a * d + a] += reg;
-                }
-            }
-            let cs = block_mut(&mut chol, d, c);
-            let old = block(&self.covs, d, c);
-            if linalg::cholesky(d, &lot_cov, cs) {
-                block_mut(&mut covs, d, c).copy_from_slice(&lot_cov);
-            } else if linalg::cholesky(d, old, cs) {
-                block_mut(&mut covs, d, c).copy_from_slice(old);
-            } else {
-                return Err(Error::IllDefinedCovariance { component: c });
-            }
-            s0[c] = tot / k as f64;
-            count += 1;
-        }
+        let (mut next, ll) = self.passes(&xt, n, alpha, &mut scratch);
+        let count = self.reseed(&mut next, batch, &xt, n, rng, &mut scratch)?;
+        let Next {
+            s0,
+            means,
+            covs,
+            chol,
+            ..
+        } = next;
         let tot: f64 = s0.iter().sum();
         let weights: Vec<f64> = s0.iter().map(|s| s / tot).collect();
         // s0 is kept normalised (Σ s0 = 1), so that α is exactly the new lot's
@@ -310,6 +221,168 @@ impl OnlineEm {
         self.updates += 1;
         self.last_ll = ll;
         Ok(())
+    }
+
+    /// The E/M passes over the lot (dimension-major `xt`, `n` points), the
+    /// old statistics frozen at weight `1 − α`: the new statistics of the
+    /// last pass and its mean log-likelihood. A pass stops the others when
+    /// the log-likelihood changed by less than `tol`.
+    fn passes(&mut self, xt: &[f64], n: usize, alpha: f64, scratch: &mut Vec<f64>) -> (Next, f64) {
+        let d = self.gmm.dim;
+        let k = self.gmm.n_components();
+        let reg = self.config.reg_covar;
+        let mut next = Next::new(k, d);
+        let mut bm = vec![0.0; d];
+        let mut bc = vec![0.0; d * d];
+        let mut g = self.gmm.clone();
+        let mut prev = f64::NEG_INFINITY;
+        let mut ll = prev;
+        for _ in 0..self.config.passes {
+            ll = self.es.run(g.params(), xt, n);
+            for c in 0..k {
+                // The lot statistics of component c: b0, b̄, B (+ reg·I).
+                let nk = component_stats(
+                    xt,
+                    n,
+                    d,
+                    self.es.responsibilities(c),
+                    &mut bm,
+                    &mut bc,
+                    scratch,
+                );
+                for a in 0..d {
+                    bc[a * d + a] += reg;
+                }
+                self.m_step(c, nk / n as f64, alpha, &bm, &bc, &mut next);
+            }
+            g = next.mixture(d, &g);
+            let change = ll - prev;
+            prev = ll;
+            if libm::fabs(change) < self.config.tol {
+                break;
+            }
+        }
+        (next, ll)
+    }
+
+    /// The stepwise M-step of component `c` from its lot statistics `b0`,
+    /// `b̄ = bm`, `B = bc`: `s0' = (1−α) s0 + α b0`, `m' = a m + b b̄`,
+    /// `C' = a C + b B + a b (m − b̄)(m − b̄)ᵀ`, and the factor of `C'`.
+    fn m_step(&self, c: usize, b0: f64, alpha: f64, bm: &[f64], bc: &[f64], next: &mut Next) {
+        let d = self.gmm.dim;
+        let old = (1.0 - alpha) * self.s0[c];
+        let s = old + alpha * b0;
+        let wa = old / s;
+        let wb = alpha * b0 / s;
+        next.s0[c] = s;
+        let m_old = &self.means[c * d..(c + 1) * d];
+        let dm = &mut next.dm;
+        for a in 0..d {
+            dm[a] = m_old[a] - bm[a];
+            next.means[c * d + a] = wa * m_old[a] + wb * bm[a];
+        }
+        let c_old = block(&self.covs, d, c);
+        let cn = block_mut(&mut next.covs, d, c);
+        let ab = wa * wb;
+        for a in 0..d {
+            for b in 0..d {
+                cn[a * d + b] = wa * c_old[a * d + b] + wb * bc[a * d + b] + ab * dm[a] * dm[b];
+            }
+        }
+        next.ok[c] = linalg::cholesky(d, cn, block_mut(&mut next.chol, d, c));
+    }
+
+    /// Re-seeds the collapsed or non-positive-definite components of `next`
+    /// onto points of the lot (see the type's documentation); how many.
+    fn reseed(
+        &self,
+        next: &mut Next,
+        batch: &[f64],
+        xt: &[f64],
+        n: usize,
+        rng: &mut Prng,
+        scratch: &mut Vec<f64>,
+    ) -> Result<usize, Error> {
+        let d = self.gmm.dim;
+        let k = self.gmm.n_components();
+        let tot: f64 = next.s0.iter().sum();
+        let floor = self.config.weight_floor;
+        let mut count = 0;
+        let mut lot_cov: Vec<f64> = Vec::new();
+        for c in 0..k {
+            if next.ok[c] && next.s0[c] / tot >= floor {
+                continue;
+            }
+            let j = rng.random_range(0..n);
+            next.means[c * d..(c + 1) * d].copy_from_slice(&batch[j * d..(j + 1) * d]);
+            if lot_cov.is_empty() {
+                lot_cov = self.lot_covariance(xt, n, scratch);
+            }
+            let cs = block_mut(&mut next.chol, d, c);
+            let old = block(&self.covs, d, c);
+            if linalg::cholesky(d, &lot_cov, cs) {
+                block_mut(&mut next.covs, d, c).copy_from_slice(&lot_cov);
+            } else if linalg::cholesky(d, old, cs) {
+                block_mut(&mut next.covs, d, c).copy_from_slice(old);
+            } else {
+                return Err(Error::IllDefinedCovariance { component: c });
+            }
+            next.s0[c] = tot / k as f64;
+            count += 1;
+        }
+        Ok(count)
+    }
+
+    /// The covariance of the whole lot, `+ reg·I`.
+    fn lot_covariance(&self, xt: &[f64], n: usize, scratch: &mut Vec<f64>) -> Vec<f64> {
+        let d = self.gmm.dim;
+        let ones = vec![1.0; n];
+        let mut mean = vec![0.0; d];
+        let mut cov = vec![0.0; d * d];
+        component_stats(xt, n, d, &ones, &mut mean, &mut cov, scratch);
+        for a in 0..d {
+            cov[a * d + a] += self.config.reg_covar;
+        }
+        cov
+    }
+}
+
+/// The statistics of an update being made, per component: `s0`, the means,
+/// the covariances, their factors, and whether each factorised (`dm`:
+/// scratch of the M-step, `m − b̄`).
+struct Next {
+    s0: Vec<f64>,
+    means: Vec<f64>,
+    covs: Vec<f64>,
+    chol: Vec<f64>,
+    ok: Vec<bool>,
+    dm: Vec<f64>,
+}
+
+impl Next {
+    fn new(k: usize, d: usize) -> Self {
+        Next {
+            s0: vec![0.0; k],
+            means: vec![0.0; k * d],
+            covs: vec![0.0; k * d * d],
+            chol: vec![0.0; k * d * d],
+            ok: vec![true; k],
+            dm: vec![0.0; d],
+        }
+    }
+
+    /// The mixture of a pass's statistics; a component that failed to
+    /// factorise keeps `prev`'s factor for the next pass (it is re-seeded
+    /// after the passes if it still fails).
+    fn mixture(&mut self, d: usize, prev: &Gmm) -> Gmm {
+        let tot: f64 = self.s0.iter().sum();
+        let weights: Vec<f64> = self.s0.iter().map(|s| s / tot).collect();
+        for (c, &ok) in self.ok.iter().enumerate() {
+            if !ok {
+                block_mut(&mut self.chol, d, c).copy_from_slice(prev.cholesky(c));
+            }
+        }
+        Gmm::from_parts(d, weights, self.means.clone(), self.chol.clone())
     }
 }
 
