@@ -425,7 +425,7 @@ impl Local {
         let md = self.motor_dim;
         let motor: Vec<usize> = (0..md).collect();
         let tdims: Vec<usize> = targets.iter().map(|t| t.0).collect();
-        let (nu, nt) = (unknown.len(), targets.len());
+        let nt = targets.len();
         let mut pred = vec![0.0; nt];
         let mut slopes = vec![0.0; md * nt];
         let mut eval = |m: &[f64], pred: &mut [f64], slopes: &mut [f64]| -> f64 {
@@ -440,70 +440,13 @@ impl Local {
         let mut mu = 1e-3;
         let mut trial = m.to_vec();
         let (mut tp, mut ts) = (vec![0.0; nt], vec![0.0; md * nt]);
-        let mut a = vec![0.0; nu * nu];
-        let mut l = vec![0.0; nu * nu];
-        let mut g = vec![0.0; nu];
-        let mut step = vec![0.0; nu];
-        let mut free = vec![true; nu];
+        let mut lm = LmStep::new(unknown, targets, &self.motor_bounds);
         while evals < LWLR_MAX_EVALS && err > 0.0 {
-            // The step over the free values; a value the step would push past a
-            // bound is held there and the step recomputed without it.
-            free.fill(true);
-            let mut singular = false;
-            loop {
-                // J[t][u] = slopes[unknown[u] * nt + t]; a = JᵀJ + μ·max diag, g = Jᵀr.
-                for (u, &du) in unknown.iter().enumerate() {
-                    g[u] = if free[u] {
-                        (0..nt)
-                            .map(|t| slopes[du * nt + t] * (targets[t].1 - pred[t]))
-                            .sum()
-                    } else {
-                        0.0
-                    };
-                    for (v, &dv) in unknown.iter().enumerate().take(u + 1) {
-                        a[u * nu + v] = if free[u] && free[v] {
-                            (0..nt)
-                                .map(|t| slopes[du * nt + t] * slopes[dv * nt + t])
-                                .sum()
-                        } else {
-                            0.0
-                        };
-                    }
-                }
-                let scale = (0..nu).map(|u| a[u * nu + u]).fold(0.0, f64::max);
-                if scale == 0.0 {
-                    singular = true;
-                    break;
-                }
-                for u in 0..nu {
-                    a[u * nu + u] += if free[u] { mu * scale } else { 1.0 };
-                }
-                if !linalg::cholesky(nu, &a, &mut l) {
-                    singular = true;
-                    break;
-                }
-                step.copy_from_slice(&g);
-                let f = Factor::new(nu, &l);
-                f.forward_sub(&mut step);
-                f.backward_sub_t(&mut step);
-                let mut held = false;
-                for (u, &du) in unknown.iter().enumerate() {
-                    let (lo, hi) = self.motor_bounds[du];
-                    let v = m[du] + step[u];
-                    if free[u] && !(lo..=hi).contains(&v) {
-                        free[u] = false;
-                        held = true;
-                    }
-                }
-                if !held {
-                    break;
-                }
-            }
-            if singular {
+            if !lm.projected(m, &pred, &slopes, mu) {
                 break;
             }
             trial.copy_from_slice(m);
-            for (&du, st) in unknown.iter().zip(&step) {
+            for (&du, st) in unknown.iter().zip(&lm.step) {
                 let (lo, hi) = self.motor_bounds[du];
                 trial[du] = (m[du] + st).clamp(lo, hi);
             }
@@ -526,6 +469,122 @@ impl Local {
                 }
             }
         }
+    }
+}
+
+/// One Levenberg–Marquardt step of [`LocalModel`]'s `minimise` over the
+/// unknown motor values, kept inside the motor bounds; its workspace.
+struct LmStep<'a> {
+    /// The unknown motor dimensions.
+    unknown: &'a [usize],
+    /// The sensory targets (dimension, value).
+    targets: &'a [(usize, f64)],
+    bounds: &'a [(f64, f64)],
+    /// JᵀJ (lower triangle), damped.
+    a: Vec<f64>,
+    /// The Cholesky factor of `a`.
+    l: Vec<f64>,
+    /// Jᵀr.
+    g: Vec<f64>,
+    /// The step over the unknown values.
+    step: Vec<f64>,
+    /// The unknown values not held at a bound.
+    free: Vec<bool>,
+}
+
+impl<'a> LmStep<'a> {
+    fn new(unknown: &'a [usize], targets: &'a [(usize, f64)], bounds: &'a [(f64, f64)]) -> Self {
+        let nu = unknown.len();
+        LmStep {
+            unknown,
+            targets,
+            bounds,
+            a: vec![0.0; nu * nu],
+            l: vec![0.0; nu * nu],
+            g: vec![0.0; nu],
+            step: vec![0.0; nu],
+            free: vec![true; nu],
+        }
+    }
+
+    /// The step over the free values from `m` (prediction `pred`, slopes
+    /// `slopes` of the local fit there, damping `mu`); a value the step would
+    /// push past a bound is held there and the step recomputed without it.
+    /// `false` when the system is singular (no step).
+    fn projected(&mut self, m: &[f64], pred: &[f64], slopes: &[f64], mu: f64) -> bool {
+        self.free.fill(true);
+        loop {
+            self.normal_equations(pred, slopes);
+            if !self.solve(mu) {
+                return false;
+            }
+            if !self.hold_at_bounds(m) {
+                return true;
+            }
+        }
+    }
+
+    /// J[t][u] = slopes[unknown[u] * nt + t]; a = JᵀJ, g = Jᵀr over the free
+    /// values (0 for a held one).
+    fn normal_equations(&mut self, pred: &[f64], slopes: &[f64]) {
+        let (unknown, targets) = (self.unknown, self.targets);
+        let (nu, nt) = (unknown.len(), targets.len());
+        let free = &self.free;
+        for (u, &du) in unknown.iter().enumerate() {
+            self.g[u] = if free[u] {
+                (0..nt)
+                    .map(|t| slopes[du * nt + t] * (targets[t].1 - pred[t]))
+                    .sum()
+            } else {
+                0.0
+            };
+            for (v, &dv) in unknown.iter().enumerate().take(u + 1) {
+                self.a[u * nu + v] = if free[u] && free[v] {
+                    (0..nt)
+                        .map(|t| slopes[du * nt + t] * slopes[dv * nt + t])
+                        .sum()
+                } else {
+                    0.0
+                };
+            }
+        }
+    }
+
+    /// a += μ·max diag on the free values' diagonal (1 on a held one's),
+    /// then step = a⁻¹ g; `false` if a is singular.
+    fn solve(&mut self, mu: f64) -> bool {
+        let nu = self.unknown.len();
+        let a = &mut self.a;
+        let scale = (0..nu).map(|u| a[u * nu + u]).fold(0.0, f64::max);
+        if scale == 0.0 {
+            return false;
+        }
+        for u in 0..nu {
+            a[u * nu + u] += if self.free[u] { mu * scale } else { 1.0 };
+        }
+        if !linalg::cholesky(nu, a, &mut self.l) {
+            return false;
+        }
+        self.step.copy_from_slice(&self.g);
+        let f = Factor::new(nu, &self.l);
+        f.forward_sub(&mut self.step);
+        f.backward_sub_t(&mut self.step);
+        true
+    }
+
+    /// Holds at its bound every free value the step would push past it;
+    /// `true` if one was.
+    fn hold_at_bounds(&mut self, m: &[f64]) -> bool {
+        let mut held = false;
+        for (u, &du) in self.unknown.iter().enumerate() {
+            let (lo, hi) = self.bounds[du];
+            let v = m[du] + self.step[u];
+            if self.free[u] && !(lo..=hi).contains(&v) {
+                self.free[u] = false;
+                held = true;
+            }
+        }
+        held
     }
 }
 
