@@ -429,6 +429,42 @@ impl TreeInterest {
 
     /// Splits leaf `slot` at the best cut (see the module doc), if any.
     fn split(&mut self, slot: usize) {
+        let Some((dim, cut)) = self.best_cut(slot) else {
+            let leaf = &mut self.leaves[slot];
+            leaf.retry_at = 2 * leaf.count;
+            return;
+        };
+        let leaf = &self.leaves[slot];
+        let (mut left, mut right) = (
+            self.child(leaf, dim, cut, true),
+            self.child(leaf, dim, cut, false),
+        );
+        let parent = leaf.node;
+        let right_slot = self.leaves.len();
+        left.node = self.nodes.len();
+        right.node = left.node + 1;
+        self.nodes.push(Node::Leaf(slot));
+        self.nodes.push(Node::Leaf(right_slot));
+        self.nodes[parent] = Node::Split {
+            dim,
+            cut,
+            left: left.node,
+            right: right.node,
+        };
+        self.leaves[slot] = left;
+        self.leaves.push(right);
+        self.update_weight(slot);
+        let r = &self.leaves[right_slot];
+        let wr = leaf_weight(r, &self.config, self.reference);
+        self.weights.push(wr, r.interest);
+    }
+
+    /// The best cut (dimension, value) of leaf `slot`: among `split_candidates`
+    /// evenly spaced cuts of each dimension's range of points, the largest
+    /// balance × |interest difference| of the two sides, then the larger
+    /// balance, then the wider dimension; `None` when no cut leaves points on
+    /// both sides.
+    fn best_cut(&self, slot: usize) -> Option<(usize, f64)> {
         let d = self.bounds.len();
         let cfg = &self.config;
         let w = cfg.progress_window;
@@ -465,65 +501,45 @@ impl TreeInterest {
                 }
             }
         }
-        let Some((_, _, _, dim, cut)) = best else {
-            let leaf = &mut self.leaves[slot];
-            leaf.retry_at = 2 * leaf.count;
-            return;
-        };
-        let leaf = &self.leaves[slot];
-        let make = |is_left: bool| {
-            let (mut lo, mut hi) = (leaf.lo.clone(), leaf.hi.clone());
-            if is_left {
-                hi[dim] = cut;
-            } else {
-                lo[dim] = cut;
+        best.map(|(_, _, _, dim, cut)| (dim, cut))
+    }
+
+    /// The left (`is_left`: below `cut` on `dim`) or right child of `leaf`,
+    /// with its points, volume and interest (its `node` is set by the caller).
+    fn child(&self, leaf: &LeafState, dim: usize, cut: f64, is_left: bool) -> LeafState {
+        let d = self.bounds.len();
+        let (mut lo, mut hi) = (leaf.lo.clone(), leaf.hi.clone());
+        if is_left {
+            hi[dim] = cut;
+        } else {
+            lo[dim] = cut;
+        }
+        let mut xs = Vec::with_capacity(leaf.xs.len());
+        let mut cs = Vec::with_capacity(leaf.cs.len());
+        for (row, &ci) in leaf.xs.chunks_exact(d).zip(&leaf.cs) {
+            if (row[dim] < cut) == is_left {
+                xs.extend_from_slice(row);
+                cs.push(ci);
             }
-            let mut xs = Vec::with_capacity(leaf.xs.len());
-            let mut cs = Vec::with_capacity(n);
-            for (row, &ci) in leaf.xs.chunks_exact(d).zip(&leaf.cs) {
-                if (row[dim] < cut) == is_left {
-                    xs.extend_from_slice(row);
-                    cs.push(ci);
-                }
-            }
-            let volume = lo
-                .iter()
-                .zip(&hi)
-                .zip(&self.bounds)
-                .map(|((l, h), b)| (h - l) / (b.1 - b.0))
-                .product();
-            LeafState {
-                node: 0,
-                depth: leaf.depth + 1,
-                lo,
-                hi,
-                volume,
-                count: cs.len(),
-                interest: recent_progress(&cs, w),
-                xs,
-                cs,
-                retry_at: 0,
-            }
-        };
-        let (mut left, mut right) = (make(true), make(false));
-        let parent = leaf.node;
-        let right_slot = self.leaves.len();
-        left.node = self.nodes.len();
-        right.node = left.node + 1;
-        self.nodes.push(Node::Leaf(slot));
-        self.nodes.push(Node::Leaf(right_slot));
-        self.nodes[parent] = Node::Split {
-            dim,
-            cut,
-            left: left.node,
-            right: right.node,
-        };
-        self.leaves[slot] = left;
-        self.leaves.push(right);
-        self.update_weight(slot);
-        let r = &self.leaves[right_slot];
-        let wr = leaf_weight(r, &self.config, self.reference);
-        self.weights.push(wr, r.interest);
+        }
+        let volume = lo
+            .iter()
+            .zip(&hi)
+            .zip(&self.bounds)
+            .map(|((l, h), b)| (h - l) / (b.1 - b.0))
+            .product();
+        LeafState {
+            node: 0,
+            depth: leaf.depth + 1,
+            lo,
+            hi,
+            volume,
+            count: cs.len(),
+            interest: recent_progress(&cs, self.config.progress_window),
+            xs,
+            cs,
+            retry_at: 0,
+        }
     }
 }
 
