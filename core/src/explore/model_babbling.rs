@@ -68,7 +68,7 @@ use alloc::vec::Vec;
 use rand::RngExt;
 
 use super::sensorimotor::kdtree::Index;
-use crate::env::{Environment, SensoryModule};
+use crate::env::{Caregiver, Environment, SensoryModule};
 use crate::{Error, Prng};
 
 /// A condition of the authors' comparison, by the names of babble's strategies.
@@ -570,67 +570,95 @@ pub struct ModelBabbling<E> {
     part: Vec<f64>,
 }
 
+/// The modules a goal is chosen in: the whole of S for flat random goals
+/// (`sagg-random`), else the environment's modules of S.
+fn goal_modules<E: Environment>(
+    env: &E,
+    config: &ModelBabblingConfig,
+    objects: &[SensoryModule],
+) -> Vec<Module> {
+    let parts: Vec<SensoryModule> = match config.condition {
+        Condition::SaggRandom => vec![SensoryModule {
+            name: "s",
+            dims: (0..env.sensory_dim()).collect(),
+            controllable: true,
+        }],
+        _ => objects.to_vec(),
+    };
+    parts
+        .iter()
+        .map(|p| Module::new(p, env.sensory_bounds(), env.points(), config))
+        .collect()
+}
+
+/// The module `imitation`: the caregiver's module, its goals the caregiver's.
+fn imitation_module<E: Environment>(
+    env: &E,
+    config: &ModelBabblingConfig,
+    objects: &[SensoryModule],
+    caregiver: Option<&Caregiver>,
+) -> Result<Module, Error> {
+    let Some(c) = caregiver else {
+        return Err(Error::param(
+            "imitation",
+            "this environment has no caregiver: set imitation to false",
+        ));
+    };
+    let part = objects.iter().find(|p| p.name == c.module).ok_or_else(|| {
+        Error::param(
+            "imitation",
+            "the caregiver's module is not a module of the environment",
+        )
+    })?;
+    let mut m = Module::new(part, env.sensory_bounds(), env.points(), config);
+    m.name = "imitation".into();
+    m.demos.clone_from(&c.goals);
+    Ok(m)
+}
+
+/// The fixed curriculum's modules, by name, as indices of `modules`.
+fn curriculum_of(names: &[String], modules: &[Module]) -> Result<Vec<usize>, Error> {
+    names
+        .iter()
+        .map(|name| {
+            modules.iter().position(|m| &m.name == name).ok_or_else(|| {
+                Error::param(
+                    "curriculum",
+                    alloc::format!(
+                        "names `{name}`, not a module of the environment: use some of {}",
+                        modules
+                            .iter()
+                            .map(|m| m.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                )
+            })
+        })
+        .collect()
+}
+
 impl<E: Environment> ModelBabbling<E> {
     /// A run of `config` on `env` from `seed`; an error names the field to change.
     pub fn new(env: E, config: ModelBabblingConfig, seed: u64) -> Result<Self, Error> {
         validate(&config)?;
         let objects = env.modules();
-        let s_bounds = env.sensory_bounds();
-        let parts: Vec<SensoryModule> = match config.condition {
-            Condition::SaggRandom => vec![SensoryModule {
-                name: "s",
-                dims: (0..env.sensory_dim()).collect(),
-                controllable: true,
-            }],
-            _ => objects.clone(),
-        };
-        let mut modules: Vec<Module> = parts
-            .iter()
-            .map(|p| Module::new(p, s_bounds, env.points(), &config))
-            .collect();
+        let mut modules = goal_modules(&env, &config, &objects);
         let caregiver = env.caregiver();
         if config.imitation {
-            let Some(c) = &caregiver else {
-                return Err(Error::param(
-                    "imitation",
-                    "this environment has no caregiver: set imitation to false",
-                ));
-            };
-            let part = objects.iter().find(|p| p.name == c.module).ok_or_else(|| {
-                Error::param(
-                    "imitation",
-                    "the caregiver's module is not a module of the environment",
-                )
-            })?;
-            let mut m = Module::new(part, s_bounds, env.points(), &config);
-            m.name = "imitation".into();
-            m.demos.clone_from(&c.goals);
-            modules.push(m);
+            modules.push(imitation_module(
+                &env,
+                &config,
+                &objects,
+                caregiver.as_ref(),
+            )?);
         }
         let caregiver = caregiver.and_then(|c| {
             let k = modules.iter().position(|m| m.name == c.module)?;
             Some((k, c.goals))
         });
         let curriculum = match config.condition {
-            Condition::FixedCurriculum => config
-                .curriculum
-                .iter()
-                .map(|name| {
-                    modules.iter().position(|m| &m.name == name).ok_or_else(|| {
-                        Error::param(
-                            "curriculum",
-                            alloc::format!(
-                                "names `{name}`, not a module of the environment: use some of {}",
-                                modules
-                                    .iter()
-                                    .map(|m| m.name.as_str())
-                                    .collect::<Vec<_>>()
-                                    .join(", ")
-                            ),
-                        )
-                    })
-                })
-                .collect::<Result<Vec<_>, _>>()?,
+            Condition::FixedCurriculum => curriculum_of(&config.curriculum, &modules)?,
             _ => Vec::new(),
         };
         let mut names: Vec<String> = modules.iter().map(|m| m.name.clone()).collect();
