@@ -75,6 +75,8 @@ pub(crate) fn predict_rows(g: &Gmr, sc: &mut GmrScratch, xs: &[f64], ys: &mut [f
     predict_body(*g, sc, xs, ys);
 }
 
+/// The body of [`predict_rows`]: block by block, the three passes of the
+/// module's documentation.
 #[inline(always)]
 fn predict_body(g: Gmr<'_>, sc: &mut GmrScratch, xs: &[f64], ys: &mut [f64]) {
     let (dx, dy, k) = (g.dx, g.dy, g.log_c.len());
@@ -92,69 +94,89 @@ fn predict_body(g: Gmr<'_>, sc: &mut GmrScratch, xs: &[f64], ys: &mut [f64]) {
                 sc.xt[j * BLOCK + i] = *v;
             }
         }
-        // 1. log-weights
-        for c in 0..k {
-            let mean = &g.mean_x[c * dx..(c + 1) * dx];
-            let l = Factor::nth(g.chol_x, dx, c);
-            let out = &mut sc.lw[c * BLOCK..c * BLOCK + b];
-            if !log_weight_fixed(dx, &sc.xt, mean, l, g.log_c[c], out) {
-                log_weight_rows(
-                    &mut sc.diff,
-                    &mut sc.acc,
-                    dx,
-                    &sc.xt,
-                    mean,
-                    l,
-                    g.log_c[c],
-                    out,
-                );
-            }
-        }
-        // 2. weights: exp(ℓ − max ℓ) / Σ exp(ℓ − max ℓ)
-        let m = &mut sc.m[..b];
-        m.fill(f64::NEG_INFINITY);
-        for c in 0..k {
-            for (mi, li) in m.iter_mut().zip(&sc.lw[c * BLOCK..c * BLOCK + b]) {
-                // not `f64::max` (a call to `fmax` in wasm, for its NaN rule): a NaN ℓ is skipped either way
-                if *li > *mi {
-                    *mi = *li;
-                }
-            }
-        }
-        let s = &mut sc.s[..b];
-        s.fill(0.0);
-        for c in 0..k {
-            exp_accumulate(&mut sc.lw[c * BLOCK..c * BLOCK + b], m, s);
-        }
-        for si in s.iter_mut() {
-            *si = 1.0 / *si;
-        }
-        for c in 0..k {
-            for (w, si) in sc.lw[c * BLOCK..c * BLOCK + b].iter_mut().zip(s.iter()) {
-                *w *= si;
-            }
-        }
-        // 3. ŷ = Σ_k w_k (μ_kY + K_k (x − μ_kX))
-        sc.yt.fill(0.0);
-        for c in 0..k {
-            let mx = &g.mean_x[c * dx..(c + 1) * dx];
-            for j in 0..dx {
-                let (d, x) = (&mut sc.diff[j * BLOCK..j * BLOCK + b], &sc.xt[j * BLOCK..]);
-                for (d, x) in d.iter_mut().zip(x) {
-                    *d = x - mx[j];
-                }
-            }
-            let w = &sc.lw[c * BLOCK..c * BLOCK + b];
-            let my = &g.mean_y[c * dy..(c + 1) * dy];
-            let gain = &g.gain[c * dy * dx..(c + 1) * dy * dx];
-            if !regress_fixed(dx, &sc.diff, w, my, gain, &mut sc.yt) {
-                regress_rows(dx, &sc.diff, &mut sc.acc, w, my, gain, &mut sc.yt);
-            }
-        }
+        log_weights(g, sc, b);
+        normalise_weights(sc, k, b);
+        regress(g, sc, b);
         for (i, row) in yb.chunks_exact_mut(dy).enumerate() {
             for (a, v) in row.iter_mut().enumerate() {
                 *v = sc.yt[a * BLOCK + i];
             }
+        }
+    }
+}
+
+/// Pass 1 on the block's `b` points: `ℓ_k = c_k − ½‖L_XX,k⁻¹(x − μ_kX)‖²`
+/// into `sc.lw`.
+#[inline(always)]
+fn log_weights(g: Gmr<'_>, sc: &mut GmrScratch, b: usize) {
+    let (dx, k) = (g.dx, g.log_c.len());
+    for c in 0..k {
+        let mean = &g.mean_x[c * dx..(c + 1) * dx];
+        let l = Factor::nth(g.chol_x, dx, c);
+        let out = &mut sc.lw[c * BLOCK..c * BLOCK + b];
+        if !log_weight_fixed(dx, &sc.xt, mean, l, g.log_c[c], out) {
+            log_weight_rows(
+                &mut sc.diff,
+                &mut sc.acc,
+                dx,
+                &sc.xt,
+                mean,
+                l,
+                g.log_c[c],
+                out,
+            );
+        }
+    }
+}
+
+/// Pass 2 on the block's `b` points: `w_k = exp(ℓ_k − max ℓ) / Σ exp(ℓ − max ℓ)`
+/// in place of `ℓ_k` in `sc.lw`.
+#[inline(always)]
+fn normalise_weights(sc: &mut GmrScratch, k: usize, b: usize) {
+    let m = &mut sc.m[..b];
+    m.fill(f64::NEG_INFINITY);
+    for c in 0..k {
+        for (mi, li) in m.iter_mut().zip(&sc.lw[c * BLOCK..c * BLOCK + b]) {
+            // not `f64::max` (a call to `fmax` in wasm, for its NaN rule): a NaN ℓ is skipped either way
+            if *li > *mi {
+                *mi = *li;
+            }
+        }
+    }
+    let s = &mut sc.s[..b];
+    s.fill(0.0);
+    for c in 0..k {
+        exp_accumulate(&mut sc.lw[c * BLOCK..c * BLOCK + b], m, s);
+    }
+    for si in s.iter_mut() {
+        *si = 1.0 / *si;
+    }
+    for c in 0..k {
+        for (w, si) in sc.lw[c * BLOCK..c * BLOCK + b].iter_mut().zip(s.iter()) {
+            *w *= si;
+        }
+    }
+}
+
+/// Pass 3 on the block's `b` points: `ŷ = Σ_k w_k (μ_kY + K_k (x − μ_kX))`
+/// into `sc.yt`.
+#[inline(always)]
+fn regress(g: Gmr<'_>, sc: &mut GmrScratch, b: usize) {
+    let (dx, dy, k) = (g.dx, g.dy, g.log_c.len());
+    sc.yt.fill(0.0);
+    for c in 0..k {
+        let mx = &g.mean_x[c * dx..(c + 1) * dx];
+        for j in 0..dx {
+            let (d, x) = (&mut sc.diff[j * BLOCK..j * BLOCK + b], &sc.xt[j * BLOCK..]);
+            for (d, x) in d.iter_mut().zip(x) {
+                *d = x - mx[j];
+            }
+        }
+        let w = &sc.lw[c * BLOCK..c * BLOCK + b];
+        let my = &g.mean_y[c * dy..(c + 1) * dy];
+        let gain = &g.gain[c * dy * dx..(c + 1) * dy * dx];
+        if !regress_fixed(dx, &sc.diff, w, my, gain, &mut sc.yt) {
+            regress_rows(dx, &sc.diff, &mut sc.acc, w, my, gain, &mut sc.yt);
         }
     }
 }
