@@ -105,11 +105,11 @@ pub use competence::competence;
 /// ```
 pub use config::Config;
 pub use config::{
-    CHOICE_SCALE_RANGE, CompetenceKind, DiscretizedConfig, FIELDS, Field, FieldKind,
+    CHOICE_SCALE_RANGE, Choice, CompetenceKind, DiscretizedConfig, FIELDS, Field, FieldKind,
     GmmProgressOptions, INTEREST_NAMES, ImRefit, InterestConfig, InterestModelKind,
     MIN_SM_REG_COVAR, ModuleProgress, NESTED_KEYS, PlaygroundOptions, ProgressTime,
-    ProgressWeights, SM_MODEL_NAMES, SensorimotorConfig, SmModelKind, Strategy, TreeConfig,
-    ValidConfig, field_of, nearest_key,
+    ProgressWeights, SM_MODEL_NAMES, SensorimotorConfig, SmModelKind, Strategy, StrategyInfo,
+    TreeConfig, ValidConfig, field_of, nearest_key,
 };
 #[cfg(feature = "json")]
 pub use config::{check_keys, gives};
@@ -249,7 +249,7 @@ impl<E: Environment> Explorer<E> {
         let x_bounds = choice_bounds(&env, &x_dims, config.choice_scale);
         let interest = Interest::new(&config, &x_bounds)?;
         let modules = modules_of(&env, &config)?;
-        let reach = if config.strategy.is_active() && modules.is_none() {
+        let reach = if config.strategy.has_one_progress_model() {
             reach::ReachGrid::new(
                 &x_dims,
                 &x_bounds,
@@ -260,9 +260,8 @@ impl<E: Environment> Explorer<E> {
         } else {
             None
         };
-        let sensory_choice = config.strategy.is_active()
-            && modules.is_none()
-            && x_dims.iter().any(|&d| d >= motor_dim);
+        let sensory_choice =
+            config.strategy.has_one_progress_model() && x_dims.iter().any(|&d| d >= motor_dim);
         let floor = (sensory_choice
             && config.interest.competence == CompetenceKind::NearestReached)
             .then(|| floor::NearestReached::new(sensory_dim));
@@ -689,21 +688,19 @@ fn choice_bounds<E: Environment>(env: &E, x_dims: &[usize], scale: f64) -> Vec<(
 /// The modules of the choice space: ADAPTIVE-RIAC's choice spaces, a
 /// modular strategy's modules of the environment, or none.
 fn modules_of<E: Environment>(env: &E, config: &ValidConfig) -> Result<Option<Modules>, Error> {
-    Ok(if config.strategy == Strategy::AdaptiveRiac {
-        Some(Modules::choice_spaces(
+    Ok(match config.strategy.info().choice {
+        Choice::Spaces => Some(Modules::choice_spaces(
             config,
             env.motor_bounds(),
             env.sensory_bounds(),
-        )?)
-    } else if config.strategy.is_modular() {
-        Some(Modules::new(
+        )?),
+        Choice::Modules => Some(Modules::new(
             config,
             &env.modules(),
             env.motor_dim(),
             env.sensory_bounds(),
-        )?)
-    } else {
-        None
+        )?),
+        Choice::Motor | Choice::Sensory => None,
     })
 }
 

@@ -38,7 +38,7 @@ pub use json::{check_keys, gives};
 pub use keys::{NESTED_KEYS, nearest_key};
 pub use playground::PlaygroundOptions;
 pub use sensorimotor::{SM_MODEL_NAMES, SensorimotorConfig, SmModelKind};
-pub use strategy::Strategy;
+pub use strategy::{Choice, Strategy, StrategyInfo};
 
 /// Everything an exploration run needs besides the environment and the seed:
 /// the strategy, the choice space, and the two models of Algorithm 1 (and,
@@ -241,7 +241,7 @@ impl Config {
         let x_dims = self.choice_dims(motor_dim, sensory_dim);
         // Only the active strategies build the gate, and the modular ones build
         // theirs per module (`modules`, checked there); so for the discretized grid.
-        let flat_active = self.strategy.is_active() && !self.strategy.is_modular();
+        let flat_active = self.strategy.has_one_progress_model();
         if self.interest.reach_cells > 0 && flat_active {
             let gated = x_dims.iter().filter(|&&d| d >= motor_dim).count();
             super::reach::check_size(self.interest.reach_cells, gated)?;

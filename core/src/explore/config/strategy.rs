@@ -67,78 +67,116 @@ impl Strategy {
         Strategy::AdaptiveRiac,
     ];
 
-    /// The command-line / JSON names, in the order of [`EVERY`](Self::EVERY).
-    pub const NAMES: [&'static str; 7] = [
-        "actuator-random",
-        "actuator-riac",
-        "sagg-random",
-        "sagg-riac",
-        "modular-random",
-        "modular-riac",
-        "adaptive-riac",
+    /// Each strategy's description, in the order of [`EVERY`](Self::EVERY): the
+    /// one table the names, the colours and what the configuration, the interest
+    /// family and the explorer build for a strategy are read from.
+    pub const TABLE: [StrategyInfo; 7] = [
+        StrategyInfo::new(
+            "actuator-random",
+            "ACTUATOR-RANDOM",
+            "#e69f00",
+            Choice::Motor,
+            false,
+        ),
+        StrategyInfo::new(
+            "actuator-riac",
+            "ACTUATOR-RIAC",
+            "#56b4e9",
+            Choice::Motor,
+            true,
+        ),
+        StrategyInfo::new(
+            "sagg-random",
+            "SAGG-RANDOM",
+            "#009e73",
+            Choice::Sensory,
+            false,
+        ),
+        StrategyInfo::new("sagg-riac", "SAGG-RIAC", "#d55e00", Choice::Sensory, true),
+        StrategyInfo::new(
+            "modular-random",
+            "MODULAR-RANDOM",
+            "#0072b2",
+            Choice::Modules,
+            false,
+        ),
+        StrategyInfo::new(
+            "modular-riac",
+            "MODULAR-RIAC",
+            "#cc79a7",
+            Choice::Modules,
+            true,
+        ),
+        StrategyInfo::new(
+            "adaptive-riac",
+            "ADAPTIVE-RIAC",
+            "#000000",
+            Choice::Spaces,
+            true,
+        ),
     ];
 
+    /// The command-line / JSON names, in the order of [`EVERY`](Self::EVERY) ([`TABLE`](Self::TABLE)'s).
+    pub const NAMES: [&'static str; 7] = column!(name);
+
     /// The paper's names, in the order of [`EVERY`](Self::EVERY) (the last three are not the paper's).
-    pub const PAPER_NAMES: [&'static str; 7] = [
-        "ACTUATOR-RANDOM",
-        "ACTUATOR-RIAC",
-        "SAGG-RANDOM",
-        "SAGG-RIAC",
-        "MODULAR-RANDOM",
-        "MODULAR-RIAC",
-        "ADAPTIVE-RIAC",
-    ];
+    pub const PAPER_NAMES: [&'static str; 7] = column!(paper_name);
 
     /// The colours of every figure and of the page (Okabe & Ito's
     /// colour-blind-safe palette, 2008), in the order of [`EVERY`](Self::EVERY).
-    pub const COLOURS: [&'static str; 7] = [
-        "#e69f00", "#56b4e9", "#009e73", "#d55e00", "#0072b2", "#cc79a7", "#000000",
-    ];
+    pub const COLOURS: [&'static str; 7] = column!(colour);
+
+    /// The strategy's row of [`TABLE`](Self::TABLE).
+    #[must_use]
+    pub fn info(self) -> &'static StrategyInfo {
+        &Self::TABLE[self as usize]
+    }
 
     /// The command-line / JSON name (`actuator-random`, …).
     #[must_use]
     pub fn name(self) -> &'static str {
-        Self::NAMES[self as usize]
+        self.info().name
     }
 
     /// The paper's name (`ACTUATOR-RANDOM`, …).
     #[must_use]
     pub fn paper_name(self) -> &'static str {
-        Self::PAPER_NAMES[self as usize]
+        self.info().paper_name
     }
 
     /// The strategy's colour in every figure and in the page, as `#rrggbb`.
     #[must_use]
     pub fn colour(self) -> &'static str {
-        Self::COLOURS[self as usize]
+        self.info().colour
     }
 
     /// `true` for the goal strategies (X = S, or a module of S), `false` for the motor ones (X = M).
     #[must_use]
     pub fn is_goal(self) -> bool {
-        !matches!(self, Strategy::ActuatorRandom | Strategy::ActuatorRiac)
+        self.info().choice != Choice::Motor
     }
 
     /// `true` for the active strategies (competence-progress interest).
     #[must_use]
     pub fn is_active(self) -> bool {
-        matches!(
-            self,
-            Strategy::ActuatorRiac
-                | Strategy::SaggRiac
-                | Strategy::ModularRiac
-                | Strategy::AdaptiveRiac
-        )
+        self.info().progress
     }
 
-    /// `true` for the modular strategies: each goal in one module of S
-    /// ([`modules`](crate::explore::modules)); their choice space is then all of S, the union.
+    /// `true` for the modular strategies: each choice in one module (of S, or one
+    /// of the choice spaces M and S: [`modules`](crate::explore::modules)); their
+    /// choice space is then all of S, the union.
     #[must_use]
     pub fn is_modular(self) -> bool {
-        matches!(
-            self,
-            Strategy::ModularRandom | Strategy::ModularRiac | Strategy::AdaptiveRiac
-        )
+        matches!(self.info().choice, Choice::Modules | Choice::Spaces)
+    }
+
+    /// `true` for the strategies with one interest model of competence progress
+    /// over their whole choice space (ACTUATOR-RIAC, SAGG-RIAC): those whose
+    /// interest model the reach gate, the discretized grid and the goal's
+    /// floor apply to (the modular ones have one per module).
+    #[must_use]
+    pub fn has_one_progress_model(self) -> bool {
+        self.is_active() && !self.is_modular()
     }
 
     /// The strategy's choice space X as dimensions of M × S (motor dimensions
@@ -152,6 +190,67 @@ impl Strategy {
         }
     }
 }
+
+/// What a strategy chooses its point x from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Choice {
+    /// X = M: a motor command (ACTUATOR-*).
+    Motor,
+    /// X = S: a goal (SAGG-*).
+    Sensory,
+    /// A module of S, then a goal in it (MODULAR-*).
+    Modules,
+    /// A choice space, M or S, then x in it (ADAPTIVE-RIAC).
+    Spaces,
+}
+
+/// One strategy as the code reads it: its names, its colour, what it chooses
+/// from and whether by competence progress ([`Strategy::TABLE`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StrategyInfo {
+    /// The command-line / JSON name.
+    pub name: &'static str,
+    /// The paper's name (Table I; the last three are babble's).
+    pub paper_name: &'static str,
+    /// The colour of every figure and of the page, `#rrggbb`.
+    pub colour: &'static str,
+    /// What it chooses from.
+    pub choice: Choice,
+    /// `true`: by competence progress (RIAC); `false`: uniformly (RANDOM).
+    pub progress: bool,
+}
+
+impl StrategyInfo {
+    const fn new(
+        name: &'static str,
+        paper_name: &'static str,
+        colour: &'static str,
+        choice: Choice,
+        progress: bool,
+    ) -> Self {
+        StrategyInfo {
+            name,
+            paper_name,
+            colour,
+            choice,
+            progress,
+        }
+    }
+}
+
+/// One column of [`Strategy::TABLE`] (a field of its rows), as a constant.
+macro_rules! column {
+    ($field:ident) => {{
+        let mut out = [""; 7];
+        let mut i = 0;
+        while i < 7 {
+            out[i] = Strategy::TABLE[i].$field;
+            i += 1;
+        }
+        out
+    }};
+}
+use column;
 
 impl fmt::Display for Strategy {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -190,6 +190,30 @@ fn strategy_names_round_trip() {
     );
     assert!(Strategy::SaggRiac.is_goal() && Strategy::SaggRiac.is_active());
     assert!(!Strategy::ActuatorRandom.is_goal() && !Strategy::ActuatorRandom.is_active());
+    // One description per strategy, in the order of EVERY; Table I's four are the
+    // grid of {M, S} × {random, progress}.
+    for (i, s) in Strategy::EVERY.into_iter().enumerate() {
+        assert_eq!(s.info(), &Strategy::TABLE[i]);
+        assert_eq!(s.info().name.parse::<Strategy>().unwrap(), s);
+    }
+    let grid: Vec<(bool, bool)> = Strategy::ALL
+        .iter()
+        .map(|s| (s.is_goal(), s.is_active()))
+        .collect();
+    assert_eq!(
+        grid,
+        [(false, false), (false, true), (true, false), (true, true)]
+    );
+    let one: Vec<Strategy> = Strategy::EVERY
+        .into_iter()
+        .filter(|s| s.has_one_progress_model())
+        .collect();
+    assert_eq!(one, [Strategy::ActuatorRiac, Strategy::SaggRiac]);
+    assert!(
+        Strategy::MODULAR
+            .iter()
+            .all(|s| s.is_modular() && s.is_goal())
+    );
 }
 
 /// Each enum's `name()` indexes its one table of names, in the order of `ALL`

@@ -161,7 +161,7 @@ impl Interest {
         let nx = bounds.len();
         crate::check_bounds("bounds", bounds, Some(nx))?;
         let i = &config.interest;
-        let sensory = config.strategy.is_active() && !config.strategy.is_modular() && {
+        let sensory = config.strategy.has_one_progress_model() && {
             let (motor_dim, _) = config.dims();
             config.choice_dims().iter().any(|&d| d >= motor_dim)
         };
