@@ -3,7 +3,9 @@
 //! command line configures `babble run`.
 use babble::env::{AnyEnv, Environment};
 use babble::eval::{Evaluation, Reachable, ReachableConfig, TestSet};
-use babble::experiment::{Chosen, RunSpec, Schedule, Session, TestChoice, ValidRun, plan_run};
+use babble::experiment::{
+    Chosen, RunSpec, Schedule, Session, TestChoice, TraceRow, ValidRun, plan_run,
+};
 use babble::explore::{Config, PlaygroundOptions, Step, Strategy};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -41,21 +43,24 @@ struct Trace {
 }
 
 impl Trace {
-    fn push(&mut self, update: usize, st: &Step) {
+    /// Adds the core's row of an iteration; `modules` are the run's module
+    /// names (`modules()["names"]`), the row's module becoming its index there.
+    fn push(&mut self, row: TraceRow, modules: &[&str]) {
         self.dims
-            .get_or_insert([st.x.len(), st.y.len(), st.m.len(), st.s.len()]);
-        self.iteration.push(st.iteration);
-        self.update.push(update);
-        self.x.extend_from_slice(&st.x);
-        self.y.extend_from_slice(&st.y);
-        self.xy_widths.push((st.x.len(), st.y.len()));
-        self.m.extend_from_slice(&st.m);
-        self.s.extend_from_slice(&st.s);
-        self.competence.push(st.competence.unwrap_or(f64::NAN));
-        self.module.push(
-            st.module
-                .map_or(-1, |k| i64::try_from(k).unwrap_or(i64::MAX)),
-        );
+            .get_or_insert([row.x.len(), row.y.len(), row.m.len(), row.s.len()]);
+        self.iteration.push(row.iteration);
+        self.update.push(row.update);
+        self.xy_widths.push((row.x.len(), row.y.len()));
+        self.x.extend_from_slice(&row.x);
+        self.y.extend_from_slice(&row.y);
+        self.m.extend_from_slice(&row.m);
+        self.s.extend_from_slice(&row.s);
+        self.competence.push(row.competence.unwrap_or(f64::NAN));
+        let k = row
+            .module
+            .and_then(|name| modules.iter().position(|n| *n == name));
+        self.module
+            .push(k.map_or(-1, |k| i64::try_from(k).unwrap_or(i64::MAX)));
     }
 }
 
@@ -257,21 +262,20 @@ impl PySession {
                     .unwrap_or_else(std::sync::PoisonError::into_inner)
                 {
                     Inner::Native(s) => {
-                        let u = s.explorer().updates();
-                        py.detach(|| s.step(1))
-                            .map(|k| (k, u, s.explorer().last().cloned()))
+                        let before = s.curve().len();
+                        py.detach(|| s.step_traced())
+                            .map(|row| (row, s.curve().len() - before, module_names(s.explorer())))
                     }
                     Inner::Python(s) => {
-                        let u = s.explorer().updates();
-                        s.step(1).map(|k| (k, u, s.explorer().last().cloned()))
+                        let before = s.curve().len();
+                        s.step_traced()
+                            .map(|row| (row, s.curve().len() - before, module_names(s.explorer())))
                     }
                 };
                 match r {
-                    Ok((k, u, st)) => {
+                    Ok((row, k, names)) => {
                         evaluations += k;
-                        if let Some(st) = st {
-                            t.push(u, &st);
-                        }
+                        t.push(row, &names);
                     }
                     Err(e) => return Err(self.step_error(py, e)),
                 }
@@ -288,6 +292,14 @@ impl PySession {
     fn explorer_config(&self) -> Config {
         with!(self, s => s.explorer().config().clone())
     }
+}
+
+/// The names of a run's modules (`modules()["names"]`), none outside the modular strategies.
+fn module_names<E: babble::env::Environment>(
+    ex: &babble::explore::Explorer<E>,
+) -> Vec<&'static str> {
+    ex.modules()
+        .map_or_else(Vec::new, |m| (0..m.len()).map(|k| m.name(k)).collect())
 }
 
 /// A Python environment's failure as the exception to raise.
@@ -322,7 +334,8 @@ impl PySession {
     /// `config` is a configuration as the JSON has it (nested, flat keys, or
     /// both); keyword fields (`k_sm=28`, `interest_model="tree"`,
     /// `choice_space=[0, 8]`) override it, as `babble run`'s flags override
-    /// `--config`. `test_samples`, `test_bins`, `test_goals`, `test_seed` make
+    /// `--config`; `preset="paper"` (a named configuration, `presets()`) is
+    /// applied over `config` before the other keywords. `test_samples`, `test_bins`, `test_goals`, `test_seed` make
     /// the test set as `--test-*` do. `trace=True` keeps every iteration (`trace()`).
     #[new]
     #[pyo3(signature = (env = None, strategy = None, seed = 0, updates = 500, eval_every = 10, config = None, *, test_samples = None, test_bins = None, test_goals = None, test_seed = None, trace = false, **fields))]

@@ -1,17 +1,11 @@
 //! The command line's part of the run recipe: a run checked by the core's
-//! recipe with what the flags and the file chose, and a run's module names for
-//! `--trace` (the rules themselves are the core's, `babble::experiment`).
+//! recipe with what the flags and the file chose (the rules themselves are the
+//! core's, `babble::experiment`).
 use babble::env::AnyEnv;
-use babble::experiment::{Chosen, RunSpec, Schedule, Session, ValidRun};
-use babble::explore::{Config, Step};
+use babble::experiment::{Chosen, RunSpec, Schedule, ValidRun};
+use babble::explore::Config;
 
 use super::common::{ConfigFile, ModelArgs};
-
-/// The name of a step's module, for `--trace` (`None` outside the modular strategies).
-pub fn module_name(run: &Session<AnyEnv>, step: &Step) -> Option<&'static str> {
-    let k = step.module?;
-    run.explorer().modules().map(|m| m.name(k))
-}
 
 /// The run of `config` (made by `ModelArgs::config_with`: α already planned)
 /// on `env`, checked by the core's recipe ([`babble::experiment::RunSpec`]: the

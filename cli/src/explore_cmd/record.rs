@@ -2,8 +2,8 @@
 //! curve, counters, goals and modules, and an optional trace of every iteration.
 use babble::Error;
 use babble::env::AnyEnv;
-use babble::experiment::{Schedule, TestSets};
-use babble::explore::{Config, Step};
+use babble::experiment::{Schedule, TestSets, TraceRow};
+use babble::explore::Config;
 
 use super::flags::EnvName;
 use crate::error::CliError;
@@ -37,11 +37,8 @@ pub fn simulate(
             Some(w) => {
                 let u = run.explorer().updates();
                 while run.explorer().updates() == u {
-                    let update = run.explorer().updates();
-                    run.step(1).map_err(failed)?;
-                    let step = run.explorer().last().expect("a step was made");
-                    let module = super::modules::module_name(&run, step);
-                    write_trace(w, update, step, module)?;
+                    let row = run.step_traced().map_err(failed)?;
+                    write_trace(w, &row)?;
                 }
             }
         }
@@ -54,26 +51,9 @@ pub fn simulate(
     Ok(RunRecord::of(env_name.name(), &run, tests))
 }
 
-/// One line of a `--trace`: the iteration (0-based), the sensorimotor updates
-/// done before it, x, y, m, s and the competence (`null` while bootstrapping).
-fn write_trace(
-    w: &mut dyn std::io::Write,
-    update: usize,
-    s: &Step,
-    module: Option<&str>,
-) -> Result<(), CliError> {
-    let mut line = serde_json::json!({
-        "iteration": s.iteration,
-        "update": update,
-        "x": s.x,
-        "y": s.y,
-        "m": s.m,
-        "s": s.s,
-        "competence": s.competence,
-    });
-    if let Some(name) = module {
-        line["module"] = name.into();
-    }
+/// One line of a `--trace`: the core's row of the iteration as JSON.
+fn write_trace(w: &mut dyn std::io::Write, row: &TraceRow) -> Result<(), CliError> {
+    let line = serde_json::to_string(row).map_err(|e| CliError::failed(e.to_string()))?;
     writeln!(w, "{line}").map_err(|e| CliError::arg("--trace", format!("cannot write: {e}")))
 }
 
