@@ -48,7 +48,7 @@ wasm: setup-serve
 	@echo "wasm: building the page's wasm (cargo, release: about 3 minutes from a fresh clone on a busy 2-core machine, seconds after)"
 	cargo build -p babble-web --release --target wasm32-unknown-unknown
 	wasm-bindgen --target no-modules --out-dir www/pkg $(WASM)
-	mkdir -p www/data && cp docs/compare-arm.json docs/compare-vocal.json www/data/
+	mkdir -p www/data && cp docs/compare-*.json www/data/
 
 # Build the page and serve it on 127.0.0.1 only (only what serving needs is installed:
 # setup-serve; the test targets install the rest).

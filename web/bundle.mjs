@@ -8,7 +8,7 @@
 // written for that: named imports of unique top-level names, one module per
 // file, no default exports). Opens from file://.
 // Its content security policy is index.html's with hashes in place of 'self' (below).
-import { readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { createHash } from 'node:crypto';
 import { join, dirname } from 'node:path';
 
@@ -51,7 +51,7 @@ const wasm = readFileSync(join(www, 'pkg/babble_web_bg.wasm')).toString('base64'
 const css = read('style.css');
 // The committed comparisons (www/data/, copied from docs/ by `make wasm`), minified: JSON
 // script elements, data the page parses (js/compare.js), never run.
-const data = ['arm', 'vocal'].map((env) => [env, safe(JSON.stringify(JSON.parse(read(`data/compare-${env}.json`))), `data/compare-${env}.json`)]);
+const data = readdirSync(join(www, 'data')).map((f) => /^compare-(.+)\.json$/.exec(f)).filter(Boolean).map((m) => m[1]).sort().map((env) => [env, safe(JSON.stringify(JSON.parse(read(`data/compare-${env}.json`))), `data/compare-${env}.json`)]);
 
 let html = read('index.html');
 const replace = (from, to) => {

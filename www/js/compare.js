@@ -25,7 +25,7 @@
 // memory a worker, where 40 Labs at once would take about 340 MiB; docs/page.md); a worker's
 // wasm memory is its peak over its groups (compare.memory, the largest reported).
 import { $, showError, fillTable } from './dom.js';
-import { state, strategyInfo } from './state.js';
+import { state, strategyInfo, envView, envLabel } from './state.js';
 import { makeWorker } from './wasm.js';
 import { drawCurves } from './curves.js';
 import { meanInterval, pairedDifference, summaryInterval, plural, verdict, fmtInterval } from './stats.js';
@@ -410,8 +410,6 @@ export function precomputedComparison(env) {
   return committed.get(env);
 }
 
-/** The environments with a committed comparison (docs/compare-ENV.json, web/bundle.mjs inlines them). */
-const PRECOMPUTED_ENVS = ['arm', 'vocal'];
 let shownEnv = null;
 /** Draws the committed comparison of the current environment (fetched once, drawn at once). */
 function drawPrecomputed() {
@@ -436,9 +434,10 @@ function drawPrecomputed() {
   if (shownEnv === env) return;
   shownEnv = env;
   drawCurves($('compare-pre'), [], { xmax: 500 });
-  if (!PRECOMPUTED_ENVS.includes(env)) {
-    // Nothing to fetch: the playground's study is docs/modules.md's (40 updates, 20 seeds).
-    $('compare-pre-title').textContent = `precomputed: none for the ${env} (its study: docs/modules.md)`;
+  if (!envView(env).precomputed) {
+    // Nothing to fetch (the environments with a committed comparison, docs/compare-ENV.json,
+    // say so in their view; web/bundle.mjs inlines those).
+    $('compare-pre-title').textContent = `precomputed: none for the ${envLabel(env)}`;
     fillTable($('c-pre-table'), '', []);
     return;
   }

@@ -2,13 +2,12 @@
 // the run and an embed snippet for course material. Every file is named after the run: the
 // environment, the strategy, the seed and the updates shown.
 import { $ } from './dom.js';
-import { state, strategyInfo, envView } from './state.js';
+import { state, strategyInfo, envView, envLabel } from './state.js';
 import { curvesSvg } from './curves.js';
 import { sharesSvg } from './playground.js';
 import { SvgContext } from './svg.js';
 
 /** The environments as a slide names them. */
-const ENV_NAMES = { arm: '7-joint arm', vocal: 'vocal tract', playground: 'playground' };
 
 /** The embed snippet's frame, CSS px (16:9, the size of a slide's half). */
 export const EMBED_SIZE = { width: 800, height: 450 };
@@ -80,14 +79,14 @@ export function embedSnippet(href) {
   const q = new URLSearchParams([['embed', '1'], ...u.searchParams]);
   u.search = q.toString();
   const s = state.settings;
-  const title = `babble: ${strategyInfo(s.strategy).label} exploring the ${ENV_NAMES[s.env] || s.env} (Moulin-Frier & Oudeyer 2013), seed ${s.seed}`;
+  const title = `babble: ${strategyInfo(s.strategy).label} exploring the ${envLabel(s.env)} (Moulin-Frier & Oudeyer 2013), seed ${s.seed}`;
   return `<iframe src="${attr(u.href)}" width="${EMBED_SIZE.width}" height="${EMBED_SIZE.height}" title="${attr(title)}" loading="lazy"></iframe>`;
 }
 
 /** The embed view's line: the strategy and the updates (what a slide needs). */
 export function embedInfo(snap) {
   if (!snap) return '';
-  return `${strategyInfo(snap.strategy).label} · ${ENV_NAMES[snap.env] || snap.env} · ${snap.updates} ${snap.updates === 1 ? 'update' : 'updates'}`;
+  return `${strategyInfo(snap.strategy).label} · ${envLabel(snap.env)} · ${snap.updates} ${snap.updates === 1 ? 'update' : 'updates'}`;
 }
 
 /**

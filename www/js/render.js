@@ -17,11 +17,6 @@ import { writeUrl } from './form.js';
 
 const MAX_AREA_CM2 = 10; // the widest section the area-function view shows at full width
 
-export const CAPTIONS = {
-  arm: 'Hand positions reached (white density), where the agent chose its recent goals (heat: from 1× to 8× as many as uniform goals; dashed: the region holding half of them), current goal (green cross), the test goals the error is measured at (violet squares) and arm.',
-  playground: 'The playground: the arm (red) and its hand positions reached (white), the toy (orange ring; its start dashed) and where the hand carried it (pale orange), the random-walking ball (yellow) and the still one (green), the goals of each module in its colour, the toy’s test goals (violet squares) and where the toy can be carried (blue-grey outline).',
-  vocal: 'Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), where the agent chose its recent goals (heat, dashed: half of them), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue), the test goals the error is measured at (violet squares). Click the chart to hear what the agent says there.',
-};
 
 /**
  * The Fig. 2 toggle and strip: the toggle is enabled when the run captures panels (the arm,

@@ -12,7 +12,7 @@ import { drawCompare } from './compare.js';
 import { embedInfo } from './export.js';
 import { startPlayground, takePlaygroundView } from './playground.js';
 import { paramsFromForm, labConfig, tryLab, readSeed, readSpeed, readUntil, writeUrl, showEnvTabs, showPresets } from './form.js';
-import { CAPTIONS, showFig2, drawCurve, render } from './render.js';
+import { showFig2, drawCurve, render } from './render.js';
 
 /**
  * Rebuilds the run from the controls (Reset).
@@ -72,7 +72,7 @@ export function startRun(config) {
   document.body.toggleAttribute('data-area-function', view.area_function);
   document.body.toggleAttribute('data-audible', view.audible);
   document.body.toggleAttribute('data-fig2', view.fig2);
-  $('view-caption').textContent = CAPTIONS[settings.env] || '';
+  $('view-caption').textContent = envView(settings.env).caption || '';
   $('strategy').title = strategyExplanation(strategyInfo(settings.strategy));
   drawCurve(true);
   drawCompare(); // the committed comparison of this environment

@@ -255,6 +255,11 @@ pub struct EnvView {
     pub module_curves: bool,
     /// The legend's labels of the view.
     pub legend: EnvLegend,
+    /// The caption under the view: what each mark is, in the page's colours.
+    pub caption: &'static str,
+    /// A committed comparison of the paper's plan (10 seeds × 500 updates,
+    /// `docs/compare-<name>.json`) is drawn beside a display's own.
+    pub precomputed: bool,
 }
 
 /// The legend's labels of an environment's view ([`EnvView::legend`]).
@@ -428,6 +433,8 @@ impl AnyEnv {
                 objects: false,
                 module_curves: false,
                 legend: EnvLegend::PLAIN,
+                caption: "Hand positions reached (white density), where the agent chose its recent goals (heat: from 1× to 8× as many as uniform goals; dashed: the region holding half of them), current goal (green cross), the test goals the error is measured at (violet squares) and arm.",
+                precomputed: true,
             },
         },
         EnvInfo {
@@ -448,6 +455,8 @@ impl AnyEnv {
                 objects: false,
                 module_curves: false,
                 legend: EnvLegend::PLAIN,
+                caption: "Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), where the agent chose its recent goals (heat, dashed: half of them), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue), the test goals the error is measured at (violet squares). Click the chart to hear what the agent says there.",
+                precomputed: true,
             },
         },
         // `nn`: the paper's mixture of 28 components over its 7 + 8 dimensions does
@@ -480,6 +489,9 @@ impl AnyEnv {
                     reachable: "where the toy can be carried",
                     test_goals: "test goals (toy)",
                 },
+                caption: "The playground: the arm (red) and its hand positions reached (white), the toy (orange ring; its start dashed) and where the hand carried it (pale orange), the random-walking ball (yellow) and the still one (green), the goals of each module in its colour, the toy’s test goals (violet squares) and where the toy can be carried (blue-grey outline).",
+                // Its study is docs/modules.md's (40 updates, 20 seeds).
+                precomputed: false,
             },
         },
     ];
@@ -621,6 +633,11 @@ mod axes_tests {
             for label in [v.legend.reached, v.legend.reachable, v.legend.test_goals] {
                 assert!(!label.is_empty(), "{name}");
             }
+            // The caption names what the view draws: the reached points, and the
+            // reachable area or the test goals as the legend says them.
+            assert!(v.caption.contains("reached"), "{name}: {}", v.caption);
+            assert!(v.caption.contains("test goals"), "{name}: {}", v.caption);
+            assert!(!v.reachable_area || v.caption.contains("outline"), "{name}");
             // A legend that names an object names one of S's modules.
             if v.legend != EnvLegend::PLAIN {
                 assert!(
