@@ -124,6 +124,54 @@ fn bad_arguments_exit_2_with_one_line_naming_the_argument() {
     }
 }
 
+/// `--preset paper` sets Section IV's interest model over the defaults, before the other
+/// flags (which override it); `paper` as a value of `--interest` is refused with where to give it.
+#[test]
+fn a_preset_is_applied_before_the_flags_and_is_not_a_field_value() {
+    let out_path = tmp("preset.json");
+    let mut args = vec![
+        "run",
+        "--env",
+        "arm",
+        "--strategy",
+        "sagg-riac",
+        "--preset",
+        "paper",
+        "--reach-cells",
+        "7",
+        "--out",
+        &out_path,
+    ];
+    args.extend_from_slice(TINY);
+    let out = babble(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out_path).unwrap()).unwrap();
+    let i = &v["config"]["interest"];
+    assert_eq!(i["uniform_mix"].as_f64(), Some(0.0), "the preset's");
+    assert_eq!(i["reach_cells"], 7, "a flag overrides the preset");
+    assert_eq!(i["model"], "gmm-progress");
+    let out = babble(&[
+        "run",
+        "--env",
+        "arm",
+        "--strategy",
+        "sagg-riac",
+        "--interest",
+        "paper",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("is a preset") && err.contains("--preset paper"),
+        "{err}"
+    );
+}
+
 fn curves(path: &str) -> serde_json::Value {
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();

@@ -18,6 +18,7 @@ from ._babble import (
     compare,
     fields,
     paired,
+    presets,
 )
 from ._babble import Session as _Session
 from . import explauto, gmm
@@ -55,6 +56,7 @@ __all__ = [
     "ModelBabbling",
     "compare",
     "fields",
+    "presets",
     "paired",
     "gmm",
     "explauto",

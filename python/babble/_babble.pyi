@@ -10,7 +10,7 @@ import numpy.typing as npt
 _ArrayLike: TypeAlias = npt.ArrayLike
 _FloatArray: TypeAlias = npt.NDArray[np.float64]
 
-__all__ = ["Arm", "VocalTract", "Playground", "Session", "ModelBabbling", "Gmm", "fit_em", "compare", "fields", "paired", "EnvironmentFailed", "STRATEGIES"]
+__all__ = ["Arm", "VocalTract", "Playground", "Session", "ModelBabbling", "Gmm", "fit_em", "compare", "fields", "presets", "paired", "EnvironmentFailed", "STRATEGIES"]
 
 STRATEGIES: list[str]
 
@@ -223,5 +223,6 @@ def compare(
     **fields: Any,
 ) -> dict[str, Any]: ...
 def fields() -> list[dict[str, Any]]: ...
+def presets() -> list[dict[str, str]]: ...
 
 def paired(a: dict[int, float], b: dict[int, float]) -> dict[str, Any]: ...

@@ -106,6 +106,21 @@ fn with_joints(e: AnyEnv, joints: Option<usize>) -> PyResult<AnyEnv> {
     }
 }
 
+/// The named configurations a `preset="…"` keyword applies (the core's
+/// `babble::explore::PRESETS`), before the other keywords: one dict per preset,
+/// `name` and `help`.
+#[pyfunction]
+pub fn presets<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    let out = PyList::empty(py);
+    for p in babble::explore::PRESETS {
+        let row = PyDict::new(py);
+        row.set_item("name", p.name)?;
+        row.set_item("help", p.help)?;
+        out.append(row)?;
+    }
+    Ok(out)
+}
+
 /// The configuration fields (the core's table, `babble::explore::FIELDS`):
 /// one dict per field, `key`, `path`, `kind` ("count", "real" or "choice"),
 /// `names` (a choice's), `symbol`, `help`, and `default` (babble's).

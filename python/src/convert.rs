@@ -343,8 +343,21 @@ pub fn config_of(
         }
     };
     if let Some(fields) = fields {
+        // A preset first, over `config`: the other keywords override it.
+        if let Some(v) = fields.get_item("preset")? {
+            let name: String = v.extract().map_err(|_| {
+                bad(format!(
+                    "`preset` is {}: give a preset's name such as \"paper\"",
+                    short_repr(&v)
+                ))
+            })?;
+            c.apply_preset(&name).map_err(value_error)?;
+        }
         for (k, v) in fields.iter() {
             let key: String = k.extract()?;
+            if key == "preset" {
+                continue;
+            }
             set_field(&mut c, &key, &v)?;
             planned |= key == "planned_updates";
             chosen = chosen.or(Chosen::by(|k| k == key));

@@ -6,7 +6,7 @@
 //! - [`env`]: `Arm`, `VocalTract`, `Playground` and the adapter of a Python-defined environment;
 //! - [`session`]: `Session` (one `babble::experiment::Session`);
 //! - [`model_babbling`]: `ModelBabbling` (Forestier et al.'s loop on the Arm-Tool-Toy environment);
-//! - [`compare`]: `compare` (`babble compare`'s record) and `fields` (the core's table);
+//! - [`compare`]: `compare` (`babble compare`'s record) and `fields` (the core's table), `presets` (its named configurations);
 //! - [`gmm`]: `Gmm` and `fit_em`;
 //! - [`convert`]: arrays, configurations from dictionaries, errors.
 use pyo3::prelude::*;
@@ -36,6 +36,7 @@ fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(gmm::fit_em, m)?)?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_function(wrap_pyfunction!(compare::fields, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::presets, m)?)?;
     m.add_function(wrap_pyfunction!(compare::paired, m)?)?;
     m.add("EnvironmentFailed", m.py().get_type::<EnvironmentFailed>())?;
     m.add(

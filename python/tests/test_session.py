@@ -126,6 +126,9 @@ def test_the_sensorimotor_mixture_is_a_gmm():
         (dict(k_sm=2.5), r"`k_sm`.*whole number"),
         (dict(k_sm="four"), r"`k_sm`.*give a number"),
         (dict(interest_model="trees"), r"`interest_model`.*unknown value `trees`"),
+        (dict(interest_model="paper"), r"`interest_model`.*`paper` is a preset.*preset=\"paper\""),
+        (dict(preset="papers"), r"`preset`.*unknown preset `papers`: use paper, authors-2014"),
+        (dict(preset=3), r"`preset` is 3"),
         (dict(strategy="sagg"), r"strategy"),
         (dict(config={"sensorimotor": {"k_sm": "four"}}), r"config.sensorimotor.k_sm"),
         (dict(config={"alpha_start": float("nan")}), r"alpha_start.*finite"),
@@ -159,6 +162,16 @@ def test_fields_are_the_cores_table():
     assert "k_sm" in keys and "interest_model" in keys and "tree_max_depth" in keys
     k_sm = next(f for f in babble.fields() if f["key"] == "k_sm")
     assert k_sm["kind"] == "count" and k_sm["path"] == "sensorimotor.k_sm" and k_sm["default"] == 28
+
+
+def test_a_preset_is_applied_over_config_before_the_other_keywords():
+    assert [p["name"] for p in babble.presets()] == ["paper", "authors-2014"]
+    paper = babble.Session("arm", updates=2, config={"k_i": 5}, preset="paper", **TEST).config
+    assert paper["interest"]["uniform_mix"] == 0.0 and paper["interest"]["reach_cells"] == 0
+    assert paper["interest"]["k_i"] == 5, "a preset keeps what it does not set"
+    later = babble.Session("arm", updates=2, interest_uniform_mix=0.3, preset="paper", **TEST).config
+    assert later["interest"]["uniform_mix"] == 0.3, "the other keywords override the preset"
+    assert babble.Session("arm", updates=2, **TEST).config["interest"]["uniform_mix"] == 0.2
 
 
 def test_numpy_values_are_read_as_their_python_numbers():

@@ -413,14 +413,18 @@ test('"Does curiosity help?": a curious and a random agent side by side on the s
     const note = await page.textContent('#defaults-note');
     assert.match(note, /The paper's \(Section IV\): K/);
     assert.match(note, /babble's: the interest model/);
-    assert.match(note, /paper is Section IV as written/);
+    assert.match(note, /the preset paper \(the button Section IV as written\) is Section IV as written/);
     assert.match(note, /For the motor strategies \(ACTUATOR\), X is the motor space/);
     const origin = (key) => page.$eval(`#h-${key} + .field-origin`, (e) => e.textContent);
     assert.equal(await origin('k_i'), "default 12: the paper's");
     assert.match(await origin('interest_model'), /^default gmm-progress: babble's/);
     assert.match(await origin('choice_scale'), /^default 1: the paper's box/);
     await page.click('#params-paper');
-    assert.equal(await page.inputValue('#p-interest_model'), 'paper');
+    // The core's preset paper: the same model, without the uniform goals and the gate (in the link).
+    assert.equal(await page.inputValue('#p-interest_model'), 'gmm-progress');
+    const url = new URL(page.url());
+    assert.equal(url.searchParams.get('interest_uniform_mix'), '0');
+    assert.equal(url.searchParams.get('reach_cells'), '0');
   });
 });
 

@@ -29,10 +29,19 @@ use babble::env::{Acoustic, AnyEnv, Arm, ArmConfig, Environment, VocalConfig, Vo
 use babble::eval::{Evaluator, Reachable, ReachableConfig, ellipses, interest_histogram};
 use babble::experiment::{Schedule, Session};
 use babble::explore::{
-    Config, FIELDS, FieldKind, INTEREST_NAMES, SM_MODEL_NAMES, Strategy as Explore,
+    Config, FIELDS, FieldKind, InterestModelKind, PRESETS, SM_MODEL_NAMES, Strategy as Explore,
 };
 use babble::gmm::Gmm;
 use proptest::prelude::*;
+
+/// The interest models and the presets that set one (`paper`, `authors-2014`).
+fn interest_names() -> Vec<&'static str> {
+    InterestModelKind::NAMES
+        .iter()
+        .copied()
+        .chain(PRESETS.iter().map(|p| p.name))
+        .collect()
+}
 use proptest::test_runner::{Config as RunnerConfig, TestCaseError, TestError, TestRunner};
 
 /// Cases per property in a plain `cargo test`.
@@ -184,7 +193,7 @@ fn config(total: usize) -> impl Strategy<Value = Config> {
         1usize..=100,
         prop_oneof![one_of_f64(&[0.0, 0.2, 1.0]), 0.0f64..=1.0],
         (
-            proptest::sample::select(INTEREST_NAMES),
+            proptest::sample::select(interest_names()),
             0usize..4,
             0usize..4,
             any::<bool>(),
@@ -234,7 +243,10 @@ fn config(total: usize) -> impl Strategy<Value = Config> {
                 _ => unreachable!("a choice field"),
             };
             c.set_choice("sm_model", sm.7).unwrap();
-            c.set_choice("interest_model", model).unwrap();
+            match babble::explore::preset(model) {
+                Ok(p) => p.apply(&mut c),
+                Err(_) => c.set_choice("interest_model", model).unwrap(),
+            }
             c.set_choice("progress_weights", choice("progress_weights")[w % 4])
                 .unwrap();
             c.set_choice("progress_time", choice("progress_time")[t % 4])
@@ -1050,7 +1062,7 @@ fn any_json() -> impl Strategy<Value = serde_json::Value> {
     use serde_json::Value;
     prop_oneof![
         any_number().prop_map(|x| serde_json::json!(x)),
-        proptest::sample::select(INTEREST_NAMES).prop_map(Value::from),
+        proptest::sample::select(interest_names()).prop_map(Value::from),
         proptest::sample::select(SM_MODEL_NAMES).prop_map(Value::from),
         "[a-z-]{0,10}".prop_map(Value::from),
         Just(Value::Null),

@@ -53,7 +53,7 @@ struct FieldInfo {
     options: &'static [&'static str],
 }
 
-#[derive(Serialize)]
+#[derive(Serialize, PartialEq)]
 #[serde(untagged)]
 enum JsDefault {
     Number(f64),
@@ -96,6 +96,42 @@ impl Lab {
                     FieldKind::Choice(names) => names,
                     _ => &[],
                 },
+            })
+            .collect();
+        to_js(&rows)
+    }
+
+    /// The named configurations (the core's [`PRESETS`](babble::explore::PRESETS)):
+    /// `[{name, help, fields}]`, `fields` the flat keys a preset changes from
+    /// the defaults, with their values (numbers, or names for the choices), to
+    /// be set over the defaults as a link's fields are.
+    pub fn presets() -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Row {
+            name: &'static str,
+            help: &'static str,
+            fields: std::collections::BTreeMap<&'static str, JsDefault>,
+        }
+        let d = Config::default();
+        let value = |c: &Config, key: &str| match c.get_choice(key) {
+            Some(name) => JsDefault::Name(name),
+            None => JsDefault::Number(c.get(key).unwrap_or(f64::NAN)),
+        };
+        let rows: Vec<Row> = babble::explore::PRESETS
+            .iter()
+            .map(|p| {
+                let mut c = d.clone();
+                p.apply(&mut c);
+                let fields = FIELDS
+                    .iter()
+                    .filter(|f| value(&c, f.key) != value(&d, f.key))
+                    .map(|f| (f.key, value(&c, f.key)))
+                    .collect();
+                Row {
+                    name: p.name,
+                    help: p.help,
+                    fields,
+                }
             })
             .collect();
         to_js(&rows)

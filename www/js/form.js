@@ -133,7 +133,7 @@ function originNote(f) {
   span.className = 'field-origin';
   const m = /\[paper: ([^;\]]+)/.exec(f.help);
   if (f.key === 'sm_model') span.textContent = `default ${f.default}: the paper's; nn on the playground (babble's, as babble run: the mixture does not learn it)`;
-  else if (f.key === 'interest_model') span.textContent = `default ${f.default}: babble's (Section IV + 20 % uniform goals + the reach gate); paper = Section IV as written`;
+  else if (f.key === 'interest_model') span.textContent = `default ${f.default}: babble's (Section IV + 20 % uniform goals + the reach gate); the preset paper is Section IV as written`;
   else if (f.key === 'choice_scale') span.textContent = 'default 1: the paper\'s box (the scale is a study factor of babble\'s; for the motor strategies it widens the motor box, see above)';
   else if (m && m[1].trim() === String(f.default)) span.textContent = `default ${f.default}: the paper's`;
   else if (m) span.textContent = `default ${f.default}: babble's (the paper: ${m[1].trim()})`;

@@ -58,8 +58,9 @@ function wire() {
   installToolUse();
   installVocalDev();
   $('params-paper').addEventListener('click', () => {
-    // Section IV as written: the defaults, with the paper's interest model.
-    state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, f.key === 'interest_model' ? 'paper' : defaultsFor(state.settings.env)[f.key]]));
+    // Section IV as written: the defaults, with the fields the core's preset `paper` sets.
+    const paper = state.wasm.presets.find((p) => p.name === 'paper');
+    state.settings.params = Object.assign(Object.fromEntries(commonFields().map((f) => [f.key, defaultsFor(state.settings.env)[f.key]])), paper.fields);
     fillParamInputs(commonFields(), state.settings.params);
     reset();
   });

@@ -30,7 +30,7 @@ import { PB_VOWELS } from './draw.js';
  * @typedef {{stepMs: number, busyMs: number}} RunnerStats  The runner's cumulative timings, ms.
  * @typedef {{reached: string, reachable: string, test_goals: string}} EnvLegend  The legend's labels of a view.
  * @typedef {{arm_segments: boolean, vowel_chart: boolean, reachable_area: boolean, mixture_ellipses: boolean,
- *   area_function: boolean, audible: boolean, fig2: boolean, objects: boolean, module_curves: boolean, legend: EnvLegend}} EnvView
+ *   area_function: boolean, audible: boolean, fig2: boolean, objects: boolean, module_curves: boolean, legend: EnvLegend, caption: string, precomputed: boolean}} EnvView
  *   What the page draws for an environment (the core's `babble::env::EnvView`, documented there): the
  *   page reads it instead of naming environments.
  * @typedef {{name: string, label: string, experiment: number | null, view: EnvView}} EnvInfo
@@ -47,6 +47,7 @@ const NO_VIEW = Object.freeze({
   arm_segments: false, vowel_chart: false, reachable_area: false, mixture_ellipses: false,
   area_function: false, audible: false, fig2: false, objects: false, module_curves: false,
   legend: Object.freeze({ reached: 'reached points', reachable: 'reachable area', test_goals: 'test goals' }),
+  caption: '', precomputed: false,
 });
 
 /**
@@ -58,6 +59,16 @@ const NO_VIEW = Object.freeze({
 export function envView(name) {
   const e = state.wasm.envs.find((x) => x.name === name);
   return e ? e.view : NO_VIEW;
+}
+
+/**
+ * The environment `name` as a sentence names it: its label from Lab.envs(), in lower case
+ * ("the vocal tract"); the name itself for one the core does not list.
+ * @param {string} name
+ */
+export function envLabel(name) {
+  const e = state.wasm.envs.find((x) => x.name === name);
+  return e ? e.label.toLowerCase() : name;
 }
 
 export const EVAL_EVERY = 10; // updates between two evaluations of the learning curve
@@ -123,6 +134,8 @@ export const state = {
     strategies: [],
     /** @type {FieldInfo[]} every configuration field (numbers and named choices) */
     fields: [],
+    /** @type {{name: string, help: string, fields: Record<string, any>}[]} the core's named configurations (Lab.presets()) */
+    presets: [],
     /** @type {Record<string, number>} the paper's value of each field */
     defaults: {},
     /** @type {Record<string, Record<string, any>>} the fields whose default an environment changes (Lab.envDefaults: nn on the playground) */
@@ -194,6 +207,7 @@ export function setWasm(Lab, module) {
   w.modular = Lab.modularStrategies();
   w.adaptive = Lab.adaptiveStrategies();
   w.fields = Lab.fields();
+  w.presets = Lab.presets();
   w.defaults = Object.fromEntries(w.fields.map((f) => [f.key, f.default]));
   w.envDefaults = Object.fromEntries(w.envs.map((e) => [e.name, Lab.envDefaults(e.name)]));
   PB_VOWELS.splice(0, PB_VOWELS.length, ...Lab.referenceVowels());

@@ -5,7 +5,7 @@ use babble::Error;
 use babble::env::AnyEnv;
 use babble::eval::ReachableConfig;
 use babble::experiment::TestSets;
-use babble::explore::{Config, FIELDS, FieldKind, Strategy};
+use babble::explore::{Config, FIELDS, FieldKind, PRESETS, Strategy};
 use clap::builder::TypedValueParser as _;
 use clap::{ArgMatches, Args, FromArgMatches};
 use serde::{Deserialize, Serialize};
@@ -88,6 +88,9 @@ pub struct ModelArgs {
     pub choices: Vec<(&'static str, String)>,
     /// Choice space override: dimensions of M × S (motor first).
     pub choice_space: Option<Vec<usize>>,
+    /// `--preset NAME`: a named configuration (the core's `PRESETS`), applied
+    /// over the file (or the defaults) before the other flags.
+    pub preset: Option<String>,
 }
 
 impl Args for ModelArgs {
@@ -105,10 +108,19 @@ impl Args for ModelArgs {
             cmd = cmd.arg(match f.kind {
                 FieldKind::Count => arg.value_name("N").value_parser(clap::value_parser!(usize)),
                 FieldKind::Real => arg.value_name("X").value_parser(clap::value_parser!(f64)),
+                // A preset's name passes, hidden, for the core to refuse with
+                // where to give it (`--interest paper`: use `--preset paper`).
                 FieldKind::Choice(names) => {
                     arg.value_name("NAME")
                         .value_parser(clap::builder::PossibleValuesParser::new(
-                            names.iter().copied(),
+                            names
+                                .iter()
+                                .map(|&n| clap::builder::PossibleValue::new(n))
+                                .chain(
+                                    PRESETS.iter().map(|p| {
+                                        clap::builder::PossibleValue::new(p.name).hide(true)
+                                    }),
+                                ),
                         ))
                 }
             });
@@ -118,6 +130,16 @@ impl Args for ModelArgs {
                 .long("config")
                 .value_name("FILE")
                 .help(CONFIG_HELP)
+                .help_heading("Model"),
+        )
+        .arg(
+            clap::Arg::new("preset")
+                .long("preset")
+                .value_name("NAME")
+                .value_parser(clap::builder::PossibleValuesParser::new(
+                    PRESETS.iter().map(|p| clap::builder::PossibleValue::new(p.name).help(p.help)),
+                ))
+                .help("A named configuration, applied over the --config file (or the defaults) before the other flags")
                 .help_heading("Model"),
         )
         .arg(
@@ -167,6 +189,9 @@ impl FromArgMatches for ModelArgs {
         if let Some(path) = m.get_one::<String>("config") {
             self.config_file = Some(path.clone());
         }
+        if let Some(name) = m.get_one::<String>("preset") {
+            self.preset = Some(name.clone());
+        }
         Ok(())
     }
 }
@@ -179,6 +204,9 @@ impl ModelArgs {
         let mut a = Vec::new();
         if let Some(path) = &self.config_file {
             a.push(format!("--config={path}"));
+        }
+        if let Some(name) = &self.preset {
+            a.push(format!("--preset={name}"));
         }
         for f in FIELDS {
             let flag = format!("--{}", f.key.replace('_', "-"));
@@ -223,6 +251,10 @@ impl ModelArgs {
             Some(updates),
             file.is_some_and(|f| f.planned_updates),
         );
+        if let Some(name) = &self.preset {
+            c.apply_preset(name)
+                .map_err(|e| CliError::arg("--preset", e))?;
+        }
         if let Some(dims) = &self.choice_space {
             c.choice_space = Some(dims.clone());
         }

@@ -106,10 +106,10 @@ pub use competence::competence;
 pub use config::Config;
 pub use config::{
     CHOICE_SCALE_RANGE, Choice, CompetenceKind, DiscretizedConfig, FIELDS, Field, FieldKind,
-    GmmProgressOptions, INTEREST_NAMES, ImRefit, InterestConfig, InterestModelKind,
-    MIN_SM_REG_COVAR, ModuleProgress, NESTED_KEYS, PlaygroundOptions, ProgressTime,
-    ProgressWeights, SM_MODEL_NAMES, SensorimotorConfig, SmModelKind, Strategy, StrategyInfo,
-    TreeConfig, ValidConfig, field_of, nearest_key,
+    GmmProgressOptions, ImRefit, InterestConfig, InterestModelKind, MIN_SM_REG_COVAR,
+    ModuleProgress, NESTED_KEYS, PRESETS, PlaygroundOptions, Preset, ProgressTime, ProgressWeights,
+    SM_MODEL_NAMES, SensorimotorConfig, SmModelKind, Strategy, StrategyInfo, TreeConfig,
+    ValidConfig, field_of, nearest_key, preset,
 };
 #[cfg(feature = "json")]
 pub use config::{check_keys, gives};

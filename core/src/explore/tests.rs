@@ -276,7 +276,11 @@ fn every_interest_model_is_a_function_of_config_and_seed_and_shapes_the_choices(
     for model in ["paper", "authors-2014", "tree", "discretized"] {
         for s in [Strategy::SaggRiac, Strategy::ActuatorRiac] {
             let mut c = small(s);
-            c.set_choice("interest_model", model).unwrap();
+            if crate::explore::preset(model).is_ok() {
+                c.apply_preset(model).unwrap();
+            } else {
+                c.set_choice("interest_model", model).unwrap();
+            }
             let run = |seed| {
                 let mut e = Explorer::new(TinyArm::new(0.01), c.clone(), seed).unwrap();
                 e.run(900).unwrap();

@@ -10,9 +10,8 @@ use alloc::string::String;
 use core::fmt;
 
 use super::interest::{
-    CompetenceKind, EmAccel, GmmProgressOptions, INTEREST_NAMES, ImRefit, InterestConfig,
-    InterestModelKind, MAX_CELLS_LIMIT, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES, ModuleProgress,
-    PRESET_AUTHORS_2014, PRESET_PAPER, ProgressTime, ProgressWeights,
+    CompetenceKind, EmAccel, ImRefit, InterestModelKind, MAX_CELLS_LIMIT, MAX_PROGRESS_WINDOW,
+    MAX_SPLIT_CANDIDATES, ModuleProgress, ProgressTime, ProgressWeights,
 };
 use super::keys::unknown_key;
 use super::sensorimotor::SmModelKind;
@@ -334,24 +333,6 @@ macro_rules! switch {
     };
 }
 
-/// `interest_model`: a model, or a preset that also sets the `gmm-progress`
-/// options (`paper` also the uniform share and the reach gate).
-fn set_interest_model(c: &mut Config, i: usize) {
-    let m = &mut c.interest;
-    match INTEREST_NAMES[i] {
-        PRESET_PAPER => {
-            let p = InterestConfig::paper();
-            (m.model, m.gmm, m.accel, m.uniform_mix, m.reach_cells) =
-                (p.model, p.gmm, p.accel, p.uniform_mix, p.reach_cells);
-        }
-        PRESET_AUTHORS_2014 => {
-            m.model = InterestModelKind::GmmProgress;
-            m.gmm = GmmProgressOptions::AUTHORS_2014;
-        }
-        _ => m.model = InterestModelKind::ALL[i],
-    }
-}
-
 /// Every field of [`Config`] with a flat key, sensorimotor model first, in
 /// the order the front ends show them (the choice of sensorimotor model
 /// last). The parameters of the region models (`tree_…`, `discretized_…`)
@@ -526,14 +507,9 @@ pub const FIELDS: &[Field] = &[
     ),
     Field::choice(
         "interest_model",
-        (
-            "interest.model",
-            INTEREST_NAMES,
-            |c: &Config| c.interest.model as usize,
-            set_interest_model,
-        ),
+        one_of!(InterestModelKind, interest.model),
         "interest model",
-        "the active strategies' interest model: gmm-progress, tree, discretized, or the presets paper and authors-2014",
+        "the active strategies' interest model: gmm-progress, tree, discretized (the presets paper and authors-2014 set it with its options: --preset)",
     )
     .aliased("interest")
     .common(),
@@ -735,9 +711,10 @@ impl Config {
         }
     }
 
-    /// Sets the named-choice field `key` to `name` (see [`FIELDS`]); the
-    /// `interest_model` presets `paper` and `authors-2014` also set the
-    /// `gmm-progress` options. An unknown key or name is an error naming the key.
+    /// Sets the named-choice field `key` to `name` (see [`FIELDS`]). An unknown
+    /// key or name is an error naming the key; the name of a preset
+    /// ([`PRESETS`](super::PRESETS), such as `interest_model = paper`) is
+    /// refused with where to give it.
     pub fn set_choice(&mut self, key: &str, name: &str) -> Result<(), Error> {
         let f = field_of(key).ok_or_else(|| unknown_key(key))?;
         let Access::Choice(names, _, set) = f.access else {
@@ -745,6 +722,16 @@ impl Config {
         };
         let name = name.trim();
         let i = names.iter().position(|n| *n == name).ok_or_else(|| {
+            if super::preset(name).is_ok() {
+                return Error::param(
+                    f.key,
+                    format!(
+                        "`{name}` is a preset (a named configuration), not a value of {}: give it as the preset (--preset {name}; Python preset=\"{name}\"), or one of {}",
+                        f.key,
+                        names.join(", ")
+                    ),
+                );
+            }
             Error::param(
                 f.key,
                 format!("unknown value `{name}`: use {}", names.join(", ")),

@@ -300,23 +300,6 @@ impl InterestModelKind {
     }
 }
 
-/// The names the `interest_model` key takes: the three models
-/// ([`InterestModelKind::NAMES`], in that order), and two presets of
-/// `gmm-progress` — `paper` (Section IV as written, no uniform share) and `authors-2014` (the
-/// authors' later implementation, [`GmmProgressOptions::AUTHORS_2014`]).
-pub const INTEREST_NAMES: &[&str] = &[
-    InterestModelKind::NAMES[0],
-    InterestModelKind::NAMES[1],
-    InterestModelKind::NAMES[2],
-    PRESET_PAPER,
-    PRESET_AUTHORS_2014,
-];
-
-/// The `interest_model` preset of Section IV as written ([`InterestConfig::paper`]).
-pub(super) const PRESET_PAPER: &str = "paper";
-/// The `interest_model` preset of the authors' later implementation.
-pub(super) const PRESET_AUTHORS_2014: &str = "authors-2014";
-
 /// How `gmm-progress`'s refit replaces the weights of the fitted
 /// p(T X C | ω_TXC) — the measure of competence progress of each component
 /// (key `progress_weights`).

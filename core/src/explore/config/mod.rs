@@ -11,6 +11,8 @@
 //! - [`fields`]: the table of flat keys, [`FIELDS`], one row per field with
 //!   its accessors and its range; `keys`: the top-level keys and the
 //!   "did you mean" hint;
+//! - [`presets`]: named configurations ([`PRESETS`]: `paper`, `authors-2014`),
+//!   applied before the user's fields;
 //! - `json` (feature `json`): [`check_keys`], the unknown-key check of a
 //!   configuration object read as JSON, for every front end that reads one.
 use alloc::format;
@@ -24,12 +26,13 @@ mod interest;
 mod json;
 mod keys;
 mod playground;
+mod presets;
 mod sensorimotor;
 mod strategy;
 
 pub use fields::{FIELDS, Field, FieldKind, field_of};
 pub use interest::{
-    CompetenceKind, DiscretizedConfig, GmmProgressOptions, INTEREST_NAMES, ImRefit, InterestConfig,
+    CompetenceKind, DiscretizedConfig, GmmProgressOptions, ImRefit, InterestConfig,
     InterestModelKind, MAX_CELLS_LIMIT, MAX_GRID_VALUES, MAX_PROGRESS_WINDOW, MAX_SPLIT_CANDIDATES,
     ModuleProgress, ProgressTime, ProgressWeights, TreeConfig,
 };
@@ -37,6 +40,7 @@ pub use interest::{
 pub use json::{check_keys, gives};
 pub use keys::{NESTED_KEYS, nearest_key};
 pub use playground::PlaygroundOptions;
+pub use presets::{PRESETS, Preset, preset};
 pub use sensorimotor::{SM_MODEL_NAMES, SensorimotorConfig, SmModelKind};
 pub use strategy::{Choice, Strategy, StrategyInfo};
 

@@ -151,14 +151,51 @@ fn every_field_round_trips_through_its_key() {
 fn interest_presets_set_the_models_options() {
     let mut c = Config::default();
     assert_eq!(c.get_choice("interest_model"), Some("gmm-progress"));
-    c.set_choice("interest_model", "authors-2014").unwrap();
+    c.apply_preset("authors-2014").unwrap();
     assert_eq!(c.interest.gmm, GmmProgressOptions::AUTHORS_2014);
     assert_eq!(c.get_choice("zscore"), Some("on"));
     c.set_choice("interest_model", "tree").unwrap();
     assert_eq!(c.interest.model, InterestModelKind::Tree);
     assert_eq!(c.interest.gmm, GmmProgressOptions::AUTHORS_2014, "kept");
-    c.set_choice("interest_model", "paper").unwrap();
+    c.apply_preset("paper").unwrap();
     assert_eq!(c.interest, InterestConfig::paper());
+    // Over another configuration, a preset keeps what it does not set.
+    let mut k = Config::default().with("k_i", 5.0).unwrap();
+    k.apply_preset("paper").unwrap();
+    assert_eq!(k.interest.k_i, 5);
+    assert_eq!(k.interest.uniform_mix, 0.0);
+    k.interest.k_i = 12;
+    assert_eq!(Config::paper(Strategy::SaggRiac).interest, k.interest);
+}
+
+#[test]
+fn a_preset_is_not_a_field_value() {
+    let mut c = Config::default();
+    // `paper` is a preset: refused as a value of interest_model, with where to give it.
+    let Err(Error::InvalidParameter { field, message }) = c.set_choice("interest_model", "paper")
+    else {
+        panic!("a preset's name is not a value of interest_model")
+    };
+    assert_eq!(field, "interest_model");
+    assert!(message.contains("--preset paper"), "{message}");
+    assert_eq!(c, Config::default(), "a refused value changes nothing");
+    let Err(Error::InvalidParameter { field, message }) = c.apply_preset("papers") else {
+        panic!("an unknown preset is refused")
+    };
+    assert_eq!(field, "preset");
+    assert!(message.contains("paper, authors-2014"), "{message}");
+    assert_eq!(c, Config::default());
+    // Every value get_choice returns is one set_choice takes.
+    for p in PRESETS {
+        let mut c = Config::default();
+        p.apply(&mut c);
+        for f in FIELDS {
+            if let Some(name) = c.get_choice(f.key) {
+                let mut d = Config::default();
+                d.set_choice(f.key, name).unwrap();
+            }
+        }
+    }
 }
 
 #[test]
@@ -250,7 +287,6 @@ fn each_enum_has_one_name_table() {
     );
     check(&ProgressTime::ALL, &ProgressTime::NAMES, ProgressTime::name);
     assert_eq!(SM_MODEL_NAMES, SmModelKind::NAMES);
-    assert_eq!(INTEREST_NAMES[..3], InterestModelKind::NAMES);
     #[cfg(feature = "serde")]
     {
         let wire = |v: serde_json::Value| alloc::string::String::from(v.as_str().unwrap());
