@@ -7,6 +7,12 @@ WBG_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/{getline; gsub(/version = |
 WASM = target/wasm32-unknown-unknown/release/babble_web.wasm
 PORT ?= 8000
 
+# The build tools (wasm-bindgen-cli, wasm-pack) are built without optimisation and without
+# debug information: `cargo install` then takes about 2 minutes each on 2 cores instead of
+# 5–19 (docs/benchmarks.md, "What make test costs"), and wasm-bindgen still turns the page's
+# wasm into its glue in about a second.
+TOOL_INSTALL = CARGO_PROFILE_DEV_DEBUG=false cargo install --debug
+
 # What serving the page needs, and nothing more: the wasm target and the wasm-bindgen CLI.
 # Each step says what it does and how long it usually takes, and is skipped when done.
 setup-serve:
@@ -18,8 +24,8 @@ setup-serve:
 	@if [ "$$(wasm-bindgen --version 2>/dev/null | awk '{print $$2}')" = "$(WBG_VERSION)" ]; then \
 	  echo "setup-serve 2/2: wasm-bindgen-cli $(WBG_VERSION) is installed"; \
 	else \
-	  echo "setup-serve 2/2: installing wasm-bindgen-cli $(WBG_VERSION) (cargo install, once per machine: 166 crates, 19 minutes measured on a busy 2-core machine)"; \
-	  cargo install wasm-bindgen-cli --version "$(WBG_VERSION)"; fi
+	  echo "setup-serve 2/2: installing wasm-bindgen-cli $(WBG_VERSION) (cargo install, once per machine: 166 crates, about 2 minutes on 2 cores)"; \
+	  $(TOOL_INSTALL) wasm-bindgen-cli --version "$(WBG_VERSION)"; fi
 
 # Everything a fresh machine lacks for the native part, idempotently.
 setup-rust:
@@ -32,7 +38,7 @@ setup-web: setup-rust setup-serve
 	@command -v chromedriver >/dev/null && command -v chromium >/dev/null || { \
 	  echo "setup-web: installing chromium and chromium-driver"; \
 	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium chromium-driver; }
-	@command -v wasm-pack >/dev/null || { echo "setup-web: installing wasm-pack"; cargo install wasm-pack --locked; }
+	@command -v wasm-pack >/dev/null || { echo "setup-web: installing wasm-pack (cargo install, once per machine: about 2 minutes on 2 cores)"; $(TOOL_INSTALL) wasm-pack --locked; }
 	@[ -d tests/e2e/node_modules/playwright-core ] || (cd tests/e2e && npm ci --no-audit --no-fund)
 
 # Debian's Slurm (slurmctld, slurmd, the clients) and munge, for test-slurm; skipped when present.

@@ -309,6 +309,68 @@ impl Lab {
         to_js(&summarise(&pairs).map_err(js_err)?)
     }
 
+    /// The runs of a streamed comparison of `strategies` (names) over `seeds`
+    /// and the groups a worker takes at a time, the core's
+    /// [`seed_groups`](babble::experiment::seed_groups): `{runs: [{strategy,
+    /// seed}], groups: [[index into runs]]}`, the runs seed by seed across the
+    /// strategies, a group one seed's runs (each run alone for one seed).
+    #[wasm_bindgen(js_name = comparePlan)]
+    pub fn compare_plan(
+        #[wasm_bindgen(unchecked_param_type = "string[]")] strategies: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number[]")] seeds: JsValue,
+    ) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Run {
+            strategy: &'static str,
+            seed: u64,
+        }
+        #[derive(Serialize)]
+        struct Plan {
+            runs: Vec<Run>,
+            groups: Vec<Vec<usize>>,
+        }
+        if !is_array(&strategies).unwrap_or(false) {
+            return Err(JsError::new(&format!(
+                "invalid `strategies`: {}: give an array of strategy names",
+                shown(&strategies)
+            )));
+        }
+        let strategies: Vec<Strategy> = js_sys::Array::from(&strategies)
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                v.as_string()
+                    .ok_or_else(|| babble::Error::param("strategies", "give names"))
+                    .and_then(|n| n.parse::<Strategy>())
+                    .map_err(|e| JsError::new(&format!("invalid `strategies[{i}]`: {e}")))
+            })
+            .collect::<Result<_, _>>()?;
+        let seeds: Vec<u64> = read_numbers(&seeds, "seeds")?
+            .into_iter()
+            .enumerate()
+            .map(|(i, x)| {
+                if x >= 0.0 && x.fract() == 0.0 && x < 9.0e15 {
+                    Ok(x as u64)
+                } else {
+                    Err(JsError::new(&format!(
+                        "invalid `seeds[{i}]`: {x}: give a whole number ≥ 0"
+                    )))
+                }
+            })
+            .collect::<Result<_, _>>()?;
+        let (runs, groups) = babble::experiment::seed_groups(&strategies, &seeds);
+        to_js(&Plan {
+            runs: runs
+                .into_iter()
+                .map(|(s, seed)| Run {
+                    strategy: s.name(),
+                    seed,
+                })
+                .collect(),
+            groups,
+        })
+    }
+
     /// Updates per Fig. 2 panel (the core's [`Fig2Panel::PAPER`]: 100).
     #[wasm_bindgen(js_name = fig2Every)]
     pub fn fig2_every() -> u32 {

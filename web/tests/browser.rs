@@ -1104,3 +1104,58 @@ fn the_pages_statistics_are_the_cores() {
     let bad = Lab::interval(JsValue::from_str("1,2"));
     assert!(bad.is_err());
 }
+
+#[wasm_bindgen_test]
+fn the_pages_comparison_plan_and_presets_are_the_cores() {
+    let names = js_sys::Array::of2(&"sagg-riac".into(), &"actuator-random".into());
+    let seeds = js_sys::Array::of2(&7.0.into(), &2.0.into());
+    let plan = Lab::compare_plan(names.clone().into(), seeds.into()).unwrap();
+    let runs = js_sys::Array::from(&get(&plan, "runs"));
+    let order: Vec<(String, f64)> = runs
+        .iter()
+        .map(|r| {
+            (
+                get(&r, "strategy").as_string().unwrap(),
+                get(&r, "seed").as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        order,
+        [
+            ("sagg-riac".to_string(), 7.0),
+            ("actuator-random".to_string(), 7.0),
+            ("sagg-riac".to_string(), 2.0),
+            ("actuator-random".to_string(), 2.0)
+        ]
+    );
+    let groups = js_sys::Array::from(&get(&plan, "groups"));
+    assert_eq!(groups.length(), 2, "one group per seed");
+    let one =
+        Lab::compare_plan(names.clone().into(), js_sys::Array::of1(&5.0.into()).into()).unwrap();
+    assert_eq!(
+        js_sys::Array::from(&get(&one, "groups")).length(),
+        2,
+        "one seed: each run alone"
+    );
+    let bad = Lab::compare_plan(
+        js_sys::Array::of1(&"sagg".into()).into(),
+        js_sys::Array::new().into(),
+    );
+    assert!(bad.is_err());
+    let bad = Lab::compare_plan(names.into(), js_sys::Array::of1(&(-1.0).into()).into());
+    assert!(bad.is_err());
+    // The preset paper: the fields it changes from the defaults, as the page sets them.
+    let presets = js_sys::Array::from(&Lab::presets().unwrap());
+    let paper = presets
+        .iter()
+        .find(|p| get(p, "name").as_string().as_deref() == Some("paper"))
+        .unwrap();
+    let fields = get(&paper, "fields");
+    assert_eq!(get(&fields, "interest_uniform_mix").as_f64(), Some(0.0));
+    assert_eq!(get(&fields, "reach_cells").as_f64(), Some(0.0));
+    assert!(
+        get(&fields, "k_sm").is_undefined(),
+        "unchanged fields are left out"
+    );
+}

@@ -43,34 +43,6 @@ const PAIRS = [
   ['sagg-random', 'actuator-random', 'goal − motor babbling'],
 ];
 
-/**
- * The runs of a comparison, seed by seed across the strategies: the first seed of every
- * strategy comes first, so that every strategy has a curve early.
- * @param {string[]} strategies
- * @param {number[]} seeds
- */
-export function interleaved(strategies, seeds) {
-  return seeds.flatMap((seed) => strategies.map((strategy) => ({ strategy, seed })));
-}
-
-/**
- * The groups a worker takes at a time (ids into `runs`, in the order of `runs`): one seed's
- * runs of every strategy, or, with fewer than two seeds, every run alone.
- * @param {{id: number, seed: number}[]} runs
- * @param {number} seeds
- * @returns {number[][]}
- */
-export function groupsOf(runs, seeds) {
-  if (seeds < 2) return runs.map((r) => [r.id]);
-  /** @type {Map<number, number[]>} */
-  const bySeed = new Map();
-  for (const r of runs) {
-    if (!bySeed.has(r.seed)) bySeed.set(r.seed, []);
-    bySeed.get(r.seed).push(r.id);
-  }
-  return [...bySeed.values()];
-}
-
 /** Workers in the pool: four (sharing the cores), fewer for fewer groups. */
 function poolSize(groups) {
   return Math.max(1, Math.min(4, groups));
@@ -118,11 +90,14 @@ export function startCompare(job) {
   showError('e-compare', '');
   const c = state.compare;
   c.job = job;
-  c.runs = interleaved(job.strategies, job.seeds).map((r, id) => ({
+  // The core's plan: the runs seed by seed across the strategies (every strategy has a curve
+  // early), a group one seed's runs (every run alone for one seed).
+  const plan = state.wasm.Lab.comparePlan(job.strategies, job.seeds);
+  c.runs = plan.runs.map((r, id) => ({
     id, strategy: r.strategy, seed: r.seed, state: 'queued', at: 0, ms: 0, firstAt: 0, firstMs: 0,
     points: { updates: [], errors: [] }, curve: null,
   }));
-  c.groups = groupsOf(c.runs, job.seeds.length);
+  c.groups = plan.groups;
   c.next = 0;
   c.t0 = performance.now();
   c.firstPointMs = null;

@@ -2,14 +2,14 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use babble::experiment::{Schedule, Summary, TestSets};
-use babble::explore::{Config, FIELDS, Strategy};
+use babble::experiment::{Schedule, Shard, Summary, TestSets, sweep_difference};
+use babble::explore::{Config, Strategy};
 use clap::Args;
 use serde::{Deserialize, Serialize};
 
 use super::common::{
     CliError, ConfigFile, EnvName, ModelArgs, RunRecord, TestArgs, env_of, parallel_map, progress,
-    schedule, simulate, write_atomic, write_file, write_out,
+    schedule, write_atomic, write_file, write_out,
 };
 use super::svg::{Panel, Svg};
 
@@ -216,109 +216,12 @@ fn run_file(dir: &Path, strategy: Strategy, seed: u64) -> PathBuf {
     dir.join(format!("{}-seed{seed}.json", strategy.name()))
 }
 
-/// What makes two runs parts of different sweeps, said in the flags' words:
-/// `None` if `a` and `b` (from `a_version`, `b_version`) may sit in one
-/// comparison — same babble version, environment, schedule, test set and
-/// configuration (the strategy aside).
-pub fn sweep_difference(
-    (a, a_version): (&RunRecord, Option<&str>),
-    (b, b_version): (&RunRecord, Option<&str>),
-) -> Option<String> {
-    let unknown = "an unknown version (older than 0.1.0)";
-    if a_version != b_version {
-        return Some(format!(
-            "babble version {} against {}",
-            a_version.unwrap_or(unknown),
-            b_version.unwrap_or(unknown)
-        ));
-    }
-    if a.env != b.env {
-        return Some(format!("--env {} against {}", a.env, b.env));
-    }
-    if a.updates != b.updates {
-        return Some(format!("--updates {} against {}", a.updates, b.updates));
-    }
-    if a.eval_every != b.eval_every {
-        return Some(format!(
-            "--eval-every {} against {}",
-            a.eval_every, b.eval_every
-        ));
-    }
-    let (ta, tb) = (&a.test, &b.test);
-    for (flag, x, y) in [
-        ("--test-samples", ta.samples as u64, tb.samples as u64),
-        ("--test-bins", ta.bins as u64, tb.bins as u64),
-        ("--test-goals", ta.n_goals as u64, tb.n_goals as u64),
-        ("--test-seed", ta.seed, tb.seed),
-    ] {
-        if x != y {
-            return Some(format!("the test set: {flag} {x} against {y}"));
-        }
-    }
-    if a.test_goals.len() != b.test_goals.len()
-        || a.test_goals
-            .iter()
-            .zip(&b.test_goals)
-            .any(|(x, y)| x.to_bits() != y.to_bits())
-    {
-        return Some("the test set: other test goals for the same test flags".into());
-    }
-    config_difference(&a.config, &b.config)
-}
-
-/// The first flag on which two configurations differ, the strategy aside.
-fn config_difference(a: &Config, b: &Config) -> Option<String> {
-    for f in FIELDS {
-        let flag = f.key.replace('_', "-");
-        if let (Some(x), Some(y)) = (a.get(f.key), b.get(f.key))
-            && x.to_bits() != y.to_bits()
-        {
-            return Some(format!("the configuration: --{flag} {x} against {y}"));
-        }
-        if let (Some(x), Some(y)) = (a.get_choice(f.key), b.get_choice(f.key))
-            && x != y
-        {
-            return Some(format!("the configuration: --{flag} {x} against {y}"));
-        }
-    }
-    let dims = |c: &Config| {
-        c.choice_space.as_ref().map_or_else(
-            || "the strategy's".to_string(),
-            |d| {
-                d.iter()
-                    .map(ToString::to_string)
-                    .collect::<Vec<_>>()
-                    .join(",")
-            },
-        )
-    };
-    if a.choice_space != b.choice_space {
-        return Some(format!(
-            "the configuration: --choice-space {} against {}",
-            dims(a),
-            dims(b)
-        ));
-    }
-    let mut b = b.clone();
-    b.strategy = a.strategy;
-    (format!("{a:?}") != format!("{b:?}"))
-        .then(|| "the configuration: the interest models' settings differ".into())
-}
-
-pub(crate) fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
-    let bad = || {
-        CliError::arg(
-            "--shard",
-            format!("`{s}`: use i/n with 0 ≤ i < n, e.g. 0/4"),
-        )
-    };
-    let (i, n) = s.split_once('/').ok_or_else(bad)?;
-    let i: usize = i.trim().parse().map_err(|_| bad())?;
-    let n: usize = n.trim().parse().map_err(|_| bad())?;
-    if n == 0 || i >= n {
-        return Err(bad());
-    }
-    Ok((i, n))
+/// The flag `--shard i/n` as the core's [`Shard`].
+pub(crate) fn parse_shard(s: &str) -> Result<Shard, CliError> {
+    s.parse::<Shard>().map_err(|e| match e {
+        babble::Error::InvalidParameter { message, .. } => CliError::arg("--shard", message),
+        other => CliError::arg("--shard", other),
+    })
 }
 
 /// The core's summaries of `runs` (one per strategy present, Table I order).
@@ -339,14 +242,8 @@ pub fn compare(args: &CompareArgs) -> Result<(), CliError> {
     let env = plan.made.clone();
     // Made once: every run of the comparison shares them.
     let tests = spec.test.build(&env)?;
-    let pairs: Vec<(Strategy, u64)> = plan
-        .configs
-        .iter()
-        .flat_map(|&(s, _)| (0..spec.seeds).map(move |k| (s, spec.first_seed + k)))
-        .enumerate()
-        .filter(|(p, _)| shard.is_none_or(|(i, n)| p % n == i))
-        .map(|(_, x)| x)
-        .collect();
+    let strategies: Vec<Strategy> = plan.configs.iter().map(|&(s, _)| s).collect();
+    let pairs = babble::experiment::pairs(&strategies, spec.first_seed, spec.seeds, shard);
     let runs_dir = runs_dir_of(spec, &args.out)?;
     let mut done: Vec<Option<RunRecord>> = match (spec.resume, &runs_dir) {
         (true, Some(dir)) => resumed(dir, &pairs, &plan, spec, &tests)?,
@@ -519,16 +416,16 @@ impl Jobs<'_> {
         );
         let results = parallel_map(todo.len(), jobs, |t| {
             let (strategy, seed) = pairs[todo[t]];
-            let run = simulate(
-                self.plan.env,
+            let run = babble::experiment::run_record(
+                self.plan.env.name(),
                 self.env.clone(),
                 config_of(self.plan, strategy),
                 seed,
                 self.plan.schedule,
                 self.tests,
                 |_| bar.inc(1),
-                None,
-            )?;
+            )
+            .map_err(|e| CliError::failed(format!("{strategy} seed {seed}: {e}")))?;
             match self.runs_dir {
                 Some(dir) => keep(dir, run),
                 None => Ok(run),
@@ -859,9 +756,11 @@ mod tests {
 
     #[test]
     fn shards() {
-        assert_eq!(parse_shard("1/4").unwrap(), (1, 4));
+        let s = parse_shard("1/4").unwrap();
+        assert_eq!((s.index, s.count), (1, 4));
         assert!(
             parse_shard("4/4").is_err() && parse_shard("x").is_err() && parse_shard("0/0").is_err()
         );
+        assert!(format!("{}", parse_shard("x").unwrap_err()).starts_with("--shard: `x`: use i/n"));
     }
 }

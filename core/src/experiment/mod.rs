@@ -38,6 +38,7 @@ mod envs;
 mod paired;
 mod record;
 mod spec;
+mod sweep;
 mod trace;
 pub use envs::{
     Chosen, HEADLINE, TestSets, apply_env_defaults, configure_env, default_reach_cells,
@@ -48,6 +49,7 @@ pub use paired::{Interval, Verdict, paired, t975};
 pub use record::parallel_map;
 pub use record::{CompareRecord, RunRecord, VERSION, run_record, summary_of};
 pub use spec::{RunSpec, TestChoice, ValidRun};
+pub use sweep::{Shard, pairs, seed_groups, sweep_difference};
 pub use trace::TraceRow;
 
 /// The seed of a run's evaluator: `seed ^ 0xE7A1_0000_0000_0000`.
