@@ -9,6 +9,7 @@ al. (`ModelBabbling`, also `Session("tool-use", …)`). Any object with `motor_b
 See docs/python.md.
 """
 from ._babble import (
+    MODEL_BABBLING_ENVS,
     STRATEGIES,
     Arm,
     EnvironmentFailed,
@@ -36,7 +37,7 @@ class Session(_Session):
     """
 
     def __new__(cls, env=None, strategy=None, seed=0, *args, **kwargs):
-        if isinstance(env, str) and env in ("tool-use", "vocal-development"):
+        if isinstance(env, str) and env in MODEL_BABBLING_ENVS:
             for key in ("updates", "eval_every"):
                 if args or key in kwargs:
                     raise ValueError(
@@ -62,4 +63,5 @@ __all__ = [
     "explauto",
     "EnvironmentFailed",
     "STRATEGIES",
+    "MODEL_BABBLING_ENVS",
 ]

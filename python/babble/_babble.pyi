@@ -10,9 +10,10 @@ import numpy.typing as npt
 _ArrayLike: TypeAlias = npt.ArrayLike
 _FloatArray: TypeAlias = npt.NDArray[np.float64]
 
-__all__ = ["Arm", "VocalTract", "Playground", "Session", "ModelBabbling", "Gmm", "fit_em", "compare", "fields", "presets", "paired", "EnvironmentFailed", "STRATEGIES"]
+__all__ = ["Arm", "VocalTract", "Playground", "Session", "ModelBabbling", "Gmm", "fit_em", "compare", "fields", "presets", "paired", "EnvironmentFailed", "STRATEGIES", "MODEL_BABBLING_ENVS"]
 
 STRATEGIES: list[str]
+MODEL_BABBLING_ENVS: list[str]
 
 class EnvironmentFailed(RuntimeError): ...
 
@@ -20,11 +21,13 @@ class EnvironmentFailed(RuntimeError): ...
 class Arm:
     def __new__(
         cls,
-        n_joints: int = 7,
+        n_joints: int = ...,
         length_ratio: float = ...,
         joint_range: float = ...,
-        noise_sd: float = 0.02,
+        noise_sd: float = ...,
     ) -> Self: ...
+    @staticmethod
+    def defaults() -> dict[str, Any]: ...
     def execute(self, m: _ArrayLike) -> _FloatArray: ...
     def forward(self, m: _ArrayLike) -> _FloatArray: ...
     @property
@@ -44,7 +47,9 @@ class Arm:
 
 @final
 class VocalTract:
-    def __new__(cls, n_sections: int = 36, noise_sd: float = 0.0, acoustic: str = "full") -> Self: ...
+    def __new__(cls, n_sections: int = ..., noise_sd: float = ..., acoustic: str = ...) -> Self: ...
+    @staticmethod
+    def defaults() -> dict[str, Any]: ...
     def execute(self, m: _ArrayLike) -> _FloatArray: ...
     def formants(self, m: _ArrayLike) -> _FloatArray: ...
     def sound(
@@ -65,7 +70,9 @@ class VocalTract:
 
 @final
 class Playground:
-    def __new__(cls, toy_radius: float = 0.03, toy_x: float = 0.0, toy_y: float = 0.7) -> Self: ...
+    def __new__(cls, toy_radius: float = ..., toy_x: float = ..., toy_y: float = ...) -> Self: ...
+    @staticmethod
+    def defaults() -> dict[str, Any]: ...
     def execute(self, m: _ArrayLike) -> _FloatArray: ...
     def carries(self, m: _ArrayLike) -> Any: ...
     @property
@@ -88,8 +95,8 @@ class Session:
         env: Any = None,
         strategy: Optional[str] = None,
         seed: int = 0,
-        updates: int = 500,
-        eval_every: int = 10,
+        updates: int = ...,
+        eval_every: int = ...,
         config: Optional[dict[str, Any]] = None,
         *,
         test_samples: Optional[int] = None,
@@ -210,8 +217,8 @@ def compare(
     strategies: Optional[Sequence[str]] = None,
     seeds: int = 10,
     first_seed: int = 0,
-    updates: int = 500,
-    eval_every: int = 10,
+    updates: int = ...,
+    eval_every: int = ...,
     config: Optional[dict[str, Any]] = None,
     *,
     joints: Optional[int] = None,

@@ -59,8 +59,10 @@ pub struct PyArm {
 
 #[pymethods]
 impl PyArm {
+    /// The arm of Experiment 1; every argument defaults to the core's
+    /// `ArmConfig::default()` (`defaults()`).
     #[new]
-    #[pyo3(signature = (n_joints = 7, length_ratio = 2.0 / 3.0, joint_range = std::f64::consts::PI / 3.0, noise_sd = 0.02))]
+    #[pyo3(signature = (n_joints = ArmConfig::default().n_joints, length_ratio = ArmConfig::default().length_ratio, joint_range = ArmConfig::default().joint_range, noise_sd = ArmConfig::default().noise_sd))]
     fn new(n_joints: usize, length_ratio: f64, joint_range: f64, noise_sd: f64) -> PyResult<Self> {
         let arm = Arm::new(ArmConfig {
             n_joints,
@@ -70,6 +72,13 @@ impl PyArm {
         })
         .map_err(value_error)?;
         Ok(PyArm { arm })
+    }
+
+    /// The arguments' defaults, the core's (the paper's arm: 7 joints, each
+    /// segment 2/3 of the one before, joints in [−π/3, π/3], sensory noise sd 0.02).
+    #[staticmethod]
+    fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        defaults_of(py, serde_json::to_value(ArmConfig::default()))
     }
 
     /// `s = f(m)`: the hand position of one command `m` (shape (n_joints,)) or
@@ -141,6 +150,15 @@ impl PyArm {
     }
 }
 
+/// A configuration's fields as a dict (an environment's `defaults()`: its
+/// fields are its constructor's arguments).
+fn defaults_of<'py>(
+    py: Python<'py>,
+    value: serde_json::Result<serde_json::Value>,
+) -> PyResult<Bound<'py, PyAny>> {
+    crate::convert::from_json(py, &value.map_err(|e| bad(e.to_string()))?)
+}
+
 fn acoustic_of(name: &str) -> PyResult<Acoustic> {
     match name {
         "full" => Ok(Acoustic::Full),
@@ -170,8 +188,10 @@ pub struct PyVocalTract {
 
 #[pymethods]
 impl PyVocalTract {
+    /// The vocal tract of Experiment 2; every argument defaults to the core's
+    /// `VocalConfig::default()` (`defaults()`).
     #[new]
-    #[pyo3(signature = (n_sections = 36, noise_sd = 0.0, acoustic = "full"))]
+    #[pyo3(signature = (n_sections = VocalConfig::default().n_sections, noise_sd = VocalConfig::default().noise_sd, acoustic = acoustic_name(VocalConfig::default().acoustic)))]
     fn new(n_sections: usize, noise_sd: f64, acoustic: &str) -> PyResult<Self> {
         let vt = VocalTract::new(VocalConfig {
             n_sections,
@@ -180,6 +200,15 @@ impl PyVocalTract {
         })
         .map_err(value_error)?;
         Ok(PyVocalTract { vt })
+    }
+
+    /// The arguments' defaults, the core's.
+    #[staticmethod]
+    fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let c = VocalConfig::default();
+        let d = defaults_of(py, serde_json::to_value(c))?;
+        d.set_item("acoustic", acoustic_name(c.acoustic))?;
+        Ok(d)
     }
 
     /// `s = f(m)`: the normalised (F1, F2) of one articulation `m` (shape
@@ -282,8 +311,9 @@ pub struct PyPlayground {
 impl PyPlayground {
     /// The documented playground with the toy given (the configuration keys
     /// `toy_radius`, `toy_x`, `toy_y`; checked by the core).
+    /// (Every argument defaults to the core's `PlaygroundOptions::default()`, `defaults()`.)
     #[new]
-    #[pyo3(signature = (toy_radius = 0.03, toy_x = 0.0, toy_y = 0.7))]
+    #[pyo3(signature = (toy_radius = PlaygroundOptions::default().toy_radius, toy_x = PlaygroundOptions::default().toy_x, toy_y = PlaygroundOptions::default().toy_y))]
     fn new(toy_radius: f64, toy_x: f64, toy_y: f64) -> PyResult<Self> {
         let options = PlaygroundOptions {
             toy_radius,
@@ -293,6 +323,12 @@ impl PyPlayground {
         let playground =
             Playground::new(options.apply(PlaygroundConfig::default())).map_err(value_error)?;
         Ok(PyPlayground { playground })
+    }
+
+    /// The arguments' defaults, the core's.
+    #[staticmethod]
+    fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        defaults_of(py, serde_json::to_value(PlaygroundOptions::default()))
     }
 
     /// `s = f(m)` without noise, of one command (shape (n_joints,)) or of each row

@@ -43,5 +43,8 @@ fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "STRATEGIES",
         babble::explore::Strategy::EVERY.map(|s| s.name()).to_vec(),
     )?;
+    // The environments model babbling runs on (the core's `Babbled::NAMES`):
+    // `Session(name, …)` is a `ModelBabbling` on them.
+    m.add("MODEL_BABBLING_ENVS", babble::env::Babbled::NAMES.to_vec())?;
     Ok(())
 }

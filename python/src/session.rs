@@ -330,7 +330,8 @@ impl PySession {
     /// A run on `env` ("arm", "vocal", "playground", an `Arm`, a `VocalTract`, or
     /// any object with `motor_bounds`, `sensory_bounds` and `execute(m) -> s`) of
     /// `strategy` with `seed`, planned for `updates` sensorimotor updates and
-    /// evaluated every `eval_every` (and after the first and the last).
+    /// evaluated every `eval_every` (and after the first and the last; by
+    /// default the paper's plan, the core's `Schedule::PAPER`: 500 updates, every 10).
     /// `config` is a configuration as the JSON has it (nested, flat keys, or
     /// both); keyword fields (`k_sm=28`, `interest_model="tree"`,
     /// `choice_space=[0, 8]`) override it, as `babble run`'s flags override
@@ -338,7 +339,7 @@ impl PySession {
     /// applied over `config` before the other keywords. `test_samples`, `test_bins`, `test_goals`, `test_seed` make
     /// the test set as `--test-*` do. `trace=True` keeps every iteration (`trace()`).
     #[new]
-    #[pyo3(signature = (env = None, strategy = None, seed = 0, updates = 500, eval_every = 10, config = None, *, test_samples = None, test_bins = None, test_goals = None, test_seed = None, trace = false, **fields))]
+    #[pyo3(signature = (env = None, strategy = None, seed = 0, updates = Schedule::PAPER.updates as i64, eval_every = Schedule::PAPER.every as i64, config = None, *, test_samples = None, test_bins = None, test_goals = None, test_seed = None, trace = false, **fields))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,

@@ -102,3 +102,28 @@ def test_bad_commands_are_value_errors(m, match):
 def test_bad_environment_parameters_are_value_errors(make, match):
     with pytest.raises(ValueError, match=match):
         make()
+
+
+@pytest.mark.parametrize("cls", [babble.Arm, babble.VocalTract, babble.Playground])
+def test_an_environments_defaults_are_the_cores_and_name_its_arguments(cls):
+    import inspect
+
+    d = cls.defaults()
+    assert set(d) == set(inspect.signature(cls).parameters)
+    m = np.full(cls().motor_bounds.shape[0], 0.1)
+    np.testing.assert_array_equal(cls().execute(m), cls(**d).execute(m))
+
+
+def test_the_papers_arm_is_the_default():
+    d = babble.Arm.defaults()
+    assert d["n_joints"] == 7
+    assert d["length_ratio"] == pytest.approx(2 / 3, abs=0)
+    assert d["joint_range"] == pytest.approx(np.pi / 3, abs=0)
+    assert babble.Arm().motor_bounds.shape == (7, 2)
+
+
+def test_the_model_babbling_environments_are_the_cores_list():
+    assert babble.MODEL_BABBLING_ENVS == ["tool-use", "vocal-development"]
+    for name in babble.MODEL_BABBLING_ENVS:
+        with pytest.raises(ValueError, match="iterations=N"):
+            babble.Session(name, "modular-random", 0, 10)
