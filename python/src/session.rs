@@ -117,15 +117,17 @@ pub(crate) fn env_of(env: &Bound<'_, PyAny>) -> PyResult<EnvOf> {
         let e = AnyEnv::by_name(&name).map_err(value_error)?;
         return Ok(EnvOf::Native(e.name(), e));
     }
-    if let Ok(a) = env.cast::<PyArm>() {
-        return Ok(EnvOf::Native("arm", AnyEnv::Arm(a.get().arm.clone())));
-    }
-    if let Ok(v) = env.cast::<PyVocalTract>() {
-        return Ok(EnvOf::Native("vocal", AnyEnv::Vocal(v.get().vt.clone())));
-    }
-    if let Ok(p) = env.cast::<PyPlayground>() {
-        let p = &p.get().playground;
-        return Ok(EnvOf::Native("playground", AnyEnv::Playground(p.clone())));
+    let native = if let Ok(a) = env.cast::<PyArm>() {
+        Some(AnyEnv::Arm(a.get().arm.clone()))
+    } else if let Ok(v) = env.cast::<PyVocalTract>() {
+        Some(AnyEnv::Vocal(v.get().vt.clone()))
+    } else if let Ok(p) = env.cast::<PyPlayground>() {
+        Some(AnyEnv::Playground(p.get().playground.clone()))
+    } else {
+        None
+    };
+    if let Some(e) = native {
+        return Ok(EnvOf::Native(e.name(), e));
     }
     Ok(EnvOf::Python(PyEnv::new(env)?))
 }
@@ -361,7 +363,11 @@ impl PySession {
         let schedule = Schedule::new(updates, eval_every).map_err(value_error)?;
         let (c, chosen) = run_config(config, fields, strategy, updates)?;
         let env = match env {
-            None => EnvOf::Native("arm", AnyEnv::by_name("arm").map_err(value_error)?),
+            // The front ends' default environment: the core's first (the paper's arm).
+            None => {
+                let e = AnyEnv::by_name(AnyEnv::ALL[0].name).map_err(value_error)?;
+                EnvOf::Native(e.name(), e)
+            }
             Some(e) => env_of(e)?,
         };
         let inner = match env {

@@ -371,6 +371,23 @@ impl Lab {
         })
     }
 
+    /// The paper's run (the core's [`Schedule::PAPER`](babble::experiment::Schedule::PAPER)):
+    /// `{updates: 500, every: 10}`, a run's length and its evaluation step
+    /// when none is given (`new Lab`'s default `evalEvery`).
+    #[wasm_bindgen(js_name = paperSchedule)]
+    pub fn paper_schedule() -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Plan {
+            updates: usize,
+            every: usize,
+        }
+        let p = babble::experiment::Schedule::PAPER;
+        to_js(&Plan {
+            updates: p.updates,
+            every: p.every,
+        })
+    }
+
     /// Updates per Fig. 2 panel (the core's [`Fig2Panel::PAPER`]: 100).
     #[wasm_bindgen(js_name = fig2Every)]
     pub fn fig2_every() -> u32 {

@@ -25,16 +25,18 @@
 // memory a worker, where 40 Labs at once would take about 340 MiB; docs/page.md); a worker's
 // wasm memory is its peak over its groups (compare.memory, the largest reported).
 import { $, showError, fillTable } from './dom.js';
-import { state, strategyInfo, envView, envLabel } from './state.js';
+import { state, strategyInfo, envView, envLabel, EVAL_EVERY, PAPER_UPDATES } from './state.js';
 import { makeWorker } from './wasm.js';
 import { drawCurves } from './curves.js';
 import { meanInterval, pairedDifference, summaryInterval, plural, verdict, fmtInterval } from './stats.js';
 
-/** The comparison's plans: a quick one for a lecture, and the paper's. */
-export const PLANS = [
-  { key: 'quick', seeds: 3, updates: 200, every: 10, label: 'quick: 3 seeds × 200 updates' },
-  { key: 'paper', seeds: 10, updates: 500, every: 10, label: 'the paper’s: 10 seeds × 500 updates' },
-];
+/** The comparison's plans: a quick one for a lecture, and the paper's (its run the core's). */
+export function plans() {
+  return [
+    { key: 'quick', seeds: 3, updates: 200, every: EVAL_EVERY, label: 'quick: 3 seeds × 200 updates' },
+    { key: 'paper', seeds: 10, updates: PAPER_UPDATES, every: EVAL_EVERY, label: `the paper’s: 10 seeds × ${PAPER_UPDATES} updates` },
+  ];
+}
 
 /** The pairs a lecture asks about, as a − b on the same seed. */
 const PAIRS = [
@@ -314,7 +316,7 @@ function showCompareStatus() {
   const total = c.runs.length;
   const done = c.runs.filter((r) => r.state === 'done').length;
   const work = c.runs.reduce((a, r) => a + r.at, 0) / (total * c.job.updates);
-  const plan = PLANS.find((p) => p.key === c.job.plan);
+  const plan = plans().find((p) => p.key === c.job.plan);
   const what = `${plan ? plan.label : `${plural(c.job.seeds.length, 'seed')} × ${plural(c.job.updates, 'update')}`}`;
   if (c.status === 'done') {
     $('c-status').textContent = `done: ${c.job.strategies.length} strategies × ${plural(c.job.seeds.length, 'seed')} (${what}) in ${fmtSeconds(elapsed)}`;
@@ -408,7 +410,7 @@ function drawPrecomputed() {
   }
   if (shownEnv === env) return;
   shownEnv = env;
-  drawCurves($('compare-pre'), [], { xmax: 500 });
+  drawCurves($('compare-pre'), [], { xmax: PAPER_UPDATES });
   if (!envView(env).precomputed) {
     // Nothing to fetch (the environments with a committed comparison, docs/compare-ENV.json,
     // say so in their view; web/bundle.mjs inlines those).

@@ -2,11 +2,11 @@
 // buttons and the curiosity view's Setting menu) applied to the form and started, the
 // "does curiosity help?" view opened with the page's settings, and Compare strategies with
 // its plans (quick, the paper's, custom).
-import { state, commonFields, defaultsFor } from './state.js';
+import { state, commonFields, defaultsFor, PAPER_UPDATES } from './state.js';
 import { fillParamInputs, markParamInputs } from './params.js';
 import { $, showError } from './dom.js';
 import { PRESETS, presetNamed } from './presets.js';
-import { PLANS, startCompare } from './compare.js';
+import { plans, startCompare } from './compare.js';
 import { startCuriosity, closeCuriosity } from './curiosity.js';
 import { openToolUse, closeToolUse } from './tooluse.js';
 import { openVocalDev, closeVocalDev } from './vocaldev.js';
@@ -76,7 +76,7 @@ export function buildPresets() {
 export function curiosityJob(pair) {
   const s = state.settings;
   const config = Object.assign({}, s.params);
-  return { env: s.env, config, seed: s.seed, until: s.until || 500, speed: s.speed, pair };
+  return { env: s.env, config, seed: s.seed, until: s.until || PAPER_UPDATES, speed: s.speed, pair };
 }
 
 export function openCuriosity(pair) {
@@ -88,14 +88,14 @@ export function openCuriosity(pair) {
 /** The comparison's plan menu: a plan fills the three inputs; editing them makes it "custom". */
 export function buildPlans() {
   const select = $('c-plan');
-  select.replaceChildren(...PLANS.map((p) => new Option(p.label, p.key)), new Option('custom', 'custom'));
+  select.replaceChildren(...plans().map((p) => new Option(p.label, p.key)), new Option('custom', 'custom'));
   select.addEventListener('change', () => setPlan(select.value));
   for (const id of ['c-seeds', 'c-updates', 'c-every']) $(id).addEventListener('input', () => { select.value = planOfInputs(); });
   select.value = planOfInputs();
 }
 
 export function setPlan(key) {
-  const p = PLANS.find((x) => x.key === key);
+  const p = plans().find((x) => x.key === key);
   if (!p) return;
   $('c-plan').value = key;
   $('c-seeds').value = String(p.seeds);
@@ -105,7 +105,7 @@ export function setPlan(key) {
 
 /** The plan the three inputs are, or 'custom'. */
 function planOfInputs() {
-  const p = PLANS.find((x) => String(x.seeds) === $('c-seeds').value && String(x.updates) === $('c-updates').value && String(x.every) === $('c-every').value);
+  const p = plans().find((x) => String(x.seeds) === $('c-seeds').value && String(x.updates) === $('c-updates').value && String(x.every) === $('c-every').value);
   return p ? p.key : 'custom';
 }
 

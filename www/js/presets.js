@@ -17,7 +17,7 @@
  *   vocaldev?: {condition: string, imitation: boolean, iterations: number},
  *   note: string}} Preset
  *   `updates`: the run length (the run pauses there; null: none); `fig2`: the Fig. 2 strip is shown;
- *   `compare`: the comparison's plan (js/compare.js, PLANS: the preset's view is the comparison);
+ *   `compare`: the comparison's plan (js/compare.js, plans(): the preset's view is the comparison);
  *   `also`: the other strategies the note asks for (the preset holds with them too);
  *   `curiosity`: the pair of the "does curiosity help?" view (js/curiosity.js) the preset opens;
  *   `params`: the fields the preset sets away from their defaults; `button: false`: no button of

@@ -71,7 +71,10 @@ export function envLabel(name) {
   return e ? e.label.toLowerCase() : name;
 }
 
-export const EVAL_EVERY = 10; // updates between two evaluations of the learning curve
+/** Updates between two evaluations of the learning curve: the core's (Lab.paperSchedule(), set by setWasm). */
+export let EVAL_EVERY = 0;
+/** The paper's run length in updates: the core's (Lab.paperSchedule(), set by setWasm). */
+export let PAPER_UPDATES = 0;
 
 /** A run before its first view: what `startRun` resets. */
 export function freshRun(env) {
@@ -208,6 +211,7 @@ export function setWasm(Lab, module) {
   w.adaptive = Lab.adaptiveStrategies();
   w.fields = Lab.fields();
   w.presets = Lab.presets();
+  ({ every: EVAL_EVERY, updates: PAPER_UPDATES } = Lab.paperSchedule());
   w.defaults = Object.fromEntries(w.fields.map((f) => [f.key, f.default]));
   w.envDefaults = Object.fromEntries(w.envs.map((e) => [e.name, Lab.envDefaults(e.name)]));
   PB_VOWELS.splice(0, PB_VOWELS.length, ...Lab.referenceVowels());
