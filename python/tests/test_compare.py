@@ -50,3 +50,8 @@ def test_compare_refuses_bad_arguments():
         babble.compare("vocal", joints=3)
     with pytest.raises(ValueError, match="`joints`.*n_joints"):
         babble.compare("arm", joints=0)
+
+
+def test_a_model_babbling_environment_is_refused_with_where_it_runs():
+    with pytest.raises(ValueError, match=r'`tool-use` is run by model babbling.*Session\("tool-use"'):
+        babble.compare("tool-use", seeds=1, updates=1)

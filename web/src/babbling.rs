@@ -76,6 +76,49 @@ struct EpisodeOut<'a> {
     commands: usize,
 }
 
+/// The accessors every lab of model babbling has over its [`Stepped`] run
+/// (`lab`): `step(n)`, `executed`, `episodes`, `iterations`, `isDone()`.
+macro_rules! stepped_accessors {
+    ($lab:ident) => {
+        #[wasm_bindgen]
+        impl $lab {
+            /// Runs up to `n` episodes (0 to 100,000), fewer when the run reaches its
+            /// iterations; returns the episodes run.
+            pub fn step(
+                &mut self,
+                #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
+            ) -> Result<u32, JsError> {
+                self.lab.step(&n)
+            }
+
+            /// Commands executed so far.
+            #[wasm_bindgen(getter)]
+            pub fn executed(&self) -> f64 {
+                self.lab.run.executed() as f64
+            }
+
+            /// Episodes run so far.
+            #[wasm_bindgen(getter)]
+            pub fn episodes(&self) -> f64 {
+                self.lab.episodes as f64
+            }
+
+            /// The run's length in executed commands.
+            #[wasm_bindgen(getter)]
+            pub fn iterations(&self) -> f64 {
+                self.lab.run.config().iterations as f64
+            }
+
+            /// `true` once the run has executed its iterations.
+            #[wasm_bindgen(js_name = isDone)]
+            pub fn is_done(&self) -> bool {
+                self.lab.run.done()
+            }
+        }
+    };
+}
+pub(crate) use stepped_accessors;
+
 /// A run stepped episode by episode, its last episode kept.
 pub(crate) struct Stepped<E> {
     pub run: ModelBabbling<E>,

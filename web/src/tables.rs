@@ -349,13 +349,14 @@ impl Lab {
             .into_iter()
             .enumerate()
             .map(|(i, x)| {
-                if x >= 0.0 && x.fract() == 0.0 && x < 9.0e15 {
-                    Ok(x as u64)
-                } else {
-                    Err(JsError::new(&format!(
-                        "invalid `seeds[{i}]`: {x}: give a whole number ≥ 0"
-                    )))
-                }
+                super::input::read_whole(
+                    &JsValue::from_f64(x),
+                    &format!("seeds[{i}]"),
+                    0.0,
+                    9_007_199_254_740_991.0,
+                    "give a whole number between 0 and 2^53 - 1",
+                )
+                .map(|s| s as u64)
             })
             .collect::<Result<_, _>>()?;
         let (runs, groups) = babble::experiment::seed_groups(&strategies, &seeds);

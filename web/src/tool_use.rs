@@ -86,6 +86,8 @@ pub struct ToolUseLab {
     lab: Stepped<ToolUse>,
 }
 
+super::babbling::stepped_accessors!(ToolUseLab);
+
 #[wasm_bindgen]
 impl ToolUseLab {
     /// `new ToolUseLab(options)`: `condition` one of [`ToolUseLab::conditions`]
@@ -144,39 +146,6 @@ impl ToolUseLab {
     #[wasm_bindgen(js_name = maxIterations)]
     pub fn max_iterations() -> f64 {
         MAX_ITERATIONS
-    }
-
-    /// Runs up to `n` episodes (0 to 100,000), fewer when the run reaches its
-    /// iterations; returns the episodes run.
-    pub fn step(
-        &mut self,
-        #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
-    ) -> Result<u32, JsError> {
-        self.lab.step(&n)
-    }
-
-    /// Commands executed so far.
-    #[wasm_bindgen(getter)]
-    pub fn executed(&self) -> f64 {
-        self.lab.run.executed() as f64
-    }
-
-    /// Episodes run so far.
-    #[wasm_bindgen(getter)]
-    pub fn episodes(&self) -> f64 {
-        self.lab.episodes as f64
-    }
-
-    /// The run's length in executed commands.
-    #[wasm_bindgen(getter)]
-    pub fn iterations(&self) -> f64 {
-        self.lab.run.config().iterations as f64
-    }
-
-    /// `true` once the run has executed its iterations.
-    #[wasm_bindgen(js_name = isDone)]
-    pub fn is_done(&self) -> bool {
-        self.lab.run.done()
     }
 
     /// What the drawing needs once: `{condition, distractors, seed, iterations,

@@ -82,6 +82,8 @@ pub struct VocalDevLab {
     lab: Stepped<VocalDevelopment>,
 }
 
+super::babbling::stepped_accessors!(VocalDevLab);
+
 #[wasm_bindgen]
 impl VocalDevLab {
     /// `new VocalDevLab(options)`: `condition` one of [`VocalDevLab::conditions`]
@@ -122,39 +124,6 @@ impl VocalDevLab {
     /// The conditions' names (`babble model-babbling --condition`), in the core's order.
     pub fn conditions() -> Vec<String> {
         Condition::NAMES.iter().map(|s| (*s).to_owned()).collect()
-    }
-
-    /// Runs up to `n` episodes (0 to 100,000), fewer when the run reaches its
-    /// iterations; returns the episodes run.
-    pub fn step(
-        &mut self,
-        #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
-    ) -> Result<u32, JsError> {
-        self.lab.step(&n)
-    }
-
-    /// Commands executed so far.
-    #[wasm_bindgen(getter)]
-    pub fn executed(&self) -> f64 {
-        self.lab.run.executed() as f64
-    }
-
-    /// Episodes run so far.
-    #[wasm_bindgen(getter)]
-    pub fn episodes(&self) -> f64 {
-        self.lab.episodes as f64
-    }
-
-    /// The run's length in executed commands.
-    #[wasm_bindgen(getter)]
-    pub fn iterations(&self) -> f64 {
-        self.lab.run.config().iterations as f64
-    }
-
-    /// `true` once the run has executed its iterations.
-    #[wasm_bindgen(js_name = isDone)]
-    pub fn is_done(&self) -> bool {
-        self.lab.run.done()
     }
 
     /// What the displays need once: `{condition, imitation, seed, iterations,

@@ -39,13 +39,20 @@ impl EnvName {
             .iter()
             .find(|i| i.name == name)
             .map(|i| EnvName(i.name))
-            .ok_or_else(|| format!("unknown environment `{name}`: use {}", AnyEnv::names_or()))
+            .ok_or_else(|| AnyEnv::unknown(name))
     }
 
-    /// The flag's parser: the core's names as its possible values (listed by `--help`).
+    /// The flag's parser: the core's names as its possible values (listed by
+    /// `--help`); the model-babbling environments' pass, hidden, for the core's
+    /// error to say where they run.
     pub fn parser() -> impl clap::builder::TypedValueParser<Value = EnvName> {
-        clap::builder::PossibleValuesParser::new(AnyEnv::ALL_NAMES)
-            .map(|s| EnvName::parse(&s).expect("one of the possible values"))
+        use clap::builder::PossibleValue;
+        let shown = AnyEnv::ALL_NAMES.iter().map(|&n| PossibleValue::new(n));
+        let elsewhere = babble::env::Babbled::NAMES
+            .iter()
+            .map(|&n| PossibleValue::new(n).hide(true));
+        clap::builder::PossibleValuesParser::new(shown.chain(elsewhere))
+            .try_map(|s| EnvName::parse(&s))
     }
 
     /// The name (`arm`, `vocal`, `playground`).

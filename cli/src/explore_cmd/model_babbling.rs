@@ -15,7 +15,7 @@ use babble::experiment::parallel_map;
 pub struct ModelBabblingArgs {
     /// The environment: `tool-use` (the Arm-Tool-Toy environment) or
     /// `vocal-development` (the vocal tract that can be silent and can close).
-    #[arg(long, default_value = "tool-use")]
+    #[arg(long, default_value = Babbled::NAMES[0])]
     pub env: String,
     /// actuator-random (random motor babbling), sagg-random (flat random goals),
     /// modular-random (random model babbling), modular-riac (active model babbling)
@@ -23,9 +23,9 @@ pub struct ModelBabblingArgs {
     #[arg(long, default_value = "modular-riac")]
     pub condition: String,
     /// tool-use: none, random (the cat and the dog), static (the unreachable
-    /// toys and the static objects) or both.
-    #[arg(long, default_value = "both")]
-    pub distractors: String,
+    /// toys and the static objects) or both [default: both].
+    #[arg(long)]
+    pub distractors: Option<String>,
     /// Executed commands per run.
     #[arg(long, default_value_t = 100_000)]
     pub iterations: usize,
@@ -56,9 +56,9 @@ pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
     if a.seeds == 0 {
         return Err(CliError::arg("--seeds", "is 0: run at least one seed"));
     }
-    // `--distractors` is the tool-use environment's; its default stands for "not given" elsewhere.
-    let given = (a.env == "tool-use" || a.distractors != "both").then_some(a.distractors.as_str());
-    let env = Babbled::by_name(&a.env, given).map_err(|e| match &e {
+    // `--distractors` is the tool-use environment's (the core's default when not given;
+    // refused by an environment without them).
+    let env = Babbled::by_name(&a.env, a.distractors.as_deref()).map_err(|e| match &e {
         babble::Error::InvalidParameter { field, .. } => rename(e.clone(), &format!("--{field}")),
         _ => CliError::config(e),
     })?;

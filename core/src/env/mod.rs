@@ -532,11 +532,20 @@ impl AnyEnv {
             "playground" => Ok(AnyEnv::Playground(Playground::new(
                 PlaygroundConfig::default(),
             )?)),
-            _ => Err(crate::Error::param(
-                "env",
-                alloc::format!("unknown environment `{name}`: use {}", Self::names_or()),
-            )),
+            _ => Err(crate::Error::param("env", Self::unknown(name))),
         }
+    }
+
+    /// Why `name` is not one of these environments, and what to do: one that
+    /// model babbling runs on ([`Babbled::NAMES`]) is named as such.
+    #[must_use]
+    pub fn unknown(name: &str) -> alloc::string::String {
+        if Babbled::NAMES.contains(&name) {
+            return alloc::format!(
+                "`{name}` is run by model babbling, not by this loop: babble model-babbling --env {name} (Python: Session(\"{name}\", strategy, seed, iterations=N))"
+            );
+        }
+        alloc::format!("unknown environment `{name}`: use {}", Self::names_or())
     }
 
     /// `"arm"`, `"vocal"` or `"playground"`.
