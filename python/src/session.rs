@@ -36,16 +36,15 @@ struct Trace {
     m: Vec<f64>,
     s: Vec<f64>,
     competence: Vec<f64>,
-    /// The module of each goal of a modular strategy (its index in `modules()`'s
-    /// names), −1 for the other iterations.
-    module: Vec<i64>,
+    /// The module of each goal of a modular strategy (its name, `None` for the
+    /// other iterations; `trace()` gives its index in `modules()`'s names).
+    module: Vec<Option<String>>,
     dims: Option<[usize; 4]>,
 }
 
 impl Trace {
-    /// Adds the core's row of an iteration; `modules` are the run's module
-    /// names (`modules()["names"]`), the row's module becoming its index there.
-    fn push(&mut self, row: TraceRow, modules: &[&str]) {
+    /// Adds the core's row of an iteration.
+    fn push(&mut self, row: TraceRow) {
         self.dims
             .get_or_insert([row.x.len(), row.y.len(), row.m.len(), row.s.len()]);
         self.iteration.push(row.iteration);
@@ -56,11 +55,19 @@ impl Trace {
         self.m.extend_from_slice(&row.m);
         self.s.extend_from_slice(&row.s);
         self.competence.push(row.competence.unwrap_or(f64::NAN));
-        let k = row
-            .module
-            .and_then(|name| modules.iter().position(|n| *n == name));
+        self.module.push(row.module);
+    }
+
+    /// Each iteration's module as its index in `names` (the run's modules), −1 for none.
+    fn module_indices(&self, names: &[&str]) -> Vec<i64> {
         self.module
-            .push(k.map_or(-1, |k| i64::try_from(k).unwrap_or(i64::MAX)));
+            .iter()
+            .map(|m| {
+                m.as_deref()
+                    .and_then(|m| names.iter().position(|n| *n == m))
+                    .map_or(-1, |k| i64::try_from(k).unwrap_or(i64::MAX))
+            })
+            .collect()
     }
 }
 
@@ -266,18 +273,17 @@ impl PySession {
                     Inner::Native(s) => {
                         let before = s.curve().len();
                         py.detach(|| s.step_traced())
-                            .map(|row| (row, s.curve().len() - before, module_names(s.explorer())))
+                            .map(|row| (row, s.curve().len() - before))
                     }
                     Inner::Python(s) => {
                         let before = s.curve().len();
-                        s.step_traced()
-                            .map(|row| (row, s.curve().len() - before, module_names(s.explorer())))
+                        s.step_traced().map(|row| (row, s.curve().len() - before))
                     }
                 };
                 match r {
-                    Ok((row, k, names)) => {
+                    Ok((row, k)) => {
                         evaluations += k;
-                        t.push(row, &names);
+                        t.push(row);
                     }
                     Err(e) => return Err(self.step_error(py, e)),
                 }
@@ -563,7 +569,8 @@ impl PySession {
         d.set_item("m", matrix(py, t.m.clone(), n, dm)?)?;
         d.set_item("s", matrix(py, t.s.clone(), n, ds)?)?;
         d.set_item("competence", PyArray1::from_slice(py, &t.competence))?;
-        d.set_item("module", PyArray1::from_slice(py, &t.module))?;
+        let names = with!(self, s => module_names(s.explorer()));
+        d.set_item("module", PyArray1::from_vec(py, t.module_indices(&names)))?;
         Ok(d)
     }
 

@@ -329,36 +329,22 @@ impl Lab {
             runs: Vec<Run>,
             groups: Vec<Vec<usize>>,
         }
-        if !is_array(&strategies).unwrap_or(false) {
-            return Err(JsError::new(&format!(
-                "invalid `strategies`: {}: give an array of strategy names",
-                shown(&strategies)
-            )));
-        }
-        let strategies: Vec<Strategy> = js_sys::Array::from(&strategies)
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                v.as_string()
-                    .ok_or_else(|| babble::Error::param("strategies", "give names"))
-                    .and_then(|n| n.parse::<Strategy>())
-                    .map_err(|e| JsError::new(&format!("invalid `strategies[{i}]`: {e}")))
-            })
-            .collect::<Result<_, _>>()?;
-        let seeds: Vec<u64> = read_numbers(&seeds, "seeds")?
-            .into_iter()
-            .enumerate()
-            .map(|(i, x)| {
-                super::input::read_whole(
-                    &JsValue::from_f64(x),
-                    &format!("seeds[{i}]"),
-                    0.0,
-                    9_007_199_254_740_991.0,
-                    "give a whole number between 0 and 2^53 - 1",
-                )
-                .map(|s| s as u64)
-            })
-            .collect::<Result<_, _>>()?;
+        let strategies = read_array(&strategies, "strategies", "strategy names", |i, v| {
+            v.as_string()
+                .ok_or_else(|| babble::Error::param("strategies", "give names"))
+                .and_then(|n| n.parse::<Strategy>())
+                .map_err(|e| JsError::new(&format!("invalid `strategies[{i}]`: {e}")))
+        })?;
+        let seeds = read_array(&seeds, "seeds", "seeds", |i, x| {
+            super::input::read_whole(
+                &x,
+                &format!("seeds[{i}]"),
+                0.0,
+                9_007_199_254_740_991.0,
+                "give a whole number between 0 and 2^53 - 1",
+            )
+            .map(|s| s as u64)
+        })?;
         let (runs, groups) = babble::experiment::seed_groups(&strategies, &seeds);
         to_js(&Plan {
             runs: runs
@@ -436,53 +422,54 @@ fn interval_js(r: &babble::experiment::Interval) -> JsValue {
     o.into()
 }
 
-/// An array of numbers (`name` in an error).
-fn read_numbers(v: &JsValue, name: &str) -> Result<Vec<f64>, JsError> {
+/// The items of the array `v` (`name` in an error, which says to give `what`),
+/// each read by `item` from its index and value.
+fn read_array<T>(
+    v: &JsValue,
+    name: &str,
+    what: &str,
+    item: impl Fn(usize, JsValue) -> Result<T, JsError>,
+) -> Result<Vec<T>, JsError> {
     if !is_array(v).unwrap_or(false) {
         return Err(JsError::new(&format!(
-            "invalid `{name}`: {}: give an array of numbers",
+            "invalid `{name}`: {}: give an array of {what}",
             shown(v)
         )));
     }
     js_sys::Array::from(v)
         .iter()
         .enumerate()
-        .map(|(i, x)| {
-            x.as_f64().ok_or_else(|| {
-                JsError::new(&format!(
-                    "invalid `{name}[{i}]`: {}: give a number",
-                    shown(&x)
-                ))
-            })
-        })
+        .map(|(i, x)| item(i, x))
         .collect()
+}
+
+/// An array of numbers (`name` in an error).
+fn read_numbers(v: &JsValue, name: &str) -> Result<Vec<f64>, JsError> {
+    read_array(v, name, "numbers", |i, x| {
+        x.as_f64().ok_or_else(|| {
+            JsError::new(&format!(
+                "invalid `{name}[{i}]`: {}: give a number",
+                shown(&x)
+            ))
+        })
+    })
 }
 
 /// `[[seed, value]]` pairs (`name` in an error): a seed a whole number ≥ 0.
 fn read_seeded(v: &JsValue, name: &str) -> Result<Vec<(u64, f64)>, JsError> {
-    if !is_array(v).unwrap_or(false) {
-        return Err(JsError::new(&format!(
-            "invalid `{name}`: {}: give an array of [seed, value] pairs",
-            shown(v)
-        )));
-    }
-    js_sys::Array::from(v)
-        .iter()
-        .enumerate()
-        .map(|(i, pair)| {
-            let bad = || {
-                JsError::new(&format!(
-                    "invalid `{name}[{i}]`: {}: give [seed, value], the seed a whole number ≥ 0",
-                    shown(&pair)
-                ))
-            };
-            let p = read_numbers(&pair, name).map_err(|_| bad())?;
-            match p.as_slice() {
-                [seed, value] if *seed >= 0.0 && seed.fract() == 0.0 && *seed < 9.0e15 => {
-                    Ok((*seed as u64, *value))
-                }
-                _ => Err(bad()),
+    read_array(v, name, "[seed, value] pairs", |i, pair| {
+        let bad = || {
+            JsError::new(&format!(
+                "invalid `{name}[{i}]`: {}: give [seed, value], the seed a whole number ≥ 0",
+                shown(&pair)
+            ))
+        };
+        let p = read_numbers(&pair, name).map_err(|_| bad())?;
+        match p.as_slice() {
+            [seed, value] if *seed >= 0.0 && seed.fract() == 0.0 && *seed < 9.0e15 => {
+                Ok((*seed as u64, *value))
             }
-        })
-        .collect()
+            _ => Err(bad()),
+        }
+    })
 }
