@@ -740,7 +740,7 @@ fn output_through_a_named_pipe_and_a_symbolic_link_keeps_both() {
 /// An environment of model babbling given to the exploration loop is refused with where it runs.
 #[test]
 fn a_model_babbling_environment_is_refused_with_where_it_runs() {
-    for name in babble::env::Babbled::NAMES {
+    for name in babble::env::AnyEnv::names(babble::env::Runner::ModelBabbling) {
         let out = babble(&["run", "--env", name, "--strategy", "sagg-riac"]);
         assert_eq!(out.status.code(), Some(2));
         let err = String::from_utf8_lossy(&out.stderr);

@@ -10,7 +10,7 @@ import numpy.typing as npt
 _ArrayLike: TypeAlias = npt.ArrayLike
 _FloatArray: TypeAlias = npt.NDArray[np.float64]
 
-__all__ = ["Arm", "VocalTract", "Playground", "Session", "ModelBabbling", "Gmm", "fit_em", "compare", "fields", "presets", "paired", "EnvironmentFailed", "STRATEGIES", "MODEL_BABBLING_ENVS"]
+__all__ = ["Arm", "VocalTract", "Playground", "Session", "ModelBabbling", "Gmm", "fit_em", "compare", "envs", "fields", "presets", "paired", "EnvironmentFailed", "STRATEGIES", "MODEL_BABBLING_ENVS"]
 
 STRATEGIES: list[str]
 MODEL_BABBLING_ENVS: list[str]
@@ -229,6 +229,7 @@ def compare(
     test_seed: Optional[int] = None,
     **fields: Any,
 ) -> dict[str, Any]: ...
+def envs() -> list[dict[str, Any]]: ...
 def fields() -> list[dict[str, Any]]: ...
 def presets() -> list[dict[str, str]]: ...
 

@@ -121,6 +121,31 @@ pub fn presets<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
     Ok(out)
 }
 
+/// The environments (the core's table, `babble::env::AnyEnv::ALL`): one dict
+/// per environment, `name` (as `Session` and `compare` take it), `label`,
+/// `runner` (`"loop"`: the exploration loop, `Session` and `compare`;
+/// `"model-babbling"`: `Session(name, …)` is a `ModelBabbling`) and
+/// `experiment` (the paper's 1 or 2, `None` for one not in the paper).
+#[pyfunction]
+pub fn envs<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    let out = PyList::empty(py);
+    for e in babble::env::AnyEnv::ALL {
+        let row = PyDict::new(py);
+        row.set_item("name", e.name)?;
+        row.set_item("label", e.label)?;
+        row.set_item(
+            "runner",
+            match e.runner {
+                babble::env::Runner::Loop => "loop",
+                babble::env::Runner::ModelBabbling => "model-babbling",
+            },
+        )?;
+        row.set_item("experiment", e.experiment)?;
+        out.append(row)?;
+    }
+    Ok(out)
+}
+
 /// The configuration fields (the core's table, `babble::explore::FIELDS`):
 /// one dict per field, `key`, `path`, `kind` ("count", "real" or "choice"),
 /// `names` (a choice's), `symbol`, `help`, and `default` (babble's).

@@ -38,13 +38,17 @@ fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(compare::fields, m)?)?;
     m.add_function(wrap_pyfunction!(compare::presets, m)?)?;
     m.add_function(wrap_pyfunction!(compare::paired, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::envs, m)?)?;
     m.add("EnvironmentFailed", m.py().get_type::<EnvironmentFailed>())?;
     m.add(
         "STRATEGIES",
         babble::explore::Strategy::EVERY.map(|s| s.name()).to_vec(),
     )?;
-    // The environments model babbling runs on (the core's `Babbled::NAMES`):
-    // `Session(name, …)` is a `ModelBabbling` on them.
-    m.add("MODEL_BABBLING_ENVS", babble::env::Babbled::NAMES.to_vec())?;
+    // The environments model babbling runs on (the core's table, `AnyEnv::ALL`,
+    // the rows of `Runner::ModelBabbling`): `Session(name, …)` is a `ModelBabbling` on them.
+    m.add(
+        "MODEL_BABBLING_ENVS",
+        babble::env::AnyEnv::names(babble::env::Runner::ModelBabbling),
+    )?;
     Ok(())
 }

@@ -4,7 +4,7 @@
 //! (docs/vocal-development.md), the run `babble model-babbling` makes.
 //! `Session("tool-use", …)` and `Session("vocal-development", …)` make one
 //! (babble/__init__.py).
-use babble::env::{Babbled, Distractors};
+use babble::env::{AnyEnv, Distractors, Runner};
 use babble::explore::model_babbling::{Condition, ModelBabbling, ModelBabblingConfig};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -16,7 +16,7 @@ use crate::convert::{bad, from_json, matrix, to_json, value_error};
 #[pyclass(name = "ModelBabbling", module = "babble")]
 pub struct PyModelBabbling {
     /// The run (a mutex only so that the class is `Sync`).
-    inner: std::sync::Mutex<ModelBabbling<Babbled>>,
+    inner: std::sync::Mutex<ModelBabbling<AnyEnv>>,
 }
 
 /// The configuration: the authors' defaults, then `config`'s keys, then the keywords.
@@ -81,13 +81,13 @@ fn strip(e: &babble::Error) -> String {
 }
 
 impl PyModelBabbling {
-    fn run_ref(&self) -> std::sync::MutexGuard<'_, ModelBabbling<Babbled>> {
+    fn run_ref(&self) -> std::sync::MutexGuard<'_, ModelBabbling<AnyEnv>> {
         self.inner
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 
-    fn run_mut(&mut self) -> &mut ModelBabbling<Babbled> {
+    fn run_mut(&mut self) -> &mut ModelBabbling<AnyEnv> {
         self.inner
             .get_mut()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
@@ -120,10 +120,17 @@ impl PyModelBabbling {
         fields: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let c = config_of(strategy, iterations, config, fields)?;
-        let env = Babbled::by_name(env, distractors).map_err(|e| match &e {
-            babble::Error::InvalidParameter { field, .. } => bad(format!("{field}: {}", strip(&e))),
-            _ => value_error(e),
-        })?;
+        let env = AnyEnv::for_runner(env, Runner::ModelBabbling)
+            .and_then(|e| match distractors {
+                Some(d) => e.with_distractors(d),
+                None => Ok(e),
+            })
+            .map_err(|e| match &e {
+                babble::Error::InvalidParameter { field, .. } => {
+                    bad(format!("{field}: {}", strip(&e)))
+                }
+                _ => value_error(e),
+            })?;
         let run = ModelBabbling::new(env, c, seed).map_err(value_error)?;
         Ok(PyModelBabbling {
             inner: std::sync::Mutex::new(run),

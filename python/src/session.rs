@@ -1,7 +1,7 @@
 //! `Session`: one run of Algorithm 1 (`babble::experiment::Session`) on the
 //! arm, the vocal tract or a Python-defined environment, configured as the
 //! command line configures `babble run`.
-use babble::env::{AnyEnv, Environment};
+use babble::env::{AnyEnv, Environment, Runner};
 use babble::eval::{Evaluation, Reachable, ReachableConfig, TestSet};
 use babble::experiment::{
     Chosen, RunSpec, Schedule, Session, TestChoice, TraceRow, ValidRun, plan_run,
@@ -121,7 +121,7 @@ pub(crate) enum EnvOf {
 
 pub(crate) fn env_of(env: &Bound<'_, PyAny>) -> PyResult<EnvOf> {
     if let Ok(name) = env.extract::<String>() {
-        let e = AnyEnv::by_name(&name).map_err(value_error)?;
+        let e = AnyEnv::for_runner(&name, Runner::Loop).map_err(value_error)?;
         return Ok(EnvOf::Native(e.name(), e));
     }
     let native = if let Ok(a) = env.cast::<PyArm>() {

@@ -127,3 +127,23 @@ def test_the_model_babbling_environments_are_the_cores_list():
     for name in babble.MODEL_BABBLING_ENVS:
         with pytest.raises(ValueError, match="iterations=N"):
             babble.Session(name, "modular-random", 0, 10)
+
+
+def test_the_environments_are_the_cores_table_each_run_by_its_loop():
+    rows = babble.envs()
+    assert [r["name"] for r in rows] == ["arm", "vocal", "playground", "tool-use", "vocal-development"]
+    assert [r["experiment"] for r in rows[:2]] == [1, 2]
+    loop = [r["name"] for r in rows if r["runner"] == "loop"]
+    babbling = [r["name"] for r in rows if r["runner"] == "model-babbling"]
+    assert babbling == babble.MODEL_BABBLING_ENVS
+    for name in loop:
+        s = babble.Session(name, "sagg-random", 0, 2, 1)
+        s.run()
+        assert s.curve()["updates"][-1] == 2
+    for name in babbling:
+        r = babble.Session(name, "modular-random", 0, iterations=50)
+        r.run()
+        assert r.executed >= 50
+    # A name of model babbling given to the loop's compare says where it runs.
+    with pytest.raises(ValueError, match="babble model-babbling --env tool-use"):
+        babble.compare("tool-use", seeds=1, updates=2)

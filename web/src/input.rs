@@ -10,7 +10,7 @@
 //! or a polluted `Object.prototype` can neither change the run nor throw from
 //! inside the deserializer.
 
-use babble::env::AnyEnv;
+use babble::env::{AnyEnv, Runner};
 use babble::experiment::Chosen;
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
 use js_sys::{Array, Object, Reflect};
@@ -182,9 +182,8 @@ pub(crate) fn read_env(env: &JsValue) -> Result<String, JsError> {
     match env.as_string() {
         Some(name) if name.len() <= 64 => Ok(name),
         _ => {
-            let names: Vec<String> = AnyEnv::ALL_NAMES
-                .iter()
-                .map(|n| format!("\"{n}\""))
+            let names: Vec<String> = AnyEnv::of(Runner::Loop)
+                .map(|i| format!("\"{}\"", i.name))
                 .collect();
             Err(JsError::new(&format!(
                 "invalid `env`: {}: give {}",

@@ -36,7 +36,7 @@ pub mod vocal_development;
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use babble::env::{AnyEnv, Environment};
+use babble::env::{AnyEnv, Environment, Runner};
 use babble::eval::raster::{self, Density};
 use babble::eval::{Coverage, Fig2Panel};
 use babble::experiment::{GoalReach, RunSpec, Session, TestSets, default_test_config};
@@ -224,7 +224,10 @@ impl Lab {
             eval_every,
             chosen,
             memory_budget: Some(MEMORY_BUDGET),
-            ..RunSpec::new(AnyEnv::by_name(&env).map_err(js_err)?, config)
+            ..RunSpec::new(
+                AnyEnv::for_runner(&env, Runner::Loop).map_err(js_err)?,
+                config,
+            )
         }
         .check()
         .map_err(js_err)?;

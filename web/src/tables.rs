@@ -1,8 +1,8 @@
 //! The core's tables and what needs no run: the paper's configuration, the
 //! fields, the environments, the strategies, Fig. 2's window, a fresh seed, the
 //! summary across seeds and the vocal tract's sound.
-use babble::env::AnyEnv;
 use babble::env::vocal::VocalTract;
+use babble::env::{AnyEnv, Runner};
 use babble::eval::Fig2Panel;
 use babble::experiment::{Curve, summarise};
 use babble::explore::{Config, FIELDS, FieldKind, Strategy};
@@ -137,14 +137,17 @@ impl Lab {
         to_js(&rows)
     }
 
-    /// The page's environments, the core's [`AnyEnv::ALL`]: the paper's two in
-    /// the order of its experiments (the first is the page's default), then the
-    /// playground (`experiment` null: not in the paper): `[{name, label,
+    /// The page's environments, the rows of the core's [`AnyEnv::ALL`] that
+    /// Algorithm 1 explores (`runner: "loop"`; model babbling's are the scenes'
+    /// labs, `ToolUseLab`, `VocalDevLab`): the paper's two in the order of its
+    /// experiments (the first is the page's default), then the playground
+    /// (`experiment` null: not in the paper): `[{name, label, runner,
     /// experiment, sm_model, sagg_riac_reach_cells, test_bins, view}]` (`name`
     /// as `new Lab` and the page's URL take it, `label` for menus, `view` what
     /// the page draws, [`babble::env::EnvView`]).
     pub fn envs() -> Result<JsValue, JsError> {
-        to_js(&AnyEnv::ALL)
+        let rows: Vec<_> = AnyEnv::of(Runner::Loop).collect();
+        to_js(&rows)
     }
 
     /// The fields whose default depends on the environment `env`, with that

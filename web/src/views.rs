@@ -232,12 +232,15 @@ impl Lab {
 
     /// The arm's joint positions for the last motor command (the rest
     /// position before the first), `[x₀, y₀, x₁, y₁, …]` from the base to the
-    /// hand (the arm's and the playground's); empty for the vocal tract.
+    /// hand (the arm's and the playground's); empty for the vocal tract (a
+    /// `Lab` runs no other).
     pub fn joints(&self) -> Result<Float64Array, JsError> {
         let arm = match self.session.explorer().env() {
             AnyEnv::Arm(arm) => arm,
             AnyEnv::Playground(p) => p.arm(),
-            AnyEnv::Vocal(_) => return Ok(Float64Array::new_with_length(0)),
+            AnyEnv::Vocal(_) | AnyEnv::ToolUse(_) | AnyEnv::VocalDevelopment(_) => {
+                return Ok(Float64Array::new_with_length(0));
+            }
         };
         let joints = arm.try_forward(&self.last_motor()).map_err(js_err)?;
         let v: Vec<f64> = joints.iter().flat_map(|p| [p.x, p.y]).collect();

@@ -8,7 +8,7 @@
 //! rewrites them.
 #![cfg(not(target_arch = "wasm32"))]
 
-use babble::env::{Babbled, Environment};
+use babble::env::{AnyEnv, Environment};
 use babble::explore::model_babbling::{Condition, ModelBabblingConfig, run};
 use serde_json::{Value, json};
 
@@ -64,7 +64,9 @@ fn the_tool_use_fixture_is_the_cores_runs() {
         .iter()
         .map(
             |&(condition, distractors, seed, iterations, record_every)| {
-                let env = Babbled::by_name("tool-use", Some(distractors)).unwrap();
+                let env = AnyEnv::by_name("tool-use")
+                    .and_then(|e| e.with_distractors(distractors))
+                    .unwrap();
                 json!({
                     "options": {"condition": condition, "distractors": distractors, "seed": seed,
                                 "iterations": iterations, "record_every": record_every},
@@ -81,7 +83,7 @@ fn the_vocal_development_fixture_is_the_cores_runs() {
     let cases: Vec<Value> = VOCAL
         .iter()
         .map(|&(condition, imitation, seed, iterations, record_every)| {
-            let env = Babbled::by_name("vocal-development", None).unwrap();
+            let env = AnyEnv::by_name("vocal-development").unwrap();
             let c = ModelBabblingConfig {
                 imitation,
                 ..config(condition, iterations, record_every)

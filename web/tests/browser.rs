@@ -82,6 +82,20 @@ fn constructs_with_the_paper_defaults() {
             *name
         );
     }
+    // Algorithm 1's rows of the core's table; an environment of model babbling is
+    // refused with where it runs.
+    assert!(
+        envs.iter()
+            .all(|e| get(&e, "runner").as_string().as_deref() == Some("loop"))
+    );
+    let err = new_lab("tool-use", JsValue::UNDEFINED, 1.0, None)
+        .err()
+        .expect("tool-use is model babbling's");
+    let said = message(JsValue::from(err));
+    assert!(
+        said.contains("babble model-babbling --env tool-use"),
+        "{said}"
+    );
     // Each row carries what the page draws (the core's EnvView): the vowel chart on the
     // vocal tract only, the playground's legend naming its toy.
     let view = |i: u32| get(&envs.get(i), "view");

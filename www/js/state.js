@@ -33,8 +33,8 @@ import { PB_VOWELS } from './draw.js';
  *   area_function: boolean, audible: boolean, fig2: boolean, objects: boolean, module_curves: boolean, legend: EnvLegend, caption: string, precomputed: boolean}} EnvView
  *   What the page draws for an environment (the core's `babble::env::EnvView`, documented there): the
  *   page reads it instead of naming environments.
- * @typedef {{name: string, label: string, experiment: number | null, view: EnvView}} EnvInfo
- *   One row of `Lab.envs()` (the core's `AnyEnv::ALL`).
+ * @typedef {{name: string, label: string, runner: string, experiment: number | null, view: EnvView}} EnvInfo
+ *   One row of `Lab.envs()` (the rows of the core's `AnyEnv::ALL` that Algorithm 1 explores, `runner: 'loop'`).
  * @typedef {{rgba: Uint8ClampedArray, w: number, h: number, bounds: Float64Array}} Fig2Layer
  *   One RGBA layer of a Fig. 2 panel: w × h cells over `bounds` [lo₀, hi₀, lo₁, hi₁], row 0 at the top.
  * @typedef {{from: number, to: number, interest: Fig2Layer, density: Fig2Layer}} Fig2Panel

@@ -74,7 +74,7 @@ impl ConfigFile {
                 Some(serde_json::from_value::<EnvName>(v.clone()).map_err(|_| {
                     err(format!(
                         "`env` is {v}: use {}",
-                        babble::env::AnyEnv::names_or()
+                        babble::env::AnyEnv::names_or(babble::env::Runner::Loop)
                     ))
                 })?)
             }

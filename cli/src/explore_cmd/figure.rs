@@ -161,6 +161,10 @@ fn reachable(args: &FigureArgs, env: &AnyEnv) -> Result<String, CliError> {
             "Reachable formant space ({} random articulations)",
             args.samples
         ),
+        // `--env` names Algorithm 1's environments only (EnvName); any other, plainly.
+        AnyEnv::ToolUse(_) | AnyEnv::VocalDevelopment(_) => {
+            format!("Reachable outcomes ({} random commands)", args.samples)
+        }
     };
     panel.axes(&mut svg, &lx, &ly, &title);
     Ok(svg.finish())

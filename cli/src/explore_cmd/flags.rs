@@ -2,7 +2,7 @@
 //! the configuration (derived from the core's one table of fields, over a
 //! `--config FILE`) and the test set.
 use babble::Error;
-use babble::env::AnyEnv;
+use babble::env::{AnyEnv, Runner};
 use babble::eval::ReachableConfig;
 use babble::experiment::TestSets;
 use babble::explore::{Config, FIELDS, FieldKind, PRESETS, Strategy};
@@ -14,8 +14,9 @@ use super::config_file::ConfigFile;
 use crate::error::CliError;
 
 /// An environment's name as the user types it (`--env arm`): one of the core's
-/// table ([`AnyEnv::ALL`]), so that an environment added there is a value of
-/// every `--env` flag, of a `--config` record and of a sweep's manifest.
+/// table ([`AnyEnv::ALL`]) that Algorithm 1 explores ([`Runner::Loop`]), so that
+/// an environment added there is a value of every `--env` flag, of a `--config`
+/// record and of a sweep's manifest.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct EnvName(&'static str);
 
@@ -35,11 +36,10 @@ impl<'de> Deserialize<'de> for EnvName {
 impl EnvName {
     /// The environment called `name`, or an error listing the names.
     pub fn parse(name: &str) -> Result<Self, String> {
-        AnyEnv::ALL
-            .iter()
+        AnyEnv::of(Runner::Loop)
             .find(|i| i.name == name)
             .map(|i| EnvName(i.name))
-            .ok_or_else(|| AnyEnv::unknown(name))
+            .ok_or_else(|| AnyEnv::unknown(name, Runner::Loop))
     }
 
     /// The flag's parser: the core's names as its possible values (listed by
@@ -47,10 +47,9 @@ impl EnvName {
     /// error to say where they run.
     pub fn parser() -> impl clap::builder::TypedValueParser<Value = EnvName> {
         use clap::builder::PossibleValue;
-        let shown = AnyEnv::ALL_NAMES.iter().map(|&n| PossibleValue::new(n));
-        let elsewhere = babble::env::Babbled::NAMES
-            .iter()
-            .map(|&n| PossibleValue::new(n).hide(true));
+        let shown = AnyEnv::of(Runner::Loop).map(|i| PossibleValue::new(i.name));
+        let elsewhere =
+            AnyEnv::of(Runner::ModelBabbling).map(|i| PossibleValue::new(i.name).hide(true));
         clap::builder::PossibleValuesParser::new(shown.chain(elsewhere))
             .try_map(|s| EnvName::parse(&s))
     }
@@ -313,7 +312,10 @@ part of a configuration).";
 /// The environment: `--env` if given, else the `--config` record's; an error
 /// says what to give.
 pub fn env_of(flag: Option<EnvName>, file: Option<&ConfigFile>) -> Result<EnvName, CliError> {
-    let names = AnyEnv::ALL_NAMES.map(|n| format!("--env {n}"));
+    let names: Vec<String> = AnyEnv::names(Runner::Loop)
+        .iter()
+        .map(|n| format!("--env {n}"))
+        .collect();
     let (last, first) = names.split_last().expect("environments");
     let give = format!("{} or {last}", first.join(", "));
     flag.or_else(|| file.and_then(|f| f.env))
@@ -395,7 +397,7 @@ mod tests {
 
     #[test]
     fn the_environments_are_the_cores() {
-        for info in AnyEnv::ALL {
+        for info in AnyEnv::of(Runner::Loop) {
             let e = EnvName::parse(info.name).unwrap();
             assert_eq!((e.name(), e.make().unwrap().name()), (info.name, info.name));
             let json = serde_json::to_string(&e).unwrap();
@@ -403,7 +405,9 @@ mod tests {
             assert_eq!(serde_json::from_str::<EnvName>(&json).unwrap(), e);
         }
         let bad = EnvName::parse("robot").unwrap_err();
-        assert!(bad.contains(&AnyEnv::names_or()), "{bad}");
+        assert!(bad.contains(&AnyEnv::names_or(Runner::Loop)), "{bad}");
+        let elsewhere = EnvName::parse("tool-use").unwrap_err();
+        assert!(elsewhere.contains("babble model-babbling"), "{elsewhere}");
         assert!(serde_json::from_str::<EnvName>("\"robot\"").is_err());
     }
 }

@@ -2,7 +2,7 @@
 //! (`babble::explore::model_babbling`) on the Arm-Tool-Toy environment
 //! (docs/tool-use.md) or the vocal tract that can close
 //! (docs/vocal-development.md), one condition over seeds, in parallel.
-use babble::env::Babbled;
+use babble::env::{AnyEnv, Runner};
 use babble::explore::model_babbling::{self, Condition, ModelBabblingConfig};
 use clap::Args;
 
@@ -15,7 +15,7 @@ use babble::experiment::parallel_map;
 pub struct ModelBabblingArgs {
     /// The environment: `tool-use` (the Arm-Tool-Toy environment) or
     /// `vocal-development` (the vocal tract that can be silent and can close).
-    #[arg(long, default_value = Babbled::NAMES[0])]
+    #[arg(long, default_value = first_env())]
     pub env: String,
     /// actuator-random (random motor babbling), sagg-random (flat random goals),
     /// modular-random (random model babbling), modular-riac (active model babbling)
@@ -58,10 +58,17 @@ pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
     }
     // `--distractors` is the tool-use environment's (the core's default when not given;
     // refused by an environment without them).
-    let env = Babbled::by_name(&a.env, a.distractors.as_deref()).map_err(|e| match &e {
-        babble::Error::InvalidParameter { field, .. } => rename(e.clone(), &format!("--{field}")),
-        _ => CliError::config(e),
-    })?;
+    let env = AnyEnv::for_runner(&a.env, Runner::ModelBabbling)
+        .and_then(|env| match &a.distractors {
+            Some(d) => env.with_distractors(d),
+            None => Ok(env),
+        })
+        .map_err(|e| match &e {
+            babble::Error::InvalidParameter { field, .. } => {
+                rename(e.clone(), &format!("--{field}"))
+            }
+            _ => CliError::config(e),
+        })?;
     let config = ModelBabblingConfig {
         condition,
         iterations: a.iterations,
@@ -88,6 +95,14 @@ pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
         json["distractors"] = d.name().into();
     }
     write_out(&a.out, &json.to_string())
+}
+
+/// The first environment of model babbling in the core's table (`tool-use`).
+fn first_env() -> &'static str {
+    AnyEnv::of(Runner::ModelBabbling)
+        .next()
+        .map(|i| i.name)
+        .expect("the core's table has an environment of model babbling")
 }
 
 fn rename(e: babble::Error, flag: &str) -> CliError {

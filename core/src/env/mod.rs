@@ -4,8 +4,13 @@
 //! position); [`VocalTract`] is our articulatory vocal tract in place of DIVA's
 //! synthesizer in Experiment 2 (7 articulatory parameters → F1, F2);
 //! [`Playground`] (not in the paper) is the arm with a toy it can carry and two
-//! distractors, for the modules of the choice space (`docs/modules.md`); [`AnyEnv`]
-//! holds any of them behind one type, for the command line and the page. Every
+//! distractors, for the modules of the choice space (`docs/modules.md`); [`ToolUse`]
+//! (the Arm-Tool-Toy benchmark, `docs/tool-use.md`) and [`VocalDevelopment`] (the
+//! vocal tract that can be silent and can close, `docs/vocal-development.md`) are
+//! explored by model babbling (`explore::model_babbling`), not by Algorithm 1;
+//! [`AnyEnv`] holds any of them behind one type, described by one table
+//! ([`AnyEnv::ALL`], whose rows say which loop runs each: [`Runner`]), for the
+//! command line, the page and the Python package. Every
 //! environment is a pure function of its motor command (the playground's
 //! random-walking distractor aside, which moves only when a generator is
 //! passed), which [`Environment::execute`] clamps into the motor bounds;
@@ -13,13 +18,11 @@
 //! stays a function of (configuration, seed).
 
 mod arm;
-mod babbled;
 mod playground;
 pub mod tool_use;
 pub mod vocal;
 
 pub use arm::{Arm, ArmConfig, MAX_JOINTS};
-pub use babbled::Babbled;
 pub use playground::{PLAYGROUND_MODULES, Playground, PlaygroundConfig};
 pub use tool_use::{Distractors, ToolUse, ToolUseConfig};
 pub use vocal::acoustics;
@@ -130,8 +133,9 @@ pub struct SensoryModule {
     pub controllable: bool,
 }
 
-/// Either environment behind one type (used by the command line and the web
-/// page); implements [`Environment`] by dispatch.
+/// Any environment of the core behind one type (used by the command line, the
+/// web page and the Python package); implements [`Environment`] by dispatch.
+/// Its rows in [`AnyEnv::ALL`] say which loop explores each ([`Runner`]).
 ///
 /// ```
 /// use babble::env::{AnyEnv, Environment};
@@ -155,6 +159,11 @@ pub enum AnyEnv {
     Vocal(VocalTract),
     /// The playground: the arm, a toy and two distractors (not in the paper).
     Playground(Playground),
+    /// The Arm-Tool-Toy environment (not in the paper; `docs/tool-use.md`), run by model babbling.
+    ToolUse(ToolUse),
+    /// The vocal tract that can be silent and can close (not in the paper;
+    /// `docs/vocal-development.md`), run by model babbling.
+    VocalDevelopment(VocalDevelopment),
 }
 
 /// `body` with `e` bound to the environment inside `env` (an [`AnyEnv`]):
@@ -166,6 +175,8 @@ macro_rules! each_env {
             AnyEnv::Arm($e) => $body,
             AnyEnv::Vocal($e) => $body,
             AnyEnv::Playground($e) => $body,
+            AnyEnv::ToolUse($e) => $body,
+            AnyEnv::VocalDevelopment($e) => $body,
         }
     };
 }
@@ -192,6 +203,49 @@ impl Environment for AnyEnv {
     fn modules(&self) -> alloc::vec::Vec<SensoryModule> {
         each_env!(self, e => e.modules())
     }
+    fn points(&self) -> usize {
+        each_env!(self, e => e.points())
+    }
+    fn affected(&self, module: &str, values: &[f64], points: usize) -> bool {
+        each_env!(self, e => e.affected(module, values, points))
+    }
+    fn classes(&self) -> &'static [&'static str] {
+        each_env!(self, e => e.classes())
+    }
+    fn class_of(&self, s: &[f64]) -> usize {
+        each_env!(self, e => e.class_of(s))
+    }
+    fn caregiver(&self) -> Option<Caregiver> {
+        each_env!(self, e => e.caregiver())
+    }
+}
+
+/// Which loop explores an environment ([`EnvInfo::runner`]): how its runs are
+/// counted and which command, page class and Python call run it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum Runner {
+    /// The paper's Algorithm 1 (`explore::Explorer` in an `experiment::Session`):
+    /// a run counts updates and is evaluated on test goals (`babble run`,
+    /// `babble compare`, the page's `Lab`, Python's `Session`).
+    Loop,
+    /// Model babbling (`explore::model_babbling`, the tool-use benchmark's
+    /// authors' algorithm): a run counts executed commands and records each
+    /// module's interest and exploration (`babble model-babbling`, the page's
+    /// scenes, Python's `Session` by name).
+    ModelBabbling,
+}
+
+impl Runner {
+    /// The command that runs an environment of this loop, for messages.
+    #[must_use]
+    pub fn command(self) -> &'static str {
+        match self {
+            Runner::Loop => "babble run",
+            Runner::ModelBabbling => "babble model-babbling",
+        }
+    }
 }
 
 /// One of the paper's environments as a menu shows it ([`AnyEnv::ALL`]).
@@ -202,6 +256,8 @@ pub struct EnvInfo {
     pub name: &'static str,
     /// The label a menu shows (`7-joint arm`).
     pub label: &'static str,
+    /// The loop that explores it: Algorithm 1 or model babbling.
+    pub runner: Runner,
     /// The paper's experiment (Section V): 1 for the arm, 2 for the vocal
     /// tract, `None` for an environment the paper does not have.
     pub experiment: Option<u8>,
@@ -262,6 +318,45 @@ pub struct EnvView {
     pub precomputed: bool,
 }
 
+impl EnvInfo {
+    /// The row of an environment that model babbling explores, called `name`
+    /// and shown as `label`: Algorithm 1's defaults do not apply and its
+    /// display draws nothing of it ([`EnvView::OFF`]).
+    #[must_use]
+    pub const fn model_babbling(name: &'static str, label: &'static str) -> EnvInfo {
+        EnvInfo {
+            name,
+            label,
+            runner: Runner::ModelBabbling,
+            experiment: None,
+            sm_model: None,
+            sagg_riac_reach_cells: None,
+            test_bins: None,
+            view: EnvView::OFF,
+        }
+    }
+}
+
+impl EnvView {
+    /// The view of an environment that Algorithm 1's display does not draw (one
+    /// explored by model babbling, which the page shows in a scene of its own):
+    /// every flag off, the plain legend, no caption.
+    pub const OFF: EnvView = EnvView {
+        arm_segments: false,
+        vowel_chart: false,
+        reachable_area: false,
+        mixture_ellipses: false,
+        area_function: false,
+        audible: false,
+        fig2: false,
+        objects: false,
+        module_curves: false,
+        legend: EnvLegend::PLAIN,
+        caption: "",
+        precomputed: false,
+    };
+}
+
 /// The legend's labels of an environment's view ([`EnvView::legend`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -319,23 +414,24 @@ impl SensoryAxis {
     }
 }
 
-impl From<Arm> for AnyEnv {
-    fn from(e: Arm) -> Self {
-        AnyEnv::Arm(e)
-    }
+/// `From<T> for AnyEnv` for each environment type `T` of a variant.
+macro_rules! from_env {
+    ($($variant:ident($ty:ty)),* $(,)?) => {
+        $(impl From<$ty> for AnyEnv {
+            fn from(e: $ty) -> Self {
+                AnyEnv::$variant(e)
+            }
+        })*
+    };
 }
 
-impl From<Playground> for AnyEnv {
-    fn from(e: Playground) -> Self {
-        AnyEnv::Playground(e)
-    }
-}
-
-impl From<VocalTract> for AnyEnv {
-    fn from(e: VocalTract) -> Self {
-        AnyEnv::Vocal(e)
-    }
-}
+from_env!(
+    Arm(Arm),
+    Vocal(VocalTract),
+    Playground(Playground),
+    ToolUse(ToolUse),
+    VocalDevelopment(VocalDevelopment),
+);
 
 /// Checks an environment's sensory noise: a finite standard deviation ≥ 0,
 /// else `InvalidParameter` naming `noise_sd`.
@@ -363,7 +459,8 @@ pub(crate) fn clamp_or_mid(x: f64, lo: f64, hi: f64) -> f64 {
 impl AnyEnv {
     /// How displays show the sensory dimensions (one [`SensoryAxis`] per
     /// dimension of S): the hand's coordinates for the arm, the formants in Hz
-    /// ([`VocalTract::denormalise`]) for the vocal tract.
+    /// ([`VocalTract::denormalise`]) for the vocal tract, each value's module
+    /// for an environment of model babbling.
     #[must_use]
     pub fn sensory_axes(&self) -> alloc::vec::Vec<SensoryAxis> {
         // Axes in the environment's own unitless coordinates.
@@ -390,6 +487,20 @@ impl AnyEnv {
                 "distractor-2 y",
             ]),
             AnyEnv::Arm(_) => plain(&["hand x", "hand y"]),
+            // Model babbling's: each value named by its module (`hand`, `toy-1`,
+            // `formants`), point-major as the module's values are.
+            AnyEnv::ToolUse(_) | AnyEnv::VocalDevelopment(_) => {
+                let modules = self.modules();
+                let names: alloc::vec::Vec<&'static str> = (0..self.sensory_dim())
+                    .map(|d| {
+                        modules
+                            .iter()
+                            .find(|m| m.dims.contains(&d))
+                            .map_or("s", |m| m.name)
+                    })
+                    .collect();
+                plain(&names)
+            }
             AnyEnv::Vocal(_) => {
                 let c = VocalTract::denormalise(0.0, 0.0);
                 let one = VocalTract::denormalise(1.0, 1.0);
@@ -413,11 +524,13 @@ impl AnyEnv {
 
     /// The environments [`by_name`](Self::by_name) makes, for menus: the
     /// paper's two in the order of its experiments (the first is the front
-    /// ends' default), then the playground (not in the paper).
-    pub const ALL: [EnvInfo; 3] = [
+    /// ends' default), then the playground (not in the paper), then the two
+    /// that model babbling explores ([`Runner::ModelBabbling`]).
+    pub const ALL: [EnvInfo; 5] = [
         EnvInfo {
             name: "arm",
             label: "7-joint arm",
+            runner: Runner::Loop,
             experiment: Some(1),
             sm_model: None,
             sagg_riac_reach_cells: None,
@@ -440,6 +553,7 @@ impl AnyEnv {
         EnvInfo {
             name: "vocal",
             label: "Vocal tract",
+            runner: Runner::Loop,
             experiment: Some(2),
             sm_model: None,
             sagg_riac_reach_cells: None,
@@ -468,6 +582,7 @@ impl AnyEnv {
         EnvInfo {
             name: "playground",
             label: "Playground",
+            runner: Runner::Loop,
             experiment: None,
             sm_model: Some("nn"),
             sagg_riac_reach_cells: Some(0),
@@ -494,6 +609,10 @@ impl AnyEnv {
                 precomputed: false,
             },
         },
+        // Model babbling's: the loop's defaults and view do not apply (the page
+        // draws each in a scene of its own, `www/js/tooluse.js`, `www/js/vocaldev.js`).
+        EnvInfo::model_babbling("tool-use", "Tool use"),
+        EnvInfo::model_babbling("vocal-development", "Vocal development"),
     ];
 
     /// This environment's row of [`ALL`](Self::ALL).
@@ -510,21 +629,34 @@ impl AnyEnv {
     /// ([`AnyEnv::ALL`]'s first two).
     pub const NAMES: [&'static str; 2] = [Self::ALL[0].name, Self::ALL[1].name];
 
-    /// Every environment [`by_name`](Self::by_name) makes: the paper's two, then the
-    /// playground ([`AnyEnv::ALL`]'s names).
-    pub const ALL_NAMES: [&'static str; 3] =
-        [Self::ALL[0].name, Self::ALL[1].name, Self::ALL[2].name];
-
-    /// The names as a user types them: `arm, vocal or playground`.
-    #[must_use]
-    pub fn names_or() -> alloc::string::String {
-        let n = Self::ALL_NAMES;
-        let (last, first) = n.split_last().expect("at least one environment");
-        alloc::format!("{} or {last}", first.join(", "))
+    /// The rows of [`ALL`](Self::ALL) that `runner` explores, in its order.
+    pub fn of(runner: Runner) -> impl Iterator<Item = &'static EnvInfo> {
+        Self::ALL.iter().filter(move |i| i.runner == runner)
     }
 
-    /// The environment called `name` (`"arm"`, Experiment 1, `"vocal"`,
-    /// Experiment 2, or `"playground"`, not in the paper) with its default configuration.
+    /// The names of the environments `runner` explores, in [`ALL`](Self::ALL)'s
+    /// order (Algorithm 1's: `arm`, `vocal`, `playground`).
+    #[must_use]
+    pub fn names(runner: Runner) -> alloc::vec::Vec<&'static str> {
+        Self::of(runner).map(|i| i.name).collect()
+    }
+
+    /// The names `runner` explores as a user types them: `arm, vocal or playground`.
+    #[must_use]
+    pub fn names_or(runner: Runner) -> alloc::string::String {
+        let n = Self::names(runner);
+        match n.split_last() {
+            Some((last, first)) if !first.is_empty() => {
+                alloc::format!("{} or {last}", first.join(", "))
+            }
+            Some((last, _)) => (*last).into(),
+            None => alloc::string::String::new(),
+        }
+    }
+
+    /// The environment called `name` (a name of [`ALL`](Self::ALL): `"arm"`,
+    /// Experiment 1, `"vocal"`, Experiment 2, `"playground"`, `"tool-use"`,
+    /// `"vocal-development"`) with its default configuration.
     pub fn by_name(name: &str) -> Result<AnyEnv, crate::Error> {
         match name {
             "arm" => Ok(AnyEnv::Arm(Arm::new(ArmConfig::default())?)),
@@ -532,29 +664,86 @@ impl AnyEnv {
             "playground" => Ok(AnyEnv::Playground(Playground::new(
                 PlaygroundConfig::default(),
             )?)),
-            _ => Err(crate::Error::param("env", Self::unknown(name))),
+            "tool-use" => Ok(AnyEnv::ToolUse(ToolUse::new(ToolUseConfig::default())?)),
+            "vocal-development" => Ok(AnyEnv::VocalDevelopment(VocalDevelopment::new(
+                VocalConfig::default(),
+            )?)),
+            _ => Err(crate::Error::param(
+                "env",
+                alloc::format!(
+                    "unknown environment `{name}`: use {} (or, for model babbling, {})",
+                    Self::names_or(Runner::Loop),
+                    Self::names_or(Runner::ModelBabbling)
+                ),
+            )),
         }
     }
 
-    /// Why `name` is not one of these environments, and what to do: one that
-    /// model babbling runs on ([`Babbled::NAMES`]) is named as such.
+    /// The environment called `name` for a run of `runner`, with its defaults:
+    /// a name of the other loop, or an unknown one, is refused with what to
+    /// run instead ([`unknown`](Self::unknown)), naming the field `env`.
+    pub fn for_runner(name: &str, runner: Runner) -> Result<AnyEnv, crate::Error> {
+        match Self::ALL.iter().find(|i| i.name == name) {
+            Some(i) if i.runner == runner => Self::by_name(name),
+            _ => Err(crate::Error::param("env", Self::unknown(name, runner))),
+        }
+    }
+
+    /// Why `name` is not an environment of `runner`, and what to do: one the
+    /// other loop explores is named as such, with its command.
     #[must_use]
-    pub fn unknown(name: &str) -> alloc::string::String {
-        if Babbled::NAMES.contains(&name) {
-            return alloc::format!(
-                "`{name}` is run by model babbling, not by this loop: babble model-babbling --env {name} (Python: Session(\"{name}\", strategy, seed, iterations=N))"
-            );
+    pub fn unknown(name: &str, runner: Runner) -> alloc::string::String {
+        match Self::ALL.iter().find(|i| i.name == name) {
+            Some(i) if i.runner == Runner::ModelBabbling => alloc::format!(
+                "`{name}` is run by model babbling, not by this loop: {} --env {name} (Python: Session(\"{name}\", strategy, seed, iterations=N))",
+                i.runner.command()
+            ),
+            Some(i) => alloc::format!(
+                "`{name}` is run by the exploration loop (Algorithm 1), not by model babbling: {} --env {name}; model babbling runs on {}",
+                i.runner.command(),
+                Self::names_or(runner)
+            ),
+            None => alloc::format!(
+                "unknown environment `{name}`: use {}",
+                Self::names_or(runner)
+            ),
         }
-        alloc::format!("unknown environment `{name}`: use {}", Self::names_or())
     }
 
-    /// `"arm"`, `"vocal"` or `"playground"`.
+    /// This environment with the tool-use benchmark's `distractors` (`both`,
+    /// `random`, `static`, `none`; [`Distractors`]); refused, naming the field
+    /// `distractors`, for an environment that has none.
+    pub fn with_distractors(self, distractors: &str) -> Result<AnyEnv, crate::Error> {
+        match self {
+            AnyEnv::ToolUse(t) => Ok(AnyEnv::ToolUse(ToolUse::new(ToolUseConfig {
+                distractors: Distractors::by_name(distractors)?,
+                ..*t.config()
+            })?)),
+            other => Err(crate::Error::param(
+                "distractors",
+                alloc::format!("{} has no distractors: leave them out", other.name()),
+            )),
+        }
+    }
+
+    /// The tool-use environment's distractors; `None` for the others.
+    #[must_use]
+    pub fn distractors(&self) -> Option<Distractors> {
+        match self {
+            AnyEnv::ToolUse(e) => Some(e.config().distractors),
+            _ => None,
+        }
+    }
+
+    /// Its name, a name of [`ALL`](Self::ALL).
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {
             AnyEnv::Arm(_) => "arm",
             AnyEnv::Vocal(_) => "vocal",
             AnyEnv::Playground(_) => "playground",
+            AnyEnv::ToolUse(_) => "tool-use",
+            AnyEnv::VocalDevelopment(_) => "vocal-development",
         }
     }
 }
@@ -569,7 +758,8 @@ mod axes_tests {
             let env = AnyEnv::by_name(e.name).unwrap();
             assert_eq!(env.name(), e.name);
             assert_eq!(env.info(), e);
-            assert_eq!(AnyEnv::ALL_NAMES[i], e.name);
+            assert_eq!(AnyEnv::for_runner(e.name, e.runner).unwrap().name(), e.name);
+            assert!(AnyEnv::names(e.runner).contains(&e.name));
             // The defaults it imposes are the core's (a model's name, a grid's bins).
             if let Some(m) = e.sm_model {
                 assert!(crate::explore::SmModelKind::NAMES.contains(&m), "{m}");
@@ -580,13 +770,90 @@ mod axes_tests {
                 Some(x) => assert_eq!((usize::from(x), AnyEnv::NAMES[i]), (i + 1, e.name)),
                 None => assert!(i >= AnyEnv::NAMES.len()),
             }
+            // Algorithm 1's environments before model babbling's.
+            if e.runner == Runner::ModelBabbling {
+                assert!(AnyEnv::ALL[i..].iter().all(|r| r.runner == e.runner));
+            }
         }
-        assert_eq!(AnyEnv::names_or(), "arm, vocal or playground");
+        assert_eq!(AnyEnv::names_or(Runner::Loop), "arm, vocal or playground");
+        assert_eq!(
+            AnyEnv::names_or(Runner::ModelBabbling),
+            "tool-use or vocal-development"
+        );
         let e = AnyEnv::by_name("robot").unwrap_err();
         assert!(
             alloc::format!("{e}").contains("use arm, vocal or playground"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_name_of_the_other_loop_is_refused_with_its_command() {
+        use alloc::string::ToString;
+        let e = AnyEnv::for_runner("tool-use", Runner::Loop).unwrap_err();
+        assert!(
+            matches!(e, Error::InvalidParameter { field: "env", .. }),
+            "{e}"
+        );
+        assert!(
+            e.to_string()
+                .contains("babble model-babbling --env tool-use"),
+            "{e}"
+        );
+        let e = AnyEnv::for_runner("arm", Runner::ModelBabbling).unwrap_err();
+        assert!(e.to_string().contains("babble run --env arm"), "{e}");
+        assert!(
+            e.to_string().contains("tool-use or vocal-development"),
+            "{e}"
+        );
+        let e = AnyEnv::for_runner("vocal", Runner::ModelBabbling).unwrap_err();
+        assert!(e.to_string().contains("model babbling runs on"), "{e}");
+        let e = AnyEnv::for_runner("robot", Runner::ModelBabbling).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("unknown environment `robot`: use tool-use or vocal-development"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn distractors_are_the_tool_use_environments_only() {
+        let t = AnyEnv::by_name("tool-use")
+            .unwrap()
+            .with_distractors("random")
+            .unwrap();
+        assert_eq!(t.distractors(), Some(Distractors::Random));
+        assert_eq!((t.points(), t.sensory_dim()), (5, 155));
+        assert_eq!(
+            AnyEnv::by_name("tool-use").unwrap().distractors(),
+            Some(Distractors::Both)
+        );
+        let v = AnyEnv::by_name("vocal-development").unwrap();
+        assert_eq!(
+            (v.points(), v.classes().len(), v.distractors()),
+            (3, 3, None)
+        );
+        let e = v.with_distractors("both").unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::InvalidParameter {
+                    field: "distractors",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(
+            AnyEnv::by_name("tool-use")
+                .unwrap()
+                .with_distractors("tv")
+                .is_err()
+        );
+        // A value of S is named by its module.
+        let axes = t.sensory_axes();
+        assert_eq!(axes.len(), t.sensory_dim());
+        assert_eq!((axes[0].name, axes[0].label(0)), ("hand", "hand".into()));
     }
 
     #[test]
@@ -608,7 +875,11 @@ mod axes_tests {
 
     #[test]
     fn each_view_is_consistent_with_its_sensory_space() {
-        for info in AnyEnv::ALL {
+        // Algorithm 1's display draws no environment of model babbling.
+        for info in AnyEnv::of(Runner::ModelBabbling) {
+            assert_eq!(info.view, EnvView::OFF, "{}", info.name);
+        }
+        for info in AnyEnv::of(Runner::Loop) {
             let (name, v) = (info.name, info.view);
             let env = AnyEnv::by_name(name).unwrap();
             let axes = env.sensory_axes();

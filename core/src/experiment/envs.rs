@@ -54,10 +54,10 @@ pub fn configure_env(env: AnyEnv, config: &Config) -> Result<AnyEnv, Error> {
     )?))
 }
 
-/// The environment called `name` ([`AnyEnv::by_name`]) for a run of `config`
-/// ([`configure_env`]).
+/// The environment called `name` for a run of Algorithm 1 on `config`
+/// ([`AnyEnv::for_runner`], [`configure_env`]).
 pub fn env_for(name: &str, config: &Config) -> Result<AnyEnv, Error> {
-    configure_env(AnyEnv::by_name(name)?, config)
+    configure_env(AnyEnv::for_runner(name, crate::env::Runner::Loop)?, config)
 }
 
 /// The module whose error is a per-module run's headline (its `curves`): the

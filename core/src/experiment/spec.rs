@@ -6,6 +6,8 @@
 //! the configuration against it itself.
 //!
 //! [`RunSpec::check`] does, once and in this order:
+//! 0. the environment is one Algorithm 1 explores ([`Runner::Loop`]; one of
+//!    model babbling's is refused with its command);
 //! 1. the run's length and α's horizon ([`plan_run`]) and its [`Schedule`];
 //! 2. the configuration's own check ([`Config::validate`]);
 //! 3. the environment as the configuration sees it ([`configure_env`]: the
@@ -18,7 +20,7 @@
 //! 6. the test sets' configuration: the user's choices over the environment's
 //!    default ([`default_test_config`], [`TestChoice`]).
 use crate::Error;
-use crate::env::{AnyEnv, Environment};
+use crate::env::{AnyEnv, Environment, Runner};
 use crate::eval::ReachableConfig;
 use crate::explore::Config;
 
@@ -98,8 +100,15 @@ impl RunSpec {
         }
     }
 
-    /// The run, checked (the module's steps 1–6); an error names the field to change.
+    /// The run, checked (the module's steps 0–6); an error names the field to change.
     pub fn check(self) -> Result<ValidRun, Error> {
+        let info = self.env.info();
+        if info.runner != Runner::Loop {
+            return Err(Error::param(
+                "env",
+                AnyEnv::unknown(info.name, Runner::Loop),
+            ));
+        }
         let mut config = self.config;
         let updates = plan_run(&mut config, self.updates, self.keep_planned);
         let schedule = Schedule::new(updates, self.eval_every)?;
