@@ -213,7 +213,7 @@ def fit_em(
     accel: str = "none",
 ) -> Gmm: ...
 def compare(
-    env: str = "arm",
+    env: str = ...,
     strategies: Optional[Sequence[str]] = None,
     seeds: int = 10,
     first_seed: int = 0,

@@ -17,7 +17,7 @@ use crate::session::{EnvOf, count, env_of, native_run, run_config, test_choice, 
 /// the same numbers. `joints` is `--joints` (the arm's, the paper's 7 when
 /// None). `jobs` threads run the runs (without the GIL).
 #[pyfunction]
-#[pyo3(signature = (env = "arm", strategies = None, seeds = 10, first_seed = 0, updates = Schedule::PAPER.updates as i64, eval_every = Schedule::PAPER.every as i64, config = None, *, joints = None, jobs = 1, test_samples = None, test_bins = None, test_goals = None, test_seed = None, **fields))]
+#[pyo3(signature = (env = babble::env::AnyEnv::NAMES[0], strategies = None, seeds = 10, first_seed = 0, updates = Schedule::PAPER.updates as i64, eval_every = Schedule::PAPER.every as i64, config = None, *, joints = None, jobs = 1, test_samples = None, test_bins = None, test_goals = None, test_seed = None, **fields))]
 #[allow(clippy::too_many_arguments)]
 pub fn compare<'py>(
     py: Python<'py>,

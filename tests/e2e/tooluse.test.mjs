@@ -21,7 +21,7 @@ test('the noisy-TV preset opens the tool-use scene (AMB, both distractors), runs
     assert.equal(await page.getAttribute('#preset-noisy-tv', 'aria-pressed'), 'true');
     assert.equal(await page.isVisible('#tooluse'), true);
     assert.equal(s.playing, false, 'the page\'s own run stays paused');
-    assert.deepEqual(s.tooluse.options, { seed: 3, condition: 'modular-riac', distractors: 'both', iterations: 100000 });
+    assert.deepEqual(s.tooluse.options, { seed: 3, env: 'tool-use', condition: 'modular-riac', distractors: 'both', iterations: 100000 });
     assert.equal(await page.inputValue('#tu-condition'), 'modular-riac');
     assert.equal(await page.inputValue('#tu-distractors'), 'both');
     // The preset's sentences, with the study's figures (docs/tool-use.md).

@@ -1,6 +1,6 @@
 // The vocal-development scene in the page (docs/vocal-development.md): the preset "Vocal
 // development" opens it with active model babbling and the caregiver, runs in its own worker
-// (js/tooluse-runner.js with a VocalDevLab), draws the timeline of the classes of production, the
+// (js/tooluse-runner.js with a BabblingLab), draws the timeline of the classes of production, the
 // goals per module and the vowel chart, and plays the run's day from a link (?play=1) through the
 // real Web Audio API (a spy on it records every buffer started). Served from www/ as the other
 // suites (tests/e2e/harness.mjs); fails on a console error, a page error or a foreign request.
@@ -31,7 +31,7 @@ test('the vocal-development preset runs, shows each class of production, and its
     assert.equal(s.preset, 'vocal-development');
     assert.equal(await page.isVisible('#vocaldev'), true);
     assert.equal(s.playing, false, 'the page\'s own run stays paused');
-    assert.deepEqual(s.vocaldev.options, { seed: 2, condition: 'modular-riac', imitation: true, iterations: 100000 });
+    assert.deepEqual(s.vocaldev.options, { seed: 2, env: 'vocal-development', condition: 'modular-riac', imitation: true, iterations: 100000 });
     const note = await page.textContent('#vd-note');
     assert.match(note, /did not self-organize/);
     assert.match(note, /0\.012 against 0\.108/);

@@ -1,16 +1,49 @@
-//! What the two model-babbling labs share ([`super::tool_use::ToolUseLab`] and
-//! [`super::vocal_development::VocalDevLab`]): the options object read and
-//! checked by name, and one run stepped episode by episode with its last
-//! episode kept for the displays.
-use babble::env::Environment;
-use babble::explore::model_babbling::{Episode, ModelBabbling};
-use js_sys::Object;
-use serde::Serialize;
+//! [`BabblingLab`]: one run of model babbling (`babble::explore::model_babbling`,
+//! the goal exploration process of Forestier et al.) on any environment of the
+//! core's table that it explores (`AnyEnv::ALL`'s rows of `Runner::ModelBabbling`:
+//! the tool-use benchmark, the vocal tract that can close), made by the
+//! environment's name and stepped episode by episode, its last episode kept for
+//! the displays. What a scene draws of one environment is its own file's
+//! (`tool_use`, `vocal_development`: [`BabblingLab::scene`], [`BabblingLab::movement`],
+//! the vocal tract's sound); the page runs it in a worker (`www/js/tooluse-runner.js`).
+use babble::env::{AnyEnv, Environment, Runner};
+use babble::explore::model_babbling::{Condition, Episode, ModelBabbling, ModelBabblingConfig};
+use js_sys::{Float64Array, Object, Uint8Array};
 use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 use super::input::{is_array, plain, read_whole, shown};
-use super::{js_err, to_js};
+use super::{init_panic_hook, js_err, to_js};
+
+/// The most executed commands of a run in the page: the run keeps every command
+/// and, per module, every outcome that moved its object (about 0.6 GB at this
+/// length for flat random goals on the tool-use environment, whose one module
+/// holds all 155 values).
+pub const MAX_ITERATIONS: f64 = 200_000.0;
+/// The options a [`BabblingLab`] takes.
+const OPTIONS: [&str; 7] = [
+    "env",
+    "condition",
+    "distractors",
+    "imitation",
+    "iterations",
+    "seed",
+    "record_every",
+];
+
+/// The options object as it crosses (numbers checked after, naming the field).
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct Options {
+    env: Option<String>,
+    condition: Option<Condition>,
+    distractors: Option<babble::env::Distractors>,
+    imitation: Option<bool>,
+    iterations: Option<f64>,
+    seed: Option<f64>,
+    record_every: Option<f64>,
+}
 
 /// The most episodes one `step` runs (each executes 1 to 5 commands).
 pub const MAX_EPISODES: f64 = 100_000.0;
@@ -76,51 +109,8 @@ struct EpisodeOut<'a> {
     commands: usize,
 }
 
-/// The accessors every lab of model babbling has over its [`Stepped`] run
-/// (`lab`): `step(n)`, `executed`, `episodes`, `iterations`, `isDone()`.
-macro_rules! stepped_accessors {
-    ($lab:ident) => {
-        #[wasm_bindgen]
-        impl $lab {
-            /// Runs up to `n` episodes (0 to 100,000), fewer when the run reaches its
-            /// iterations; returns the episodes run.
-            pub fn step(
-                &mut self,
-                #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
-            ) -> Result<u32, JsError> {
-                self.lab.step(&n)
-            }
-
-            /// Commands executed so far.
-            #[wasm_bindgen(getter)]
-            pub fn executed(&self) -> f64 {
-                self.lab.run.executed() as f64
-            }
-
-            /// Episodes run so far.
-            #[wasm_bindgen(getter)]
-            pub fn episodes(&self) -> f64 {
-                self.lab.episodes as f64
-            }
-
-            /// The run's length in executed commands.
-            #[wasm_bindgen(getter)]
-            pub fn iterations(&self) -> f64 {
-                self.lab.run.config().iterations as f64
-            }
-
-            /// `true` once the run has executed its iterations.
-            #[wasm_bindgen(js_name = isDone)]
-            pub fn is_done(&self) -> bool {
-                self.lab.run.done()
-            }
-        }
-    };
-}
-pub(crate) use stepped_accessors;
-
 /// A run stepped episode by episode, its last episode kept.
-pub(crate) struct Stepped<E> {
+struct Stepped<E> {
     pub run: ModelBabbling<E>,
     pub last: Option<Episode>,
     pub episodes: usize,
@@ -169,4 +159,263 @@ impl<E: Environment> Stepped<E> {
             commands: e.commands.len(),
         })
     }
+}
+
+#[derive(Serialize)]
+struct Pick {
+    class: usize,
+    at: usize,
+}
+
+/// One run of model babbling, stepped episode by episode (`new BabblingLab({env,
+/// condition, distractors, imitation, iterations, seed, record_every})`).
+#[wasm_bindgen]
+pub struct BabblingLab {
+    lab: Stepped<AnyEnv>,
+}
+
+#[wasm_bindgen]
+impl BabblingLab {
+    /// `new BabblingLab(options)`: `env` one of [`BabblingLab::envs`]'s names
+    /// (default the first, `tool-use`), `condition` one of
+    /// [`BabblingLab::conditions`] (default `modular-riac`, active model
+    /// babbling), `distractors` one of [`BabblingLab::distractorChoices`] for an
+    /// environment that has them (the tool-use environment's; default `both`),
+    /// `imitation` (the caregiver's goals as one more module; default `true`
+    /// where the environment has a caregiver, refused where it has none),
+    /// `iterations` the executed commands of the run (default 100,000, at most
+    /// 200,000), `seed` a whole number (default 0), `record_every` the
+    /// executions per window of the record (default 1000). Every other
+    /// parameter is the authors' ([`ModelBabblingConfig::default`]). Throws an
+    /// `Error` naming the bad field.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "object | undefined")] options: JsValue,
+    ) -> Result<BabblingLab, JsError> {
+        init_panic_hook();
+        let o: Options = read_options(
+            &options,
+            &OPTIONS,
+            "model-babbling lab",
+            "{env: \"tool-use\", condition: \"modular-riac\", iterations: 100000, seed: 0}",
+        )?;
+        let name = match &o.env {
+            Some(name) => name.as_str(),
+            None => first_env(),
+        };
+        let mut env = AnyEnv::for_runner(name, Runner::ModelBabbling).map_err(js_err)?;
+        if let Some(d) = o.distractors {
+            env = env.with_distractors(d.name()).map_err(js_err)?;
+        }
+        let seed = match o.seed {
+            None => 0,
+            Some(s) => super::input::read_seed(&JsValue::from_f64(s))?,
+        };
+        let config = ModelBabblingConfig {
+            condition: o.condition.unwrap_or(Condition::ModularRiac),
+            iterations: read_count(o.iterations, "iterations", 100_000.0, MAX_ITERATIONS)?,
+            record_every: read_count(o.record_every, "record_every", 1000.0, MAX_ITERATIONS)?,
+            imitation: o.imitation.unwrap_or(env.caregiver().is_some()),
+            ..ModelBabblingConfig::default()
+        };
+        let run = ModelBabbling::new(env, config, seed).map_err(js_err)?;
+        Ok(BabblingLab {
+            lab: Stepped::new(run),
+        })
+    }
+
+    /// The environments it runs, the rows of the core's table that model
+    /// babbling explores: `[{name, label, runner, …}]` (`name` as `env` takes it).
+    pub fn envs() -> Result<JsValue, JsError> {
+        let rows: Vec<_> = AnyEnv::of(Runner::ModelBabbling).collect();
+        to_js(&rows)
+    }
+
+    /// The conditions' names (`babble model-babbling --condition`), in the core's order.
+    pub fn conditions() -> Vec<String> {
+        Condition::NAMES.iter().map(|s| (*s).to_owned()).collect()
+    }
+
+    /// The distractor settings' names (`--distractors`), in the core's order.
+    #[wasm_bindgen(js_name = distractorChoices)]
+    pub fn distractor_choices() -> Vec<String> {
+        babble::env::Distractors::NAMES
+            .iter()
+            .map(|s| (*s).to_owned())
+            .collect()
+    }
+
+    /// The most iterations a run may have here (200,000).
+    #[wasm_bindgen(js_name = maxIterations)]
+    pub fn max_iterations() -> f64 {
+        MAX_ITERATIONS
+    }
+
+    /// The environment's name.
+    #[wasm_bindgen(getter)]
+    pub fn env(&self) -> String {
+        self.lab.run.env().name().into()
+    }
+
+    /// Runs up to `n` episodes (0 to 100,000), fewer when the run reaches its
+    /// iterations; returns the episodes run.
+    pub fn step(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
+    ) -> Result<u32, JsError> {
+        self.lab.step(&n)
+    }
+
+    /// Commands executed so far.
+    #[wasm_bindgen(getter)]
+    pub fn executed(&self) -> f64 {
+        self.lab.run.executed() as f64
+    }
+
+    /// Episodes run so far.
+    #[wasm_bindgen(getter)]
+    pub fn episodes(&self) -> f64 {
+        self.lab.episodes as f64
+    }
+
+    /// The run's length in executed commands.
+    #[wasm_bindgen(getter)]
+    pub fn iterations(&self) -> f64 {
+        self.lab.run.config().iterations as f64
+    }
+
+    /// `true` once the run has executed its iterations.
+    #[wasm_bindgen(js_name = isDone)]
+    pub fn is_done(&self) -> bool {
+        self.lab.run.done()
+    }
+
+    /// What the scene needs once, the environment's own
+    /// ([`super::tool_use::scene`], [`super::vocal_development::scene`]).
+    pub fn scene(&self) -> Result<JsValue, JsError> {
+        let run = &self.lab.run;
+        match run.env() {
+            AnyEnv::ToolUse(t) => super::tool_use::scene(t, run),
+            AnyEnv::VocalDevelopment(_) => super::vocal_development::scene(run),
+            other => Err(no_scene(other)),
+        }
+    }
+
+    /// The last executed command as its scene draws it, the environment's own
+    /// ([`super::tool_use::movement`]: 50 frames of the scene's `stride` values;
+    /// [`super::vocal_development::movement`]: the outcome and its class). Empty
+    /// before the first episode.
+    pub fn movement(&self) -> Result<Float64Array, JsError> {
+        let run = &self.lab.run;
+        match run.env() {
+            AnyEnv::ToolUse(t) => Ok(super::tool_use::movement(t, run, self.lab.last.as_ref())),
+            AnyEnv::VocalDevelopment(_) => Ok(super::vocal_development::movement(run)),
+            other => Err(no_scene(other)),
+        }
+    }
+
+    /// The last episode: `{module, name, goal, commands}` — the module chosen (an
+    /// index of the record's `modules`; `null` and `random` for random motor
+    /// babbling), its goal (the module's values at each observed point; empty for
+    /// random motor babbling) and the commands it executed; `null` before the first.
+    pub fn episode(&self) -> Result<JsValue, JsError> {
+        self.lab.episode()
+    }
+
+    /// The run's record so far (the core's `ModelBabblingRecord`, as `babble
+    /// model-babbling` writes it): `{condition, seed, executed, objects,
+    /// checkpoints, coverage[w][o], modules, choices[w][k], interests[w][k]}`
+    /// (with `stages` and `imitation_error` where the environment classifies its
+    /// productions and has a caregiver), a checkpoint at the current execution.
+    pub fn record(&self) -> Result<JsValue, JsError> {
+        to_js(&self.lab.run.record())
+    }
+
+    /// Each learning module's interest now (|p̄|; 0 but for `modular-riac`).
+    pub fn interests(&self) -> Float64Array {
+        Float64Array::from(self.lab.run.interests().as_slice())
+    }
+
+    /// The class of every production so far, in order (an index of the
+    /// environment's classes; empty where it has none).
+    pub fn classes(&self) -> Uint8Array {
+        Uint8Array::from(self.lab.run.production_classes())
+    }
+
+    /// The class of production `at`, `undefined` if not produced.
+    #[wasm_bindgen(js_name = classOf)]
+    pub fn class_of(&self, at: f64) -> Option<u8> {
+        if !(at >= 0.0 && at.fract() == 0.0) {
+            return None;
+        }
+        self.lab.run.production_classes().get(at as usize).copied()
+    }
+
+    /// "Its day": for each class in developmental order, up to `per` (1 to 10)
+    /// of its productions, spread evenly over its occurrences in the run (the
+    /// first, the last and between), in the order of the run: `[{class, at}]`.
+    pub fn day(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] per: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let per = read_whole(&per, "per", 1.0, 10.0, "give a whole number from 1 to 10")? as usize;
+        let classes = self.lab.run.production_classes();
+        let mut picks = Vec::new();
+        for class in 0..self.lab.run.env().classes().len() {
+            let at: Vec<usize> = (0..classes.len())
+                .filter(|&i| usize::from(classes[i]) == class)
+                .collect();
+            let k = per.min(at.len());
+            for j in 0..k {
+                let i = if k == 1 {
+                    0
+                } else {
+                    j * (at.len() - 1) / (k - 1)
+                };
+                picks.push(Pick { class, at: at[i] });
+            }
+        }
+        to_js(&picks)
+    }
+
+    /// The sound of production `at` (an execution index): its movement voiced at
+    /// F0 `f0` Hz for `seconds` at `sampleRate` (the core's synthesizer,
+    /// `babble say --trajectory`'s); refused for an environment that makes no
+    /// sound. Throws an `Error` naming the bad argument.
+    pub fn sound(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] at: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] f0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seconds: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] sample_rate: JsValue,
+    ) -> Result<js_sys::Float32Array, JsError> {
+        super::vocal_development::sound(&self.lab.run, &at, &f0, &seconds, &sample_rate)
+    }
+
+    /// What the learner says now for each of the caregiver's vowels (the vocal
+    /// tract's: `[{name, reached_hz: [[F1, F2] or null] × 3, at}]`, the core's
+    /// `ModelBabbling::imitation_attempts`); `null` for an environment without
+    /// them.
+    pub fn attempts(&self) -> Result<JsValue, JsError> {
+        match self.lab.run.env() {
+            AnyEnv::VocalDevelopment(_) => super::vocal_development::attempts(&self.lab.run),
+            _ => Ok(JsValue::NULL),
+        }
+    }
+}
+
+/// The first environment of model babbling in the core's table (`tool-use`).
+fn first_env() -> &'static str {
+    AnyEnv::of(Runner::ModelBabbling)
+        .next()
+        .map(|i| i.name)
+        .expect("the core's table has an environment of model babbling")
+}
+
+/// An environment of model babbling whose scene the page has no drawing for.
+fn no_scene(env: &AnyEnv) -> JsError {
+    JsError::new(&format!(
+        "the page draws no scene of `{}`: its record is `record()`",
+        env.name()
+    ))
 }

@@ -16,22 +16,22 @@
 //! stepping, the learning curve, the snapshot); `input` checks what crosses
 //! from JS; `tables` exports the core's tables and what needs no run (the
 //! fields, environments and strategies, the summary across seeds, the vocal
-//! tract's sound); `views` what the displays read from a run; `tool_use` the
-//! second handle, [`tool_use::ToolUseLab`], one run of the authors' model babbling on the
-//! Arm-Tool-Toy environment (`docs/tool-use.md`), for the page's tool-use scene;
-//! `vocal_development` the third, [`vocal_development::VocalDevLab`], model babbling on
-//! the vocal tract that can close (`docs/vocal-development.md`); `babbling` what the two
-//! share (their options, their stepping).
+//! tract's sound); `views` what the displays read from a run; `babbling` the
+//! second handle, [`babbling::BabblingLab`], one run of the authors' model babbling on
+//! any environment of the core's table that model babbling explores, for the page's
+//! scenes; `tool_use` what its scene draws of the Arm-Tool-Toy environment
+//! (`docs/tool-use.md`), `vocal_development` of the vocal tract that can close
+//! (`docs/vocal-development.md`).
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
-mod babbling;
+pub mod babbling;
 mod input;
 mod modules;
 mod tables;
-pub mod tool_use;
+mod tool_use;
 mod views;
-pub mod vocal_development;
+mod vocal_development;
 
 use std::cell::RefCell;
 use std::rc::Rc;

@@ -139,7 +139,7 @@ impl Lab {
 
     /// The page's environments, the rows of the core's [`AnyEnv::ALL`] that
     /// Algorithm 1 explores (`runner: "loop"`; model babbling's are the scenes'
-    /// labs, `ToolUseLab`, `VocalDevLab`): the paper's two in the order of its
+    /// lab, `BabblingLab`): the paper's two in the order of its
     /// experiments (the first is the page's default), then the playground
     /// (`experiment` null: not in the paper): `[{name, label, runner,
     /// experiment, sm_model, sagg_riac_reach_cells, test_bins, view}]` (`name`

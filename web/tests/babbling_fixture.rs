@@ -2,7 +2,7 @@
 //! with the core, committed as `fixtures/tool_use.json` (the authors' loop on the
 //! Arm-Tool-Toy environment) and `fixtures/vocal_development.json` (the vocal
 //! tract that can close, with and without its caregiver), which the browser suite
-//! (`browser.rs`) compares the wasm build's `ToolUseLab` and `VocalDevLab`
+//! (`browser.rs`) compares the wasm build's `BabblingLab`
 //! against number for number. These tests recompute every case, so the fixtures
 //! cannot go stale; `BLESS=1 cargo test -p babble-web --test babbling_fixture`
 //! rewrites them.

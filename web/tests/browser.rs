@@ -798,12 +798,55 @@ fn goal_reach_is_the_cores() {
     );
 }
 
-/// `new ToolUseLab(options)` as JS calls it; the error's message through JS.
+/// `new BabblingLab(options)` as JS calls it; the error's message through JS.
 fn tool_use_err(options: JsValue) -> String {
-    match lab::tool_use::ToolUseLab::new(options) {
+    match lab::babbling::BabblingLab::new(options) {
         Ok(_) => panic!("the options were accepted"),
         Err(e) => message(JsValue::from(e)),
     }
+}
+
+/// One lab for every environment of the core's table that model babbling
+/// explores, made by its name; another is refused with where it runs, and what
+/// one environment has (sound, the caregiver's attempts) is refused or null on
+/// the other.
+#[wasm_bindgen_test]
+fn the_babbling_lab_runs_the_tables_environments_of_model_babbling() {
+    use lab::babbling::BabblingLab;
+    let envs = js_sys::Array::from(&BabblingLab::envs().unwrap());
+    let names: Vec<String> = envs
+        .iter()
+        .map(|e| get(&e, "name").as_string().unwrap())
+        .collect();
+    assert_eq!(names, ["tool-use", "vocal-development"]);
+    for (e, name) in envs.iter().zip(&names) {
+        let runner = get(&e, "runner").as_string();
+        assert_eq!(runner.as_deref(), Some("model-babbling"));
+        let lab = BabblingLab::new(obj(&[("env", name.as_str().into())])).unwrap();
+        assert_eq!(&lab.env(), name);
+    }
+    assert_eq!(
+        BabblingLab::new(JsValue::UNDEFINED).unwrap().env(),
+        "tool-use"
+    );
+    let m = tool_use_err(obj(&[("env", "arm".into())]));
+    assert!(
+        m.contains("`env`") && m.contains("babble run --env arm"),
+        "{m}"
+    );
+    let m = tool_use_err(obj(&[("env", 3.0.into())]));
+    assert!(m.contains("`env`"), "{m}");
+    let mut t = BabblingLab::new(obj(&[("iterations", 50.0.into())])).unwrap();
+    t.step(JsValue::from(100.0)).unwrap();
+    let m = match t.sound(0.0.into(), 120.0.into(), 0.5.into(), 16000.0.into()) {
+        Ok(_) => panic!("the tool-use environment sounded"),
+        Err(e) => message(JsValue::from(e)),
+    };
+    assert!(m.contains("makes no sound"), "{m}");
+    assert!(t.attempts().unwrap().is_null());
+    assert_eq!(t.classes().length(), 0, "no classes of production");
+    let m = tool_use_err(obj(&[("imitation", true.into())]));
+    assert!(m.contains("`imitation`"), "{m}");
 }
 
 #[wasm_bindgen_test]
@@ -828,8 +871,8 @@ fn the_tool_use_lab_names_a_bad_option() {
 
 #[wasm_bindgen_test]
 fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
-    use lab::tool_use::ToolUseLab;
-    let defaults = ToolUseLab::new(JsValue::UNDEFINED).unwrap();
+    use lab::babbling::BabblingLab;
+    let defaults = BabblingLab::new(JsValue::UNDEFINED).unwrap();
     assert_eq!(defaults.iterations(), 100_000.0);
     let scene = defaults.scene().unwrap();
     assert_eq!(
@@ -838,7 +881,11 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
     );
     assert_eq!(get(&scene, "distractors").as_string().unwrap(), "both");
     assert_eq!(js_sys::Array::from(&get(&scene, "modules")).length(), 15);
-    assert_eq!(defaults.movement().length(), 0, "nothing moved yet");
+    assert_eq!(
+        defaults.movement().unwrap().length(),
+        0,
+        "nothing moved yet"
+    );
     assert!(defaults.episode().unwrap().is_null());
 
     let options = obj(&[
@@ -848,7 +895,7 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
         ("seed", 2.0.into()),
         ("record_every", 100.0.into()),
     ]);
-    let mut run = ToolUseLab::new(options.clone()).unwrap();
+    let mut run = BabblingLab::new(options.clone()).unwrap();
     let stride = get(&run.scene().unwrap(), "stride").as_f64().unwrap() as u32;
     assert_eq!(stride, 41);
     assert!(run.step(JsValue::from(f64::NAN)).is_err());
@@ -864,7 +911,7 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
     let executed = run.executed();
     assert!((300.0..305.0).contains(&executed), "{executed}");
     // The movement: 50 frames, the hand at a segment's length from the second joint.
-    let m = run.movement().to_vec();
+    let m = run.movement().unwrap().to_vec();
     assert_eq!(m.len(), 50 * stride as usize);
     for f in m.chunks(stride as usize) {
         assert!(f.iter().all(|v| v.is_finite()));
@@ -908,9 +955,9 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
     let e = run.episode().unwrap();
     assert!(get(&e, "commands").as_f64().unwrap() >= 1.0);
     // The same options, the same run.
-    let mut again = ToolUseLab::new(options).unwrap();
+    let mut again = BabblingLab::new(options).unwrap();
     again.step(JsValue::from(1000.0)).unwrap();
-    assert_eq!(again.movement().to_vec(), m);
+    assert_eq!(again.movement().unwrap().to_vec(), m);
 }
 
 /// `a` and `b` equal, every number compared as an f64 bit for bit (JS writes
@@ -947,7 +994,7 @@ fn same_json(a: &serde_json::Value, b: &serde_json::Value, at: &str) {
 /// nearest-neighbour inverse, the interest and the record, number for number.
 #[wasm_bindgen_test]
 fn the_tool_use_lab_runs_as_the_native_core() {
-    use lab::tool_use::ToolUseLab;
+    use lab::babbling::BabblingLab;
     let fixture: serde_json::Value =
         serde_json::from_str(include_str!("fixtures/tool_use.json")).unwrap();
     for case in fixture["cases"].as_array().unwrap() {
@@ -959,7 +1006,7 @@ fn the_tool_use_lab_runs_as_the_native_core() {
             ("iterations", o["iterations"].as_f64().unwrap().into()),
             ("record_every", o["record_every"].as_f64().unwrap().into()),
         ]);
-        let mut run = ToolUseLab::new(options).unwrap();
+        let mut run = BabblingLab::new(options).unwrap();
         while !run.is_done() {
             run.step(JsValue::from(50.0)).unwrap();
         }
@@ -978,19 +1025,20 @@ fn the_tool_use_lab_runs_as_the_native_core() {
 /// the nearest-neighbour inverse, the imitation error and the record, number for number.
 #[wasm_bindgen_test]
 fn the_vocal_development_lab_runs_as_the_native_core() {
-    use lab::vocal_development::VocalDevLab;
+    use lab::babbling::BabblingLab;
     let fixture: serde_json::Value =
         serde_json::from_str(include_str!("fixtures/vocal_development.json")).unwrap();
     for case in fixture["cases"].as_array().unwrap() {
         let o = &case["options"];
         let options = obj(&[
+            ("env", "vocal-development".into()),
             ("condition", o["condition"].as_str().unwrap().into()),
             ("imitation", o["imitation"].as_bool().unwrap().into()),
             ("seed", o["seed"].as_f64().unwrap().into()),
             ("iterations", o["iterations"].as_f64().unwrap().into()),
             ("record_every", o["record_every"].as_f64().unwrap().into()),
         ]);
-        let mut run = VocalDevLab::new(options).unwrap();
+        let mut run = BabblingLab::new(options).unwrap();
         while !run.is_done() {
             run.step(JsValue::from(50.0)).unwrap();
         }
@@ -1005,33 +1053,47 @@ fn the_vocal_development_lab_runs_as_the_native_core() {
 
 #[wasm_bindgen_test]
 fn the_vocal_development_lab_names_a_bad_option_and_sounds_its_productions() {
-    use lab::vocal_development::VocalDevLab;
+    use lab::babbling::BabblingLab;
+    let vd = ("env", JsValue::from("vocal-development"));
     for (options, field) in [
-        (obj(&[("condition", "curious".into())]), "`condition`"),
-        (obj(&[("imitation", "yes".into())]), "`imitation`"),
-        (obj(&[("iterations", 0.0.into())]), "`iterations`"),
-        (obj(&[("distractors", "both".into())]), "`distractors`"),
+        (
+            obj(&[vd.clone(), ("condition", "curious".into())]),
+            "`condition`",
+        ),
+        (
+            obj(&[vd.clone(), ("imitation", "yes".into())]),
+            "`imitation`",
+        ),
+        (
+            obj(&[vd.clone(), ("iterations", 0.0.into())]),
+            "`iterations`",
+        ),
+        (
+            obj(&[vd.clone(), ("distractors", "both".into())]),
+            "`distractors`",
+        ),
         (JsValue::from(5.0), "`options`"),
     ] {
-        let m = match VocalDevLab::new(options) {
+        let m = match BabblingLab::new(options) {
             Ok(_) => panic!("the options were accepted"),
             Err(e) => message(JsValue::from(e)),
         };
         assert!(m.contains(field), "{field} not named in: {m}");
     }
     let options = obj(&[
+        vd,
         ("iterations", 2000.0.into()),
         ("seed", 3.0.into()),
         ("record_every", 500.0.into()),
     ]);
-    let mut run = VocalDevLab::new(options).unwrap();
+    let mut run = BabblingLab::new(options).unwrap();
     let scene = run.scene().unwrap();
     assert!(
         get(&scene, "imitation").as_bool().unwrap(),
         "the caregiver by default"
     );
     assert_eq!(js_sys::Array::from(&get(&scene, "caregiver")).length(), 9);
-    assert_eq!(run.movement().length(), 0);
+    assert_eq!(run.movement().unwrap().length(), 0);
     assert!(
         run.sound(0.0.into(), 120.0.into(), 0.5.into(), 16000.0.into())
             .is_err(),
@@ -1041,7 +1103,7 @@ fn the_vocal_development_lab_names_a_bad_option_and_sounds_its_productions() {
     assert!(run.is_done());
     let n = run.executed();
     // The last production: 15 values and its class, the class the run recorded.
-    let last = run.movement().to_vec();
+    let last = run.movement().unwrap().to_vec();
     assert_eq!(last.len(), 16);
     assert_eq!(run.classes().length() as f64, n);
     assert_eq!(run.class_of(n - 1.0), Some(last[15] as u8));

@@ -13,8 +13,8 @@
  * @typedef {{key: string, label: string, title: string, env: string, strategy: string,
  *   also?: string[], updates: number | null, speed: number, fig2: boolean,
  *   compare: null | string, curiosity?: string, params?: Record<string, any>, button?: boolean, setting?: string, place?: string,
- *   tooluse?: {condition: string, distractors: string, iterations: number},
- *   vocaldev?: {condition: string, imitation: boolean, iterations: number},
+ *   tooluse?: {env: string, condition: string, distractors: string, iterations: number},
+ *   vocaldev?: {env: string, condition: string, imitation: boolean, iterations: number},
  *   note: string}} Preset
  *   `updates`: the run length (the run pauses there; null: none); `fig2`: the Fig. 2 strip is shown;
  *   `compare`: the comparison's plan (js/compare.js, plans(): the preset's view is the comparison);
@@ -169,7 +169,7 @@ export const PRESETS = [
     speed: 400,
     fig2: false,
     compare: null,
-    tooluse: { condition: 'modular-riac', distractors: 'both', iterations: 100000 },
+    tooluse: { env: 'tool-use', condition: 'modular-riac', distractors: 'both', iterations: 100000 },
     note: NOISY_TV_NOTE,
   },
   {
@@ -197,7 +197,7 @@ export const PRESETS = [
     speed: 400,
     fig2: false,
     compare: null,
-    vocaldev: { condition: 'modular-riac', imitation: true, iterations: 100000 },
+    vocaldev: { env: 'vocal-development', condition: 'modular-riac', imitation: true, iterations: 100000 },
     note: VOCAL_DEV_NOTE,
   },
 ];

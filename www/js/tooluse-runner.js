@@ -1,6 +1,6 @@
-// The run of a model-babbling scene off the main thread: one ToolUseLab (js/tooluse.js: the
-// authors' model babbling on the Arm-Tool-Toy environment, docs/tool-use.md) or one VocalDevLab
-// (js/vocaldev.js: the vocal tract that can close, docs/vocal-development.md), as `start` names it. A classic worker:
+// The run of a model-babbling scene off the main thread: one BabblingLab on the environment its
+// options name (js/tooluse.js: the authors' model babbling on the Arm-Tool-Toy environment,
+// docs/tool-use.md; js/vocaldev.js: the vocal tract that can close, docs/vocal-development.md). A classic worker:
 // served, it imports the wasm glue; in the single-file build the glue is prepended to this
 // source. One worker per run: the page terminates it and starts a new one on reset.
 //
@@ -12,11 +12,12 @@
 // most one is in flight. A view is sent as soon as one is wanted and something changed: the
 // counts, the last episode, its movement (when a new episode ran) and the record.
 //
-// Messages in: { type: 'start', module, options, lab? ('ToolUseLab' by default) },
-// { type: 'play' | 'pause' }, { type: 'step', n } (n episodes), { type: 'view' }; for a VocalDevLab
-// also { type: 'sound', id, at, f0, seconds, rate } and { type: 'day', id, per }.
+// Messages in: { type: 'start', module, options ({env, …}: BabblingLab's) },
+// { type: 'play' | 'pause' }, { type: 'step', n } (n episodes), { type: 'view' }, and
+// { type: 'sound', id, at, f0, seconds, rate } and { type: 'day', id, per } (refused where the
+// environment has no sound or no classes).
 // Out: { type: 'started', scene }, { type: 'view', executed, episodes, iterations, done, playing,
-// episode, movement? (Float64Array, transferred), record, attempts? (VocalDevLab), ips (executed
+// episode, movement? (Float64Array, transferred), record, attempts (null but on the vocal tract), ips (executed
 // commands per second of stepping over the run so far), stepMs }, { type: 'sound', id, at, class,
 // samples (Float32Array, transferred) }, { type: 'day', id, picks }, { type: 'failed', message }
 // (with the request's id when a sound or a day was refused: the run goes on).
@@ -26,7 +27,7 @@ if (typeof wasm_bindgen === 'undefined') importScripts('../pkg/babble_web.js');
 const SLICE_MS = 40; // stepping time per slice while playing
 
 const tu = {
-  /** @type {wasm_bindgen.ToolUseLab | null} */
+  /** @type {wasm_bindgen.BabblingLab | null} */
   lab: null,
   playing: false,
   pending: 0, // episodes asked by 'step'
@@ -95,7 +96,7 @@ function sendView() {
       playing: tu.playing,
       episode: lab.episode(),
       record: lab.record(),
-      attempts: typeof lab.attempts === 'function' ? lab.attempts() : undefined,
+      attempts: lab.attempts(),
       ips: tu.stepMs > 0 ? (lab.executed * 1000) / tu.stepMs : null,
       stepMs: tu.stepMs,
     };
@@ -117,8 +118,7 @@ function sendView() {
 async function start(m) {
   try {
     await wasm_bindgen({ module_or_path: m.module });
-    const Lab = m.lab === 'VocalDevLab' ? wasm_bindgen.VocalDevLab : wasm_bindgen.ToolUseLab;
-    tu.lab = new Lab(m.options);
+    tu.lab = new wasm_bindgen.BabblingLab(m.options);
     self.postMessage({ type: 'started', scene: tu.lab.scene() });
     return true;
   } catch (e) {
@@ -156,7 +156,7 @@ function handle(m) {
   schedule();
 }
 
-/** A VocalDevLab's sound of a production, or the productions of its day; a refusal is the request's own. */
+/** The sound of a production, or the productions of its day; a refusal is the request's own. */
 function answer(m) {
   const lab = tu.lab;
   try {

@@ -2,7 +2,7 @@
 // environment of Forestier, Portelas, Mollard & Oudeyer (JMLR 2022) — an arm with a gripper,
 // two sticks it can grasp, a toy each stick can reach, a cat and a dog that wander at random,
 // objects out of every reach — explored by the authors' model babbling, run in a worker of its
-// own (js/tooluse-runner.js, a ToolUseLab). It animates the last movement the agent made, as the
+// own (js/tooluse-runner.js, a BabblingLab). It animates the last movement the agent made, as the
 // agent saw it, and plots the record: the share of the episodes each module was chosen for per
 // window (stacked, drawShares of js/playground.js), each module's interest and each object's
 // exploration over the iterations. Only display tuMapping happens here: the numbers are the core's.
@@ -38,7 +38,7 @@ const tu = {
   playing: false,
   /** @type {Worker | null} */
   runner: null,
-  /** @type {null | {condition: string, distractors: string, iterations: number, seed: number}} */
+  /** @type {null | {env: string, condition: string, distractors: string, iterations: number, seed: number}} */
   options: null,
   scene: null,
   view: null, // the last view received
@@ -93,7 +93,7 @@ function tuStopRunner() {
 }
 
 /**
- * Opens the scene on a new run of the preset `p` (its `tooluse` options {condition, distractors,
+ * Opens the scene on a new run of the preset `p` (its `tooluse` options {env, condition, distractors,
  * iterations}, its `note`, shown above the plots) from `seed`, and scrolls to it.
  * @param {import('./presets.js').Preset} p
  * @param {number} seed
@@ -132,7 +132,7 @@ function tuReadControls() {
     showError('tu-error', 'Seed: a whole number ≥ 0.');
     return null;
   }
-  return { condition: $('tu-condition').value, distractors: $('tu-distractors').value, iterations: Number(iterations), seed: Number(seed) };
+  return { env: tu.options.env, condition: $('tu-condition').value, distractors: $('tu-distractors').value, iterations: Number(iterations), seed: Number(seed) };
 }
 
 function tuStartRun(options) {
@@ -425,7 +425,7 @@ export function closeToolUse() {
 
 /** Wires the scene's controls (the menus from the core's names). */
 export function installToolUse() {
-  const T = babbleGlue().ToolUseLab;
+  const T = babbleGlue().BabblingLab;
   $('tu-condition').replaceChildren(...T.conditions().map((n) => new Option(n, n)));
   $('tu-distractors').replaceChildren(...T.distractorChoices().map((n) => new Option(n, n)));
   $('tu-iterations').max = String(T.maxIterations());

@@ -1,7 +1,7 @@
 // The vocal-development scene (docs/vocal-development.md; not in the paper of babble: what its
 // last sentence says its authors did next): model babbling on the vocal tract that can be silent
 // and can close, with a caregiver whose vowels are one more module, run in a worker
-// (js/tooluse-runner.js with a VocalDevLab). It shows the run's timeline — the share of each class
+// (js/tooluse-runner.js with a BabblingLab). It shows the run's timeline — the share of each class
 // of production (silent, unarticulated, articulated) per window, and the goals per module with
 // imitation among them — where a click plays what the agent produced at that moment, a "listen
 // to its day" control that plays a few productions of each class in order, and the vowel chart
@@ -106,7 +106,7 @@ function vdReadControls() {
     showError('vd-error', 'Seed: a whole number ≥ 0.');
     return null;
   }
-  return { condition: $('vd-condition').value, imitation: $('vd-imitation').checked, iterations: Number(iterations), seed: Number(seed) };
+  return { env: vd.options.env, condition: $('vd-condition').value, imitation: $('vd-imitation').checked, iterations: Number(iterations), seed: Number(seed) };
 }
 
 function vdStartRun(options) {
@@ -120,7 +120,7 @@ function vdStartRun(options) {
     event.preventDefault();
     if (vd.runner === w) vdFailed(event.message || 'the worker failed');
   };
-  w.postMessage({ type: 'start', module: state.wasm.module, options, lab: 'VocalDevLab' });
+  w.postMessage({ type: 'start', module: state.wasm.module, options });
   w.postMessage({ type: 'view' });
   vdSetPlaying(true);
 }
@@ -299,7 +299,7 @@ function vdDrawChart(canvas) {
 
 /** The controls' listeners (once). */
 export function installVocalDev() {
-  const conditions = babbleGlue().VocalDevLab.conditions();
+  const conditions = babbleGlue().BabblingLab.conditions();
   $('vd-condition').replaceChildren(...conditions.map((c) => new Option(c, c)));
   $('vd-play').addEventListener('click', () => vdSetPlaying(!vd.playing));
   $('vd-close').addEventListener('click', closeVocalDev);

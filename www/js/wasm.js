@@ -26,7 +26,7 @@ async function compileWasm() {
 }
 
 /**
- * The glue's namespace (its classes: Lab, ToolUseLab), or undefined before the glue is loaded.
+ * The glue's namespace (its classes: Lab, BabblingLab), or undefined before the glue is loaded.
  * The no-modules glue declares `let wasm_bindgen` at the top level of a classic script: visible
  * to modules as a global binding, not as a property of globalThis.
  */

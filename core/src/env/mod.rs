@@ -159,8 +159,9 @@ pub enum AnyEnv {
     Vocal(VocalTract),
     /// The playground: the arm, a toy and two distractors (not in the paper).
     Playground(Playground),
-    /// The Arm-Tool-Toy environment (not in the paper; `docs/tool-use.md`), run by model babbling.
-    ToolUse(ToolUse),
+    /// The Arm-Tool-Toy environment (not in the paper; `docs/tool-use.md`), run by
+    /// model babbling; boxed (2 kB of bounds), so that the others stay small.
+    ToolUse(alloc::boxed::Box<ToolUse>),
     /// The vocal tract that can be silent and can close (not in the paper;
     /// `docs/vocal-development.md`), run by model babbling.
     VocalDevelopment(VocalDevelopment),
@@ -429,9 +430,14 @@ from_env!(
     Arm(Arm),
     Vocal(VocalTract),
     Playground(Playground),
-    ToolUse(ToolUse),
     VocalDevelopment(VocalDevelopment),
 );
+
+impl From<ToolUse> for AnyEnv {
+    fn from(e: ToolUse) -> Self {
+        AnyEnv::ToolUse(alloc::boxed::Box::new(e))
+    }
+}
 
 /// Checks an environment's sensory noise: a finite standard deviation ≥ 0,
 /// else `InvalidParameter` naming `noise_sd`.
@@ -664,7 +670,7 @@ impl AnyEnv {
             "playground" => Ok(AnyEnv::Playground(Playground::new(
                 PlaygroundConfig::default(),
             )?)),
-            "tool-use" => Ok(AnyEnv::ToolUse(ToolUse::new(ToolUseConfig::default())?)),
+            "tool-use" => Ok(ToolUse::new(ToolUseConfig::default())?.into()),
             "vocal-development" => Ok(AnyEnv::VocalDevelopment(VocalDevelopment::new(
                 VocalConfig::default(),
             )?)),
@@ -715,10 +721,11 @@ impl AnyEnv {
     /// `distractors`, for an environment that has none.
     pub fn with_distractors(self, distractors: &str) -> Result<AnyEnv, crate::Error> {
         match self {
-            AnyEnv::ToolUse(t) => Ok(AnyEnv::ToolUse(ToolUse::new(ToolUseConfig {
+            AnyEnv::ToolUse(t) => Ok(ToolUse::new(ToolUseConfig {
                 distractors: Distractors::by_name(distractors)?,
                 ..*t.config()
-            })?)),
+            })?
+            .into()),
             other => Err(crate::Error::param(
                 "distractors",
                 alloc::format!("{} has no distractors: leave them out", other.name()),
