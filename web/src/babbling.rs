@@ -236,6 +236,14 @@ impl BabblingLab {
         Condition::NAMES.iter().map(|s| (*s).to_owned()).collect()
     }
 
+    /// How a display shows model babbling's own choices beside an environment's
+    /// looks (`envs()[i].looks`): `[{name, label, colour, group}]` for `random`
+    /// (random motor babbling) and `s` (flat random goals' one module).
+    #[wasm_bindgen(js_name = choiceLooks)]
+    pub fn choice_looks() -> Result<JsValue, JsError> {
+        to_js(&babble::explore::model_babbling::LOOKS)
+    }
+
     /// The distractor settings' names (`--distractors`), in the core's order.
     #[wasm_bindgen(js_name = distractorChoices)]
     pub fn distractor_choices() -> Vec<String> {

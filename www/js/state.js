@@ -4,6 +4,7 @@
 // measurements; `compare` the strategy comparison. The UI code changes this object
 // and reads it back; the end-to-end tests read it through js/testhook.js only.
 import { PB_VOWELS } from './draw.js';
+import { babbleGlue } from './wasm.js';
 
 /**
  * @typedef {wasm_bindgen.Lab} Lab  One run in the core (the wasm handle; free it).
@@ -59,6 +60,19 @@ const NO_VIEW = Object.freeze({
 export function envView(name) {
   const e = state.wasm.envs.find((x) => x.name === name);
   return e ? e.view : NO_VIEW;
+}
+
+/**
+ * How the scenes of model babbling show the modules, objects and classes of environment `env`
+ * and model babbling's own choices (`random`, `s`): the core's looks ({name, label, colour,
+ * group}, `BabblingLab.envs()[i].looks` and `BabblingLab.choiceLooks()`), by name.
+ * @param {string} env
+ * @returns {Map<string, {name: string, label: string, colour: string, group: string | null}>}
+ */
+export function looksOf(env) {
+  const B = babbleGlue().BabblingLab;
+  const row = B.envs().find((e) => e.name === env);
+  return new Map((row ? row.looks : []).concat(B.choiceLooks()).map((l) => [l.name, l]));
 }
 
 /**

@@ -7,23 +7,15 @@
 // window (stacked, drawShares of js/playground.js), each module's interest and each object's
 // exploration over the iterations. Only display tuMapping happens here: the numbers are the core's.
 import { $, showError, fillTable } from './dom.js';
-import { state } from './state.js';
+import { state, looksOf } from './state.js';
 import { makeWorker, babbleGlue } from './wasm.js';
 import { fitCanvas, tracePath, fillDisc } from './canvas.js';
 import { drawCurves } from './curves.js';
 import { drawShares } from './playground.js';
 
-/** The objects' colours (Okabe & Ito's palette where it has one), the plots' and the scene's. */
-const TU_COLOURS = {
-  hand: '#56b4e9', 'stick-1': '#7b8cde', 'toy-1': '#e69f00', 'stick-2': '#cc79a7', 'toy-2': '#d55e00',
-  cat: '#f0e442', dog: '#009e73', still: '#9a9a9a', random: '#555555', s: '#56b4e9',
-};
-/** The objects no movement moves: the four unreachable toys and the four static objects. */
-const TU_STILL = ['magnet-2', 'magnet-3', 'scratch-2', 'scratch-3', 'static-1', 'static-2', 'static-3', 'static-4'];
-const TU_LABELS = {
-  hand: 'hand', 'stick-1': 'stick 1', 'toy-1': 'toy 1', 'stick-2': 'stick 2', 'toy-2': 'toy 2',
-  cat: 'cat (walks)', dog: 'dog (walks)', still: 'the 8 still objects', random: 'random motor babbling', s: 'all of S (flat)',
-};
+/** The looks (label, colour, group) of the open run's environment and of model babbling's own
+ * choices, by name: the core's (`BabblingLab.envs()[i].looks`, `BabblingLab.choiceLooks()`). */
+let TU_LOOKS = new Map();
 const TU_ARM = '#ff5c5c';
 /** Time steps of the movement shown per animation tuFrame, and frames the last step is held. */
 const TU_STEPS_PER_FRAME = 2;
@@ -55,22 +47,27 @@ const tu = {
   loop: false,
 };
 
-export const tuColour = (name) => TU_COLOURS[TU_STILL.includes(name) ? 'still' : name] || '#9a9a9a';
-const tuLabel = (name) => TU_LABELS[name] || (TU_STILL.includes(name) ? `${name} (never moves)` : name);
+const tuColour = (name) => (TU_LOOKS.get(name) || {}).colour || '#9a9a9a';
+const tuLabel = (name) => (TU_LOOKS.get(name) || {}).label || name;
+/** The group `name` is drawn under (one band, one legend entry, no exploration curve), or null. */
+const tuGroup = (name) => (TU_LOOKS.get(name) || {}).group || null;
 
 /**
- * The record's choices for the stacked plot, the 8 still objects as one band: `{names, counts}`,
- * `counts[w][k]` the episodes of window w that chose group k (the last: random motor babbling).
+ * The record's choices for the stacked plot, each group of the core's looks as one band (the 8
+ * still objects): `{names, counts}`, `counts[w][k]` the episodes of window w that chose group k
+ * (the last: random motor babbling).
  */
 export function tuGroupChoices(record) {
   const names = [];
+  const groups = [];
   const of = record.modules.map((n) => {
-    const g = TU_STILL.includes(n) ? 'still' : n;
+    const g = tuGroup(n) || n;
     if (!names.includes(g)) names.push(g);
+    if (g !== n && !groups.includes(g)) groups.push(g);
     return g;
   });
-  // 'still' before random motor babbling, which stays last.
-  const order = names.filter((n) => n !== 'still' && n !== 'random').concat(names.filter((n) => n === 'still'), names.filter((n) => n === 'random'));
+  // The groups before random motor babbling, which stays last.
+  const order = names.filter((n) => !groups.includes(n) && n !== 'random').concat(groups, names.filter((n) => n === 'random'));
   const counts = record.choices.map((row) => {
     const out = order.map(() => 0);
     row.forEach((c, k) => { out[order.indexOf(of[k])] += c; });
@@ -100,6 +97,7 @@ function tuStopRunner() {
  */
 export function openToolUse(p, seed) {
   const options = Object.assign({ seed }, p.tooluse);
+  TU_LOOKS = looksOf(options.env);
   tu.open = true;
   $('tooluse').hidden = false;
   $('tu-note').textContent = p.note;
@@ -255,14 +253,14 @@ function tuDrawHandPath(ctx, at, f, sc, k) {
 /** The still objects: the unreachable toys hollow, the static objects grey squares (paler when no module explores them). */
 function tuDrawStill(ctx, sc, P, k) {
   for (const x of sc.objects) {
-    if (!TU_STILL.includes(x.name)) continue;
+    if (!tuGroup(x.name)) continue;
     const [px, py] = P(x.at);
     const r = 6 * k;
     if (x.name.startsWith('static')) {
       ctx.fillStyle = x.module ? '#8a8a8a' : '#4a4a4a';
       ctx.fillRect(px - r, py - r, 2 * r, 2 * r);
     } else {
-      ctx.strokeStyle = x.name.startsWith('magnet') ? TU_COLOURS['toy-1'] : TU_COLOURS['toy-2'];
+      ctx.strokeStyle = tuColour(x.name.startsWith('magnet') ? 'toy-1' : 'toy-2');
       ctx.globalAlpha = x.module ? 0.9 : 0.4;
       ctx.lineWidth = 2 * k;
       ctx.beginPath();
@@ -277,12 +275,12 @@ function tuDrawStill(ctx, sc, P, k) {
 function tuDrawSticks(ctx, sc, obj, P, k) {
   for (const [i, name] of [[0, 'stick-1'], [1, 'stick-2']]) {
     const [hx, hy] = P(sc.handles_at + 2 * i);
-    ctx.strokeStyle = TU_COLOURS[name];
+    ctx.strokeStyle = tuColour(name);
     ctx.lineWidth = 4 * k;
     ctx.lineCap = 'round';
     tracePath(ctx, [[hx, hy], P(obj[name].at)]);
     ctx.stroke();
-    ctx.fillStyle = TU_COLOURS[name];
+    ctx.fillStyle = tuColour(name);
     fillDisc(ctx, hx, hy, 4 * k);
   }
 }
@@ -291,7 +289,7 @@ function tuDrawSticks(ctx, sc, obj, P, k) {
 function tuDrawMovers(ctx, obj, P, k) {
   for (const name of ['toy-1', 'toy-2', 'cat', 'dog']) {
     const [px, py] = P(obj[name].at);
-    ctx.fillStyle = TU_COLOURS[name];
+    ctx.fillStyle = tuColour(name);
     ctx.globalAlpha = obj[name].module ? 1 : 0.5;
     fillDisc(ctx, px, py, (name.startsWith('toy') ? 7 : 8) * k);
     ctx.globalAlpha = 1;
@@ -393,20 +391,19 @@ function tuDrawPlots() {
   drawShares($('tu-shares'), tuGroupChoices(r), windows, { colour: tuColour, label: tuLabel, xper: every / 1000, xlabel, uniform: false });
   const x = r.checkpoints.map((c) => c / 1000);
   const xmax = sc.iterations / 1000;
-  // The still objects last, under one legend entry (their interest stays 0: nothing moves them).
+  // The grouped objects last, one legend entry per group (the still objects' interest stays 0:
+  // nothing moves them).
   const learning = r.modules.slice(0, -1).map((name, k) => [name, k]);
-  const ordered = learning.filter(([n]) => !TU_STILL.includes(n)).concat(learning.filter(([n]) => TU_STILL.includes(n)));
-  let stillShown = false;
+  const ordered = learning.filter(([n]) => !tuGroup(n)).concat(learning.filter(([n]) => tuGroup(n)));
+  const shown = new Set();
   const interests = ordered.map(([name, k]) => {
-    let label = tuLabel(name);
-    if (TU_STILL.includes(name)) {
-      label = stillShown ? '' : TU_LABELS.still;
-      stillShown = true;
-    }
-    return { label, color: tuColour(name), x, y: r.interests.map((row) => row[k]) };
+    const g = tuGroup(name);
+    const label = !g ? tuLabel(name) : shown.has(g) ? '' : tuLabel(g);
+    if (g) shown.add(g);
+    return { label, color: tuColour(g || name), x, y: r.interests.map((row) => row[k]) };
   });
   drawCurves($('tu-interest'), interests, { xmax, xlabel, ylabel: 'interest |p̄|' });
-  const moving = r.objects.map((name, k) => [name, k]).filter(([name]) => !TU_STILL.includes(name));
+  const moving = r.objects.map((name, k) => [name, k]).filter(([name]) => !tuGroup(name));
   drawCurves($('tu-coverage'), moving.map(([name, k]) => ({ label: tuLabel(name), color: tuColour(name), x, y: r.coverage.map((row) => row[k]) })), { xmax, xlabel, ylabel: 'exploration (share of cells)' });
   const last = r.coverage[r.coverage.length - 1] || [];
   const pct = (v) => `${(100 * v).toFixed(v < 0.01 ? 3 : 2)} %`;

@@ -7,18 +7,14 @@
 // to its day" control that plays a few productions of each class in order, and the vowel chart
 // with the caregiver's vowels and what the agent says for each now. Every number is the core's.
 import { $, showError } from './dom.js';
-import { state } from './state.js';
+import { state, looksOf } from './state.js';
 import { makeWorker, babbleGlue } from './wasm.js';
 import { fitCanvas } from './canvas.js';
 import { drawShares } from './playground.js';
 import { audioContext, playSamples, AUDIO_F0, AUDIO_RATE } from './audio.js';
 
-/** The classes' and the modules' colours (Okabe & Ito's palette). */
-const VD_COLOURS = {
-  silent: '#9a9a9a', unarticulated: '#56b4e9', articulated: '#e69f00',
-  formants: '#0072b2', intensity: '#009e73', closure: '#cc79a7', imitation: '#d55e00', random: '#555555', s: '#56b4e9',
-};
-const VD_LABELS = { random: 'random motor babbling', imitation: 'imitation (the caregiver’s vowels)' };
+/** The looks (label, colour) of the classes and the modules, by name: the core's (`looksOf`). */
+let VD_LOOKS = new Map();
 /** Seconds of each production played, the pause between two in "its day", the productions per class. */
 const VD_SECONDS = 0.5;
 const VD_GAP_S = 0.2;
@@ -53,8 +49,8 @@ const vd = {
   drawn: { timeline: 0, modules: 0, chart: 0 },
 };
 
-const vdColour = (name) => VD_COLOURS[name] || '#9a9a9a';
-const vdLabel = (name) => VD_LABELS[name] || name;
+const vdColour = (name) => (VD_LOOKS.get(name) || {}).colour || '#9a9a9a';
+const vdLabel = (name) => (VD_LOOKS.get(name) || {}).label || name;
 
 function vdStopRunner() {
   if (vd.runner) vd.runner.terminate();
@@ -66,6 +62,7 @@ function vdStopRunner() {
 /** Opens the scene with a preset's run (`p.vocaldev`) from `seed`; `listen`: play its day once it is done (?play=1). */
 export function openVocalDev(p, seed, listen = false) {
   const options = Object.assign({ seed }, p.vocaldev);
+  VD_LOOKS = looksOf(options.env);
   vd.open = true;
   $('vocaldev').hidden = false;
   $('vd-note').textContent = p.note;

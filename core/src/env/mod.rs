@@ -249,6 +249,38 @@ impl Runner {
     }
 }
 
+/// How a display shows one module, object or class of production of an
+/// environment (or one of model babbling's own choices, `random`, `s`): its
+/// label and colour, and the group it is drawn in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct Look {
+    /// The module's, object's or class's name (`toy-1`, `formants`, `silent`).
+    pub name: &'static str,
+    /// What a legend says of it.
+    pub label: &'static str,
+    /// Its colour (CSS, `#rrggbb`).
+    pub colour: &'static str,
+    /// The look it is drawn under, if any: the objects of one group share one
+    /// band of a stacked plot and one legend entry, and are left out of the
+    /// exploration plot (the tool-use environment's eight objects that nothing
+    /// moves, group `still`).
+    pub group: Option<&'static str>,
+}
+
+impl Look {
+    /// The look of `name`, shown as `label` in `colour`, in no group.
+    #[must_use]
+    pub const fn new(name: &'static str, label: &'static str, colour: &'static str) -> Look {
+        Look {
+            name,
+            label,
+            colour,
+            group: None,
+        }
+    }
+}
+
 /// One of the paper's environments as a menu shows it ([`AnyEnv::ALL`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -276,6 +308,9 @@ pub struct EnvInfo {
     /// What a display draws for it (the page's view of S, its side panel, its
     /// figures): [`EnvView`].
     pub view: EnvView,
+    /// How a display of model babbling shows its modules, objects and classes
+    /// (labels, colours, groups); empty for Algorithm 1's environments.
+    pub looks: &'static [Look],
 }
 
 /// What a display draws for an environment, as plain data: the page reads it
@@ -324,7 +359,11 @@ impl EnvInfo {
     /// and shown as `label`: Algorithm 1's defaults do not apply and its
     /// display draws nothing of it ([`EnvView::OFF`]).
     #[must_use]
-    pub const fn model_babbling(name: &'static str, label: &'static str) -> EnvInfo {
+    pub const fn model_babbling(
+        name: &'static str,
+        label: &'static str,
+        looks: &'static [Look],
+    ) -> EnvInfo {
         EnvInfo {
             name,
             label,
@@ -334,6 +373,7 @@ impl EnvInfo {
             sagg_riac_reach_cells: None,
             test_bins: None,
             view: EnvView::OFF,
+            looks,
         }
     }
 }
@@ -555,6 +595,7 @@ impl AnyEnv {
                 caption: "Hand positions reached (white density), where the agent chose its recent goals (heat: from 1× to 8× as many as uniform goals; dashed: the region holding half of them), current goal (green cross), the test goals the error is measured at (violet squares) and arm.",
                 precomputed: true,
             },
+            looks: &[],
         },
         EnvInfo {
             name: "vocal",
@@ -578,6 +619,7 @@ impl AnyEnv {
                 caption: "Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), where the agent chose its recent goals (heat, dashed: half of them), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue), the test goals the error is measured at (violet squares). Click the chart to hear what the agent says there.",
                 precomputed: true,
             },
+            looks: &[],
         },
         // `nn`: the paper's mixture of 28 components over its 7 + 8 dimensions does
         // not learn it. No reach gate for SAGG-RIAC: its goals span 8 sensory
@@ -614,11 +656,16 @@ impl AnyEnv {
                 // Its study is docs/modules.md's (40 updates, 20 seeds).
                 precomputed: false,
             },
+            looks: &[],
         },
         // Model babbling's: the loop's defaults and view do not apply (the page
         // draws each in a scene of its own, `www/js/tooluse.js`, `www/js/vocaldev.js`).
-        EnvInfo::model_babbling("tool-use", "Tool use"),
-        EnvInfo::model_babbling("vocal-development", "Vocal development"),
+        EnvInfo::model_babbling("tool-use", "Tool use", &tool_use::LOOKS),
+        EnvInfo::model_babbling(
+            "vocal-development",
+            "Vocal development",
+            &vocal::development::LOOKS,
+        ),
     ];
 
     /// This environment's row of [`ALL`](Self::ALL).
@@ -821,6 +868,53 @@ mod axes_tests {
                 .contains("unknown environment `robot`: use tool-use or vocal-development"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn every_module_object_and_class_of_model_babbling_has_its_look() {
+        let loop_looks = crate::explore::model_babbling::LOOKS;
+        for info in AnyEnv::ALL {
+            let env = AnyEnv::by_name(info.name).unwrap();
+            if info.runner == Runner::Loop {
+                assert!(info.looks.is_empty(), "{}", info.name);
+                continue;
+            }
+            let names: alloc::vec::Vec<&str> = info
+                .looks
+                .iter()
+                .chain(&loop_looks)
+                .map(|l| l.name)
+                .collect();
+            let wanted = env
+                .modules()
+                .into_iter()
+                .map(|m| m.name)
+                .chain(env.classes().iter().copied())
+                .chain(env.caregiver().map(|_| "imitation"));
+            for name in wanted {
+                assert!(names.contains(&name), "{}: {name} has no look", info.name);
+            }
+            for l in info.looks.iter().chain(&loop_looks) {
+                assert!(
+                    l.colour.len() == 7
+                        && l.colour.starts_with('#')
+                        && l.colour[1..].chars().all(|c| c.is_ascii_hexdigit()),
+                    "{}: {}",
+                    l.name,
+                    l.colour
+                );
+                assert!(!l.label.is_empty(), "{}", l.name);
+                // A group is a look of its own, in no group.
+                if let Some(g) = l.group {
+                    let group = info.looks.iter().find(|x| x.name == g);
+                    assert!(group.is_some_and(|x| x.group.is_none()), "{g}");
+                }
+            }
+            let mut unique = names.clone();
+            unique.sort_unstable();
+            unique.dedup();
+            assert_eq!(unique.len(), names.len(), "{}: a name twice", info.name);
+        }
     }
 
     #[test]

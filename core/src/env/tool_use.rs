@@ -44,7 +44,7 @@ use alloc::vec::Vec;
 
 use glam::DVec2;
 
-use super::{Environment, SensoryModule};
+use super::{Environment, Look, SensoryModule};
 use crate::{Error, Prng};
 
 /// Time steps of one movement.
@@ -87,6 +87,39 @@ pub const OBJECTS: [(&str, usize); 15] = [
     ("static-3", 27),
     ("static-4", 29),
 ];
+
+/// How a display shows each object (Okabe & Ito's palette where it has one): the
+/// eight that nothing moves (the unreachable toys, the static objects) under one
+/// look, `still`.
+pub const LOOKS: [Look; 16] = [
+    Look::new("hand", "hand", "#56b4e9"),
+    Look::new("stick-1", "stick 1", "#7b8cde"),
+    Look::new("stick-2", "stick 2", "#cc79a7"),
+    Look::new("toy-1", "toy 1", "#e69f00"),
+    Look::new("toy-2", "toy 2", "#d55e00"),
+    Look::new("cat", "cat (walks)", "#f0e442"),
+    Look::new("dog", "dog (walks)", "#009e73"),
+    Look::new("still", "the 8 still objects", STILL),
+    still("magnet-2", "magnet-2 (never moves)"),
+    still("magnet-3", "magnet-3 (never moves)"),
+    still("scratch-2", "scratch-2 (never moves)"),
+    still("scratch-3", "scratch-3 (never moves)"),
+    still("static-1", "static-1 (never moves)"),
+    still("static-2", "static-2 (never moves)"),
+    still("static-3", "static-3 (never moves)"),
+    still("static-4", "static-4 (never moves)"),
+];
+/// The colour of the objects nothing moves.
+const STILL: &str = "#9a9a9a";
+
+const fn still(name: &'static str, label: &'static str) -> Look {
+    Look {
+        name,
+        label,
+        colour: STILL,
+        group: Some("still"),
+    }
+}
 
 /// Rest positions (x, y) of the objects that only the sticks, or nothing, move.
 const MAGNET: [[f64; 2]; 3] = [[-0.3, 1.1], [-0.5, 1.5], [-0.3, 1.5]];

@@ -246,6 +246,14 @@ pub struct Attempt {
 /// A class has its onset in the first window where its share exceeds this.
 pub const ONSET_SHARE: f64 = 0.5;
 
+/// How a display shows model babbling's own choices beside an environment's
+/// modules ([`crate::env::EnvInfo::looks`]): random motor babbling (`random`)
+/// and flat random goals' one module, all of S (`s`).
+pub const LOOKS: [crate::env::Look; 2] = [
+    crate::env::Look::new("random", "random motor babbling", "#555555"),
+    crate::env::Look::new("s", "all of S (flat)", "#56b4e9"),
+];
+
 impl Stages {
     /// The stages of per-window class counts, `starts[w]` the first execution of window w.
     #[must_use]

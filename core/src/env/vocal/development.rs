@@ -73,7 +73,7 @@ use super::articulatory::{self, N_PARAMS};
 use super::search::REFERENCE_VOWELS;
 use super::sound::{self, Voice};
 use super::{MAX_SECTIONS, VocalConfig, VocalTract};
-use crate::env::{Caregiver, Environment, SensoryModule, clamp_or_mid};
+use crate::env::{Caregiver, Environment, Look, SensoryModule, clamp_or_mid};
 use crate::{Error, Prng};
 
 /// Values of a posture: the 7 articulators, the pressure, the voicing.
@@ -104,6 +104,18 @@ pub const MODULES: [(&str, &[usize]); 3] = [
     ("formants", &[0, 1]),
     ("intensity", &[2]),
     ("closure", &[3, 4]),
+];
+
+/// How a display shows each class of production and each module (Okabe & Ito's
+/// palette), the caregiver's among them.
+pub const LOOKS: [Look; 7] = [
+    Look::new("silent", "silent", "#9a9a9a"),
+    Look::new("unarticulated", "unarticulated", "#56b4e9"),
+    Look::new("articulated", "articulated", "#e69f00"),
+    Look::new("formants", "formants", "#0072b2"),
+    Look::new("intensity", "intensity", "#009e73"),
+    Look::new("closure", "closure", "#cc79a7"),
+    Look::new("imitation", "imitation (the caregiver’s vowels)", "#d55e00"),
 ];
 
 /// The classes of a production ([`classify`]), in developmental order.
