@@ -148,7 +148,6 @@ class ModelBabbling:
         strategy: str = "modular-riac",
         seed: int = 0,
         iterations: Optional[int] = None,
-        distractors: Optional[str] = None,
         env: str = "tool-use",
         config: Optional[dict[str, Any]] = None,
         **fields: Any,
@@ -162,6 +161,8 @@ class ModelBabbling:
     def config(self) -> dict[str, Any]: ...
     @property
     def distractors(self) -> Optional[str]: ...
+    @property
+    def options(self) -> dict[str, str]: ...
     @property
     def env(self) -> str: ...
     @property

@@ -4,7 +4,7 @@
 //! (docs/vocal-development.md), the run `babble model-babbling` makes.
 //! `Session("tool-use", …)` and `Session("vocal-development", …)` make one
 //! (babble/__init__.py).
-use babble::env::{AnyEnv, Distractors, Runner};
+use babble::env::{AnyEnv, Runner};
 use babble::explore::model_babbling::{Condition, ModelBabbling, ModelBabblingConfig};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -72,6 +72,33 @@ fn config_of(
     Ok(c)
 }
 
+/// The environments' options given: each key and its name.
+type Given = Vec<(&'static str, String)>;
+
+/// The environments' options among the keywords (`distractors="random"`, the
+/// core's table, `AnyEnv::all_options`), in the table's order, and the other keywords.
+fn env_options<'py>(
+    fields: Option<&Bound<'py, PyDict>>,
+) -> PyResult<(Given, Option<Bound<'py, PyDict>>)> {
+    let Some(f) = fields else {
+        return Ok((Vec::new(), None));
+    };
+    let rest = f.copy()?;
+    let mut given = Vec::new();
+    for o in AnyEnv::all_options() {
+        if let Some(v) = rest.get_item(o.key)? {
+            if !v.is_none() {
+                let name: String = v
+                    .extract()
+                    .map_err(|_| bad(format!("{}: give one of {}", o.key, o.names.join(", "))))?;
+                given.push((o.key, name));
+            }
+            rest.del_item(o.key)?;
+        }
+    }
+    Ok((given, Some(rest)))
+}
+
 /// A core error's message without the field's name (the caller names it).
 fn strip(e: &babble::Error) -> String {
     match e {
@@ -102,28 +129,29 @@ impl PyModelBabbling {
 impl PyModelBabbling {
     /// A run of `strategy` (actuator-random, sagg-random, modular-random,
     /// modular-riac — active model babbling — or fixed-curriculum) from `seed`
-    /// for `iterations` executed commands on `env` (`tool-use`, with
-    /// `distractors` none, random, static or both; or `vocal-development`,
-    /// which has none); `config` and keyword fields set the other parameters
-    /// (the keys of `config()`, `imitation=True` among them), the authors'
-    /// values by default.
+    /// for `iterations` executed commands on `env` (`tool-use` or
+    /// `vocal-development`, `babble.envs()`); a keyword that is an option of an
+    /// environment sets it (`distractors="random"` on `tool-use`: none, random,
+    /// static or both; refused where the environment has none); `config` and
+    /// the other keyword fields set the other parameters (the keys of
+    /// `config()`, `imitation=True` among them), the authors' values by default.
     #[new]
-    #[pyo3(signature = (strategy = "modular-riac", seed = 0, iterations = None, distractors = None, env = "tool-use", config = None, **fields))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (strategy = "modular-riac", seed = 0, iterations = None, env = "tool-use", config = None, **fields))]
     fn new(
         strategy: &str,
         seed: u64,
         iterations: Option<i64>,
-        distractors: Option<&str>,
         env: &str,
         config: Option<&Bound<'_, PyAny>>,
         fields: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let c = config_of(strategy, iterations, config, fields)?;
+        let (options, fields) = env_options(fields)?;
+        let c = config_of(strategy, iterations, config, fields.as_ref())?;
         let env = AnyEnv::for_runner(env, Runner::ModelBabbling)
-            .and_then(|e| match distractors {
-                Some(d) => e.with_distractors(d),
-                None => Ok(e),
+            .and_then(|e| {
+                options
+                    .iter()
+                    .try_fold(e, |e, (key, value)| e.with_option(key, value))
             })
             .map_err(|e| match &e {
                 babble::Error::InvalidParameter { field, .. } => {
@@ -233,7 +261,20 @@ impl PyModelBabbling {
     /// The distractors' setting (`None` on the vocal tract).
     #[getter]
     fn distractors(&self) -> Option<&'static str> {
-        self.run_ref().env().distractors().map(Distractors::name)
+        self.run_ref().env().option("distractors")
+    }
+
+    /// The environment's options and their values (`{"distractors": "both"}` on
+    /// `tool-use`, `{}` on `vocal-development`).
+    #[getter]
+    fn options(&self) -> std::collections::BTreeMap<&'static str, &'static str> {
+        let r = self.run_ref();
+        let env = r.env();
+        env.info()
+            .options
+            .iter()
+            .filter_map(|o| Some((o.key, env.option(o.key)?)))
+            .collect()
     }
 
     /// The environment's name: `tool-use` or `vocal-development`.
@@ -269,10 +310,13 @@ impl PyModelBabbling {
     fn __repr__(&self) -> String {
         let r = self.run_ref();
         let env = r.env().name();
-        let distractors = r
+        let distractors: String = r
             .env()
-            .distractors()
-            .map_or(String::new(), |d| format!(", distractors={:?}", d.name()));
+            .info()
+            .options
+            .iter()
+            .filter_map(|o| Some(format!(", {}={:?}", o.key, r.env().option(o.key)?)))
+            .collect();
         format!(
             "ModelBabbling(env={env:?}, strategy={:?}{distractors}, executed={} of {})",
             r.config().condition.name(),

@@ -147,3 +147,14 @@ def test_the_environments_are_the_cores_table_each_run_by_its_loop():
     # A name of model babbling given to the loop's compare says where it runs.
     with pytest.raises(ValueError, match="babble model-babbling --env tool-use"):
         babble.compare("tool-use", seeds=1, updates=2)
+
+
+def test_an_environments_options_are_its_rows_keywords():
+    t = babble.ModelBabbling("modular-random", 0, 20, distractors="random")
+    assert t.options == {"distractors": "random"} and t.distractors == "random"
+    assert babble.ModelBabbling(iterations=20).options == {"distractors": "both"}
+    assert babble.ModelBabbling(env="vocal-development", iterations=20).options == {}
+    with pytest.raises(ValueError, match="vocal-development has no distractors"):
+        babble.ModelBabbling(env="vocal-development", distractors="both")
+    with pytest.raises(ValueError, match="distractors: give one of none, random, static, both"):
+        babble.ModelBabbling(distractors=3)

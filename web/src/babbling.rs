@@ -21,24 +21,24 @@ use super::{init_panic_hook, js_err, to_js};
 /// length for flat random goals on the tool-use environment, whose one module
 /// holds all 155 values).
 pub const MAX_ITERATIONS: f64 = 200_000.0;
-/// The options a [`BabblingLab`] takes.
-const OPTIONS: [&str; 7] = [
+/// The options a [`BabblingLab`] takes, besides the environments' own
+/// (`AnyEnv::all_options`: `distractors`).
+const OPTIONS: [&str; 6] = [
     "env",
     "condition",
-    "distractors",
     "imitation",
     "iterations",
     "seed",
     "record_every",
 ];
 
-/// The options object as it crosses (numbers checked after, naming the field).
+/// The options object as it crosses (numbers checked after, naming the field;
+/// the keys were checked by [`read_options`], the environments' own are read
+/// apart).
 #[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields)]
 struct Options {
     env: Option<String>,
     condition: Option<Condition>,
-    distractors: Option<babble::env::Distractors>,
     imitation: Option<bool>,
     iterations: Option<f64>,
     seed: Option<f64>,
@@ -179,8 +179,9 @@ impl BabblingLab {
     /// `new BabblingLab(options)`: `env` one of [`BabblingLab::envs`]'s names
     /// (default the first, `tool-use`), `condition` one of
     /// [`BabblingLab::conditions`] (default `modular-riac`, active model
-    /// babbling), `distractors` one of [`BabblingLab::distractorChoices`] for an
-    /// environment that has them (the tool-use environment's; default `both`),
+    /// babbling), each of the environment's options (its row's `options`: the
+    /// tool-use environment's `distractors`, default `both`; refused where the
+    /// environment has none),
     /// `imitation` (the caregiver's goals as one more module; default `true`
     /// where the environment has a caregiver, refused where it has none),
     /// `iterations` the executed commands of the run (default 100,000, at most
@@ -193,9 +194,14 @@ impl BabblingLab {
         #[wasm_bindgen(unchecked_param_type = "object | undefined")] options: JsValue,
     ) -> Result<BabblingLab, JsError> {
         init_panic_hook();
+        let keys: Vec<&str> = OPTIONS
+            .iter()
+            .copied()
+            .chain(AnyEnv::all_options().map(|o| o.key))
+            .collect();
         let o: Options = read_options(
             &options,
-            &OPTIONS,
+            &keys,
             "model-babbling lab",
             "{env: \"tool-use\", condition: \"modular-riac\", iterations: 100000, seed: 0}",
         )?;
@@ -204,8 +210,22 @@ impl BabblingLab {
             None => first_env(),
         };
         let mut env = AnyEnv::for_runner(name, Runner::ModelBabbling).map_err(js_err)?;
-        if let Some(d) = o.distractors {
-            env = env.with_distractors(d.name()).map_err(js_err)?;
+        // `undefined` or `null`: every default (read_options checked the rest).
+        for option in AnyEnv::all_options().filter(|_| options.is_object()) {
+            let v = js_sys::Reflect::get(&options, &JsValue::from_str(option.key))
+                .map_err(|e| super::input::threw(option.key, &e))?;
+            if v.is_undefined() || v.is_null() {
+                continue;
+            }
+            let name = v.as_string().ok_or_else(|| {
+                JsError::new(&format!(
+                    "invalid `{}`: {}: give one of {}",
+                    option.key,
+                    shown(&v),
+                    option.names.join(", ")
+                ))
+            })?;
+            env = env.with_option(option.key, &name).map_err(js_err)?;
         }
         let seed = match o.seed {
             None => 0,
@@ -242,15 +262,6 @@ impl BabblingLab {
     #[wasm_bindgen(js_name = choiceLooks)]
     pub fn choice_looks() -> Result<JsValue, JsError> {
         to_js(&babble::explore::model_babbling::LOOKS)
-    }
-
-    /// The distractor settings' names (`--distractors`), in the core's order.
-    #[wasm_bindgen(js_name = distractorChoices)]
-    pub fn distractor_choices() -> Vec<String> {
-        babble::env::Distractors::NAMES
-            .iter()
-            .map(|s| (*s).to_owned())
-            .collect()
     }
 
     /// The most iterations a run may have here (200,000).
@@ -298,27 +309,28 @@ impl BabblingLab {
         self.lab.run.done()
     }
 
-    /// What the scene needs once, the environment's own
-    /// ([`super::tool_use::scene`], [`super::vocal_development::scene`]).
+    /// What the panel needs once: `{condition, seed, iterations, record_every,
+    /// points, classes, modules}` and what the environment's scene draws
+    /// ([`super::tool_use::scene`]: the arm's and the objects' layout;
+    /// [`super::vocal_development::scene`]: the caregiver's vowels in Hz).
     pub fn scene(&self) -> Result<JsValue, JsError> {
         let run = &self.lab.run;
         match run.env() {
             AnyEnv::ToolUse(t) => super::tool_use::scene(t, run),
             AnyEnv::VocalDevelopment(_) => super::vocal_development::scene(run),
-            other => Err(no_scene(other)),
+            _ => plain_scene(run),
         }
     }
 
-    /// The last executed command as its scene draws it, the environment's own
-    /// ([`super::tool_use::movement`]: 50 frames of the scene's `stride` values;
-    /// [`super::vocal_development::movement`]: the outcome and its class). Empty
-    /// before the first episode.
-    pub fn movement(&self) -> Result<Float64Array, JsError> {
+    /// The last executed command as its scene draws it
+    /// ([`super::tool_use::movement`]: 50 frames of the scene's `stride` values);
+    /// elsewhere its outcome, then its class where the environment classifies
+    /// its productions. Empty before the first episode.
+    pub fn movement(&self) -> Float64Array {
         let run = &self.lab.run;
         match run.env() {
-            AnyEnv::ToolUse(t) => Ok(super::tool_use::movement(t, run, self.lab.last.as_ref())),
-            AnyEnv::VocalDevelopment(_) => Ok(super::vocal_development::movement(run)),
-            other => Err(no_scene(other)),
+            AnyEnv::ToolUse(t) => super::tool_use::movement(t, run, self.lab.last.as_ref()),
+            _ => last_outcome(run),
         }
     }
 
@@ -420,10 +432,41 @@ fn first_env() -> &'static str {
         .expect("the core's table has an environment of model babbling")
 }
 
-/// An environment of model babbling whose scene the page has no drawing for.
-fn no_scene(env: &AnyEnv) -> JsError {
-    JsError::new(&format!(
-        "the page draws no scene of `{}`: its record is `record()`",
-        env.name()
-    ))
+#[derive(Serialize)]
+struct PlainScene<'a> {
+    condition: &'static str,
+    seed: f64,
+    iterations: usize,
+    record_every: usize,
+    points: usize,
+    classes: &'static [&'static str],
+    modules: &'a [String],
+}
+
+/// The scene of an environment with no drawing of its own: what every panel reads.
+fn plain_scene(run: &ModelBabbling<AnyEnv>) -> Result<JsValue, JsError> {
+    let config = run.config();
+    to_js(&PlainScene {
+        condition: config.condition.name(),
+        seed: run.seed() as f64,
+        iterations: config.iterations,
+        record_every: config.record_every,
+        points: run.env().points(),
+        classes: run.env().classes(),
+        modules: run.modules(),
+    })
+}
+
+/// The last production's outcome, then its class where the environment
+/// classifies its productions; empty before the first.
+fn last_outcome(run: &ModelBabbling<AnyEnv>) -> Float64Array {
+    let n = run.executed();
+    if n == 0 {
+        return Float64Array::new_with_length(0);
+    }
+    let mut out = run.last_outcome().to_vec();
+    if let Some(&class) = run.production_classes().get(n - 1) {
+        out.push(f64::from(class));
+    }
+    Float64Array::from(out.as_slice())
 }

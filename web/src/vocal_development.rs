@@ -2,14 +2,14 @@
 //! [`super::babbling::BabblingLab`] on the vocal tract that can be silent and can
 //! close (`VocalDevelopment`), with its caregiver, hands out beyond the record
 //! and the classes: the scene's layout ([`scene`]: the classes, the caregiver's
-//! vowels in Hz), the last production ([`movement`]), the sound of any
-//! production ([`sound`]) and the attempts at the caregiver's vowels
-//! ([`attempts`]).
+//! vowels in Hz), the sound of any production ([`sound`]) and the attempts at
+//! the caregiver's vowels ([`attempts`]); its last production is every
+//! environment's (`BabblingLab::movement`: the outcome, then its class).
 use babble::env::vocal::development;
 use babble::env::vocal::search::REFERENCE_VOWELS;
 use babble::env::{AnyEnv, VocalTract};
 use babble::explore::model_babbling::ModelBabbling;
-use js_sys::{Float32Array, Float64Array};
+use js_sys::Float32Array;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -72,19 +72,6 @@ pub(crate) fn scene(run: &ModelBabbling<AnyEnv>) -> Result<JsValue, JsError> {
             })
             .collect(),
     })
-}
-
-/// The last production: its 15 outcome values (F1, F2, intensity, constriction,
-/// place at t = 0, ½, 1; F1, F2 NaN where silent), then its class (an index of
-/// the scene's `classes`). Empty before the first episode.
-pub(crate) fn movement(run: &ModelBabbling<AnyEnv>) -> Float64Array {
-    let n = run.executed();
-    if n == 0 {
-        return Float64Array::new_with_length(0);
-    }
-    let mut out = run.last_outcome().to_vec();
-    out.push(f64::from(run.production_classes()[n - 1]));
-    Float64Array::from(out.as_slice())
 }
 
 /// The sound of production `at` of `run` (an execution index): its movement

@@ -65,7 +65,7 @@ fn the_tool_use_fixture_is_the_cores_runs() {
         .map(
             |&(condition, distractors, seed, iterations, record_every)| {
                 let env = AnyEnv::by_name("tool-use")
-                    .and_then(|e| e.with_distractors(distractors))
+                    .and_then(|e| e.with_option("distractors", distractors))
                     .unwrap();
                 json!({
                     "options": {"condition": condition, "distractors": distractors, "seed": seed,

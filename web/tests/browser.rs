@@ -881,11 +881,7 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
     );
     assert_eq!(get(&scene, "distractors").as_string().unwrap(), "both");
     assert_eq!(js_sys::Array::from(&get(&scene, "modules")).length(), 15);
-    assert_eq!(
-        defaults.movement().unwrap().length(),
-        0,
-        "nothing moved yet"
-    );
+    assert_eq!(defaults.movement().length(), 0, "nothing moved yet");
     assert!(defaults.episode().unwrap().is_null());
 
     let options = obj(&[
@@ -911,7 +907,7 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
     let executed = run.executed();
     assert!((300.0..305.0).contains(&executed), "{executed}");
     // The movement: 50 frames, the hand at a segment's length from the second joint.
-    let m = run.movement().unwrap().to_vec();
+    let m = run.movement().to_vec();
     assert_eq!(m.len(), 50 * stride as usize);
     for f in m.chunks(stride as usize) {
         assert!(f.iter().all(|v| v.is_finite()));
@@ -957,7 +953,7 @@ fn the_tool_use_lab_steps_and_gives_what_the_scene_draws() {
     // The same options, the same run.
     let mut again = BabblingLab::new(options).unwrap();
     again.step(JsValue::from(1000.0)).unwrap();
-    assert_eq!(again.movement().unwrap().to_vec(), m);
+    assert_eq!(again.movement().to_vec(), m);
 }
 
 /// `a` and `b` equal, every number compared as an f64 bit for bit (JS writes
@@ -1093,7 +1089,7 @@ fn the_vocal_development_lab_names_a_bad_option_and_sounds_its_productions() {
         "the caregiver by default"
     );
     assert_eq!(js_sys::Array::from(&get(&scene, "caregiver")).length(), 9);
-    assert_eq!(run.movement().unwrap().length(), 0);
+    assert_eq!(run.movement().length(), 0);
     assert!(
         run.sound(0.0.into(), 120.0.into(), 0.5.into(), 16000.0.into())
             .is_err(),
@@ -1103,7 +1099,7 @@ fn the_vocal_development_lab_names_a_bad_option_and_sounds_its_productions() {
     assert!(run.is_done());
     let n = run.executed();
     // The last production: 15 values and its class, the class the run recorded.
-    let last = run.movement().unwrap().to_vec();
+    let last = run.movement().to_vec();
     assert_eq!(last.len(), 16);
     assert_eq!(run.classes().length() as f64, n);
     assert_eq!(run.class_of(n - 1.0), Some(last[15] as u8));

@@ -42,7 +42,7 @@ const audio = {
   played: 0, // sounds started
 };
 
-/** The AudioContext, made or resumed inside a user gesture (shared with js/vocaldev.js). */
+/** The AudioContext, made or resumed inside a user gesture (shared with js/babbling.js). */
 export function audioContext() {
   if (!audio.ctx) {
     const Ctx = globalThis.AudioContext || globalThis.webkitAudioContext;
@@ -76,7 +76,7 @@ function playArticulation(m, seconds, onEnd) {
   return true;
 }
 
-/** Plays `samples` (a Float32Array at AUDIO_RATE); `onEnd` runs when they have finished (shared with js/vocaldev.js). */
+/** Plays `samples` (a Float32Array at AUDIO_RATE); `onEnd` runs when they have finished (shared with js/babbling.js). */
 export function playSamples(samples, onEnd) {
   const ctx = audioContext();
   const buffer = ctx.createBuffer(1, samples.length, AUDIO_RATE);

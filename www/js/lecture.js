@@ -8,8 +8,7 @@ import { $, showError } from './dom.js';
 import { PRESETS, presetNamed } from './presets.js';
 import { plans, startCompare } from './compare.js';
 import { startCuriosity, closeCuriosity } from './curiosity.js';
-import { openToolUse, closeToolUse } from './tooluse.js';
-import { openVocalDev, closeVocalDev } from './vocaldev.js';
+import { openBabbling, closeBabbling } from './babbling.js';
 import { paramsFromForm, showEnvTabs } from './form.js';
 import { reset, setPlaying } from './run.js';
 
@@ -25,8 +24,7 @@ function applyPreset(p, start) {
   state.settings.params = Object.fromEntries(commonFields().map((f) => [f.key, p.params && f.key in p.params ? p.params[f.key] : defaults[f.key]]));
   fillParamInputs(commonFields(), state.settings.params);
   if (!p.curiosity) closeCuriosity();
-  if (!p.tooluse) closeToolUse();
-  if (!p.vocaldev) closeVocalDev();
+  if (!p.babbling) closeBabbling();
   state.settings.env = p.env;
   state.settings.preset = p.key;
   showEnvTabs(p.env);
@@ -39,10 +37,8 @@ function applyPreset(p, start) {
   if (!start) return;
   if (p.curiosity) {
     openCuriosity(p.curiosity);
-  } else if (p.tooluse) {
-    openToolUse(p, state.settings.seed);
-  } else if (p.vocaldev) {
-    openVocalDev(p, state.settings.seed);
+  } else if (p.babbling) {
+    openBabbling(p, state.settings.seed);
   } else if (p.compare) {
     startComparison();
     $('compare-plot').scrollIntoView({ block: 'center' });

@@ -18,8 +18,7 @@ import { PRESETS, presetNamed } from './presets.js';
 import { cancelCompare, drawCompare } from './compare.js';
 import { installExport } from './export.js';
 import { installCuriosity } from './curiosity.js';
-import { openToolUse, installToolUse } from './tooluse.js';
-import { openVocalDev, installVocalDev } from './vocaldev.js';
+import { openBabbling, installBabbling } from './babbling.js';
 import { envTabs, envNames, paramsFromForm, tryLab, readSpeed, readUntil, writeUrl, showEnvTabs, buildControls } from './form.js';
 import { toggleFig2, frame, showProjector, toggleProjector, redrawAll } from './render.js';
 import { reset, startRun, setPlaying, setUntil, stepOnce, setEnv } from './run.js';
@@ -55,8 +54,7 @@ function wire() {
     });
   }
   installCuriosity(() => curiosityJob('goals'));
-  installToolUse();
-  installVocalDev();
+  installBabbling();
   $('params-paper').addEventListener('click', () => {
     // Section IV as written: the defaults, with the fields the core's preset `paper` sets.
     const paper = state.wasm.presets.find((p) => p.name === 'paper');
@@ -159,8 +157,7 @@ async function main() {
   // ?play=1 plays the run; a comparison preset (Fig. 4) starts its comparison at once, a
   // curiosity preset opens its view.
   if (preset && preset.curiosity && state.settings.preset) openCuriosity(preset.curiosity);
-  else if (preset && preset.tooluse && state.settings.preset) openToolUse(preset, state.settings.seed);
-  else if (preset && preset.vocaldev && state.settings.preset) openVocalDev(preset, state.settings.seed, url.play); // ?play=1: its day, once run
+  else if (preset && preset.babbling && state.settings.preset) openBabbling(preset, state.settings.seed, url.play); // ?play=1: its day, once run
   else if (url.curiosity) openCuriosity(url.curiosity); // ?curiosity=goals: the view with the link's settings
   else if (preset && preset.compare && state.settings.preset) startComparison();
   else setPlaying(url.play || url.embed);

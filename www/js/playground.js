@@ -189,7 +189,7 @@ const sharesDrawn = new WeakMap();
 /**
  * The share of the goals each module received per update, stacked (Lab.moduleChoices):
  * `choices` {names, counts: counts[u][k]}, the goals of module k chosen with u updates done;
- * `xmax` the updates the x axis reaches at least. `opts` (the tool-use scene's, js/tooluse.js):
+ * `xmax` the updates the x axis reaches at least. `opts` (the panel of model babbling's, js/babbling.js):
  * `colour(name)` and `label(name)` for the bands, `xper` the x units per row of `counts`
  * (default 1), `xlabel`, and `uniform: false` to leave out the dashed uniform shares.
  * @param {HTMLCanvasElement} canvas

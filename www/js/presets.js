@@ -4,17 +4,17 @@
 // look for. The URL names a preset as ?preset=fig2 (js/url.js); a preset holds only as
 // long as the page's settings are still the preset's (presetOf).
 //
-// "Curiosity and the noisy TV" opens the tool-use scene (js/tooluse.js) instead of a run of
-// the page's Lab: its note is NOISY_TV_NOTE below, the one place of its sentences; its figures
-// are the study's of docs/tool-use.md. "Vocal development" opens the vocal-development scene
-// (js/vocaldev.js) the same way; its sentences are VOCAL_DEV_NOTE, from docs/vocal-development.md.
+// "Curiosity and the noisy TV" opens the panel of model babbling (js/babbling.js) on the
+// tool-use environment instead of a run of the page's Lab: its note is NOISY_TV_NOTE below, the
+// one place of its sentences; its figures are the study's of docs/tool-use.md. "Vocal
+// development" opens the same panel on the vocal tract that can close; its sentences are
+// VOCAL_DEV_NOTE, from docs/vocal-development.md.
 
 /**
  * @typedef {{key: string, label: string, title: string, env: string, strategy: string,
  *   also?: string[], updates: number | null, speed: number, fig2: boolean,
  *   compare: null | string, curiosity?: string, params?: Record<string, any>, button?: boolean, setting?: string, place?: string,
- *   tooluse?: {env: string, condition: string, distractors: string, iterations: number},
- *   vocaldev?: {env: string, condition: string, imitation: boolean, iterations: number},
+ *   babbling?: {env: string, condition: string, iterations: number, distractors?: string, imitation?: boolean},
  *   note: string}} Preset
  *   `updates`: the run length (the run pauses there; null: none); `fig2`: the Fig. 2 strip is shown;
  *   `compare`: the comparison's plan (js/compare.js, plans(): the preset's view is the comparison);
@@ -23,8 +23,9 @@
  *   `params`: the fields the preset sets away from their defaults; `button: false`: no button of
  *   its own in the presets bar (the curiosity view's Setting menu lists it, as `setting` when given);
  *   `place: 'tabs'`: its button beside the environment tabs, not among the paper's figures;
- *   `tooluse`: the tool-use scene's run the preset opens (js/tooluse.js; the page's own run stays
- *   paused at the environment's defaults); `vocaldev`: the vocal-development scene's run (js/vocaldev.js).
+ *   `babbling`: the run of model babbling the preset opens in its panel (js/babbling.js: `env` one
+ *   of BabblingLab.envs(), with its own options; the page's own run stays paused at the
+ *   environment's defaults).
  */
 
 /** The sentences of "Curiosity and the noisy TV", from the study of docs/tool-use.md (seeds 20–39, 20 paired seeds). */
@@ -169,7 +170,7 @@ export const PRESETS = [
     speed: 400,
     fig2: false,
     compare: null,
-    tooluse: { env: 'tool-use', condition: 'modular-riac', distractors: 'both', iterations: 100000 },
+    babbling: { env: 'tool-use', condition: 'modular-riac', distractors: 'both', iterations: 100000 },
     note: NOISY_TV_NOTE,
   },
   {
@@ -197,7 +198,7 @@ export const PRESETS = [
     speed: 400,
     fig2: false,
     compare: null,
-    vocaldev: { env: 'vocal-development', condition: 'modular-riac', imitation: true, iterations: 100000 },
+    babbling: { env: 'vocal-development', condition: 'modular-riac', imitation: true, iterations: 100000 },
     note: VOCAL_DEV_NOTE,
   },
 ];

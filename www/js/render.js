@@ -11,8 +11,7 @@ import { syncFig2Strip } from './fig2.js';
 import { drawCompare } from './compare.js';
 import { redrawCuriosity } from './curiosity.js';
 import { playgroundOverlay, playgroundSeries, drawShares, PLANE_AXES } from './playground.js';
-import { redrawToolUse } from './tooluse.js';
-import { redrawVocalDev } from './vocaldev.js';
+import { redrawBabbling } from './babbling.js';
 import { writeUrl } from './form.js';
 
 const MAX_AREA_CM2 = 10; // the widest section the area-function view shows at full width
@@ -151,8 +150,7 @@ export function toggleProjector() {
 /** Every plot drawn again (a new size or a new mode). */
 export function redrawAll() {
   redrawCuriosity();
-  redrawToolUse();
-  redrawVocalDev();
+  redrawBabbling();
   render();
   drawCurve(true);
   showFig2(); // the panels whose size changed

@@ -65,14 +65,14 @@ export function envView(name) {
 /**
  * How the scenes of model babbling show the modules, objects and classes of environment `env`
  * and model babbling's own choices (`random`, `s`): the core's looks ({name, label, colour,
- * group}, `BabblingLab.envs()[i].looks` and `BabblingLab.choiceLooks()`), by name.
+ * group}, `BabblingLab.envs()[i].scene.looks` and `BabblingLab.choiceLooks()`), by name.
  * @param {string} env
  * @returns {Map<string, {name: string, label: string, colour: string, group: string | null}>}
  */
 export function looksOf(env) {
   const B = babbleGlue().BabblingLab;
   const row = B.envs().find((e) => e.name === env);
-  return new Map((row ? row.looks : []).concat(B.choiceLooks()).map((l) => [l.name, l]));
+  return new Map((row ? row.scene.looks : []).concat(B.choiceLooks()).map((l) => [l.name, l]));
 }
 
 /**

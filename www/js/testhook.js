@@ -6,8 +6,7 @@ import { plotTexts } from './canvas.js';
 import { shownGeometry } from './draw.js';
 import { curiosityProbe } from './curiosity.js';
 import { overallShares } from './playground.js';
-import { toolUseProbe } from './tooluse.js';
-import { vocalDevProbe } from './vocaldev.js';
+import { babblingProbe } from './babbling.js';
 
 /** @typedef {typeof import('./state.js').state} PageState */
 
@@ -59,8 +58,9 @@ function playgroundProbe(pg) {
  * (the run length, null: never), `preset` (the paper's figure the settings are, or null),
  * `playing`, the run's learning `curve` ({updates, errors}), `playground` (its modules, module curves,
  * goals per module and update, shares; null elsewhere), `choices` (ADAPTIVE-RIAC's choices of M and S
- * off the playground: names, rows, overall shares; null otherwise), `tooluse` (the tool-use scene: its run's
- * counts, the shares per window as drawn, the interests, the exploration, the frames drawn), and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
+ * off the playground: names, rows, overall shares; null otherwise), `babbling` (the panel of model babbling: its
+ * environment, its run's counts, the shares per window as drawn, the interests, the exploration, the
+ * classes, the sounds played, the frames and plots drawn), and the sound's `soundsPlayed` (sounds started) and `audioContext` (null
  * until a gesture asks for sound).
  * @param {PageState} state
  */
@@ -106,8 +106,7 @@ export function installTestHook(state) {
         curve: { updates: run.curve.updates.slice(), errors: run.curve.errors.slice() },
         playground: playgroundProbe(run.playground),
         choices: run.choices ? { names: run.choices.names.slice(), rows: run.choices.counts.length, shares: overallShares(run.choices) } : null,
-        tooluse: toolUseProbe(),
-        vocaldev: vocalDevProbe(),
+        babbling: babblingProbe(),
         soundsPlayed: audioProbe().played,
         audioContext: audioProbe().context,
       };

@@ -1,6 +1,6 @@
-// The run of a model-babbling scene off the main thread: one BabblingLab on the environment its
-// options name (js/tooluse.js: the authors' model babbling on the Arm-Tool-Toy environment,
-// docs/tool-use.md; js/vocaldev.js: the vocal tract that can close, docs/vocal-development.md). A classic worker:
+// The run of the panel of model babbling (js/babbling.js) off the main thread: one BabblingLab on
+// the environment its options name (the authors' model babbling on the Arm-Tool-Toy environment,
+// docs/tool-use.md, or on the vocal tract that can close, docs/vocal-development.md). A classic worker:
 // served, it imports the wasm glue; in the single-file build the glue is prepended to this
 // source. One worker per run: the page terminates it and starts a new one on reset.
 //

@@ -5,6 +5,7 @@
 use babble::env::{AnyEnv, Runner};
 use babble::explore::model_babbling::{self, Condition, ModelBabblingConfig};
 use clap::Args;
+use clap::{ArgMatches, FromArgMatches};
 
 use super::output::write_out;
 use crate::error::CliError;
@@ -22,10 +23,10 @@ pub struct ModelBabblingArgs {
     /// or fixed-curriculum.
     #[arg(long, default_value = "modular-riac")]
     pub condition: String,
-    /// tool-use: none, random (the cat and the dog), static (the unreachable
-    /// toys and the static objects) or both [default: both].
-    #[arg(long)]
-    pub distractors: Option<String>,
+    /// The environments' options (`--distractors`), one flag per option of the
+    /// core's table.
+    #[command(flatten)]
+    pub options: EnvOptions,
     /// Executed commands per run.
     #[arg(long, default_value_t = 100_000)]
     pub iterations: usize,
@@ -50,7 +51,7 @@ pub struct ModelBabblingArgs {
     pub out: String,
 }
 
-/// Runs the seeds and writes `{"env": …, "distractors": … (tool-use), "config": …, "runs": [...]}`.
+/// Runs the seeds and writes `{"env": …, its options (`"distractors": …` on tool-use), "config": …, "runs": [...]}`.
 pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
     let condition = Condition::by_name(&a.condition).map_err(|e| rename(e, "--condition"))?;
     if a.seeds == 0 {
@@ -59,9 +60,11 @@ pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
     // `--distractors` is the tool-use environment's (the core's default when not given;
     // refused by an environment without them).
     let env = AnyEnv::for_runner(&a.env, Runner::ModelBabbling)
-        .and_then(|env| match &a.distractors {
-            Some(d) => env.with_distractors(d),
-            None => Ok(env),
+        .and_then(|env| {
+            a.options
+                .given
+                .iter()
+                .try_fold(env, |env, (key, value)| env.with_option(key, value))
         })
         .map_err(|e| match &e {
             babble::Error::InvalidParameter { field, .. } => {
@@ -91,10 +94,64 @@ pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
             other => CliError::config(other),
         })?;
     let mut json = serde_json::json!({ "env": env.name(), "config": config, "runs": runs });
-    if let Some(d) = env.distractors() {
-        json["distractors"] = d.name().into();
+    for o in env.info().options {
+        json[o.key] = env.option(o.key).into();
     }
     write_out(&a.out, &json.to_string())
+}
+
+/// The environments' options given (`--distractors both`), one flag per option
+/// of the core's table ([`AnyEnv::all_options`]), in the table's order.
+#[derive(Debug, Clone, Default)]
+pub struct EnvOptions {
+    /// The keys given and their names.
+    pub given: Vec<(&'static str, String)>,
+}
+
+impl clap::Args for EnvOptions {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        AnyEnv::all_options().fold(cmd, |cmd, o| {
+            let envs: Vec<&str> = AnyEnv::ALL
+                .iter()
+                .filter(|i| i.options.iter().any(|p| p.key == o.key))
+                .map(|i| i.name)
+                .collect();
+            cmd.arg(
+                clap::Arg::new(o.key)
+                    .long(o.key.replace('_', "-"))
+                    .value_name("NAME")
+                    .value_parser(clap::builder::PossibleValuesParser::new(o.names))
+                    .help(format!(
+                        "{}: {} [default: {}]",
+                        envs.join(", "),
+                        o.help,
+                        o.default
+                    )),
+            )
+        })
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl FromArgMatches for EnvOptions {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut out = EnvOptions::default();
+        out.update_from_arg_matches(m)?;
+        Ok(out)
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        for o in AnyEnv::all_options() {
+            if let Some(v) = m.get_one::<String>(o.key) {
+                self.given.retain(|(k, _)| *k != o.key);
+                self.given.push((o.key, v.clone()));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The first environment of model babbling in the core's table (`tool-use`).

@@ -281,6 +281,25 @@ impl Look {
     }
 }
 
+/// An option of one environment, a choice among names (the tool-use
+/// environment's `distractors`): what a front end offers as a flag
+/// (`--distractors`), a keyword (`distractors=`) or a menu, and
+/// [`AnyEnv::with_option`] applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct EnvOption {
+    /// Its key (`distractors`; the flag `--distractors`).
+    pub key: &'static str,
+    /// What a menu calls it (`Distractors`).
+    pub label: &'static str,
+    /// The names it takes, in order.
+    pub names: &'static [&'static str],
+    /// The name the environment has when the option is not given.
+    pub default: &'static str,
+    /// What each name means, for a flag's help.
+    pub help: &'static str,
+}
+
 /// One of the paper's environments as a menu shows it ([`AnyEnv::ALL`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -308,9 +327,50 @@ pub struct EnvInfo {
     /// What a display draws for it (the page's view of S, its side panel, its
     /// figures): [`EnvView`].
     pub view: EnvView,
-    /// How a display of model babbling shows its modules, objects and classes
-    /// (labels, colours, groups); empty for Algorithm 1's environments.
+    /// What a display of model babbling draws for it: [`SceneView`]
+    /// ([`SceneView::OFF`] for Algorithm 1's environments).
+    pub scene: SceneView,
+    /// Its options ([`AnyEnv::with_option`]), for the front ends to offer.
+    pub options: &'static [EnvOption],
+}
+
+/// What a display of model babbling (the page's panel of model babbling,
+/// `BabblingLab.envs()`) draws for an environment beside the record's plots —
+/// the episodes per module, each module's interest, each object's exploration —,
+/// as plain data: each flag says whether a part of the panel applies; the
+/// display itself draws it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct SceneView {
+    /// The last movement is replayed in the plane, step by step: an arm with a
+    /// gripper, sticks and objects (the layout of `BabblingLab.scene()`, the
+    /// frames of `BabblingLab.movement()`; the tool-use environment).
+    pub arm_tools: bool,
+    /// Each production has a class ([`Environment::classes`]): the share of each
+    /// class per window is drawn, stacked.
+    pub timeline: bool,
+    /// Productions can be heard: a click on the timeline plays one, and "its day"
+    /// plays a few of each class.
+    pub audible: bool,
+    /// The caregiver's goals on a vowel chart, with what the learner says for each now.
+    pub vowel_chart: bool,
+    /// A caregiver can be offered (`imitation`, [`Environment::caregiver`]).
+    pub caregiver: bool,
+    /// How the display shows its modules, objects and classes (labels, colours,
+    /// groups), beside model babbling's own (`explore::model_babbling::LOOKS`).
     pub looks: &'static [Look],
+}
+
+impl SceneView {
+    /// The scene of an environment model babbling does not explore: nothing.
+    pub const OFF: SceneView = SceneView {
+        arm_tools: false,
+        timeline: false,
+        audible: false,
+        vowel_chart: false,
+        caregiver: false,
+        looks: &[],
+    };
 }
 
 /// What a display draws for an environment, as plain data: the page reads it
@@ -357,12 +417,14 @@ pub struct EnvView {
 impl EnvInfo {
     /// The row of an environment that model babbling explores, called `name`
     /// and shown as `label`: Algorithm 1's defaults do not apply and its
-    /// display draws nothing of it ([`EnvView::OFF`]).
+    /// display draws nothing of it ([`EnvView::OFF`]); `scene` is what a display
+    /// of model babbling draws.
     #[must_use]
     pub const fn model_babbling(
         name: &'static str,
         label: &'static str,
-        looks: &'static [Look],
+        scene: SceneView,
+        options: &'static [EnvOption],
     ) -> EnvInfo {
         EnvInfo {
             name,
@@ -373,7 +435,8 @@ impl EnvInfo {
             sagg_riac_reach_cells: None,
             test_bins: None,
             view: EnvView::OFF,
-            looks,
+            scene,
+            options,
         }
     }
 }
@@ -595,7 +658,8 @@ impl AnyEnv {
                 caption: "Hand positions reached (white density), where the agent chose its recent goals (heat: from 1× to 8× as many as uniform goals; dashed: the region holding half of them), current goal (green cross), the test goals the error is measured at (violet squares) and arm.",
                 precomputed: true,
             },
-            looks: &[],
+            scene: SceneView::OFF,
+            options: &[],
         },
         EnvInfo {
             name: "vocal",
@@ -619,7 +683,8 @@ impl AnyEnv {
                 caption: "Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), where the agent chose its recent goals (heat, dashed: half of them), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue), the test goals the error is measured at (violet squares). Click the chart to hear what the agent says there.",
                 precomputed: true,
             },
-            looks: &[],
+            scene: SceneView::OFF,
+            options: &[],
         },
         // `nn`: the paper's mixture of 28 components over its 7 + 8 dimensions does
         // not learn it. No reach gate for SAGG-RIAC: its goals span 8 sensory
@@ -656,15 +721,34 @@ impl AnyEnv {
                 // Its study is docs/modules.md's (40 updates, 20 seeds).
                 precomputed: false,
             },
-            looks: &[],
+            scene: SceneView::OFF,
+            options: &[],
         },
         // Model babbling's: the loop's defaults and view do not apply (the page
-        // draws each in a scene of its own, `www/js/tooluse.js`, `www/js/vocaldev.js`).
-        EnvInfo::model_babbling("tool-use", "Tool use", &tool_use::LOOKS),
+        // shows them in its panel of model babbling, `www/js/babbling.js`, as their
+        // `SceneView` says).
+        EnvInfo::model_babbling(
+            "tool-use",
+            "Tool use",
+            SceneView {
+                arm_tools: true,
+                looks: &tool_use::LOOKS,
+                ..SceneView::OFF
+            },
+            &tool_use::OPTIONS,
+        ),
         EnvInfo::model_babbling(
             "vocal-development",
             "Vocal development",
-            &vocal::development::LOOKS,
+            SceneView {
+                timeline: true,
+                audible: true,
+                vowel_chart: true,
+                caregiver: true,
+                looks: &vocal::development::LOOKS,
+                ..SceneView::OFF
+            },
+            &[],
         ),
     ];
 
@@ -763,30 +847,73 @@ impl AnyEnv {
         }
     }
 
-    /// This environment with the tool-use benchmark's `distractors` (`both`,
-    /// `random`, `static`, `none`; [`Distractors`]); refused, naming the field
-    /// `distractors`, for an environment that has none.
-    pub fn with_distractors(self, distractors: &str) -> Result<AnyEnv, crate::Error> {
-        match self {
-            AnyEnv::ToolUse(t) => Ok(ToolUse::new(ToolUseConfig {
-                distractors: Distractors::by_name(distractors)?,
+    /// This environment with its option `key` set to `value` (one of its row's
+    /// [`EnvInfo::options`]: the tool-use environment's `distractors`, `both`,
+    /// `random`, `static` or `none`). An option of another environment is
+    /// refused naming its key (`vocal-development has no distractors`), an
+    /// unknown key naming `env`, a bad value naming the key.
+    pub fn with_option(self, key: &str, value: &str) -> Result<AnyEnv, crate::Error> {
+        let known = Self::ALL
+            .iter()
+            .flat_map(|i| i.options)
+            .find(|o| o.key == key);
+        let Some(option) = known else {
+            return Err(crate::Error::param(
+                "env",
+                alloc::format!(
+                    "`{key}` is not an option of {}: its options are {}",
+                    self.name(),
+                    Self::options_or(self.info().options)
+                ),
+            ));
+        };
+        match (self, option.key) {
+            (AnyEnv::ToolUse(t), "distractors") => Ok(ToolUse::new(ToolUseConfig {
+                distractors: Distractors::by_name(value)?,
                 ..*t.config()
             })?
             .into()),
-            other => Err(crate::Error::param(
-                "distractors",
-                alloc::format!("{} has no distractors: leave them out", other.name()),
+            (other, key) => Err(crate::Error::param(
+                key,
+                alloc::format!("{} has no {key}: leave it out", other.name()),
             )),
         }
     }
 
-    /// The tool-use environment's distractors; `None` for the others.
+    /// The value of this environment's option `key` (`Some("both")` for the
+    /// tool-use environment's `distractors`); `None` for a key it does not have.
     #[must_use]
-    pub fn distractors(&self) -> Option<Distractors> {
-        match self {
-            AnyEnv::ToolUse(e) => Some(e.config().distractors),
+    pub fn option(&self, key: &str) -> Option<&'static str> {
+        match (self, key) {
+            (AnyEnv::ToolUse(t), "distractors") => Some(t.config().distractors.name()),
             _ => None,
         }
+    }
+
+    /// Every option of an environment of the table, each key once, in the
+    /// table's order: the flags and keywords a front end offers.
+    pub fn all_options() -> impl Iterator<Item = &'static EnvOption> {
+        Self::ALL
+            .iter()
+            .flat_map(|i| i.options)
+            .enumerate()
+            .filter(|(k, o)| {
+                !Self::ALL
+                    .iter()
+                    .flat_map(|i| i.options)
+                    .take(*k)
+                    .any(|p| p.key == o.key)
+            })
+            .map(|(_, o)| o)
+    }
+
+    /// `options`' keys as a sentence says them (`distractors`; `none`).
+    fn options_or(options: &[EnvOption]) -> alloc::string::String {
+        if options.is_empty() {
+            return "none".into();
+        }
+        let keys: alloc::vec::Vec<&str> = options.iter().map(|o| o.key).collect();
+        keys.join(", ")
     }
 
     /// Its name, a name of [`ALL`](Self::ALL).
@@ -876,10 +1003,38 @@ mod axes_tests {
         for info in AnyEnv::ALL {
             let env = AnyEnv::by_name(info.name).unwrap();
             if info.runner == Runner::Loop {
-                assert!(info.looks.is_empty(), "{}", info.name);
+                assert_eq!(info.scene, SceneView::OFF, "{}", info.name);
                 continue;
             }
+            // The scene's flags say what the environment has.
+            let sc = info.scene;
+            assert_eq!(sc.timeline, !env.classes().is_empty(), "{}", info.name);
+            assert_eq!(sc.caregiver, env.caregiver().is_some(), "{}", info.name);
+            // Each option is the environment's: its default is what it has, each name applies.
+            for o in info.options {
+                assert_eq!(env.option(o.key), Some(o.default), "{}", info.name);
+                assert!(o.names.contains(&o.default) && !o.label.is_empty());
+                for &n in o.names {
+                    let e = env.clone().with_option(o.key, n).unwrap();
+                    assert_eq!(e.option(o.key), Some(n), "{}: {n}", info.name);
+                }
+            }
+            assert_eq!(
+                sc.arm_tools,
+                matches!(env, AnyEnv::ToolUse(_)),
+                "{}",
+                info.name
+            );
+            let voice = matches!(env, AnyEnv::VocalDevelopment(_));
+            assert_eq!(
+                (sc.audible, sc.vowel_chart),
+                (voice, voice),
+                "{}",
+                info.name
+            );
+            assert!(!sc.vowel_chart || sc.caregiver, "{}", info.name);
             let names: alloc::vec::Vec<&str> = info
+                .scene
                 .looks
                 .iter()
                 .chain(&loop_looks)
@@ -894,7 +1049,7 @@ mod axes_tests {
             for name in wanted {
                 assert!(names.contains(&name), "{}: {name} has no look", info.name);
             }
-            for l in info.looks.iter().chain(&loop_looks) {
+            for l in info.scene.looks.iter().chain(&loop_looks) {
                 assert!(
                     l.colour.len() == 7
                         && l.colour.starts_with('#')
@@ -906,7 +1061,7 @@ mod axes_tests {
                 assert!(!l.label.is_empty(), "{}", l.name);
                 // A group is a look of its own, in no group.
                 if let Some(g) = l.group {
-                    let group = info.looks.iter().find(|x| x.name == g);
+                    let group = info.scene.looks.iter().find(|x| x.name == g);
                     assert!(group.is_some_and(|x| x.group.is_none()), "{g}");
                 }
             }
@@ -918,23 +1073,19 @@ mod axes_tests {
     }
 
     #[test]
-    fn distractors_are_the_tool_use_environments_only() {
+    fn options_are_their_environments_only() {
         let t = AnyEnv::by_name("tool-use")
             .unwrap()
-            .with_distractors("random")
+            .with_option("distractors", "random")
             .unwrap();
-        assert_eq!(t.distractors(), Some(Distractors::Random));
+        assert_eq!(t.option("distractors"), Some("random"));
         assert_eq!((t.points(), t.sensory_dim()), (5, 155));
-        assert_eq!(
-            AnyEnv::by_name("tool-use").unwrap().distractors(),
-            Some(Distractors::Both)
-        );
+        let keys: alloc::vec::Vec<&str> = AnyEnv::all_options().map(|o| o.key).collect();
+        assert_eq!(keys, ["distractors"]);
         let v = AnyEnv::by_name("vocal-development").unwrap();
-        assert_eq!(
-            (v.points(), v.classes().len(), v.distractors()),
-            (3, 3, None)
-        );
-        let e = v.with_distractors("both").unwrap_err();
+        assert_eq!((v.points(), v.classes().len()), (3, 3));
+        assert_eq!(v.option("distractors"), None);
+        let e = v.clone().with_option("distractors", "both").unwrap_err();
         assert!(
             matches!(
                 e,
@@ -945,11 +1096,29 @@ mod axes_tests {
             ),
             "{e}"
         );
+        assert!(alloc::format!("{e}").contains("vocal-development has no distractors"));
+        let e = v.with_option("noise", "high").unwrap_err();
         assert!(
-            AnyEnv::by_name("tool-use")
-                .unwrap()
-                .with_distractors("tv")
-                .is_err()
+            matches!(e, Error::InvalidParameter { field: "env", .. }),
+            "{e}"
+        );
+        assert!(
+            alloc::format!("{e}").contains("its options are none"),
+            "{e}"
+        );
+        let e = AnyEnv::by_name("tool-use")
+            .unwrap()
+            .with_option("distractors", "tv")
+            .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::InvalidParameter {
+                    field: "distractors",
+                    ..
+                }
+            ),
+            "{e}"
         );
         // A value of S is named by its module.
         let axes = t.sensory_axes();

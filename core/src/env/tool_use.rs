@@ -44,7 +44,7 @@ use alloc::vec::Vec;
 
 use glam::DVec2;
 
-use super::{Environment, Look, SensoryModule};
+use super::{EnvOption, Environment, Look, SensoryModule};
 use crate::{Error, Prng};
 
 /// Time steps of one movement.
@@ -109,6 +109,15 @@ pub const LOOKS: [Look; 16] = [
     still("static-3", "static-3 (never moves)"),
     still("static-4", "static-4 (never moves)"),
 ];
+/// Its one option, which distractors it has ([`Distractors`], default `both`).
+pub const OPTIONS: [EnvOption; 1] = [EnvOption {
+    key: "distractors",
+    label: "Distractors",
+    names: &Distractors::NAMES,
+    default: "both",
+    help: "none, random (the cat and the dog), static (the unreachable toys and the static objects) or both",
+}];
+
 /// The colour of the objects nothing moves.
 const STILL: &str = "#9a9a9a";
 

@@ -247,7 +247,7 @@ pub struct Attempt {
 pub const ONSET_SHARE: f64 = 0.5;
 
 /// How a display shows model babbling's own choices beside an environment's
-/// modules ([`crate::env::EnvInfo::looks`]): random motor babbling (`random`)
+/// modules ([`crate::env::SceneView::looks`]): random motor babbling (`random`)
 /// and flat random goals' one module, all of S (`s`).
 pub const LOOKS: [crate::env::Look; 2] = [
     crate::env::Look::new("random", "random motor babbling", "#555555"),
