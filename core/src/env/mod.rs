@@ -133,92 +133,127 @@ pub struct SensoryModule {
     pub controllable: bool,
 }
 
-/// Any environment of the core behind one type (used by the command line, the
-/// web page and the Python package); implements [`Environment`] by dispatch.
-/// Its rows in [`AnyEnv::ALL`] say which loop explores each ([`Runner`]).
-///
-/// ```
-/// use babble::env::{AnyEnv, Environment};
-/// for info in AnyEnv::ALL {
-///     let env = AnyEnv::by_name(info.name)?;
-///     assert_eq!(env.name(), info.name);
-///     // Each dimension of S has an axis for displays.
-///     assert_eq!(env.sensory_axes().len(), env.sensory_dim());
-/// }
-/// let vocal = AnyEnv::by_name("vocal")?;
-/// assert_eq!(vocal.sensory_axes()[0].name, "F1");
-/// assert!(AnyEnv::by_name("robot").is_err());
-/// # Ok::<(), babble::Error>(())
-/// ```
-#[derive(Debug, Clone)]
-#[allow(clippy::large_enum_variant)]
-pub enum AnyEnv {
-    /// The planar arm.
-    Arm(Arm),
-    /// The vocal tract.
-    Vocal(VocalTract),
-    /// The playground: the arm, a toy and two distractors (not in the paper).
-    Playground(Playground),
-    /// The Arm-Tool-Toy environment (not in the paper; `docs/tool-use.md`), run by
-    /// model babbling; boxed (2 kB of bounds), so that the others stay small.
-    ToolUse(alloc::boxed::Box<ToolUse>),
-    /// The vocal tract that can be silent and can close (not in the paper;
-    /// `docs/vocal-development.md`), run by model babbling.
-    VocalDevelopment(VocalDevelopment),
-}
+/// The environments of the core, one line each — its variant and what it holds,
+/// its name (a row of [`AnyEnv::ALL`]), and how it is made with its defaults —:
+/// the one list that the enum [`AnyEnv`], its [`Environment`] dispatch,
+/// [`AnyEnv::by_name`], [`AnyEnv::name`] and its `From` are generated from
+/// (adding an environment adds a line here and its row to [`AnyEnv::ALL`]).
+macro_rules! environments {
+    ($(#[$edoc:meta])* enum AnyEnv;
+     $($(#[$doc:meta])* $variant:ident($held:ty) = $name:literal => $make:expr,)*) => {
+        $(#[$edoc])*
+        #[derive(Debug, Clone)]
+        #[allow(clippy::large_enum_variant)]
+        pub enum AnyEnv {
+            $($(#[$doc])* $variant($held),)*
+        }
 
-/// `body` with `e` bound to the environment inside `env` (an [`AnyEnv`]):
-/// the one list of the variants that every dispatch goes through (adding an
-/// environment adds its variant to the enum, here and to [`AnyEnv::ALL`]).
-macro_rules! each_env {
-    ($env:expr, $e:ident => $body:expr) => {
+        impl AnyEnv {
+            /// The environment called `name`, with its default configuration, if
+            /// it is one of the list's.
+            fn make(name: &str) -> Option<Result<AnyEnv, crate::Error>> {
+                match name {
+                    $($name => Some($make.map(AnyEnv::from)),)*
+                    _ => None,
+                }
+            }
+
+            /// Its name, a name of [`ALL`](Self::ALL).
+            #[must_use]
+            pub fn name(&self) -> &'static str {
+                match self {
+                    $(AnyEnv::$variant(_) => $name,)*
+                }
+            }
+        }
+
+        $(impl From<$held> for AnyEnv {
+            fn from(e: $held) -> Self {
+                AnyEnv::$variant(e)
+            }
+        })*
+
+        impl Environment for AnyEnv {
+            fn motor_dim(&self) -> usize {
+                environments!(@each self, e => e.motor_dim(); $($variant)*)
+            }
+            fn sensory_dim(&self) -> usize {
+                environments!(@each self, e => e.sensory_dim(); $($variant)*)
+            }
+            fn motor_bounds(&self) -> &[(f64, f64)] {
+                environments!(@each self, e => e.motor_bounds(); $($variant)*)
+            }
+            fn sensory_bounds(&self) -> &[(f64, f64)] {
+                environments!(@each self, e => e.sensory_bounds(); $($variant)*)
+            }
+            fn execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) {
+                environments!(@each self, e => e.execute(m, s, noise); $($variant)*)
+            }
+            fn try_execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) -> Result<(), Error> {
+                environments!(@each self, e => e.try_execute(m, s, noise); $($variant)*)
+            }
+            fn modules(&self) -> alloc::vec::Vec<SensoryModule> {
+                environments!(@each self, e => e.modules(); $($variant)*)
+            }
+            fn points(&self) -> usize {
+                environments!(@each self, e => e.points(); $($variant)*)
+            }
+            fn affected(&self, module: &str, values: &[f64], points: usize) -> bool {
+                environments!(@each self, e => e.affected(module, values, points); $($variant)*)
+            }
+            fn classes(&self) -> &'static [&'static str] {
+                environments!(@each self, e => e.classes(); $($variant)*)
+            }
+            fn class_of(&self, s: &[f64]) -> usize {
+                environments!(@each self, e => e.class_of(s); $($variant)*)
+            }
+            fn caregiver(&self) -> Option<Caregiver> {
+                environments!(@each self, e => e.caregiver(); $($variant)*)
+            }
+        }
+    };
+    // `body` with `e` bound to the environment inside `env`, for every variant.
+    (@each $env:ident, $e:ident => $body:expr; $($variant:ident)*) => {
         match $env {
-            AnyEnv::Arm($e) => $body,
-            AnyEnv::Vocal($e) => $body,
-            AnyEnv::Playground($e) => $body,
-            AnyEnv::ToolUse($e) => $body,
-            AnyEnv::VocalDevelopment($e) => $body,
+            $(AnyEnv::$variant($e) => $body,)*
         }
     };
 }
 
-impl Environment for AnyEnv {
-    fn motor_dim(&self) -> usize {
-        each_env!(self, e => e.motor_dim())
-    }
-    fn sensory_dim(&self) -> usize {
-        each_env!(self, e => e.sensory_dim())
-    }
-    fn motor_bounds(&self) -> &[(f64, f64)] {
-        each_env!(self, e => e.motor_bounds())
-    }
-    fn sensory_bounds(&self) -> &[(f64, f64)] {
-        each_env!(self, e => e.sensory_bounds())
-    }
-    fn execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) {
-        each_env!(self, e => e.execute(m, s, noise))
-    }
-    fn try_execute(&self, m: &[f64], s: &mut [f64], noise: Option<&mut Prng>) -> Result<(), Error> {
-        each_env!(self, e => e.try_execute(m, s, noise))
-    }
-    fn modules(&self) -> alloc::vec::Vec<SensoryModule> {
-        each_env!(self, e => e.modules())
-    }
-    fn points(&self) -> usize {
-        each_env!(self, e => e.points())
-    }
-    fn affected(&self, module: &str, values: &[f64], points: usize) -> bool {
-        each_env!(self, e => e.affected(module, values, points))
-    }
-    fn classes(&self) -> &'static [&'static str] {
-        each_env!(self, e => e.classes())
-    }
-    fn class_of(&self, s: &[f64]) -> usize {
-        each_env!(self, e => e.class_of(s))
-    }
-    fn caregiver(&self) -> Option<Caregiver> {
-        each_env!(self, e => e.caregiver())
-    }
+environments! {
+    /// Any environment of the core behind one type (used by the command line, the
+    /// web page and the Python package); implements [`Environment`] by dispatch.
+    /// Its rows in [`AnyEnv::ALL`] say which loop explores each ([`Runner`]).
+    ///
+    /// ```
+    /// use babble::env::{AnyEnv, Environment};
+    /// for info in AnyEnv::ALL {
+    ///     let env = AnyEnv::by_name(info.name)?;
+    ///     assert_eq!(env.name(), info.name);
+    ///     // Each dimension of S has an axis for displays.
+    ///     assert_eq!(env.sensory_axes().len(), env.sensory_dim());
+    /// }
+    /// let vocal = AnyEnv::by_name("vocal")?;
+    /// assert_eq!(vocal.sensory_axes()[0].name, "F1");
+    /// assert!(AnyEnv::by_name("robot").is_err());
+    /// # Ok::<(), babble::Error>(())
+    /// ```
+    enum AnyEnv;
+
+    /// The planar arm.
+    Arm(Arm) = "arm" => Arm::new(ArmConfig::default()),
+    /// The vocal tract.
+    Vocal(VocalTract) = "vocal" => VocalTract::new(VocalConfig::default()),
+    /// The playground: the arm, a toy and two distractors (not in the paper).
+    Playground(Playground) = "playground" => Playground::new(PlaygroundConfig::default()),
+    /// The Arm-Tool-Toy environment (not in the paper; `docs/tool-use.md`), run by
+    /// model babbling; boxed (2 kB of bounds), so that the others stay small.
+    ToolUse(alloc::boxed::Box<ToolUse>) = "tool-use" =>
+        ToolUse::new(ToolUseConfig::default()).map(alloc::boxed::Box::new),
+    /// The vocal tract that can be silent and can close (not in the paper;
+    /// `docs/vocal-development.md`), run by model babbling.
+    VocalDevelopment(VocalDevelopment) = "vocal-development" =>
+        VocalDevelopment::new(VocalConfig::default()),
 }
 
 /// Which loop explores an environment ([`EnvInfo::runner`]): how its runs are
@@ -518,24 +553,7 @@ impl SensoryAxis {
     }
 }
 
-/// `From<T> for AnyEnv` for each environment type `T` of a variant.
-macro_rules! from_env {
-    ($($variant:ident($ty:ty)),* $(,)?) => {
-        $(impl From<$ty> for AnyEnv {
-            fn from(e: $ty) -> Self {
-                AnyEnv::$variant(e)
-            }
-        })*
-    };
-}
-
-from_env!(
-    Arm(Arm),
-    Vocal(VocalTract),
-    Playground(Playground),
-    VocalDevelopment(VocalDevelopment),
-);
-
+/// The tool-use environment, boxed.
 impl From<ToolUse> for AnyEnv {
     fn from(e: ToolUse) -> Self {
         AnyEnv::ToolUse(alloc::boxed::Box::new(e))
@@ -795,25 +813,16 @@ impl AnyEnv {
     /// Experiment 1, `"vocal"`, Experiment 2, `"playground"`, `"tool-use"`,
     /// `"vocal-development"`) with its default configuration.
     pub fn by_name(name: &str) -> Result<AnyEnv, crate::Error> {
-        match name {
-            "arm" => Ok(AnyEnv::Arm(Arm::new(ArmConfig::default())?)),
-            "vocal" => Ok(AnyEnv::Vocal(VocalTract::new(VocalConfig::default())?)),
-            "playground" => Ok(AnyEnv::Playground(Playground::new(
-                PlaygroundConfig::default(),
-            )?)),
-            "tool-use" => Ok(ToolUse::new(ToolUseConfig::default())?.into()),
-            "vocal-development" => Ok(AnyEnv::VocalDevelopment(VocalDevelopment::new(
-                VocalConfig::default(),
-            )?)),
-            _ => Err(crate::Error::param(
+        Self::make(name).unwrap_or_else(|| {
+            Err(crate::Error::param(
                 "env",
                 alloc::format!(
                     "unknown environment `{name}`: use {} (or, for model babbling, {})",
                     Self::names_or(Runner::Loop),
                     Self::names_or(Runner::ModelBabbling)
                 ),
-            )),
-        }
+            ))
+        })
     }
 
     /// The environment called `name` for a run of `runner`, with its defaults:
@@ -914,18 +923,6 @@ impl AnyEnv {
         }
         let keys: alloc::vec::Vec<&str> = options.iter().map(|o| o.key).collect();
         keys.join(", ")
-    }
-
-    /// Its name, a name of [`ALL`](Self::ALL).
-    #[must_use]
-    pub fn name(&self) -> &'static str {
-        match self {
-            AnyEnv::Arm(_) => "arm",
-            AnyEnv::Vocal(_) => "vocal",
-            AnyEnv::Playground(_) => "playground",
-            AnyEnv::ToolUse(_) => "tool-use",
-            AnyEnv::VocalDevelopment(_) => "vocal-development",
-        }
     }
 }
 
