@@ -12,6 +12,7 @@ from ._babble import (
     MODEL_BABBLING_ENVS,
     STRATEGIES,
     Arm,
+    Environment,
     EnvironmentFailed,
     Playground,
     ModelBabbling,
@@ -51,6 +52,7 @@ class Session(_Session):
 
 
 __all__ = [
+    "Environment",
     "Arm",
     "VocalTract",
     "Playground",

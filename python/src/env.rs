@@ -7,8 +7,8 @@ use std::sync::Mutex;
 
 use babble::Prng;
 use babble::env::{
-    Acoustic, Arm, ArmConfig, Environment, Playground, PlaygroundConfig, VocalConfig, VocalTract,
-    Voice,
+    Acoustic, AnyEnv, Arm, ArmConfig, Environment, Playground, PlaygroundConfig, VocalConfig,
+    VocalTract, Voice,
 };
 use babble::explore::PlaygroundOptions;
 use numpy::{PyArray1, PyReadonlyArray1, PyUntypedArrayMethods};
@@ -50,9 +50,59 @@ fn execute_rows<'py, E: Environment + Sync>(
     to_array(py, out, rows, sd, one)
 }
 
+/// What every environment class of the core has (`babble.Environment`, the base
+/// of `Arm`, `VocalTract` and `Playground`): its name, its outcome of commands
+/// and its bounds, through the core's `AnyEnv`. Per class, `execute` gives the
+/// arm's hand position (2 values), the vocal tract's normalised (F1, F2), the
+/// playground's hand, toy (carried to the hand or at its start), random-walking
+/// ball where it is (it steps only in a session, with the explorer's noise) and
+/// still ball (8 values); its motor bounds are the arm's joint ranges in radians
+/// (the playground's too) and the vocal tract's articulatory parameters in
+/// [−1, 1]; its sensory bounds the box goals are drawn from.
+#[pyclass(name = "Environment", module = "babble", frozen, subclass)]
+pub struct PyEnvironment {
+    pub env: AnyEnv,
+}
+
+#[pymethods]
+impl PyEnvironment {
+    /// `s = f(m)` without noise, of one command `m` (shape (motor_dim,)) or of
+    /// each row of an (n, motor_dim) array (shape (n, sensory_dim)); commands
+    /// are clamped into the motor bounds.
+    fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        execute_rows(py, &self.env, m)
+    }
+
+    /// (motor_dim, 2): each motor dimension's (low, high).
+    #[getter]
+    fn motor_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(bounds_array(py, self.env.motor_bounds())?.into_any())
+    }
+
+    /// (sensory_dim, 2): the box of S goals are drawn from.
+    #[getter]
+    fn sensory_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(bounds_array(py, self.env.sensory_bounds())?.into_any())
+    }
+
+    /// Its name in the core's table (`babble.envs()`): `arm`, `vocal` or `playground`.
+    #[getter]
+    fn name(&self) -> &'static str {
+        self.env.name()
+    }
+}
+
+/// The base of an environment class holding `env`, and the class itself.
+fn with_base<T: pyo3::PyClass<BaseType = PyEnvironment>>(
+    env: impl Into<AnyEnv>,
+    class: T,
+) -> PyClassInitializer<T> {
+    PyClassInitializer::from(PyEnvironment { env: env.into() }).add_subclass(class)
+}
+
 /// The 7-DoF planar arm of the paper's Experiment 1 (`babble::env::Arm`):
 /// joint angles (radians, clamped into ±`joint_range`) → hand position.
-#[pyclass(name = "Arm", module = "babble", frozen)]
+#[pyclass(name = "Arm", module = "babble", frozen, extends = PyEnvironment)]
 pub struct PyArm {
     pub arm: Arm,
 }
@@ -63,7 +113,12 @@ impl PyArm {
     /// `ArmConfig::default()` (`defaults()`).
     #[new]
     #[pyo3(signature = (n_joints = ArmConfig::default().n_joints, length_ratio = ArmConfig::default().length_ratio, joint_range = ArmConfig::default().joint_range, noise_sd = ArmConfig::default().noise_sd))]
-    fn new(n_joints: usize, length_ratio: f64, joint_range: f64, noise_sd: f64) -> PyResult<Self> {
+    fn new(
+        n_joints: usize,
+        length_ratio: f64,
+        joint_range: f64,
+        noise_sd: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let arm = Arm::new(ArmConfig {
             n_joints,
             length_ratio,
@@ -71,7 +126,7 @@ impl PyArm {
             noise_sd,
         })
         .map_err(value_error)?;
-        Ok(PyArm { arm })
+        Ok(with_base(arm.clone(), PyArm { arm }))
     }
 
     /// The arguments' defaults, the core's (the paper's arm: 7 joints, each
@@ -79,13 +134,6 @@ impl PyArm {
     #[staticmethod]
     fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         defaults_of(py, serde_json::to_value(ArmConfig::default()))
-    }
-
-    /// `s = f(m)`: the hand position of one command `m` (shape (n_joints,)) or
-    /// of each row of an (n, n_joints) array (shape (n, 2)); angles are
-    /// clamped into the joint range; no noise.
-    fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        execute_rows(py, &self.arm, m)
     }
 
     /// The joint positions of one command (base first, hand last): an
@@ -101,18 +149,6 @@ impl PyArm {
             2,
             false,
         )
-    }
-
-    /// (n_joints, 2): each joint's (low, high) in radians.
-    #[getter]
-    fn motor_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Ok(bounds_array(py, self.arm.motor_bounds())?.into_any())
-    }
-
-    /// (2, 2): the box of hand positions goals are drawn from.
-    #[getter]
-    fn sensory_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Ok(bounds_array(py, self.arm.sensory_bounds())?.into_any())
     }
 
     /// The segment lengths (they sum to 1).
@@ -181,7 +217,7 @@ fn acoustic_name(a: Acoustic) -> &'static str {
 /// The articulatory vocal tract of the paper's Experiment 2
 /// (`babble::env::VocalTract`): 7 articulatory parameters in [−1, 1] →
 /// normalised formants `s = [(F1 − 500)/300, (F2 − 1600)/900]`.
-#[pyclass(name = "VocalTract", module = "babble", frozen)]
+#[pyclass(name = "VocalTract", module = "babble", frozen, extends = PyEnvironment)]
 pub struct PyVocalTract {
     pub vt: VocalTract,
 }
@@ -192,14 +228,14 @@ impl PyVocalTract {
     /// `VocalConfig::default()` (`defaults()`).
     #[new]
     #[pyo3(signature = (n_sections = VocalConfig::default().n_sections, noise_sd = VocalConfig::default().noise_sd, acoustic = acoustic_name(VocalConfig::default().acoustic)))]
-    fn new(n_sections: usize, noise_sd: f64, acoustic: &str) -> PyResult<Self> {
+    fn new(n_sections: usize, noise_sd: f64, acoustic: &str) -> PyResult<PyClassInitializer<Self>> {
         let vt = VocalTract::new(VocalConfig {
             n_sections,
             noise_sd,
             acoustic: acoustic_of(acoustic)?,
         })
         .map_err(value_error)?;
-        Ok(PyVocalTract { vt })
+        Ok(with_base(vt.clone(), PyVocalTract { vt }))
     }
 
     /// The arguments' defaults, the core's.
@@ -209,13 +245,6 @@ impl PyVocalTract {
         let d = defaults_of(py, serde_json::to_value(c))?;
         d.set_item("acoustic", acoustic_name(c.acoustic))?;
         Ok(d)
-    }
-
-    /// `s = f(m)`: the normalised (F1, F2) of one articulation `m` (shape
-    /// (7,)) or of each row of an (n, 7) array (shape (n, 2)); parameters
-    /// clamped into [−1, 1]; no noise.
-    fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        execute_rows(py, &self.vt, m)
     }
 
     /// F1, F2, F3 in Hz of one articulation (shape (3,)) or of each row of an
@@ -250,18 +279,6 @@ impl PyVocalTract {
         let vt = &self.vt;
         let samples = py.detach(|| vt.sound(&m, &voice)).map_err(value_error)?;
         Ok(PyArray1::from_vec(py, samples))
-    }
-
-    /// (7, 2): each articulatory parameter's (low, high).
-    #[getter]
-    fn motor_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Ok(bounds_array(py, self.vt.motor_bounds())?.into_any())
-    }
-
-    /// (2, 2): the box of normalised formants goals are drawn from.
-    #[getter]
-    fn sensory_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Ok(bounds_array(py, self.vt.sensory_bounds())?.into_any())
     }
 
     #[getter]
@@ -302,7 +319,7 @@ impl PyVocalTract {
 /// rest posture to `m` passes within `toy_radius` of the toy's start
 /// (`toy_x`, `toy_y`), a ball that random-walks at every command and one that
 /// stays still; s = (hand, toy, distractor 1, distractor 2), 8 numbers.
-#[pyclass(name = "Playground", module = "babble", frozen)]
+#[pyclass(name = "Playground", module = "babble", frozen, extends = PyEnvironment)]
 pub struct PyPlayground {
     pub playground: Playground,
 }
@@ -314,7 +331,7 @@ impl PyPlayground {
     /// (Every argument defaults to the core's `PlaygroundOptions::default()`, `defaults()`.)
     #[new]
     #[pyo3(signature = (toy_radius = PlaygroundOptions::default().toy_radius, toy_x = PlaygroundOptions::default().toy_x, toy_y = PlaygroundOptions::default().toy_y))]
-    fn new(toy_radius: f64, toy_x: f64, toy_y: f64) -> PyResult<Self> {
+    fn new(toy_radius: f64, toy_x: f64, toy_y: f64) -> PyResult<PyClassInitializer<Self>> {
         let options = PlaygroundOptions {
             toy_radius,
             toy_x,
@@ -322,21 +339,13 @@ impl PyPlayground {
         };
         let playground =
             Playground::new(options.apply(PlaygroundConfig::default())).map_err(value_error)?;
-        Ok(PyPlayground { playground })
+        Ok(with_base(playground.clone(), PyPlayground { playground }))
     }
 
     /// The arguments' defaults, the core's.
     #[staticmethod]
     fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         defaults_of(py, serde_json::to_value(PlaygroundOptions::default()))
-    }
-
-    /// `s = f(m)` without noise, of one command (shape (n_joints,)) or of each row
-    /// of an (n, n_joints) array (shape (n, 8)): the hand, the toy (carried to
-    /// the hand or at its start), the random-walking ball where it is (it steps
-    /// only in a session, with the explorer's noise) and the still ball.
-    fn execute<'py>(&self, py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        execute_rows(py, &self.playground, m)
     }
 
     /// Whether each command carries the toy: a bool for one command, a bool
@@ -351,18 +360,6 @@ impl PyPlayground {
             return Ok(out[0].into_pyobject(py)?.to_owned().into_any());
         }
         Ok(PyArray1::from_vec(py, out).into_any())
-    }
-
-    /// (n_joints, 2): each joint's (low, high) in radians.
-    #[getter]
-    fn motor_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Ok(bounds_array(py, self.playground.motor_bounds())?.into_any())
-    }
-
-    /// (8, 2): the box of each object's coordinates.
-    #[getter]
-    fn sensory_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Ok(bounds_array(py, self.playground.sensory_bounds())?.into_any())
     }
 
     /// The modules of S: a list of dicts with `name`, `dims` (indices into s)

@@ -27,6 +27,7 @@ pyo3::create_exception!(
 
 #[pymodule]
 fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<env::PyEnvironment>()?;
     m.add_class::<env::PyArm>()?;
     m.add_class::<env::PyVocalTract>()?;
     m.add_class::<env::PyPlayground>()?;

@@ -14,7 +14,7 @@ use serde_json::json;
 
 use crate::EnvironmentFailed;
 use crate::convert::{bad, config_of, from_json, matrix, value_error};
-use crate::env::{Failure, PyArm, PyEnv, PyPlayground, PyVocalTract};
+use crate::env::{Failure, PyEnv, PyEnvironment};
 
 /// The session over a native environment or over a Python object.
 enum Inner {
@@ -124,16 +124,9 @@ pub(crate) fn env_of(env: &Bound<'_, PyAny>) -> PyResult<EnvOf> {
         let e = AnyEnv::for_runner(&name, Runner::Loop).map_err(value_error)?;
         return Ok(EnvOf::Native(e.name(), e));
     }
-    let native = if let Ok(a) = env.cast::<PyArm>() {
-        Some(AnyEnv::Arm(a.get().arm.clone()))
-    } else if let Ok(v) = env.cast::<PyVocalTract>() {
-        Some(AnyEnv::Vocal(v.get().vt.clone()))
-    } else if let Ok(p) = env.cast::<PyPlayground>() {
-        Some(AnyEnv::Playground(p.get().playground.clone()))
-    } else {
-        None
-    };
-    if let Some(e) = native {
+    // An environment class of the core (`Arm`, `VocalTract`, `Playground`): its `AnyEnv`.
+    if let Ok(e) = env.cast::<PyEnvironment>() {
+        let e = e.get().env.clone();
         return Ok(EnvOf::Native(e.name(), e));
     }
     Ok(EnvOf::Python(PyEnv::new(env)?))

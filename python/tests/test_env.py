@@ -158,3 +158,14 @@ def test_an_environments_options_are_its_rows_keywords():
         babble.ModelBabbling(env="vocal-development", distractors="both")
     with pytest.raises(ValueError, match="distractors: give one of none, random, static, both"):
         babble.ModelBabbling(distractors=3)
+
+
+def test_the_environment_classes_share_one_base_the_cores_environment():
+    for cls, name in [(babble.Arm, "arm"), (babble.VocalTract, "vocal"), (babble.Playground, "playground")]:
+        e = cls()
+        assert isinstance(e, babble.Environment) and e.name == name
+        m = e.motor_bounds.mean(axis=1)
+        assert e.execute(m).shape == (e.sensory_bounds.shape[0],)
+        assert e.execute(np.stack([m, m])).shape == (2, e.sensory_bounds.shape[0])
+    with pytest.raises(TypeError):
+        babble.Environment()
