@@ -197,7 +197,7 @@ impl BabblingLab {
         let keys: Vec<&str> = OPTIONS
             .iter()
             .copied()
-            .chain(AnyEnv::all_options().map(|o| o.key))
+            .chain(AnyEnv::all_options().into_iter().map(|o| o.key))
             .collect();
         let o: Options = read_options(
             &options,
@@ -207,11 +207,14 @@ impl BabblingLab {
         )?;
         let name = match &o.env {
             Some(name) => name.as_str(),
-            None => first_env(),
+            None => Runner::ModelBabbling.first_env(),
         };
         let mut env = AnyEnv::for_runner(name, Runner::ModelBabbling).map_err(js_err)?;
         // `undefined` or `null`: every default (read_options checked the rest).
-        for option in AnyEnv::all_options().filter(|_| options.is_object()) {
+        for option in AnyEnv::all_options()
+            .into_iter()
+            .filter(|_| options.is_object())
+        {
             let v = js_sys::Reflect::get(&options, &JsValue::from_str(option.key))
                 .map_err(|e| super::input::threw(option.key, &e))?;
             if v.is_undefined() || v.is_null() {
@@ -422,14 +425,6 @@ impl BabblingLab {
             _ => Ok(JsValue::NULL),
         }
     }
-}
-
-/// The first environment of model babbling in the core's table (`tool-use`).
-fn first_env() -> &'static str {
-    AnyEnv::of(Runner::ModelBabbling)
-        .next()
-        .map(|i| i.name)
-        .expect("the core's table has an environment of model babbling")
 }
 
 #[derive(Serialize)]

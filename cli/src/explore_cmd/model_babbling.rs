@@ -16,7 +16,7 @@ use babble::experiment::parallel_map;
 pub struct ModelBabblingArgs {
     /// The environment: `tool-use` (the Arm-Tool-Toy environment) or
     /// `vocal-development` (the vocal tract that can be silent and can close).
-    #[arg(long, default_value = first_env())]
+    #[arg(long, default_value = Runner::ModelBabbling.first_env())]
     pub env: String,
     /// actuator-random (random motor babbling), sagg-random (flat random goals),
     /// modular-random (random model babbling), modular-riac (active model babbling)
@@ -110,7 +110,7 @@ pub struct EnvOptions {
 
 impl clap::Args for EnvOptions {
     fn augment_args(cmd: clap::Command) -> clap::Command {
-        AnyEnv::all_options().fold(cmd, |cmd, o| {
+        AnyEnv::all_options().into_iter().fold(cmd, |cmd, o| {
             let envs: Vec<&str> = AnyEnv::ALL
                 .iter()
                 .filter(|i| i.options.iter().any(|p| p.key == o.key))
@@ -152,14 +152,6 @@ impl FromArgMatches for EnvOptions {
         }
         Ok(())
     }
-}
-
-/// The first environment of model babbling in the core's table (`tool-use`).
-fn first_env() -> &'static str {
-    AnyEnv::of(Runner::ModelBabbling)
-        .next()
-        .map(|i| i.name)
-        .expect("the core's table has an environment of model babbling")
 }
 
 fn rename(e: babble::Error, flag: &str) -> CliError {

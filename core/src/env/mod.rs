@@ -274,6 +274,16 @@ pub enum Runner {
 }
 
 impl Runner {
+    /// The first environment of this loop in [`AnyEnv::ALL`], the front ends'
+    /// default (`arm`; `tool-use` for model babbling).
+    #[must_use]
+    pub fn first_env(self) -> &'static str {
+        AnyEnv::of(self)
+            .next()
+            .map(|i| i.name)
+            .expect("the core's table has an environment of each loop")
+    }
+
     /// The command that runs an environment of this loop, for messages.
     #[must_use]
     pub fn command(self) -> &'static str {
@@ -901,19 +911,14 @@ impl AnyEnv {
 
     /// Every option of an environment of the table, each key once, in the
     /// table's order: the flags and keywords a front end offers.
-    pub fn all_options() -> impl Iterator<Item = &'static EnvOption> {
-        Self::ALL
-            .iter()
-            .flat_map(|i| i.options)
-            .enumerate()
-            .filter(|(k, o)| {
-                !Self::ALL
-                    .iter()
-                    .flat_map(|i| i.options)
-                    .take(*k)
-                    .any(|p| p.key == o.key)
-            })
-            .map(|(_, o)| o)
+    pub fn all_options() -> alloc::vec::Vec<&'static EnvOption> {
+        let mut out: alloc::vec::Vec<&'static EnvOption> = alloc::vec::Vec::new();
+        for o in Self::ALL.iter().flat_map(|i| i.options) {
+            if !out.iter().any(|p| p.key == o.key) {
+                out.push(o);
+            }
+        }
+        out
     }
 
     /// `options`' keys as a sentence says them (`distractors`; `none`).
@@ -1077,7 +1082,9 @@ mod axes_tests {
             .unwrap();
         assert_eq!(t.option("distractors"), Some("random"));
         assert_eq!((t.points(), t.sensory_dim()), (5, 155));
-        let keys: alloc::vec::Vec<&str> = AnyEnv::all_options().map(|o| o.key).collect();
+        let keys: alloc::vec::Vec<&str> = AnyEnv::all_options().iter().map(|o| o.key).collect();
+        assert_eq!(Runner::ModelBabbling.first_env(), "tool-use");
+        assert_eq!(Runner::Loop.first_env(), AnyEnv::NAMES[0]);
         assert_eq!(keys, ["distractors"]);
         let v = AnyEnv::by_name("vocal-development").unwrap();
         assert_eq!((v.points(), v.classes().len()), (3, 3));
