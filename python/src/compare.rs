@@ -91,18 +91,18 @@ pub fn compare<'py>(
     )
 }
 
-/// The arm with `joints` joints when given (`babble compare --joints`), the
-/// other environments without.
+/// The arm with `joints` joints when given (`babble compare --joints`; the
+/// core's `AnyEnv::with_joints`), the other environments without.
 fn with_joints(e: AnyEnv, joints: Option<usize>) -> PyResult<AnyEnv> {
-    match (joints, e) {
-        (None, e) => Ok(e),
-        (Some(n), AnyEnv::Arm(_)) => babble::env::Arm::new(babble::env::ArmConfig {
-            n_joints: n,
-            ..babble::env::ArmConfig::default()
-        })
-        .map(AnyEnv::Arm)
-        .map_err(|e| bad(format!("`joints`: {e}"))),
-        (Some(_), _) => Err(bad("`joints` is for env=\"arm\" only")),
+    match joints {
+        None => Ok(e),
+        Some(n) => e.with_joints(n).map_err(|e| match e {
+            babble::Error::InvalidParameter {
+                field: "joints",
+                message,
+            } => bad(format!("`joints` {message}")),
+            e => bad(format!("`joints`: {e}")),
+        }),
     }
 }
 

@@ -46,7 +46,7 @@ def test_compare_refuses_bad_arguments():
         babble.compare("arm", strategies=["curious"])
     with pytest.raises(ValueError, match="did you mean `k_sm`"):
         babble.compare("arm", k_smm=2)
-    with pytest.raises(ValueError, match="`joints` is for env=\"arm\" only"):
+    with pytest.raises(ValueError, match="`joints` is for the arm only"):
         babble.compare("vocal", joints=3)
     with pytest.raises(ValueError, match="`joints`.*n_joints"):
         babble.compare("arm", joints=0)

@@ -235,12 +235,8 @@ impl Lab {
     /// hand (the arm's and the playground's); empty for the vocal tract (a
     /// `Lab` runs no other).
     pub fn joints(&self) -> Result<Float64Array, JsError> {
-        let arm = match self.session.explorer().env() {
-            AnyEnv::Arm(arm) => arm,
-            AnyEnv::Playground(p) => p.arm(),
-            AnyEnv::Vocal(_) | AnyEnv::ToolUse(_) | AnyEnv::VocalDevelopment(_) => {
-                return Ok(Float64Array::new_with_length(0));
-            }
+        let Some(arm) = self.session.explorer().env().arm() else {
+            return Ok(Float64Array::new_with_length(0));
         };
         let joints = arm.try_forward(&self.last_motor()).map_err(js_err)?;
         let v: Vec<f64> = joints.iter().flat_map(|p| [p.x, p.y]).collect();

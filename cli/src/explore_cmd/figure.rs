@@ -132,7 +132,8 @@ fn reachable(args: &FigureArgs, env: &AnyEnv) -> Result<String, CliError> {
         &occupancy(r.points(), &panel, 250),
         |v| (v > 0.0).then(|| "#f2d03b".into()),
     );
-    if let AnyEnv::Arm(arm) = env {
+    let fig1 = env.info().view.fig1;
+    if let (true, Some(arm)) = (fig1.poses, env.arm()) {
         let md = arm.motor_dim();
         let mut joints = vec![Default::default(); md + 1];
         // The samples are uniform random commands, so evenly spaced indices are 10 random poses.
@@ -147,25 +148,15 @@ fn reachable(args: &FigureArgs, env: &AnyEnv) -> Result<String, CliError> {
         }
     }
     let [lx, ly] = sensory_labels(env);
-    // The poses are drawn on the arm only (the playground's is the same arm, shown without them).
-    let title = match env {
-        AnyEnv::Arm(_) => format!(
-            "Reachable hand positions ({} random commands) and 10 poses",
-            args.samples
-        ),
-        AnyEnv::Playground(_) => format!(
-            "Reachable hand positions ({} random commands)",
-            args.samples
-        ),
-        AnyEnv::Vocal(_) => format!(
-            "Reachable formant space ({} random articulations)",
-            args.samples
-        ),
-        // `--env` names Algorithm 1's environments only (EnvName); any other, plainly.
-        AnyEnv::ToolUse(_) | AnyEnv::VocalDevelopment(_) => {
-            format!("Reachable outcomes ({} random commands)", args.samples)
-        }
-    };
+    // What S is called, and the poses where the row draws them (the arm's; the
+    // playground's is the same arm, shown without them).
+    let title = format!(
+        "Reachable {} ({} random {}){}",
+        fig1.reached,
+        args.samples,
+        fig1.commands,
+        if fig1.poses { " and 10 poses" } else { "" }
+    );
     panel.axes(&mut svg, &lx, &ly, &title);
     Ok(svg.finish())
 }

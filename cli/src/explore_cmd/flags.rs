@@ -67,15 +67,16 @@ impl EnvName {
     /// The environment, the arm with `joints` joints when given (the
     /// paper's 7 otherwise; the other environments take none).
     pub fn make_with(self, joints: Option<usize>) -> Result<AnyEnv, CliError> {
-        match (self.make()?, joints) {
-            (env, None) => Ok(env),
-            (AnyEnv::Arm(arm), Some(n)) => babble::env::Arm::new(babble::env::ArmConfig {
-                n_joints: n,
-                ..*arm.config()
-            })
-            .map(AnyEnv::Arm)
-            .map_err(|e| CliError::arg("--joints", e)),
-            (_, Some(_)) => Err(CliError::arg("--joints", "is for --env arm only")),
+        let env = self.make()?;
+        match joints {
+            None => Ok(env),
+            Some(n) => env.with_joints(n).map_err(|e| match e {
+                // The arm's own refusal names its field (`n_joints`): keep it.
+                babble::Error::InvalidParameter {
+                    field: "joints", ..
+                } => CliError::config(e),
+                e => CliError::arg("--joints", e),
+            }),
         }
     }
 }

@@ -457,6 +457,34 @@ pub struct EnvView {
     /// A committed comparison of the paper's plan (10 seeds × 500 updates,
     /// `docs/compare-<name>.json`) is drawn beside a display's own.
     pub precomputed: bool,
+    /// How a figure of the reachable part of S (the paper's Fig. 1, `babble
+    /// figure reachable`) names it: [`Fig1View`].
+    pub fig1: Fig1View,
+}
+
+/// How a figure of the reachable part of S ([`EnvView::fig1`]) names what it
+/// shows: "Reachable {reached} (N random {commands})", and whether it draws
+/// some of the arm's postures over it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct Fig1View {
+    /// What the sensory points are (`hand positions`, `formant space`).
+    pub reached: &'static str,
+    /// What a motor command is (`commands`, `articulations`).
+    pub commands: &'static str,
+    /// Ten of the random commands are drawn as the arm's postures
+    /// ([`AnyEnv::arm`]).
+    pub poses: bool,
+}
+
+impl Fig1View {
+    /// The figure of an environment with no name of its own for S: "Reachable
+    /// outcomes (N random commands)", no postures.
+    pub const PLAIN: Fig1View = Fig1View {
+        reached: "outcomes",
+        commands: "commands",
+        poses: false,
+    };
 }
 
 impl EnvInfo {
@@ -503,6 +531,7 @@ impl EnvView {
         legend: EnvLegend::PLAIN,
         caption: "",
         precomputed: false,
+        fig1: Fig1View::PLAIN,
     };
 }
 
@@ -685,6 +714,11 @@ impl AnyEnv {
                 legend: EnvLegend::PLAIN,
                 caption: "Hand positions reached (white density), where the agent chose its recent goals (heat: from 1× to 8× as many as uniform goals; dashed: the region holding half of them), current goal (green cross), the test goals the error is measured at (violet squares) and arm.",
                 precomputed: true,
+                fig1: Fig1View {
+                    reached: "hand positions",
+                    commands: "commands",
+                    poses: true,
+                },
             },
             scene: SceneView::OFF,
             options: &[],
@@ -710,6 +744,11 @@ impl AnyEnv {
                 legend: EnvLegend::PLAIN,
                 caption: "Vowel chart: formants reached (white), reachable area (blue-grey outline, estimated from 100,000 random articulations), where the agent chose its recent goals (heat, dashed: half of them), the mixture’s Gaussians projected on S at 1 σ (yellow, Fig. 5), Peterson & Barney vowels (blue), the test goals the error is measured at (violet squares). Click the chart to hear what the agent says there.",
                 precomputed: true,
+                fig1: Fig1View {
+                    reached: "formant space",
+                    commands: "articulations",
+                    poses: false,
+                },
             },
             scene: SceneView::OFF,
             options: &[],
@@ -748,6 +787,12 @@ impl AnyEnv {
                 caption: "The playground: the arm (red) and its hand positions reached (white), the toy (orange ring; its start dashed) and where the hand carried it (pale orange), the random-walking ball (yellow) and the still one (green), the goals of each module in its colour, the toy’s test goals (violet squares) and where the toy can be carried (blue-grey outline).",
                 // Its study is docs/modules.md's (40 updates, 20 seeds).
                 precomputed: false,
+                // The same arm, its postures not drawn (the figure shows the hand).
+                fig1: Fig1View {
+                    reached: "hand positions",
+                    commands: "commands",
+                    poses: false,
+                },
             },
             scene: SceneView::OFF,
             options: &[],
@@ -779,6 +824,17 @@ impl AnyEnv {
             &[],
         ),
     ];
+
+    /// The arm a display draws at a posture (its segments from the base to the
+    /// hand): the arm's, the playground's; `None` for an environment without one.
+    #[must_use]
+    pub fn arm(&self) -> Option<&Arm> {
+        match self {
+            AnyEnv::Arm(arm) => Some(arm),
+            AnyEnv::Playground(p) => Some(p.arm()),
+            _ => None,
+        }
+    }
 
     /// This environment's row of [`ALL`](Self::ALL).
     #[must_use]
@@ -895,6 +951,30 @@ impl AnyEnv {
             (other, key) => Err(crate::Error::param(
                 key,
                 alloc::format!("{} has no {key}: leave it out", other.name()),
+            )),
+        }
+    }
+
+    /// This environment with an arm of `n` joints (`babble compare --joints`,
+    /// Python's `compare(joints=…)`): the arm's, its other settings kept; refused
+    /// for an environment without that choice.
+    ///
+    /// ```
+    /// use babble::env::{AnyEnv, Environment};
+    /// assert_eq!(AnyEnv::by_name("arm")?.with_joints(15)?.motor_dim(), 15);
+    /// assert!(AnyEnv::by_name("vocal")?.with_joints(15).is_err());
+    /// # Ok::<(), babble::Error>(())
+    /// ```
+    pub fn with_joints(self, n: usize) -> Result<AnyEnv, crate::Error> {
+        match self {
+            AnyEnv::Arm(arm) => Ok(Arm::new(ArmConfig {
+                n_joints: n,
+                ..*arm.config()
+            })?
+            .into()),
+            other => Err(crate::Error::param(
+                "joints",
+                alloc::format!("is for the arm only (`arm`), not {}", other.name()),
             )),
         }
     }
@@ -1184,6 +1264,10 @@ mod axes_tests {
                 "{name}"
             );
             assert!(!v.mixture_ellipses || env.sensory_dim() == 2, "{name}");
+            // A display's arm is the hand's plane's; Fig. 1's poses need one.
+            assert_eq!(env.arm().is_some(), v.arm_segments, "{name}");
+            assert!(!v.fig1.poses || env.arm().is_some(), "{name}");
+            assert_eq!(v.fig1.reached == "hand positions", hand, "{name}");
             for label in [v.legend.reached, v.legend.reachable, v.legend.test_goals] {
                 assert!(!label.is_empty(), "{name}");
             }
