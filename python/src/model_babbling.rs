@@ -268,13 +268,7 @@ impl PyModelBabbling {
     /// `tool-use`, `{}` on `vocal-development`).
     #[getter]
     fn options(&self) -> std::collections::BTreeMap<&'static str, &'static str> {
-        let r = self.run_ref();
-        let env = r.env();
-        env.info()
-            .options
-            .iter()
-            .filter_map(|o| Some((o.key, env.option(o.key)?)))
-            .collect()
+        self.run_ref().env().option_values().into_iter().collect()
     }
 
     /// The environment's name: `tool-use` or `vocal-development`.
@@ -310,15 +304,14 @@ impl PyModelBabbling {
     fn __repr__(&self) -> String {
         let r = self.run_ref();
         let env = r.env().name();
-        let distractors: String = r
+        let options: String = r
             .env()
-            .info()
-            .options
+            .option_values()
             .iter()
-            .filter_map(|o| Some(format!(", {}={:?}", o.key, r.env().option(o.key)?)))
+            .map(|(key, value)| format!(", {key}={value:?}"))
             .collect();
         format!(
-            "ModelBabbling(env={env:?}, strategy={:?}{distractors}, executed={} of {})",
+            "ModelBabbling(env={env:?}, strategy={:?}{options}, executed={} of {})",
             r.config().condition.name(),
             r.executed(),
             r.config().iterations

@@ -94,8 +94,8 @@ pub fn model_babbling(a: &ModelBabblingArgs) -> Result<(), CliError> {
             other => CliError::config(other),
         })?;
     let mut json = serde_json::json!({ "env": env.name(), "config": config, "runs": runs });
-    for o in env.info().options {
-        json[o.key] = env.option(o.key).into();
+    for (key, value) in env.option_values() {
+        json[key] = value.into();
     }
     write_out(&a.out, &json.to_string())
 }

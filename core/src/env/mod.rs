@@ -345,7 +345,8 @@ pub struct EnvOption {
     pub help: &'static str,
 }
 
-/// One of the paper's environments as a menu shows it ([`AnyEnv::ALL`]).
+/// One environment of the core as the front ends show and run it: its row of
+/// [`AnyEnv::ALL`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EnvInfo {
@@ -989,6 +990,18 @@ impl AnyEnv {
         }
     }
 
+    /// Each option of its row and the value it has now, in the row's order
+    /// (`[("distractors", "both")]` for the tool-use environment; empty for one
+    /// without options): what a record, a `repr` or a getter names.
+    #[must_use]
+    pub fn option_values(&self) -> alloc::vec::Vec<(&'static str, &'static str)> {
+        self.info()
+            .options
+            .iter()
+            .filter_map(|o| Some((o.key, self.option(o.key)?)))
+            .collect()
+    }
+
     /// Every option of an environment of the table, each key once, in the
     /// table's order: the flags and keywords a front end offers.
     pub fn all_options() -> alloc::vec::Vec<&'static EnvOption> {
@@ -1161,6 +1174,7 @@ mod axes_tests {
             .with_option("distractors", "random")
             .unwrap();
         assert_eq!(t.option("distractors"), Some("random"));
+        assert_eq!(t.option_values(), [("distractors", "random")]);
         assert_eq!((t.points(), t.sensory_dim()), (5, 155));
         let keys: alloc::vec::Vec<&str> = AnyEnv::all_options().iter().map(|o| o.key).collect();
         assert_eq!(Runner::ModelBabbling.first_env(), "tool-use");
@@ -1169,6 +1183,7 @@ mod axes_tests {
         let v = AnyEnv::by_name("vocal-development").unwrap();
         assert_eq!((v.points(), v.classes().len()), (3, 3));
         assert_eq!(v.option("distractors"), None);
+        assert!(v.option_values().is_empty());
         let e = v.clone().with_option("distractors", "both").unwrap_err();
         assert!(
             matches!(
